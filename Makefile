@@ -1,0 +1,39 @@
+# Every target creates the virtual environment first when it is missing.
+PYTHON ?= python3
+VENV := .venv
+BIN := $(VENV)/bin
+STAMP := $(VENV)/.installed
+
+.PHONY: run test smoke paper bench bench-tuning lint clean distclean
+
+$(STAMP): pyproject.toml
+	test -x $(BIN)/python || $(PYTHON) -m venv $(VENV)
+	$(BIN)/python -m pip install --quiet --upgrade pip
+	$(BIN)/python -m pip install --quiet -e '.[dev]'
+	touch $(STAMP)
+
+run: $(STAMP)  ## the main job: studies/quick.toml end to end
+	$(BIN)/tuner run studies/quick.toml
+
+test: $(STAMP)  ## ruff, unit and integration tests, and the smoke experiment
+	$(BIN)/ruff check tuner tests benchmarks
+	$(BIN)/pytest -q
+
+smoke: $(STAMP)
+	$(BIN)/tuner run studies/smoke.toml
+
+paper: $(STAMP)  ## the full reproduction (hours)
+	$(BIN)/tuner run studies/paper.toml
+
+bench: $(STAMP)  ## evaluation speed against bare sumo
+	$(BIN)/python benchmarks/bench_evaluation.py
+
+bench-tuning: $(STAMP)  ## Optuna with pruning against the full grid
+	$(BIN)/python benchmarks/bench_tuning.py
+
+clean:  ## generated files, never studies or results
+	rm -rf .pytest_cache .ruff_cache build *.egg-info
+	find . -name __pycache__ -type d -prune -exec rm -rf {} +
+
+distclean: clean  ## also studies, results, reports and the venv
+	rm -rf $(VENV) studies/*.db studies/*.db-journal results reports/*/

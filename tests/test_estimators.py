@@ -1,0 +1,361 @@
+"""Hand-worked tests for tuner.estimators (paper section 2.2, Eqs. 4-9, Tables 1-2)."""
+
+import dataclasses
+import math
+import re
+
+import pytest
+
+from tuner.estimators import (
+    ESTIMATORS,
+    CVObservation,
+    akcelik_overflow_queue_veh,
+    akcelik_overflow_queue_veh_corrected,
+    est1_known,
+    est2,
+    est3,
+    est_overflow,
+    get_estimator,
+    validate_penetration,
+)
+
+
+def obs(l_pos, t, m, red):
+    return CVObservation(
+        last_cv_position_veh=l_pos, last_cv_join_time_s=t, cvs_in_queue=m, red_s=red
+    )
+
+
+BASE = obs(6, 30.0, 3, 45.0)  # l=6, t=30, m=3, R=45
+EMPTY = obs(0, 0.0, 0, 45.0)  # no CV in the queue
+
+
+def est3_long_form(l_pos, t, m, red):
+    """Table 2, Est. 3 row, transcribed literally: l + (1 - p2) * lambda2 * (R - t)."""
+    p2 = m * t / (m * t + (l_pos - m) * red)
+    lam2 = (l_pos - m) / t + m / red
+    return l_pos + (1 - p2) * lam2 * (red - t)
+
+
+# ---------------------------------------------------------------- Est. 1 (Eq. 4)
+
+
+def test_est1_base_case():
+    # 6 + (1 - 0.5) * 0.2 * (45 - 30) = 6 + 0.5 * 0.2 * 15 = 6 + 1.5 = 7.5
+    assert est1_known(BASE, 0.5, 0.2) == pytest.approx(7.5)
+
+
+def test_est1_second_case():
+    # l=4, m=1, t=20, R=40, p=0.25, lambda=0.4: 4 + 0.75 * 0.4 * 20 = 4 + 6 = 10.0
+    assert est1_known(obs(4, 20.0, 1, 40.0), 0.25, 0.4) == pytest.approx(10.0)
+
+
+def test_est1_full_penetration_returns_l():
+    # p = 1: 6 + 0 * 0.2 * 15 = 6.0
+    assert est1_known(BASE, 1.0, 0.2) == pytest.approx(6.0)
+
+
+def test_est1_last_cv_at_end_of_red_returns_l():
+    # t = R = 45: 6 + 0.5 * 0.2 * 0 = 6.0
+    assert est1_known(obs(6, 45.0, 3, 45.0), 0.5, 0.2) == pytest.approx(6.0)
+
+
+def test_est1_no_cv_returns_unobserved_arrivals_over_whole_red():
+    # l = 0: (1 - 0.5) * 0.2 * 45 = 4.5
+    assert est1_known(EMPTY, 0.5, 0.2) == pytest.approx(4.5)
+
+
+def test_est1_no_cv_ignores_t():
+    # l = 0 with t = 20 recorded: still (1 - 0.5) * 0.2 * 45 = 4.5, not 0.5 * 0.2 * 25 = 2.5
+    assert est1_known(obs(0, 20.0, 0, 45.0), 0.5, 0.2) == pytest.approx(4.5)
+
+
+@pytest.mark.parametrize("bad_rate", [-0.1, math.nan, math.inf])
+def test_est1_rejects_bad_arrival_rate(bad_rate):
+    with pytest.raises(ValueError, match="arrival_rate_veh_s"):
+        est1_known(BASE, 0.5, bad_rate)
+
+
+def test_est1_rejects_bad_penetration():
+    with pytest.raises(ValueError, match=re.escape("penetration must be in (0, 1]")):
+        est1_known(BASE, 0.0, 0.2)
+
+
+# ---------------------------------------------------------------- Est. 2 (Eq. 8)
+
+
+def test_est2_base_case():
+    # 6 + (6 - 3) * (1 - 30/45) = 6 + 3 * (1/3) = 7.0
+    assert est2(BASE) == pytest.approx(7.0)
+
+
+def test_est2_second_case():
+    # l=10, m=2, t=20, R=40: 10 + 8 * (1 - 0.5) = 14.0
+    assert est2(obs(10, 20.0, 2, 40.0)) == pytest.approx(14.0)
+
+
+def test_est2_equals_eq5_with_p1_lambda1():
+    # Eq. 5 with p1 = 3/6 = 0.5, lambda1 = 6/45: 6 + 0.5 * (6/45) * 15 = 6 + 1 = 7.0
+    p1, lam1 = 3 / 6, 6 / 45
+    assert 6 + (1 - p1) * lam1 * (45 - 30) == pytest.approx(7.0)
+    assert est2(BASE) == pytest.approx(6 + (1 - p1) * lam1 * (45 - 30))
+
+
+def test_est2_no_cv_returns_zero():
+    # l = 0: nothing to scale -> 0.0 (lower bound)
+    assert est2(EMPTY) == 0.0
+
+
+def test_est2_at_t_zero():
+    # l=6, m=3, t=0: 6 + 3 * (1 - 0) = 9.0
+    assert est2(obs(6, 0.0, 3, 45.0)) == pytest.approx(9.0)
+
+
+# ---------------------------------------------------------------- Est. 3 (Eq. 9)
+
+
+def test_est3_base_case():
+    # m + R (l - m) / t = 3 + 45 * 3 / 30 = 3 + 4.5 = 7.5
+    assert est3(BASE) == pytest.approx(7.5)
+
+
+@pytest.mark.parametrize(
+    ("l_pos", "t", "m", "red", "expected"),
+    [
+        # p2 = 90/(90+135) = 0.4, lambda2 = 0.1 + 3/45; 6 + 0.6*(1/6)*15 = 7.5 = 3 + 45*3/30
+        (6, 30.0, 3, 45.0, 7.5),
+        # p2 = 40/(40+320) = 1/9, lambda2 = 0.4 + 0.05 = 0.45; 10 + (8/9)*0.45*20 = 18
+        # simplified: 2 + 40*8/20 = 2 + 16 = 18
+        (10, 20.0, 2, 40.0, 18.0),
+        # l = m: p2 = 60/60 = 1 -> 5 + 0 = 5; simplified 5 + 30*0/12 = 5
+        (5, 12.0, 5, 30.0, 5.0),
+        # t = R: p2 = 45/(45+135) = 0.25, (R - t) = 0 -> 4; simplified 1 + 45*3/45 = 4
+        (4, 45.0, 1, 45.0, 4.0),
+        # p2 = 20/270 = 2/27, lambda2 = 0.5 + 0.04 = 0.54; 7 + (25/27)*0.54*40 = 7 + 20 = 27
+        # simplified: 2 + 50*5/10 = 27
+        (7, 10.0, 2, 50.0, 27.0),
+    ],
+)
+def test_est3_long_form_equals_simplified_form(l_pos, t, m, red, expected):
+    assert est3_long_form(l_pos, t, m, red) == pytest.approx(expected)
+    assert est3(obs(l_pos, t, m, red)) == pytest.approx(expected)
+
+
+def test_est3_no_cv_returns_zero():
+    # l = 0: nothing to scale -> 0.0 (lower bound), with and without a recorded t
+    assert est3(EMPTY) == 0.0
+    assert est3(obs(0, 10.0, 0, 45.0)) == 0.0
+
+
+def test_est3_t_zero_falls_back_to_est2_at_t_zero():
+    # t = 0, l=6, m=3: lambda2 undefined -> float(l) + (l - m) = 6 + 3 = 9.0 (= est2 at t=0)
+    at_zero = obs(6, 0.0, 3, 45.0)
+    assert est3(at_zero) == pytest.approx(9.0)
+    assert est3(at_zero) == pytest.approx(est2(at_zero))
+
+
+def test_est3_t_zero_all_queued_are_cvs():
+    # t = 0, l = m = 4: 4 + (4 - 4) = 4.0, the same value est3 gives for any t > 0 when l = m
+    assert est3(obs(4, 0.0, 4, 45.0)) == pytest.approx(4.0)
+    assert est3(obs(4, 9.0, 4, 45.0)) == pytest.approx(4.0)  # 4 + 45*0/9 = 4
+
+
+def test_estimators_differ_on_base_case():
+    # 7.0 (est2) vs 7.5 (est3): the tests can tell the formulas apart
+    assert est2(BASE) != pytest.approx(est3(BASE))
+
+
+# ---------------------------------------------------------------- CVObservation
+
+
+@pytest.mark.parametrize(
+    ("kwargs", "field"),
+    [
+        ({"l_pos": -1, "t": 0.0, "m": 0, "red": 45.0}, "last_cv_position_veh"),
+        ({"l_pos": 2.5, "t": 0.0, "m": 1, "red": 45.0}, "last_cv_position_veh"),
+        ({"l_pos": 3, "t": 10.0, "m": -1, "red": 45.0}, "cvs_in_queue"),
+        ({"l_pos": 3, "t": -1.0, "m": 1, "red": 45.0}, "last_cv_join_time_s"),
+        ({"l_pos": 3, "t": math.nan, "m": 1, "red": 45.0}, "last_cv_join_time_s"),
+        ({"l_pos": 3, "t": 0.0, "m": 1, "red": 0.0}, "red_s"),
+        ({"l_pos": 3, "t": 0.0, "m": 1, "red": -5.0}, "red_s"),
+        ({"l_pos": 3, "t": 50.0, "m": 1, "red": 45.0}, "last_cv_join_time_s must be <= red_s"),
+        ({"l_pos": 3, "t": 10.0, "m": 4, "red": 45.0}, "cvs_in_queue must be <= last_cv_position"),
+        ({"l_pos": 3, "t": 10.0, "m": 0, "red": 45.0}, "cvs_in_queue must be >= 1"),
+        ({"l_pos": 0, "t": 0.0, "m": 1, "red": 45.0}, "cvs_in_queue must be 0"),
+    ],
+)
+def test_observation_validation_names_the_field(kwargs, field):
+    with pytest.raises(ValueError, match=re.escape(field)):
+        obs(**kwargs)
+
+
+def test_observation_valid_edges_construct():
+    assert EMPTY.last_cv_position_veh == 0
+    assert obs(3, 45.0, 3, 45.0).last_cv_join_time_s == 45.0  # t = R and m = l allowed
+
+
+def test_observation_is_frozen():
+    with pytest.raises(dataclasses.FrozenInstanceError):
+        BASE.red_s = 30.0
+
+
+# ---------------------------------------------------------------- Akcelik overflow queue
+
+
+def test_akcelik_printed_form_paper_capacity():
+    # X=24, i=1, rho=1.55: rho0 = 0.67 + 24/600 = 0.71
+    # sqrt(0.55^2 + 12*0.84/24) = sqrt(0.3025 + 0.42) = sqrt(0.7225) = 0.85
+    # 24*1*0.55/4 = 3.3; 3.3 * 0.85 = 2.805
+    assert akcelik_overflow_queue_veh(1.55, 24, 1) == pytest.approx(2.805)
+
+
+def test_akcelik_corrected_form_paper_capacity():
+    # same inputs: (24/4) * (0.55 + 0.85) = 6 * 1.4 = 8.4
+    assert akcelik_overflow_queue_veh_corrected(1.55, 24, 1) == pytest.approx(8.4)
+
+
+def test_akcelik_second_cycle():
+    # X=24, i=2 (Xi=48), rho=1.28: sqrt(0.28^2 + 12*0.57/48) = sqrt(0.0784 + 0.1425)
+    # = sqrt(0.2209) = 0.47
+    # printed: 48*0.28/4 = 3.36; 3.36 * 0.47 = 1.5792
+    # corrected: 12 * (0.28 + 0.47) = 12 * 0.75 = 9.0
+    assert akcelik_overflow_queue_veh(1.28, 24, 2) == pytest.approx(1.5792)
+    assert akcelik_overflow_queue_veh_corrected(1.28, 24, 2) == pytest.approx(9.0)
+
+
+def test_akcelik_printed_form_negative_between_rho0_and_one():
+    # X=24, i=2, rho=0.95: sqrt(0.05^2 + 12*0.24/48) = sqrt(0.0025 + 0.06) = sqrt(0.0625) = 0.25
+    # printed: 48*(-0.05)/4 = -0.6; -0.6 * 0.25 = -0.15 (a negative "queue")
+    # corrected: 12 * (-0.05 + 0.25) = 12 * 0.2 = 2.4
+    assert akcelik_overflow_queue_veh(0.95, 24, 2) == pytest.approx(-0.15)
+    assert akcelik_overflow_queue_veh_corrected(0.95, 24, 2) == pytest.approx(2.4)
+
+
+def test_akcelik_at_saturation():
+    # X=6, i=4 (Xi=24), rho=1.0: rho0 = 0.67 + 6/600 = 0.68
+    # sqrt(0 + 12*0.32/24) = sqrt(0.16) = 0.4
+    # printed: 24*0/4 * 0.4 = 0.0; corrected: 6 * (0 + 0.4) = 2.4
+    assert akcelik_overflow_queue_veh(1.0, 6, 4) == pytest.approx(0.0)
+    assert akcelik_overflow_queue_veh_corrected(1.0, 6, 4) == pytest.approx(2.4)
+
+
+def test_akcelik_printed_and_corrected_differ():
+    # 2.805 vs 8.4 (see above)
+    assert akcelik_overflow_queue_veh(1.55, 24, 1) != pytest.approx(
+        akcelik_overflow_queue_veh_corrected(1.55, 24, 1)
+    )
+
+
+@pytest.mark.parametrize("rho", [0.0, 0.5, 0.7, 0.71, 0.67 + 24 / 600])
+@pytest.mark.parametrize("func", [akcelik_overflow_queue_veh, akcelik_overflow_queue_veh_corrected])
+def test_akcelik_zero_at_or_below_rho0(func, rho):
+    # rho0 = 0.67 + 24/600 = 0.71; rho <= rho0 -> 0
+    assert func(rho, 24, 1) == 0.0
+
+
+@pytest.mark.parametrize(
+    ("args", "field"),
+    [
+        ((-0.1, 24, 1), "degree_of_saturation"),
+        ((1.2, 0, 1), "capacity_veh_per_cycle"),
+        ((1.2, 24, 0), "cycle_index"),
+        ((1.2, 24, 1.5), "cycle_index"),
+    ],
+)
+def test_akcelik_validation(args, field):
+    with pytest.raises(ValueError, match=field):
+        akcelik_overflow_queue_veh(*args)
+    with pytest.raises(ValueError, match=field):
+        akcelik_overflow_queue_veh_corrected(*args)
+
+
+# ---------------------------------------------------------------- Eq. 6 overflow estimator
+
+
+def test_est_overflow_last_cv_in_overflow_queue():
+    # l=6, theta=0.2, C=90, t'=60, R=45: 6 + 0.2*(90 - 60) + 0.2*45 = 6 + 6 + 9 = 21.0
+    value = est_overflow(
+        BASE, case="in_overflow_queue", arrival_rate_veh_s=0.2, cycle_s=90.0, t_prime_s=60.0
+    )
+    assert value == pytest.approx(21.0)
+
+
+def test_est_overflow_last_cv_in_new_arrivals():
+    # l=6, theta=0.2, delta=15: 6 + 0.2*15 = 9.0
+    value = est_overflow(BASE, case="in_new_arrivals", arrival_rate_veh_s=0.2, delta_s=15.0)
+    assert value == pytest.approx(9.0)
+
+
+def test_est_overflow_no_cv():
+    # p_hat=0.5, E(Q)=8.4, theta=0.2, R=45: (1 - 0.5) * (8.4 + 0.2*45) = 0.5 * 17.4 = 8.7
+    value = est_overflow(
+        EMPTY,
+        case="no_cv",
+        arrival_rate_veh_s=0.2,
+        p_hat=0.5,
+        expected_overflow_queue_veh=8.4,
+    )
+    assert value == pytest.approx(8.7)
+
+
+@pytest.mark.parametrize(
+    ("observation", "kwargs", "message"),
+    [
+        (BASE, {"case": "bogus"}, "case must be one of"),
+        (
+            BASE,
+            {"case": "no_cv", "p_hat": 0.5, "expected_overflow_queue_veh": 1.0},
+            "requires last_cv_position_veh == 0",
+        ),
+        (EMPTY, {"case": "in_new_arrivals", "delta_s": 5.0}, "requires last_cv_position_veh >= 1"),
+        (BASE, {"case": "in_new_arrivals"}, "delta_s is required"),
+        (BASE, {"case": "in_overflow_queue", "t_prime_s": 1.0}, "cycle_s is required"),
+        (BASE, {"case": "in_overflow_queue", "cycle_s": 90.0}, "t_prime_s is required"),
+        (
+            BASE,
+            {"case": "in_overflow_queue", "cycle_s": 90.0, "t_prime_s": 95.0},
+            "t_prime_s must be <= cycle_s",
+        ),
+        (EMPTY, {"case": "no_cv", "expected_overflow_queue_veh": 1.0}, "p_hat is required"),
+        (
+            EMPTY,
+            {"case": "no_cv", "p_hat": 0.5, "expected_overflow_queue_veh": -0.15},
+            "expected_overflow_queue_veh",
+        ),
+        (
+            EMPTY,
+            {"case": "no_cv", "p_hat": 0.0, "expected_overflow_queue_veh": 1.0},
+            "penetration must be in",
+        ),
+    ],
+)
+def test_est_overflow_validation(observation, kwargs, message):
+    with pytest.raises(ValueError, match=re.escape(message)):
+        est_overflow(observation, arrival_rate_veh_s=0.2, **kwargs)
+
+
+# ---------------------------------------------------------------- registry and penetration
+
+
+def test_registry_contents():
+    assert ESTIMATORS == {"est1": est1_known, "est2": est2, "est3": est3}
+    assert get_estimator("est2") is est2
+    assert get_estimator("est3")(BASE) == pytest.approx(7.5)  # 3 + 45*3/30
+
+
+@pytest.mark.parametrize("name", ["x", "est4", "EST1", ""])
+def test_unknown_estimator(name):
+    expected = f"unknown estimator '{name}': choose one of est1, est2, est3"
+    with pytest.raises(ValueError, match=f"^{re.escape(expected)}$"):
+        get_estimator(name)
+
+
+@pytest.mark.parametrize("p", [0.0, -0.1, 1.01, 2, math.nan])
+def test_penetration_outside_range(p):
+    with pytest.raises(ValueError, match=re.escape("penetration must be in (0, 1], got ")):
+        validate_penetration(p)
+
+
+@pytest.mark.parametrize("p", [1e-9, 0.3, 1, 1.0])
+def test_penetration_inside_range(p):
+    assert validate_penetration(p) == pytest.approx(float(p))

@@ -1,0 +1,96 @@
+"""The `tuner` command line. Each stage module adds its own subcommand."""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+from pathlib import Path
+
+from tuner.errors import InputError
+
+EPILOG = """examples:
+  tuner evaluate --profile profile1 --controller typical --params gmax1=75,gmax2=15 --seed 1
+  tuner run studies/quick.toml
+"""
+
+
+def _add_evaluate(subparsers) -> None:
+    parser = subparsers.add_parser(
+        "evaluate",
+        help="simulate one controller on one demand and seed, and print its measures",
+        description="Simulate one hour (or the profile's length) of the paper's intersection "
+        "under one controller and print delay, stops, queue and max-outs, overall and per street.",
+        epilog="example:\n  tuner evaluate --profile profile1 --controller ql "
+        "--params beta=2.5,lb1=55,lb2=10 --seed 3 --arrivals platoon --json run.json",
+        formatter_class=argparse.RawDescriptionHelpFormatter,
+    )
+    parser.add_argument(
+        "--profile", required=True,
+        help="a profile name from scenarios/profiles/ or a path to a profile .toml file",
+    )  # fmt: skip
+    parser.add_argument("--controller", required=True, help="typical or ql")
+    parser.add_argument(
+        "--params", required=True,
+        help="name=value pairs: gmax1,gmax2 for typical; beta,lb1,lb2 for ql",
+    )  # fmt: skip
+    parser.add_argument("--seed", type=int, required=True, help="SUMO's random seed")
+    parser.add_argument("--arrivals", default="random", help="random (default) or platoon")
+    parser.add_argument("--major-scale", type=float, default=1.0, help="major volume factor")
+    parser.add_argument("--minor-scale", type=float, default=1.0, help="minor volume factor")
+    parser.add_argument("--horizon", type=float, help="simulated seconds (default: the profile)")
+    parser.add_argument("--intersection", help="intersection file (default: the paper's)")
+    parser.add_argument("--json", type=Path, help="also write every measure to this JSON file")
+    parser.set_defaults(func=_evaluate)
+
+
+def _evaluate(args) -> None:
+    from tuner.controller import parse_params
+    from tuner.evaluation import evaluate
+    from tuner.network import Demand
+    from tuner.scenario import INTERSECTION_FILE, load_intersection, load_profile
+
+    intersection = load_intersection(args.intersection or INTERSECTION_FILE)
+    demand = Demand(
+        load_profile(args.profile), args.arrivals, args.major_scale, args.minor_scale,
+        args.horizon,
+    )  # fmt: skip
+    result = evaluate(intersection, demand, args.controller, parse_params(args.params), args.seed)
+    print(result.summary())
+    if args.json:
+        try:
+            args.json.write_text(json.dumps(result.to_dict(), indent=1) + "\n")
+        except OSError as error:
+            raise InputError(f"--json: cannot write {args.json} ({error.strerror})") from None
+
+
+def build_parser() -> argparse.ArgumentParser:
+    parser = argparse.ArgumentParser(
+        prog="tuner",
+        description="Tune actuated traffic-signal controllers with Optuna in SUMO, "
+        "reproducing Comert, Cetin and Begashaw's queue-length-based control study.",
+        epilog=EPILOG,
+        formatter_class=argparse.RawDescriptionHelpFormatter,
+    )
+    subparsers = parser.add_subparsers(dest="command", required=True, metavar="COMMAND")
+    _add_evaluate(subparsers)
+    return parser
+
+
+def main(argv: list[str] | None = None) -> int:
+    parser = build_parser()
+    args = parser.parse_args(argv)
+    try:
+        args.func(args)
+    except InputError as error:
+        print(f"tuner: error: {error}", file=sys.stderr)
+        return 2
+    except KeyboardInterrupt:
+        print("tuner: interrupted; finished work is saved, rerun the same command to resume",
+              file=sys.stderr)  # fmt: skip
+        return 130
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

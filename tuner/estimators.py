@@ -1,0 +1,406 @@
+"""End-of-red queue-length estimators from connected vehicles (CVs).
+
+Implements section 2.2 "Queue Length Estimation" of the reference paper
+(/work/shared/paper/queue-length-signal-control.tex) for one approach and
+one red interval, at CV penetration rate ``p``.  Equation numbers follow the
+paper's numbered equations: Eq. 3 (split N = N' + N''), Eq. 4 (known p and
+lambda), Eq. 5 (same form with estimated p_hat, lambda_hat), Eq. 6 (overflow
+case), Eq. 8 (Est. 2) and Eq. 9 (Est. 3).  Table 1 gives the p/lambda
+estimators, Table 2 the three estimator combinations.
+
+Observation (Table 1 "Information"): ``l`` = queue position (vehicles from
+the stop line) of the last CV in the queue, ``t`` = time after the start of
+red at which it joined the queue, ``m`` = number of CVs in the queue,
+``R`` = red duration.
+
+Edge cases (every choice is explicit; no division by zero anywhere):
+
+* No CV in the queue (``l = 0``): ``est2`` and ``est3`` have no observed
+  vehicles to scale and return ``0.0``.  This is only a lower bound: the
+  queue may hold unobserved non-CV vehicles.  ``est1_known`` returns
+  ``(1 - p) * lambda * R``, the expected number of unobserved arrivals over
+  the whole red.  ``t`` is ignored when ``l = 0`` (there is no last CV).
+* ``t = 0`` in ``est3`` (the last CV joined at the very start of red, so all
+  ``l`` vehicles were already queued): lambda_2 = (l - m)/t + m/R is
+  undefined and the simplified form m + R(l - m)/t diverges as t -> 0+ when
+  l > m.  ``est3`` then falls back to Est. 2 evaluated at t = 0, i.e.
+  ``l + (l - m)`` (see ``est3``).
+* All estimators are lower bounds in the paper's sense: CVs that already left
+  the stop line are not seen (section 2.2.1).
+
+Overflow case: ``est_overflow`` implements Eq. 6, and
+``akcelik_overflow_queue_veh`` the cycle-by-cycle overflow queue E(Q_i) as
+printed in the paper (which looks garbled); ``akcelik_overflow_queue_veh_corrected``
+implements Akcelik's (1980) published overflow-queue formula.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Callable
+from dataclasses import dataclass
+
+__all__ = [
+    "ESTIMATORS",
+    "OVERFLOW_CASES",
+    "CVObservation",
+    "akcelik_overflow_queue_veh",
+    "akcelik_overflow_queue_veh_corrected",
+    "est1_known",
+    "est2",
+    "est3",
+    "est_overflow",
+    "get_estimator",
+    "validate_penetration",
+]
+
+
+def _is_int(value: object) -> bool:
+    return isinstance(value, int) and not isinstance(value, bool)
+
+
+def _is_real(value: object) -> bool:
+    return isinstance(value, (int, float)) and not isinstance(value, bool)
+
+
+def _require_non_negative_finite(name: str, value: object, fix: str) -> float:
+    if not _is_real(value) or not math.isfinite(value) or value < 0:
+        raise ValueError(f"{name} must be a finite number >= 0, got {value!r}: {fix}")
+    return float(value)
+
+
+@dataclass(frozen=True)
+class CVObservation:
+    """CV information scanned at the end of red (Table 1: L, T, M and R).
+
+    Attributes:
+        last_cv_position_veh: l, queue position (vehicles counted from the stop
+            line) of the last CV in the queue; 0 when no CV is in the queue.
+        last_cv_join_time_s: t, seconds after the start of red at which that
+            CV joined the queue (0 <= t <= R).  Ignored when l = 0.
+        cvs_in_queue: m, number of CVs in the queue (m <= l; m >= 1 when
+            l >= 1 because the last CV is itself queued; m = 0 when l = 0).
+        red_s: R, red duration in seconds (> 0).
+    """
+
+    last_cv_position_veh: int
+    last_cv_join_time_s: float
+    cvs_in_queue: int
+    red_s: float
+
+    def __post_init__(self) -> None:
+        l_pos = self.last_cv_position_veh
+        m = self.cvs_in_queue
+        if not _is_int(l_pos) or l_pos < 0:
+            raise ValueError(
+                f"last_cv_position_veh must be an int >= 0, got {l_pos!r}: pass the "
+                "last CV's queue position counted from the stop line, or 0 if no CV "
+                "is queued"
+            )
+        if not _is_int(m) or m < 0:
+            raise ValueError(
+                f"cvs_in_queue must be an int >= 0, got {m!r}: pass the number of CVs in the queue"
+            )
+        red = self.red_s
+        if not _is_real(red) or not math.isfinite(red) or red <= 0:
+            raise ValueError(
+                f"red_s must be a finite number > 0, got {red!r}: pass the red duration in seconds"
+            )
+        t = _require_non_negative_finite(
+            "last_cv_join_time_s",
+            self.last_cv_join_time_s,
+            "pass the seconds after the start of red at which the last CV queued",
+        )
+        if t > red:
+            raise ValueError(
+                f"last_cv_join_time_s must be <= red_s ({red!r}), got {t!r}: the "
+                "last CV must join the queue during the red"
+            )
+        if l_pos == 0 and m != 0:
+            raise ValueError(
+                f"cvs_in_queue must be 0 when last_cv_position_veh is 0, got {m}: "
+                "set last_cv_position_veh to the last CV's queue position"
+            )
+        if m > l_pos:
+            raise ValueError(
+                f"cvs_in_queue must be <= last_cv_position_veh ({l_pos}), got {m}: "
+                "no CV can be queued behind the last CV"
+            )
+        if l_pos >= 1 and m < 1:
+            raise ValueError(
+                f"cvs_in_queue must be >= 1 when last_cv_position_veh >= 1 (got "
+                f"l={l_pos}, m={m}): the last CV is itself in the queue"
+            )
+
+
+def validate_penetration(p: float) -> float:
+    """Return ``p`` as a float if it is a CV penetration rate in (0, 1].
+
+    Raises:
+        ValueError: "penetration must be in (0, 1], got ..." otherwise
+            (including NaN and non-numbers).
+    """
+    if not _is_real(p) or not (0.0 < p <= 1.0):
+        raise ValueError(f"penetration must be in (0, 1], got {p!r}")
+    return float(p)
+
+
+def est1_known(obs: CVObservation, penetration: float, arrival_rate_veh_s: float) -> float:
+    """Est. 1 (Table 2): known p and lambda, Eq. 4 (= Eq. 5 with p_hat=p, lambda_hat=lambda).
+
+    E(N | l, t, m, Q=0) = l + (1 - p) * lambda * (R - t).
+
+    The second term is the expected number of non-CV arrivals after the last
+    CV joined.  Edge case l = 0 (no CV queued): returns (1 - p) * lambda * R,
+    the expected unobserved arrivals over the whole red; t is ignored.
+
+    Args:
+        obs: the end-of-red CV observation.
+        penetration: p in (0, 1].
+        arrival_rate_veh_s: lambda, arrival rate in vehicles per second (>= 0).
+    """
+    p = validate_penetration(penetration)
+    lam = _require_non_negative_finite(
+        "arrival_rate_veh_s", arrival_rate_veh_s, "pass the arrival rate in veh/s"
+    )
+    if obs.last_cv_position_veh == 0:
+        return (1.0 - p) * lam * obs.red_s
+    return obs.last_cv_position_veh + (1.0 - p) * lam * (obs.red_s - obs.last_cv_join_time_s)
+
+
+def est2(obs: CVObservation) -> float:
+    """Est. 2 (Table 2, Eq. 8): p_hat_1 = m/l, lambda_hat_1 = l/R plugged into Eq. 5.
+
+    E(N | l, t, m, Q=0) = l + (1 - m/l)(l/R)(R - t) = l + (l - m)(1 - t/R).
+
+    (The paper prints "(l - m/l)" in Eq. 8; the factor is 1 - p_hat_1 = 1 - m/l,
+    which is what gives the printed right-hand side.)  Edge case l = 0 (no CV
+    queued): p_hat_1 is undefined and there is nothing to scale, so returns 0.0,
+    a lower bound on the queue.
+    """
+    l_pos = obs.last_cv_position_veh
+    if l_pos == 0:
+        return 0.0
+    m = obs.cvs_in_queue
+    return l_pos + (l_pos - m) * (1.0 - obs.last_cv_join_time_s / obs.red_s)
+
+
+def est3(obs: CVObservation) -> float:
+    """Est. 3 (Table 2, Eq. 9): p_hat_2 and lambda_hat_2 plugged into Eq. 5.
+
+    With p_hat_2 = mt / (mt + (l - m)R) and lambda_hat_2 = (l - m)/t + m/R the
+    long form l + (1 - p_hat_2) * lambda_hat_2 * (R - t) equals the simplified
+    form m + R(l - m)/t for t > 0 (1 - p_hat_2 = (l - m)R / (mt + (l - m)R) and
+    lambda_hat_2 = (mt + (l - m)R) / (tR), so their product is (l - m)/t).
+    The simplified form is implemented.
+
+    Edge cases:
+        * l = 0 (no CV queued): nothing to scale, returns 0.0 (a lower bound).
+        * t = 0 (last CV joined at the start of red, so all l vehicles were
+          already queued): lambda_hat_2 is undefined and m + R(l - m)/t diverges
+          as t -> 0+ when l > m.  Choice: return Est. 2 at t = 0, i.e.
+          float(l) + (l - m).  Why: Est. 2's p_hat_1 = m/l and lambda_hat_1 =
+          l/R stay defined at t = 0, the value is finite, and when l = m it
+          equals l, the value est3 itself gives for every t > 0 in that case.
+        * Small t > 0 is not capped: R(l - m)/t can be large.
+    """
+    l_pos = obs.last_cv_position_veh
+    if l_pos == 0:
+        return 0.0
+    m = obs.cvs_in_queue
+    t = obs.last_cv_join_time_s
+    if t == 0:
+        return float(l_pos) + (l_pos - m)
+    return m + obs.red_s * (l_pos - m) / t
+
+
+ESTIMATORS: dict[str, Callable[..., float]] = {
+    "est1": est1_known,
+    "est2": est2,
+    "est3": est3,
+}
+"""Name -> estimator.  est1 needs (obs, penetration, arrival_rate_veh_s);
+est2 and est3 need only (obs)."""
+
+
+def get_estimator(name: str) -> Callable[..., float]:
+    """Return the estimator registered under ``name`` in ``ESTIMATORS``.
+
+    Raises:
+        ValueError: "unknown estimator 'x': choose one of est1, est2, est3".
+    """
+    if not isinstance(name, str) or name not in ESTIMATORS:
+        choices = ", ".join(sorted(ESTIMATORS))
+        raise ValueError(f"unknown estimator '{name}': choose one of {choices}")
+    return ESTIMATORS[name]
+
+
+def _akcelik_inputs(
+    degree_of_saturation: float, capacity_veh_per_cycle: float, cycle_index: int
+) -> tuple[float, float, float]:
+    rho = _require_non_negative_finite(
+        "degree_of_saturation",
+        degree_of_saturation,
+        "pass rho_hat = lambda_hat * C / X",
+    )
+    cap = capacity_veh_per_cycle
+    if not _is_real(cap) or not math.isfinite(cap) or cap <= 0:
+        raise ValueError(
+            f"capacity_veh_per_cycle must be a finite number > 0, got {cap!r}: pass "
+            "X, the capacity in vehicles per cycle (the paper uses 24)"
+        )
+    if not _is_int(cycle_index) or cycle_index < 1:
+        raise ValueError(
+            f"cycle_index must be an int >= 1, got {cycle_index!r}: pass i = 1, 2, 3, ..."
+        )
+    rho0 = 0.67 + cap / 600.0
+    return rho, rho0, float(cap) * cycle_index
+
+
+def akcelik_overflow_queue_veh(
+    degree_of_saturation: float, capacity_veh_per_cycle: float, cycle_index: int
+) -> float:
+    """Cycle-by-cycle overflow queue E(Q_i) exactly as PRINTED in the paper.
+
+    E(Q_i) = X i (rho - 1)/4 * sqrt((rho - 1)^2 + 12 (rho - rho0)/(X i)),
+    rho0 = 0.67 + X/600, and 0 when rho <= rho0 (the paper gives the
+    formula after Eq. 6, unnumbered, "adopted from Akcelik 1980").
+
+    The printed formula looks garbled.  Akcelik's overflow queue is
+    N0 = (Q T / 4) [ (x - 1) + sqrt((x - 1)^2 + 12 (x - x0)/(Q T)) ] for
+    x > x0: the printed version lacks the leading (x - 1) term inside the
+    bracket and instead MULTIPLIES the square root by (rho - 1).  Consequences:
+    it is exactly 0 at rho = 1 and NEGATIVE for rho0 < rho < 1, where Akcelik's
+    form is positive.  It is implemented as printed (the value is returned
+    unclamped, so it may be negative); use
+    ``akcelik_overflow_queue_veh_corrected`` for Akcelik's form.
+
+    Args:
+        degree_of_saturation: rho_hat = lambda_hat * C / X (>= 0).
+        capacity_veh_per_cycle: X, capacity in vehicles per cycle (> 0).
+        cycle_index: i = 1, 2, 3, ... (int >= 1); X i plays Akcelik's Q T.
+    """
+    rho, rho0, xi = _akcelik_inputs(degree_of_saturation, capacity_veh_per_cycle, cycle_index)
+    if rho <= rho0:
+        return 0.0
+    return xi * (rho - 1.0) / 4.0 * math.sqrt((rho - 1.0) ** 2 + 12.0 * (rho - rho0) / xi)
+
+
+def akcelik_overflow_queue_veh_corrected(
+    degree_of_saturation: float, capacity_veh_per_cycle: float, cycle_index: int
+) -> float:
+    """Akcelik (1980) overflow queue with the paper's symbols.
+
+    E(Q_i) = (X i / 4) [ (rho - 1) + sqrt((rho - 1)^2 + 12 (rho - rho0)/(X i)) ]
+    for rho > rho0 = 0.67 + X/600, else 0.  This is Akcelik's
+    N0 = (Q T / 4)[(x - 1) + sqrt((x - 1)^2 + 12 (x - x0)/(Q T))] with
+    Q T = X i and x = rho.  It is >= 0 for every rho and increases with rho.
+    Arguments and validation are as in ``akcelik_overflow_queue_veh``.
+    """
+    rho, rho0, xi = _akcelik_inputs(degree_of_saturation, capacity_veh_per_cycle, cycle_index)
+    if rho <= rho0:
+        return 0.0
+    z = rho - 1.0
+    return xi / 4.0 * (z + math.sqrt(z * z + 12.0 * (rho - rho0) / xi))
+
+
+OVERFLOW_CASES = ("in_overflow_queue", "in_new_arrivals", "no_cv")
+"""Values of ``est_overflow``'s ``case``: I(l in Q), I(l in A), I(l = 0)."""
+
+
+def _require_arg(case: str, name: str, value: float | None) -> None:
+    if value is None:
+        raise ValueError(f"{name} is required when case={case!r}: pass it explicitly")
+
+
+def est_overflow(
+    obs: CVObservation,
+    *,
+    case: str,
+    arrival_rate_veh_s: float,
+    cycle_s: float | None = None,
+    t_prime_s: float | None = None,
+    delta_s: float | None = None,
+    p_hat: float | None = None,
+    expected_overflow_queue_veh: float | None = None,
+) -> float:
+    """End-of-red queue with an overflow queue, Eq. 6 (Q_i >= 0).
+
+    E(N_i | l, t, Q_i >= 0) = I(l in Q)[l + theta (C - t') + theta R]
+                            + I(l in A)[l + theta delta]
+                            + I(l = 0)[(1 - p_hat)(E(Q_i) + theta R)]
+
+    The three events are disjoint (the paper: only one term is non-zero), so
+    ``case`` selects the term; l = obs.last_cv_position_veh, R = obs.red_s.
+    Arguments not used by the chosen case are ignored; the ones it uses are
+    required (ValueError if None).
+
+    Args:
+        obs: the end-of-red CV observation.
+        case: "in_overflow_queue" = I(l in Q), the last CV is in the overflow
+            queue carried over from earlier cycles; "in_new_arrivals" =
+            I(l in A), the last CV is among the new arrivals; "no_cv" =
+            I(l = 0), no CV is in the queue.  "no_cv" requires l = 0, the other
+            two require l >= 1.
+        arrival_rate_veh_s: theta_hat, veh/s (>= 0).  The paper does NOT define
+            theta_hat; it is used here as an arrival rate, applied as printed.
+            (In Eq. 4 the rate behind the last CV is (1 - p) lambda; the paper
+            does not say whether theta_hat already includes the (1 - p) factor,
+            and its I(l = 0) term multiplies theta_hat R by (1 - p_hat).)
+        cycle_s: C, cycle length in s (> 0), for "in_overflow_queue".  Not
+            defined in the text around Eq. 6; C is the cycle length in the
+            paper's rho_hat = lambda_hat C / X.
+        t_prime_s: t', s, 0 <= t' <= C, for "in_overflow_queue".  NOT defined
+            in the paper (Eq. 7 uses E(T')); read as the time within its cycle
+            at which the last CV joined the overflow queue, so theta (C - t')
+            counts the arrivals in the rest of that cycle.
+        delta_s: delta, s (>= 0), for "in_new_arrivals".  NOT defined in the
+            paper; read as the time from the last CV joining to the end of
+            red (R - t in Eq. 4).
+        p_hat: estimated penetration rate in (0, 1] (Table 1), for "no_cv".
+        expected_overflow_queue_veh: E(Q_i), veh (>= 0), for "no_cv", e.g. from
+            ``akcelik_overflow_queue_veh_corrected``.  Negative values (which
+            the printed form gives for rho0 < rho < 1) are rejected.
+    """
+    if case not in OVERFLOW_CASES:
+        raise ValueError(f"case must be one of {', '.join(OVERFLOW_CASES)}, got {case!r}")
+    theta = _require_non_negative_finite(
+        "arrival_rate_veh_s", arrival_rate_veh_s, "pass theta_hat in veh/s"
+    )
+    l_pos = obs.last_cv_position_veh
+    red = obs.red_s
+    if case == "no_cv":
+        if l_pos != 0:
+            raise ValueError(
+                f"case='no_cv' requires last_cv_position_veh == 0, got {l_pos}: use "
+                "'in_overflow_queue' or 'in_new_arrivals'"
+            )
+        _require_arg(case, "p_hat", p_hat)
+        _require_arg(case, "expected_overflow_queue_veh", expected_overflow_queue_veh)
+        p = validate_penetration(p_hat)
+        eq = _require_non_negative_finite(
+            "expected_overflow_queue_veh",
+            expected_overflow_queue_veh,
+            "a queue cannot be negative; use akcelik_overflow_queue_veh_corrected",
+        )
+        return (1.0 - p) * (eq + theta * red)
+    if l_pos == 0:
+        raise ValueError(f"case={case!r} requires last_cv_position_veh >= 1, got 0: use 'no_cv'")
+    if case == "in_new_arrivals":
+        _require_arg(case, "delta_s", delta_s)
+        delta = _require_non_negative_finite("delta_s", delta_s, "pass delta in seconds")
+        return l_pos + theta * delta
+    _require_arg(case, "cycle_s", cycle_s)
+    _require_arg(case, "t_prime_s", t_prime_s)
+    if not _is_real(cycle_s) or not math.isfinite(cycle_s) or cycle_s <= 0:
+        raise ValueError(
+            f"cycle_s must be a finite number > 0, got {cycle_s!r}: pass the cycle "
+            "length C in seconds"
+        )
+    t_prime = _require_non_negative_finite("t_prime_s", t_prime_s, "pass t' in seconds")
+    if t_prime > cycle_s:
+        raise ValueError(
+            f"t_prime_s must be <= cycle_s ({cycle_s!r}), got {t_prime!r}: t' is a "
+            "time within the cycle"
+        )
+    return l_pos + theta * (cycle_s - t_prime) + theta * red

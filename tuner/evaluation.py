@@ -1,0 +1,107 @@
+"""One evaluation: a controller with given parameters, one demand, one seed.
+
+Everything downstream (tuning, robustness, report) calls `evaluate`. The seed
+fixes SUMO's random streams, so two controllers evaluated on the same seed and
+demand see the same vehicles with the same desired arrival times and speed
+factors (common random numbers).
+"""
+
+from __future__ import annotations
+
+import dataclasses
+from dataclasses import dataclass
+from typing import Mapping
+
+from tuner import measures, simulation
+from tuner.controller import make_policy
+from tuner.network import Demand, build_scenario
+from tuner.scenario import STREETS, Intersection
+
+
+@dataclass(frozen=True)
+class Evaluation:
+    """The measures of one run, overall and per street, with cycles and time series."""
+
+    controller: str
+    params: dict
+    seed: int
+    arrivals: str
+    major_scale: float
+    minor_scale: float
+    overall: measures.StreetMeasures
+    streets: dict[str, measures.StreetMeasures]
+    cycles: list[dict]
+    time_series: list[dict]
+
+    def to_dict(self) -> dict:
+        out = {
+            "controller": self.controller,
+            "params": self.params,
+            "seed": self.seed,
+            "arrivals": self.arrivals,
+            "major_scale": self.major_scale,
+            "minor_scale": self.minor_scale,
+            "overall": dataclasses.asdict(self.overall),
+        }
+        for street, values in self.streets.items():
+            out[street] = dataclasses.asdict(values)
+        out["cycles"] = self.cycles
+        out["time_series"] = self.time_series
+        return out
+
+    def summary(self) -> str:
+        """A few readable lines for the terminal."""
+        params = ", ".join(f"{k}={v:g}" for k, v in self.params.items())
+        lines = [
+            f"{self.controller} ({params}), seed {self.seed}, {self.arrivals} arrivals, "
+            f"scales major x{self.major_scale:g} minor x{self.minor_scale:g}",
+            f"{'':8}{'delay s/veh':>12}{'stops/veh':>11}{'queue m':>9}{'max q m':>9}"
+            f"{'vehicles':>9}{'served':>8}{'max-outs':>9}",
+        ]
+        for name, m in [("overall", self.overall), *self.streets.items()]:
+            lines.append(
+                f"{name:8}{m.delay_s:12.2f}{m.stops:11.2f}{m.queue_m:9.1f}{m.max_queue_m:9.1f}"
+                f"{m.vehicles:9d}{m.served:8d}{m.max_outs:9d}"
+            )
+        complete = [c for c in self.cycles if c["complete"]]
+        if complete:
+            mean_s = sum(c["length_s"] for c in complete) / len(complete)
+            lines.append(f"{len(complete)} complete cycles, mean length {mean_s:.1f} s")
+        return "\n".join(lines)
+
+
+def evaluate(
+    intersection: Intersection,
+    demand: Demand,
+    controller: str,
+    params: Mapping[str, float],
+    seed: int,
+) -> Evaluation:
+    """Simulate one run and compute every measure."""
+    policy = make_policy(controller, params, intersection.timing)
+    files = build_scenario(intersection, demand)
+    raw = simulation.run(
+        files, intersection, policy, seed, demand.end_s, platoon=demand.arrivals == "platoon"
+    )
+    streets = {
+        street: measures.street_measures(
+            [t for t in raw.trips if t.street == street],
+            raw.queue_m[street],
+            raw.served[street],
+            raw.greens,
+            phase,
+        )
+        for phase, street in enumerate(STREETS)
+    }
+    return Evaluation(
+        controller=controller,
+        params=dict(params),
+        seed=seed,
+        arrivals=demand.arrivals,
+        major_scale=demand.major_scale,
+        minor_scale=demand.minor_scale,
+        overall=measures.overall_measures(streets, raw.trips),
+        streets=streets,
+        cycles=measures.cycles(raw.greens, raw.end_s),
+        time_series=measures.time_series(raw.trips, raw.queue_m, raw.step_s, raw.end_s),
+    )

@@ -1,0 +1,270 @@
+"""Experiment files (studies/*.toml): which studies to tune and how to test them.
+
+An experiment names a set of studies (profile x controller), each with its
+search space, budget, sampler and pruner, plus the robustness stage's settings.
+Training seeds and robustness seeds are disjoint by construction and checked.
+Loaded into frozen dataclasses and validated; every error names its field.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+from dataclasses import dataclass, field
+from pathlib import Path
+
+from tuner.controller import PARAMETERS
+from tuner.errors import InputError
+from tuner.network import ARRIVALS
+from tuner.scenario import (
+    INTERSECTION_FILE,
+    Intersection,
+    Profile,
+    _read_toml,
+    load_intersection,
+    load_profile,
+)
+
+SAMPLERS = ("tpe", "grid", "random")
+PRUNERS = ("wilcoxon", "none")
+# With n paired seeds the exact Wilcoxon p-value cannot fall below 2**-n, so at
+# p = 0.1 nothing is pruned before 4 seeds; below 6 seeds pruning barely bites.
+MIN_SEEDS_FOR_PRUNING = 6
+
+
+@dataclass(frozen=True)
+class Parameter:
+    """One dimension of a search space: [low, high] with an optional step."""
+
+    name: str
+    low: float
+    high: float
+    step: float | None
+    integer: bool
+
+    def grid(self) -> list[float]:
+        if self.step is None:
+            raise InputError(f"space.{self.name}: the grid sampler needs a step")
+        n = int(round((self.high - self.low) / self.step))
+        return [self.low + k * self.step for k in range(n + 1)]
+
+
+@dataclass(frozen=True)
+class Study:
+    """One Optuna study: tune one controller on one profile."""
+
+    name: str
+    profile: Profile
+    controller: str
+    space: tuple[Parameter, ...]
+    trials: int
+    sampler: str
+    sampler_seed: int
+    pruner: str
+    p_threshold: float
+    arrivals: str
+    training_seeds: tuple[int, ...]
+    enqueue_paper: bool
+
+    @property
+    def paper_params(self) -> dict | None:
+        return self.profile.paper_optimum.get(self.controller)
+
+
+@dataclass(frozen=True)
+class Robustness:
+    """The robustness stage (paper section 4): frozen parameters, perturbed demand."""
+
+    seeds: tuple[int, ...]
+    perturbation: float
+    arrivals: tuple[str, ...]
+    penetration_rates: tuple[float, ...] = ()
+
+
+@dataclass(frozen=True)
+class Experiment:
+    """A whole experiment file, resolved and validated."""
+
+    name: str
+    path: Path
+    intersection: Intersection
+    horizon_s: float | None
+    studies: tuple[Study, ...]
+    robustness: Robustness
+    profiles: tuple[str, ...] = field(default=())
+
+    @property
+    def storage_url(self) -> str:
+        """The default storage: SQLite beside the experiment file."""
+        return f"sqlite:///{self.path.with_suffix('.db')}"
+
+    @property
+    def results_dir(self) -> Path:
+        return self.path.parent.parent / "results" / self.name
+
+    @property
+    def report_dir(self) -> Path:
+        return self.path.parent.parent / "reports" / self.name
+
+    def study(self, name: str) -> Study:
+        for study in self.studies:
+            if study.name == name:
+                return study
+        known = ", ".join(s.name for s in self.studies)
+        raise InputError(f"--only: no study named {name!r} in {self.path.name}; known: {known}")
+
+
+def _get(table: dict, key: str, where: str, kind, default=dataclasses.MISSING):
+    if key not in table:
+        if default is dataclasses.MISSING:
+            raise InputError(f"{where}.{key}: missing field")
+        return default
+    value = table[key]
+    ok = isinstance(value, kind) and not (isinstance(value, bool) and kind is not bool)
+    if not ok:
+        names = kind.__name__ if isinstance(kind, type) else "/".join(k.__name__ for k in kind)
+        raise InputError(f"{where}.{key}: must be {names}, got {value!r}")
+    return value
+
+
+def _seeds(table: dict, where: str, default_first: int) -> tuple[int, ...]:
+    count = _get(table, "count", where, int)
+    first = _get(table, "first", where, int, default_first)
+    if count < 1:
+        raise InputError(f"{where}.count: must be >= 1, got {count}")
+    return tuple(range(first, first + count))
+
+
+def _space(table: dict, controller: str, where: str) -> tuple[Parameter, ...]:
+    expected = PARAMETERS[controller]
+    if set(table) != set(expected):
+        raise InputError(
+            f"{where}: {controller} needs exactly {', '.join(expected)}; got {', '.join(table)}"
+        )
+    space = []
+    for name in expected:
+        spec = table[name]
+        at = f"{where}.{name}"
+        if not (isinstance(spec, list) and len(spec) in (2, 3)):
+            raise InputError(f"{at}: write [low, high] or [low, high, step]")
+        if not all(isinstance(v, (int, float)) and not isinstance(v, bool) for v in spec):
+            raise InputError(f"{at}: bounds must be numbers, got {spec}")
+        low, high = float(spec[0]), float(spec[1])
+        step = float(spec[2]) if len(spec) == 3 else None
+        if low >= high:
+            raise InputError(f"{at}: low {low:g} must be below high {high:g} (inverted range)")
+        if step is not None and (step <= 0 or not float((high - low) / step).is_integer()):
+            raise InputError(f"{at}: step {step:g} must be > 0 and divide high - low")
+        integer = name != "beta"
+        if integer and not (low.is_integer() and high.is_integer()):
+            raise InputError(f"{at}: {name} is in whole seconds; use whole-number bounds")
+        space.append(Parameter(name, low, high, step, integer))
+    return tuple(space)
+
+
+def _study(table: dict, defaults: dict, where: str, training_seeds, intersection) -> Study:
+    merged = {**defaults, **table}
+    profile = load_profile(_get(merged, "profile", where, str))
+    controller = _get(merged, "controller", where, str)
+    if controller not in PARAMETERS:
+        raise InputError(f"{where}.controller: unknown {controller!r}; choose typical or ql")
+    name = _get(merged, "name", where, str, f"{profile.name}-{controller}")
+    spaces = _get(merged, "space", where, dict)
+    space_table = spaces[controller] if controller in spaces else spaces
+    space = _space(space_table, controller, f"{where}.space.{controller}")
+    sampler = _get(merged, "sampler", where, str, "tpe")
+    if sampler not in SAMPLERS:
+        raise InputError(f"{where}.sampler: unknown {sampler!r}; choose {', '.join(SAMPLERS)}")
+    pruner = _get(merged, "pruner", where, str, "wilcoxon")
+    if pruner not in PRUNERS:
+        raise InputError(f"{where}.pruner: unknown {pruner!r}; choose {', '.join(PRUNERS)}")
+    if pruner == "wilcoxon" and len(training_seeds) < MIN_SEEDS_FOR_PRUNING:
+        raise InputError(
+            f"{where}.pruner: wilcoxon needs at least {MIN_SEEDS_FOR_PRUNING} training seeds "
+            f"(got {len(training_seeds)}); raise training_seeds.count or set pruner = \"none\""
+        )
+    arrivals = _get(merged, "arrivals", where, str, "random")
+    if arrivals not in ARRIVALS:
+        raise InputError(f"{where}.arrivals: unknown {arrivals!r}; choose random or platoon")
+    trials = _get(merged, "trials", where, int)
+    if trials < 1:
+        raise InputError(f"{where}.trials: must be >= 1, got {trials}")
+    p_threshold = float(_get(merged, "p_threshold", where, (int, float), 0.1))
+    if not 0 < p_threshold < 1:
+        raise InputError(f"{where}.p_threshold: must be in (0, 1), got {p_threshold}")
+    study = Study(
+        name=name,
+        profile=profile,
+        controller=controller,
+        space=space,
+        trials=trials,
+        sampler=sampler,
+        sampler_seed=_get(merged, "sampler_seed", where, int, 0),
+        pruner=pruner,
+        p_threshold=p_threshold,
+        arrivals=arrivals,
+        training_seeds=training_seeds,
+        enqueue_paper=_get(merged, "enqueue_paper", where, bool, True),
+    )
+    if study.paper_params:
+        from tuner.controller import make_policy
+
+        make_policy(controller, study.paper_params, intersection.timing)
+    return study
+
+
+def load_experiment(path: Path | str) -> Experiment:
+    """Read and validate an experiment file."""
+    path = Path(path)
+    where = path.name
+    table = _read_toml(path, "experiment")
+    known = {"name", "intersection", "horizon_s", "training_seeds", "defaults", "study",
+             "robustness"}  # fmt: skip
+    for key in table:
+        if key not in known:
+            raise InputError(f"{where}.{key}: unknown field; known: {', '.join(sorted(known))}")
+    intersection_file = table.get("intersection", str(INTERSECTION_FILE))
+    intersection = load_intersection(path.parent / intersection_file)
+    horizon_s = table.get("horizon_s")
+    if horizon_s is not None and not (isinstance(horizon_s, (int, float)) and horizon_s > 0):
+        raise InputError(f"{where}.horizon_s: must be a number > 0, got {horizon_s!r}")
+    training_seeds = _seeds(_get(table, "training_seeds", where, dict), f"{where}.training_seeds", 0)
+    studies_tables = _get(table, "study", where, list)
+    if not studies_tables:
+        raise InputError(f"{where}.study: give at least one [[study]]")
+    defaults = _get(table, "defaults", where, dict, {})
+    studies = tuple(
+        _study(s, defaults, f"{where}.study[{i}]", training_seeds, intersection)
+        for i, s in enumerate(studies_tables)
+    )
+    names = [s.name for s in studies]
+    if len(set(names)) != len(names):
+        raise InputError(f"{where}.study: study names must be unique, got {', '.join(names)}")
+    rob = _get(table, "robustness", where, dict)
+    rob_seeds = _seeds(_get(rob, "seeds", f"{where}.robustness", dict),
+                       f"{where}.robustness.seeds", 10_000)  # fmt: skip
+    overlap = set(rob_seeds) & set(training_seeds)
+    if overlap:
+        raise InputError(
+            f"{where}.robustness.seeds: overlaps the training seeds ({min(overlap)}...); "
+            "held-out seeds must be disjoint: raise robustness.seeds.first"
+        )
+    arrivals = tuple(_get(rob, "arrivals", f"{where}.robustness", list, list(ARRIVALS)))
+    for a in arrivals:
+        if a not in ARRIVALS:
+            raise InputError(f"{where}.robustness.arrivals: unknown {a!r}; use random, platoon")
+    perturbation = float(_get(rob, "perturbation", f"{where}.robustness", (int, float), 0.2))
+    if not 0 < perturbation < 1:
+        raise InputError(f"{where}.robustness.perturbation: must be in (0, 1), got {perturbation}")
+    rates = tuple(float(p) for p in _get(rob, "penetration_rates", f"{where}.robustness", list, []))
+    for p in rates:
+        if not 0 < p <= 1:
+            raise InputError(f"{where}.robustness.penetration_rates: {p} is outside (0, 1]")
+    return Experiment(
+        name=_get(table, "name", where, str, path.stem),
+        path=path.resolve(),
+        intersection=intersection,
+        horizon_s=float(horizon_s) if horizon_s is not None else None,
+        studies=studies,
+        robustness=Robustness(rob_seeds, perturbation, arrivals, rates),
+        profiles=tuple(dict.fromkeys(s.profile.name for s in studies)),
+    )

@@ -1,0 +1,175 @@
+"""The performance measures, each defined once, from what the simulation recorded.
+
+Population: every vehicle demanded in the run, including vehicles still in the
+network at the end and vehicles SUMO could not yet insert (tripinfo's
+`write-unfinished` and `write-undeparted`). Leaving them out flatters a plan
+that lets queues grow. With platoon arrivals the major street's population is
+the vehicles that reached the subject approach (past the upstream signal).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterable
+from dataclasses import dataclass
+
+import numpy as np
+
+from tuner.controller import GreenRecord
+from tuner.scenario import STREETS
+
+TIME_SERIES_BIN_S = 300.0
+
+
+@dataclass(frozen=True)
+class Trip:
+    """One vehicle's record at the subject intersection."""
+
+    street: str
+    desired_arrival_s: float
+    delay_s: float
+    stops: int
+
+
+def vehicle_delay_s(time_loss_s: float, depart_delay_s: float, entry_time_loss_s: float) -> float:
+    """Delay of one vehicle at the intersection (s).
+
+    SUMO's `timeLoss` (tripinfo) sums step * (vmax - v) / vmax over the trip,
+    i.e. the time lost against driving at the desired speed; it excludes the
+    wait before insertion, which SUMO reports as `departDelay`. Delay here is
+    timeLoss + departDelay, less the time lost before the vehicle entered the
+    subject approach (non-zero only behind the upstream signal). VISSIM's delay,
+    actual minus ideal travel time, is the same quantity; like it, this is never
+    negative.
+    """
+    return max(0.0, time_loss_s + depart_delay_s - entry_time_loss_s)
+
+
+def vehicle_stops(waiting_count: int, entry_waiting_count: int) -> int:
+    """Stops of one vehicle at the intersection.
+
+    SUMO's `waitingCount` (tripinfo) counts each time the speed drops to 0.1 m/s
+    or below, with no hysteresis. VISSIM counts a stop when a vehicle comes to a
+    standstill, so the two agree except for stop-and-go creeping in long queues,
+    which SUMO counts as extra stops.
+    """
+    return max(0, waiting_count - entry_waiting_count)
+
+
+def queue_length_m(
+    vehicles: Iterable[tuple[float, float]], lane_length_m: float, vehicle_length_m: float,
+    queue_speed_m_s: float, max_gap_m: float,
+) -> float:  # fmt: skip
+    """Back of queue measured from the stop line (m), as VISSIM's queue counter.
+
+    `vehicles` are (front position on the lane in m, speed in m/s), front to
+    back; the iterable is read lazily and left as soon as the queue has ended. A
+    vehicle is queued at or below `queue_speed_m_s` (10 km/h). The queue starts
+    at the queued vehicle nearest the stop line and runs upstream through queued
+    vehicles no more than `max_gap_m` apart (VISSIM's max clear distance); its
+    length is from the stop line to the rear of the last of them. VISSIM enters
+    the queue below 5 km/h and leaves it above 10 km/h; here one 10 km/h
+    threshold serves both, as the paper states.
+    """
+    back_m = None
+    for position_m, speed_m_s in vehicles:
+        if back_m is not None and back_m - position_m > max_gap_m:
+            break
+        if speed_m_s <= queue_speed_m_s:
+            back_m = position_m - vehicle_length_m
+    return 0.0 if back_m is None else max(0.0, lane_length_m - back_m)
+
+
+@dataclass(frozen=True)
+class StreetMeasures:
+    """Averages over one street's vehicles and the run's duration."""
+
+    delay_s: float
+    stops: float
+    queue_m: float
+    max_queue_m: float
+    vehicles: int
+    served: int
+    max_outs: int
+
+
+def _mean(values) -> float:
+    return float(np.mean(values)) if len(values) else 0.0
+
+
+def street_measures(
+    trips: list[Trip], queue_m: np.ndarray, served: int, greens: list[GreenRecord], phase: int
+) -> StreetMeasures:
+    """`queue_m` is the back-of-queue length sampled every simulation step."""
+    return StreetMeasures(
+        delay_s=_mean([trip.delay_s for trip in trips]),
+        stops=_mean([trip.stops for trip in trips]),
+        queue_m=_mean(queue_m),
+        max_queue_m=float(queue_m.max()) if len(queue_m) else 0.0,
+        vehicles=len(trips),
+        served=served,
+        max_outs=sum(1 for green in greens if green.phase == phase and green.max_out),
+    )
+
+
+def overall_measures(streets: dict[str, StreetMeasures], trips: list[Trip]) -> StreetMeasures:
+    """Intersection totals: delay and stops per vehicle over all vehicles; queue
+    lengths are the mean over the approaches (VISSIM's node evaluation averages
+    its queue counters)."""
+    return StreetMeasures(
+        delay_s=_mean([trip.delay_s for trip in trips]),
+        stops=_mean([trip.stops for trip in trips]),
+        queue_m=_mean([s.queue_m for s in streets.values()]),
+        max_queue_m=max(s.max_queue_m for s in streets.values()),
+        vehicles=sum(s.vehicles for s in streets.values()),
+        served=sum(s.served for s in streets.values()),
+        max_outs=sum(s.max_outs for s in streets.values()),
+    )
+
+
+def cycles(greens: list[GreenRecord], end_s: float) -> list[dict]:
+    """One row per cycle: a cycle runs from one major green start to the next."""
+    starts = [g.start_s for g in greens if g.phase == 0]
+    rows = []
+    for k, start_s in enumerate(starts):
+        next_s = starts[k + 1] if k + 1 < len(starts) else end_s
+        row = {"start_s": start_s, "length_s": next_s - start_s, "complete": k + 1 < len(starts)}
+        for phase, street in enumerate(STREETS):
+            green = next(
+                (g for g in greens if g.phase == phase and start_s <= g.start_s < next_s), None
+            )
+            row[f"{street}_green_s"] = green.duration_s if green else 0.0
+            row[f"{street}_max_green_s"] = green.max_green_s if green else None
+            row[f"{street}_max_out"] = bool(green and green.max_out)
+            row[f"{street}_queue_veh"] = green.queue_at_red_end_veh if green else None
+        rows.append(row)
+    return rows
+
+
+def time_series(
+    trips: list[Trip], queue_m: dict[str, np.ndarray], step_s: float, end_s: float
+) -> list[dict]:
+    """Per street and 5-minute bin: delay and stops of the vehicles whose desired
+    arrival falls in the bin, and the time-averaged queue over the bin."""
+    rows = []
+    edges = np.arange(0.0, end_s + TIME_SERIES_BIN_S, TIME_SERIES_BIN_S)
+    for street in STREETS:
+        street_trips = [t for t in trips if t.street == street]
+        arrivals = np.array([t.desired_arrival_s for t in street_trips])
+        samples = queue_m[street]
+        sample_times = (np.arange(len(samples)) + 1) * step_s
+        for begin_s, stop_s in zip(edges[:-1], edges[1:]):
+            if begin_s >= end_s:
+                break
+            in_bin = [t for t, a in zip(street_trips, arrivals) if begin_s <= a < stop_s]
+            in_samples = samples[(sample_times > begin_s) & (sample_times <= stop_s)]
+            rows.append(
+                {
+                    "street": street,
+                    "begin_s": float(begin_s),
+                    "delay_s": _mean([t.delay_s for t in in_bin]),
+                    "stops": _mean([t.stops for t in in_bin]),
+                    "queue_m": _mean(in_samples),
+                    "vehicles": len(in_bin),
+                }
+            )
+    return rows

@@ -1,0 +1,328 @@
+"""SUMO input files for one scenario: network, detectors, signal programs, demand.
+
+Files are written once into a cache directory named by the hash of everything
+that goes into them, with a `.sumocfg` beside them, so `sumo-gui scenario.sumocfg`
+opens the scenario as it is (there SUMO's own actuated program with the paper's
+timings stands in for tuner's controller).
+
+Edge and detector ids used by the simulation are the constants below.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import hashlib
+import json
+import os
+import shutil
+import subprocess
+import tempfile
+from dataclasses import dataclass
+from pathlib import Path
+
+import sumo
+
+from tuner.errors import InputError
+from tuner.scenario import STREETS, Intersection, Profile
+
+ARRIVALS = ("random", "platoon")
+SUBJECT_TLS = "C"
+UPSTREAM_TLS = "U"
+APPROACH = {"major": "major_approach", "minor": "minor_approach"}
+EXIT = {"major": "major_exit", "minor": "minor_exit"}
+STOP_BAR_DETECTOR = {street: f"{street}_stop_bar" for street in STREETS}
+QUEUE_DETECTOR = {street: f"{street}_queue" for street in STREETS}
+SERVED_DETECTOR = {street: f"{street}_served" for street in STREETS}
+ENTRY_DETECTOR = "major_approach_entry"
+# Queued: at or below 10 km/h, the paper's (and VISSIM's default) queue speed.
+QUEUE_SPEED_M_S = 10.0 / 3.6
+VEHICLE_TYPE = "car"
+
+
+def sumo_binary(name: str) -> str:
+    """Path of a SUMO program shipped by the eclipse-sumo wheel (no SUMO_HOME needed)."""
+    return str(Path(sumo.SUMO_HOME) / "bin" / name)
+
+
+def sumo_version() -> str:
+    out = subprocess.run([sumo_binary("sumo"), "--version"], capture_output=True, text=True)
+    return out.stdout.splitlines()[0].split("Version")[-1].strip()
+
+
+@dataclass(frozen=True)
+class Demand:
+    """What arrives: a profile scaled per street, as random or platoon arrivals."""
+
+    profile: Profile
+    arrivals: str = "random"
+    major_scale: float = 1.0
+    minor_scale: float = 1.0
+    horizon_s: float | None = None
+
+    def __post_init__(self):
+        if self.arrivals not in ARRIVALS:
+            raise InputError(f"arrivals: unknown {self.arrivals!r}; choose random or platoon")
+        for street in STREETS:
+            scale = self.scale(street)
+            if not scale >= 0:
+                raise InputError(f"{street}_scale: must be >= 0, got {scale}")
+        if self.horizon_s is not None and not self.horizon_s > 0:
+            raise InputError(f"horizon_s: must be > 0, got {self.horizon_s}")
+
+    def scale(self, street: str) -> float:
+        return self.major_scale if street == "major" else self.minor_scale
+
+    @property
+    def end_s(self) -> float:
+        """Demand and simulation end: the profile's length or the shorter horizon."""
+        if self.horizon_s is None:
+            return self.profile.duration_s
+        return min(self.horizon_s, self.profile.duration_s)
+
+    def flows(self) -> list[tuple[float, float, str, float]]:
+        """(begin_s, end_s, street, veh_h) for each non-empty interval, by begin time."""
+        flows = []
+        for street in STREETS:
+            for k, volume in enumerate(self.profile.volumes_veh_h(street)):
+                begin_s = k * self.profile.interval_s
+                end_s = min(begin_s + self.profile.interval_s, self.end_s)
+                veh_h = volume * self.scale(street)
+                if begin_s < end_s and veh_h > 0:
+                    flows.append((begin_s, end_s, street, veh_h))
+        return sorted(flows, key=lambda flow: (flow[0], flow[2]))
+
+
+@dataclass(frozen=True)
+class ScenarioFiles:
+    """Paths of one scenario's SUMO files."""
+
+    directory: Path
+
+    @property
+    def sumocfg(self) -> Path:
+        return self.directory / "scenario.sumocfg"
+
+    @property
+    def net(self) -> Path:
+        return self.directory / "network.net.xml"
+
+
+def _nodes_and_edges(intersection: Intersection) -> tuple[str, str, str]:
+    g = intersection.geometry
+    entry_x = -(g.upstream_distance_m + g.upstream_entry_m)
+    nodes = [
+        ("major_entry", entry_x, 0.0, "priority"),
+        (UPSTREAM_TLS, -g.upstream_distance_m, 0.0, "traffic_light"),
+        ("lane_drop", -g.major_approach_m, 0.0, "zipper"),
+        (SUBJECT_TLS, 0.0, 0.0, "traffic_light"),
+        ("major_end", g.exit_m, 0.0, "priority"),
+        ("minor_entry", 0.0, g.minor_approach_m, "priority"),
+        ("minor_end", 0.0, -g.exit_m, "priority"),
+    ]
+    edges = [
+        ("major_upstream", "major_entry", UPSTREAM_TLS, 2),
+        ("major_two_lane", UPSTREAM_TLS, "lane_drop", 2),
+        (APPROACH["major"], "lane_drop", SUBJECT_TLS, 1),
+        (EXIT["major"], SUBJECT_TLS, "major_end", 1),
+        (APPROACH["minor"], "minor_entry", SUBJECT_TLS, 1),
+        (EXIT["minor"], SUBJECT_TLS, "minor_end", 1),
+    ]
+    nod = "\n".join(
+        f'  <node id="{n}" x="{x:.2f}" y="{y:.2f}" type="{t}"/>' for n, x, y, t in nodes
+    )
+    edg = "\n".join(
+        f'  <edge id="{e}" from="{a}" to="{b}" numLanes="{lanes}" speed="{g.speed_limit_m_s}"/>'
+        for e, a, b, lanes in edges
+    )
+    con = "\n".join(
+        [
+            '  <connection from="major_two_lane" to="major_approach" fromLane="0" toLane="0"/>',
+            '  <connection from="major_two_lane" to="major_approach" fromLane="1" toLane="0"/>',
+            '  <connection from="major_approach" to="major_exit"/>',
+            '  <connection from="minor_approach" to="minor_exit"/>',
+        ]
+    )
+    return (
+        f"<nodes>\n{nod}\n</nodes>\n",
+        f"<edges>\n{edg}\n</edges>\n",
+        f"<connections>\n{con}\n</connections>\n",
+    )
+
+
+def _additional(intersection: Intersection, profile: Profile) -> str:
+    """Detectors, and signal programs: SUMO's actuated one at C (for sumo-gui and
+    the benchmark; tuner drives C itself) with the profile's published max greens,
+    and the fixed-time one upstream."""
+    t = intersection.timing
+    ub_s = t.max_green_upper_bound_s
+    typical = profile.paper_optimum.get("typical", {})
+    gmax1, gmax2 = typical.get("gmax1", ub_s), typical.get("gmax2", ub_s)
+    u = intersection.upstream_signal
+    det_m = intersection.geometry.stop_bar_detector_m
+    lines = ["<additional>"]
+    for street in STREETS:
+        lane = f"{APPROACH[street]}_0"
+        lines.append(
+            f'  <inductionLoop id="{STOP_BAR_DETECTOR[street]}" lane="{lane}" '
+            f'pos="{-det_m / 2:.2f}" length="{det_m}" period="86400" file="NUL" '
+            'friendlyPos="true"/>'
+        )
+        lines.append(
+            f'  <laneAreaDetector id="{QUEUE_DETECTOR[street]}" lane="{lane}" pos="0" '
+            f'endPos="-0.1" speedThreshold="{QUEUE_SPEED_M_S:.2f}" timeThreshold="0" '
+            'jamThreshold="20" period="86400" file="NUL" friendlyPos="true"/>'
+        )
+        lines.append(
+            f'  <inductionLoop id="{SERVED_DETECTOR[street]}" lane="{EXIT[street]}_0" pos="1" '
+            'period="86400" file="NUL" friendlyPos="true"/>'
+        )
+    lines.append(
+        f'  <inductionLoop id="{ENTRY_DETECTOR}" lane="{APPROACH["major"]}_0" pos="1" '
+        'period="86400" file="NUL" friendlyPos="true"/>'
+    )
+    # linkIndex 0 is the minor movement, 1 the major one (netconvert orders by edge).
+    gmin1, gmin2 = t.min_green_s
+    lines += [
+        f'  <tlLogic id="{SUBJECT_TLS}" type="actuated" programID="tuner" offset="0">',
+        f'    <param key="max-gap" value="{t.gap_s}"/>',
+        f'    <phase duration="{gmin1}" minDur="{gmin1}" maxDur="{gmax1}" state="rG"/>',
+        f'    <phase duration="{t.yellow_s}" state="ry"/>',
+        f'    <phase duration="{t.all_red_s}" state="rr"/>',
+        f'    <phase duration="{gmin2}" minDur="{gmin2}" maxDur="{gmax2}" state="Gr"/>',
+        f'    <phase duration="{t.yellow_s}" state="yr"/>',
+        f'    <phase duration="{t.all_red_s}" state="rr"/>',
+        "  </tlLogic>",
+        f'  <tlLogic id="{UPSTREAM_TLS}" type="static" programID="tuner" offset="0">',
+        f'    <phase duration="{u.major_green_s}" state="GG"/>',
+        f'    <phase duration="{u.yellow_s}" state="yy"/>',
+        f'    <phase duration="{u.cycle_s - u.major_green_s - u.yellow_s}" state="rr"/>',
+        "  </tlLogic>",
+        "</additional>",
+    ]
+    return "\n".join(lines) + "\n"
+
+
+def _routes(intersection: Intersection, demand: Demand) -> str:
+    """Poisson arrivals: one flow per street and interval with exponential
+    headways (`period="exp(rate)"`), sorted by begin time as SUMO requires."""
+    model = intersection.simulation.car_following_model
+    major_edges = ["major_approach", "major_exit"]
+    major_lane = "best"
+    if demand.arrivals == "platoon":
+        major_edges = ["major_upstream", "major_two_lane", *major_edges]
+        major_lane = "free"
+    lines = [
+        "<routes>",
+        f'  <vType id="{VEHICLE_TYPE}" carFollowModel="{model}"/>',
+        f'  <route id="major" edges="{" ".join(major_edges)}"/>',
+        f'  <route id="minor" edges="{APPROACH["minor"]} {EXIT["minor"]}"/>',
+    ]
+    for k, (begin_s, end_s, street, veh_h) in enumerate(demand.flows()):
+        lane = major_lane if street == "major" else "best"
+        lines.append(
+            f'  <flow id="{street}.{k}" type="{VEHICLE_TYPE}" route="{street}" '
+            f'begin="{begin_s:g}" end="{end_s:g}" period="exp({veh_h / 3600.0:.9f})" '
+            f'departLane="{lane}" departSpeed="max"/>'
+        )
+    lines.append("</routes>")
+    return "\n".join(lines) + "\n"
+
+
+def _sumocfg(intersection: Intersection, demand: Demand) -> str:
+    step = intersection.simulation.step_length_s
+    return f"""<configuration>
+  <input>
+    <net-file value="network.net.xml"/>
+    <route-files value="demand.rou.xml"/>
+    <additional-files value="signals_detectors.add.xml"/>
+  </input>
+  <time>
+    <begin value="0"/>
+    <end value="{demand.end_s:g}"/>
+    <step-length value="{step}"/>
+  </time>
+  <processing>
+    <time-to-teleport value="-1"/>
+  </processing>
+  <report>
+    <no-step-log value="true"/>
+    <duration-log.disable value="true"/>
+  </report>
+</configuration>
+"""
+
+
+def _digest(*parts) -> str:
+    text = json.dumps(parts, sort_keys=True, default=_plain)
+    return hashlib.sha256(text.encode()).hexdigest()[:16]
+
+
+def _plain(value):
+    if dataclasses.is_dataclass(value):
+        return dataclasses.asdict(value)
+    raise TypeError(type(value))
+
+
+def cache_dir() -> Path:
+    """Where built scenarios live: $TUNER_CACHE_DIR or ~/.cache/tuner."""
+    default = Path(os.environ.get("XDG_CACHE_HOME", Path.home() / ".cache")) / "tuner"
+    return Path(os.environ.get("TUNER_CACHE_DIR", default))
+
+
+def _write_atomically(target: Path, write) -> None:
+    """Build into a temporary directory, then rename; a concurrent builder's
+    identical result wins the race harmlessly."""
+    if target.exists():
+        return
+    target.parent.mkdir(parents=True, exist_ok=True)
+    tmp = Path(tempfile.mkdtemp(dir=target.parent, prefix=".building-"))
+    try:
+        write(tmp)
+        os.replace(tmp, target)
+    except OSError:
+        if not target.exists():
+            raise
+    finally:
+        shutil.rmtree(tmp, ignore_errors=True)
+
+
+def build_network(intersection: Intersection) -> Path:
+    """Run netconvert once per geometry; return the cached network file."""
+    geometry = dataclasses.asdict(intersection.geometry)
+    directory = cache_dir() / f"net-{_digest(geometry, sumo.__version__)}"
+
+    def write(tmp: Path) -> None:
+        nod, edg, con = _nodes_and_edges(intersection)
+        (tmp / "nodes.nod.xml").write_text(nod)
+        (tmp / "edges.edg.xml").write_text(edg)
+        (tmp / "connections.con.xml").write_text(con)
+        subprocess.run(
+            [
+                sumo_binary("netconvert"),
+                "--node-files", "nodes.nod.xml",
+                "--edge-files", "edges.edg.xml",
+                "--connection-files", "connections.con.xml",
+                "--no-turnarounds", "true",
+                "--output-file", "network.net.xml",
+            ],
+            cwd=tmp, check=True, capture_output=True,
+        )  # fmt: skip
+
+    _write_atomically(directory, write)
+    return directory / "network.net.xml"
+
+
+def build_scenario(intersection: Intersection, demand: Demand) -> ScenarioFiles:
+    """Write (once) every file SUMO needs for this intersection and demand."""
+    net = build_network(intersection)
+    files = ScenarioFiles(cache_dir() / f"scenario-{_digest(intersection, demand)}")
+
+    def write(tmp: Path) -> None:
+        shutil.copyfile(net, tmp / "network.net.xml")
+        (tmp / "signals_detectors.add.xml").write_text(_additional(intersection, demand.profile))
+        (tmp / "demand.rou.xml").write_text(_routes(intersection, demand))
+        (tmp / "scenario.sumocfg").write_text(_sumocfg(intersection, demand))
+
+    _write_atomically(files.directory, write)
+    return files
+

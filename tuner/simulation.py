@@ -1,0 +1,194 @@
+"""The one module that talks to SUMO: run a scenario under a controller via libsumo.
+
+libsumo runs one simulation per process (two threads fail or, worse, return
+wrong numbers), so parallel work must use processes.
+"""
+
+from __future__ import annotations
+
+import os
+import tempfile
+import xml.etree.ElementTree as ET
+from dataclasses import dataclass
+from pathlib import Path
+
+import libsumo as traci
+import numpy as np
+
+from tuner import measures
+from tuner.controller import ActuatedController, GreenRecord, MaxGreenPolicy
+from tuner.network import (
+    APPROACH,
+    ENTRY_DETECTOR,
+    QUEUE_DETECTOR,
+    QUEUE_SPEED_M_S,
+    SERVED_DETECTOR,
+    STOP_BAR_DETECTOR,
+    SUBJECT_TLS,
+    UPSTREAM_TLS,
+    VEHICLE_TYPE,
+    ScenarioFiles,
+    sumo_binary,
+)
+from tuner.scenario import STREETS, Intersection
+
+# VISSIM's default max clear distance between vehicles of one queue.
+QUEUE_MAX_GAP_M = 20.0
+
+
+@dataclass
+class RawRun:
+    """What one simulation recorded, before any averaging."""
+
+    trips: list[measures.Trip]
+    queue_m: dict[str, np.ndarray]
+    served: dict[str, int]
+    greens: list[GreenRecord]
+    step_s: float
+    end_s: float
+
+
+def sumo_args(files: ScenarioFiles, seed: int, tripinfo: Path) -> list[str]:
+    """Command line shared by libsumo runs and the bare-`sumo` benchmark."""
+    return [
+        sumo_binary("sumo"),
+        "--configuration-file", str(files.sumocfg),
+        "--seed", str(seed),
+        "--tripinfo-output", str(tripinfo),
+        "--tripinfo-output.write-unfinished", "true",
+        "--tripinfo-output.write-undeparted", "true",
+        "--no-warnings", "true",
+    ]  # fmt: skip
+
+
+class _Approach:
+    """Cheap per-step sensing of one approach lane."""
+
+    def __init__(self, street: str, vehicle_length_m: float):
+        self.lane = f"{APPROACH[street]}_0"
+        self.edge = APPROACH[street]
+        self.length_m = traci.lane.getLength(self.lane)
+        self.vehicle_length_m = vehicle_length_m
+        self.stop_bar = STOP_BAR_DETECTOR[street]
+        self.queue_detector = QUEUE_DETECTOR[street]
+
+    def queue_m(self) -> float:
+        ids = traci.lane.getLastStepVehicleIDs(self.lane)[::-1]  # front first
+        vehicles = ((traci.vehicle.getLanePosition(v), traci.vehicle.getSpeed(v)) for v in ids)
+        return measures.queue_length_m(
+            vehicles, self.length_m, self.vehicle_length_m, QUEUE_SPEED_M_S, QUEUE_MAX_GAP_M
+        )
+
+    def queue_veh(self) -> float:
+        """Vehicles at or below 10 km/h on the lane, plus those waiting to enter it."""
+        return traci.lanearea.getJamLengthVehicle(self.queue_detector) + len(
+            traci.edge.getPendingVehicles(self.edge)
+        )
+
+
+def _state_string(links: list[str], signal: tuple[str, ...]) -> str:
+    return "".join(signal[STREETS.index(street)] for street in links)
+
+
+def run(
+    files: ScenarioFiles,
+    intersection: Intersection,
+    policy: MaxGreenPolicy,
+    seed: int,
+    end_s: float,
+    platoon: bool,
+) -> RawRun:
+    """Simulate until `end_s` with tuner's controller driving the subject signal."""
+    with tempfile.TemporaryDirectory(prefix="tuner-") as tmp:
+        tripinfo = Path(tmp) / "tripinfo.xml"
+        traci.start(sumo_args(files, seed, tripinfo))
+        try:
+            raw = _simulate(intersection, policy, end_s, platoon)
+        finally:
+            traci.close()
+        trips = _read_trips(tripinfo, *raw.pop("entry"))
+    return RawRun(trips=trips, **raw)
+
+
+def _simulate(intersection, policy, end_s, platoon) -> dict:
+    step_s = traci.simulation.getDeltaT()
+    traci.trafficlight.setProgram(UPSTREAM_TLS, "tuner")
+    links = [
+        next(s for s in STREETS if lanes[0][0].startswith(APPROACH[s]))
+        for lanes in traci.trafficlight.getControlledLinks(SUBJECT_TLS)
+    ]
+    vehicle_length_m = traci.vehicletype.getLength(VEHICLE_TYPE)
+    approaches = [_Approach(street, vehicle_length_m) for street in STREETS]
+    controller = ActuatedController(intersection.timing, policy)
+    signal = controller.signal()
+    traci.trafficlight.setRedYellowGreenState(SUBJECT_TLS, _state_string(links, signal))
+    n_steps = int(round(end_s / step_s))
+    queue_m = np.zeros((len(STREETS), n_steps))
+    entry_time_loss_s: dict[str, float] = {}
+    entry_waiting_count: dict[str, int] = {}
+    get_gap = traci.inductionloop.getTimeSinceDetection
+    stop_bars = [a.stop_bar for a in approaches]
+
+    def read_queue(phase: int) -> float:
+        return approaches[phase].queue_veh()
+
+    for k in range(n_steps):
+        traci.simulationStep()
+        time_s = (k + 1) * step_s
+        new_signal = controller.step(time_s, [get_gap(d) for d in stop_bars], read_queue)
+        if new_signal != signal:
+            signal = new_signal
+            traci.trafficlight.setRedYellowGreenState(SUBJECT_TLS, _state_string(links, signal))
+        for i, approach in enumerate(approaches):
+            queue_m[i, k] = approach.queue_m()
+        if platoon:
+            for vid in traci.inductionloop.getLastStepVehicleIDs(ENTRY_DETECTOR):
+                if vid not in entry_time_loss_s:
+                    entry_time_loss_s[vid] = traci.vehicle.getTimeLoss(vid)
+                    entry_waiting_count[vid] = int(
+                        traci.vehicle.getParameter(vid, "device.tripinfo.waitingCount")
+                    )
+    controller.finish(end_s)
+    served = {
+        street: traci.inductionloop.getIntervalVehicleNumber(SERVED_DETECTOR[street])
+        for street in STREETS
+    }
+    return {
+        "queue_m": dict(zip(STREETS, queue_m)),
+        "served": served,
+        "greens": controller.greens,
+        "step_s": step_s,
+        "end_s": end_s,
+        "entry": (platoon, entry_time_loss_s, entry_waiting_count),
+    }
+
+
+def _read_trips(tripinfo: Path, platoon: bool, entry_time_loss_s, entry_waiting_count):
+    trips = []
+    for element in ET.parse(tripinfo).getroot().iter("tripinfo"):
+        vid = element.get("id")
+        street = vid.split(".", 1)[0]
+        if platoon and street == "major" and vid not in entry_time_loss_s:
+            continue  # still upstream of the subject approach
+        depart_delay_s = float(element.get("departDelay"))
+        depart_s = float(element.get("depart"))
+        trips.append(
+            measures.Trip(
+                street=street,
+                desired_arrival_s=depart_s - depart_delay_s if depart_s >= 0 else float(
+                    element.get("desiredDepart", depart_s)
+                ),
+                delay_s=measures.vehicle_delay_s(
+                    float(element.get("timeLoss", 0.0)),
+                    depart_delay_s,
+                    entry_time_loss_s.get(vid, 0.0),
+                ),
+                stops=measures.vehicle_stops(
+                    int(element.get("waitingCount", 0)), entry_waiting_count.get(vid, 0)
+                ),
+            )
+        )
+    return trips
+
+
+os.environ.setdefault("SUMO_HOME", str(Path(sumo_binary("sumo")).parents[1]))
