@@ -9,8 +9,8 @@ factors (common random numbers).
 from __future__ import annotations
 
 import dataclasses
+from collections.abc import Mapping
 from dataclasses import dataclass
-from typing import Mapping
 
 from tuner import measures, simulation
 from tuner.controller import make_policy

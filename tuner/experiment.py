@@ -227,7 +227,8 @@ def load_experiment(path: Path | str) -> Experiment:
     horizon_s = table.get("horizon_s")
     if horizon_s is not None and not (isinstance(horizon_s, (int, float)) and horizon_s > 0):
         raise InputError(f"{where}.horizon_s: must be a number > 0, got {horizon_s!r}")
-    training_seeds = _seeds(_get(table, "training_seeds", where, dict), f"{where}.training_seeds", 0)
+    seeds_table = _get(table, "training_seeds", where, dict)
+    training_seeds = _seeds(seeds_table, f"{where}.training_seeds", 0)
     studies_tables = _get(table, "study", where, list)
     if not studies_tables:
         raise InputError(f"{where}.study: give at least one [[study]]")

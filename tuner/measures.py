@@ -9,7 +9,7 @@ the vehicles that reached the subject approach (past the upstream signal).
 
 from __future__ import annotations
 
-from collections.abc import Iterable
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 
 import numpy as np
@@ -56,26 +56,37 @@ def vehicle_stops(waiting_count: int, entry_waiting_count: int) -> int:
 
 
 def queue_length_m(
-    vehicles: Iterable[tuple[float, float]], lane_length_m: float, vehicle_length_m: float,
-    queue_speed_m_s: float, max_gap_m: float,
+    vehicles_front_first: Sequence[str], position_m: Callable[[str], float],
+    speed_m_s: Callable[[str], float], lane_length_m: float, vehicle_length_m: float,
+    queue_speed_m_s: float, max_gap_m: float, queued_total: int | None = None,
 ) -> float:  # fmt: skip
     """Back of queue measured from the stop line (m), as VISSIM's queue counter.
 
-    `vehicles` are (front position on the lane in m, speed in m/s), front to
-    back; the iterable is read lazily and left as soon as the queue has ended. A
-    vehicle is queued at or below `queue_speed_m_s` (10 km/h). The queue starts
-    at the queued vehicle nearest the stop line and runs upstream through queued
-    vehicles no more than `max_gap_m` apart (VISSIM's max clear distance); its
-    length is from the stop line to the rear of the last of them. VISSIM enters
-    the queue below 5 km/h and leaves it above 10 km/h; here one 10 km/h
-    threshold serves both, as the paper states.
+    `vehicles_front_first` are the lane's vehicles from the stop line back;
+    `position_m` gives a vehicle's front position on the lane and `speed_m_s`
+    its speed, read only as needed. A vehicle is queued at or below
+    `queue_speed_m_s` (10 km/h). The queue starts at the queued vehicle nearest
+    the stop line and runs upstream through queued vehicles no more than
+    `max_gap_m` apart (VISSIM's max clear distance); its length is from the stop
+    line to the rear of the last of them. VISSIM enters the queue below 5 km/h
+    and leaves it above 10 km/h; here one 10 km/h threshold serves both, as the
+    paper states. When `queued_total`, the number of queued vehicles on the
+    lane, is known, reading stops at the last of them.
     """
     back_m = None
-    for position_m, speed_m_s in vehicles:
-        if back_m is not None and back_m - position_m > max_gap_m:
+    seen = 0
+    for vehicle in vehicles_front_first:
+        queued = speed_m_s(vehicle) <= queue_speed_m_s
+        if back_m is None and not queued:
+            continue
+        front_m = position_m(vehicle)
+        if back_m is not None and back_m - front_m > max_gap_m:
             break
-        if speed_m_s <= queue_speed_m_s:
-            back_m = position_m - vehicle_length_m
+        if queued:
+            back_m = front_m - vehicle_length_m
+            seen += 1
+            if seen == queued_total:
+                break
     return 0.0 if back_m is None else max(0.0, lane_length_m - back_m)
 
 

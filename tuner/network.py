@@ -169,7 +169,7 @@ def _additional(intersection: Intersection, profile: Profile) -> str:
         )
         lines.append(
             f'  <laneAreaDetector id="{QUEUE_DETECTOR[street]}" lane="{lane}" pos="0" '
-            f'endPos="-0.1" speedThreshold="{QUEUE_SPEED_M_S:.2f}" timeThreshold="0" '
+            f'endPos="-0.1" speedThreshold="{QUEUE_SPEED_M_S:.6f}" timeThreshold="0" '
             'jamThreshold="20" period="86400" file="NUL" friendlyPos="true"/>'
         )
         lines.append(

@@ -77,7 +77,7 @@ class Timing:
     max_green_upper_bound_s: float
 
     def validate(self, where: str) -> None:
-        _check(len(self.min_green_s) == 2, f"{where}.min_green_s", "give two values, [major, minor]")
+        _check(len(self.min_green_s) == 2, f"{where}.min_green_s", "give [major, minor]")
         for i, value in enumerate(self.min_green_s):
             _check(value > 0, f"{where}.min_green_s[{i}]", f"must be > 0, got {value}")
         _positive(self, where, ["yellow_s", "gap_s", "max_green_upper_bound_s"])

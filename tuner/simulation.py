@@ -16,7 +16,7 @@ import libsumo as traci
 import numpy as np
 
 from tuner import measures
-from tuner.controller import ActuatedController, GreenRecord, MaxGreenPolicy
+from tuner.controller import GREEN, RED, ActuatedController, GreenRecord, MaxGreenPolicy
 from tuner.network import (
     APPROACH,
     ENTRY_DETECTOR,
@@ -73,17 +73,28 @@ class _Approach:
         self.queue_detector = QUEUE_DETECTOR[street]
 
     def queue_m(self) -> float:
-        ids = traci.lane.getLastStepVehicleIDs(self.lane)[::-1]  # front first
-        vehicles = ((traci.vehicle.getLanePosition(v), traci.vehicle.getSpeed(v)) for v in ids)
+        queued = traci.lanearea.getJamLengthVehicle(self.queue_detector)
+        if queued == 0:
+            return 0.0
         return measures.queue_length_m(
-            vehicles, self.length_m, self.vehicle_length_m, QUEUE_SPEED_M_S, QUEUE_MAX_GAP_M
-        )
+            traci.lane.getLastStepVehicleIDs(self.lane)[::-1],  # front first
+            traci.vehicle.getLanePosition, traci.vehicle.getSpeed,
+            self.length_m, self.vehicle_length_m, QUEUE_SPEED_M_S, QUEUE_MAX_GAP_M, queued,
+        )  # fmt: skip
 
     def queue_veh(self) -> float:
         """Vehicles at or below 10 km/h on the lane, plus those waiting to enter it."""
         return traci.lanearea.getJamLengthVehicle(self.queue_detector) + len(
             traci.edge.getPendingVehicles(self.edge)
         )
+
+
+def _link_streets() -> list[str]:
+    """The street of each link index of the subject signal."""
+    return [
+        next(s for s in STREETS if lanes[0][0].startswith(APPROACH[s]))
+        for lanes in traci.trafficlight.getControlledLinks(SUBJECT_TLS)
+    ]
 
 
 def _state_string(links: list[str], signal: tuple[str, ...]) -> str:
@@ -113,10 +124,7 @@ def run(
 def _simulate(intersection, policy, end_s, platoon) -> dict:
     step_s = traci.simulation.getDeltaT()
     traci.trafficlight.setProgram(UPSTREAM_TLS, "tuner")
-    links = [
-        next(s for s in STREETS if lanes[0][0].startswith(APPROACH[s]))
-        for lanes in traci.trafficlight.getControlledLinks(SUBJECT_TLS)
-    ]
+    links = _link_streets()
     vehicle_length_m = traci.vehicletype.getLength(VEHICLE_TYPE)
     approaches = [_Approach(street, vehicle_length_m) for street in STREETS]
     controller = ActuatedController(intersection.timing, policy)
@@ -189,6 +197,47 @@ def _read_trips(tripinfo: Path, platoon: bool, entry_time_loss_s, entry_waiting_
             )
         )
     return trips
+
+
+def measure_saturation_flow(
+    intersection: Intersection, seeds=range(10), red_s: float = 150.0, first: int = 5,
+    last: int = 35,
+) -> float:  # fmt: skip
+    """Stop-line saturation flow (veh/h/lane), pooled over seeds.
+
+    The minor approach is held red for `red_s` under 1,500 veh/h (a queue of
+    about 60), then given a long green; the flow is 3,600 over the mean
+    discharge headway at the exit detector between the `first`-th and `last`-th
+    queued vehicles (past the start-up loss). Crossing times are whole steps, so
+    the window is long and pooled over seeds.
+    """
+    from tuner.network import SERVED_DETECTOR, Demand, build_scenario
+    from tuner.scenario import Profile
+
+    profile = Profile("saturation", "", red_s + 200.0, (0.0,), (1500.0,))
+    demand = Demand(profile)
+    files = build_scenario(intersection, demand)
+    spans_s = []
+    for seed in seeds:
+        with tempfile.TemporaryDirectory(prefix="tuner-") as tmp:
+            traci.start(sumo_args(files, seed, Path(tmp) / "tripinfo.xml"))
+            try:
+                links = _link_streets()
+                red = _state_string(links, (GREEN, RED))
+                traci.trafficlight.setRedYellowGreenState(SUBJECT_TLS, red)
+                crossings: dict[str, float] = {}
+                while traci.simulation.getTime() < demand.end_s:
+                    if traci.simulation.getTime() >= red_s:
+                        green = _state_string(links, (RED, GREEN))
+                        traci.trafficlight.setRedYellowGreenState(SUBJECT_TLS, green)
+                    traci.simulationStep()
+                    for vid in traci.inductionloop.getLastStepVehicleIDs(SERVED_DETECTOR["minor"]):
+                        crossings.setdefault(vid, traci.simulation.getTime())
+            finally:
+                traci.close()
+        times = sorted(crossings.values())
+        spans_s.append(times[last - 1] - times[first - 1])
+    return 3600.0 * (last - first) / float(np.mean(spans_s))
 
 
 os.environ.setdefault("SUMO_HOME", str(Path(sumo_binary("sumo")).parents[1]))

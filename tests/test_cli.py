@@ -1,0 +1,73 @@
+"""The command line: one-line errors with exit status 2, and a JSON file."""
+
+import json
+import subprocess
+import sys
+
+import pytest
+
+TUNER = [sys.executable, "-m", "tuner.cli"]
+EVALUATE = [*TUNER, "evaluate", "--seed", "1"]
+
+
+def run(args, **kwargs):
+    return subprocess.run(args, capture_output=True, text=True, **kwargs)
+
+
+@pytest.mark.parametrize(
+    "args, field",
+    [
+        (["--profile", "nope", "--controller", "typical", "--params", "gmax1=75,gmax2=15"],
+         "profile"),
+        (["--profile", "profile1", "--controller", "fixed", "--params", "gmax1=75"], "controller"),
+        (["--profile", "profile1", "--controller", "typical", "--params", "gmax1:75"], "--params"),
+        (["--profile", "profile1", "--controller", "ql", "--params", "beta=2,lb1=301,lb2=10"],
+         "params.lb1"),
+        (["--profile", "profile1", "--controller", "typical", "--params", "gmax1=75,gmax2=15",
+          "--major-scale", "-0.2"], "major_scale"),
+    ],
+)  # fmt: skip
+def test_bad_input_is_one_line_exit_2(args, field):
+    result = run([*EVALUATE, *args])
+    assert result.returncode == 2
+    assert result.stderr.count("\n") == 1 and "Traceback" not in result.stderr
+    assert field in result.stderr
+
+
+def test_bad_profile_file_is_one_line(tmp_path):
+    path = tmp_path / "bad.toml"
+    path.write_text("interval_s = 900\nmajor_veh_h = [800, 900]\nminor_veh_h = [300, -1]\n")
+    result = run([*EVALUATE, "--profile", str(path), "--controller", "typical",
+                  "--params", "gmax1=75,gmax2=15"])  # fmt: skip
+    assert result.returncode == 2 and result.stderr.count("\n") == 1
+    assert "minor_veh_h[1]" in result.stderr
+
+
+@pytest.mark.sumo
+def test_evaluate_writes_json_twice_identically(tmp_path):
+    args = ["--profile", "profile1", "--controller", "ql", "--params", "beta=2.5,lb1=55,lb2=10",
+            "--horizon", "600"]  # fmt: skip
+    texts = []
+    for name in ("a.json", "b.json"):
+        result = run([*EVALUATE, *args, "--json", str(tmp_path / name)])
+        assert result.returncode == 0, result.stderr
+        assert "delay s/veh" in result.stdout
+        texts.append((tmp_path / name).read_text())
+    assert texts[0] == texts[1]
+    data = json.loads(texts[0])
+    for street in ("overall", "major", "minor"):
+        assert {"delay_s", "stops", "queue_m", "vehicles"} <= set(data[street])
+    assert "max_outs" in data["major"] and "max_outs" in data["minor"]
+    assert {"major_green_s", "minor_green_s", "major_max_green_s", "minor_max_green_s",
+            "length_s"} <= set(data["cycles"][0])  # fmt: skip
+
+
+def test_every_subcommand_has_help_with_an_example():
+    from tuner.cli import build_parser
+
+    parser = build_parser()
+    subparsers = next(a for a in parser._actions if a.dest == "command")
+    assert subparsers.choices
+    for name, sub in subparsers.choices.items():
+        text = sub.format_help()
+        assert "example" in text and f"tuner {name}" in text, name
