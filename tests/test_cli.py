@@ -25,6 +25,10 @@ def run(args, **kwargs):
          "params.lb1"),
         (["--profile", "profile1", "--controller", "typical", "--params", "gmax1=75,gmax2=15",
           "--major-scale", "-0.2"], "major_scale"),
+        (["--profile", "profile1", "--controller", "ql", "--params", "beta=2,lb1=50,lb2=10",
+          "--queue-source", "est2", "--penetration", "1.5"], "penetration"),
+        (["--profile", "profile1", "--controller", "ql", "--params", "beta=2,lb1=50,lb2=10",
+          "--queue-source", "est9", "--penetration", "0.5"], "unknown estimator"),
     ],
 )  # fmt: skip
 def test_bad_input_is_one_line_exit_2(args, field):

@@ -36,9 +36,12 @@ implements Akcelik's (1980) published overflow-queue formula.
 
 from __future__ import annotations
 
+import hashlib
 import math
 from collections.abc import Callable
 from dataclasses import dataclass
+
+from tuner.errors import InputError
 
 __all__ = [
     "ESTIMATORS",
@@ -50,7 +53,11 @@ __all__ = [
     "est2",
     "est3",
     "est_overflow",
+    "estimate_queue_veh",
     "get_estimator",
+    "is_connected",
+    "QueueSource",
+    "TRUE_QUEUES",
     "validate_penetration",
 ]
 
@@ -137,11 +144,11 @@ def validate_penetration(p: float) -> float:
     """Return ``p`` as a float if it is a CV penetration rate in (0, 1].
 
     Raises:
-        ValueError: "penetration must be in (0, 1], got ..." otherwise
+        InputError: "penetration must be in (0, 1], got ..." otherwise
             (including NaN and non-numbers).
     """
     if not _is_real(p) or not (0.0 < p <= 1.0):
-        raise ValueError(f"penetration must be in (0, 1], got {p!r}")
+        raise InputError(f"penetration must be in (0, 1], got {p!r}")
     return float(p)
 
 
@@ -227,12 +234,32 @@ def get_estimator(name: str) -> Callable[..., float]:
     """Return the estimator registered under ``name`` in ``ESTIMATORS``.
 
     Raises:
-        ValueError: "unknown estimator 'x': choose one of est1, est2, est3".
+        InputError: "unknown estimator 'x': choose one of est1, est2, est3".
     """
     if not isinstance(name, str) or name not in ESTIMATORS:
         choices = ", ".join(sorted(ESTIMATORS))
-        raise ValueError(f"unknown estimator '{name}': choose one of {choices}")
+        raise InputError(f"unknown estimator '{name}': choose one of {choices}")
     return ESTIMATORS[name]
+
+
+def estimate_queue_veh(
+    name: str, obs: CVObservation, penetration: float, arrival_rate_veh_s: float
+) -> float:
+    """The end-of-red queue by estimator `name`; est1 is given the true p and lambda."""
+    if name == "est1":
+        return est1_known(obs, penetration, arrival_rate_veh_s)
+    return get_estimator(name)(obs)
+
+
+def is_connected(seed: int, vehicle_id: str, penetration: float) -> bool:
+    """Whether a vehicle is a CV: a uniform draw from a stream of its own.
+
+    The draw hashes (seed, vehicle id), so it uses none of SUMO's random
+    streams: changing p changes nothing else about a run. It is also coupled
+    across p: a vehicle connected at p is connected at every p' > p.
+    """
+    digest = hashlib.blake2b(f"{seed}/{vehicle_id}".encode(), digest_size=8).digest()
+    return int.from_bytes(digest, "big") / 2.0**64 < penetration
 
 
 def _akcelik_inputs(
@@ -404,3 +431,26 @@ def est_overflow(
             "time within the cycle"
         )
     return l_pos + theta * (cycle_s - t_prime) + theta * red
+
+
+@dataclass(frozen=True)
+class QueueSource:
+    """Where the QL controller's end-of-red queue counts come from: the true
+    count of vehicles at or below 10 km/h (`true`), or an estimator applied to
+    the CVs in the queue at penetration rate `penetration`."""
+
+    estimator: str = "true"
+    penetration: float = 1.0
+
+    def __post_init__(self) -> None:
+        if self.estimator != "true":
+            get_estimator(self.estimator)
+        validate_penetration(self.penetration)
+        if self.estimator == "true" and self.penetration != 1.0:
+            raise InputError(
+                "penetration: true queues need no CVs; choose an estimator (est1, est2, est3) "
+                "to control from CVs at p < 1"
+            )
+
+
+TRUE_QUEUES = QueueSource()

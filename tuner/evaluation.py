@@ -14,6 +14,7 @@ from dataclasses import dataclass
 
 from tuner import measures, simulation
 from tuner.controller import make_policy
+from tuner.estimators import TRUE_QUEUES, QueueSource
 from tuner.network import Demand, build_scenario
 from tuner.scenario import STREETS, Intersection
 
@@ -28,6 +29,7 @@ class Evaluation:
     arrivals: str
     major_scale: float
     minor_scale: float
+    queue_source: QueueSource
     overall: measures.StreetMeasures
     streets: dict[str, measures.StreetMeasures]
     cycles: list[dict]
@@ -41,6 +43,7 @@ class Evaluation:
             "arrivals": self.arrivals,
             "major_scale": self.major_scale,
             "minor_scale": self.minor_scale,
+            "queue_source": dataclasses.asdict(self.queue_source),
             "overall": dataclasses.asdict(self.overall),
         }
         for street, values in self.streets.items():
@@ -54,7 +57,13 @@ class Evaluation:
         params = ", ".join(f"{k}={v:g}" for k, v in self.params.items())
         lines = [
             f"{self.controller} ({params}), seed {self.seed}, {self.arrivals} arrivals, "
-            f"scales major x{self.major_scale:g} minor x{self.minor_scale:g}",
+            f"scales major x{self.major_scale:g} minor x{self.minor_scale:g}"
+            + (
+                ""
+                if self.queue_source.estimator == "true"
+                else f", queues from {self.queue_source.estimator} at "
+                f"p = {self.queue_source.penetration:g}"
+            ),
             f"{'':8}{'delay s/veh':>12}{'stops/veh':>11}{'queue m':>9}{'max q m':>9}"
             f"{'vehicles':>9}{'served':>8}{'max-outs':>9}",
         ]
@@ -76,13 +85,21 @@ def evaluate(
     controller: str,
     params: Mapping[str, float],
     seed: int,
+    queue_source: QueueSource = TRUE_QUEUES,
 ) -> Evaluation:
-    """Simulate one run and compute every measure."""
+    """Simulate one run and compute every measure.
+
+    `queue_source` says where the QL controller's end-of-red queues come from:
+    true counts (the paper's experiments) or CV-based estimates at rate p.
+    """
     policy = make_policy(controller, params, intersection.timing)
     files = build_scenario(intersection, demand)
     raw = simulation.run(
-        files, intersection, policy, seed, demand.end_s, platoon=demand.arrivals == "platoon"
-    )
+        files, intersection, policy, seed, demand.end_s,
+        platoon=demand.arrivals == "platoon",
+        queue_source=queue_source,
+        arrival_rate_veh_s=demand.rate_veh_s,
+    )  # fmt: skip
     streets = {
         street: measures.street_measures(
             [t for t in raw.trips if t.street == street],
@@ -100,6 +117,7 @@ def evaluate(
         arrivals=demand.arrivals,
         major_scale=demand.major_scale,
         minor_scale=demand.minor_scale,
+        queue_source=queue_source,
         overall=measures.overall_measures(streets, raw.trips),
         streets=streets,
         cycles=measures.cycles(raw.greens, raw.end_s),

@@ -79,6 +79,12 @@ class Demand:
             return self.profile.duration_s
         return min(self.horizon_s, self.profile.duration_s)
 
+    def rate_veh_s(self, street: str, time_s: float) -> float:
+        """The demanded arrival rate of a street at a time (veh/s)."""
+        volumes = self.profile.volumes_veh_h(street)
+        k = min(int(time_s // self.profile.interval_s), len(volumes) - 1)
+        return volumes[k] * self.scale(street) / 3600.0
+
     def flows(self) -> list[tuple[float, float, str, float]]:
         """(begin_s, end_s, street, veh_h) for each non-empty interval, by begin time."""
         flows = []

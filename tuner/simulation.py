@@ -9,6 +9,7 @@ from __future__ import annotations
 import os
 import tempfile
 import xml.etree.ElementTree as ET
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -17,6 +18,13 @@ import numpy as np
 
 from tuner import measures
 from tuner.controller import GREEN, RED, ActuatedController, GreenRecord, MaxGreenPolicy
+from tuner.estimators import (
+    TRUE_QUEUES,
+    CVObservation,
+    QueueSource,
+    estimate_queue_veh,
+    is_connected,
+)
 from tuner.network import (
     APPROACH,
     ENTRY_DETECTOR,
@@ -89,6 +97,53 @@ class _Approach:
         )
 
 
+class _ConnectedQueue:
+    """What the CVs in one approach's queue show at the end of red: (l, t, m, R).
+
+    Each step of the red, every CV newly at or below 10 km/h is noted with the
+    time it joined the queue; CVs already queued when the red began joined at
+    t = 0. At the end of red the queued vehicles are counted from the stop line.
+    """
+
+    def __init__(self, approach: _Approach, seed: int, penetration: float):
+        self.approach = approach
+        self.seed = seed
+        self.penetration = penetration
+        self._connected: dict[str, bool] = {}
+        self._red_start_s = 0.0
+        self._joined_s: dict[str, float] = {}
+
+    def is_cv(self, vid: str) -> bool:
+        if vid not in self._connected:
+            self._connected[vid] = is_connected(self.seed, vid, self.penetration)
+        return self._connected[vid]
+
+    def start_red(self, time_s: float) -> None:
+        self._red_start_s = time_s
+        self._joined_s = {}
+        self.update(time_s)
+
+    def update(self, time_s: float) -> None:
+        for vid in traci.lane.getLastStepVehicleIDs(self.approach.lane):
+            if (
+                self.is_cv(vid)
+                and vid not in self._joined_s
+                and traci.vehicle.getSpeed(vid) <= QUEUE_SPEED_M_S
+            ):
+                self._joined_s[vid] = time_s
+
+    def observe(self, time_s: float) -> CVObservation:
+        ids = traci.lane.getLastStepVehicleIDs(self.approach.lane)[::-1]  # front first
+        queued = [v for v in ids if traci.vehicle.getSpeed(v) <= QUEUE_SPEED_M_S]
+        last, cvs, joined_s = 0, 0, self._red_start_s
+        for position, vid in enumerate(queued, start=1):
+            if self.is_cv(vid):
+                last, cvs = position, cvs + 1
+                joined_s = self._joined_s.get(vid, self._red_start_s)
+        red_s = max(time_s - self._red_start_s, traci.simulation.getDeltaT())
+        return CVObservation(last, joined_s - self._red_start_s if last else 0.0, cvs, red_s)
+
+
 def _link_streets() -> list[str]:
     """The street of each link index of the subject signal."""
     return [
@@ -108,20 +163,30 @@ def run(
     seed: int,
     end_s: float,
     platoon: bool,
+    queue_source: QueueSource = TRUE_QUEUES,
+    arrival_rate_veh_s: Callable[[str, float], float] | None = None,
 ) -> RawRun:
-    """Simulate until `end_s` with tuner's controller driving the subject signal."""
+    """Simulate until `end_s` with tuner's controller driving the subject signal.
+
+    The controller's end-of-red queues come from `queue_source`; estimator
+    est1 is also given the true demand rate, `arrival_rate_veh_s(street, t)`.
+    """
     with tempfile.TemporaryDirectory(prefix="tuner-") as tmp:
         tripinfo = Path(tmp) / "tripinfo.xml"
         traci.start(sumo_args(files, seed, tripinfo))
         try:
-            raw = _simulate(intersection, policy, end_s, platoon)
+            raw = _simulate(
+                intersection, policy, end_s, platoon, seed, queue_source, arrival_rate_veh_s
+            )
         finally:
             traci.close()
         trips = _read_trips(tripinfo, *raw.pop("entry"))
     return RawRun(trips=trips, **raw)
 
 
-def _simulate(intersection, policy, end_s, platoon) -> dict:
+def _simulate(
+    intersection, policy, end_s, platoon, seed, queue_source, arrival_rate_veh_s
+) -> dict:
     step_s = traci.simulation.getDeltaT()
     traci.trafficlight.setProgram(UPSTREAM_TLS, "tuner")
     links = _link_streets()
@@ -137,16 +202,34 @@ def _simulate(intersection, policy, end_s, platoon) -> dict:
     get_gap = traci.inductionloop.getTimeSinceDetection
     stop_bars = [a.stop_bar for a in approaches]
 
+    cv_queues = None
+    if queue_source.estimator != "true":
+        cv_queues = [_ConnectedQueue(a, seed, queue_source.penetration) for a in approaches]
+
     def read_queue(phase: int) -> float:
-        return approaches[phase].queue_veh()
+        if cv_queues is None:
+            return approaches[phase].queue_veh()
+        observation = cv_queues[phase].observe(time_s)
+        rate = arrival_rate_veh_s(STREETS[phase], time_s) if arrival_rate_veh_s else 0.0
+        return estimate_queue_veh(
+            queue_source.estimator, observation, queue_source.penetration, rate
+        )
 
     for k in range(n_steps):
         traci.simulationStep()
         time_s = (k + 1) * step_s
         new_signal = controller.step(time_s, [get_gap(d) for d in stop_bars], read_queue)
         if new_signal != signal:
+            if cv_queues is not None:
+                for phase, (old, new) in enumerate(zip(signal, new_signal)):
+                    if new == RED and old != RED:
+                        cv_queues[phase].start_red(time_s)
             signal = new_signal
             traci.trafficlight.setRedYellowGreenState(SUBJECT_TLS, _state_string(links, signal))
+        if cv_queues is not None:
+            for phase, state in enumerate(signal):
+                if state == RED:
+                    cv_queues[phase].update(time_s)
         for i, approach in enumerate(approaches):
             queue_m[i, k] = approach.queue_m()
         if platoon:
@@ -238,6 +321,59 @@ def measure_saturation_flow(
         times = sorted(crossings.values())
         spans_s.append(times[last - 1] - times[first - 1])
     return 3600.0 * (last - first) / float(np.mean(spans_s))
+
+
+def observe_fixed_time_queues(
+    files: ScenarioFiles, seed: int, green_s: float, red_s: float, end_s: float,
+    penetrations: Sequence[float],
+) -> list[dict]:  # fmt: skip
+    """The paper's estimator experiment: the minor approach alone under a
+    fixed-time signal (green, then red). At the end of every red, the true queue
+    (vehicles at or below 10 km/h, plus any waiting to enter) and, for each
+    penetration rate, the CV observation (l, t, m, R). CV draws are coupled
+    across rates and independent of the arrivals, so one run serves every p.
+    """
+    rows = []
+    with tempfile.TemporaryDirectory(prefix="tuner-") as tmp:
+        traci.start(sumo_args(files, seed, Path(tmp) / "tripinfo.xml"))
+        try:
+            links = _link_streets()
+            approach = _Approach("minor", traci.vehicletype.getLength(VEHICLE_TYPE))
+            cv_queues = {p: _ConnectedQueue(approach, seed, p) for p in penetrations}
+            cycle_s = green_s + red_s
+            in_red = False
+            for k in range(int(round(end_s / traci.simulation.getDeltaT()))):
+                time_s = traci.simulation.getTime()
+                red_now = time_s % cycle_s >= green_s
+                if red_now and not in_red:
+                    traci.trafficlight.setRedYellowGreenState(
+                        SUBJECT_TLS, _state_string(links, (RED, RED))
+                    )
+                    for cv_queue in cv_queues.values():
+                        cv_queue.start_red(time_s)
+                elif not red_now and (in_red or k == 0):
+                    if in_red:
+                        rows.append(
+                            {
+                                "seed": seed,
+                                "end_of_red_s": time_s,
+                                "true_veh": approach.queue_veh(),
+                                "observations": {
+                                    p: q.observe(time_s) for p, q in cv_queues.items()
+                                },
+                            }
+                        )
+                    traci.trafficlight.setRedYellowGreenState(
+                        SUBJECT_TLS, _state_string(links, (RED, GREEN))
+                    )
+                in_red = red_now
+                traci.simulationStep()
+                if in_red:
+                    for cv_queue in cv_queues.values():
+                        cv_queue.update(traci.simulation.getTime())
+        finally:
+            traci.close()
+    return rows
 
 
 os.environ.setdefault("SUMO_HOME", str(Path(sumo_binary("sumo")).parents[1]))

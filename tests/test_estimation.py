@@ -1,0 +1,70 @@
+"""Connected vehicles in simulation and the paper's estimator experiment."""
+
+import numpy as np
+import pandas as pd
+import pytest
+
+from tuner.estimation import errors, green_for_capacity_s, observe
+from tuner.estimators import QueueSource, is_connected
+from tuner.evaluation import evaluate
+from tuner.network import Demand
+
+
+def test_cv_draw_is_deterministic_coupled_and_has_rate_p():
+    ids = [f"major.0.{k}" for k in range(20_000)]
+    at_30 = [is_connected(7, v, 0.3) for v in ids]
+    at_50 = [is_connected(7, v, 0.5) for v in ids]
+    assert at_30 == [is_connected(7, v, 0.3) for v in ids]
+    assert all(b for a, b in zip(at_30, at_50) if a)  # connected at 0.3 -> at 0.5
+    assert np.mean(at_30) == pytest.approx(0.3, abs=0.01)
+    assert at_30 != [is_connected(8, v, 0.3) for v in ids]  # the seed matters
+
+
+def test_green_for_capacity_hand_worked():
+    # s g / (g + 45) = 1000 with s = 1845: g = 45 * 1000 / 845 = 53.25 -> 53 s
+    assert green_for_capacity_s(1845.0) == 53.0
+
+
+def test_errors_hand_worked():
+    frame = pd.DataFrame(
+        {"rho": 0.5, "penetration": 0.5, "true_veh": [4.0, 6.0],
+         "est1": [5.0, 5.0], "est2": [4.0, 6.0], "est3": [2.0, 6.0]}
+    )  # fmt: skip
+    row = errors(frame).iloc[0]
+    assert row["true_mean_veh"] == 5.0
+    assert row["est1_rmse_veh"] == pytest.approx(1.0)  # sqrt((1 + 1) / 2)
+    assert row["est2_rmse_veh"] == 0.0
+    assert row["est3_rmse_veh"] == pytest.approx(np.sqrt(2.0))  # sqrt((4 + 0) / 2)
+    assert row["est3_rmse_pct"] == pytest.approx(100 * np.sqrt(2.0) / 5.0)
+
+
+@pytest.mark.sumo
+def test_changing_p_changes_nothing_else(intersection, profile1):
+    demand = Demand(profile1, horizon_s=900.0)
+    params = {"beta": 2.5, "lb1": 55, "lb2": 10}
+    runs = [
+        evaluate(intersection, demand, "ql", params, 5, QueueSource("est2", p))
+        for p in (0.2, 0.9)
+    ]
+
+    def demanded(run):
+        return [(r["street"], r["begin_s"], r["vehicles"]) for r in run.time_series]
+
+    assert demanded(runs[0]) == demanded(runs[1])
+    # the control did change: the queues the controller saw differ
+    assert [c["minor_queue_veh"] for c in runs[0].cycles] != [
+        c["minor_queue_veh"] for c in runs[1].cycles
+    ]
+
+
+@pytest.mark.sumo
+def test_fixed_time_observations(intersection):
+    frame = observe(intersection, rho=0.8, seed=2, green_s=53.0, horizon_s=900.0,
+                    penetrations=(0.5, 1.0))  # fmt: skip
+    assert frame["cycle"].nunique() >= 8
+    full = frame[frame["penetration"] == 1.0]
+    # every queued vehicle is a CV: the last CV is the back of the queue
+    assert (full["l"] == full["m"]).all() and (full["est2"] == full["l"]).all()
+    half = frame[frame["penetration"] == 0.5]
+    assert (half["m"] <= half["l"]).all() and (half["l"] <= full["l"].to_numpy()).all()
+    assert abs(full["est2"].mean() - full["true_veh"].mean()) < 1.0
