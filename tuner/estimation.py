@@ -107,9 +107,9 @@ def run_estimation(out_dir: Path, seeds: int = 5, horizon_s: float = 3600.0,
     table[table["penetration"] == TABLE3_PENETRATION].to_csv(
         paths["table3"], index=False, float_format="%.4f"
     )
-    from tuner.plots import plot_estimation
+    from tuner import plots
 
-    paths["figure"] = plot_estimation(observations, table, out_dir / "estimation.png")
+    paths["figure"] = plots.estimation(observations, table, out_dir / "estimation.png")
     print(f"saturation flow {saturation_veh_h:.0f} veh/h; fixed time green {green_s:g} s, "
           f"red {RED_S:g} s")  # fmt: skip
     print(table[table["penetration"] == TABLE3_PENETRATION].round(2).to_string(index=False))

@@ -1,0 +1,152 @@
+"""The paper's published numbers, as data, so the report can print them beside ours.
+
+Transcribed exactly from /work/shared/paper/queue-length-signal-control.tex,
+typos included (they are listed in ERRATA and flagged in the report, never
+silently corrected). Table 4, the optimum parameters, is not repeated here: it
+lives in each profile file, scenarios/profiles/*.toml, under `[paper_optimum]`.
+
+Table numbers follow this project's convention (Table 4 optimum, 5 random
+arrivals, 6 platoon arrivals, 8 average improvements). The LaTeX labels are
+tab_par, tab_random, tab_platoon and tab_all; the paper's own text calls the
+random-arrivals table "Table 7".
+
+Scenario names are "P-S": profile P (1-3) and demand scenario S, numbered as
+the paper numbers them (1 = major +20 % / minor +20 %, 2 = +20/-20, 3 = -20/+20,
+4 = -20/-20); scenario 0, the base demand, has no row in the paper's tables.
+"""
+
+from __future__ import annotations
+
+MEASURES = ("delay_s", "stops", "queue_m")
+MEASURE_LABELS = {"delay_s": "AvgDelay (s)", "stops": "NStops", "queue_m": "AvgQueue (m)"}
+STREET_LABELS = {"overall": "Overall", "major": "Major St.", "minor": "Minor St."}
+ARRIVAL_TYPES = ("random", "platoon")
+
+# Scenario number -> (major street change, minor street change), as the paper prints it.
+DEMAND_CHANGES = {
+    1: ("+20%", "+20%"),
+    2: ("+20%", "-20%"),
+    3: ("-20%", "+20%"),
+    4: ("-20%", "-20%"),
+}
+
+# One row per scenario: (AvgDelay Typ, QL-B, %Imp), (NStops ...), (AvgQueue ...).
+# %Imp is printed as a whole percent; here it is a number of percent.
+_Row = tuple[tuple[float, float, float], tuple[float, float, float], tuple[float, float, float]]
+
+# Table 5 (tab_random): performance measures per demand scenario, random arrivals.
+TABLE5_RANDOM: dict[str, _Row] = {
+    "1-1": ((39.94, 21.98, 45), (3.84, 1.80, 53), (66.96, 20.76, 69)),
+    "1-2": ((15.88, 15.59, 2), (1.11, 1.12, -1), (12.59, 10.94, 13)),
+    # Printed "1.17": surely 12.17, since the %Imp column says 0 % ((12.20 -
+    # 12.17) / 12.20 = 0.2 %); transcribed as printed. See ERRATA.
+    "1-3": ((12.20, 1.17, 0), (0.75, 0.75, 0), (8.85, 8.76, 1)),
+    "1-4": ((9.80, 9.45, 4), (0.62, 0.59, 5), (5.47, 5.22, 5)),
+    "2-1": ((15.34, 15.45, -1), (1.21, 1.12, 7), (12.04, 12.82, -6)),
+    "2-2": ((12.18, 11.52, 5), (0.88, 0.79, 10), (7.68, 7.35, 4)),
+    "2-3": ((9.45, 8.52, 10), (0.61, 0.55, 10), (5.71, 4.80, 16)),
+    "2-4": ((7.24, 7.07, 2), (0.47, 0.45, 4), (3.66, 3.46, 5)),
+    "3-1": ((16.48, 16.43, 0), (1.27, 1.27, 0), (11.42, 11.88, -4)),
+    "3-2": ((12.83, 12.32, 4), (1.00, 0.89, 11), (7.23, 6.73, 7)),
+    "3-3": ((11.14, 10.95, 2), (0.71, 0.70, 1), (6.50, 6.40, 2)),
+    "3-4": ((8.74, 8.55, 2), (0.58, 0.56, 3), (4.03, 3.83, 5)),
+}
+
+# Table 6 (tab_platoon): the same for platoon arrivals on the major street.
+TABLE6_PLATOON: dict[str, _Row] = {
+    "1-1": ((39.18, 32.07, 18), (4.89, 4.09, 17), (25.54, 13.14, 49)),
+    "1-2": ((29.83, 29.17, 2), (4.14, 4.13, 0), (7.71, 6.80, 12)),
+    "1-3": ((14.38, 13.90, 3), (1.04, 0.99, 5), (6.43, 5.97, 7)),
+    "1-4": ((12.90, 12.71, 1), (0.97, 0.94, 3), (3.89, 3.69, 5)),
+    "2-1": ((37.38, 36.94, 1), (5.98, 5.98, 0), (7.02, 6.46, 8)),
+    "2-2": ((36.35, 36.05, 1), (6.16, 6.14, 0), (4.04, 3.79, 6)),
+    "2-3": ((14.55, 14.26, 2), (1.18, 1.16, 2), (3.95, 3.69, 7)),
+    "2-4": ((13.44, 13.30, 1), (1.13, 1.12, 1), (2.55, 2.44, 4)),
+    "3-1": ((27.09, 26.80, 1), (3.55, 3.55, 0), (7.99, 7.55, 5)),
+    "3-2": ((25.53, 25.04, 2), (3.66, 3.62, 1), (4.49, 4.07, 9)),
+    "3-3": ((13.23, 12.95, 2), (1.01, 0.99, 2), (4.41, 4.16, 6)),
+    "3-4": ((12.06, 11.73, 3), (0.97, 0.94, 3), (2.71, 2.48, 9)),
+}
+
+TABLES_BY_ARRIVALS = {"random": TABLE5_RANDOM, "platoon": TABLE6_PLATOON}
+
+# Table 8 (tab_all): average % improvement of QL-B over typical actuated control,
+# arrivals -> measure -> street -> percent. The "overall" columns equal the mean
+# of the twelve scenario %Imp values of Tables 5 and 6, rounded (checked in the
+# tests), so that is how the paper averages.
+TABLE8_AVERAGE: dict[str, dict[str, dict[str, float]]] = {
+    "random": {
+        "delay_s": {"overall": 6, "major": 3, "minor": 7},
+        "stops": {"overall": 9, "major": 6, "minor": 3},
+        "queue_m": {"overall": 10, "major": 6, "minor": 8},
+    },
+    "platoon": {
+        "delay_s": {"overall": 3, "major": 1, "minor": 5},
+        "stops": {"overall": 3, "major": 2, "minor": 3},
+        "queue_m": {"overall": 11, "major": 9, "minor": 7},
+    },
+}
+
+# Numbers the paper quotes in its text (section 4), per scenario and arrivals:
+# max-outs in the one-hour run under typical actuated control (street -> count).
+TEXT_MAX_OUTS = {
+    ("1-1", "random"): {"major": 17, "minor": 30},
+    ("1-1", "platoon"): {"major": 1, "minor": 33},
+    # "there are 11 max outs for scenario 3-1 as opposed to 30 for scenario 1-1"
+    # (minor street; the arrival type is not stated, the figures are platoon).
+    ("3-1", "platoon"): {"minor": 11},
+}
+# The minor street's average queue under typical control read off Figs. 7-8.
+TEXT_TYPICAL_MINOR_QUEUE_M = {"1-1": 300.0, "3-1": 65.0}
+
+# The paper's claims in words, each checked against our numbers in the report.
+CLAIMS = {
+    "abstract_random": "QL-B improves delay, stops and queue by 6 %, 9 % and 10 % (random)",
+    "abstract_platoon": "QL-B improves delay, stops and queue by 3 %, 3 % and 11 % (platoon)",
+    "all_better": "QL-B performs better than typical control at all demand profiles, "
+    "scenarios and performance measures",
+    "largest_1_1": "the largest improvements are in scenario 1-1 (+20 % on both streets)",
+    "minor_street": "the delay savings are mostly associated with the minor street",
+    "platoon_smaller": "improvements are smaller with platoon arrivals than random ones",
+    "beta_same": "beta is the same (2.5) for all three profiles",
+    "gmax_close_lb": "there is no very significant difference between gmax1 and LB1, "
+    "nor between gmax2 and LB2",
+}
+
+# The paper's own inconsistencies, kept as printed and listed here for the report.
+ERRATA = (
+    "Table 5, row 1-3: QL-B AvgDelay is printed 1.17 s; with Typ 12.20 s and "
+    "%Imp 0 % it is surely 12.17 s.",
+    "The text after Table 6 says scenario 1-1 (random arrivals) improves average "
+    "delay by 53 % and stops by 45 %; Table 5 prints delay 45 % and stops 53 %.",
+)
+# Not errors: three %Imp values differ by under one point from what the printed
+# (rounded) means give, because the paper rounds %Imp from unrounded means:
+# Table 6 1-1 NStops 17 % (16.4 % from 4.89/4.09), 3-1 AvgQueue 5 % (5.5 %),
+# 3-4 AvgQueue 9 % (8.5 %). The tests allow for this.
+
+
+def paper_row(arrivals: str, scenario: str) -> dict[str, float] | None:
+    """One scenario of Table 5 (random) or 6 (platoon) as a flat dict, or None.
+
+    Keys: `<measure>_typ`, `<measure>_ql`, `<measure>_imp_pct` for each of
+    MEASURES.
+    """
+    row = TABLES_BY_ARRIVALS[arrivals].get(scenario)
+    if row is None:
+        return None
+    out = {}
+    for measure, (typ, ql, imp) in zip(MEASURES, row):
+        out[f"{measure}_typ"] = typ
+        out[f"{measure}_ql"] = ql
+        out[f"{measure}_imp_pct"] = imp
+    return out
+
+
+def demand_change(scenario: str) -> str:
+    """The paper's demand column, e.g. "+20%+20%" for scenario "1-1"; "base" for P-0."""
+    number = int(str(scenario).rsplit("-", 1)[1])
+    if number == 0:
+        return "base"
+    major, minor = DEMAND_CHANGES[number]
+    return f"{major}{minor}"

@@ -1,0 +1,55 @@
+"""`tuner run`: tune, robustness and report in order, skipping finished work.
+
+Each stage resumes by itself (studies top up to their trial budget, the
+robustness stage runs only the runs it has not stored), so a rerun after an
+interruption finishes the job and a rerun of a finished job only rebuilds the
+report.
+"""
+
+from __future__ import annotations
+
+import argparse
+import os
+from pathlib import Path
+
+from tuner.experiment import load_experiment
+
+
+def run_experiment(path: Path, jobs: int | None = None) -> Path:
+    """Run every stage of an experiment file; return the report's path."""
+    from tuner import report, robustness, tuning
+
+    experiment = load_experiment(path)
+    jobs = jobs or os.cpu_count() or 1
+    pending = [s for s in experiment.studies if not tuning.is_complete(experiment, s)]
+    if pending:
+        print(f"[1/3] tuning {len(pending)} of {len(experiment.studies)} studies", flush=True)
+        for study in pending:
+            tuning.tune(experiment, only=study.name, jobs=jobs)
+    else:
+        print("[1/3] tuning: every study is complete", flush=True)
+    if robustness.is_complete(experiment, "best"):
+        print("[2/3] robustness: every run is stored", flush=True)
+    else:
+        print("[2/3] robustness stage", flush=True)
+        robustness.run_robustness(experiment, "best", jobs=jobs)
+    print("[3/3] report", flush=True)
+    report_path = report.build_report(experiment)
+    print(f"report: {report_path}")
+    return report_path
+
+
+def add_parser(subparsers) -> None:
+    parser = subparsers.add_parser(
+        "run",
+        help="tune, robustness and report in order, skipping whatever is complete",
+        description="Run a whole experiment: tune every study, run the robustness stage "
+        "with the tuned parameters (and the paper's at base demand), then write the report. "
+        "Interrupt it at any time; rerunning the same command finishes the job without "
+        "redoing finished work.",
+        epilog="example:\n  tuner run studies/quick.toml --jobs 2",
+        formatter_class=argparse.RawDescriptionHelpFormatter,
+    )
+    parser.add_argument("experiment", type=Path, help="an experiment file, e.g. studies/quick.toml")
+    parser.add_argument("--jobs", type=int, help="worker processes (default: all cores)")
+    parser.set_defaults(func=lambda args: run_experiment(args.experiment, args.jobs))
