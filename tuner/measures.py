@@ -62,28 +62,30 @@ def queue_length_m(
 ) -> float:  # fmt: skip
     """Back of queue measured from the stop line (m), as VISSIM's queue counter.
 
+    The queue is the line of vehicles reaching back from the stop line (the
+    lane's end) with gaps of at most `max_gap_m` (VISSIM's max clear distance,
+    20 m); its length runs from the stop line to the rear of the farthest of
+    them that is queued, i.e. at or below `queue_speed_m_s` (10 km/h). Vehicles
+    already moving off at the front of a discharging queue keep the line
+    connected; a slow vehicle far upstream, cut off by a longer gap, is not a
+    queue at the stop line. VISSIM enters the queue below 5 km/h and leaves it
+    above 10 km/h; here one 10 km/h threshold serves both, as the paper states.
+
     `vehicles_front_first` are the lane's vehicles from the stop line back;
     `position_m` gives a vehicle's front position on the lane and `speed_m_s`
-    its speed, read only as needed. A vehicle is queued at or below
-    `queue_speed_m_s` (10 km/h). The queue starts at the queued vehicle nearest
-    the stop line and runs upstream through queued vehicles no more than
-    `max_gap_m` apart (VISSIM's max clear distance); its length is from the stop
-    line to the rear of the last of them. VISSIM enters the queue below 5 km/h
-    and leaves it above 10 km/h; here one 10 km/h threshold serves both, as the
-    paper states. When `queued_total`, the number of queued vehicles on the
-    lane, is known, reading stops at the last of them.
+    its speed, read only as needed. When `queued_total`, the number of queued
+    vehicles on the lane, is known, reading stops at the last of them.
     """
     back_m = None
     seen = 0
+    line_end_m = lane_length_m
     for vehicle in vehicles_front_first:
-        queued = speed_m_s(vehicle) <= queue_speed_m_s
-        if back_m is None and not queued:
-            continue
         front_m = position_m(vehicle)
-        if back_m is not None and back_m - front_m > max_gap_m:
+        if line_end_m - front_m > max_gap_m:
             break
-        if queued:
-            back_m = front_m - vehicle_length_m
+        line_end_m = front_m - vehicle_length_m
+        if speed_m_s(vehicle) <= queue_speed_m_s:
+            back_m = line_end_m
             seen += 1
             if seen == queued_total:
                 break

@@ -36,6 +36,8 @@ SERVED_DETECTOR = {street: f"{street}_served" for street in STREETS}
 ENTRY_DETECTOR = "major_approach_entry"
 # Queued: at or below 10 km/h, the paper's (and VISSIM's default) queue speed.
 QUEUE_SPEED_M_S = 10.0 / 3.6
+# VISSIM's default max clear distance between vehicles of one queue.
+QUEUE_MAX_GAP_M = 20.0
 VEHICLE_TYPE = "car"
 
 
@@ -176,7 +178,7 @@ def _additional(intersection: Intersection, profile: Profile) -> str:
         lines.append(
             f'  <laneAreaDetector id="{QUEUE_DETECTOR[street]}" lane="{lane}" pos="0" '
             f'endPos="-0.1" speedThreshold="{QUEUE_SPEED_M_S:.6f}" timeThreshold="0" '
-            'jamThreshold="20" period="86400" file="NUL" friendlyPos="true"/>'
+            f'jamThreshold="{QUEUE_MAX_GAP_M:g}" period="86400" file="NUL" friendlyPos="true"/>'
         )
         lines.append(
             f'  <inductionLoop id="{SERVED_DETECTOR[street]}" lane="{EXIT[street]}_0" pos="1" '
@@ -212,6 +214,7 @@ def _routes(intersection: Intersection, demand: Demand) -> str:
     """Poisson arrivals: one flow per street and interval with exponential
     headways (`period="exp(rate)"`), sorted by begin time as SUMO requires."""
     model = intersection.simulation.car_following_model
+    vehicle = "".join(f' {k}="{v:g}"' for k, v in intersection.simulation.vehicle.items())
     major_edges = ["major_approach", "major_exit"]
     major_lane = "best"
     if demand.arrivals == "platoon":
@@ -219,7 +222,7 @@ def _routes(intersection: Intersection, demand: Demand) -> str:
         major_lane = "free"
     lines = [
         "<routes>",
-        f'  <vType id="{VEHICLE_TYPE}" carFollowModel="{model}"/>',
+        f'  <vType id="{VEHICLE_TYPE}" carFollowModel="{model}"{vehicle}/>',
         f'  <route id="major" edges="{" ".join(major_edges)}"/>',
         f'  <route id="minor" edges="{APPROACH["minor"]} {EXIT["minor"]}"/>',
     ]

@@ -112,6 +112,7 @@ class SimulationSettings:
 
     step_length_s: float
     car_following_model: str
+    vehicle: dict = field(default_factory=dict)
 
     def validate(self, where: str) -> None:
         _positive(self, where, ["step_length_s"])
@@ -121,6 +122,12 @@ class SimulationSettings:
             f"{where}.car_following_model",
             f"unknown model {self.car_following_model!r}; choose one of {', '.join(models)}",
         )
+        for key, value in self.vehicle.items():
+            _check(
+                isinstance(value, (int, float)) and not isinstance(value, bool) and value >= 0,
+                f"{where}.vehicle.{key}",
+                f"must be a number >= 0 (a SUMO vType attribute), got {value!r}",
+            )
 
 
 @dataclass(frozen=True)

@@ -29,6 +29,7 @@ from tuner.network import (
     APPROACH,
     ENTRY_DETECTOR,
     QUEUE_DETECTOR,
+    QUEUE_MAX_GAP_M,
     QUEUE_SPEED_M_S,
     SERVED_DETECTOR,
     STOP_BAR_DETECTOR,
@@ -39,9 +40,6 @@ from tuner.network import (
     sumo_binary,
 )
 from tuner.scenario import STREETS, Intersection
-
-# VISSIM's default max clear distance between vehicles of one queue.
-QUEUE_MAX_GAP_M = 20.0
 
 
 @dataclass
@@ -81,6 +79,7 @@ class _Approach:
         self.queue_detector = QUEUE_DETECTOR[street]
 
     def queue_m(self) -> float:
+        """Back of queue from the stop line (measures.queue_length_m)."""
         queued = traci.lanearea.getJamLengthVehicle(self.queue_detector)
         if queued == 0:
             return 0.0

@@ -1,0 +1,95 @@
+"""The measures' definitions on hand-made inputs."""
+
+import numpy as np
+import pytest
+
+from tuner.controller import GreenRecord
+from tuner.measures import (
+    Trip,
+    cycles,
+    queue_length_m,
+    street_measures,
+    time_series,
+    vehicle_delay_s,
+    vehicle_stops,
+)
+
+LANE_M, CAR_M, QUEUE_SPEED, GAP_M = 500.0, 5.0, 10 / 3.6, 20.0
+
+
+def queue(vehicles, queued_total=None):
+    """vehicles: [(front position m, speed m/s)] from the stop line back."""
+    table = dict(enumerate(vehicles))
+    return queue_length_m(
+        list(table), lambda v: table[v][0], lambda v: table[v][1],
+        LANE_M, CAR_M, QUEUE_SPEED, GAP_M, queued_total,
+    )  # fmt: skip
+
+
+def test_standing_queue_from_the_stop_line():
+    # three cars standing, fronts at 495, 488, 481: the last rear is at 476 -> 24 m
+    assert queue([(495, 0), (488, 0), (481, 0)]) == pytest.approx(24.0)
+
+
+def test_discharging_front_keeps_the_line_connected():
+    # the first car has left the queue (8 m/s > 10 km/h) but is 2 m from the stop line;
+    # the two behind still wait: rear of the last at 483 - 5 = 478 -> 22 m
+    assert queue([(498, 8.0), (490, 0.5), (483, 0.0)]) == pytest.approx(22.0)
+
+
+def test_slow_vehicle_cut_off_upstream_is_not_queue():
+    # a waiting car at the stop line, then a 30 m gap: the slow car behind is cut off
+    assert queue([(495, 0), (460, 1.0)]) == pytest.approx(10.0)
+    # no car within 20 m of the stop line: no queue at all
+    assert queue([(470, 0), (463, 0)]) == 0.0
+    assert queue([]) == 0.0
+
+
+def test_moving_cars_at_the_back_do_not_extend_the_queue():
+    # queue of two, then a car closing in at 12 m/s: the queue ends at the second
+    assert queue([(495, 0), (488, 0), (475, 12.0)]) == pytest.approx(17.0)
+
+
+def test_reading_stops_at_the_last_queued_vehicle():
+    seen = []
+    table = {0: (495, 0), 1: (488, 0), 2: (481, 0)}
+    length = queue_length_m(
+        [0, 1, 2], lambda v: seen.append(v) or table[v][0], lambda v: table[v][1],
+        LANE_M, CAR_M, QUEUE_SPEED, GAP_M, queued_total=2,
+    )  # fmt: skip
+    assert length == pytest.approx(17.0) and seen == [0, 1]
+
+
+def test_vehicle_delay_and_stops():
+    # 20 s lost driving + 5 s waiting to enter, 3 s of it lost before the approach
+    assert vehicle_delay_s(20.0, 5.0, 3.0) == 22.0
+    assert vehicle_delay_s(1.0, 0.0, 2.0) == 0.0  # never negative
+    assert vehicle_stops(3, 1) == 2 and vehicle_stops(0, 0) == 0
+
+
+def green(phase, start, end, max_green=20.0, max_out=False):
+    return GreenRecord(phase, start, end, max_green, max_out, 4.0)
+
+
+def test_cycles_and_max_outs():
+    greens = [green(0, 0, 30), green(1, 33, 48, 15, True), green(0, 51, 71),
+              green(1, 74, 79), green(0, 82, 100)]  # fmt: skip
+    rows = cycles(greens, end_s=100.0)
+    assert [r["length_s"] for r in rows] == [51.0, 31.0, 18.0]
+    assert [r["complete"] for r in rows] == [True, True, False]
+    assert rows[0]["major_green_s"] == 30 and rows[0]["minor_green_s"] == 15
+    assert rows[0]["minor_max_out"] and not rows[1]["minor_max_out"]
+    assert rows[2]["minor_green_s"] == 0.0 and rows[2]["minor_max_green_s"] is None
+    trips = [Trip("minor", 10.0, 30.0, 1), Trip("minor", 20.0, 10.0, 0)]
+    m = street_measures(trips, np.array([0.0, 10.0, 20.0]), 2, greens, phase=1)
+    assert (m.delay_s, m.stops, m.queue_m, m.max_queue_m, m.max_outs) == (20.0, 0.5, 10.0, 20.0, 1)
+
+
+def test_time_series_bins_by_desired_arrival():
+    trips = [Trip("major", 10.0, 4.0, 1), Trip("major", 299.0, 8.0, 0),
+             Trip("major", 300.0, 30.0, 2)]  # fmt: skip
+    queue_m = {"major": np.array([1.0] * 300 + [3.0] * 300), "minor": np.zeros(600)}
+    rows = [r for r in time_series(trips, queue_m, 1.0, 600.0) if r["street"] == "major"]
+    assert [(r["begin_s"], r["vehicles"], r["delay_s"]) for r in rows] == [
+        (0.0, 2, 6.0), (300.0, 1, 30.0)]  # fmt: skip
+    assert [r["queue_m"] for r in rows] == [1.0, 3.0]
