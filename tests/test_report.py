@@ -28,7 +28,7 @@ SCALES = {0: (1.0, 1.0), 1: (1.2, 1.2), 2: (1.2, 0.8), 3: (0.8, 1.2), 4: (0.8, 0
 
 
 def write_experiment(tmp_path, profiles=("profile1", "profile2", "profile3"), name="fake",
-                     horizon_s=None, seeds=3):  # fmt: skip
+                     horizon_s=None, seeds=3, sweep=""):  # fmt: skip
     """An experiment file in tmp_path/studies/, so storage, results and report
     directories all land under tmp_path."""
     studies = "\n".join(
@@ -49,6 +49,7 @@ space.ql = {{ beta = [0.5, 8.0], lb1 = [10, 120, 1], lb2 = [5, 60, 1] }}
 [robustness]
 seeds = {{ first = 10000, count = {seeds} }}
 arrivals = ["random", "platoon"]
+{sweep}
 """
     path = tmp_path / "studies" / f"{name}.toml"
     path.parent.mkdir(parents=True, exist_ok=True)
@@ -182,6 +183,46 @@ def fake_run(experiment, profile, scenario, arrivals, controller, seed, params_s
     return {"controller": controller, "cycles": cycles, "time_series": series}
 
 
+def fake_sweep(results: pd.DataFrame, rates) -> pd.DataFrame:
+    """QL-B runs of scenarios 1-1 and 3-1 from est2 estimates, like
+    tuner.robustness.load_sweep: the true-queue run's measures, 10 % worse at p -> 0."""
+    from tuner import robustness
+
+    ql = results[results["scenario"].isin(["1-1", "3-1"]) & (results["controller"] == "ql")
+                 & (results["params_source"] == "best")]  # fmt: skip
+    frames = []
+    for p in rates:
+        frame = ql.assign(estimator="est2", penetration=float(p))
+        for measure in ("delay_s", "stops", "queue_m"):
+            frame[measure] = frame[measure] * (1 + 0.1 * (1 - p))
+        frames.append(frame)
+    return pd.concat(frames, ignore_index=True)[list(robustness.SWEEP_COLUMNS)]
+
+
+def write_estimation(root: Path, with_errors: bool = True) -> Path:
+    """reports/estimation/ as `tuner estimation` writes it (made-up numbers)."""
+    folder = root / "reports" / "estimation"
+    folder.mkdir(parents=True, exist_ok=True)
+    rows = []
+    for k, rho in enumerate((0.5, 0.6, 0.7, 0.8, 0.88, 0.985)):
+        for p in (0.1, 0.5, 1.0):
+            true = 6.0 + 3 * k
+            row = {"rho": rho, "penetration": p, "cycles": 195, "true_mean_veh": true}
+            for j, name in enumerate(("est1", "est2", "est3")):
+                rmse = (1 - p + 0.1) * (1 + j) * (1 + k / 5)
+                row[f"{name}_mean_veh"] = true * (1 + 0.01 * j)
+                row[f"{name}_rmse_veh"] = rmse
+                row[f"{name}_rmse_pct"] = 100 * rmse / true
+            rows.append(row)
+    errors = pd.DataFrame(rows)
+    errors[errors["penetration"] == 0.5].to_csv(folder / "table3_estimators.csv", index=False,
+                                                float_format="%.4f")  # fmt: skip
+    if with_errors:
+        errors.to_csv(folder / "estimation_errors.csv", index=False, float_format="%.4f")
+    (folder / "estimation.png").write_bytes(b"\x89PNG fake estimation figure" + b"." * 20_000)
+    return folder
+
+
 _STUDIES_CACHE: dict[tuple, bytes] = {}
 
 
@@ -197,12 +238,12 @@ def fake(tmp_path, monkeypatch):
     from tuner import plots, robustness
 
     def make(profiles=("profile1", "profile2", "profile3"), name="fake", horizon_s=None,
-             figures=False):  # fmt: skip
+             figures=False, sweep=""):  # fmt: skip
         if not figures:  # drawing is slow; tests that look at figures ask for them
             for name_ in ("green_times", "time_series", "convergence", "landscape",
-                          "improvements"):  # fmt: skip
+                          "improvements", "penetration_sweep"):  # fmt: skip
                 monkeypatch.setattr(plots, name_, _placeholder)
-        path = write_experiment(tmp_path, profiles, name, horizon_s)
+        path = write_experiment(tmp_path, profiles, name, horizon_s, sweep=sweep)
         experiment = load_experiment(path)
         db = path.with_suffix(".db")
         if profiles in _STUDIES_CACHE:  # writing trials one by one to SQLite is slow
@@ -213,6 +254,9 @@ def fake(tmp_path, monkeypatch):
         results = fake_results(experiment)
         monkeypatch.setattr(robustness, "load_results", lambda e: results.copy())
         monkeypatch.setattr(robustness, "load_run", fake_run)
+        if experiment.robustness.penetration_rates:
+            sweep = fake_sweep(results, experiment.robustness.penetration_rates)
+            monkeypatch.setattr(robustness, "load_sweep", lambda e: sweep.copy())
         return experiment
 
     monkeypatch.chdir(tmp_path)
@@ -373,3 +417,129 @@ def test_report_help_has_an_example(capsys):
     with pytest.raises(SystemExit):
         main(["report", "--help"])
     assert "tuner report studies/" in capsys.readouterr().out
+
+
+# --------------------------------------------------------------------------- queues from CVs
+
+SWEEP = 'penetration_rates = [0.1, 0.5, 1.0]\nsweep_scenarios = ["1-1", "3-1"]'
+
+
+def test_paper_table3_is_self_consistent():
+    """Table 3 as printed: six rho, %RMSE = RMSE / true mean QL to within rounding."""
+    assert list(pv.TABLE3_ESTIMATORS) == [0.50, 0.60, 0.70, 0.80, 0.88, 0.985]
+    for rho, (true, means, rmses, pcts) in pv.TABLE3_ESTIMATORS.items():
+        assert len(means) == len(rmses) == len(pcts) == 3
+        for rmse, pct in zip(rmses, pcts):
+            assert abs(100 * rmse / true - pct) < 1, (rho, rmse, pct)
+    assert pv.table3_row(0.985) == {
+        "true_mean_veh": 18.01,
+        "est1_mean_veh": 18.81, "est1_rmse_veh": 3.45, "est1_rmse_pct": 19,
+        "est2_mean_veh": 19.15, "est2_rmse_veh": 3.37, "est2_rmse_pct": 19,
+        "est3_mean_veh": 19.26, "est3_rmse_veh": 3.45, "est3_rmse_pct": 19,
+    }  # fmt: skip
+    assert pv.table3_row(0.5)["est2_rmse_veh"] == 0.72 and pv.table3_row(0.55) is None
+
+
+def test_cv_section_with_estimation_and_sweep(fake, tmp_path):
+    experiment = fake(sweep=SWEEP)
+    write_estimation(tmp_path)
+    path = report.build_report(experiment, measure_saturation=False)
+    out, text = path.parent, path.read_text()
+    section = text.split("## Queue lengths from connected vehicles")[1].split("\n## ")[0]
+    # (a) Table 3 beside the paper's, every column of the paper's table.
+    t3 = read(out / "table3_estimators.csv")
+    assert list(t3["rho"]) == [0.5, 0.6, 0.7, 0.8, 0.88, 0.985]
+    for column in ["true_mean_veh"] + [f"est{i}_{part}" for i in (1, 2, 3)
+                                       for part in ("mean_veh", "rmse_veh", "rmse_pct")]:
+        assert column in t3.columns and f"paper_{column}" in t3.columns
+    paper = t3.set_index("rho")
+    for rho, (true, means, rmses, pcts) in pv.TABLE3_ESTIMATORS.items():
+        row = paper.loc[rho]
+        assert row["paper_true_mean_veh"] == true
+        assert [row[f"paper_est{i}_mean_veh"] for i in (1, 2, 3)] == list(means)
+        assert [row[f"paper_est{i}_rmse_veh"] for i in (1, 2, 3)] == list(rmses)
+        assert [row[f"paper_est{i}_rmse_pct"] for i in (1, 2, 3)] == list(pcts)
+    assert paper.loc[0.5, "true_mean_veh"] == 6.0 and paper.loc[0.5, "cycles"] == 195
+    for head in ("True QL", "Est. 1", "Est. 2", "Est. 3", "RMSE 1", "RMSE 2", "RMSE 3",
+                 "%RMSE 1", "%RMSE 2", "%RMSE 3"):  # fmt: skip
+        assert f"| {head} |" in section
+    assert "| 0.985 | 195 | 21.00 (18.01) |" in section
+    errors = read(out / "estimation_errors_vs_p.csv")
+    assert list(errors["penetration"].unique()) == [0.1, 0.5, 1.0] and len(errors) == 18
+    assert "![estimation.png](estimation.png)" in section and (out / "estimation.png").exists()
+    # (b) The sweep: per scenario and arrival type, the rates then true queues.
+    sweep = read(out / "penetration_sweep.csv")
+    assert list(sweep["scenario"].unique()) == ["1-1", "3-1"]
+    block = sweep[(sweep["scenario"] == "1-1") & (sweep["arrivals"] == "random")]
+    assert list(block["estimator"]) == ["est2"] * 3 + ["true"]
+    assert list(block["penetration"]) == [0.1, 0.5, 1.0, 1.0]
+    for column in ("delay_imp_pct", "delay_imp_ci_low", "delay_imp_ci_high", "delay_p",
+                   "delay_loss", "delay_loss_ci_low", "stops_imp_pct", "queue_imp_pct"):
+        assert column in sweep.columns
+    # The fake QL-B is 10 % better than typical with true queues, and 9 % worse than that
+    # at p = 0.1: 0.9 x 1.09 = 0.981 of typical, a 1.9 % improvement.
+    assert block["delay_imp_pct"].iloc[-1] == pytest.approx(10, abs=0.01)
+    assert block["delay_imp_pct"].iloc[0] == pytest.approx(1.9, abs=0.01)
+    assert block["delay_imp_pct"].is_monotonic_increasing
+    assert (block["delay_loss"].iloc[:2] > 0).all() and block["delay_loss"].iloc[2] == 0
+    assert "### QL control from CV estimates: the penetration sweep" in section
+    assert "| 1-1 | random | est2 | 0.1 | 3 |" in section
+    assert "| 1-1 | random | true queues | – | 3 |" in section
+    assert "![penetration_sweep.png](penetration_sweep.png)" in section
+    assert "penetration_sweep.csv" in text.split("## Summary")[0]  # listed in the header
+    # The paper's claims about estimation, checked in the summary.
+    assert "Est. 2 has the lowest RMSE" in text and "at p >= 50 %" in text
+    assert "significantly worse (95 % CI above 0) in" in text
+    # Rebuilt from the same inputs: the same bytes.
+    first = {p.name: p.read_bytes() for p in sorted(out.glob("*.csv"))}
+    report.build_report(experiment, measure_saturation=False)
+    assert {p.name: p.read_bytes() for p in sorted(out.glob("*.csv"))} == first
+    assert path.read_text() == text
+
+
+def test_cv_section_without_estimation_or_sweep(fake):
+    """No reports/estimation/ and no sweep in the experiment: the section says what to
+    run, and the rest of the report is as before."""
+    experiment = fake()
+    path = report.build_report(experiment, measure_saturation=False)
+    text = path.read_text()
+    section = text.split("## Queue lengths from connected vehicles")[1].split("\n## ")[0]
+    assert "run `tuner estimation` first" in section
+    assert "No penetration sweep in this experiment: set `robustness.penetration_rates`" in section
+    assert not (path.parent / "table3_estimators.csv").exists()
+    assert not (path.parent / "penetration_sweep.csv").exists()
+    assert "| Est. 2 has the lowest RMSE of the three estimators at every rho" in text
+    assert "**not testable here** | run `tuner estimation` first" in text
+
+
+def test_cv_section_sweep_set_but_not_run(fake, tmp_path, monkeypatch):
+    """Rates set but no sweep runs stored (an older stage): say to rerun the stage;
+    Table 3 without the errors file still shows."""
+    from tuner import robustness
+
+    experiment = fake(sweep=SWEEP)
+    monkeypatch.setattr(robustness, "load_sweep",
+                        lambda e: pd.DataFrame(columns=list(robustness.SWEEP_COLUMNS)))
+    write_estimation(tmp_path, with_errors=False)
+    path = report.build_report(experiment, measure_saturation=False)
+    section = path.read_text().split("## Queue lengths from connected vehicles")[1]
+    assert "No sweep runs stored yet: run `tuner robustness" in section
+    assert "Errors against the penetration rate" not in section
+    assert (path.parent / "table3_estimators.csv").exists()
+
+
+def test_penetration_sweep_figure(tmp_path):
+    from tuner import plots
+
+    rows = []
+    for line, base in (("1-1, random arrivals", 40.0), ("3-1, platoon arrivals", 3.0)):
+        for p in (0.1, 0.2, 0.3, 0.5, 0.75, 1.0):
+            imp = base * (0.5 + 0.5 * p)
+            rows.append({"line": line, "penetration": p, "improvement_pct": imp,
+                         "improvement_ci_low": imp - 4, "improvement_ci_high": imp + 4,
+                         "reference": False})  # fmt: skip
+        rows.append({"line": line, "penetration": 1.0, "improvement_pct": base,
+                     "improvement_ci_low": base - 3, "improvement_ci_high": base + 3,
+                     "reference": True})  # fmt: skip
+    path = plots.penetration_sweep(pd.DataFrame(rows), tmp_path / "sweep.png")
+    assert path.stat().st_size > 10_000

@@ -10,8 +10,9 @@ from pathlib import Path
 from tuner.errors import InputError
 
 EPILOG = """examples:
+  tuner run studies/quick.toml          # tune, robustness, report (make run)
   tuner evaluate --profile profile1 --controller typical --params gmax1=75,gmax2=15 --seed 1
-  tuner run studies/quick.toml
+  tuner COMMAND --help                  # each command's options and an example
 """
 
 
@@ -40,12 +41,21 @@ def _add_evaluate(subparsers) -> None:
     parser.add_argument("--minor-scale", type=float, default=1.0, help="minor volume factor")
     parser.add_argument("--horizon", type=float, help="simulated seconds (default: the profile)")
     parser.add_argument("--intersection", help="intersection file (default: the paper's)")
+    parser.add_argument(
+        "--queue-source", default="true",
+        help="QL's end-of-red queues: true (default) or a CV estimator est1, est2, est3",
+    )  # fmt: skip
+    parser.add_argument(
+        "--penetration", type=float, default=1.0,
+        help="CV penetration rate p in (0, 1] for --queue-source est1/est2/est3",
+    )  # fmt: skip
     parser.add_argument("--json", type=Path, help="also write every measure to this JSON file")
     parser.set_defaults(func=_evaluate)
 
 
 def _evaluate(args) -> None:
     from tuner.controller import parse_params
+    from tuner.estimators import QueueSource
     from tuner.evaluation import evaluate
     from tuner.network import Demand
     from tuner.scenario import INTERSECTION_FILE, load_intersection, load_profile
@@ -55,7 +65,9 @@ def _evaluate(args) -> None:
         load_profile(args.profile), args.arrivals, args.major_scale, args.minor_scale,
         args.horizon,
     )  # fmt: skip
-    result = evaluate(intersection, demand, args.controller, parse_params(args.params), args.seed)
+    source = QueueSource(args.queue_source, args.penetration)
+    params = parse_params(args.params)
+    result = evaluate(intersection, demand, args.controller, params, args.seed, source)
     print(result.summary())
     if args.json:
         try:
@@ -74,6 +86,10 @@ def build_parser() -> argparse.ArgumentParser:
     )
     subparsers = parser.add_subparsers(dest="command", required=True, metavar="COMMAND")
     _add_evaluate(subparsers)
+    from tuner import estimation, pipeline, report, robustness, tuning
+
+    for stage in (tuning, robustness, report, pipeline, estimation):
+        stage.add_parser(subparsers)
     return parser
 
 

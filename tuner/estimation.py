@@ -11,6 +11,7 @@ p = 0.5) and the errors against p.
 from __future__ import annotations
 
 import argparse
+import json
 from pathlib import Path
 
 import numpy as np
@@ -74,6 +75,22 @@ def errors(observations: pd.DataFrame) -> pd.DataFrame:
     return pd.DataFrame(rows)
 
 
+SETTINGS_FILE = "estimation_settings.json"
+
+
+def _settings(seeds: int, horizon_s: float) -> dict:
+    return {"seeds": seeds, "horizon_s": horizon_s, "rhos": RHOS, "penetrations": PENETRATIONS}
+
+
+def is_current(out_dir: Path, seeds: int, horizon_s: float) -> bool:
+    """Whether `out_dir` holds this experiment's results with these settings."""
+    try:
+        stored = json.loads((out_dir / SETTINGS_FILE).read_text())
+    except (OSError, ValueError):
+        return False
+    return stored == json.loads(json.dumps(_settings(seeds, horizon_s)))
+
+
 def run_estimation(out_dir: Path, seeds: int = 5, horizon_s: float = 3600.0,
                    jobs: int | None = None) -> dict[str, Path]:  # fmt: skip
     """Run every rho and seed, in parallel processes; write the CSVs and figure."""
@@ -102,6 +119,7 @@ def run_estimation(out_dir: Path, seeds: int = 5, horizon_s: float = 3600.0,
         "errors": out_dir / "estimation_errors.csv",
         "table3": out_dir / "table3_estimators.csv",
     }
+    (out_dir / SETTINGS_FILE).write_text(json.dumps(_settings(seeds, horizon_s)) + "\n")
     observations.to_csv(paths["observations"], index=False, float_format="%.4f")
     table.to_csv(paths["errors"], index=False, float_format="%.4f")
     table[table["penetration"] == TABLE3_PENETRATION].to_csv(

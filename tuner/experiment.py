@@ -9,11 +9,13 @@ Loaded into frozen dataclasses and validated; every error names its field.
 from __future__ import annotations
 
 import dataclasses
+import re
 from dataclasses import dataclass, field
 from pathlib import Path
 
 from tuner.controller import PARAMETERS
 from tuner.errors import InputError
+from tuner.estimators import get_estimator
 from tuner.network import ARRIVALS
 from tuner.scenario import (
     INTERSECTION_FILE,
@@ -29,6 +31,10 @@ PRUNERS = ("wilcoxon", "none")
 # With n paired seeds the exact Wilcoxon p-value cannot fall below 2**-n, so at
 # p = 0.1 nothing is pruned before 4 seeds; below 6 seeds pruning barely bites.
 MIN_SEEDS_FOR_PRUNING = 6
+# The scenarios where QL control matters most (the paper's Figs. 7-10).
+SWEEP_SCENARIOS = ("1-1", "3-1")
+ROBUSTNESS_FIELDS = ("seeds", "perturbation", "arrivals", "penetration_rates", "sweep_scenarios",
+                     "estimator")  # fmt: skip
 
 
 @dataclass(frozen=True)
@@ -78,6 +84,31 @@ class Robustness:
     perturbation: float
     arrivals: tuple[str, ...]
     penetration_rates: tuple[float, ...] = ()
+    # The penetration sweep (QL control from CV estimates at each rate above) runs
+    # on these scenario labels ("P-S"), with this estimator; no rates, no sweep.
+    sweep_scenarios: tuple[str, ...] = SWEEP_SCENARIOS
+    estimator: str = "est2"
+
+
+@dataclass(frozen=True)
+class Estimation:
+    """The queue-estimator experiment that `tuner run` runs before the report."""
+
+    seeds: int = 5
+    horizon_s: float = 3600.0
+
+
+def _estimation(table: dict | None, where: str) -> Estimation | None:
+    if table is None:
+        return None
+    for key in table:
+        if key not in ("seeds", "horizon_s"):
+            raise InputError(f"{where}.{key}: unknown field; known: seeds, horizon_s")
+    seeds = _get(table, "seeds", where, int, Estimation.seeds)
+    horizon_s = float(_get(table, "horizon_s", where, (int, float), Estimation.horizon_s))
+    if seeds < 1 or horizon_s <= 0:
+        raise InputError(f"{where}: seeds must be >= 1 and horizon_s > 0")
+    return Estimation(seeds, horizon_s)
 
 
 @dataclass(frozen=True)
@@ -91,6 +122,7 @@ class Experiment:
     studies: tuple[Study, ...]
     robustness: Robustness
     profiles: tuple[str, ...] = field(default=())
+    estimation: Estimation | None = None
 
     @property
     def storage_url(self) -> str:
@@ -212,13 +244,41 @@ def _study(table: dict, defaults: dict, where: str, training_seeds, intersection
     return study
 
 
+def _sweep(rob: dict, where: str) -> tuple[tuple[float, ...], tuple[str, ...], str]:
+    """The penetration sweep's settings: rates, scenario labels and estimator."""
+    rates = []
+    for p in _get(rob, "penetration_rates", where, list, []):
+        if not (isinstance(p, (int, float)) and not isinstance(p, bool)):
+            raise InputError(f"{where}.penetration_rates: {p!r} is not a number")
+        if not 0 < p <= 1:
+            raise InputError(f"{where}.penetration_rates: {p} is outside (0, 1]")
+        if float(p) in rates:
+            raise InputError(f"{where}.penetration_rates: {p} is given twice")
+        rates.append(float(p))
+    scenarios = _get(rob, "sweep_scenarios", where, list, list(SWEEP_SCENARIOS))
+    for label in scenarios:
+        if not (isinstance(label, str) and re.fullmatch(r"\d+-[0-4]", label)):
+            raise InputError(
+                f"{where}.sweep_scenarios: {label!r} is not a scenario label like '1-1' "
+                "(profile number, then demand level 0-4)"
+            )
+    if len(set(scenarios)) != len(scenarios):
+        raise InputError(f"{where}.sweep_scenarios: a scenario is given twice: {scenarios}")
+    estimator = _get(rob, "estimator", where, str, "est2")
+    try:
+        get_estimator(estimator)
+    except InputError as error:
+        raise InputError(f"{where}.estimator: {error}") from None
+    return tuple(sorted(rates)), tuple(scenarios), estimator
+
+
 def load_experiment(path: Path | str) -> Experiment:
     """Read and validate an experiment file."""
     path = Path(path)
     where = path.name
     table = _read_toml(path, "experiment")
     known = {"name", "intersection", "horizon_s", "training_seeds", "defaults", "study",
-             "robustness"}  # fmt: skip
+             "robustness", "estimation"}  # fmt: skip
     for key in table:
         if key not in known:
             raise InputError(f"{where}.{key}: unknown field; known: {', '.join(sorted(known))}")
@@ -241,6 +301,10 @@ def load_experiment(path: Path | str) -> Experiment:
     if len(set(names)) != len(names):
         raise InputError(f"{where}.study: study names must be unique, got {', '.join(names)}")
     rob = _get(table, "robustness", where, dict)
+    for key in rob:
+        if key not in ROBUSTNESS_FIELDS:
+            raise InputError(f"{where}.robustness.{key}: unknown field; known: "
+                             f"{', '.join(ROBUSTNESS_FIELDS)}")  # fmt: skip
     rob_seeds = _seeds(_get(rob, "seeds", f"{where}.robustness", dict),
                        f"{where}.robustness.seeds", 10_000)  # fmt: skip
     overlap = set(rob_seeds) & set(training_seeds)
@@ -256,16 +320,16 @@ def load_experiment(path: Path | str) -> Experiment:
     perturbation = float(_get(rob, "perturbation", f"{where}.robustness", (int, float), 0.2))
     if not 0 < perturbation < 1:
         raise InputError(f"{where}.robustness.perturbation: must be in (0, 1), got {perturbation}")
-    rates = tuple(float(p) for p in _get(rob, "penetration_rates", f"{where}.robustness", list, []))
-    for p in rates:
-        if not 0 < p <= 1:
-            raise InputError(f"{where}.robustness.penetration_rates: {p} is outside (0, 1]")
+    rates, sweep_scenarios, estimator = _sweep(rob, f"{where}.robustness")
     return Experiment(
         name=_get(table, "name", where, str, path.stem),
         path=path.resolve(),
         intersection=intersection,
         horizon_s=float(horizon_s) if horizon_s is not None else None,
         studies=studies,
-        robustness=Robustness(rob_seeds, perturbation, arrivals, rates),
+        robustness=Robustness(
+            rob_seeds, perturbation, arrivals, rates, sweep_scenarios, estimator
+        ),
         profiles=tuple(dict.fromkeys(s.profile.name for s in studies)),
+        estimation=_estimation(_get(table, "estimation", where, dict, None), f"{where}.estimation"),
     )

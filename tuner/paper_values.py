@@ -5,10 +5,10 @@ typos included (they are listed in ERRATA and flagged in the report, never
 silently corrected). Table 4, the optimum parameters, is not repeated here: it
 lives in each profile file, scenarios/profiles/*.toml, under `[paper_optimum]`.
 
-Table numbers follow this project's convention (Table 4 optimum, 5 random
-arrivals, 6 platoon arrivals, 8 average improvements). The LaTeX labels are
-tab_par, tab_random, tab_platoon and tab_all; the paper's own text calls the
-random-arrivals table "Table 7".
+Table numbers follow this project's convention (Table 3 the queue estimators,
+4 optimum, 5 random arrivals, 6 platoon arrivals, 8 average improvements). The
+LaTeX labels are tab_woQ, tab_par, tab_random, tab_platoon and tab_all; the
+paper's own text calls the random-arrivals table "Table 7".
 
 Scenario names are "P-S": profile P (1-3) and demand scenario S, numbered as
 the paper numbers them (1 = major +20 % / minor +20 %, 2 = +20/-20, 3 = -20/+20,
@@ -70,6 +70,26 @@ TABLE6_PLATOON: dict[str, _Row] = {
 
 TABLES_BY_ARRIVALS = {"random": TABLE5_RANDOM, "platoon": TABLE6_PLATOON}
 
+# Table 3 (tab_woQ; this project calls it Table 3, the estimators' table): the
+# end-of-red queue estimators at p = 50 %, a single approach under a fixed-time
+# signal (45 s red, capacity about 1,000 veh/h), per degree of saturation rho.
+# Per rho: (true mean QL in veh, (Est. 1, Est. 2, Est. 3) means in veh,
+# (RMSE 1, RMSE 2, RMSE 3) in veh, (%RMSE 1, %RMSE 2, %RMSE 3) printed as whole
+# percents). The paper's column heads are "%sqrt(CV_i)/EN_i"; the printed values
+# are RMSE_i / true mean QL (checked in the tests: 1.30 / 5.65 = 23 %).
+ESTIMATORS = ("est1", "est2", "est3")
+_Table3Row = tuple[float, tuple[float, float, float], tuple[float, float, float],
+                   tuple[float, float, float]]  # fmt: skip
+TABLE3_ESTIMATORS: dict[float, _Table3Row] = {
+    0.50: (5.65, (5.83, 5.98, 6.36), (1.30, 0.72, 1.33), (23, 13, 24)),
+    0.60: (7.18, (7.08, 7.32, 7.59), (1.43, 1.04, 1.28), (20, 15, 18)),
+    0.70: (8.39, (8.27, 8.58, 8.87), (1.73, 1.02, 1.19), (21, 12, 14)),
+    0.80: (10.31, (10.29, 10.67, 10.93), (1.56, 1.39, 1.67), (15, 14, 16)),
+    0.88: (12.52, (12.73, 12.99, 13.14), (2.06, 1.60, 1.72), (16, 13, 14)),
+    0.985: (18.01, (18.81, 19.15, 19.26), (3.45, 3.37, 3.45), (19, 19, 19)),
+}
+TABLE3_PENETRATION = 0.5
+
 # Table 8 (tab_all): average % improvement of QL-B over typical actuated control,
 # arrivals -> measure -> street -> percent. The "overall" columns equal the mean
 # of the twelve scenario %Imp values of Tables 5 and 6, rounded (checked in the
@@ -119,6 +139,9 @@ ERRATA = (
     "%Imp 0 % it is surely 12.17 s.",
     "The text after Table 6 says scenario 1-1 (random arrivals) improves average "
     "delay by 53 % and stops by 45 %; Table 5 prints delay 45 % and stops 53 %.",
+    "The text before Table 3 lists five demand levels (600, 700, 800, 900 and 985 veh/h) "
+    "for the table's six rows (rho 0.50 ... 0.985; rho = 0.88 is 880 veh/h at the stated "
+    "capacity of about 1,000 veh/h).",
 )
 # Not errors: three %Imp values differ by under one point from what the printed
 # (rounded) means give, because the paper rounds %Imp from unrounded means:
@@ -141,6 +164,21 @@ def paper_row(arrivals: str, scenario: str) -> dict[str, float] | None:
         out[f"{measure}_ql"] = ql
         out[f"{measure}_imp_pct"] = imp
     return out
+
+
+def table3_row(rho: float) -> dict[str, float] | None:
+    """One rho of Table 3 as a flat dict with tuner.estimation's column names
+    (true_mean_veh, est1_mean_veh, est1_rmse_veh, est1_rmse_pct, ...), or None
+    when the paper has no row for that rho."""
+    for paper_rho, (true, means, rmses, pcts) in TABLE3_ESTIMATORS.items():
+        if abs(float(rho) - paper_rho) < 1e-6:
+            out = {"true_mean_veh": true}
+            for name, mean, rmse, pct in zip(ESTIMATORS, means, rmses, pcts, strict=True):
+                out[f"{name}_mean_veh"] = mean
+                out[f"{name}_rmse_veh"] = rmse
+                out[f"{name}_rmse_pct"] = pct
+            return out
+    return None
 
 
 def demand_change(scenario: str) -> str:

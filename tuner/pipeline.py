@@ -17,7 +17,7 @@ from tuner.experiment import load_experiment
 
 def run_experiment(path: Path, jobs: int | None = None) -> Path:
     """Run every stage of an experiment file; return the report's path."""
-    from tuner import report, robustness, tuning
+    from tuner import estimation, report, robustness, tuning
 
     experiment = load_experiment(path)
     jobs = jobs or os.cpu_count() or 1
@@ -33,6 +33,11 @@ def run_experiment(path: Path, jobs: int | None = None) -> Path:
     else:
         print("[2/3] robustness stage", flush=True)
         robustness.run_robustness(experiment, "best", jobs=jobs)
+    settings = experiment.estimation
+    out_dir = report.estimation_dir(experiment)
+    if settings and not estimation.is_current(out_dir, settings.seeds, settings.horizon_s):
+        print("[3/3] queue-estimator experiment, for the report", flush=True)
+        estimation.run_estimation(out_dir, settings.seeds, settings.horizon_s, jobs)
     print("[3/3] report", flush=True)
     report_path = report.build_report(experiment)
     print(f"report: {report_path}")

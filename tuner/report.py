@@ -63,6 +63,19 @@ CAPTIONS = {
         "training delay (s/veh; colours saturate at the 90th percentile); hollow grey: pruned "
         "trials; star: the tuned optimum; X: the paper's Table 4 values."
     ),
+    "estimation": (
+        "The estimator experiment (the paper's Figs. 3-4 and the errors against p), from "
+        "`tuner estimation`: top, the true end-of-red queue and each estimator cycle by cycle at "
+        "p = 0.5 for each rho (first seed); bottom, each estimator's RMSE relative to the true "
+        "mean queue against the penetration rate p, one line per rho."
+    ),
+    "sweep": (
+        "QL-B's delay improvement over typical actuated control when its end-of-red queues are "
+        "estimated ({estimator}) from connected vehicles at penetration rate p, one line per "
+        "scenario and arrival type, {n} paired seeds each; error bars: the 95 % CI of the mean "
+        "paired difference as a % of typical's mean delay. Dashed level and star at the right: "
+        "QL-B from true queues (the paper's assumption) on the same seeds."
+    ),
     "compare": (
         "Our % improvement of QL-B over typical control against the paper's (Tables 5 and 6), "
         "one point per scenario and measure (scenario 1-1, the paper's largest, ringed). On "
@@ -73,7 +86,12 @@ ALPHA = 0.05
 # CSV columns written as whole numbers; every other float gets "%.4f", p-values "%.4g".
 INT_COLUMNS = {"n", "heldout_seeds", "trials", "complete_trials", "pruned_trials", "simulations",
                "n_scenarios", "seed", "gmax1", "gmax2", "lb1", "lb2",
-               "paper_typical"}  # fmt: skip
+               "paper_typical", "cycles", "loss_n"}  # fmt: skip
+# The estimator experiment (`tuner estimation`) writes here, beside reports/<name>/.
+ESTIMATION_DIR = "estimation"
+ESTIMATION_FILES = {"table3": "table3_estimators.csv", "errors": "estimation_errors.csv",
+                    "figure": "estimation.png"}  # fmt: skip
+QUEUE_SOURCE_NAMES = {"true": "true queues"}
 
 
 # --------------------------------------------------------------------------- inputs
@@ -394,6 +412,141 @@ def max_outs_table(results: pd.DataFrame, source: str) -> pd.DataFrame:
     )
 
 
+# --------------------------------------------------------------------------- queues from CVs
+
+
+def estimation_dir(experiment) -> Path:
+    """Where `tuner estimation` writes by default: reports/estimation/, beside the
+    experiment's own report directory."""
+    return Path(experiment.report_dir).parent / ESTIMATION_DIR
+
+
+def table3(ours: pd.DataFrame) -> pd.DataFrame:
+    """The paper's Table 3 (estimators at p = 50 %) beside ours, one row per rho
+    of either: rho, cycles (ours), then for the true queue and each estimator
+    the mean (veh), RMSE (veh) and RMSE relative to the true mean (%), ours and
+    the paper's (`paper_` columns). `ours` is tuner.estimation's
+    table3_estimators.csv."""
+    ours = ours.copy()
+    if "penetration" in ours.columns:
+        ours = ours[(ours["penetration"] - pv.TABLE3_PENETRATION).abs() < 1e-9]
+    rhos = sorted(set(ours["rho"].round(6)) | set(pv.TABLE3_ESTIMATORS))
+    rows = []
+    for rho in rhos:
+        hit = ours[(ours["rho"] - rho).abs() < 1e-6]
+        mine = hit.iloc[0] if len(hit) else None
+        paper = pv.table3_row(rho) or {}
+        row = {"rho": rho, "cycles": mine["cycles"] if mine is not None and "cycles" in mine
+               else math.nan}  # fmt: skip
+        parts = ("mean_veh", "rmse_veh", "rmse_pct")
+        columns = ["true_mean_veh"] + [f"{e}_{part}" for e in pv.ESTIMATORS for part in parts]
+        for column in columns:
+            row[column] = float(mine[column]) if mine is not None and column in mine else math.nan
+            row[f"paper_{column}"] = paper.get(column, math.nan)
+        rows.append(row)
+    return pd.DataFrame(rows)
+
+
+def errors_vs_penetration(errors: pd.DataFrame) -> pd.DataFrame:
+    """tuner.estimation's errors per rho and p, sorted by p then rho: the true
+    mean queue and each estimator's mean, RMSE and relative RMSE."""
+    columns = ["penetration", "rho", "cycles", "true_mean_veh"] + [
+        f"{e}_{part}" for e in pv.ESTIMATORS for part in ("mean_veh", "rmse_veh", "rmse_pct")
+        if f"{e}_{part}" in errors.columns
+    ]  # fmt: skip
+    return errors[columns].sort_values(["penetration", "rho"]).reset_index(drop=True)
+
+
+def load_estimation(experiment, notes: Notes) -> dict:
+    """The estimator experiment's tables (None where absent) and figure path."""
+    folder = estimation_dir(experiment)
+    found: dict = {"dir": folder, "table3": None, "errors": None, "figure": None}
+    table3_path = folder / ESTIMATION_FILES["table3"]
+    if not table3_path.exists():
+        notes.add(f"Table 3 (queue estimators): no {_shown(table3_path)}; run `tuner "
+                  "estimation` first.")  # fmt: skip
+        return found
+    try:
+        found["table3"] = pd.read_csv(table3_path)
+        errors_path = folder / ESTIMATION_FILES["errors"]
+        if errors_path.exists():
+            found["errors"] = pd.read_csv(errors_path)
+    except (OSError, ValueError, pd.errors.ParserError) as error:
+        notes.add(f"Table 3 (queue estimators): cannot read {_shown(folder)} ({error}); rerun "
+                  "`tuner estimation`.")  # fmt: skip
+        found["table3"] = found["errors"] = None
+        return found
+    figure = folder / ESTIMATION_FILES["figure"]
+    found["figure"] = figure if figure.exists() else None
+    return found
+
+
+def load_sweep(experiment) -> pd.DataFrame:
+    """The penetration sweep's runs (empty when the stage has none or has not run)."""
+    from tuner import robustness
+
+    try:
+        return robustness.load_sweep(experiment)
+    except InputError:
+        return pd.DataFrame(columns=list(robustness.SWEEP_COLUMNS))
+
+
+def sweep_table(results: pd.DataFrame, sweep: pd.DataFrame, source: str) -> pd.DataFrame:
+    """The penetration sweep: per sweep scenario, arrival type and queue source
+    (each estimator and rate p, then true queues), for each of the paper's
+    measures (overall): typical and QL-B means, QL-B's % improvement with the
+    95 % CI of the paired difference (seconds, veh or m, and as % of typical),
+    the Wilcoxon p, and QL-B from estimates minus QL-B from true queues (paired,
+    with CI and p)."""
+    from tuner import statistics
+
+    sweep = sweep[sweep["params_source"] == source]
+    if sweep.empty:
+        return pd.DataFrame()
+    main = results[results["params_source"] == source]
+    long = statistics.penetration_sweep(main, sweep, pv.MEASURES)
+    keys = ["profile", "scenario", "arrivals", "estimator", "penetration"]
+    rows = []
+    for group, sub in long.groupby(keys, sort=False):
+        row = dict(zip(keys, group, strict=True))
+        row["n"] = int(sub["n"].min())
+        for measure in pv.MEASURES:
+            m = sub[sub["measure"] == measure].iloc[0]
+            short = SHORT[measure]
+            row[f"{short}_typ"] = m["typical_mean"]
+            row[f"{short}_ql"] = m["ql_mean"]
+            row[f"{short}_imp_pct"] = m["improvement_pct"]
+            row[f"{short}_imp_ci_low"] = m["improvement_ci_low"]
+            row[f"{short}_imp_ci_high"] = m["improvement_ci_high"]
+            row[f"{short}_diff_ci_low"] = m["ci_low"]
+            row[f"{short}_diff_ci_high"] = m["ci_high"]
+            row[f"{short}_p"] = m["p_value"]
+            row[f"{short}_loss"] = m["loss_mean"]
+            row[f"{short}_loss_ci_low"] = m["loss_ci_low"]
+            row[f"{short}_loss_ci_high"] = m["loss_ci_high"]
+            row[f"{short}_loss_p"] = m["loss_p"]
+        rows.append(row)
+    out = pd.DataFrame(rows)
+    out["_o"] = out["scenario"].map(_scenario_order)
+    out["_a"] = out["arrivals"].map({"random": 0, "platoon": 1}).fillna(2)
+    out["_r"] = out["estimator"] == "true"
+    out = out.sort_values(["_o", "profile", "_a", "arrivals", "_r", "estimator", "penetration"])
+    return out.drop(columns=["_o", "_a", "_r"]).reset_index(drop=True)
+
+
+def sweep_lines(table: pd.DataFrame, short: str = "delay") -> pd.DataFrame:
+    """The sweep figure's points: one line per scenario and arrival type."""
+    lines = pd.DataFrame({
+        "line": table["scenario"] + ", " + table["arrivals"] + " arrivals",
+        "penetration": table["penetration"],
+        "improvement_pct": table[f"{short}_imp_pct"],
+        "improvement_ci_low": table[f"{short}_imp_ci_low"],
+        "improvement_ci_high": table[f"{short}_imp_ci_high"],
+        "reference": table["estimator"] == "true",
+    })  # fmt: skip
+    return lines.reset_index(drop=True)
+
+
 # --------------------------------------------------------------------------- CSV and markdown
 
 
@@ -575,11 +728,12 @@ def build_report(experiment, storage: str | None = None, *,
     peaks: dict[str, float] = {}
     figures = _figures(experiment, studies, results, source, scenario_tables, out, notes, plots,
                        peaks)  # fmt: skip
+    cv = _cv_data(experiment, results, source, out, notes, plots)
 
     csv_files = sorted(p.name for p in out.glob("*.csv"))
     sections.append(_md_header(experiment, studies, results, source, csv_files))
     sections.append(_md_summary(experiment, studies, results, t4, vs_paper, scenario_tables, t8,
-                                mo, peaks))  # fmt: skip
+                                mo, peaks, cv))  # fmt: skip
     sections.append(_md_simulator(experiment, measure_saturation))
     sections.append(_md_table4(experiment, t4, vs_paper, studies, results, notes))
     for arrivals in pv.ARRIVAL_TYPES:
@@ -589,6 +743,7 @@ def build_report(experiment, storage: str | None = None, *,
         sections.append(_md_table8(t8))
     if not mo.empty:
         sections.append(_md_max_outs(mo))
+    sections.append(_md_cv(experiment, cv))
     sections.append(_md_figures(figures))
     sections.append(_md_notes(experiment, notes, studies))
     text = "\n\n".join(s.strip() for s in sections if s) + "\n"
@@ -703,6 +858,48 @@ def _figures(experiment, studies, results, source, scenario_tables, out, notes, 
     return figures
 
 
+def _cv_data(experiment, results, source, out, notes, plots) -> dict:
+    """Tables and figures of "Queue lengths from connected vehicles": the
+    estimator experiment (read from reports/estimation/) and the penetration
+    sweep (from the robustness results). Writes their CSVs and PNGs into `out`."""
+    import shutil
+
+    from tuner import robustness
+
+    cv: dict = {"estimation": load_estimation(experiment, notes), "table3": None,
+                "errors": None, "figure": None, "sweep": pd.DataFrame(),
+                "sweep_figure": None, "skipped_scenarios": []}  # fmt: skip
+    est = cv["estimation"]
+    if est["table3"] is not None:
+        cv["table3"] = table3(est["table3"])
+        write_csv(cv["table3"], out / "table3_estimators.csv")
+    if est["errors"] is not None:
+        cv["errors"] = errors_vs_penetration(est["errors"])
+        write_csv(cv["errors"], out / "estimation_errors_vs_p.csv")
+    if est["figure"] is not None:
+        shutil.copyfile(est["figure"], out / ESTIMATION_FILES["figure"])
+        cv["figure"] = Figure(ESTIMATION_FILES["figure"], CAPTIONS["estimation"])
+    rob = experiment.robustness
+    present = {label for _, label, _, _ in robustness.sweep_scenarios(experiment)}
+    cv["skipped_scenarios"] = [s for s in rob.sweep_scenarios if s not in present]
+    if not rob.penetration_rates:
+        return cv
+    table = sweep_table(results, load_sweep(experiment), source)
+    cv["sweep"] = table
+    if table.empty:
+        if present:
+            notes.add("Penetration sweep: no sweep runs stored; run `tuner robustness "
+                      f"{_shown(experiment.path)}` to add them.")  # fmt: skip
+        return cv
+    write_csv(table, out / "penetration_sweep.csv")
+    name = "penetration_sweep.png"
+    plots.penetration_sweep(sweep_lines(table), out / name)
+    estimator = ", ".join(sorted(set(table.loc[table["estimator"] != "true", "estimator"])))
+    cv["sweep_figure"] = Figure(name, CAPTIONS["sweep"].format(
+        estimator=estimator, n=int(table["n"].min())))  # fmt: skip
+    return cv
+
+
 def _seed_range(seeds: list[int]) -> str:
     if len(seeds) == 1:
         return f"seed {seeds[0]}"
@@ -745,7 +942,7 @@ def _verdict(ok: bool | None) -> str:
 
 
 def _md_summary(experiment, studies, results, t4, vs_paper, scenario_tables, t8, mo,
-                peaks) -> str:  # fmt: skip
+                peaks, cv: dict | None = None) -> str:  # fmt: skip
     lines = ["## Summary: which of the paper's conclusions hold here", ""]
     short_horizon = experiment.horizon_s is not None and any(
         experiment.horizon_s < s.profile.duration_s for s in experiment.studies
@@ -949,6 +1146,8 @@ def _md_summary(experiment, studies, results, t4, vs_paper, scenario_tables, t8,
         claims.append(("under typical control the minor-street queue grows far larger in 1-1 "
                        "than in 3-1 (Figs. 7-8)", None,
                        "needs platoon results for both scenarios"))  # fmt: skip
+    if cv is not None:
+        claims += _cv_claims(cv)
     lines.append("| Paper's claim | Here | Our numbers |")
     lines.append("|:--|:--|:--|")
     for claim, ok, detail in claims:
@@ -1015,6 +1214,166 @@ def _md_simulator(experiment, measure_saturation: bool) -> str:
         "ends. What should carry over is the comparison between the controllers: the sign and "
         "rough size of each % improvement.",
     ])  # fmt: skip
+
+
+def _cv_claims(cv: dict) -> list[tuple[str, bool | None, str]]:
+    """The paper's claims about queue estimation (section 2.2), checked."""
+    claims = []
+    t3 = cv.get("table3")
+    ours = t3.dropna(subset=["true_mean_veh"]) if t3 is not None else None
+    if ours is None or ours.empty:
+        claims.append(("Est. 2 has the lowest RMSE of the three estimators at every rho (Table 3, "
+                       "p = 50 %)", None, "run `tuner estimation` first"))  # fmt: skip
+    else:
+        best = [min(pv.ESTIMATORS, key=lambda e: r[f"{e}_rmse_veh"]) for _, r in ours.iterrows()]
+        claims.append((
+            "Est. 2 has the lowest RMSE of the three estimators at every rho (Table 3, p = 50 %)",
+            all(b == "est2" for b in best),
+            "lowest RMSE: " + ", ".join(f"rho {r:g} {b}" for r, b in zip(ours["rho"], best)),
+        ))  # fmt: skip
+        pct = ours["est2_rmse_pct"]
+        claims.append((
+            "Est. 2's RMSE is 12 % to 19 % of the true mean queue (text before Table 3)",
+            bool(pct.round().max() <= 19),
+            f"ours {pct.min():.0f} % to {pct.max():.0f} % (rho {ours['rho'].min():g} ... "
+            f"{ours['rho'].max():g})",
+        ))  # fmt: skip
+    claim = (
+        "at p >= 50 % the estimation errors can be ignored in control (section 2.2): "
+        "QL-B from CV estimates is not significantly worse than from true queues"
+    )
+    table = cv.get("sweep")
+    if table is None or table.empty:
+        claims.append((claim, None, "needs the penetration sweep (robustness.penetration_rates)"))
+        return claims
+    high = table[(table["estimator"] != "true") & (table["penetration"] >= 0.5)]
+    high = high.dropna(subset=["delay_loss_ci_low"])
+    if high.empty:
+        claims.append((claim, None, "needs sweep rates p >= 0.5 and at least 2 seeds"))
+        return claims
+    worse = high[high["delay_loss_ci_low"] > 0]
+    top = high.loc[high["delay_loss"].idxmax()]
+    claims.append((claim, worse.empty,
+                   f"delay: significantly worse (95 % CI above 0) in {len(worse)} of {len(high)} "
+                   f"scenario x arrivals x p cases; largest loss {_f(top['delay_loss'], 2, True)} "
+                   f"s/veh ({top['scenario']} {top['arrivals']}, {top['estimator']} at p = "
+                   f"{top['penetration']:g})"))  # fmt: skip
+    return claims
+
+
+def _cell(ours, paper, digits: int = 2, pct: bool = False) -> str:
+    unit = " %" if pct else ""
+    mine = _f(ours, 0 if pct else digits) + (unit if not _missing(ours) else "")
+    theirs = "–" if _missing(paper) else f"{paper:.{0 if pct else digits}f}{unit}"
+    return f"{mine} ({theirs})"
+
+
+def _missing(value) -> bool:
+    return value is None or (isinstance(value, float) and math.isnan(value))
+
+
+def _md_cv(experiment, cv: dict) -> str:
+    folder = _shown(cv["estimation"]["dir"])
+    lines = ["## Queue lengths from connected vehicles", "",
+             "The paper (section 2.2) estimates each cycle's end-of-red queue from the connected "
+             "vehicles (CVs) in it at penetration rate p, then evaluates its control with true "
+             "queues only. Here: the estimators' accuracy beside its Table 3, and how much of "
+             "QL-B's gain survives when its queues are estimated from CVs.", "",
+             "### Estimators: the paper's Table 3", ""]  # fmt: skip
+    t3 = cv["table3"]
+    if t3 is None:
+        lines.append(f"Not available: `{folder}/{ESTIMATION_FILES['table3']}` is missing; run "
+                     f"`tuner estimation` first (it writes `{folder}/`).")  # fmt: skip
+    else:
+        lines += [
+            "A single approach under a fixed-time signal (45 s red, capacity about 1,000 veh/h), "
+            "Poisson arrivals at degree of saturation rho, "
+            f"p = {pv.TABLE3_PENETRATION * 100:.0f} %; from `{folder}/` (`tuner estimation`). "
+            "Per rho: the mean end-of-red queue, each "
+            "estimator's mean (veh), its RMSE against the true queue cycle by cycle (veh) and "
+            "that RMSE relative to the true mean. Est. 1 knows p and the arrival rate; Est. 2 "
+            "and 3 estimate both from the CVs. Each cell: ours (paper's).", "",
+        ]  # fmt: skip
+        headers = ["rho", "Cycles", "True QL", "Est. 1", "Est. 2", "Est. 3", "RMSE 1", "RMSE 2",
+                   "RMSE 3", "%RMSE 1", "%RMSE 2", "%RMSE 3"]  # fmt: skip
+        rows = []
+        for r in t3.to_dict("records"):
+            cells = [f"{r['rho']:g}", "–" if _missing(r["cycles"]) else f"{r['cycles']:.0f}",
+                     _cell(r["true_mean_veh"], r["paper_true_mean_veh"])]  # fmt: skip
+            for part, pct in (("mean_veh", False), ("rmse_veh", False), ("rmse_pct", True)):
+                cells += [_cell(r[f"{e}_{part}"], r[f"paper_{e}_{part}"], pct=pct)
+                          for e in pv.ESTIMATORS]  # fmt: skip
+            rows.append(cells)
+        lines.append(_md_table(headers, rows))
+        errors = cv["errors"]
+        if errors is not None and not errors.empty:
+            lines += ["", "Errors against the penetration rate (`estimation_errors_vs_p.csv` "
+                      "has every rho): each estimator's RMSE relative to the true mean queue, "
+                      "the mean over the rho values (their range in brackets).", ""]  # fmt: skip
+            rows = []
+            for p, sub in errors.groupby("penetration", sort=True):
+                cells = [f"{p:g}", str(sub["rho"].nunique())]
+                for e in pv.ESTIMATORS:
+                    v = sub[f"{e}_rmse_pct"].dropna()
+                    cells.append(f"{v.mean():.0f} % ({v.min():.0f}-{v.max():.0f} %)" if len(v)
+                                 else "–")  # fmt: skip
+                rows.append(cells)
+            lines.append(_md_table(["p", "rho values", "Est. 1 %RMSE", "Est. 2 %RMSE",
+                                    "Est. 3 %RMSE"], rows))  # fmt: skip
+        if cv["figure"] is not None:
+            fig = cv["figure"]
+            lines += ["", f"![{fig.file}]({fig.file})", "", f"*{fig.caption}*"]
+    lines += ["", "### QL control from CV estimates: the penetration sweep", ""]
+    rob = experiment.robustness
+    if cv["skipped_scenarios"] and rob.penetration_rates:
+        lines += [f"Sweep scenario{'s' if len(cv['skipped_scenarios']) > 1 else ''} "
+                  f"{', '.join(cv['skipped_scenarios'])}: the profile is not in this "
+                  "experiment, skipped.", ""]  # fmt: skip
+    table = cv["sweep"]
+    if not rob.penetration_rates:
+        lines.append("No penetration sweep in this experiment: set `robustness.penetration_rates` "
+                     "(and, if wanted, `sweep_scenarios` and `estimator`) in "
+                     f"`{_shown(experiment.path)}` and rerun `tuner robustness`.")  # fmt: skip
+        return "\n".join(lines)
+    if table.empty:
+        lines.append("No sweep runs stored yet: run `tuner robustness "
+                     f"{_shown(experiment.path)}`.")  # fmt: skip
+        return "\n".join(lines)
+    estimators = ", ".join(sorted(set(table.loc[table["estimator"] != "true", "estimator"])))
+    n = int(table["n"].min())
+    lines += [
+        f"QL-B with its frozen parameters, its end-of-red queues estimated by {estimators} from "
+        "the CVs (each vehicle connected with probability p, from a stream of its own, so the "
+        "demanded vehicles are those of the main stage), against typical actuated control on "
+        f"the same scenario and {n} seed{'s' if n != 1 else ''}; the last row of each scenario "
+        "is QL-B from true queues. %Imp: (Typ - QL-B) / Typ; its 95 % CI is that of the mean "
+        "paired difference, as a % of Typ; p: Wilcoxon. QL-B - true: QL-B from estimates minus "
+        "QL-B from true queues, paired by seed (positive: the estimates cost that much).",
+    ]  # fmt: skip
+    for measure in pv.MEASURES:
+        short = SHORT[measure]
+        lines += ["", f"**{pv.MEASURE_LABELS[measure]}**", ""]
+        headers = ["Scenario", "Arrivals", "Queues", "CV rate p", "Seeds", "Typ", "QL-B", "%Imp",
+                   "95 % CI of %Imp", "p", "QL-B - true", "95 % CI", "p (vs true)"]  # fmt: skip
+        rows = []
+        for r in table.to_dict("records"):
+            ref = r["estimator"] == "true"
+            queues = QUEUE_SOURCE_NAMES.get(r["estimator"], r["estimator"])
+            rows.append([r["scenario"], r["arrivals"], queues,
+                         "–" if ref else f"{r['penetration']:g}", str(r["n"]),
+                         _f(r[f"{short}_typ"]), _f(r[f"{short}_ql"]),
+                         _f(r[f"{short}_imp_pct"], 1) + " %",
+                         _ci(r[f"{short}_imp_ci_low"], r[f"{short}_imp_ci_high"], 1),
+                         _p(r[f"{short}_p"]),
+                         "–" if ref else _f(r[f"{short}_loss"], 2, True),
+                         "–" if ref else _ci(r[f"{short}_loss_ci_low"],
+                                             r[f"{short}_loss_ci_high"]),
+                         "–" if ref else _p(r[f"{short}_loss_p"])])  # fmt: skip
+        lines.append(_md_table(headers, rows, "llll" + "r" * 9))
+    if cv["sweep_figure"] is not None:
+        fig = cv["sweep_figure"]
+        lines += ["", f"![{fig.file}]({fig.file})", "", f"*{fig.caption}*"]
+    return "\n".join(lines)
 
 
 def _params_text(row, controller: str) -> str:

@@ -1,0 +1,241 @@
+"""Optuna (TPE + Wilcoxon pruning) against the paper's grid search: `make bench-tuning`.
+
+Profile 1, typical actuated controller. The grid is the full one the paper's
+method implies, gmax1 30..90 step 5 x gmax2 10..40 step 5 (91 points), each on
+every training seed. The sampler is tuner's default (seeded TPE with Wilcoxon
+pruning over seeds, run through `tuner.tuning.tune`) on the same stepped space
+and the same training seeds, with a much smaller trial budget. Each method's
+chosen parameters are then simulated on held-out seeds (the same seeds for
+both, so the comparison is paired) and the table reports the simulations each
+used, the held-out delay of each choice, and a 95 % confidence interval of the
+paired difference. Target: within 1 % of the grid's held-out delay with at most
+25 % of its simulations.
+
+The full run is about 1,300 one-hour simulations (15-25 minutes on 2 cores);
+`--horizon 600` checks the machinery in about a minute.
+"""
+
+from __future__ import annotations
+
+import argparse
+import hashlib
+import json
+import math
+import statistics
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+from joblib import Parallel, delayed
+from scipy import stats
+
+from tuner import tuning
+from tuner.evaluation import evaluate
+from tuner.experiment import load_experiment
+from tuner.network import Demand, cache_dir
+from tuner.scenario import INTERSECTION_FILE, load_intersection, load_profile
+
+PROFILE = "profile1"
+CONTROLLER = "typical"
+GMAX1 = (30, 90, 5)
+GMAX2 = (10, 40, 5)
+
+
+def _delay(gmax1: int, gmax2: int, seed: int, horizon_s: float | None) -> float:
+    """One simulation in a joblib worker process (libsumo: one per process)."""
+    intersection = load_intersection(INTERSECTION_FILE)
+    demand = Demand(load_profile(PROFILE), "random", 1.0, 1.0, horizon_s)
+    params = {"gmax1": gmax1, "gmax2": gmax2}
+    return evaluate(intersection, demand, CONTROLLER, params, seed).overall.delay_s
+
+
+def _grid_points() -> list[tuple[int, int]]:
+    g1 = range(GMAX1[0], GMAX1[1] + 1, GMAX1[2])
+    g2 = range(GMAX2[0], GMAX2[1] + 1, GMAX2[2])
+    return [(a, b) for a in g1 for b in g2]
+
+
+def _simulate(jobs: int, runs: list[tuple[int, int, int]], horizon_s) -> list[float]:
+    parallel = Parallel(n_jobs=jobs, backend="loky")
+    return parallel(delayed(_delay)(a, b, seed, horizon_s) for a, b, seed in runs)
+
+
+MODEL_FILES = ("controller", "evaluation", "measures", "network", "scenario", "simulation")
+
+
+def _model_digest() -> str:
+    """What a simulated delay depends on: the model's code, the intersection and profile."""
+    import tuner
+
+    package = Path(tuner.__file__).parent
+    digest = hashlib.sha256()
+    for name in MODEL_FILES:
+        digest.update((package / f"{name}.py").read_bytes())
+    digest.update(INTERSECTION_FILE.read_bytes())
+    digest.update(repr(load_profile(PROFILE)).encode())
+    return digest.hexdigest()[:16]
+
+
+def _grid_values(jobs: int, runs: list[tuple[int, int, int]], horizon_s) -> tuple[list, float]:
+    """The grid's delays and wall time, cached run by run in tuner's cache directory.
+
+    The cache is keyed by the model's code, so a change to the simulation starts
+    afresh; an interrupted grid resumes where it stopped.
+    """
+    key = json.dumps({"horizon_s": horizon_s, "model": _model_digest()})
+    path = cache_dir() / f"bench_tuning-grid-{hashlib.sha256(key.encode()).hexdigest()[:16]}.json"
+    cached = json.loads(path.read_text()) if path.exists() else {"values": {}, "wall_s": 0.0}
+    todo = [r for r in runs if ",".join(map(str, r)) not in cached["values"]]
+    if len(todo) < len(runs):
+        print(f"grid: {len(runs) - len(todo)} simulations from {path}", flush=True)
+    chunk = 10 * jobs * 7
+    for i in range(0, len(todo), chunk):
+        started = time.monotonic()
+        part = todo[i : i + chunk]
+        for run, value in zip(part, _simulate(jobs, part, horizon_s)):
+            cached["values"][",".join(map(str, run))] = value
+        cached["wall_s"] += time.monotonic() - started
+        path.parent.mkdir(parents=True, exist_ok=True)
+        path.write_text(json.dumps(cached))
+        print(f"grid: {len(runs) - len(todo) + i + len(part)}/{len(runs)} simulations, "
+              f"{cached['wall_s']:.0f} s", file=sys.stderr, flush=True)  # fmt: skip
+    return [cached["values"][",".join(map(str, r))] for r in runs], cached["wall_s"]
+
+
+def _experiment_file(directory: Path, args) -> Path:
+    horizon = f"horizon_s = {args.horizon}\n" if args.horizon else ""
+    path = directory / "bench_tuning.toml"
+    path.write_text(
+        'name = "bench_tuning"\n'
+        f'intersection = "{INTERSECTION_FILE.resolve()}"\n'
+        f"{horizon}"
+        f"training_seeds = {{ count = {args.seeds} }}\n"
+        "[[study]]\n"
+        f'profile = "{PROFILE}"\n'
+        f'controller = "{CONTROLLER}"\n'
+        f"trials = {args.trials}\n"
+        'sampler = "tpe"\n'
+        f"sampler_seed = {args.sampler_seed}\n"
+        'pruner = "wilcoxon"\n'
+        f"enqueue_paper = {'true' if args.enqueue_paper else 'false'}\n"
+        f"space = {{ gmax1 = [{GMAX1[0]}, {GMAX1[1]}, {GMAX1[2]}], "
+        f"gmax2 = [{GMAX2[0]}, {GMAX2[1]}, {GMAX2[2]}] }}\n"
+        "[robustness]\n"
+        "seeds = { first = 10000, count = 1 }\n"
+    )
+    return path
+
+
+def main(argv: list[str] | None = None) -> int:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--horizon", type=float, help="simulated seconds (default: the hour)")
+    parser.add_argument("--seeds", type=int, default=10, help="training seeds (default 10)")
+    parser.add_argument("--trials", type=int, default=25, help="sampler's trials (default 25)")
+    parser.add_argument("--holdout", type=int, default=50, help="held-out seeds (default 50)")
+    parser.add_argument("--holdout-first", type=int, default=20_000, help="first held-out seed")
+    parser.add_argument("--jobs", type=int, default=2, help="processes (default 2)")
+    parser.add_argument("--sampler-seed", type=int, default=0)
+    parser.add_argument(
+        "--enqueue-paper", action="store_true",
+        help="also enqueue the paper's (75, 15) as the sampler's first trial (off: a pure test)",
+    )  # fmt: skip
+    args = parser.parse_args(argv)
+    seeds = list(range(args.seeds))
+    holdout = list(range(args.holdout_first, args.holdout_first + args.holdout))
+    horizon = f"{args.horizon:g} s" if args.horizon else "one hour"
+    print(f"{PROFILE}, {CONTROLLER}, {horizon}, {len(seeds)} training seeds, "
+          f"{len(holdout)} held-out seeds, {args.jobs} processes", flush=True)  # fmt: skip
+
+    # The grid: every point on every training seed.
+    points = _grid_points()
+    runs = [(a, b, s) for a, b in points for s in seeds]
+    values, grid_wall = _grid_values(args.jobs, runs, args.horizon)
+    grid_mean = {
+        p: statistics.fmean(values[i * len(seeds) : (i + 1) * len(seeds)])
+        for i, p in enumerate(points)
+    }
+    grid_choice = min(points, key=lambda p: grid_mean[p])
+    print(f"grid: {len(runs)} simulations in {grid_wall:.0f} s", flush=True)
+
+    # The sampler, through the same code path as `tuner tune`.
+    with tempfile.TemporaryDirectory(prefix="bench_tuning-") as tmp:
+        experiment = load_experiment(_experiment_file(Path(tmp), args))
+        study = experiment.studies[0]
+        started = time.monotonic()
+        (outcome,) = tuning.tune(experiment, jobs=args.jobs)
+        tpe_wall = time.monotonic() - started
+        optuna_study = tuning.load_study(experiment, study)
+        tpe_sims = tuning.simulations_used(optuna_study)
+        chosen = tuning.best_params(experiment, study)
+    tpe_choice = (int(chosen["gmax1"]), int(chosen["gmax2"]))
+    rank = sorted(points, key=lambda p: grid_mean[p]).index(tpe_choice) + 1
+
+    # Held-out seeds, paired: the same seeds for every choice (and the paper's).
+    paper = load_profile(PROFILE).paper_optimum[CONTROLLER]
+    paper_choice = (int(paper["gmax1"]), int(paper["gmax2"]))
+    started = time.monotonic()
+    choices = list(dict.fromkeys([grid_choice, tpe_choice, paper_choice]))
+    held = _simulate(args.jobs, [(a, b, s) for a, b in choices for s in holdout], args.horizon)
+    per_choice = {c: held[i * len(holdout) : (i + 1) * len(holdout)] for i, c in enumerate(choices)}
+    held_wall = time.monotonic() - started
+    grid_avg = statistics.fmean(per_choice[grid_choice])
+
+    def paired(choice) -> tuple[float, float]:
+        """Mean and 95 % half-width of choice - grid on the held-out seeds."""
+        diffs = [c - g for c, g in zip(per_choice[choice], per_choice[grid_choice])]
+        sd = statistics.stdev(diffs) if len(diffs) > 1 else 0.0
+        half = stats.t.ppf(0.975, len(diffs) - 1) * sd / math.sqrt(len(diffs)) if sd else 0.0
+        return statistics.fmean(diffs), half
+
+    mean_diff, half = paired(tpe_choice)
+    paper_diff, paper_half = paired(paper_choice)
+    share = tpe_sims / len(runs)
+
+    def pct(x: float) -> str:
+        return f"{100 * x / grid_avg:+.2f} %"
+
+    def held_avg(choice) -> str:
+        return f"{statistics.fmean(per_choice[choice]):.2f}"
+
+    paper_rank = sorted(points, key=lambda p: grid_mean[p]).index(paper_choice) + 1
+    rows = [
+        ("", "grid search", "TPE + Wilcoxon", "paper's Table 4"),
+        ("trials", f"{len(points)}", f"{outcome.complete} ({outcome.pruned} pruned)", "-"),
+        ("simulations", f"{len(runs)}", f"{tpe_sims} ({100 * share:.1f} % of the grid's)", "-"),
+        ("wall time (2 processes)", f"{grid_wall:.0f} s", f"{tpe_wall:.0f} s", "-"),
+        ("chosen gmax1, gmax2", f"{grid_choice[0]}, {grid_choice[1]}",
+         f"{tpe_choice[0]}, {tpe_choice[1]} (rank {rank} of {len(points)})",
+         f"{paper_choice[0]}, {paper_choice[1]} (rank {paper_rank})"),
+        ("training delay s/veh", f"{grid_mean[grid_choice]:.2f}", f"{grid_mean[tpe_choice]:.2f}",
+         f"{grid_mean[paper_choice]:.2f}"),
+        (f"held-out delay s/veh ({len(holdout)} seeds)", held_avg(grid_choice),
+         held_avg(tpe_choice), held_avg(paper_choice)),
+        ("minus grid's, 95 % CI", "-",
+         f"{mean_diff:+.2f} [{mean_diff - half:+.2f}, {mean_diff + half:+.2f}]",
+         f"{paper_diff:+.2f} [{paper_diff - paper_half:+.2f}, {paper_diff + paper_half:+.2f}]"),
+    ]  # fmt: skip
+    width = [max(len(r[i]) for r in rows) for i in range(len(rows[0]))]
+    print()
+    print(f"| {' | '.join(h.ljust(w) for h, w in zip(rows[0], width))} |")
+    print(f"|{'|'.join('-' * (w + 2) for w in width)}|")
+    for row in rows[1:]:
+        print(f"| {' | '.join(c.ljust(w) for c, w in zip(row, width))} |")
+    print()
+    print(f"paired difference TPE - grid: {mean_diff:+.3f} s/veh ({pct(mean_diff)}), "
+          f"95 % CI [{mean_diff - half:+.3f}, {mean_diff + half:+.3f}] s/veh "
+          f"([{pct(mean_diff - half)}, {pct(mean_diff + half)}])")  # fmt: skip
+    print(f"paired difference paper - grid: {paper_diff:+.3f} s/veh ({pct(paper_diff)}), "
+          f"95 % CI [{pct(paper_diff - paper_half)}, {pct(paper_diff + paper_half)}]")  # fmt: skip
+    within = mean_diff <= 0.01 * grid_avg
+    print(
+        f"target: within 1 % of the grid's held-out delay: {'yes' if within else 'NO'} "
+        f"({pct(mean_diff)}; CI upper end {pct(mean_diff + half)}); "
+        f"<= 25 % of its simulations: {'yes' if share <= 0.25 else 'NO'} ({100 * share:.1f} %)"
+    )
+    print(f"held-out evaluation: {len(held)} simulations in {held_wall:.0f} s")  # fmt: skip
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

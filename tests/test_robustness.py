@@ -1,0 +1,603 @@
+"""The robustness stage: scenario numbering, resume, pairing, and refused input.
+
+SUMO tests use a 10-minute horizon and 2 seeds, so a whole stage is a few seconds.
+"""
+
+import hashlib
+import json
+import os
+import signal
+import sqlite3
+import subprocess
+import sys
+import time
+import types
+from pathlib import Path
+
+import pytest
+
+from tuner import cli, robustness
+from tuner.errors import InputError
+from tuner.experiment import load_experiment
+from tuner.robustness import (
+    is_complete,
+    load_results,
+    load_run,
+    plan,
+    profile_numbers,
+    run_robustness,
+    scenarios,
+)
+
+TUNER = str(Path(sys.executable).with_name("tuner"))
+BEST = {"typical": {"gmax1": 60, "gmax2": 20}, "ql": {"beta": 2.0, "lb1": 50, "lb2": 12}}
+
+
+def write_experiment(root: Path, name="rob", profiles=("profile1",), seeds=2, first=10_000,
+                     arrivals=("random",), perturbation=0.2, horizon_s=600.0,
+                     sweep: str = "") -> Path:  # fmt: skip
+    """`sweep`: extra [robustness] lines, e.g. 'penetration_rates = [0.3, 1.0]'."""
+    studies = "".join(
+        f'[[study]]\nprofile = "{p}"\ncontroller = "{c}"\n\n'
+        for p in profiles
+        for c in ("typical", "ql")
+    )
+    text = f"""name = "{name}"
+horizon_s = {horizon_s}
+training_seeds = {{ count = 6 }}
+
+[defaults]
+trials = 2
+pruner = "none"
+space.typical = {{ gmax1 = [20, 120, 1], gmax2 = [5, 60, 1] }}
+space.ql = {{ beta = [0.5, 8.0], lb1 = [10, 120, 1], lb2 = [5, 60, 1] }}
+
+{studies}[robustness]
+seeds = {{ first = {first}, count = {seeds} }}
+perturbation = {perturbation}
+arrivals = {json.dumps(list(arrivals))}
+{sweep}
+"""
+    path = root / "studies" / f"{name}.toml"
+    path.parent.mkdir(parents=True, exist_ok=True)
+    path.write_text(text)
+    return path
+
+
+def fingerprint(path: Path) -> tuple:
+    return hashlib.sha256(path.read_bytes()).hexdigest(), path.stat().st_mtime_ns
+
+
+def run_cli(capsys, *argv) -> tuple[int, str]:
+    code = cli.main(["robustness", *map(str, argv)])
+    return code, capsys.readouterr().err
+
+
+def assert_one_line_error(code: int, err: str, *fragments: str) -> None:
+    assert code == 2
+    lines = [line for line in err.splitlines() if line.strip()]
+    assert len(lines) == 1 and lines[0].startswith("tuner: error: "), err
+    assert "Traceback" not in err
+    for fragment in fragments:
+        assert fragment in lines[0], err
+
+
+def keys_in_db(path: Path) -> tuple[list, list]:
+    conn = sqlite3.connect(path)
+    try:
+        key = ", ".join(robustness.KEY)  # ..., params_source, estimator, penetration, seed
+        runs = conn.execute(f"SELECT {key}, street FROM runs").fetchall()
+        details = conn.execute(f"SELECT {key} FROM run_details").fetchall()
+    finally:
+        conn.close()
+    return runs, details
+
+
+def assert_exactly_once(experiment, params="paper") -> None:
+    expected = {r.key for r in plan(experiment, params)}
+    runs, details = keys_in_db(robustness.results_path(experiment))
+    assert len(details) == len(set(details)) == len(expected)
+    assert set(details) == expected
+    assert len(runs) == len(set(runs)) == 3 * len(expected)
+    assert {r[:-1] for r in runs} == expected
+
+
+def _no_parser(subparsers) -> None:
+    """The fake tuning stage adds no `tune` command (tuner.cli asks every stage)."""
+
+
+def fake_tuning_module(best_params) -> types.SimpleNamespace:
+    return types.SimpleNamespace(best_params=best_params, add_parser=_no_parser)
+
+
+@pytest.fixture
+def fake_tuning(monkeypatch):
+    """Stands in for tuner.tuning (another stage) with fixed best parameters."""
+    module = types.ModuleType("tuner.tuning")
+    calls = []
+
+    def best_params(experiment, study, storage=None):
+        calls.append(study.name)
+        return dict(BEST[study.controller])
+
+    module.best_params = best_params
+    module.add_parser = _no_parser
+    module.calls = calls
+    monkeypatch.setitem(sys.modules, "tuner.tuning", module)
+    return module
+
+
+# --------------------------------------------------------------------------- no SUMO
+
+
+def test_scenario_numbering():
+    assert scenarios(1) == [
+        ("1-0", 1.0, 1.0), ("1-1", 1.2, 1.2), ("1-2", 1.2, 0.8), ("1-3", 0.8, 1.2),
+        ("1-4", 0.8, 0.8),
+    ]  # fmt: skip
+    assert [s[0] for s in scenarios(3)] == ["3-0", "3-1", "3-2", "3-3", "3-4"]
+    assert scenarios(2, 0.25)[2] == ("2-2", 1.25, 0.75)
+    assert profile_numbers(("profile2", "profile3")) == {"profile2": 2, "profile3": 3}
+    # No trailing digits (or a clash): the order in the experiment.
+    assert profile_numbers(("rush", "profile7")) == {"rush": 1, "profile7": 2}
+    assert profile_numbers(("a1", "b1")) == {"a1": 1, "b1": 2}
+
+
+def test_plan_counts_and_pairs(tmp_path, fake_tuning):
+    path = write_experiment(tmp_path, profiles=("profile2", "profile3"), seeds=3,
+                            arrivals=("random", "platoon"))  # fmt: skip
+    experiment = load_experiment(path)
+    paper_runs = plan(experiment, "paper")
+    # 2 profiles x 5 demand levels x 2 arrival types x 3 seeds x 2 controllers.
+    assert len(paper_runs) == 2 * 5 * 2 * 3 * 2
+    assert {r.scenario for r in paper_runs} == {f"{p}-{k}" for p in (2, 3) for k in range(5)}
+    assert {r.params_source for r in paper_runs} == {"paper"}
+    # Profile 2's paper Table 4 optimum is frozen for its runs.
+    p2 = next(s for s in experiment.studies if s.name == "profile2-ql")
+    assert all(r.params == p2.paper_params for r in paper_runs
+               if r.profile == "profile2" and r.controller == "ql")  # fmt: skip
+    by_scenario = {(r.scenario, r.major_scale, r.minor_scale) for r in paper_runs}
+    assert ("3-2", 1.2, 0.8) in by_scenario and ("3-3", 0.8, 1.2) in by_scenario
+    # Both controllers on the same seeds in every scenario and arrival type.
+    seeds = {}
+    for r in paper_runs:
+        seeds.setdefault((r.scenario, r.arrivals, r.controller), set()).add(r.seed)
+    assert set(map(frozenset, seeds.values())) == {frozenset({10_000, 10_001, 10_002})}
+
+    best_runs = plan(experiment, "best", seeds=2)
+    # Tuned: every scenario; plus the paper's parameters at base demand on the same seeds.
+    assert len(best_runs) == 2 * 5 * 2 * 2 * 2 + 2 * 1 * 2 * 2 * 2
+    paper = [r for r in best_runs if r.params_source == "paper"]
+    assert {r.scenario for r in paper} == {"2-0", "3-0"}
+    assert {r.seed for r in paper} == {10_000, 10_001}
+    assert all(r.params == BEST[r.controller] for r in best_runs if r.params_source == "best")
+
+
+# --------------------------------------------------------------------------- SUMO
+
+
+@pytest.fixture(scope="module")
+def finished(tmp_path_factory):
+    """One finished stage (--params paper), both arrival types, 2 seeds."""
+    root = tmp_path_factory.mktemp("finished")
+    experiment = load_experiment(write_experiment(root, arrivals=("random", "platoon")))
+    summary = run_robustness(experiment, "paper", jobs=2, progress=False)
+    assert summary.ran == summary.planned == 5 * 2 * 2 * 2
+    return experiment
+
+
+@pytest.mark.sumo
+def test_pairing_same_demanded_arrivals(finished):
+    df = load_results(finished)
+    assert list(df.columns) == list(robustness.COLUMNS)
+    keys = ["scenario", "arrivals", "seed", "street"]
+    wide = df.pivot_table(index=keys, columns="controller", values=["vehicles", "delay_s"])
+    vehicles_typ, vehicles_ql = wide[("vehicles", "typical")], wide[("vehicles", "ql")]
+    # Same seed: the same vehicles demanded under both controllers. The whole population
+    # is counted (unfinished and undeparted too), so with random arrivals the counts are
+    # equal; with platoon arrivals the major street counts the vehicles that reached the
+    # subject approach, so a vehicle entering just before the horizon may be in one run
+    # and not the other: the minor street matches exactly, the major within 2 vehicles.
+    random_or_minor = (wide.index.get_level_values("arrivals") == "random") | (
+        wide.index.get_level_values("street") == "minor"
+    )
+    assert (vehicles_typ == vehicles_ql)[random_or_minor].all()
+    assert ((vehicles_typ - vehicles_ql).abs() <= 2).all()
+    # The controllers do differ, and another seed gives another stream.
+    assert (wide[("delay_s", "typical")] != wide[("delay_s", "ql")]).any()
+    by_seed = df[df.controller == "typical"].pivot_table(
+        index=["scenario", "arrivals", "street"], columns="seed", values="vehicles"
+    )
+    assert (by_seed[10_000] != by_seed[10_001]).any()
+    # Finer: the desired (demanded) arrival times, binned by 5 minutes per street in the
+    # run details' time series, match bin by bin (platoon major: all but the last bin).
+    for scenario, _, _ in scenarios(1):
+        for arrivals in ("random", "platoon"):
+            for seed in (10_000, 10_001):
+                series = {
+                    c: [(row["street"], row["begin_s"], row["vehicles"]) for row in
+                        load_run(finished, "profile1", scenario, arrivals, c, seed)["time_series"]]
+                    for c in ("typical", "ql")
+                }  # fmt: skip
+                assert len(series["typical"]) == 4  # 2 streets x 2 bins of 300 s
+                for typ, ql in zip(series["typical"], series["ql"], strict=True):
+                    if arrivals == "platoon" and typ[:2] == ("major", 300.0):
+                        assert typ[:2] == ql[:2] and abs(typ[2] - ql[2]) <= 2
+                    else:
+                        assert typ == ql
+    details = load_run(finished, "profile1", "1-3", "platoon", "ql", 10_001)
+    assert (details["seed"], details["major_scale"], details["minor_scale"]) == (10_001, 0.8, 1.2)
+    assert details["params"] == {"beta": 2.5, "lb1": 55, "lb2": 10}
+    assert details["cycles"]
+
+
+@pytest.mark.sumo
+def test_resume_after_interrupt(tmp_path):
+    experiment = load_experiment(write_experiment(tmp_path))
+    total = len(plan(experiment, "paper"))  # 5 x 1 x 2 x 2 = 20
+    first = []
+
+    def interrupt_after_7(run, details):
+        first.append(run.key)
+        if len(first) == 7:
+            raise KeyboardInterrupt
+
+    with pytest.raises(KeyboardInterrupt):
+        run_robustness(experiment, "paper", jobs=2, callback=interrupt_after_7, progress=False)
+    assert not is_complete(experiment, "paper")
+    _, details = keys_in_db(robustness.results_path(experiment))
+    assert sorted(details) == sorted(first)
+
+    second = []
+    summary = run_robustness(experiment, "paper", jobs=2, progress=False,
+                             callback=lambda run, d: second.append(run.key))  # fmt: skip
+    # Nothing recomputed: the second call ran exactly the missing runs.
+    assert (summary.planned, summary.already_done, summary.ran) == (total, 7, total - 7)
+    assert not set(first) & set(second) and len(first) + len(second) == total
+    assert_exactly_once(experiment)
+    assert is_complete(experiment, "paper") and not is_complete(experiment, "best")
+    # A third call has nothing to do.
+    assert run_robustness(experiment, "paper", jobs=2, progress=False).ran == 0
+
+
+@pytest.mark.sumo
+def test_resume_after_kill(tmp_path):
+    """SIGKILL of a running stage (no chance to clean up) loses only unfinished runs."""
+    path = write_experiment(tmp_path)
+    experiment = load_experiment(path)
+    db = robustness.results_path(experiment)
+    process = subprocess.Popen(
+        [TUNER, "robustness", str(path), "--params", "paper", "--jobs", "1"],
+        stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, start_new_session=True,
+    )  # fmt: skip
+    try:
+        deadline = time.monotonic() + 60
+        while time.monotonic() < deadline:
+            if db.exists():
+                try:
+                    if len(keys_in_db(db)[1]) >= 4:
+                        break
+                except sqlite3.OperationalError:
+                    pass
+            time.sleep(0.05)
+        os.killpg(process.pid, signal.SIGKILL)
+    finally:
+        process.wait(timeout=30)
+    conn = sqlite3.connect(db)
+    assert conn.execute("PRAGMA integrity_check").fetchone() == ("ok",)
+    conn.close()
+    saved = len(keys_in_db(db)[1])
+    assert 4 <= saved < 20
+    summary = run_robustness(experiment, "paper", jobs=1, progress=False)
+    assert summary.already_done == saved and summary.ran == 20 - saved
+    assert_exactly_once(experiment)
+
+
+@pytest.mark.sumo
+def test_best_params_and_paper_baseline(tmp_path, fake_tuning):
+    experiment = load_experiment(write_experiment(tmp_path, seeds=1, horizon_s=300.0))
+    summary = run_robustness(experiment, "best", jobs=2, progress=False)
+    # 5 scenarios x 2 controllers tuned, and the paper's at base demand: 2 more.
+    assert summary.ran == 12
+    assert sorted(fake_tuning.calls) == ["profile1-ql", "profile1-typical"]
+    df = load_results(experiment)
+    paper = df[df.params_source == "paper"]
+    assert set(paper.scenario) == {"1-0"} and set(paper.seed) == {10_000}
+    assert json.loads(paper[paper.controller == "typical"].params.iloc[0]) == {
+        "gmax1": 75, "gmax2": 15
+    }  # fmt: skip
+    assert load_run(experiment, "profile1", "1-0", "random", "ql", 10_000)["params"] == BEST["ql"]
+    paper_ql = load_run(experiment, "profile1", "1-0", "random", "ql", 10_000, "paper")
+    assert paper_ql["params"] == {"beta": 2.5, "lb1": 55, "lb2": 10}
+    assert is_complete(experiment, "best")
+    assert_exactly_once(experiment, "best")
+
+
+@pytest.mark.sumo
+def test_tuned_equal_to_paper_is_simulated_once(tmp_path, monkeypatch):
+    """When a study's best trial is the paper's optimum, the base-demand paper run is
+    the same simulation: saved as a copy, also when resuming after an interrupt."""
+    same = {"typical": {"gmax1": 75, "gmax2": 15}, "ql": BEST["ql"]}  # typical = Table 4
+    monkeypatch.setitem(sys.modules, "tuner.tuning", fake_tuning_module(
+        lambda e, s, storage=None: dict(same[s.controller])))  # fmt: skip
+    experiment = load_experiment(write_experiment(tmp_path, seeds=1, horizon_s=300.0))
+    saved = []
+
+    def stop_after_tuned_typical_base(run, details):
+        saved.append(run.key)
+        if (run.scenario, run.controller, run.params_source) == ("1-0", "typical", "best"):
+            raise KeyboardInterrupt  # its twin ("paper") is not saved yet
+
+    with pytest.raises(KeyboardInterrupt):
+        run_robustness(experiment, "best", jobs=1, callback=stop_after_tuned_typical_base,
+                       progress=False)  # fmt: skip
+    summary = run_robustness(experiment, "best", jobs=2, progress=False)
+    # 12 runs; the paper typical run at base copies the saved tuned one: no simulation.
+    assert summary.ran == 12 - len(saved) and summary.simulated == summary.ran - 1
+    assert_exactly_once(experiment, "best")
+    df = load_results(experiment)
+    base = df[(df.scenario == "1-0") & (df.controller == "typical")].set_index(
+        ["params_source", "street"]
+    )[list(robustness.MEASURES)]
+    assert base.loc["best"].equals(base.loc["paper"])
+    conn = sqlite3.connect(robustness.results_path(experiment))
+    walls = dict(conn.execute("SELECT params_source, wall_s FROM run_details WHERE "
+                              "scenario = '1-0' AND controller = 'typical'"))  # fmt: skip
+    conn.close()
+    assert walls["best"] > 0 and walls["paper"] == 0
+
+
+# --------------------------------------------------------------------------- refused input
+
+
+def test_load_results_without_results(tmp_path):
+    experiment = load_experiment(write_experiment(tmp_path))
+    with pytest.raises(InputError, match=r"no robustness results for rob: run `tuner robustness"):
+        load_results(experiment)
+    assert not is_complete(experiment, "paper")
+
+
+@pytest.mark.sumo
+def test_refused_input_leaves_results_untouched(tmp_path, capsys, finished, monkeypatch):
+    path = write_experiment(tmp_path, arrivals=("random", "platoon"))
+    db = robustness.results_path(load_experiment(path))
+    db.parent.mkdir(parents=True)
+    db.write_bytes(robustness.results_path(finished).read_bytes())  # same settings as ours
+    before = fingerprint(db)
+
+    assert_one_line_error(*run_cli(capsys, path, "--params", "tuned"), "--params", "best or paper")
+    assert_one_line_error(*run_cli(capsys, path, "--params", "paper", "--seeds", "0"), "--seeds")
+    assert_one_line_error(*run_cli(capsys, path, "--params", "paper", "--jobs", "0"), "--jobs")
+    # --params best against a stage run with --params paper.
+    monkeypatch.setitem(sys.modules, "tuner.tuning", fake_tuning_module(
+        lambda e, s, storage=None: dict(BEST[s.controller])))  # fmt: skip
+    assert_one_line_error(*run_cli(capsys, path), "other settings", "--params paper")
+    # Same name, other settings (perturbation, held-out seeds).
+    for changed in ({"perturbation": 0.25}, {"first": 20_000}):
+        other = write_experiment(tmp_path / "x", arrivals=("random", "platoon"), **changed)
+        other_db = robustness.results_path(load_experiment(other))
+        other_db.parent.mkdir(parents=True, exist_ok=True)
+        other_db.write_bytes(db.read_bytes())
+        mark = fingerprint(other_db)
+        assert_one_line_error(*run_cli(capsys, other, "--params", "paper"), "other settings",
+                              "perturbation" if "perturbation" in changed else "seeds")  # fmt: skip
+        assert fingerprint(other_db) == mark
+    # A results file of another experiment copied into this one's results directory.
+    foreign = write_experiment(tmp_path / "y", name="other", arrivals=("random", "platoon"))
+    foreign_db = robustness.results_path(load_experiment(foreign))
+    foreign_db.parent.mkdir(parents=True)
+    foreign_db.write_bytes(db.read_bytes())
+    mark = fingerprint(foreign_db)
+    assert_one_line_error(*run_cli(capsys, foreign, "--params", "paper"), "experiment 'rob'")
+    assert fingerprint(foreign_db) == mark
+    # Not a database at all.
+    junk = write_experiment(tmp_path / "z", name="junk")
+    junk_db = robustness.results_path(load_experiment(junk))
+    junk_db.parent.mkdir(parents=True)
+    junk_db.write_text("half a file")
+    assert_one_line_error(*run_cli(capsys, junk, "--params", "paper"), "not a tuner results")
+    assert junk_db.read_text() == "half a file"
+
+    assert fingerprint(db) == before
+    # And the untouched file is still complete and readable: a rerun has nothing to do.
+    code, _ = run_cli(capsys, path, "--params", "paper")
+    assert code == 0 and fingerprint(db)[0] == before[0]
+
+
+def test_study_missing_or_without_trials(tmp_path, capsys, monkeypatch):
+    """--params best when tuning cannot give a study's best trial: exit 2, one line,
+    results untouched (the stage checks every input before it opens the results)."""
+    path = write_experiment(tmp_path)
+    db = robustness.results_path(load_experiment(path))
+    db.parent.mkdir(parents=True)
+    db.write_bytes(b"")  # an existing (empty) results file must stay as it is
+    before = fingerprint(db)
+
+    def no_study(experiment, study, storage=None):
+        raise InputError(f"study {study.name}: not found in {experiment.storage_url}; "
+                         f"run `tuner tune {experiment.path.name}` first")  # fmt: skip
+
+    monkeypatch.setitem(sys.modules, "tuner.tuning",
+                        fake_tuning_module(no_study))  # fmt: skip
+    assert_one_line_error(*run_cli(capsys, path), "study profile1-typical: not found")
+    assert fingerprint(db) == before
+
+
+@pytest.mark.sumo
+def test_study_missing_real_tuning(tmp_path, capsys):
+    """The same through the real tuning stage: no study database, then a study with
+    no complete trial; the results of an earlier --params paper stage stay as they are."""
+    pytest.importorskip("tuner.tuning")
+    optuna = pytest.importorskip("optuna")
+    path = write_experiment(tmp_path, seeds=1, horizon_s=300.0)
+    experiment = load_experiment(path)
+    run_robustness(experiment, "paper", jobs=2, progress=False)
+    db = robustness.results_path(experiment)
+    before = fingerprint(db)
+
+    assert_one_line_error(*run_cli(capsys, path, "--params", "best"), "tuner tune")
+    optuna.logging.set_verbosity(optuna.logging.WARNING)
+    optuna.create_study(study_name="profile1-typical", storage=experiment.storage_url)
+    assert_one_line_error(*run_cli(capsys, path, "--params", "best"), "no complete trial")
+    assert fingerprint(db) == before
+
+
+# --------------------------------------------------------------------------- penetration sweep
+
+SWEEP = 'penetration_rates = [1.0, 0.3]\nsweep_scenarios = ["1-1", "3-1"]'
+
+
+def test_sweep_plan_pairs_with_the_main_stage(tmp_path, fake_tuning):
+    path = write_experiment(tmp_path, seeds=3, arrivals=("random", "platoon"), sweep=SWEEP)
+    experiment = load_experiment(path)
+    assert experiment.robustness.penetration_rates == (0.3, 1.0)  # sorted
+    assert experiment.robustness.estimator == "est2"  # the default
+    # 3-1 is skipped: profile 3 is not in this experiment.
+    assert robustness.sweep_scenarios(experiment) == [("profile1", "1-1", 1.2, 1.2)]
+    runs = plan(experiment, "best")
+    sweep = [r for r in runs if r.is_sweep]
+    main = [r for r in runs if not r.is_sweep]
+    assert len(main) == 5 * 2 * 3 * 2 + 2 * 3 * 2  # as without a sweep
+    # 1 scenario x 2 arrival types x 3 seeds x 2 rates, QL-B only, after the main stage.
+    assert len(sweep) == 1 * 2 * 3 * 2 and runs[-len(sweep):] == sweep
+    assert {(r.controller, r.estimator, r.params_source) for r in sweep} == {("ql", "est2", "best")}
+    assert all(r.params == BEST["ql"] for r in sweep)
+    assert {r.penetration for r in sweep} == {0.3, 1.0}
+    # Every sweep run has its typical baseline in the main stage: same scenario, scales,
+    # arrivals, seed and params source, true queues.
+    baseline = {(r.scenario, r.major_scale, r.minor_scale, r.arrivals, r.seed, r.params_source)
+                for r in main if r.controller == "typical"}  # fmt: skip
+    assert all((r.scenario, r.major_scale, r.minor_scale, r.arrivals, r.seed, r.params_source)
+               in baseline for r in sweep)  # fmt: skip
+    assert len({r.key for r in runs}) == len(runs)
+    # --seeds N applies to the sweep too.
+    assert {r.seed for r in plan(experiment, "best", seeds=1) if r.is_sweep} == {10_000}
+    # The sweep is part of the identity; no rates, no sweep (and the identity of old files).
+    frozen = robustness.frozen_params(experiment, "best")
+    config = robustness._config(experiment, "best", frozen)
+    assert config["sweep"] == {"penetration_rates": [0.3, 1.0], "estimator": "est2",
+                               "scenarios": ["profile1 1-1"]}  # fmt: skip
+    plain = load_experiment(write_experiment(tmp_path / "plain", seeds=3,
+                                             arrivals=("random", "platoon")))  # fmt: skip
+    assert robustness._config(plain, "best", frozen)["sweep"] is None
+    assert not any(r.is_sweep for r in plan(plain, "best"))
+
+
+@pytest.mark.sumo
+def test_sweep_runs_pair_and_resume(tmp_path, capsys):
+    """The sweep inside the stage: interrupted in the middle of it, resumed without
+    recomputing; stored with its queue source; load_results unchanged."""
+    path = write_experiment(tmp_path, horizon_s=600.0, sweep=SWEEP)
+    experiment = load_experiment(path)
+    runs = plan(experiment, "paper")
+    total, n_sweep = len(runs), sum(r.is_sweep for r in runs)
+    assert (total, n_sweep) == (20 + 4, 4)  # main: 5 x 2 seeds x 2; sweep: 2 seeds x 2 rates
+    first = []
+
+    def interrupt_in_the_sweep(run, details):
+        first.append(run.key)
+        if len(first) == 22:
+            raise KeyboardInterrupt
+
+    with pytest.raises(KeyboardInterrupt):
+        run_robustness(experiment, "paper", jobs=2, callback=interrupt_in_the_sweep,
+                       progress=False)  # fmt: skip
+    assert not is_complete(experiment, "paper")
+    _, details = keys_in_db(robustness.results_path(experiment))
+    assert sorted(details) == sorted(first)
+    summary = run_robustness(experiment, "paper", jobs=2, progress=False)
+    assert (summary.planned, summary.already_done, summary.ran) == (total, 22, total - 22)
+    assert summary.sweep_planned == n_sweep
+    assert_exactly_once(experiment)
+    assert is_complete(experiment, "paper")
+    assert run_robustness(experiment, "paper", jobs=1, progress=False).ran == 0
+
+    # Main-stage table as without a sweep; the sweep apart, with its queue source.
+    df = load_results(experiment)
+    assert list(df.columns) == list(robustness.COLUMNS) and len(df) == 20 * 3
+    sweep = robustness.load_sweep(experiment)
+    assert load_results(experiment, sweep=True).equals(sweep)
+    assert list(sweep.columns) == list(robustness.SWEEP_COLUMNS) and len(sweep) == 4 * 3
+    assert set(sweep["estimator"]) == {"est2"} and set(sweep["penetration"]) == {0.3, 1.0}
+    assert set(sweep["scenario"]) == {"1-1"} and set(sweep["controller"]) == {"ql"}
+    # Paired: the same vehicles demanded as the typical baseline on each seed (the CV draw
+    # has a stream of its own), and at p = 0.3 the controller does see other queues.
+    typical = df[(df.scenario == "1-1") & (df.controller == "typical")]
+    ql_true = df[(df.scenario == "1-1") & (df.controller == "ql")]
+    index = ["seed", "street"]
+    for p in (0.3, 1.0):
+        at_p = sweep[sweep.penetration == p].set_index(index)
+        assert at_p["vehicles"].equals(typical.set_index(index)["vehicles"])
+    low = sweep[sweep.penetration == 0.3].set_index(index)["delay_s"]
+    assert not low.equals(ql_true.set_index(index)["delay_s"])
+    details = load_run(experiment, "profile1", "1-1", "random", "ql", 10_001,
+                       estimator="est2", penetration=0.3)  # fmt: skip
+    assert details["queue_source"] == {"estimator": "est2", "penetration": 0.3}
+    true_run = load_run(experiment, "profile1", "1-1", "random", "ql", 10_001)
+    assert true_run["queue_source"] == {"estimator": "true", "penetration": 1.0}
+    with pytest.raises(InputError, match="from est2 at p = 0.5"):
+        load_run(experiment, "profile1", "1-1", "random", "ql", 10_001, estimator="est2",
+                 penetration=0.5)  # fmt: skip
+
+    # The command prints the sweep's overview too (nothing left to run).
+    capsys.readouterr()
+    assert cli.main(["robustness", str(path), "--params", "paper"]) == 0
+    out = capsys.readouterr().out
+    assert "24 runs (4 of the penetration sweep) (24 already done, 0 run now)" in out
+    sweep_part = out.split("penetration sweep: QL-B from est2")[1]
+    assert [line.split()[2:4] for line in sweep_part.splitlines() if line.startswith("1-1")] == [
+        ["est2", "0.30"], ["est2", "1.00"], ["true", "1.00"]
+    ]  # fmt: skip
+
+    # A changed sweep is refused like any other setting, the file untouched.
+    db = robustness.results_path(experiment)
+    before = fingerprint(db)
+    for changed in ('penetration_rates = [0.5, 1.0]\nsweep_scenarios = ["1-1"]',
+                    'penetration_rates = [1.0, 0.3]\nestimator = "est3"'):  # fmt: skip
+        write_experiment(tmp_path, horizon_s=600.0, sweep=changed)
+        assert_one_line_error(*run_cli(capsys, path, "--params", "paper"), "other settings",
+                              "changed: sweep")  # fmt: skip
+        assert not is_complete(load_experiment(path), "paper")
+    assert fingerprint(db) == before
+
+
+@pytest.mark.parametrize(
+    "lines, field",
+    [
+        ("penetration_rates = [0.0, 1.0]", "robustness.penetration_rates: 0.0 is outside (0, 1]"),
+        ("penetration_rates = [0.5, 1.5]", "robustness.penetration_rates: 1.5 is outside (0, 1]"),
+        ('penetration_rates = ["half"]', "robustness.penetration_rates"),
+        ('penetration_rates = [0.5]\nestimator = "est9"', "robustness.estimator: unknown"),
+        ('penetration_rates = [0.5]\nsweep_scenarios = ["one"]', "robustness.sweep_scenarios"),
+        ("sweep_scenario = ['1-1']", "robustness.sweep_scenario: unknown field"),
+    ],
+)  # fmt: skip
+def test_bad_sweep_settings_one_line_exit_2(tmp_path, lines, field):
+    path = write_experiment(tmp_path, sweep=lines)
+    result = subprocess.run([TUNER, "robustness", str(path), "--params", "paper"],
+                            capture_output=True, text=True, timeout=60)  # fmt: skip
+    assert result.returncode == 2, result.stderr
+    assert result.stderr.count("\n") == 1 and "Traceback" not in result.stderr
+    assert result.stderr.startswith("tuner: error: rob.toml.") and field in result.stderr
+    assert not (tmp_path / "results").exists()
+
+
+def test_results_of_an_older_schema_are_refused(tmp_path, capsys):
+    """A results file written before the queue source joined the key (schema 1) is
+    refused, read-only, with a one-line error, by the stage and by the readers."""
+    path = write_experiment(tmp_path)
+    experiment = load_experiment(path)
+    db = robustness.results_path(experiment)
+    db.parent.mkdir(parents=True)
+    conn = sqlite3.connect(db)
+    with conn:
+        conn.execute("CREATE TABLE meta (key TEXT PRIMARY KEY, value TEXT NOT NULL)")
+        conn.executemany("INSERT INTO meta VALUES (?, ?)",
+                         [("name", "rob"), ("identity", "0" * 16), ("schema", "1")])  # fmt: skip
+    conn.close()
+    before = fingerprint(db)
+    assert_one_line_error(*run_cli(capsys, path, "--params", "paper"), "results schema 1")
+    with pytest.raises(InputError, match="results schema 1"):
+        load_results(experiment)
+    assert not is_complete(experiment, "paper")
+    assert fingerprint(db) == before

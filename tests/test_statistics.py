@@ -1,0 +1,258 @@
+"""tuner.statistics on a small hand-made table, every expected value worked by hand."""
+
+import math
+
+import pandas as pd
+import pytest
+
+from tuner.statistics import (
+    average_improvements,
+    improvement_pct,
+    max_outs,
+    paired_comparison,
+    paired_differences,
+    wilcoxon_p,
+)
+
+
+def rows(scenario, arrivals, typical, ql, street="overall", source="best", seeds=None):
+    """Runs of both controllers on seeds 1, 2, ... (delay_s given; stops = delay / 10)."""
+    seeds = seeds or range(1, max(len(typical), len(ql)) + 1)
+    out = []
+    for controller, values in (("typical", typical), ("ql", ql)):
+        for seed, value in zip(seeds, values, strict=False):
+            out.append({
+                "profile": "profile1", "scenario": scenario, "arrivals": arrivals,
+                "params_source": source, "street": street, "controller": controller,
+                "seed": seed, "delay_s": float(value), "stops": value / 10.0,
+            })  # fmt: skip
+    return out
+
+
+@pytest.fixture
+def table():
+    data = []
+    # 1-1 random: d = typ - ql = [1, 2, 3, 4], plus seed 5 run by typical only (left out).
+    data += rows("1-1", "random", [10, 12, 14, 20, 1000], [9, 10, 11, 16])
+    # 1-2 random: d = [1, -2, 3, 4, 5].
+    data += rows("1-2", "random", [5, 6, 7, 8, 9], [4, 8, 4, 4, 4])
+    # 1-3 random: identical results, d = [0, 0, 0].
+    data += rows("1-3", "random", [3, 3, 3], [3, 3, 3])
+    # 1-4 random: one seed only.
+    data += rows("1-4", "random", [10], [8])
+    # 1-0 random (base demand): 100 % better, must not enter Table 8's average;
+    # and the paper's parameters at base demand (another params_source).
+    data += rows("1-0", "random", [10, 10], [0, 0])
+    data += rows("1-0", "random", [50, 50], [50, 50], source="paper")
+    # 1-1 platoon: d = [-1, -2].
+    data += rows("1-1", "platoon", [10, 10], [11, 12])
+    return pd.DataFrame(data)
+
+
+def get(result, **where):
+    sub = result
+    for column, value in where.items():
+        sub = sub[sub[column] == value]
+    assert len(sub) == 1, where
+    return sub.iloc[0]
+
+
+def test_paired_comparison_by_hand(table):
+    result = paired_comparison(table, "delay_s")
+    assert list(result.columns) == [
+        "profile", "scenario", "arrivals", "params_source", "street", "measure", "n",
+        "typical_mean", "ql_mean", "improvement_pct", "diff_mean", "ci_low", "ci_high", "p_value",
+    ]  # fmt: skip
+    assert len(result) == 7
+
+    r = get(result, scenario="1-1", arrivals="random")
+    # Seed 5 has no ql run: n = 4. Means: typical (10+12+14+20)/4 = 14, ql (9+10+11+16)/4 = 11.5.
+    assert r.n == 4 and r.typical_mean == 14.0 and r.ql_mean == 11.5
+    # % improvement = (14 - 11.5) / 14 * 100 = 17.857142857...
+    assert r.improvement_pct == pytest.approx(17.857142857142858)
+    # d = [1, 2, 3, 4]: mean 2.5; sd = sqrt((1.5^2 + 0.5^2 + 0.5^2 + 1.5^2) / 3) = sqrt(5/3)
+    # = 1.2909944; se = sd / 2 = 0.6454972; t(0.975, 3) = 3.1824463; half = t * se = 2.0542603;
+    # CI = 2.5 -+ 2.0542603.
+    assert r.diff_mean == 2.5
+    assert r.ci_low == pytest.approx(0.4457397, abs=1e-6)
+    assert r.ci_high == pytest.approx(4.5542603, abs=1e-6)
+    # Wilcoxon: all four differences positive, ranks 1..4, W- = 0; exactly 1 of the 2^4
+    # sign patterns has W- <= 0, two-sided p = 2 * 1/16 = 0.125.
+    assert r.p_value == pytest.approx(0.125)
+
+    r = get(result, scenario="1-2")
+    # Means: typical 35/5 = 7, ql 24/5 = 4.8; % improvement = 2.2 / 7 * 100 = 31.4285714.
+    assert (r.n, r.typical_mean, r.ql_mean) == (5, 7.0, 4.8)
+    assert r.improvement_pct == pytest.approx(31.428571428571427)
+    # d = [1, -2, 3, 4, 5]: mean 11/5 = 2.2; squared deviations 1.44 + 17.64 + 0.64 + 3.24
+    # + 7.84 = 30.8, var = 30.8 / 4 = 7.7, sd = 2.7748874, se = sd / sqrt(5) = 1.2409674;
+    # t(0.975, 4) = 2.7764451; half = t * se = 3.4454778; CI = 2.2 -+ 3.4454778.
+    assert r.diff_mean == pytest.approx(2.2)
+    assert r.ci_low == pytest.approx(-1.2454778, abs=1e-6)
+    assert r.ci_high == pytest.approx(5.6454778, abs=1e-6)
+    # Wilcoxon: |d| ranks 1..5, the only negative one has rank 2, W- = 2. Sign patterns
+    # with W- <= 2: {}, {1}, {2} = 3 of 32; two-sided p = 2 * 3/32 = 0.1875.
+    assert r.p_value == pytest.approx(0.1875)
+
+    r = get(result, scenario="1-3")
+    # All differences zero: improvement 0, CI [0, 0] (sd 0), no test (NaN).
+    assert (r.n, r.improvement_pct, r.ci_low, r.ci_high) == (3, 0.0, 0.0, 0.0)
+    assert math.isnan(r.p_value)
+
+    r = get(result, scenario="1-4")
+    # One pair: (10 - 8) / 10 = 20 %; no interval, no test.
+    assert (r.n, r.improvement_pct) == (1, 20.0)
+    assert math.isnan(r.ci_low) and math.isnan(r.ci_high) and math.isnan(r.p_value)
+
+    r = get(result, scenario="1-1", arrivals="platoon")
+    # Means 10 and 11.5: (10 - 11.5) / 10 = -15 %. d = [-1, -2]: mean -1.5, sd = 0.7071068,
+    # se = 0.5, t(0.975, 1) = 12.7062047, half = 6.3531024. W+ = 0 of n = 2: p = 2 * 1/4.
+    assert r.improvement_pct == pytest.approx(-15.0)
+    assert r.ci_low == pytest.approx(-7.8531024, abs=1e-6)
+    assert r.ci_high == pytest.approx(4.8531024, abs=1e-6)
+    assert r.p_value == pytest.approx(0.5)
+
+    # The base scenario keeps its two sources apart.
+    assert get(result, scenario="1-0", params_source="best").improvement_pct == 100.0
+    assert get(result, scenario="1-0", params_source="paper").improvement_pct == 0.0
+
+
+def test_average_improvements_table8(table):
+    result = average_improvements(table, measures=("delay_s", "stops"))
+    columns = ["arrivals", "street", "measure", "improvement_pct", "n_scenarios", "min_pct",
+               "max_pct"]  # fmt: skip
+    assert list(result.columns) == columns
+    r = get(result, arrivals="random", measure="delay_s")
+    # Mean of the perturbed scenarios' improvements, base 1-0 (100 %) left out:
+    # (17.857142857 + 31.428571429 + 0 + 20) / 4 = 69.285714286 / 4 = 17.321428571.
+    assert r.n_scenarios == 4
+    assert r.improvement_pct == pytest.approx(17.321428571428573)
+    assert r.min_pct == 0.0
+    assert r.max_pct == pytest.approx(31.428571428571427)
+    # stops = delay / 10 in every row, so the same percentages.
+    assert get(result, arrivals="random", measure="stops").improvement_pct == pytest.approx(
+        17.321428571428573
+    )
+    r = get(result, arrivals="platoon", measure="delay_s")
+    assert (r.n_scenarios, r.improvement_pct) == (1, pytest.approx(-15.0))
+
+    # With the base scenario: only the perturbed scenarios' source ("best") counts,
+    # (69.285714286 + 100) / 5 = 33.857142857.
+    with_base = average_improvements(table, measures=("delay_s",), include_base=True)
+    r = get(with_base, arrivals="random")
+    assert (r.n_scenarios, r.improvement_pct) == (5, pytest.approx(33.857142857142854))
+
+
+def test_paper_table5_averages_to_table8():
+    """The paper's Table 5 (random) % improvements in delay average to Table 8's 6 %."""
+    delay_imp = [45, 2, 0, 4, -1, 5, 10, 2, 0, 4, 2, 2]  # 1-1 ... 3-4
+    assert round(sum(delay_imp) / 12) == 6  # 75 / 12 = 6.25
+
+
+def test_max_outs_mean_per_run():
+    df = pd.DataFrame([
+        {"scenario": "1-1", "arrivals": "random", "street": "minor", "controller": c,
+         "seed": s, "max_outs": m}
+        for c, s, m in [("typical", 1, 30), ("typical", 2, 33), ("ql", 1, 10), ("ql", 2, 13)]
+    ])  # fmt: skip
+    result = max_outs(df)
+    r = get(result, street="minor")
+    # typical (30 + 33) / 2 = 31.5, ql (10 + 13) / 2 = 11.5, two runs each.
+    assert (r.typical, r.ql, r.n_typical, r.n_ql) == (31.5, 11.5, 2, 2)
+
+
+def test_edge_cases():
+    assert improvement_pct(0.0, 0.0) == 0.0
+    assert math.isnan(improvement_pct(0.0, 1.0))
+    assert math.isnan(wilcoxon_p([1.0]))
+    assert math.isnan(wilcoxon_p([0.0, 0.0]))
+    df = pd.DataFrame(rows("1-1", "random", [1, 2], [1, 2]) * 2)
+    with pytest.raises(ValueError, match="duplicate"):
+        paired_differences(df, "delay_s")
+
+
+# --------------------------------------------------------------------------- penetration sweep
+
+
+def sweep_tables():
+    """Main stage and sweep of one scenario, worked by hand.
+
+    Main (true queues), 1-1 random: typical [10, 12, 14, 40] on seeds 1-4, QL-B [9, 10, 11, 30];
+    seed 4 has no sweep run, so it is left out everywhere. Scenario 1-2 is not swept (left
+    out). The major street is in both tables but only "overall" is asked for.
+    Sweep: QL-B from est2 at p = 0.5: [9.5, 11, 12]; at p = 1.0: [9, 10, 11] (= true).
+    """
+    main = []
+    main += rows("1-1", "random", [10, 12, 14, 40], [9, 10, 11, 30])
+    main += rows("1-1", "random", [20, 20, 20, 20], [1, 1, 1, 1], street="major")
+    main += rows("1-2", "random", [5, 5, 5], [1, 1, 1])
+    sweep = []
+    for p, values in ((0.5, [9.5, 11, 12]), (1.0, [9, 10, 11])):
+        for street in ("overall", "major"):
+            for r in rows("1-1", "random", [], values, street=street):
+                sweep.append({**r, "estimator": "est2", "penetration": p})
+    return pd.DataFrame(main), pd.DataFrame(sweep)
+
+
+def test_penetration_sweep_by_hand():
+    from tuner.statistics import penetration_sweep
+
+    main, sweep = sweep_tables()
+    result = penetration_sweep(main, sweep, ("delay_s", "stops"))
+    assert set(result["street"]) == {"overall"} and set(result["scenario"]) == {"1-1"}
+    delay = result[result["measure"] == "delay_s"]
+    # Rates ascending, the true-queue reference last.
+    assert list(zip(delay["estimator"], delay["penetration"])) == [
+        ("est2", 0.5), ("est2", 1.0), ("true", 1.0)
+    ]  # fmt: skip
+    assert list(result["measure"]) == ["delay_s"] * 3 + ["stops"] * 3
+
+    r = get(delay, estimator="est2", penetration=0.5)
+    # Typical on the sweep's seeds 1-3: mean 12; QL-B from est2: (9.5 + 11 + 12) / 3 = 10.8333.
+    assert r.n == 3 and r.typical_mean == 12.0 and r.ql_mean == pytest.approx(32.5 / 3)
+    # d = typ - ql = [0.5, 1, 2]: mean 7/6; % improvement (7/6) / 12 * 100 = 9.7222 %.
+    assert r.diff_mean == pytest.approx(7 / 6)
+    assert r.improvement_pct == pytest.approx(9.722222222)
+    # sd = sqrt(((0.5 - 7/6)^2 + (1 - 7/6)^2 + (2 - 7/6)^2) / 2) = sqrt(7/12) = 0.7637626;
+    # se = sd / sqrt(3) = 0.4409586; t(0.975, 2) = 4.3026527; half = 1.8972915.
+    assert r.ci_low == pytest.approx(7 / 6 - 1.8972915, abs=1e-6)
+    assert r.ci_high == pytest.approx(7 / 6 + 1.8972915, abs=1e-6)
+    # As a % of typical's mean: the error bar of the 9.72 %.
+    assert r.improvement_ci_low == pytest.approx((7 / 6 - 1.8972915) / 12 * 100, abs=1e-5)
+    assert r.improvement_ci_high == pytest.approx((7 / 6 + 1.8972915) / 12 * 100, abs=1e-5)
+    # All three differences positive: exact two-sided Wilcoxon p = 2 / 2^3 = 0.25.
+    assert r.p_value == pytest.approx(0.25)
+    # Against QL-B from true queues [9, 10, 11]: est - true = [0.5, 1, 1], mean 5/6.
+    assert r.loss_n == 3 and r.loss_mean == pytest.approx(5 / 6)
+    # sd = sqrt((1/9 + 1/36 + 1/36) / 2) = 0.2886751; se = 0.1666667; half = 0.7171088.
+    assert r.loss_ci_low == pytest.approx(5 / 6 - 0.7171088, abs=1e-6)
+    assert r.loss_ci_high == pytest.approx(5 / 6 + 0.7171088, abs=1e-6)
+    assert r.loss_p == pytest.approx(0.25)
+
+    # p = 1.0 with est2 equal to true queues: the same improvement, no loss to test.
+    one = get(delay, estimator="est2", penetration=1.0)
+    ref = get(delay, estimator="true")
+    # Reference: d = [1, 2, 3] on seeds 1-3 (seed 4 has no sweep run): 2 / 12 = 16.67 %.
+    assert ref.n == 3 and ref.diff_mean == 2.0
+    assert ref.improvement_pct == pytest.approx(100 / 6)
+    for column in ("typical_mean", "ql_mean", "improvement_pct", "ci_low", "ci_high", "p_value"):
+        assert one[column] == pytest.approx(ref[column])
+    assert one.loss_mean == 0 and one.loss_ci_low == 0 and one.loss_ci_high == 0
+    assert math.isnan(one.loss_p)  # every difference zero: no test
+    assert math.isnan(ref.loss_mean) and math.isnan(ref.loss_n)
+
+    # Stops = delay / 10, so the % improvements are the delay ones.
+    stops = get(result[result["measure"] == "stops"], estimator="est2", penetration=0.5)
+    assert stops.improvement_pct == pytest.approx(r.improvement_pct)
+
+    # Other streets on request; an empty sweep gives an empty table with the columns.
+    assert set(penetration_sweep(main, sweep, ("delay_s",), ("major",))["street"]) == {"major"}
+    empty = penetration_sweep(main, sweep.iloc[0:0], ("delay_s",))
+    assert empty.empty and "improvement_ci_low" in empty.columns
+
+
+def test_sweep_columns_do_not_change_the_main_comparison(table):
+    """The main-stage table has no estimator / penetration columns: paired_comparison's
+    groups and columns are as before."""
+    result = paired_comparison(table, "delay_s")
+    assert "estimator" not in result.columns and "penetration" not in result.columns

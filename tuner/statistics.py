@@ -1,0 +1,285 @@
+"""Paired statistics of the robustness stage: pure functions on DataFrames.
+
+Input is a table like `tuner.robustness.load_results`: one row per run and
+street, with at least the columns scenario, arrivals, street, controller
+("typical" or "ql"), seed and the measure; profile, major_scale, minor_scale and
+params_source are used as grouping keys when present.
+
+Both controllers run on the same seeds, so the comparisons are paired by seed:
+the difference of a seed is typical - ql (positive: the QL-based controller is
+better, for delay, stops and queues alike). A scenario's % improvement is the
+paper's: (typical mean - ql mean) / typical mean * 100, from the means over the
+seeds both controllers ran. Table 8's average improvement is the plain mean of
+the per-scenario % improvements over the perturbed scenarios (P-1 ... P-4):
+with the paper's Table 5 values this gives its 6 %, 9 % and 10 %.
+
+The penetration sweep (`penetration_sweep`) pairs the same way: QL-B run from
+connected-vehicle estimates at rate p against typical control on the same
+scenario and seeds, and against QL-B from true queues (the loss the estimates
+cost).
+
+Nothing here simulates, plots or reads files.
+"""
+
+from __future__ import annotations
+
+import math
+import warnings
+
+import numpy as np
+import pandas as pd
+from scipy import stats
+
+TYPICAL, QL = "typical", "ql"
+PAPER_MEASURES = ("delay_s", "stops", "queue_m")
+STREETS = ("overall", "major", "minor")
+_GROUP = ("profile", "scenario", "major_scale", "minor_scale", "arrivals", "params_source",
+          "estimator", "penetration", "street")  # fmt: skip
+_SWEEP_KEYS = ("profile", "scenario", "major_scale", "minor_scale", "arrivals", "params_source")
+TRUE_QUEUES = ("true", 1.0)
+CONFIDENCE = 0.95
+
+
+def _group_keys(df: pd.DataFrame) -> list[str]:
+    return [k for k in _GROUP if k in df.columns]
+
+
+def is_base(scenario: str) -> bool:
+    """True for a base-demand label ("P-0")."""
+    return str(scenario).rsplit("-", 1)[-1] == "0"
+
+
+def paired_differences(df: pd.DataFrame, measure: str) -> pd.DataFrame:
+    """One row per group and seed run by both controllers: the group keys, seed,
+    `typical`, `ql` (the measure's values) and `diff` (typical - ql).
+
+    Seeds that only one controller ran are left out. Raises ValueError when a
+    group holds the same seed and controller twice.
+    """
+    keys = _group_keys(df)
+    index = [*keys, "seed", "controller"]
+    if df.duplicated(index).any():
+        raise ValueError(f"duplicate runs for the same {', '.join(index)}")
+    wide = df.set_index(index)[measure].unstack("controller")
+    for controller in (TYPICAL, QL):
+        if controller not in wide.columns:
+            wide[controller] = np.nan
+    wide = wide[[TYPICAL, QL]].dropna().reset_index()
+    wide.columns.name = None
+    wide["diff"] = wide[TYPICAL] - wide[QL]
+    return wide
+
+
+def improvement_pct(typical_mean: float, ql_mean: float) -> float:
+    """The paper's % improvement: (typical - ql) / typical * 100; 0 when both are 0,
+    NaN when only typical is."""
+    if typical_mean == 0:
+        return 0.0 if ql_mean == 0 else math.nan
+    return (typical_mean - ql_mean) / typical_mean * 100.0
+
+
+def mean_ci(diff: np.ndarray, confidence: float = CONFIDENCE) -> tuple[float, float]:
+    """t-interval of the mean of paired differences: mean +- t(n-1) * sd / sqrt(n),
+    sd with ddof=1; (NaN, NaN) for n < 2."""
+    diff = np.asarray(diff, dtype=float)
+    n = len(diff)
+    if n < 2:
+        return math.nan, math.nan
+    half = stats.t.ppf(0.5 + confidence / 2, n - 1) * diff.std(ddof=1) / math.sqrt(n)
+    return float(diff.mean() - half), float(diff.mean() + half)
+
+
+def wilcoxon_p(diff: np.ndarray) -> float:
+    """Two-sided Wilcoxon signed-rank p-value of paired differences.
+
+    scipy's defaults: zero differences are dropped (zero_method="wilcox"), the
+    exact distribution for small samples without ties, else the normal
+    approximation. NaN when n < 2 or every difference is zero (no test).
+    """
+    diff = np.asarray(diff, dtype=float)
+    if len(diff) < 2 or not np.any(diff != 0):
+        return math.nan
+    with warnings.catch_warnings(), np.errstate(all="ignore"):
+        warnings.simplefilter("ignore")
+        return float(stats.wilcoxon(diff).pvalue)
+
+
+def paired_comparison(df: pd.DataFrame, measure: str) -> pd.DataFrame:
+    """Both controllers compared on one measure, per group (profile, scenario,
+    major_scale, minor_scale, arrivals, params_source, street: those present).
+
+    Columns: the group keys, then
+    - measure: the measure's name;
+    - n: seeds run by both controllers (the pairs);
+    - typical_mean, ql_mean: means over those seeds;
+    - improvement_pct: (typical_mean - ql_mean) / typical_mean * 100 (the paper's);
+    - diff_mean: mean of typical - ql per seed (= typical_mean - ql_mean);
+    - ci_low, ci_high: 95 % t-interval of diff_mean (NaN for n < 2);
+    - p_value: two-sided Wilcoxon signed-rank p of the differences (NaN for
+      n < 2 or all differences zero).
+    """
+    pairs = paired_differences(df, measure)
+    keys = _group_keys(df)
+    rows = []
+    for group, sub in pairs.groupby(keys, sort=False, dropna=False):
+        group = group if isinstance(group, tuple) else (group,)
+        typical_mean, ql_mean = float(sub[TYPICAL].mean()), float(sub[QL].mean())
+        low, high = mean_ci(sub["diff"].to_numpy())
+        rows.append({
+            **dict(zip(keys, group, strict=True)),
+            "measure": measure,
+            "n": len(sub),
+            "typical_mean": typical_mean,
+            "ql_mean": ql_mean,
+            "improvement_pct": improvement_pct(typical_mean, ql_mean),
+            "diff_mean": float(sub["diff"].mean()),
+            "ci_low": low,
+            "ci_high": high,
+            "p_value": wilcoxon_p(sub["diff"].to_numpy()),
+        })  # fmt: skip
+    columns = [*keys, "measure", "n", "typical_mean", "ql_mean", "improvement_pct", "diff_mean",
+               "ci_low", "ci_high", "p_value"]  # fmt: skip
+    return pd.DataFrame(rows, columns=columns)
+
+
+def comparison_table(df: pd.DataFrame, measures=PAPER_MEASURES) -> pd.DataFrame:
+    """`paired_comparison` for several measures, stacked (long format; same columns).
+    Tables 5 and 6: filter arrivals and street "overall", pivot on measure."""
+    return pd.concat([paired_comparison(df, m) for m in measures], ignore_index=True)
+
+
+def penetration_sweep(results: pd.DataFrame, sweep: pd.DataFrame, measures=PAPER_MEASURES,
+                      streets=("overall",)) -> pd.DataFrame:  # fmt: skip
+    """QL-B's improvement over typical control against the CV penetration rate.
+
+    `results` is the main stage (`tuner.robustness.load_results`: true queues):
+    it gives the typical baseline and QL-B from true queues. `sweep` is
+    `tuner.robustness.load_sweep`: QL-B from an estimator (column estimator) at
+    rate p (column penetration). Only the sweep's scenarios (profile, scenario,
+    arrivals, params_source, as present) and seeds are used, and the streets in
+    `streets`.
+
+    One row per scenario, arrivals, params source, street, measure and queue
+    source: each (estimator, penetration) of the sweep, and the true-queue
+    reference (estimator "true", penetration 1.0). Columns: the group keys,
+    estimator, penetration, street, then those of `paired_comparison` (n,
+    typical_mean, ql_mean, improvement_pct, diff_mean, ci_low, ci_high: the 95 %
+    t-interval of the mean paired difference typical - ql, p_value: Wilcoxon),
+    and
+    - improvement_ci_low, improvement_ci_high: that interval as a % of
+      typical_mean (typical_mean taken as fixed), the error bar of
+      improvement_pct;
+    - loss_n, loss_mean, loss_ci_low, loss_ci_high, loss_p: QL-B from estimates
+      minus QL-B from true queues, paired by seed (positive: the estimates cost
+      that much); NaN on the reference rows.
+
+    Rows are sorted by the group keys, measure (in the order given), then the
+    sweep's rates ascending, the reference last.
+    """
+    keys = [k for k in _SWEEP_KEYS if k in sweep.columns and k in results.columns]
+    sweep = sweep[sweep["street"].isin(streets)]
+    if sweep.empty:
+        columns = [*keys, "estimator", "penetration", "street", "measure", "n", "typical_mean",
+                   "ql_mean", "improvement_pct", "diff_mean", "ci_low", "ci_high", "p_value",
+                   "improvement_ci_low", "improvement_ci_high", "loss_n", "loss_mean",
+                   "loss_ci_low", "loss_ci_high", "loss_p"]  # fmt: skip
+        return pd.DataFrame(columns=columns)
+    wanted = sweep[[*keys, "seed"]].drop_duplicates()
+    base = results[results["street"].isin(streets)].merge(wanted, on=[*keys, "seed"])
+    typical = base[base["controller"] == TYPICAL]
+    true_ql = base[base["controller"] == QL]
+    frames = [typical.assign(estimator=TRUE_QUEUES[0], penetration=TRUE_QUEUES[1]),
+              true_ql.assign(estimator=TRUE_QUEUES[0], penetration=TRUE_QUEUES[1])]  # fmt: skip
+    losses = []
+    for (estimator, p), rows in sweep.groupby(["estimator", "penetration"], sort=True):
+        rows = rows.assign(controller=QL)
+        frames += [typical.assign(estimator=estimator, penetration=p), rows]
+        # Against true-queue QL-B: true as the baseline ("typical"), the estimate as "ql".
+        losses.append(pd.concat([true_ql.assign(estimator=estimator, penetration=p,
+                                                controller=TYPICAL), rows]))  # fmt: skip
+    columns = [*keys, "estimator", "penetration", "street", "seed", "controller", *measures]
+    table = comparison_table(pd.concat(frames, ignore_index=True)[columns], measures)
+    table["improvement_ci_low"] = table["ci_low"] / table["typical_mean"] * 100.0
+    table["improvement_ci_high"] = table["ci_high"] / table["typical_mean"] * 100.0
+    loss = comparison_table(pd.concat(losses, ignore_index=True)[columns], measures)
+    group = [*keys, "estimator", "penetration", "street", "measure"]
+    loss = pd.DataFrame({
+        **{k: loss[k] for k in group},
+        "loss_n": loss["n"],
+        "loss_mean": -loss["diff_mean"],
+        "loss_ci_low": -loss["ci_high"],
+        "loss_ci_high": -loss["ci_low"],
+        "loss_p": loss["p_value"],
+    })  # fmt: skip
+    table = table.merge(loss, on=group, how="left")
+    order = {m: k for k, m in enumerate(measures)}
+    table["_m"] = table["measure"].map(order)
+    table["_ref"] = table["estimator"] == TRUE_QUEUES[0]
+    table = table.sort_values([*keys, "street", "_m", "_ref", "estimator", "penetration"],
+                              kind="mergesort")  # fmt: skip
+    return table.drop(columns=["_m", "_ref"]).reset_index(drop=True)
+
+
+def max_outs(df: pd.DataFrame) -> pd.DataFrame:
+    """Mean max-outs per run, per group (as `paired_comparison`) and controller.
+
+    Columns: the group keys, then typical, ql (mean max-outs per one run) and
+    n_typical, n_ql (runs averaged). The street "overall" sums both phases.
+    """
+    keys = _group_keys(df)
+    grouped = df.groupby([*keys, "controller"], sort=False, dropna=False)["max_outs"]
+    table = grouped.agg(["mean", "count"]).unstack("controller")
+    out = pd.DataFrame(index=table.index)
+    for controller in (TYPICAL, QL):
+        present = ("mean", controller) in table.columns
+        out[controller] = table[("mean", controller)] if present else np.nan
+        out[f"n_{controller}"] = (
+            table[("count", controller)].fillna(0).astype(int) if present else 0
+        )
+    return out.reset_index()
+
+
+def average_improvements(
+    df: pd.DataFrame, measures=PAPER_MEASURES, include_base: bool = False
+) -> pd.DataFrame:
+    """Table 8: the mean of the per-scenario % improvements, per arrival type,
+    street and measure, over the perturbed scenarios (labels P-1 ... P-4; with
+    ``include_base`` also P-0) of every profile.
+
+    Columns: arrivals, street, measure, improvement_pct (the mean), n_scenarios
+    (how many scenario improvements were averaged), min_pct, max_pct.
+    For the paper's layout: ``.pivot(index="measure", columns=["arrivals",
+    "street"], values="improvement_pct")``.
+
+    When params_source is present, only the source of the perturbed scenarios is
+    used (the base-demand "paper" runs of a ``--params best`` stage are left out).
+    """
+    if "params_source" in df.columns:
+        perturbed_sources = df.loc[~df["scenario"].map(is_base), "params_source"].unique()
+        if len(perturbed_sources) > 1:
+            raise ValueError(
+                f"several params_source values in perturbed scenarios: {list(perturbed_sources)}; "
+                "filter the table to one"
+            )
+        if len(perturbed_sources) == 1:
+            df = df[df["params_source"] == perturbed_sources[0]]
+    if not include_base:
+        df = df[~df["scenario"].map(is_base)]
+    table = comparison_table(df, measures)
+    rows = []
+    for (arrivals, street, measure), sub in table.groupby(
+        ["arrivals", "street", "measure"], sort=False
+    ):
+        values = sub["improvement_pct"].dropna()
+        rows.append({
+            "arrivals": arrivals,
+            "street": street,
+            "measure": measure,
+            "improvement_pct": float(values.mean()) if len(values) else math.nan,
+            "n_scenarios": len(values),
+            "min_pct": float(values.min()) if len(values) else math.nan,
+            "max_pct": float(values.max()) if len(values) else math.nan,
+        })  # fmt: skip
+    columns = ["arrivals", "street", "measure", "improvement_pct", "n_scenarios", "min_pct",
+               "max_pct"]  # fmt: skip
+    return pd.DataFrame(rows, columns=columns)
