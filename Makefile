@@ -25,8 +25,9 @@ smoke: $(STAMP)
 paper: $(STAMP)  ## the full reproduction (hours)
 	$(BIN)/tuner run studies/paper.toml
 
-bench: $(STAMP)  ## evaluation speed against bare sumo
+bench: $(STAMP)  ## evaluation speed against bare sumo; robustness-stage scaling
 	$(BIN)/python benchmarks/bench_evaluation.py
+	$(BIN)/python benchmarks/bench_robustness.py
 
 bench-tuning: $(STAMP)  ## Optuna with pruning against the full grid
 	$(BIN)/python benchmarks/bench_tuning.py

@@ -1180,7 +1180,8 @@ def _md_simulator(experiment, measure_saturation: bool) -> str:
     rows = [
         ["Simulator", f"{version}, driven through libsumo", "VISSIM; version not stated"],
         ["Step length", f"{sim.step_length_s:g} s", "not stated"],
-        ["Car following", f"{sim.car_following_model}, SUMO's default parameters",
+        ["Car following", f"{sim.car_following_model}, SUMO's defaults"
+         + "".join(f", {k} {v:g}" for k, v in sim.vehicle.items()),
          "not stated (VISSIM's urban default is Wiedemann 74)"],
         ["Saturation flow", saturation, "not stated"],
         ["Queued vehicle",
