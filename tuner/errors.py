@@ -1,4 +1,7 @@
-"""The one exception type that the command line turns into a one-line message."""
+"""The one exception type that the command line turns into a one-line message,
+and how pool workers leave Ctrl-C to the parent."""
+
+import signal
 
 
 class InputError(ValueError):
@@ -7,3 +10,10 @@ class InputError(ValueError):
     The message names the field and the fix; `tuner` prints it on one line and
     exits with status 2.
     """
+
+
+def ignore_ctrl_c_in_worker() -> None:
+    """Call at the start of a task in a pool worker process: Ctrl-C reaches the
+    whole process group, and only the parent should handle it (it stops the pool
+    and reports one line; finished work is already saved)."""
+    signal.signal(signal.SIGINT, signal.SIG_IGN)

@@ -17,7 +17,7 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
-from tuner.errors import InputError
+from tuner.errors import InputError, ignore_ctrl_c_in_worker
 from tuner.estimators import ESTIMATORS, estimate_queue_veh
 from tuner.network import Demand, build_scenario
 from tuner.scenario import INTERSECTION_FILE, Profile, load_intersection
@@ -41,6 +41,7 @@ def observe(intersection, rho: float, seed: int, green_s: float, horizon_s: floa
     """One run: a row per end of red and penetration rate, with every estimate."""
     from tuner.simulation import observe_fixed_time_queues
 
+    ignore_ctrl_c_in_worker()
     volume_veh_h = rho * CAPACITY_VEH_H
     profile = Profile(f"estimation-rho{rho:g}", "", horizon_s, (0.0,), (volume_veh_h,))
     files = build_scenario(intersection, Demand(profile))

@@ -59,7 +59,7 @@ from dataclasses import dataclass
 from pathlib import Path
 
 from tuner.controller import PARAMETERS
-from tuner.errors import InputError
+from tuner.errors import InputError, ignore_ctrl_c_in_worker
 
 CONTROLLERS = tuple(PARAMETERS)  # ("typical", "ql")
 PARAMS_SOURCES = ("best", "paper")
@@ -458,6 +458,7 @@ def _simulate(intersection, profile, horizon_s, run: Run) -> tuple[Run, dict, fl
     from tuner.evaluation import evaluate
     from tuner.network import Demand
 
+    ignore_ctrl_c_in_worker()
     start, cpu = time.perf_counter(), time.process_time()
     demand = Demand(profile, run.arrivals, run.major_scale, run.minor_scale, horizon_s)
     source = QueueSource(run.estimator, run.penetration)
