@@ -319,6 +319,18 @@ def tuned_vs_paper(results: pd.DataFrame) -> pd.DataFrame:
                                        "ci_high", "p_value"])  # fmt: skip
 
 
+def _paired_columns(m, short: str) -> dict:
+    """One measure's paired comparison (a tuner.statistics row) as table columns."""
+    return {
+        f"{short}_typ": m["typical_mean"],
+        f"{short}_ql": m["ql_mean"],
+        f"{short}_imp_pct": m["improvement_pct"],
+        f"{short}_diff_ci_low": m["ci_low"],
+        f"{short}_diff_ci_high": m["ci_high"],
+        f"{short}_p": m["p_value"],
+    }
+
+
 def scenario_table(results: pd.DataFrame, arrivals: str, source: str) -> pd.DataFrame:
     """Table 5 (random) or 6 (platoon): per perturbed scenario, each of the
     paper's measures for Typ and QL-B with % improvement, the 95 % CI of the
@@ -342,12 +354,7 @@ def scenario_table(results: pd.DataFrame, arrivals: str, source: str) -> pd.Data
         for measure in pv.MEASURES:
             m = sub[sub["measure"] == measure].iloc[0]
             short = SHORT[measure]
-            row[f"{short}_typ"] = m["typical_mean"]
-            row[f"{short}_ql"] = m["ql_mean"]
-            row[f"{short}_imp_pct"] = m["improvement_pct"]
-            row[f"{short}_diff_ci_low"] = m["ci_low"]
-            row[f"{short}_diff_ci_high"] = m["ci_high"]
-            row[f"{short}_p"] = m["p_value"]
+            row.update(_paired_columns(m, short))
             for part in ("typ", "ql", "imp_pct"):
                 row[f"paper_{short}_{part}"] = paper[f"{measure}_{part}"] if paper else math.nan
         rows.append(row)
@@ -513,14 +520,9 @@ def sweep_table(results: pd.DataFrame, sweep: pd.DataFrame, source: str) -> pd.D
         for measure in pv.MEASURES:
             m = sub[sub["measure"] == measure].iloc[0]
             short = SHORT[measure]
-            row[f"{short}_typ"] = m["typical_mean"]
-            row[f"{short}_ql"] = m["ql_mean"]
-            row[f"{short}_imp_pct"] = m["improvement_pct"]
+            row.update(_paired_columns(m, short))
             row[f"{short}_imp_ci_low"] = m["improvement_ci_low"]
             row[f"{short}_imp_ci_high"] = m["improvement_ci_high"]
-            row[f"{short}_diff_ci_low"] = m["ci_low"]
-            row[f"{short}_diff_ci_high"] = m["ci_high"]
-            row[f"{short}_p"] = m["p_value"]
             row[f"{short}_loss"] = m["loss_mean"]
             row[f"{short}_loss_ci_low"] = m["loss_ci_low"]
             row[f"{short}_loss_ci_high"] = m["loss_ci_high"]
