@@ -91,3 +91,13 @@ def test_measures_are_consistent(runs):
 def test_saturation_flow_between_1800_and_2000(intersection):
     flow = measure_saturation_flow(intersection)
     assert 1800 <= flow <= 2000
+
+
+def test_every_demanded_vehicle_is_counted_even_if_never_inserted(intersection, profile1):
+    # minor demand x3 against a 5 s max green: the minor queue backs up to the entry
+    demand = Demand(profile1, minor_scale=3.0, horizon_s=900.0)
+    run = evaluate(intersection, demand, "typical", {"gmax1": 75, "gmax2": 5}, seed=1)
+    minor = run.streets["minor"]
+    binned = sum(r["vehicles"] for r in run.time_series if r["street"] == "minor")
+    assert binned == minor.vehicles > minor.served
+    assert minor.delay_s > 100  # the wait before insertion counts as delay

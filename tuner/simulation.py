@@ -6,7 +6,6 @@ wrong numbers), so parallel work must use processes.
 
 from __future__ import annotations
 
-import os
 import tempfile
 import xml.etree.ElementTree as ET
 from collections.abc import Callable, Sequence
@@ -179,7 +178,7 @@ def run(
             )
         finally:
             traci.close()
-        trips = _read_trips(tripinfo, *raw.pop("entry"))
+        trips = _read_trips(tripinfo, end_s, *raw.pop("entry"))
     return RawRun(trips=trips, **raw)
 
 
@@ -253,7 +252,8 @@ def _simulate(
     }
 
 
-def _read_trips(tripinfo: Path, platoon: bool, entry_time_loss_s, entry_waiting_count):
+def _read_trips(tripinfo: Path, end_s: float, platoon: bool, entry_time_loss_s,
+                entry_waiting_count) -> list[measures.Trip]:  # fmt: skip
     trips = []
     for element in ET.parse(tripinfo).getroot().iter("tripinfo"):
         vid = element.get("id")
@@ -265,9 +265,8 @@ def _read_trips(tripinfo: Path, platoon: bool, entry_time_loss_s, entry_waiting_
         trips.append(
             measures.Trip(
                 street=street,
-                desired_arrival_s=depart_s - depart_delay_s if depart_s >= 0 else float(
-                    element.get("desiredDepart", depart_s)
-                ),
+                # an undeparted vehicle's departDelay is its wait so far, to the end
+                desired_arrival_s=(depart_s if depart_s >= 0 else end_s) - depart_delay_s,
                 delay_s=measures.vehicle_delay_s(
                     float(element.get("timeLoss", 0.0)),
                     depart_delay_s,
@@ -374,5 +373,3 @@ def observe_fixed_time_queues(
             traci.close()
     return rows
 
-
-os.environ.setdefault("SUMO_HOME", str(Path(sumo_binary("sumo")).parents[1]))
