@@ -75,3 +75,20 @@ def test_every_subcommand_has_help_with_an_example():
     for name, sub in subparsers.choices.items():
         text = sub.format_help()
         assert "example" in text and f"tuner {name}" in text, name
+
+
+def test_pool_tasks_ignore_ctrl_c_only_in_worker_processes():
+    import signal
+
+    from joblib import Parallel, delayed
+
+    from tuner.errors import ignore_ctrl_c_in_worker
+
+    def handler_after_task(_):
+        ignore_ctrl_c_in_worker()
+        return signal.getsignal(signal.SIGINT) == signal.SIG_IGN
+
+    assert Parallel(n_jobs=2)(delayed(handler_after_task)(i) for i in range(2)) == [True, True]
+    # one job runs the task here, in the main process: Ctrl-C must still work
+    assert Parallel(n_jobs=1)(delayed(handler_after_task)(i) for i in range(1)) == [False]
+    assert signal.getsignal(signal.SIGINT) is signal.default_int_handler

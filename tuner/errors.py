@@ -1,6 +1,7 @@
 """The one exception type that the command line turns into a one-line message,
 and how pool workers leave Ctrl-C to the parent."""
 
+import multiprocessing
 import signal
 
 
@@ -13,7 +14,9 @@ class InputError(ValueError):
 
 
 def ignore_ctrl_c_in_worker() -> None:
-    """Call at the start of a task in a pool worker process: Ctrl-C reaches the
-    whole process group, and only the parent should handle it (it stops the pool
-    and reports one line; finished work is already saved)."""
-    signal.signal(signal.SIGINT, signal.SIG_IGN)
+    """Call at the start of a pool task: in a worker process, ignore Ctrl-C. It
+    reaches the whole process group, and only the parent should handle it (it
+    stops the pool and reports one line; finished work is already saved). A
+    task run in the main process (one job) leaves Ctrl-C alone."""
+    if multiprocessing.current_process().name != "MainProcess":
+        signal.signal(signal.SIGINT, signal.SIG_IGN)
