@@ -13,7 +13,7 @@ import re
 from dataclasses import dataclass, field
 from pathlib import Path
 
-from tuner.controller import PARAMETERS
+from tuner.controller import PARAMETERS, make_policy
 from tuner.errors import InputError
 from tuner.estimators import get_estimator
 from tuner.network import ARRIVALS
@@ -238,8 +238,6 @@ def _study(table: dict, defaults: dict, where: str, training_seeds, intersection
         enqueue_paper=_get(merged, "enqueue_paper", where, bool, True),
     )
     if study.paper_params:
-        from tuner.controller import make_policy
-
         make_policy(controller, study.paper_params, intersection.timing)
     return study
 

@@ -25,6 +25,7 @@ import pandas as pd
 
 from tuner import paper_values as pv
 from tuner.errors import InputError
+from tuner.robustness import is_base
 
 CONTROLLERS = ("typical", "ql")
 CONTROLLER_NAMES = {"typical": "Typical", "ql": "QL-B"}
@@ -207,12 +208,8 @@ def load_results(experiment) -> pd.DataFrame:
 def main_source(results: pd.DataFrame) -> str:
     """The params_source of the perturbed scenarios: "best" unless the stage ran
     with --params paper."""
-    perturbed = results.loc[~results["scenario"].map(_is_base), "params_source"].unique()
+    perturbed = results.loc[~results["scenario"].map(is_base), "params_source"].unique()
     return "best" if "best" in perturbed or len(perturbed) == 0 else str(perturbed[0])
-
-
-def _is_base(scenario: str) -> bool:
-    return str(scenario).rsplit("-", 1)[-1] == "0"
 
 
 def _scenario_order(scenario: str) -> tuple:
@@ -239,7 +236,7 @@ def table4(experiment, studies: list[StudyData], results: pd.DataFrame) -> pd.Da
     seeds, 95 % CI) and the simulations the study used."""
     from tuner import statistics
 
-    base = results[results["scenario"].map(_is_base) & (results["arrivals"] == "random")
+    base = results[results["scenario"].map(is_base) & (results["arrivals"] == "random")
                    & (results["street"] == "overall")]  # fmt: skip
     by_name = {s.study.name: s for s in studies}
     rows = []
@@ -301,7 +298,7 @@ def tuned_vs_paper(results: pd.DataFrame) -> pd.DataFrame:
     mean difference tuned - paper with its 95 % CI and Wilcoxon p."""
     from tuner import statistics
 
-    base = results[results["scenario"].map(_is_base) & (results["arrivals"] == "random")
+    base = results[results["scenario"].map(is_base) & (results["arrivals"] == "random")
                    & (results["street"] == "overall")]  # fmt: skip
     rows = []
     groups = sorted(base.groupby(["profile", "controller"], sort=False),
@@ -339,7 +336,7 @@ def scenario_table(results: pd.DataFrame, arrivals: str, source: str) -> pd.Data
 
     df = results[(results["arrivals"] == arrivals) & (results["street"] == "overall")
                  & (results["params_source"] == source)
-                 & ~results["scenario"].map(_is_base)]  # fmt: skip
+                 & ~results["scenario"].map(is_base)]  # fmt: skip
     if df.empty:
         return pd.DataFrame()
     long = statistics.comparison_table(df, pv.MEASURES)
@@ -369,7 +366,7 @@ def table8(results: pd.DataFrame, source: str) -> pd.DataFrame:
     One row per measure as in the paper."""
     from tuner import statistics
 
-    df = results[(results["params_source"] == source) & ~results["scenario"].map(_is_base)]
+    df = results[(results["params_source"] == source) & ~results["scenario"].map(is_base)]
     if df.empty:
         return pd.DataFrame()
     avg = statistics.average_improvements(df, pv.MEASURES)

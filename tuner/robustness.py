@@ -118,7 +118,7 @@ def scenarios(profile_number: int, perturbation: float = 0.2) -> list[tuple[str,
 
 def is_base(scenario: str) -> bool:
     """True for a base-demand label ("P-0")."""
-    return scenario.rsplit("-", 1)[-1] == "0"
+    return str(scenario).rsplit("-", 1)[-1] == "0"
 
 
 def profile_numbers(profiles: tuple[str, ...]) -> dict[str, int]:

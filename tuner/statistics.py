@@ -30,6 +30,8 @@ import numpy as np
 import pandas as pd
 from scipy import stats
 
+from tuner.robustness import is_base
+
 TYPICAL, QL = "typical", "ql"
 PAPER_MEASURES = ("delay_s", "stops", "queue_m")
 STREETS = ("overall", "major", "minor")
@@ -42,11 +44,6 @@ CONFIDENCE = 0.95
 
 def _group_keys(df: pd.DataFrame) -> list[str]:
     return [k for k in _GROUP if k in df.columns]
-
-
-def is_base(scenario: str) -> bool:
-    """True for a base-demand label ("P-0")."""
-    return str(scenario).rsplit("-", 1)[-1] == "0"
 
 
 def paired_differences(df: pd.DataFrame, measure: str) -> pd.DataFrame:
