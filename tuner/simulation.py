@@ -6,9 +6,10 @@ wrong numbers), so parallel work must use processes.
 
 from __future__ import annotations
 
+import contextlib
 import tempfile
 import xml.etree.ElementTree as ET
-from collections.abc import Callable, Sequence
+from collections.abc import Callable, Iterator, Sequence
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -53,7 +54,18 @@ class RawRun:
     end_s: float
 
 
-def sumo_args(files: ScenarioFiles, seed: int, tripinfo: Path) -> list[str]:
+@contextlib.contextmanager
+def _running(files: ScenarioFiles, seed: int, tripinfo: Path | str = "NUL") -> Iterator[None]:
+    """Run libsumo on a scenario for the block, and always close it; SUMO writes
+    `tripinfo` on closing ("NUL": nowhere)."""
+    traci.start(sumo_args(files, seed, tripinfo))
+    try:
+        yield
+    finally:
+        traci.close()
+
+
+def sumo_args(files: ScenarioFiles, seed: int, tripinfo: Path | str) -> list[str]:
     """Command line shared by libsumo runs and the bare-`sumo` benchmark."""
     return [
         sumo_binary("sumo"),
@@ -171,13 +183,10 @@ def run(
     """
     with tempfile.TemporaryDirectory(prefix="tuner-") as tmp:
         tripinfo = Path(tmp) / "tripinfo.xml"
-        traci.start(sumo_args(files, seed, tripinfo))
-        try:
+        with _running(files, seed, tripinfo):
             raw = _simulate(
                 intersection, policy, end_s, platoon, seed, queue_source, arrival_rate_veh_s
             )
-        finally:
-            traci.close()
         trips = _read_trips(tripinfo, end_s, *raw.pop("entry"))
     return RawRun(trips=trips, **raw)
 
@@ -300,22 +309,18 @@ def measure_saturation_flow(
     files = build_scenario(intersection, demand)
     spans_s = []
     for seed in seeds:
-        with tempfile.TemporaryDirectory(prefix="tuner-") as tmp:
-            traci.start(sumo_args(files, seed, Path(tmp) / "tripinfo.xml"))
-            try:
-                links = _link_streets()
-                red = _state_string(links, (GREEN, RED))
-                traci.trafficlight.setRedYellowGreenState(SUBJECT_TLS, red)
-                crossings: dict[str, float] = {}
-                while traci.simulation.getTime() < demand.end_s:
-                    if traci.simulation.getTime() >= red_s:
-                        green = _state_string(links, (RED, GREEN))
-                        traci.trafficlight.setRedYellowGreenState(SUBJECT_TLS, green)
-                    traci.simulationStep()
-                    for vid in traci.inductionloop.getLastStepVehicleIDs(SERVED_DETECTOR["minor"]):
-                        crossings.setdefault(vid, traci.simulation.getTime())
-            finally:
-                traci.close()
+        with _running(files, seed):
+            links = _link_streets()
+            red = _state_string(links, (GREEN, RED))
+            traci.trafficlight.setRedYellowGreenState(SUBJECT_TLS, red)
+            crossings: dict[str, float] = {}
+            while traci.simulation.getTime() < demand.end_s:
+                if traci.simulation.getTime() >= red_s:
+                    green = _state_string(links, (RED, GREEN))
+                    traci.trafficlight.setRedYellowGreenState(SUBJECT_TLS, green)
+                traci.simulationStep()
+                for vid in traci.inductionloop.getLastStepVehicleIDs(SERVED_DETECTOR["minor"]):
+                    crossings.setdefault(vid, traci.simulation.getTime())
         times = sorted(crossings.values())
         spans_s.append(times[last - 1] - times[first - 1])
     return 3600.0 * (last - first) / float(np.mean(spans_s))
@@ -332,44 +337,40 @@ def observe_fixed_time_queues(
     across rates and independent of the arrivals, so one run serves every p.
     """
     rows = []
-    with tempfile.TemporaryDirectory(prefix="tuner-") as tmp:
-        traci.start(sumo_args(files, seed, Path(tmp) / "tripinfo.xml"))
-        try:
-            links = _link_streets()
-            approach = _Approach("minor", traci.vehicletype.getLength(VEHICLE_TYPE))
-            cv_queues = {p: _ConnectedQueue(approach, seed, p) for p in penetrations}
-            cycle_s = green_s + red_s
-            in_red = False
-            for k in range(int(round(end_s / traci.simulation.getDeltaT()))):
-                time_s = traci.simulation.getTime()
-                red_now = time_s % cycle_s >= green_s
-                if red_now and not in_red:
-                    traci.trafficlight.setRedYellowGreenState(
-                        SUBJECT_TLS, _state_string(links, (RED, RED))
-                    )
-                    for cv_queue in cv_queues.values():
-                        cv_queue.start_red(time_s)
-                elif not red_now and (in_red or k == 0):
-                    if in_red:
-                        rows.append(
-                            {
-                                "seed": seed,
-                                "end_of_red_s": time_s,
-                                "true_veh": approach.queue_veh(),
-                                "observations": {
-                                    p: q.observe(time_s) for p, q in cv_queues.items()
-                                },
-                            }
-                        )
-                    traci.trafficlight.setRedYellowGreenState(
-                        SUBJECT_TLS, _state_string(links, (RED, GREEN))
-                    )
-                in_red = red_now
-                traci.simulationStep()
+    with _running(files, seed):
+        links = _link_streets()
+        approach = _Approach("minor", traci.vehicletype.getLength(VEHICLE_TYPE))
+        cv_queues = {p: _ConnectedQueue(approach, seed, p) for p in penetrations}
+        cycle_s = green_s + red_s
+        in_red = False
+        for k in range(int(round(end_s / traci.simulation.getDeltaT()))):
+            time_s = traci.simulation.getTime()
+            red_now = time_s % cycle_s >= green_s
+            if red_now and not in_red:
+                traci.trafficlight.setRedYellowGreenState(
+                    SUBJECT_TLS, _state_string(links, (RED, RED))
+                )
+                for cv_queue in cv_queues.values():
+                    cv_queue.start_red(time_s)
+            elif not red_now and (in_red or k == 0):
                 if in_red:
-                    for cv_queue in cv_queues.values():
-                        cv_queue.update(traci.simulation.getTime())
-        finally:
-            traci.close()
+                    rows.append(
+                        {
+                            "seed": seed,
+                            "end_of_red_s": time_s,
+                            "true_veh": approach.queue_veh(),
+                            "observations": {
+                                p: q.observe(time_s) for p, q in cv_queues.items()
+                            },
+                        }
+                    )
+                traci.trafficlight.setRedYellowGreenState(
+                    SUBJECT_TLS, _state_string(links, (RED, GREEN))
+                )
+            in_red = red_now
+            traci.simulationStep()
+            if in_red:
+                for cv_queue in cv_queues.values():
+                    cv_queue.update(traci.simulation.getTime())
     return rows
 
