@@ -4,9 +4,11 @@ One hour of profile 1 at base demand, random arrivals. The bare binary runs
 the same network and demand with SUMO's own actuated program (the paper's
 timings, Table 4 max greens) and the same tripinfo output; tuner drives the
 signal from Python, senses every step and computes every measure. Prints the
-median of 5 runs of each and their ratio (target: at most 1.25).
+median of 11 interleaved runs of each and their ratio, in wall time and in
+CPU time (steadier when other programs share the cores); target: at most 1.25.
 """
 
+import resource
 import statistics
 import subprocess
 import tempfile
@@ -18,7 +20,7 @@ from tuner.network import Demand, build_scenario
 from tuner.scenario import load_intersection, load_profile
 from tuner.simulation import sumo_args
 
-REPEATS = 5
+REPEATS = 11
 
 
 def main() -> None:
@@ -27,21 +29,27 @@ def main() -> None:
     files = build_scenario(intersection, demand)
     params = {"gmax1": 75, "gmax2": 15}
     evaluate(intersection, demand, "typical", params, seed=0)  # warm the file cache
-    ours, bare = [], []
+    ours, bare, ours_cpu, bare_cpu = [], [], [], []
     for seed in range(REPEATS):
-        start = time.perf_counter()
+        start, cpu = time.perf_counter(), time.process_time()
         evaluate(intersection, demand, "typical", params, seed=seed)
         ours.append(time.perf_counter() - start)
+        ours_cpu.append(time.process_time() - cpu)
         with tempfile.TemporaryDirectory() as tmp:
-            start = time.perf_counter()
+            start, children = time.perf_counter(), _children_cpu_s()
             subprocess.run(sumo_args(files, seed, Path(tmp) / "tripinfo.xml"), check=True)
             bare.append(time.perf_counter() - start)
-    ours_s, bare_s = statistics.median(ours), statistics.median(bare)
-    print(f"one simulated hour, profile 1, base demand, median of {REPEATS} runs")
-    print(f"  tuner evaluate (libsumo, Python controller, all measures): {ours_s:.3f} s")
-    print(f"  bare sumo binary (SUMO's actuated program, tripinfo):      {bare_s:.3f} s")
-    print(f"  ratio: {ours_s / bare_s:.2f} (target <= 1.25)")
+            bare_cpu.append(_children_cpu_s() - children)
+    print(f"one simulated hour, profile 1, base demand, median of {REPEATS} interleaved runs")
+    for label, a, b in (("wall", ours, bare), ("CPU", ours_cpu, bare_cpu)):
+        ours_s, bare_s = statistics.median(a), statistics.median(b)
+        print(f"  {label:4} tuner evaluate {ours_s:.3f} s, bare sumo {bare_s:.3f} s, "
+              f"ratio {ours_s / bare_s:.2f} (target <= 1.25)")  # fmt: skip
 
+
+def _children_cpu_s() -> float:
+    usage = resource.getrusage(resource.RUSAGE_CHILDREN)
+    return usage.ru_utime + usage.ru_stime
 
 if __name__ == "__main__":
     main()
