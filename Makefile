@@ -4,7 +4,7 @@ VENV := .venv
 BIN := $(VENV)/bin
 STAMP := $(VENV)/.installed
 
-.PHONY: run test smoke paper bench bench-tuning lint clean distclean
+.PHONY: run test smoke calibrate paper bench bench-tuning lint clean distclean
 
 $(STAMP): pyproject.toml
 	test -x $(BIN)/python || $(PYTHON) -m venv $(VENV)
@@ -22,6 +22,9 @@ test: $(STAMP)  ## ruff, unit and integration tests, and the smoke experiment
 smoke: $(STAMP)
 	$(BIN)/tuner run studies/smoke.toml
 
+calibrate: $(STAMP)  ## regenerate scenarios/intersections/calibrated.toml (about 30 min)
+	$(BIN)/tuner calibrate scenarios/calibration/paper.toml --jobs 2
+
 paper: $(STAMP)  ## the full reproduction (hours)
 	$(BIN)/tuner run studies/paper.toml
 
@@ -37,4 +40,4 @@ clean:  ## generated files, never studies or results
 	find . -name __pycache__ -type d -prune -exec rm -rf {} +
 
 distclean: clean  ## also studies, results, reports and the venv
-	rm -rf $(VENV) studies/*.db studies/*.db-journal results reports/*/
+	rm -rf $(VENV) studies/*.db studies/*.db-journal scenarios/calibration/*.db results reports/*/

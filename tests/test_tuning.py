@@ -49,7 +49,7 @@ def write_experiment(
     path = tmp_path / f"{name}.toml"
     path.write_text(
         f'name = "{name}"\n'
-        f'intersection = "{ROOT / "scenarios" / "intersection.toml"}"\n'
+        f'intersection = "{ROOT / "scenarios" / "intersections" / "hcm.toml"}"\n'
         f"horizon_s = {horizon_s}\n"
         f"training_seeds = {{ count = {seeds} }}\n"
         "[defaults]\n"
@@ -196,7 +196,7 @@ def test_missing_study_helpers_raise_input_error(tmp_path):
         tuning.load_study(experiment, study)
     assert not tuning.is_complete(experiment, study)
     assert not Path(experiment.storage_url.removeprefix("sqlite:///")).exists()
-    tuning._create(experiment, study, experiment.storage_url)  # empty study
+    tuning._create(tuning.ControllerSearch(experiment, study), experiment.storage_url)  # empty
     with pytest.raises(InputError, match="no complete trial"):
         tuning.best_params(experiment, study)
 

@@ -40,7 +40,11 @@ def _add_evaluate(subparsers) -> None:
     parser.add_argument("--major-scale", type=float, default=1.0, help="major volume factor")
     parser.add_argument("--minor-scale", type=float, default=1.0, help="minor volume factor")
     parser.add_argument("--horizon", type=float, help="simulated seconds (default: the profile)")
-    parser.add_argument("--intersection", help="intersection file (default: the paper's)")
+    parser.add_argument(
+        "--intersection", metavar="NAME|PATH",
+        help="an intersection name from scenarios/intersections/ (calibrated, the default; "
+        "hcm) or a path to an intersection .toml file",
+    )  # fmt: skip
     parser.add_argument(
         "--queue-source", default="true",
         help="QL's end-of-red queues: true (default) or a CV estimator est1, est2, est3",
@@ -86,9 +90,9 @@ def build_parser() -> argparse.ArgumentParser:
     )
     subparsers = parser.add_subparsers(dest="command", required=True, metavar="COMMAND")
     _add_evaluate(subparsers)
-    from tuner import estimation, pipeline, report, robustness, tuning
+    from tuner import calibration, estimation, pipeline, report, robustness, tuning
 
-    for stage in (tuning, robustness, report, pipeline, estimation):
+    for stage in (calibration, tuning, robustness, report, pipeline, estimation):
         stage.add_parser(subparsers)
     return parser
 

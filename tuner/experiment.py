@@ -22,6 +22,7 @@ from tuner.scenario import (
     Intersection,
     Profile,
     _read_toml,
+    intersection_path,
     load_intersection,
     load_profile,
 )
@@ -280,8 +281,8 @@ def load_experiment(path: Path | str) -> Experiment:
     for key in table:
         if key not in known:
             raise InputError(f"{where}.{key}: unknown field; known: {', '.join(sorted(known))}")
-    intersection_file = table.get("intersection", str(INTERSECTION_FILE))
-    intersection = load_intersection(path.parent / intersection_file)
+    intersection_name = _get(table, "intersection", where, str, str(INTERSECTION_FILE))
+    intersection = load_intersection(intersection_path(intersection_name, path.parent))
     horizon_s = table.get("horizon_s")
     if horizon_s is not None and not (isinstance(horizon_s, (int, float)) and horizon_s > 0):
         raise InputError(f"{where}.horizon_s: must be a number > 0, got {horizon_s!r}")

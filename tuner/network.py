@@ -324,7 +324,9 @@ def build_network(intersection: Intersection) -> Path:
 def build_scenario(intersection: Intersection, demand: Demand) -> ScenarioFiles:
     """Write (once) every file SUMO needs for this intersection and demand."""
     net = build_network(intersection)
-    files = ScenarioFiles(cache_dir() / f"scenario-{_digest(intersection, demand)}")
+    settings = (intersection.geometry, intersection.timing, intersection.upstream_signal,
+                intersection.simulation)  # fmt: skip
+    files = ScenarioFiles(cache_dir() / f"scenario-{_digest(*settings, demand)}")
 
     def write(tmp: Path) -> None:
         shutil.copyfile(net, tmp / "network.net.xml")

@@ -1,9 +1,12 @@
 """The intersection and its demand profiles: frozen, validated data read from TOML.
 
-`scenarios/intersection.toml` holds the paper's intersection (geometry, signal
-timing constants, the upstream signal, simulation settings); each file in
-`scenarios/profiles/` holds one demand profile (the paper's Table 2). A user adds
-an intersection's demand by writing a profile file: no code changes.
+Each file in `scenarios/intersections/` holds one intersection (geometry, signal
+timing constants, the upstream signal, simulation settings): `calibrated`, the
+default, is the paper's intersection calibrated to its VISSIM results by
+`tuner calibrate`; `hcm` the same site with an HCM-like saturation flow of about
+1,960 veh/h. Each file in `scenarios/profiles/` holds one demand profile (the
+paper's Table 2). A user adds an intersection's demand by writing a profile
+file: no code changes.
 """
 
 from __future__ import annotations
@@ -22,10 +25,18 @@ else:  # pragma: no cover - Python 3.10
     import tomli as tomllib
 
 SCENARIOS_DIR = Path(__file__).resolve().parents[1] / "scenarios"
-INTERSECTION_FILE = SCENARIOS_DIR / "intersection.toml"
+INTERSECTIONS_DIR = SCENARIOS_DIR / "intersections"
+INTERSECTION_FILE = INTERSECTIONS_DIR / "calibrated.toml"
 PROFILES_DIR = SCENARIOS_DIR / "profiles"
 
 STREETS = ("major", "minor")
+CAR_FOLLOWING_MODELS = ("Krauss", "IDM", "EIDM", "ACC", "CACC", "W99", "Wiedemann")
+# Numeric SUMO vType attributes that shape discharge and delay at a signal
+# (sumo.dlr.de/docs/Definition_of_Vehicles,_Vehicle_Types,_and_Routes.html).
+VTYPE_ATTRIBUTES = (
+    "accel", "decel", "emergencyDecel", "apparentDecel", "sigma", "tau", "minGap", "length",
+    "maxSpeed", "speedFactor", "speedDev", "startupDelay", "actionStepLength",
+)  # fmt: skip
 
 
 def _check(ok: bool, where: str, message: str) -> None:
@@ -116,18 +127,35 @@ class SimulationSettings:
 
     def validate(self, where: str) -> None:
         _positive(self, where, ["step_length_s"])
-        models = ("Krauss", "IDM", "EIDM", "ACC", "CACC", "W99", "Wiedemann")
+        models = CAR_FOLLOWING_MODELS
         _check(
             self.car_following_model in models,
             f"{where}.car_following_model",
             f"unknown model {self.car_following_model!r}; choose one of {', '.join(models)}",
         )
         for key, value in self.vehicle.items():
+            check_vtype_attribute(f"{where}.vehicle.{key}", key)
             _check(
                 isinstance(value, (int, float)) and not isinstance(value, bool) and value >= 0,
                 f"{where}.vehicle.{key}",
                 f"must be a number >= 0 (a SUMO vType attribute), got {value!r}",
             )
+        tau_s = self.vehicle.get("tau", 1.0)  # SUMO's default tau is 1 s
+        _check(
+            tau_s >= self.step_length_s,
+            f"{where}.vehicle.tau",
+            f"{tau_s:g} s is below the step length {self.step_length_s:g} s, where SUMO's "
+            "vehicles collide: raise tau or shorten step_length_s",
+        )
+
+
+def check_vtype_attribute(where: str, name: str) -> None:
+    """A one-line error for an attribute that is not a numeric SUMO vType attribute."""
+    _check(
+        name in VTYPE_ATTRIBUTES,
+        where,
+        f"unknown vType attribute {name!r}; choose one of {', '.join(VTYPE_ATTRIBUTES)}",
+    )
 
 
 @dataclass(frozen=True)
@@ -138,10 +166,14 @@ class Intersection:
     timing: Timing
     upstream_signal: UpstreamSignal
     simulation: SimulationSettings
+    # Where calibrated settings came from (written by `tuner calibrate`); it
+    # changes no simulation, so it stays out of equality and cache keys.
+    calibration: dict = field(default_factory=dict, compare=False)
 
     def validate(self, where: str) -> None:
         for f in dataclasses.fields(self):
-            getattr(self, f.name).validate(f"{where}: {f.name}")
+            if f.name != "calibration":
+                getattr(self, f.name).validate(f"{where}: {f.name}")
 
 
 @dataclass(frozen=True)
@@ -238,9 +270,28 @@ def _read_toml(path: Path, what: str) -> dict:
         raise InputError(f"{path}: not valid TOML ({error})") from None
 
 
-def load_intersection(path: Path | str = INTERSECTION_FILE) -> Intersection:
-    """Read and validate an intersection file."""
-    path = Path(path)
+def intersection_names() -> list[str]:
+    return sorted(p.stem for p in INTERSECTIONS_DIR.glob("*.toml"))
+
+
+def intersection_path(name_or_path: Path | str, relative_to: Path | None = None) -> Path:
+    """An intersection by name (a file in scenarios/intersections/) or by path
+    (a relative one taken from `relative_to`, e.g. an experiment file's folder)."""
+    path = Path(name_or_path)
+    if path.suffix == ".toml":
+        return path if relative_to is None else relative_to / path
+    path = INTERSECTIONS_DIR / f"{name_or_path}.toml"
+    if not path.exists():
+        raise InputError(
+            f"intersection: unknown intersection {str(name_or_path)!r}; choose one of "
+            f"{', '.join(intersection_names())} or give a path to a .toml intersection file"
+        )
+    return path
+
+
+def load_intersection(name_or_path: Path | str = INTERSECTION_FILE) -> Intersection:
+    """Read and validate an intersection file, by name or path."""
+    path = intersection_path(name_or_path)
     intersection = _from_table(Intersection, _read_toml(path, "intersection"), path.name)
     intersection.validate(path.name)
     return intersection

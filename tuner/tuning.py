@@ -25,6 +25,7 @@ optimum.
 
 from __future__ import annotations
 
+import abc
 import argparse
 import ctypes
 import dataclasses
@@ -143,16 +144,66 @@ def target_trials(study: Study, trials: int | None = None) -> int:
     return target
 
 
-def _config(experiment: Experiment, study: Study) -> dict:
-    """What the trials' values depend on; a resumed study must match it."""
-    return {
-        "profile": study.profile.name,
-        "controller": study.controller,
-        "arrivals": study.arrivals,
-        "training_seeds": list(study.training_seeds),
-        "horizon_s": experiment.horizon_s,
-        "space": {p.name: [p.low, p.high, p.step] for p in study.space},
-    }
+class Search(abc.ABC):
+    """One Optuna study as the trial engine sees it: settings, identity, objective.
+
+    `study` holds the settings the engine reads (name, trials, sampler,
+    sampler_seed, pruner, p_threshold, space); `owner` names the file it
+    belongs to. Tuning a controller and calibrating the simulation are two
+    kinds of search run by the same engine (workers, resume, heartbeats).
+    """
+
+    study: Study
+    owner: str
+    unit = "s/veh"  # of the objective's value
+
+    @abc.abstractmethod
+    def config(self) -> dict:
+        """What the trials' values depend on; a resumed study must match it."""
+
+    @abc.abstractmethod
+    def objective(self, lock=None) -> TrialObjective:
+        """The objective a worker runs, releasing `lock` once it has sampled."""
+
+    @abc.abstractmethod
+    def check(self) -> None:
+        """Checks to make before any work, each naming its field."""
+
+    @abc.abstractmethod
+    def enqueue(self, optuna_study: optuna.Study) -> None:
+        """Enqueue known points (once, across resumes)."""
+
+
+@dataclasses.dataclass(frozen=True)
+class ControllerSearch(Search):
+    """Tune one controller's parameters on one profile (a `[[study]]`)."""
+
+    experiment: Experiment
+    study: Study
+
+    @property
+    def owner(self) -> str:
+        return self.experiment.name
+
+    def config(self) -> dict:
+        study = self.study
+        return {
+            "profile": study.profile.name,
+            "controller": study.controller,
+            "arrivals": study.arrivals,
+            "training_seeds": list(study.training_seeds),
+            "horizon_s": self.experiment.horizon_s,
+            "space": {p.name: [p.low, p.high, p.step] for p in study.space},
+        }
+
+    def objective(self, lock=None) -> Objective:
+        return Objective(self.experiment, self.study, lock)
+
+    def check(self) -> None:
+        validate(self.experiment, self.study)
+
+    def enqueue(self, optuna_study: optuna.Study) -> None:
+        _enqueue_paper(optuna_study, self.study)
 
 
 def _on_step(p, value: float) -> bool:
@@ -220,12 +271,13 @@ def make_pruner(study: Study) -> optuna.pruners.BasePruner:
     return optuna.pruners.NopPruner()
 
 
-class Objective:
-    """Mean overall delay over the training seeds, evaluated and reported seed by seed."""
+class TrialObjective(abc.ABC):
+    """A trial run instance by instance, each instance's value reported as a
+    pruning step (WilcoxonPruner pairs steps across trials), so a trial
+    significantly worse than the best stops early."""
 
-    def __init__(self, experiment: Experiment, study: Study, lock=None):
-        self.experiment = experiment
-        self.study = study
+    def __init__(self, pruner: str, lock=None):
+        self.pruning = pruner != "none"
         self.lock = lock
         self.lock_held = False
 
@@ -234,12 +286,25 @@ class Objective:
             self.lock_held = False
             self.lock.release()
 
-    def __call__(self, trial: optuna.Trial) -> float:
-        from tuner.evaluation import evaluate
-        from tuner.network import Demand
+    @abc.abstractmethod
+    def suggest(self, trial: optuna.Trial) -> dict:
+        """Sample the trial's parameters."""
 
+    @abc.abstractmethod
+    def instances(self) -> list:
+        """The pruning steps, in order (e.g. training seeds)."""
+
+    @abc.abstractmethod
+    def run(self, params: dict, instance) -> tuple[float, int]:
+        """Evaluate one instance: (the value to report, simulations it took)."""
+
+    @abc.abstractmethod
+    def value(self, trial: optuna.Trial, done: list) -> float:
+        """The trial's value from the instances run so far; sets its user attrs."""
+
+    def __call__(self, trial: optuna.Trial) -> float:
         try:
-            params = suggest(trial, self.study)
+            params = self.suggest(trial)
         finally:
             self.release()  # sampled: the next worker may ask now
         started = time.perf_counter()
@@ -247,36 +312,61 @@ class Objective:
         for key, value in (("interrupted", False), ("simulations", 0)):
             if key in trial.user_attrs:
                 trial.set_user_attr(key, value)
-        demand = Demand(
-            self.study.profile, self.study.arrivals, 1.0, 1.0, self.experiment.horizon_s
-        )
-        pruning = self.study.pruner != "none"
-        seeds, delays, stops, queues = [], [], [], []
-        pruned = False
+        instances = self.instances()
+        done, simulations, pruned = [], 0, False
         try:
-            for index, seed in enumerate(self.study.training_seeds):
-                result = evaluate(
-                    self.experiment.intersection, demand, self.study.controller, params, seed
-                )
-                seeds.append(seed)
-                delays.append(result.overall.delay_s)
-                stops.append(result.overall.stops)
-                queues.append(result.overall.queue_m)
-                trial.set_user_attr("simulations", len(delays))
-                trial.report(result.overall.delay_s, step=index)
-                last = index == len(self.study.training_seeds) - 1
-                if pruning and not last and trial.should_prune():
+            for index, instance in enumerate(instances):
+                reported, used = self.run(params, instance)
+                done.append(instance)
+                simulations += used
+                trial.set_user_attr("simulations", simulations)
+                trial.report(reported, step=index)
+                last = index == len(instances) - 1
+                if self.pruning and not last and trial.should_prune():
                     pruned = True
                     break
         except KeyboardInterrupt:
             trial.set_user_attr("interrupted", True)  # failed by Optuna, retried on resume
             raise
-        for key, value in (
-            ("seeds", seeds), ("delay_s", delays), ("stops", stops), ("queue_m", queues),
-            ("pruned", pruned), ("wall_s", round(time.perf_counter() - started, 3)),
-        ):  # fmt: skip
-            trial.set_user_attr(key, value)
-        return sum(delays) / len(delays)
+        value = self.value(trial, done)
+        trial.set_user_attr("pruned", pruned)
+        trial.set_user_attr("wall_s", round(time.perf_counter() - started, 3))
+        return value
+
+
+class Objective(TrialObjective):
+    """Mean overall delay over the training seeds, evaluated and reported seed by seed."""
+
+    def __init__(self, experiment: Experiment, study: Study, lock=None):
+        from tuner.network import Demand
+
+        super().__init__(study.pruner, lock)
+        self.experiment = experiment
+        self.study = study
+        self.demand = Demand(study.profile, study.arrivals, 1.0, 1.0, experiment.horizon_s)
+        self.measures: dict[int, object] = {}
+
+    def suggest(self, trial: optuna.Trial) -> dict:
+        return suggest(trial, self.study)
+
+    def instances(self) -> list[int]:
+        return list(self.study.training_seeds)
+
+    def run(self, params: dict, seed: int) -> tuple[float, int]:
+        from tuner.evaluation import evaluate
+
+        result = evaluate(
+            self.experiment.intersection, self.demand, self.study.controller, params, seed
+        )
+        self.measures[seed] = result.overall
+        return result.overall.delay_s, 1
+
+    def value(self, trial: optuna.Trial, done: list[int]) -> float:
+        overall = [self.measures[seed] for seed in done]
+        trial.set_user_attr("seeds", done)
+        for name in ("delay_s", "stops", "queue_m"):
+            trial.set_user_attr(name, [getattr(m, name) for m in overall])
+        return sum(m.delay_s for m in overall) / len(overall)
 
 
 # ---------------------------------------------------------------- trials and studies
@@ -389,9 +479,10 @@ def is_complete(
     return done >= target_trials(study, trials)
 
 
-def _create(experiment: Experiment, study: Study, url: str) -> optuna.Study:
+def _create(search: Search, url: str) -> optuna.Study:
     import optuna
 
+    study = search.study
     backend = open_storage(url)
     try:
         optuna_study = optuna.create_study(
@@ -405,11 +496,11 @@ def _create(experiment: Experiment, study: Study, url: str) -> optuna.Study:
             raise
         reason = str(error).strip().splitlines()[0]
         raise InputError(f"--storage: cannot write to {url} ({reason})") from None
-    config = _config(experiment, study)
+    config = search.config()
     stored = optuna_study.user_attrs.get("config")
     if stored is None:
         optuna_study.set_user_attr("config", config)
-        optuna_study.set_user_attr("experiment", experiment.name)
+        optuna_study.set_user_attr("experiment", search.owner)
     elif stored != config:
         changed = ", ".join(k for k in config if stored.get(k) != config[k])
         raise InputError(
@@ -478,13 +569,12 @@ def _die_with_parent() -> None:
 
 
 def _worker(
-    experiment: Experiment, name: str, url: str, target: int, index: int, first: int, lock,
-    parent: int,
-) -> None:  # fmt: skip
+    search: Search, url: str, target: int, index: int, first: int, lock, parent: int
+) -> None:
     """One worker process: trial after trial until the study has `target` claimed trials.
 
-    It gets the experiment itself (pickled), not its path, so a caller's in-memory
-    changes (a shorter horizon, say) reach the simulations.
+    It gets the search itself (pickled), not its file's path, so a caller's
+    in-memory changes (a shorter horizon, say) reach the simulations.
     """
     import numpy as np
     import optuna
@@ -494,14 +584,14 @@ def _worker(
         return
     try:
         _quiet()
-        study = experiment.study(name)
+        study = search.study
         # Distinct, reproducible sampler streams per worker and per resume.
         seed = int(np.random.SeedSequence([study.sampler_seed, index, first]).generate_state(1)[0])
         optuna_study = optuna.load_study(
-            study_name=name, storage=open_storage(url), sampler=make_sampler(study, seed),
+            study_name=study.name, storage=open_storage(url), sampler=make_sampler(study, seed),
             pruner=make_pruner(study),
         )  # fmt: skip
-        objective = Objective(experiment, study, lock)
+        objective = search.objective(lock)
         for _ in range(target):  # a cap: never more trials than the whole target
             # A worker killed while sampling leaves the lock taken: go on without it.
             objective.lock_held = lock.acquire(timeout=LOCK_TIMEOUT_S)
@@ -564,8 +654,9 @@ def _terminal_width() -> int:
 class Progress:
     """A tqdm bar on a terminal, else one stderr line per finished trial."""
 
-    def __init__(self, name: str, target: int, start: Snapshot):
+    def __init__(self, name: str, target: int, start: Snapshot, unit: str = "s/veh"):
         self.name = name
+        self.unit = unit
         self.target = target
         self.last = start
         self.bar = None
@@ -580,7 +671,8 @@ class Progress:
 
     def _postfix(self, s: Snapshot) -> None:
         best = f"{s.best:.2f}" if s.best is not None else "-"
-        self.bar.set_postfix_str(f"best {best} s/veh, pruned {s.pruned}, sims {s.simulations}")
+        self.bar.set_postfix_str(f"best {best} {self.unit}, pruned {s.pruned}, "
+                                 f"sims {s.simulations}")  # fmt: skip
 
     def update(self, s: Snapshot) -> None:
         if s == self.last:
@@ -589,7 +681,7 @@ class Progress:
             self.bar.update(min(s.complete, self.target) - self.bar.n)
             self._postfix(s)
         elif s.complete != self.last.complete:
-            best = f"{s.best:.2f} s/veh" if s.best is not None else "-"
+            best = f"{s.best:.4g} {self.unit}" if s.best is not None else "-"
             print(
                 f"{self.name}: {s.complete}/{self.target} trials, best {best}, "
                 f"pruned {s.pruned}, failed {s.failed}, simulations {s.simulations}",
@@ -624,7 +716,7 @@ def _stop_workers(workers: list) -> None:
             w.kill()
 
 
-def _run_workers(experiment, study, url, target, jobs, optuna_study, progress) -> list[int]:
+def _run_workers(search, url, target, jobs, optuna_study, progress) -> list[int]:
     """Start up to `jobs` worker processes and watch them; their exit codes."""
     ctx = multiprocessing.get_context("spawn")
     lock = ctx.Lock()
@@ -632,7 +724,7 @@ def _run_workers(experiment, study, url, target, jobs, optuna_study, progress) -
     workers = [
         ctx.Process(
             target=_worker,
-            args=(experiment, study.name, url, target, i, first, lock, os.getpid()),
+            args=(search, url, target, i, first, lock, os.getpid()),
             name=f"tuner-worker-{i}",
         )
         for i in range(jobs)
@@ -688,6 +780,7 @@ class Outcome:
     best_params: dict | None
     paper_value: float | None
     paper_params: dict | None
+    unit: str = "s/veh"
 
     def line(self) -> str:
         parts = [
@@ -696,31 +789,25 @@ class Outcome:
         ]
         if self.best_params is not None:
             params = ", ".join(f"{k}={v:g}" for k, v in self.best_params.items())
-            parts.append(f"best {self.best_value:.2f} s/veh at {params}")
+            parts.append(f"best {self.best_value:.4g} {self.unit} at {params}")
         if self.paper_value is not None:
             parts.append(f"paper's Table 4 parameters {self.paper_value:.2f} s/veh")
         return "; ".join(parts)
 
 
-def tune_study(
-    experiment: Experiment,
-    study: Study,
-    jobs: int = 1,
-    trials: int | None = None,
-    storage: str | None = None,
-) -> Outcome:
+def run_search(search: Search, url: str, jobs: int = 1, trials: int | None = None) -> Outcome:
     """Create or resume one study and top it up to its target of finished trials."""
     import optuna
 
-    validate(experiment, study)
-    url = _url(experiment, storage)
+    study = search.study
+    search.check()
     target = target_trials(study, trials)
     started = time.monotonic()
-    optuna_study = _create(experiment, study, url)
+    optuna_study = _create(search, url)
     optuna.storages.fail_stale_trials(optuna_study)
     _retry_interrupted(optuna_study)
-    _enqueue_paper(optuna_study, study)
-    progress = Progress(study.name, target, Snapshot.of(optuna_study))
+    search.enqueue(optuna_study)
+    progress = Progress(study.name, target, Snapshot.of(optuna_study), search.unit)
     try:
         for _ in range(3 * target + 3):  # each round makes progress or stops
             if len(_complete(optuna_study.get_trials(deepcopy=False))) >= target:
@@ -730,9 +817,7 @@ def tune_study(
                 if _wait_for_stale(optuna_study, progress):
                     continue
                 break
-            codes = _run_workers(
-                experiment, study, url, target, min(jobs, free), optuna_study, progress
-            )
+            codes = _run_workers(search, url, target, min(jobs, free), optuna_study, progress)
             errors = [c for c in codes if c is not None and c > 0]
             if errors:
                 raise WorkerError(
@@ -761,6 +846,7 @@ def tune_study(
         best_params=dict(best.params) if best else None,
         paper_value=paper.value if paper_done else None,
         paper_params=dict(paper.params) if paper_done else None,
+        unit=search.unit,
     )
 
 
@@ -779,8 +865,9 @@ def tune(
     studies = [experiment.study(only)] if only is not None else list(experiment.studies)
     for study in studies:
         validate(experiment, study)
-    open_storage(_url(experiment, storage))  # fail on a bad storage before any work
-    return [tune_study(experiment, s, jobs, trials, storage) for s in studies]
+    url = _url(experiment, storage)
+    open_storage(url)  # fail on a bad storage before any work
+    return [run_search(ControllerSearch(experiment, s), url, jobs, trials) for s in studies]
 
 
 # ---------------------------------------------------------------- command line
