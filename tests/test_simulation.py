@@ -7,6 +7,7 @@ import pytest
 
 from tuner.evaluation import evaluate
 from tuner.network import Demand
+from tuner.scenario import load_intersection
 from tuner.simulation import measure_saturation_flow
 
 pytestmark = pytest.mark.sumo
@@ -88,15 +89,25 @@ def test_measures_are_consistent(runs):
             assert m["max_outs"] == max_outs
 
 
-def test_saturation_flow_between_1800_and_2000(intersection):
-    flow = measure_saturation_flow(intersection)
+def test_hcm_saturation_flow_between_1800_and_2000():
+    flow = measure_saturation_flow(load_intersection("hcm"))
     assert 1800 <= flow <= 2000
 
 
-def test_every_demanded_vehicle_is_counted_even_if_never_inserted(intersection, profile1):
-    # minor demand x3 against a 5 s max green: the minor queue backs up to the entry
+def test_calibrated_intersection_gives_the_saturation_flow_it_records():
+    calibrated = load_intersection("calibrated")
+    provenance = calibrated.calibration
+    first, last = provenance["heldout_seeds"]
+    flow = measure_saturation_flow(calibrated, seeds=range(first, last + 1))
+    assert flow == pytest.approx(provenance["saturation_flow_veh_h"], abs=0.05)
+    assert flow > 2300  # the paper's VISSIM intersection discharges at about 2,400 veh/h or more
+
+
+def test_every_demanded_vehicle_is_counted_even_if_never_inserted(profile1):
+    # minor demand x3 against a 5 s max green at the HCM-like capacity: the minor
+    # queue backs up to the entry
     demand = Demand(profile1, minor_scale=3.0, horizon_s=900.0)
-    run = evaluate(intersection, demand, "typical", {"gmax1": 75, "gmax2": 5}, seed=1)
+    run = evaluate(load_intersection("hcm"), demand, "typical", {"gmax1": 75, "gmax2": 5}, seed=1)
     minor = run.streets["minor"]
     binned = sum(r["vehicles"] for r in run.time_series if r["street"] == "minor")
     assert binned == minor.vehicles > minor.served

@@ -145,9 +145,6 @@ class Calibration:
     dimensions: tuple[Dimension, ...]
     start: tuple[tuple[str, float], ...]
     sampler: str = "tpe"
-    space: tuple = ()
-    paper_params: dict | None = None
-    enqueue_paper: bool = False
 
     @property
     def storage_url(self) -> str:
@@ -571,7 +568,8 @@ def score(calibration: Calibration, intersection: Intersection, jobs: int) -> li
     pending = [(seed, key) for key in by_key for seed in calibration.heldout_seeds
                if (seed, json.dumps(key)) not in done]  # fmt: skip
     bar = tqdm(total=len(by_key) * len(calibration.heldout_seeds), initial=len(done),
-               desc="held-out scores", unit="run", file=sys.stderr, dynamic_ncols=True)  # fmt: skip
+               desc="held-out scores", unit="run", file=sys.stderr, dynamic_ncols=True,
+               disable=not sys.stderr.isatty())  # fmt: skip
     tasks = (
         delayed(_heldout_task)(intersection, [everything[i] for i in by_key[key]], seed,
                                calibration.horizon_s)
@@ -632,6 +630,12 @@ def write_intersection(calibration: Calibration, params: dict, provenance: dict)
     tmp.write_text(header + tomli_w.dumps(table))
     tmp.replace(calibration.output)
     return calibration.output
+
+
+def _shown_url(url: str) -> str:
+    """A SQLite URL with its path relative to the current directory, if inside it."""
+    prefix = "sqlite:///"
+    return prefix + _shown(Path(url[len(prefix):])) if url.startswith(prefix) else url
 
 
 def _shown(path: Path) -> str:
@@ -699,7 +703,7 @@ def calibrate(calibration: Calibration, jobs: int = 1, trials: int | None = None
         "source": _shown(calibration.path),
         "description": calibration.description,
         "base": calibration.base_name,
-        "storage": url,
+        "storage": _shown_url(url),
         "study": calibration.name,
         "objective": "weighted RMS relative error over the targets",
         "objective_value": round(outcome.best_value, 5),

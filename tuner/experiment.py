@@ -124,6 +124,7 @@ class Experiment:
     robustness: Robustness
     profiles: tuple[str, ...] = field(default=())
     estimation: Estimation | None = None
+    intersection_file: Path = INTERSECTION_FILE
 
     @property
     def storage_url(self) -> str:
@@ -282,7 +283,8 @@ def load_experiment(path: Path | str) -> Experiment:
         if key not in known:
             raise InputError(f"{where}.{key}: unknown field; known: {', '.join(sorted(known))}")
     intersection_name = _get(table, "intersection", where, str, str(INTERSECTION_FILE))
-    intersection = load_intersection(intersection_path(intersection_name, path.parent))
+    intersection_file = intersection_path(intersection_name, path.parent).resolve()
+    intersection = load_intersection(intersection_file)
     horizon_s = table.get("horizon_s")
     if horizon_s is not None and not (isinstance(horizon_s, (int, float)) and horizon_s > 0):
         raise InputError(f"{where}.horizon_s: must be a number > 0, got {horizon_s!r}")
@@ -331,4 +333,5 @@ def load_experiment(path: Path | str) -> Experiment:
         ),
         profiles=tuple(dict.fromkeys(s.profile.name for s in studies)),
         estimation=_estimation(_get(table, "estimation", where, dict, None), f"{where}.estimation"),
+        intersection_file=intersection_file,
     )

@@ -24,6 +24,7 @@ import numpy as np
 import pandas as pd
 
 from tuner import paper_values as pv
+from tuner.calibration_report import calibration_section, scenario_1_1, scenario_1_1_section
 from tuner.errors import InputError
 from tuner.robustness import is_base
 
@@ -734,6 +735,7 @@ def build_report(experiment, storage: str | None = None, *,
     sections.append(_md_summary(experiment, studies, results, t4, vs_paper, scenario_tables, t8,
                                 mo, peaks, cv))  # fmt: skip
     sections.append(_md_simulator(experiment, measure_saturation))
+    sections.append(calibration_section(experiment.intersection, experiment.intersection_file))
     sections.append(_md_table4(experiment, t4, vs_paper, studies, results, notes))
     for arrivals in pv.ARRIVAL_TYPES:
         if arrivals in scenario_tables:
@@ -742,6 +744,7 @@ def build_report(experiment, storage: str | None = None, *,
         sections.append(_md_table8(t8))
     if not mo.empty:
         sections.append(_md_max_outs(mo))
+    sections.append(_md_scenario_1_1(experiment, results, source))
     sections.append(_md_cv(experiment, cv))
     sections.append(_md_figures(figures))
     sections.append(_md_notes(experiment, notes, studies))
@@ -1161,7 +1164,11 @@ def _md_simulator(experiment, measure_saturation: bool) -> str:
     up = experiment.intersection.upstream_signal
     geo = experiment.intersection.geometry
     saturation = "not measured (`--no-saturation`)"
-    if measure_saturation:
+    stored = experiment.intersection.calibration.get("saturation_flow_veh_h")
+    if stored is not None:
+        saturation = (f"{stored:,.0f} veh/h per lane, measured by `tuner calibrate` (queue "
+                      "discharge at the stop line)")  # fmt: skip
+    elif measure_saturation:
         try:
             from tuner.simulation import measure_saturation_flow
         except ImportError:
@@ -1178,6 +1185,9 @@ def _md_simulator(experiment, measure_saturation: bool) -> str:
     training = sorted({len(s.training_seeds) for s in experiment.studies})
     rows = [
         ["Simulator", f"{version}, driven through libsumo", "VISSIM; version not stated"],
+        ["Intersection", f"`{experiment.intersection_file.name}`"
+         + (" (calibrated: see below)" if experiment.intersection.calibration else ""),
+         "VISSIM network of the paper's Fig. 5"],
         ["Step length", f"{sim.step_length_s:g} s", "not stated"],
         ["Car following", f"{sim.car_following_model}, SUMO's defaults"
          + "".join(f", {k} {v:g}" for k, v in sim.vehicle.items()),
@@ -1531,6 +1541,22 @@ def _md_table8(t8: pd.DataFrame) -> str:
             f"Averaged over {' / '.join(str(c) for c in counts)} scenario(s) (the paper: 12).",
         ]
     return "\n".join(lines)
+
+
+def _md_scenario_1_1(experiment, results: pd.DataFrame, source: str) -> str:
+    """Scenario 1-1 explained: greens, queues and max-outs against the paper's."""
+    from tuner import robustness
+
+    wanted = results[(results["profile"] == "profile1") & (results["scenario"] == "1-1")
+                     & (results["params_source"] == source) & (results["street"] == "overall")]
+    cycles: dict[tuple, list[dict]] = {}
+    for r in wanted.itertuples(index=False):
+        run = robustness.load_run(experiment, r.profile, r.scenario, r.arrivals, r.controller,
+                                  r.seed, source)  # fmt: skip
+        cycles.setdefault((r.arrivals, r.controller), []).extend(
+            c for c in run["cycles"] if c["complete"])
+    saturation = experiment.intersection.calibration.get("saturation_flow_veh_h")
+    return scenario_1_1_section(scenario_1_1(results, source, cycles), saturation)
 
 
 def _md_max_outs(mo: pd.DataFrame) -> str:

@@ -173,6 +173,11 @@ class Search(abc.ABC):
     def enqueue(self, optuna_study: optuna.Study) -> None:
         """Enqueue known points (once, across resumes)."""
 
+    @property
+    def reference_params(self) -> dict | None:
+        """Published parameters to report beside the best (the paper's optimum)."""
+        return None
+
 
 @dataclasses.dataclass(frozen=True)
 class ControllerSearch(Search):
@@ -204,6 +209,10 @@ class ControllerSearch(Search):
 
     def enqueue(self, optuna_study: optuna.Study) -> None:
         _enqueue_paper(optuna_study, self.study)
+
+    @property
+    def reference_params(self) -> dict | None:
+        return self.study.paper_params if self.study.enqueue_paper else None
 
 
 def _on_step(p, value: float) -> bool:
@@ -832,7 +841,7 @@ def run_search(search: Search, url: str, jobs: int = 1, trials: int | None = Non
         progress.close()
     snap = Snapshot.of(optuna_study)
     best = best_trial(optuna_study)
-    paper = paper_trial(optuna_study, study.paper_params if study.enqueue_paper else None)
+    paper = paper_trial(optuna_study, search.reference_params)
     paper_done = paper is not None and paper.state == _states().COMPLETE
     return Outcome(
         name=study.name,

@@ -1,0 +1,97 @@
+"""tuner.calibration_report: the calibration and scenario 1-1 sections, from stored data."""
+
+from __future__ import annotations
+
+import csv
+import dataclasses
+
+import pandas as pd
+import pytest
+
+from tuner import calibration_report as cr
+from tuner.scenario import load_intersection
+
+COLUMNS = ["role", "label", "profile", "arrivals", "controller", "street", "measure", "period",
+           "weight", "observed", "simulated", "ci_low", "ci_high", "seeds", "error_pct"]
+
+
+def _score(role, label, measure, observed, simulated, arrivals="random", controller="typical",
+           weight=1):  # fmt: skip
+    return {"role": role, "label": label, "profile": "profile1", "arrivals": arrivals,
+            "controller": controller, "street": "overall", "measure": measure, "period": "",
+            "weight": weight, "observed": observed, "simulated": simulated,
+            "ci_low": simulated - 1, "ci_high": simulated + 1, "seeds": 10,
+            "error_pct": 100 * (simulated / observed - 1)}  # fmt: skip
+
+
+def write_calibrated(tmp_path, rows):
+    with open(tmp_path / "cal.scores.csv", "w", newline="") as handle:
+        writer = csv.DictWriter(handle, COLUMNS)
+        writer.writeheader()
+        writer.writerows(rows)
+    provenance = {"source": "paper.toml", "base": "hcm", "trials": 5, "pruned": 2,
+                  "simulations": 40, "training_seeds": [0, 1, 2], "objective_value": 0.1,
+                  "saturation_flow_veh_h": 2500.0, "scores": "cal.scores.csv",
+                  "date": "2026-12-13", "sumo": "SUMO 1.28.0"}  # fmt: skip
+    return dataclasses.replace(load_intersection("hcm"), calibration=provenance)
+
+
+def test_calibration_section_reports_delay_errors_and_validation(tmp_path):
+    rows = [
+        _score("calibration", "1-1", "delay_s", 40.0, 20.0),  # -50 %
+        _score("calibration", "1-2", "delay_s", 10.0, 11.0),  # +10 %
+        _score("calibration", "1-3", "delay_s", 10.0, 9.7),  # -3 %
+        _score("calibration", "1-3", "stops", 1.0, 0.5, weight=0),
+        _score("validation", "1-1", "delay_s", 20.0, 25.0, controller="ql"),  # +25 %
+    ]
+    intersection = write_calibrated(tmp_path, rows)
+    text = cr.calibration_section(intersection, tmp_path / "cal.toml")
+    # median of |-50|, |+10|, |-3| is 10; the largest except 1-1 is also 10
+    assert "median |error| **10.0 %** over the 3 targets" in text
+    assert "largest 50.0 % (1-1), largest except 1-1 10.0 %" in text
+    assert "| 1-3 | stops/veh | overall | 0 | 1.00 | 0.50 | [-0.50, 1.50] | -50.0 % |" in text
+    assert "| Table 5, QL-B (random) | delay (s/veh) | 1 | 25.0 % | 25.0 % |" in text
+    assert "**2,500 veh/h**" in text
+
+
+def test_uncalibrated_and_missing_scores_are_said(tmp_path):
+    hcm = load_intersection("hcm")
+    assert "is not calibrated" in cr.calibration_section(hcm, tmp_path / "hcm.toml")
+    intersection = write_calibrated(tmp_path, [])
+    (tmp_path / "cal.scores.csv").unlink()
+    assert "is missing: rerun `make calibrate`" in cr.calibration_section(
+        intersection, tmp_path / "cal.toml")
+
+
+def test_scenario_1_1_means_per_arrivals_and_controller():
+    def row(controller, street, seed, delay, queue, max_outs):
+        return {"profile": "profile1", "scenario": "1-1", "arrivals": "random",
+                "controller": controller, "params_source": "best", "seed": seed, "street": street,
+                "delay_s": delay, "queue_m": queue, "max_queue_m": 2 * queue,
+                "max_outs": max_outs}  # fmt: skip
+
+    results = pd.DataFrame([
+        row("typical", "overall", 1, 30.0, 10.0, 9), row("typical", "overall", 2, 50.0, 30.0, 11),
+        row("typical", "minor", 1, 60.0, 100.0, 6), row("typical", "minor", 2, 80.0, 300.0, 8),
+        row("typical", "major", 1, 10.0, 5.0, 3), row("typical", "major", 2, 20.0, 7.0, 3),
+    ])  # fmt: skip
+    cycles = {("random", "typical"): [
+        {"major_green_s": 60.0, "minor_green_s": 15.0, "length_s": 81.0},
+        {"major_green_s": 40.0, "minor_green_s": 17.0, "length_s": 63.0},
+    ]}  # fmt: skip
+    table = cr.scenario_1_1(results, "best", cycles)
+    r = table[("random", "typical")]
+    assert r["runs"] == 2 and r["delay_s"] == 40.0 and r["minor_queue_m"] == 200.0
+    assert r["minor_max_outs"] == 7.0 and r["major_max_outs"] == 3.0
+    assert (r["major_green_s"], r["minor_green_s"], r["cycle_s"]) == (50.0, 16.0, 72.0)
+    text = cr.scenario_1_1_section(table, 2400.0)
+    row = "| random | Typ | 2 | 40.00 (39.94) | 70.00 | 200.0 | 400 | 3.0 (17) | 7.0 (30) |"
+    assert row in text
+    # 2,400 veh/h x 15 s / 72 s = 500 veh/h at most on the minor street
+    assert "serves at most about 500 veh/h" in text
+    assert cr.scenario_1_1_section({}, None) == ""
+
+
+@pytest.mark.parametrize("text", ["", "x", None])
+def test_unreadable_numbers_are_nan(text):
+    assert cr._num(text) != cr._num(text)  # NaN
