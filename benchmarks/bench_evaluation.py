@@ -6,8 +6,13 @@ timings, Table 4 max greens) and the same tripinfo output; tuner drives the
 signal from Python, senses every step and computes every measure. Prints the
 median of 11 interleaved runs of each and their ratio, in wall time and in
 CPU time (steadier when other programs share the cores); target: at most 1.25.
+
+    python benchmarks/bench_evaluation.py [--intersection NAME_OR_PATH]
+
+The intersection defaults to the package's own (`load_intersection()`).
 """
 
+import argparse
 import resource
 import statistics
 import subprocess
@@ -24,7 +29,12 @@ REPEATS = 11
 
 
 def main() -> None:
-    intersection = load_intersection()
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--intersection", help="intersection name or .toml file")
+    args = parser.parse_args()
+    intersection = (
+        load_intersection(args.intersection) if args.intersection else load_intersection()
+    )
     demand = Demand(load_profile("profile1"))
     files = build_scenario(intersection, demand)
     params = {"gmax1": 75, "gmax2": 15}
@@ -40,7 +50,11 @@ def main() -> None:
             subprocess.run(sumo_args(files, seed, Path(tmp) / "tripinfo.xml"), check=True)
             bare.append(time.perf_counter() - start)
             bare_cpu.append(_children_cpu_s() - children)
-    print(f"one simulated hour, profile 1, base demand, median of {REPEATS} interleaved runs")
+    step_s = intersection.simulation.step_length_s
+    print(
+        f"one simulated hour at step {step_s:g} s, profile 1, base demand, "
+        f"median of {REPEATS} interleaved runs"
+    )
     for label, a, b in (("wall", ours, bare), ("CPU", ours_cpu, bare_cpu)):
         ours_s, bare_s = statistics.median(a), statistics.median(b)
         print(f"  {label:4} tuner evaluate {ours_s:.3f} s, bare sumo {bare_s:.3f} s, "
@@ -50,6 +64,7 @@ def main() -> None:
 def _children_cpu_s() -> float:
     usage = resource.getrusage(resource.RUSAGE_CHILDREN)
     return usage.ru_utime + usage.ru_stime
+
 
 if __name__ == "__main__":
     main()

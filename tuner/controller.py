@@ -151,9 +151,12 @@ class ActuatedController:
         self.n_phases = len(timing.min_green_s)
         self.greens: list[GreenRecord] = []
         self._latest_queues_veh = [0.0] * self.n_phases
+        # the other phases after each phase, in turn
+        self._others = [
+            tuple((phase + k) % self.n_phases for k in range(1, self.n_phases))
+            for phase in range(self.n_phases)
+        ]
         self._phase = 0
-        self._interval = GREEN
-        self._interval_start_s = start_s
         self._red_since_s = [start_s] * self.n_phases
         self._max_timer_start_s: float | None = None
         self._max_green_s = timing.max_green_upper_bound_s
@@ -162,9 +165,7 @@ class ActuatedController:
 
     def signal(self) -> tuple[str, ...]:
         """Each phase's signal now."""
-        return tuple(
-            self._interval if phase == self._phase else RED for phase in range(self.n_phases)
-        )
+        return self._signal
 
     def step(
         self,
@@ -176,53 +177,66 @@ class ActuatedController:
         elapsed_s = time_s - self._interval_start_s
         timing = self.timing
         if self._interval == GREEN:
-            calls = self._calls(time_s, time_since_detection_s)
-            if any(calls) and self._max_timer_start_s is None:
+            if self._max_timer_start_s is None:
+                if not self._has_call(time_s, time_since_detection_s):
+                    return self._signal  # no conflicting call: nothing ends the green
                 self._max_timer_start_s = time_s
             if elapsed_s >= timing.min_green_s[self._phase]:
-                max_out = (
-                    self._max_timer_start_s is not None
-                    and time_s - self._max_timer_start_s >= self._max_green_s
-                )
-                gap_out = any(calls) and time_since_detection_s[self._phase] >= timing.gap_s
+                max_out = time_s - self._max_timer_start_s >= self._max_green_s
+                gapped = time_since_detection_s[self._phase] >= timing.gap_s
+                gap_out = gapped and self._has_call(time_s, time_since_detection_s)
                 if max_out or gap_out:
                     self._end_green(time_s, max_out)
         elif self._interval == YELLOW and elapsed_s >= timing.yellow_s:
-            self._interval, self._interval_start_s = RED, time_s
+            self._set_interval(RED, time_s)
             self._red_since_s[self._phase] = time_s
         if self._interval == RED and time_s - self._interval_start_s >= timing.all_red_s:
-            calls = self._calls(time_s, time_since_detection_s)
-            following = [(self._phase + k) % self.n_phases for k in range(1, self.n_phases + 1)]
-            self._phase = next((p for p in following if calls[p]), following[0])
+            others = self._others[self._phase]
+            self._phase = next(
+                (p for p in others if self._is_called(p, time_s, time_since_detection_s)),
+                (self._phase + 1) % self.n_phases,
+            )
             self._start_green(time_s, read_queue)
-            if any(self._calls(time_s, time_since_detection_s)):
+            if self._has_call(time_s, time_since_detection_s):
                 self._max_timer_start_s = time_s
-        return self.signal()
+        return self._signal
 
     def finish(self, time_s: float) -> None:
         """Close the green that is running when the simulation ends."""
         if self._interval == GREEN:
             self._record_green(time_s, max_out=False)
 
-    def _calls(self, time_s: float, time_since_detection_s: Sequence[float]) -> list[bool]:
+    def _is_called(
+        self, phase: int, time_s: float, time_since_detection_s: Sequence[float]
+    ) -> bool:
         """A red phase has a call if its detector saw a vehicle since its red began."""
-        return [
-            phase != self._phase
-            and time_since_detection_s[phase] <= time_s - self._red_since_s[phase]
-            for phase in range(self.n_phases)
-        ]
+        return time_since_detection_s[phase] <= time_s - self._red_since_s[phase]
+
+    def _has_call(self, time_s: float, time_since_detection_s: Sequence[float]) -> bool:
+        """Whether any phase but the current one has a call."""
+        return any(
+            self._is_called(phase, time_s, time_since_detection_s)
+            for phase in self._others[self._phase]
+        )
+
+    def _set_interval(self, interval: str, time_s: float) -> None:
+        """Start an interval of the current phase; the signal is built once here."""
+        self._interval, self._interval_start_s = interval, time_s
+        self._signal = tuple(
+            interval if phase == self._phase else RED for phase in range(self.n_phases)
+        )
 
     def _start_green(self, time_s: float, read_queue: Callable[[int], float]) -> None:
         phase = self._phase
         self._queue_at_red_end_veh = read_queue(phase)
         self._latest_queues_veh[phase] = self._queue_at_red_end_veh
         self._max_green_s = self.policy.max_green_s(phase, self._latest_queues_veh)
-        self._interval, self._interval_start_s = GREEN, time_s
+        self._set_interval(GREEN, time_s)
         self._max_timer_start_s = None
 
     def _end_green(self, time_s: float, max_out: bool) -> None:
         self._record_green(time_s, max_out)
-        self._interval, self._interval_start_s = YELLOW, time_s
+        self._set_interval(YELLOW, time_s)
 
     def _record_green(self, time_s: float, max_out: bool) -> None:
         self.greens.append(

@@ -9,7 +9,7 @@ the vehicles that reached the subject approach (past the upstream signal).
 
 from __future__ import annotations
 
-from collections.abc import Callable, Sequence
+from collections.abc import Callable, Iterable
 from dataclasses import dataclass
 
 import numpy as np
@@ -56,7 +56,7 @@ def vehicle_stops(waiting_count: int, entry_waiting_count: int) -> int:
 
 
 def queue_length_m(
-    vehicles_front_first: Sequence[str], position_m: Callable[[str], float],
+    vehicles_front_first: Iterable[str], position_m: Callable[[str], float],
     speed_m_s: Callable[[str], float], lane_length_m: float, vehicle_length_m: float,
     queue_speed_m_s: float, max_gap_m: float, queued_total: int | None = None,
 ) -> float:  # fmt: skip
@@ -167,18 +167,17 @@ def time_series(
     edges = np.arange(0.0, end_s + TIME_SERIES_BIN_S, TIME_SERIES_BIN_S)
     for street in STREETS:
         street_trips = [t for t in trips if t.street == street]
-        arrivals = np.array([t.desired_arrival_s for t in street_trips])
         samples = queue_m[street]
         sample_times = (np.arange(len(samples)) + 1) * step_s
-        for begin_s, stop_s in zip(edges[:-1], edges[1:]):
+        for begin_s, stop_s in zip(edges[:-1].tolist(), edges[1:].tolist()):
             if begin_s >= end_s:
                 break
-            in_bin = [t for t, a in zip(street_trips, arrivals) if begin_s <= a < stop_s]
+            in_bin = [t for t in street_trips if begin_s <= t.desired_arrival_s < stop_s]
             in_samples = samples[(sample_times > begin_s) & (sample_times <= stop_s)]
             rows.append(
                 {
                     "street": street,
-                    "begin_s": float(begin_s),
+                    "begin_s": begin_s,
                     "delay_s": _mean([t.delay_s for t in in_bin]),
                     "stops": _mean([t.stops for t in in_bin]),
                     "queue_m": _mean(in_samples),

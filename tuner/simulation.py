@@ -95,7 +95,7 @@ class _Approach:
         if queued == 0:
             return 0.0
         return measures.queue_length_m(
-            traci.lane.getLastStepVehicleIDs(self.lane)[::-1],  # front first
+            reversed(traci.lane.getLastStepVehicleIDs(self.lane)),  # front first
             traci.vehicle.getLanePosition, traci.vehicle.getSpeed,
             self.length_m, self.vehicle_length_m, QUEUE_SPEED_M_S, QUEUE_MAX_GAP_M, queued,
         )  # fmt: skip
@@ -105,6 +105,20 @@ class _Approach:
         return traci.lanearea.getJamLengthVehicle(self.queue_detector) + len(
             traci.edge.getPendingVehicles(self.edge)
         )
+
+
+class _StopBarGaps(Sequence[float]):
+    """Each phase's time since its stop-bar detector last saw a vehicle (s),
+    read from SUMO only when the controller asks."""
+
+    def __init__(self, detectors: list[str]):
+        self.detectors = detectors
+
+    def __getitem__(self, phase: int) -> float:
+        return traci.inductionloop.getTimeSinceDetection(self.detectors[phase])
+
+    def __len__(self) -> int:
+        return len(self.detectors)
 
 
 class _ConnectedQueue:
@@ -203,11 +217,10 @@ def _simulate(
     signal = controller.signal()
     traci.trafficlight.setRedYellowGreenState(SUBJECT_TLS, _state_string(links, signal))
     n_steps = int(round(end_s / step_s))
-    queue_m = np.zeros((len(STREETS), n_steps))
+    queue_m: list[list[float]] = [[] for _ in approaches]  # one sample a step
     entry_time_loss_s: dict[str, float] = {}
     entry_waiting_count: dict[str, int] = {}
-    get_gap = traci.inductionloop.getTimeSinceDetection
-    stop_bars = [a.stop_bar for a in approaches]
+    gaps_s = _StopBarGaps([a.stop_bar for a in approaches])
 
     cv_queues = None
     if queue_source.estimator != "true":
@@ -225,7 +238,7 @@ def _simulate(
     for k in range(n_steps):
         traci.simulationStep()
         time_s = (k + 1) * step_s
-        new_signal = controller.step(time_s, [get_gap(d) for d in stop_bars], read_queue)
+        new_signal = controller.step(time_s, gaps_s, read_queue)
         if new_signal != signal:
             if cv_queues is not None:
                 for phase, (old, new) in enumerate(zip(signal, new_signal)):
@@ -237,8 +250,8 @@ def _simulate(
             for phase, state in enumerate(signal):
                 if state == RED:
                     cv_queues[phase].update(time_s)
-        for i, approach in enumerate(approaches):
-            queue_m[i, k] = approach.queue_m()
+        for approach, samples_m in zip(approaches, queue_m):
+            samples_m.append(approach.queue_m())
         if platoon:
             for vid in traci.inductionloop.getLastStepVehicleIDs(ENTRY_DETECTOR):
                 if vid not in entry_time_loss_s:
@@ -252,7 +265,7 @@ def _simulate(
         for street in STREETS
     }
     return {
-        "queue_m": dict(zip(STREETS, queue_m)),
+        "queue_m": {street: np.array(samples_m) for street, samples_m in zip(STREETS, queue_m)},
         "served": served,
         "greens": controller.greens,
         "step_s": step_s,
