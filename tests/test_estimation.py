@@ -68,3 +68,29 @@ def test_fixed_time_observations(intersection):
     half = frame[frame["penetration"] == 0.5]
     assert (half["m"] <= half["l"]).all() and (half["l"] <= full["l"].to_numpy()).all()
     assert abs(full["est2"].mean() - full["true_veh"].mean()) < 1.0
+
+
+def test_a_cv_that_stops_in_the_last_step_of_red_joined_then(monkeypatch):
+    # SUMO-free: the lane is empty for the first 9 s of a 10 s red; in the last
+    # step CV "a" arrives and stops. The controller observes at t = 10 before
+    # the step's update has run.
+    from types import SimpleNamespace
+
+    from tuner import simulation
+
+    lane_ids: list[str] = []
+    fake = SimpleNamespace(
+        lane=SimpleNamespace(getLastStepVehicleIDs=lambda lane: tuple(lane_ids)),
+        vehicle=SimpleNamespace(getSpeed=lambda vid: 0.0),
+        simulation=SimpleNamespace(getDeltaT=lambda: 1.0),
+    )
+    monkeypatch.setattr(simulation, "traci", fake)
+    queue = simulation._ConnectedQueue(SimpleNamespace(lane="minor_0"), 1, penetration=1.0)
+    queue.start_red(0.0)
+    for time_s in range(1, 10):
+        queue.update(float(time_s))
+    lane_ids.append("a")
+    observation = queue.observe(10.0)
+    assert (observation.last_cv_position_veh, observation.cvs_in_queue) == (1, 1)
+    assert observation.last_cv_join_time_s == 10.0  # not 0: it was not queued when red began
+    assert observation.red_s == 10.0

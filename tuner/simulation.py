@@ -126,7 +126,9 @@ class _ConnectedQueue:
 
     Each step of the red, every CV newly at or below 10 km/h is noted with the
     time it joined the queue; CVs already queued when the red began joined at
-    t = 0. At the end of red the queued vehicles are counted from the stop line.
+    t = 0. At the end of red the queued vehicles are counted from the stop line;
+    `observe` first notes that step's joiners, so it does not depend on whether
+    the caller has run the step's `update` yet.
     """
 
     def __init__(self, approach: _Approach, seed: int, penetration: float):
@@ -157,6 +159,7 @@ class _ConnectedQueue:
                 self._joined_s[vid] = time_s
 
     def observe(self, time_s: float) -> CVObservation:
+        self.update(time_s)
         ids = traci.lane.getLastStepVehicleIDs(self.approach.lane)[::-1]  # front first
         queued = [v for v in ids if traci.vehicle.getSpeed(v) <= QUEUE_SPEED_M_S]
         last, cvs, joined_s = 0, 0, self._red_start_s
