@@ -92,3 +92,16 @@ def test_pool_tasks_ignore_ctrl_c_only_in_worker_processes():
     # one job runs the task here, in the main process: Ctrl-C must still work
     assert Parallel(n_jobs=1)(delayed(handler_after_task)(i) for i in range(1)) == [False]
     assert signal.getsignal(signal.SIGINT) is signal.default_int_handler
+
+
+def test_a_worker_error_in_tuner_run_is_one_line_exit_1(monkeypatch, capsys):
+    from tuner import cli, pipeline
+    from tuner.errors import WorkerError
+
+    def failing(path, jobs=None):
+        raise WorkerError("profile1-ql: a worker exited with status 1 (see above)")
+
+    monkeypatch.setattr(pipeline, "run_experiment", failing)
+    assert cli.main(["run", "studies/quick.toml"]) == 1
+    err = capsys.readouterr().err
+    assert err == "tuner: error: profile1-ql: a worker exited with status 1 (see above)\n"

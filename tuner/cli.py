@@ -7,7 +7,7 @@ import json
 import sys
 from pathlib import Path
 
-from tuner.errors import InputError
+from tuner.errors import InputError, WorkerError
 
 EPILOG = """examples:
   tuner run studies/quick.toml          # tune, robustness, report (make run)
@@ -105,6 +105,9 @@ def main(argv: list[str] | None = None) -> int:
     except InputError as error:
         print(f"tuner: error: {error}", file=sys.stderr)
         return 2
+    except WorkerError as error:
+        print(f"tuner: error: {error}", file=sys.stderr)
+        return 1
     except KeyboardInterrupt:
         print("tuner: interrupted; finished work is saved, rerun the same command to resume",
               file=sys.stderr)  # fmt: skip

@@ -1,4 +1,4 @@
-"""The one exception type that the command line turns into a one-line message,
+"""The exception types that the command line turns into a one-line message,
 and how pool workers leave Ctrl-C to the parent."""
 
 import multiprocessing
@@ -11,6 +11,11 @@ class InputError(ValueError):
     The message names the field and the fix; `tuner` prints it on one line and
     exits with status 2.
     """
+
+
+class WorkerError(RuntimeError):
+    """A worker process ended with an error (its traceback went to stderr);
+    `tuner` prints one line and exits with status 1."""
 
 
 def ignore_ctrl_c_in_worker() -> None:

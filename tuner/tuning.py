@@ -39,7 +39,7 @@ import warnings
 from pathlib import Path
 from typing import TYPE_CHECKING
 
-from tuner.errors import InputError
+from tuner.errors import InputError, WorkerError
 from tuner.experiment import Experiment, Study, load_experiment
 
 if TYPE_CHECKING:  # imported lazily: optuna costs half a second at start-up
@@ -52,10 +52,6 @@ GRACE_FACTOR = 3
 SQLITE_TIMEOUT_S = 60
 POLL_S = 1.0
 LOCK_TIMEOUT_S = 60
-
-
-class WorkerError(RuntimeError):
-    """A worker process ended with an error (its traceback went to stderr)."""
 
 
 def heartbeat_settings() -> tuple[int, int]:
@@ -914,10 +910,5 @@ def add_parser(subparsers) -> None:
 
 def _command(args) -> None:
     experiment = load_experiment(args.experiment)
-    try:
-        outcomes = tune(experiment, args.only, args.jobs, args.trials, args.storage)
-    except WorkerError as error:
-        print(f"tuner: error: {error}", file=sys.stderr)
-        raise SystemExit(1) from None
-    for outcome in outcomes:
+    for outcome in tune(experiment, args.only, args.jobs, args.trials, args.storage):
         print(outcome.line())
