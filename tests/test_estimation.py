@@ -94,3 +94,49 @@ def test_a_cv_that_stops_in_the_last_step_of_red_joined_then(monkeypatch):
     assert (observation.last_cv_position_veh, observation.cvs_in_queue) == (1, 1)
     assert observation.last_cv_join_time_s == 10.0  # not 0: it was not queued when red began
     assert observation.red_s == 10.0
+
+
+def test_the_stage_runs_on_the_given_intersection_and_records_it(tmp_path, monkeypatch):
+    # SUMO-free: the simulations are faked; what is checked is which
+    # intersection they are given and what the stored settings say.
+    from tuner import estimation, plots, simulation
+    from tuner.estimators import ESTIMATORS
+    from tuner.scenario import load_intersection
+
+    hcm, default = load_intersection("hcm"), load_intersection()
+    given = []
+
+    def saturation_flow(intersection):
+        given.append(intersection)
+        return 1845.0
+
+    def one_cycle(intersection, rho, seed, green_s, horizon_s):
+        given.append(intersection)
+        return pd.DataFrame({"rho": rho, "seed": seed, "cycle": [0], "penetration": 0.5,
+                             "true_veh": 4.0, **{name: 4.0 for name in ESTIMATORS}})  # fmt: skip
+
+    monkeypatch.setattr(simulation, "measure_saturation_flow", saturation_flow)
+    monkeypatch.setattr(estimation, "observe", one_cycle)
+    monkeypatch.setattr(plots, "estimation", lambda observations, table, path: path)
+    estimation.run_estimation(hcm, tmp_path, seeds=1, horizon_s=600.0, jobs=1)
+    assert len(given) == 1 + len(estimation.RHOS) and all(i == hcm for i in given)
+    assert estimation.is_current(tmp_path, hcm, 1, 600.0)
+    assert not estimation.is_current(tmp_path, default, 1, 600.0)  # recomputed for another site
+    assert not estimation.is_current(tmp_path, hcm, 2, 600.0)
+
+
+def test_tuner_estimation_writes_where_the_report_reads(monkeypatch):
+    from pathlib import Path
+
+    from tuner import cli, estimation, report
+    from tuner.experiment import load_experiment
+
+    path = Path(__file__).parents[1] / "studies" / "quick.toml"
+    calls = []
+    monkeypatch.setattr(estimation, "run_estimation", lambda *args: calls.append(args))
+    assert cli.main(["estimation", str(path)]) == 0
+    experiment = load_experiment(path)
+    intersection, out_dir, seeds, horizon_s, _ = calls[0]
+    assert out_dir == report.estimation_dir(experiment)
+    assert intersection == experiment.intersection
+    assert (seeds, horizon_s) == (experiment.estimation.seeds, experiment.estimation.horizon_s)

@@ -11,6 +11,7 @@ p = 0.5) and the errors against p.
 from __future__ import annotations
 
 import argparse
+import dataclasses
 import json
 from pathlib import Path
 
@@ -20,7 +21,7 @@ import pandas as pd
 from tuner.errors import InputError, ignore_ctrl_c_in_worker
 from tuner.estimators import ESTIMATORS, estimate_queue_veh
 from tuner.network import Demand, build_scenario
-from tuner.scenario import INTERSECTION_FILE, Profile, load_intersection
+from tuner.scenario import Intersection, Profile
 
 RHOS = (0.5, 0.6, 0.7, 0.8, 0.88, 0.985)
 PENETRATIONS = (0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8, 0.9, 1.0)
@@ -79,22 +80,29 @@ def errors(observations: pd.DataFrame) -> pd.DataFrame:
 SETTINGS_FILE = "estimation_settings.json"
 
 
-def _settings(seeds: int, horizon_s: float) -> dict:
-    return {"seeds": seeds, "horizon_s": horizon_s, "rhos": RHOS, "penetrations": PENETRATIONS}
+def _settings(intersection: Intersection, seeds: int, horizon_s: float) -> dict:
+    site = dataclasses.asdict(intersection)
+    site.pop("calibration")  # provenance only; changes no simulation
+    return {"intersection": site, "seeds": seeds, "horizon_s": horizon_s, "rhos": RHOS,
+            "penetrations": PENETRATIONS}  # fmt: skip
 
 
-def is_current(out_dir: Path, seeds: int, horizon_s: float) -> bool:
-    """Whether `out_dir` holds this experiment's results with these settings."""
+def is_current(out_dir: Path, intersection: Intersection, seeds: int, horizon_s: float) -> bool:
+    """Whether `out_dir` holds this experiment's results for this intersection
+    and these settings."""
     try:
         stored = json.loads((out_dir / SETTINGS_FILE).read_text())
     except (OSError, ValueError):
         return False
-    return stored == json.loads(json.dumps(_settings(seeds, horizon_s)))
+    return stored == json.loads(json.dumps(_settings(intersection, seeds, horizon_s)))
 
 
-def run_estimation(out_dir: Path, seeds: int = 5, horizon_s: float = 3600.0,
-                   jobs: int | None = None) -> dict[str, Path]:  # fmt: skip
-    """Run every rho and seed, in parallel processes; write the CSVs and figure."""
+def run_estimation(
+    intersection: Intersection, out_dir: Path, seeds: int = 5, horizon_s: float = 3600.0,
+    jobs: int | None = None,
+) -> dict[str, Path]:  # fmt: skip
+    """Run every rho and seed on `intersection`'s minor approach, in parallel
+    processes; write the CSVs and figure."""
     from joblib import Parallel, delayed
     from tqdm import tqdm
 
@@ -102,7 +110,6 @@ def run_estimation(out_dir: Path, seeds: int = 5, horizon_s: float = 3600.0,
 
     if seeds < 1:
         raise InputError(f"--seeds: must be >= 1, got {seeds}")
-    intersection = load_intersection(INTERSECTION_FILE)
     saturation_veh_h = measure_saturation_flow(intersection)
     green_s = green_for_capacity_s(saturation_veh_h)
     tasks = [(rho, seed) for rho in RHOS for seed in range(seeds)]
@@ -120,7 +127,8 @@ def run_estimation(out_dir: Path, seeds: int = 5, horizon_s: float = 3600.0,
         "errors": out_dir / "estimation_errors.csv",
         "table3": out_dir / "table3_estimators.csv",
     }
-    (out_dir / SETTINGS_FILE).write_text(json.dumps(_settings(seeds, horizon_s)) + "\n")
+    settings = _settings(intersection, seeds, horizon_s)
+    (out_dir / SETTINGS_FILE).write_text(json.dumps(settings) + "\n")
     observations.to_csv(paths["observations"], index=False, float_format="%.4f")
     table.to_csv(paths["errors"], index=False, float_format="%.4f")
     table[table["penetration"] == TABLE3_PENETRATION].to_csv(
@@ -139,17 +147,35 @@ def add_parser(subparsers) -> None:
     parser = subparsers.add_parser(
         "estimation",
         help="reproduce the paper's queue-estimator experiment (Table 3, errors against p)",
-        description="A single approach under a fixed-time signal (45 s red, about 1,000 veh/h "
-        "capacity) at rho = 0.5 ... 0.985: the true end-of-red queue against estimators "
-        "est1-est3 from connected vehicles at p = 0.1 ... 1.0. Writes CSVs and a figure.",
-        epilog="example:\n  tuner estimation --seeds 5 --out reports/estimation",
+        description="On the experiment's intersection, the minor approach alone under a "
+        "fixed-time signal (45 s red, about 1,000 veh/h capacity) at rho = 0.5 ... 0.985: the "
+        "true end-of-red queue against estimators est1-est3 from connected vehicles at "
+        "p = 0.1 ... 1.0. Writes CSVs and a figure where the experiment's report reads them.",
+        epilog="example:\n  tuner estimation studies/quick.toml --seeds 5",
         formatter_class=argparse.RawDescriptionHelpFormatter,
     )
-    parser.add_argument("--seeds", type=int, default=5, help="one-hour runs per rho (5)")
-    parser.add_argument("--horizon", type=float, default=3600.0, help="seconds per run (3600)")
+    parser.add_argument("experiment", type=Path, help="an experiment file, e.g. studies/quick.toml")
+    parser.add_argument("--seeds", type=int,
+                        help="one-hour runs per rho (default: the file's [estimation], else 5)")
+    parser.add_argument("--horizon", type=float,
+                        help="seconds per run (default: the file's [estimation], else 3600)")
     parser.add_argument("--jobs", type=int, help="worker processes (default: all cores)")
-    parser.add_argument("--out", type=Path, default=Path("reports/estimation"),
-                        help="output directory (reports/estimation)")  # fmt: skip
-    parser.set_defaults(func=lambda args: run_estimation(args.out, args.seeds, args.horizon,
-                                                         args.jobs))  # fmt: skip
+    parser.add_argument("--out", type=Path,
+                        help="output directory (default: where the report reads it, "
+                        "reports/estimation/ beside reports/<name>/)")  # fmt: skip
+    parser.set_defaults(func=_command)
 
+
+def _command(args) -> None:
+    from tuner.experiment import Estimation, load_experiment
+    from tuner.report import estimation_dir
+
+    experiment = load_experiment(args.experiment)
+    settings = experiment.estimation or Estimation()
+    run_estimation(
+        experiment.intersection,
+        estimation_dir(experiment) if args.out is None else args.out,
+        settings.seeds if args.seeds is None else args.seeds,
+        settings.horizon_s if args.horizon is None else args.horizon,
+        args.jobs,
+    )

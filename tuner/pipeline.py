@@ -35,9 +35,13 @@ def run_experiment(path: Path, jobs: int | None = None) -> Path:
         robustness.run_robustness(experiment, "best", jobs=jobs)
     settings = experiment.estimation
     out_dir = report.estimation_dir(experiment)
-    if settings and not estimation.is_current(out_dir, settings.seeds, settings.horizon_s):
+    if settings and not estimation.is_current(
+        out_dir, experiment.intersection, settings.seeds, settings.horizon_s
+    ):
         print("[3/3] queue-estimator experiment, for the report", flush=True)
-        estimation.run_estimation(out_dir, settings.seeds, settings.horizon_s, jobs)
+        estimation.run_estimation(
+            experiment.intersection, out_dir, settings.seeds, settings.horizon_s, jobs
+        )
     print("[3/3] report", flush=True)
     report_path = report.build_report(experiment)
     print(f"report: {report_path}")
