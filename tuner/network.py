@@ -1,7 +1,8 @@
 """SUMO input files for one scenario: network, detectors, signal programs, demand.
 
 Files are written once into a cache directory named by the hash of everything
-that goes into them, with a `.sumocfg` beside them, so `sumo-gui scenario.sumocfg`
+that goes into them (the settings, SUMO's version and the source of the
+functions below that write them), with a `.sumocfg` beside them, so `sumo-gui scenario.sumocfg`
 opens the scenario as it is (there SUMO's own actuated program with the paper's
 timings stands in for tuner's controller).
 
@@ -12,6 +13,7 @@ from __future__ import annotations
 
 import dataclasses
 import hashlib
+import inspect
 import json
 import os
 import shutil
@@ -272,6 +274,12 @@ def _plain(value):
     raise TypeError(type(value))
 
 
+def _source(*functions) -> list[str]:
+    """The source of the functions that write a cache entry, for its key: an
+    edit to a template builds new files."""
+    return [inspect.getsource(function) for function in functions]
+
+
 def cache_dir() -> Path:
     """Where built scenarios live: $TUNER_CACHE_DIR or ~/.cache/tuner."""
     default = Path(os.environ.get("XDG_CACHE_HOME", Path.home() / ".cache")) / "tuner"
@@ -298,7 +306,8 @@ def _write_atomically(target: Path, write) -> None:
 def build_network(intersection: Intersection) -> Path:
     """Run netconvert once per geometry; return the cached network file."""
     geometry = dataclasses.asdict(intersection.geometry)
-    directory = cache_dir() / f"net-{_digest(geometry, sumo.__version__)}"
+    key = _digest(geometry, sumo.__version__, _source(_nodes_and_edges, build_network))
+    directory = cache_dir() / f"net-{key}"
 
     def write(tmp: Path) -> None:
         nod, edg, con = _nodes_and_edges(intersection)
@@ -326,7 +335,9 @@ def build_scenario(intersection: Intersection, demand: Demand) -> ScenarioFiles:
     net = build_network(intersection)
     settings = (intersection.geometry, intersection.timing, intersection.upstream_signal,
                 intersection.simulation)  # fmt: skip
-    files = ScenarioFiles(cache_dir() / f"scenario-{_digest(*settings, demand)}")
+    templates = _source(_additional, _routes, Demand.flows, _sumocfg, build_scenario)
+    key = _digest(*settings, demand, net.parent.name, templates)  # the net's key has SUMO's version
+    files = ScenarioFiles(cache_dir() / f"scenario-{key}")
 
     def write(tmp: Path) -> None:
         shutil.copyfile(net, tmp / "network.net.xml")
