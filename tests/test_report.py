@@ -543,3 +543,18 @@ def test_penetration_sweep_figure(tmp_path):
                      "reference": True})  # fmt: skip
     path = plots.penetration_sweep(pd.DataFrame(rows), tmp_path / "sweep.png")
     assert path.stat().st_size > 10_000
+
+
+def test_a_measure_with_no_numbers_is_shown_as_a_dash(fake, monkeypatch):
+    """Typical control delays no random-arrival vehicle (QL-B some): no delay
+    improvement can be computed (NaN), and the claim about the largest says so."""
+    from tuner import robustness
+
+    experiment = fake()
+    results = robustness.load_results(experiment)
+    typical_random = (results["arrivals"] == "random") & (results["controller"] == "typical")
+    results.loc[typical_random, "delay_s"] = 0.0
+    monkeypatch.setattr(robustness, "load_results", lambda e: results.copy())
+    text = report.build_report(experiment, measure_saturation=False).read_text()
+    claim = next(line for line in text.splitlines() if "largest delay improvement" in line)
+    assert "not testable here" in claim and "–" in claim

@@ -5,6 +5,7 @@ import json
 
 import pytest
 
+from tuner.errors import InputError
 from tuner.evaluation import evaluate
 from tuner.network import Demand
 from tuner.scenario import load_intersection
@@ -92,6 +93,12 @@ def test_measures_are_consistent(runs):
 def test_hcm_saturation_flow_between_1800_and_2000():
     flow = measure_saturation_flow(load_intersection("hcm"))
     assert 1800 <= flow <= 2000
+
+
+def test_too_few_crossings_for_the_saturation_flow_is_a_clear_error():
+    # 350 s at 1,500 veh/h cannot bring 1,000 vehicles to the stop line
+    with pytest.raises(InputError, match="only [0-9]+ vehicles crossed .* needs 1000"):
+        measure_saturation_flow(load_intersection("hcm"), seeds=range(1), last=1000)
 
 
 def test_calibrated_intersection_gives_the_saturation_flow_it_records():

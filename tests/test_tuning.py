@@ -162,6 +162,7 @@ def check_error(capsys, argv, *needles: str) -> str:
         (("count = 6", "count = 3"), "training seeds"),
         (("gmax2 = [5, 60, 1]", "gmax2 = [2, 60, 1]"), "min green"),
         (('controller = "typical"', 'controller = "ql"\nsampler = "grid"'), "needs a step"),
+        (("horizon_s = 600.0", "horizon_s = true"), "horizon_s: must be a number > 0, got True"),
     ],
 )
 def test_bad_experiment_is_one_line_exit_2(tmp_path, capsys, change, needle):

@@ -286,7 +286,8 @@ def load_experiment(path: Path | str) -> Experiment:
     intersection_file = intersection_path(intersection_name, path.parent).resolve()
     intersection = load_intersection(intersection_file)
     horizon_s = table.get("horizon_s")
-    if horizon_s is not None and not (isinstance(horizon_s, (int, float)) and horizon_s > 0):
+    number = isinstance(horizon_s, (int, float)) and not isinstance(horizon_s, bool)
+    if horizon_s is not None and not (number and horizon_s > 0):
         raise InputError(f"{where}.horizon_s: must be a number > 0, got {horizon_s!r}")
     seeds_table = _get(table, "training_seeds", where, dict)
     training_seeds = _seeds(seeds_table, f"{where}.training_seeds", 0)

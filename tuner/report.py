@@ -1017,7 +1017,8 @@ def _md_summary(experiment, studies, results, t4, vs_paper, scenario_tables, t8,
         )
     # 3. Largest improvement in 1-1.
     random = scenario_tables.get("random")
-    if random is not None and len(random) > 1 and (random["paper_scenario"] == "1-1").any():
+    with_1_1 = random is not None and len(random) > 1 and (random["paper_scenario"] == "1-1").any()
+    if with_1_1 and random["delay_imp_pct"].notna().any():
         top = random.loc[random["delay_imp_pct"].idxmax()]
         ok = top["paper_scenario"] == "1-1"
         claims.append(
@@ -1026,6 +1027,14 @@ def _md_summary(experiment, studies, results, t4, vs_paper, scenario_tables, t8,
                 "(random: 45 %)",
                 bool(ok),
                 f"ours is largest in {top['scenario']} ({_f(top['delay_imp_pct'], 1)} %)",
+            )
+        )
+    elif with_1_1:
+        claims.append(
+            (
+                "the largest delay improvement is in scenario 1-1",
+                None,
+                "– (no delay improvement is defined: typical control's mean delay is 0)",
             )
         )
     else:
@@ -1257,7 +1266,7 @@ def _cv_claims(cv: dict) -> list[tuple[str, bool | None, str]]:
         claims.append((claim, None, "needs the penetration sweep (robustness.penetration_rates)"))
         return claims
     high = table[(table["estimator"] != "true") & (table["penetration"] >= 0.5)]
-    high = high.dropna(subset=["delay_loss_ci_low"])
+    high = high.dropna(subset=["delay_loss", "delay_loss_ci_low"])
     if high.empty:
         claims.append((claim, None, "needs sweep rates p >= 0.5 and at least 2 seeds"))
         return claims

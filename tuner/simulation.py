@@ -18,6 +18,7 @@ import numpy as np
 
 from tuner import measures
 from tuner.controller import GREEN, RED, ActuatedController, GreenRecord, MaxGreenPolicy
+from tuner.errors import InputError
 from tuner.estimators import (
     TRUE_QUEUES,
     CVObservation,
@@ -315,7 +316,8 @@ def measure_saturation_flow(
     about 60), then given a long green; the flow is 3,600 over the mean
     discharge headway at the exit detector between the `first`-th and `last`-th
     queued vehicles (past the start-up loss). Crossing times are whole steps, so
-    the window is long and pooled over seeds.
+    the window is long and pooled over seeds. Fewer than `last` crossings is an
+    InputError: the intersection's vehicles discharge implausibly slowly.
     """
     from tuner.network import SERVED_DETECTOR, Demand, build_scenario
     from tuner.scenario import Profile
@@ -338,6 +340,13 @@ def measure_saturation_flow(
                 for vid in traci.inductionloop.getLastStepVehicleIDs(SERVED_DETECTOR["minor"]):
                     crossings.setdefault(vid, traci.simulation.getTime())
         times = sorted(crossings.values())
+        if len(times) < last:
+            green_s = demand.end_s - red_s
+            raise InputError(
+                f"saturation flow: only {len(times)} vehicles crossed the minor stop line in "
+                f"a {green_s:g} s green (seed {seed}); the measurement needs {last}: check the "
+                "intersection's [simulation] vehicle settings"
+            )
         spans_s.append(times[last - 1] - times[first - 1])
     return 3600.0 * (last - first) / float(np.mean(spans_s))
 
