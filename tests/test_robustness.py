@@ -368,10 +368,6 @@ def test_refused_input_leaves_results_untouched(tmp_path, capsys, finished, monk
     assert_one_line_error(*run_cli(capsys, path, "--params", "tuned"), "--params", "best or paper")
     assert_one_line_error(*run_cli(capsys, path, "--params", "paper", "--seeds", "0"), "--seeds")
     assert_one_line_error(*run_cli(capsys, path, "--params", "paper", "--jobs", "0"), "--jobs")
-    # --params best against a stage run with --params paper.
-    monkeypatch.setitem(sys.modules, "tuner.tuning", fake_tuning_module(
-        lambda e, s, storage=None: dict(BEST[s.controller])))  # fmt: skip
-    assert_one_line_error(*run_cli(capsys, path), "other settings", "--params paper")
     # Same name, other settings (perturbation, held-out seeds).
     for changed in ({"perturbation": 0.25}, {"first": 20_000}):
         other = write_experiment(tmp_path / "x", arrivals=("random", "platoon"), **changed)
@@ -402,6 +398,36 @@ def test_refused_input_leaves_results_untouched(tmp_path, capsys, finished, monk
     # And the untouched file is still complete and readable: a rerun has nothing to do.
     code, _ = run_cli(capsys, path, "--params", "paper")
     assert code == 0 and fingerprint(db)[0] == before[0]
+
+
+@pytest.mark.sumo
+def test_paper_and_tuned_runs_side_by_side(tmp_path, monkeypatch):
+    """`tuner robustness X --params paper`, then `--params best` (what `tuner run`
+    does): one database holds both; the paper's runs at base demand are not run
+    again, and either mode rerun has nothing to do. Other tuned parameters for a
+    source already stored are refused, the file untouched."""
+    path = write_experiment(tmp_path, seeds=1, horizon_s=300.0)
+    experiment = load_experiment(path)
+    assert run_robustness(experiment, "paper", jobs=2, progress=False).ran == 10
+    tuned = {"typical": dict(BEST["typical"]), "ql": dict(BEST["ql"])}
+    monkeypatch.setitem(sys.modules, "tuner.tuning", fake_tuning_module(
+        lambda e, s, storage=None: dict(tuned[s.controller])))  # fmt: skip
+    summary = run_robustness(experiment, "best", jobs=2, progress=False)
+    assert (summary.planned, summary.ran) == (12, 10)  # the 2 paper base runs are stored
+    expected = {r.key for mode in ("paper", "best") for r in plan(experiment, mode)}
+    assert set(keys_in_db(robustness.results_path(experiment))[1]) == expected
+    df = load_results(experiment)
+    assert set(df.params_source) == {"best", "paper"}
+    assert set(df[df.params_source == "paper"].scenario) == {f"1-{k}" for k in range(5)}
+    assert is_complete(experiment, "best") and is_complete(experiment, "paper")
+    assert run_robustness(experiment, "paper", jobs=1, progress=False).ran == 0
+    db = robustness.results_path(experiment)
+    before = fingerprint(db)
+    tuned["ql"]["lb1"] = 70  # tuning went on: another best trial
+    assert not is_complete(experiment, "best")
+    with pytest.raises(InputError, match="profile1 runs with other best parameters .*'lb1': 50"):
+        run_robustness(experiment, "best", jobs=1, progress=False)
+    assert fingerprint(db) == before
 
 
 def test_study_missing_or_without_trials(tmp_path, capsys, monkeypatch):
@@ -473,13 +499,12 @@ def test_sweep_plan_pairs_with_the_main_stage(tmp_path, fake_tuning):
     # --seeds N applies to the sweep too.
     assert {r.seed for r in plan(experiment, "best", seeds=1) if r.is_sweep} == {10_000}
     # The sweep is part of the identity; no rates, no sweep (and the identity of old files).
-    frozen = robustness.frozen_params(experiment, "best")
-    config = robustness._config(experiment, "best", frozen)
+    config = robustness._config(experiment)
     assert config["sweep"] == {"penetration_rates": [0.3, 1.0], "estimator": "est2",
                                "scenarios": ["profile1 1-1"]}  # fmt: skip
     plain = load_experiment(write_experiment(tmp_path / "plain", seeds=3,
                                              arrivals=("random", "platoon")))  # fmt: skip
-    assert robustness._config(plain, "best", frozen)["sweep"] is None
+    assert robustness._config(plain)["sweep"] is None
     assert not any(r.is_sweep for r in plan(plain, "best"))
 
 

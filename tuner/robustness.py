@@ -30,11 +30,13 @@ Results live in one SQLite database, ``results/<name>/robustness.db``:
 - ``run_details``: the run's full `Evaluation.to_dict()` JSON (cycles and time
   series, for the figures) with its wall and CPU seconds, UNIQUE on the same
   key without street; a run is done when its row is here;
-- ``meta``: the experiment's name and a hash of everything that changes the
-  results (seeds, perturbation, arrivals, horizon, frozen parameters, the
-  profiles' volumes, the intersection and the penetration sweep). A database
-  made under other settings, or by an older tuner (another ``schema``), is
-  refused, never modified.
+- ``meta``: the experiment's name, a hash of the settings that change the
+  results (seeds, perturbation, arrivals, horizon, the profiles' volumes, the
+  intersection and the penetration sweep) and the frozen parameters of each
+  profile and params source run so far. Runs with the tuned and the paper's
+  parameters (``--params best`` and ``--params paper``) live side by side; a
+  database made under other settings, with other parameters for a source it
+  holds, or by an older tuner (another ``schema``), is refused, never modified.
 
 Worker processes (joblib, loky) simulate; the parent writes each finished run in
 one transaction as it arrives, so a killed stage keeps every finished run and a
@@ -76,7 +78,9 @@ COLUMNS = (
 SWEEP_COLUMNS = (*COLUMNS[:8], "estimator", "penetration", *COLUMNS[8:])
 STORED_COLUMNS = SWEEP_COLUMNS
 DB_NAME = "robustness.db"
-SCHEMA_VERSION = "2"  # 2: the queue source (estimator, penetration) is part of the key
+# 2: the queue source (estimator, penetration) is part of the key; 3: the frozen
+# parameters per source in meta (and sweep runs from the corrected CV observation)
+SCHEMA_VERSION = "3"
 
 _SCHEMA = f"""
 CREATE TABLE IF NOT EXISTS meta (key TEXT PRIMARY KEY, value TEXT NOT NULL);
@@ -302,8 +306,9 @@ def plan(experiment, params: str = "best", seeds: int | None = None, frozen=None
     return runs
 
 
-def _config(experiment, params: str, frozen: dict) -> dict:
-    """Everything that changes the stage's results, for the identity hash."""
+def _config(experiment) -> dict:
+    """Everything but the frozen parameters that changes the stage's results,
+    for the identity hash."""
     profiles = {}
     for study in experiment.studies:
         p = study.profile
@@ -311,12 +316,10 @@ def _config(experiment, params: str, frozen: dict) -> dict:
                             "minor_veh_h": list(p.minor_veh_h)}  # fmt: skip
     rob = experiment.robustness
     return {
-        "params": params,
         "seeds": list(rob.seeds),
         "perturbation": rob.perturbation,
         "arrivals": list(rob.arrivals),
         "horizon_s": experiment.horizon_s,
-        "frozen": frozen,
         "profiles": profiles,
         "intersection": dataclasses.asdict(experiment.intersection),
         "sweep": sweep_config(experiment),
@@ -365,9 +368,10 @@ def _read_meta(path: Path) -> dict[str, str] | None:
         ) from None
 
 
-def _check_identity(path: Path, experiment, config: dict) -> bool:
-    """Refuse (InputError) a database made by another experiment or other
-    settings, without touching it. Returns True when it is ours and initialised."""
+def _check_identity(path: Path, experiment, config: dict, frozen: dict) -> bool:
+    """Refuse (InputError) a database made by another experiment, other
+    settings or other parameters for a (profile, params source) it holds,
+    without touching it. Returns True when it is ours and initialised."""
     if not path.exists():
         return False
     meta = _read_meta(path)
@@ -386,11 +390,21 @@ def _check_identity(path: Path, experiment, config: dict) -> bool:
         stored = json.loads(meta.get("config", "{}"))
         changed = [k for k in config if json.dumps(stored.get(k), sort_keys=True)
                    != json.dumps(config[k], sort_keys=True)]  # fmt: skip
-        hint = f"rerun with --params {stored['params']}, or " if "params" in changed else ""
         raise InputError(
             f"{shown}: made with other settings (changed: {', '.join(changed) or 'unknown'}); "
-            f"{hint}move the file away to start afresh"
+            "move the file away to start afresh"
         )
+    stored_frozen = json.loads(meta.get("frozen", "{}"))
+    for profile, sources in json.loads(json.dumps(frozen)).items():
+        for source, params in sources.items():
+            old = stored_frozen.get(profile, {}).get(source)
+            if old is not None and old != params:
+                changed = "; ".join(f"{c} {old.get(c)} now {params[c]}" for c in params
+                                    if old.get(c) != params[c])  # fmt: skip
+                raise InputError(
+                    f"{shown}: holds {profile} runs with other {source} parameters ({changed}); "
+                    "move the file away to start afresh"
+                )
     return True
 
 
@@ -402,23 +416,33 @@ def _check_schema(path: Path, meta: dict) -> None:
         )
 
 
-def _open(path: Path, experiment, config: dict, initialised: bool) -> sqlite3.Connection:
+def _open(path: Path, experiment, config: dict, frozen: dict,
+          initialised: bool) -> sqlite3.Connection:  # fmt: skip
+    """Open for writing, creating the tables when new; add `frozen`'s
+    parameters to those recorded."""
     path.parent.mkdir(parents=True, exist_ok=True)
     conn = sqlite3.connect(path, timeout=60)
-    if not initialised:
-        with conn:
+    with conn:
+        if not initialised:
             conn.executescript(_SCHEMA)
             conn.executemany(
                 "INSERT OR REPLACE INTO meta (key, value) VALUES (?, ?)",
                 [
                     ("name", experiment.name),
                     ("identity", _digest(config)),
-                    ("params", config["params"]),
                     ("config", json.dumps(config, sort_keys=True)),
                     ("schema", SCHEMA_VERSION),
                     ("created", time.strftime("%Y-%m-%dT%H:%M:%S%z")),
                 ],
             )
+        row = conn.execute("SELECT value FROM meta WHERE key = 'frozen'").fetchone()
+        recorded = json.loads(row[0]) if row else {}
+        merged = json.loads(json.dumps(recorded))
+        for profile, sources in json.loads(json.dumps(frozen)).items():
+            merged.setdefault(profile, {}).update(sources)
+        if merged != recorded:  # an unchanged file stays byte-identical
+            conn.execute("INSERT OR REPLACE INTO meta (key, value) VALUES ('frozen', ?)",
+                         (json.dumps(merged, sort_keys=True),))  # fmt: skip
     return conn
 
 
@@ -500,10 +524,10 @@ def run_robustness(
         raise InputError(f"--jobs: must be >= 1, got {jobs}")
     frozen = frozen_params(experiment, params)
     runs = plan(experiment, params, seeds, frozen)
-    config = _config(experiment, params, frozen)
+    config = _config(experiment)
     path = results_path(experiment)
-    initialised = _check_identity(path, experiment, config)
-    conn = _open(path, experiment, config, initialised)
+    initialised = _check_identity(path, experiment, config, frozen)
+    conn = _open(path, experiment, config, frozen, initialised)
     start = time.perf_counter()
     try:
         done = _done(conn)
@@ -589,19 +613,22 @@ def _execute(conn, experiment, runs, pending, n_jobs, callback, progress) -> int
 
 def is_complete(experiment, params: str = "best") -> bool:
     """True when the results database holds every run of the full stage (all
-    seeds) under the current settings. When the database was made with this
-    params mode, ``params="best"`` reads the studies (InputError when one is
-    missing or has no complete trial)."""
+    seeds) in this params mode under the current settings and parameters.
+    When the database holds runs of this mode, ``params="best"`` reads the
+    studies (InputError when one is missing or has no complete trial)."""
     _check_params_mode(params)
     path = results_path(experiment)
     if not path.exists():
         return False
     meta = _read_meta(path)
-    if not meta or meta.get("name") != experiment.name or meta.get("params") != params:
+    if not meta or meta.get("name") != experiment.name:
         return False
+    recorded = json.loads(meta.get("frozen", "{}"))
+    if not any(params in sources for sources in recorded.values()):
+        return False  # no run of this mode yet (and no need to read the studies)
     frozen = frozen_params(experiment, params)
     try:
-        if not _check_identity(path, experiment, _config(experiment, params, frozen)):
+        if not _check_identity(path, experiment, _config(experiment), frozen):
             return False
     except InputError:
         return False
@@ -637,14 +664,16 @@ def _connect_results(experiment) -> sqlite3.Connection:
 
 
 def load_meta(experiment) -> dict:
-    """The stage's record: name, params mode ("best" or "paper"), identity hash
-    and the settings it hashed (``config``, a dict)."""
+    """The stage's record: name, identity hash, the settings it hashed
+    (``config``, a dict) and the frozen parameters of each profile and params
+    source run so far (``frozen``, a dict)."""
     conn = _connect_results(experiment)
     try:
         meta = dict(conn.execute("SELECT key, value FROM meta"))
     finally:
         conn.close()
     meta["config"] = json.loads(meta.get("config", "{}"))
+    meta["frozen"] = json.loads(meta.get("frozen", "{}"))
     return meta
 
 
@@ -704,8 +733,8 @@ def load_run(
 ) -> dict:  # fmt: skip
     """One run's full `Evaluation.to_dict()` (measures, cycles, time series).
 
-    ``params_source=None`` takes the stage's own source (the meta's params mode),
-    or the only one saved for that run. ``estimator`` and ``penetration`` pick a
+    ``params_source=None`` takes the tuned parameters' run ("best") when there
+    is one, else the only one saved. ``estimator`` and ``penetration`` pick a
     run of the penetration sweep (default: the main stage's true queues).
     """
     conn = _connect_results(experiment)
@@ -716,12 +745,11 @@ def load_run(
             "AND penetration = ?",
             (profile, scenario, arrivals, controller, int(seed), estimator, float(penetration)),
         ).fetchall()
-        mode = dict(conn.execute("SELECT key, value FROM meta")).get("params")
     finally:
         conn.close()
     found = dict(rows)
     if params_source is None:
-        params_source = mode if mode in found else next(iter(found), None)
+        params_source = "best" if "best" in found else next(iter(found), None)
     if params_source not in found:
         raise InputError(
             f"no robustness run {profile} {scenario} {arrivals} {controller} seed {seed}"
