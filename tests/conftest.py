@@ -1,4 +1,7 @@
-"""Shared fixtures: the paper's intersection and a private scenario cache."""
+"""Shared fixtures: the paper's intersection, a private scenario cache and
+Ctrl-C's default disposition."""
+
+import signal
 
 import pytest
 
@@ -22,3 +25,15 @@ def intersection():
 @pytest.fixture(scope="session")
 def profile1():
     return load_profile("profile1")
+
+
+@pytest.fixture
+def default_ctrl_c():
+    """Ctrl-C raises KeyboardInterrupt here, as in an interactive shell, whatever
+    this process inherited (a background job or nohup ignores SIGINT); restored
+    afterwards. Subprocesses started meanwhile get the default disposition too
+    (exec keeps an ignored signal ignored but resets a handled one)."""
+    previous = signal.signal(signal.SIGINT, signal.default_int_handler)
+    yield
+    signal.signal(signal.SIGINT, previous)
+

@@ -77,7 +77,7 @@ def test_every_subcommand_has_help_with_an_example():
         assert "example" in text and f"tuner {name}" in text, name
 
 
-def test_pool_tasks_ignore_ctrl_c_only_in_worker_processes():
+def test_pool_tasks_ignore_ctrl_c_only_in_worker_processes(default_ctrl_c):
     import signal
 
     from joblib import Parallel, delayed

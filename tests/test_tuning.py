@@ -327,7 +327,7 @@ def test_killed_run_resumes_with_every_trial_accounted_for(tmp_path):
 
 
 @pytest.mark.sumo
-def test_ctrl_c_leaves_a_resumable_study(tmp_path):
+def test_ctrl_c_leaves_a_resumable_study(tmp_path, default_ctrl_c):
     path = write_experiment(tmp_path, trials=4)
     proc = subprocess.Popen(
         [*TUNER, "tune", str(path)], stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
