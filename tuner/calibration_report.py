@@ -244,5 +244,5 @@ def scenario_1_1_section(table: dict, saturation_veh_h: float | None) -> str:
         "bounded desired-speed distribution raises capacity and still no blow-up. No vType "
         "setting reproduces the row without breaking the others: it seems to need VISSIM's "
         "gap-out behaviour on the major street (its detector or arrival process), which the "
-        "paper does not describe, so the calibration weighs 1-1 a quarter.",
+        "paper does not describe, so the calibration scores 1-1 but does not fit it.",
     ])  # fmt: skip
