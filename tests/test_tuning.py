@@ -301,7 +301,9 @@ def test_killed_worker_is_retried_in_the_same_run(tmp_path):
 
 @pytest.mark.sumo
 def test_killed_run_resumes_with_every_trial_accounted_for(tmp_path):
-    path = write_experiment(tmp_path, trials=5)
+    # 20-minute runs: a trial lasts a few seconds, so the kill lands inside it even
+    # on a loaded machine (the window between seeing it run and killing it)
+    path = write_experiment(tmp_path, trials=5, horizon_s=1200.0)
     proc = subprocess.Popen(
         [*TUNER, "tune", str(path)], stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL,
         cwd=ROOT, start_new_session=True,
