@@ -44,6 +44,8 @@ def test_objective_is_the_weighted_rms_relative_error():
     targets = tuple(SimpleNamespace(value=v, weight=w) for v, w in ((10.0, 1.0), (40.0, 3.0)))
     assert cal.objective_value(targets, [12.0, 36.0]) == pytest.approx(math.sqrt(0.0175))
     assert cal.objective_value(targets, [10.0, 40.0]) == 0.0
+    # mean absolute: (1 * 0.2 + 3 * 0.1) / 4 = 0.125
+    assert cal.objective_value(targets, [12.0, 36.0], "mean_abs") == pytest.approx(0.125)
 
 
 def test_targets_load_with_defaults_and_share_one_simulation(tmp_path):
@@ -103,6 +105,7 @@ def test_period_targets_read_the_time_series():
          r"targets\.csv:2: params\.gmax2: 2 s is below the min green"),
         ({"rows": []}, r"targets\.csv: no targets"),
         ({"extra": "colour = 1"}, r"cal\.toml\.colour: unknown field"),
+        ({"extra": 'objective = "max"'}, r"cal\.toml\.objective: unknown 'max'"),
         ({"extra": 'start = { tau = 5.0 }'}, r"start\.tau: 5\.0 is outside"),
     ],
 )  # fmt: skip

@@ -11,17 +11,19 @@ settings are written as an intersection file with their provenance and
 saturation flow; then every target and validation row is scored on held-out
 seeds.
 
-Objective, the weighted root-mean-square relative error over the targets:
+Objective, over the relative errors e_i = mean_s m_is / o_i - 1 of the targets
+(o_i observed, m_is simulated on training seed s; paired: every trial sees the
+same seeds), one of:
 
-    E = sqrt( sum_i w_i (mean_s m_is / o_i - 1)^2 / sum_i w_i )
+    rms       E = sqrt( sum_i w_i e_i^2 / sum_i w_i )   (the default)
+    mean_abs  E = sum_i w_i |e_i| / sum_i w_i
 
-with o_i the observed value of target i, m_is its simulated value on training
-seed s (paired: every trial sees the same seeds). Relative errors put seconds,
-stops and metres on one scale and make a 2 s miss on a 10 s delay cost what an
-8 s miss on a 40 s delay does; squaring makes one badly missed row cost more
-than several near misses, which is what an engineer checking a model row by row
-wants. Each (seed, simulation) is one pruning step reporting the weighted mean
-squared relative error of the targets that simulation measures.
+Relative errors put seconds, stops and metres on one scale and make a 2 s miss
+on a 10 s delay cost what an 8 s miss on a 40 s delay does. `rms` makes one
+badly missed row cost more than several near misses; `mean_abs` lets a few rows
+that trade against each other stay off so that the typical row fits closely.
+Each (seed, simulation) is one pruning step reporting the same error over the
+targets that simulation measures.
 """
 
 from __future__ import annotations
@@ -66,7 +68,9 @@ TARGET_COLUMNS = ("label", "profile", "major_scale", "minor_scale", "arrivals", 
                   "params", "street", "measure", "value", "weight", "begin_s", "end_s")  # fmt: skip
 STEP = "step_length_s"
 TAU_DEFAULT_S = 1.0  # SUMO's default tau
-FIELDS = ("name", "description", "base", "targets", "validation", "output", "trials",
+OBJECTIVES = {"rms": "weighted RMS relative error over the targets",
+              "mean_abs": "weighted mean absolute relative error over the targets"}  # fmt: skip
+FIELDS = ("name", "description", "base", "targets", "validation", "output", "objective", "trials",
           "sampler_seed", "pruner", "p_threshold", "training_seeds", "heldout_seeds",
           "horizon_s", "space", "start")  # fmt: skip
 
@@ -135,6 +139,7 @@ class Calibration:
     targets: tuple[Target, ...]
     validation: tuple[Target, ...]
     output: Path
+    objective: str
     trials: int
     sampler_seed: int
     pruner: str
@@ -356,6 +361,10 @@ def load_calibration(path: Path | str) -> Calibration:
     trials = _get(table, "trials", where, int)
     if trials < 1:
         raise InputError(f"{where}.trials: must be >= 1, got {trials}")
+    objective = _get(table, "objective", where, str, "rms")
+    if objective not in OBJECTIVES:
+        raise InputError(f"{where}.objective: unknown {objective!r}; choose "
+                         f"{', '.join(OBJECTIVES)}")  # fmt: skip
     pruner = _get(table, "pruner", where, str, "wilcoxon")
     if pruner not in PRUNERS:
         raise InputError(f"{where}.pruner: unknown {pruner!r}; choose {', '.join(PRUNERS)}")
@@ -381,6 +390,7 @@ def load_calibration(path: Path | str) -> Calibration:
         targets=targets,
         validation=validation,
         output=output.resolve(),
+        objective=objective,
         trials=trials,
         sampler_seed=_get(table, "sampler_seed", where, int, 0),
         pruner=pruner,
@@ -440,11 +450,15 @@ def relative_error(simulated: float, observed: float) -> float:
     return simulated / observed - 1.0
 
 
-def objective_value(targets: tuple[Target, ...], means: list[float]) -> float:
-    """The weighted RMS relative error of the targets' simulated means."""
+def objective_value(targets, values: list[float], objective: str = "rms") -> float:
+    """The weighted RMS (or mean absolute) relative error of simulated values."""
     total = sum(t.weight for t in targets)
-    squares = sum(t.weight * relative_error(m, t.value) ** 2 for t, m in zip(targets, means))
-    return math.sqrt(squares / total)
+    if total <= 0:
+        return 0.0
+    errors = [relative_error(v, t.value) for t, v in zip(targets, values)]
+    if objective == "mean_abs":
+        return sum(t.weight * abs(e) for t, e in zip(targets, errors)) / total
+    return math.sqrt(sum(t.weight * e * e for t, e in zip(targets, errors)) / total)
 
 
 class CalibrationObjective(TrialObjective):
@@ -478,16 +492,14 @@ class CalibrationObjective(TrialObjective):
         values = simulate(self.intersection, targets, seed, self.calibration.horizon_s)
         for i, value in zip(indices, values):
             self.simulated.setdefault(i, []).append(value)
-        weight = sum(t.weight for t in targets)
-        squares = sum(t.weight * relative_error(v, t.value) ** 2 for t, v in zip(targets, values))
-        return (squares / weight if weight else 0.0), 1
+        return objective_value(targets, values, self.calibration.objective), 1
 
     def value(self, trial, done: list) -> float:
         targets = self.calibration.targets
         measured = [i for i in range(len(targets)) if i in self.simulated]
         means = [stats.fmean(self.simulated[i]) for i in measured]
         trial.set_user_attr("simulated_means", dict(zip(map(str, measured), means)))
-        return objective_value(tuple(targets[i] for i in measured), means)
+        return objective_value([targets[i] for i in measured], means, self.calibration.objective)
 
 
 @dataclass(frozen=True)
@@ -495,7 +507,6 @@ class CalibrationSearch(Search):
     """The calibration study, for the trial engine of `tuner.tuning`."""
 
     calibration: Calibration
-    unit = "RMS relative error"
 
     @property
     def study(self) -> Calibration:
@@ -504,6 +515,10 @@ class CalibrationSearch(Search):
     @property
     def owner(self) -> str:
         return self.calibration.name
+
+    @property
+    def unit(self) -> str:
+        return {"rms": "RMS", "mean_abs": "mean |error|"}[self.calibration.objective]
 
     def config(self) -> dict:
         c = self.calibration
@@ -514,6 +529,7 @@ class CalibrationSearch(Search):
             "training_seeds": list(c.training_seeds),
             "horizon_s": c.horizon_s,
             "space": [dataclasses.asdict(d) for d in c.dimensions],
+            "objective": c.objective,
         }
         return json.loads(json.dumps(config))  # as stored: tuples become lists
 
@@ -705,7 +721,7 @@ def calibrate(calibration: Calibration, jobs: int = 1, trials: int | None = None
         "base": calibration.base_name,
         "storage": _shown_url(url),
         "study": calibration.name,
-        "objective": "weighted RMS relative error over the targets",
+        "objective": OBJECTIVES[calibration.objective],
         "objective_value": round(outcome.best_value, 5),
         "trials": outcome.complete,
         "pruned": outcome.pruned,
