@@ -42,7 +42,7 @@ from pathlib import Path
 
 from tuner.controller import make_policy, parse_params
 from tuner.errors import InputError, ignore_ctrl_c_in_worker
-from tuner.experiment import MIN_SEEDS_FOR_PRUNING, PRUNERS, _get, _seeds
+from tuner.experiment import _get, _seeds, search_budget
 from tuner.network import ARRIVALS, Demand, sumo_version
 from tuner.scenario import (
     INTERSECTIONS_DIR,
@@ -358,25 +358,14 @@ def load_calibration(path: Path | str) -> Calibration:
     if set(training_seeds) & set(heldout_seeds):
         raise InputError(f"{where}.heldout_seeds: overlaps the training seeds; "
                          "raise heldout_seeds.first")  # fmt: skip
-    trials = _get(table, "trials", where, int)
-    if trials < 1:
-        raise InputError(f"{where}.trials: must be >= 1, got {trials}")
     objective = _get(table, "objective", where, str, "rms")
     if objective not in OBJECTIVES:
         raise InputError(f"{where}.objective: unknown {objective!r}; choose "
                          f"{', '.join(OBJECTIVES)}")  # fmt: skip
-    pruner = _get(table, "pruner", where, str, "wilcoxon")
-    if pruner not in PRUNERS:
-        raise InputError(f"{where}.pruner: unknown {pruner!r}; choose {', '.join(PRUNERS)}")
-    runs = len({t.run_key for t in targets})
-    if pruner == "wilcoxon" and runs * len(training_seeds) < MIN_SEEDS_FOR_PRUNING:
-        raise InputError(
-            f"{where}.pruner: wilcoxon needs at least {MIN_SEEDS_FOR_PRUNING} simulations per "
-            f"trial (got {runs} x {len(training_seeds)} seeds); add seeds or set pruner = \"none\""
-        )
-    p_threshold = float(_get(table, "p_threshold", where, (int, float), 0.1))
-    if not 0 < p_threshold < 1:
-        raise InputError(f"{where}.p_threshold: must be in (0, 1), got {p_threshold}")
+    steps = len(groups(targets)) * len(training_seeds)
+    trials, pruner, p_threshold = search_budget(
+        table, where, steps, "simulations per trial", "add training seeds"
+    )
     horizon_s = _get(table, "horizon_s", where, (int, float), None)
     if horizon_s is not None and horizon_s <= 0:
         raise InputError(f"{where}.horizon_s: must be > 0, got {horizon_s}")

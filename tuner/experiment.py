@@ -195,6 +195,26 @@ def _space(table: dict, controller: str, where: str) -> tuple[Parameter, ...]:
     return tuple(space)
 
 
+def search_budget(table: dict, where: str, steps: int, what: str, more: str):
+    """(trials, pruner, p_threshold) of a search, checked. Wilcoxon pruning pairs
+    `steps` (`what`: seeds, or simulations) per trial; `more` says how to add some."""
+    trials = _get(table, "trials", where, int)
+    if trials < 1:
+        raise InputError(f"{where}.trials: must be >= 1, got {trials}")
+    pruner = _get(table, "pruner", where, str, "wilcoxon")
+    if pruner not in PRUNERS:
+        raise InputError(f"{where}.pruner: unknown {pruner!r}; choose {', '.join(PRUNERS)}")
+    if pruner == "wilcoxon" and steps < MIN_SEEDS_FOR_PRUNING:
+        raise InputError(
+            f"{where}.pruner: wilcoxon needs at least {MIN_SEEDS_FOR_PRUNING} {what} "
+            f"(got {steps}); {more} or set pruner = \"none\""
+        )
+    p_threshold = float(_get(table, "p_threshold", where, (int, float), 0.1))
+    if not 0 < p_threshold < 1:
+        raise InputError(f"{where}.p_threshold: must be in (0, 1), got {p_threshold}")
+    return trials, pruner, p_threshold
+
+
 def _study(table: dict, defaults: dict, where: str, training_seeds, intersection) -> Study:
     merged = {**defaults, **table}
     profile = load_profile(_get(merged, "profile", where, str))
@@ -208,23 +228,12 @@ def _study(table: dict, defaults: dict, where: str, training_seeds, intersection
     sampler = _get(merged, "sampler", where, str, "tpe")
     if sampler not in SAMPLERS:
         raise InputError(f"{where}.sampler: unknown {sampler!r}; choose {', '.join(SAMPLERS)}")
-    pruner = _get(merged, "pruner", where, str, "wilcoxon")
-    if pruner not in PRUNERS:
-        raise InputError(f"{where}.pruner: unknown {pruner!r}; choose {', '.join(PRUNERS)}")
-    if pruner == "wilcoxon" and len(training_seeds) < MIN_SEEDS_FOR_PRUNING:
-        raise InputError(
-            f"{where}.pruner: wilcoxon needs at least {MIN_SEEDS_FOR_PRUNING} training seeds "
-            f"(got {len(training_seeds)}); raise training_seeds.count or set pruner = \"none\""
-        )
+    trials, pruner, p_threshold = search_budget(
+        merged, where, len(training_seeds), "training seeds", "raise training_seeds.count"
+    )
     arrivals = _get(merged, "arrivals", where, str, "random")
     if arrivals not in ARRIVALS:
         raise InputError(f"{where}.arrivals: unknown {arrivals!r}; choose random or platoon")
-    trials = _get(merged, "trials", where, int)
-    if trials < 1:
-        raise InputError(f"{where}.trials: must be >= 1, got {trials}")
-    p_threshold = float(_get(merged, "p_threshold", where, (int, float), 0.1))
-    if not 0 < p_threshold < 1:
-        raise InputError(f"{where}.p_threshold: must be in (0, 1), got {p_threshold}")
     study = Study(
         name=name,
         profile=profile,
