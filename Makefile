@@ -22,7 +22,7 @@ test: $(STAMP)  ## ruff, unit and integration tests, and the smoke experiment
 smoke: $(STAMP)
 	$(BIN)/tuner run studies/smoke.toml
 
-calibrate: $(STAMP)  ## regenerate scenarios/intersections/calibrated.toml (about 30 min)
+calibrate: $(STAMP)  ## regenerate scenarios/intersections/calibrated.toml (about 8 min)
 	$(BIN)/tuner calibrate scenarios/calibration/paper.toml --jobs 2
 
 paper: $(STAMP)  ## the full reproduction (hours)
