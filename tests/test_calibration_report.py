@@ -31,6 +31,7 @@ def write_calibrated(tmp_path, rows):
         writer.writerows(rows)
     provenance = {"source": "paper.toml", "base": "hcm", "trials": 5, "pruned": 2,
                   "simulations": 40, "training_seeds": [0, 1, 2], "objective_value": 0.1,
+                  "objective": "weighted mean absolute relative error over the targets",
                   "saturation_flow_veh_h": 2500.0, "scores": "cal.scores.csv",
                   "date": "2026-12-13", "sumo": "SUMO 1.28.0"}  # fmt: skip
     return dataclasses.replace(load_intersection("hcm"), calibration=provenance)
@@ -52,6 +53,7 @@ def test_calibration_section_reports_delay_errors_and_validation(tmp_path):
     assert "| 1-3 | stops/veh | overall | 0 | 1.00 | 0.50 | [-0.50, 1.50] | -50.0 % |" in text
     assert "| Table 5, QL-B (random) | delay (s/veh) | 1 | 25.0 % | 25.0 % |" in text
     assert "**2,500 veh/h**" in text
+    assert "minimising the weighted mean absolute relative error over the targets" in text
 
 
 def test_uncalibrated_and_missing_scores_are_said(tmp_path):
@@ -68,7 +70,7 @@ def test_scenario_1_1_means_per_arrivals_and_controller():
         return {"profile": "profile1", "scenario": "1-1", "arrivals": "random",
                 "controller": controller, "params_source": "best", "seed": seed, "street": street,
                 "delay_s": delay, "queue_m": queue, "max_queue_m": 2 * queue,
-                "max_outs": max_outs}  # fmt: skip
+                "max_outs": max_outs, "params": '{"gmax1": 75, "gmax2": 15}'}  # fmt: skip
 
     results = pd.DataFrame([
         row("typical", "overall", 1, 30.0, 10.0, 9), row("typical", "overall", 2, 50.0, 30.0, 11),
@@ -88,7 +90,8 @@ def test_scenario_1_1_means_per_arrivals_and_controller():
     row = "| random | Typ | 2 | 40.00 (39.94) | 70.00 | 200.0 | 400 | 3.0 (17) | 7.0 (30) |"
     assert row in text
     # 2,400 veh/h x 15 s / 72 s = 500 veh/h at most on the minor street
-    assert "serves at most about 500 veh/h" in text
+    assert "held to its 15 s max serves at most about 500 veh/h" in text
+    assert "Parameters here: Typ gmax1 75, gmax2 15." in text
     assert cr.scenario_1_1_section({}, None) == ""
 
 

@@ -7,6 +7,7 @@ and its held-out scores file) and the robustness results; simulates nothing.
 from __future__ import annotations
 
 import csv
+import json
 import math
 import statistics as stats
 from pathlib import Path
@@ -96,9 +97,10 @@ def calibration_section(intersection, intersection_file: Path) -> str:
         f"settings fitted by `tuner calibrate {provenance.get('source')}` "
         f"({provenance.get('date')}, {provenance.get('sumo')}): {settings}. The search ran "
         f"{provenance.get('trials')} trials ({provenance.get('pruned')} pruned), "
-        f"{provenance.get('simulations')} simulations on training seeds "
-        f"{_seeds(provenance.get('training_seeds'))}, minimising the weighted RMS relative "
-        f"error over the targets (best {provenance.get('objective_value', math.nan):.3f}). "
+        f"{provenance.get('simulations'):,} simulations on training seeds "
+        f"{_seeds(provenance.get('training_seeds'))}, minimising the "
+        f"{provenance.get('objective', 'error')} (best "
+        f"{provenance.get('objective_value', math.nan):.3f}). "
         f"Saturation flow of these settings: **{provenance.get('saturation_flow_veh_h', 0):,.0f}"
         " veh/h** per lane (queue discharge at the stop line, held-out seeds)."
     )
@@ -168,6 +170,7 @@ def scenario_1_1(results: pd.DataFrame, source: str, cycles: dict[tuple, list[di
         overall = by_street.get("overall")
         cyc = cycles.get((arrivals, controller), [])
         out[(arrivals, controller)] = {
+            "params": json.loads(group["params"].iloc[0]) if "params" in group else {},
             "runs": len(overall) if overall is not None else 0,
             "delay_s": overall["delay_s"].mean() if overall is not None else math.nan,
             "minor_delay_s": minor["delay_s"].mean() if minor is not None else math.nan,
@@ -208,23 +211,29 @@ def scenario_1_1_section(table: dict, saturation_veh_h: float | None) -> str:
             _g(r["major_green_s"], 1), _g(r["minor_green_s"], 1), _g(r["cycle_s"], 1),
         ])  # fmt: skip
     typical = table.get(("random", "typical")) or next(iter(table.values()))
-    minor_gmax_s = 15.0
+    minor_gmax_s = typical["params"].get("gmax2")
     capacity = ""
-    if saturation_veh_h and typical["cycle_s"] and not math.isnan(typical["cycle_s"]):
+    if saturation_veh_h and minor_gmax_s and not math.isnan(typical["cycle_s"]):
         per_hour = saturation_veh_h * minor_gmax_s / typical["cycle_s"]
         capacity = (
             f" At {saturation_veh_h:,.0f} veh/h and the simulated mean cycle of "
-            f"{typical['cycle_s']:.0f} s, a minor green held to its 15 s max serves at most "
-            f"about {per_hour:,.0f} veh/h (less its start-up loss) against the 480 veh/h demanded "
-            "in the peak half-hour."
+            f"{typical['cycle_s']:.0f} s, a minor green held to its {minor_gmax_s:g} s max "
+            f"serves at most about {per_hour:,.0f} veh/h (less its start-up loss) against the "
+            "480 veh/h demanded in the peak half-hour."
         )
+    used = sorted({(c, json.dumps(r["params"], sort_keys=True)) for (_, c), r in table.items()})
+    params_text = "; ".join(
+        f"{'Typ' if c == 'typical' else 'QL-B'} "
+        + ", ".join(f"{k} {v:.3g}" for k, v in json.loads(p).items())
+        for c, p in used
+    )
     return "\n".join([
         "## Scenario 1-1 (+20 % on both streets), explained", "",
         "The paper's largest QL-B gain. Under typical control (gmax1 75 s, gmax2 15 s) its minor "
         "street maxes out about 30 times an hour (33 with platoons), the minor queue grows to "
         "about 300 m (its Figs. 7 and 9) and the overall delay is 39.94 s/veh (random). Here, "
         "means per one-hour run; the paper's numbers in brackets (Tables 5-6; max-outs and the "
-        "queue quoted in its text and read off its Fig. 7).", "",
+        f"queue quoted in its text and read off its Fig. 7). Parameters here: {params_text}.", "",
         _table(["Arrivals", "Control", "Runs", "Delay s/veh", "Minor delay", "Minor queue m",
                 "Minor max queue m", "Major max-outs", "Minor max-outs", "Major green s",
                 "Minor green s", "Cycle s"], rows, "lllrrrrrrrrr"), "",
