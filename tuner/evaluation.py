@@ -121,5 +121,5 @@ def evaluate(
         overall=measures.overall_measures(streets, raw.trips),
         streets=streets,
         cycles=measures.cycles(raw.greens, raw.end_s),
-        time_series=measures.time_series(raw.trips, raw.queue_m, raw.step_s, raw.end_s),
+        time_series=measures.time_series(raw.trips, raw.queue_m, raw.queue_sample_s, raw.end_s),
     )

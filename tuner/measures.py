@@ -112,7 +112,7 @@ def _mean(values) -> float:
 def street_measures(
     trips: list[Trip], queue_m: np.ndarray, served: int, greens: list[GreenRecord], phase: int
 ) -> StreetMeasures:
-    """`queue_m` is the back-of-queue length sampled every simulation step."""
+    """`queue_m` is the back-of-queue length sampled once a second (simulation.QUEUE_SAMPLE_S)."""
     return StreetMeasures(
         delay_s=_mean([trip.delay_s for trip in trips]),
         stops=_mean([trip.stops for trip in trips]),
@@ -159,7 +159,7 @@ def cycles(greens: list[GreenRecord], end_s: float) -> list[dict]:
 
 
 def time_series(
-    trips: list[Trip], queue_m: dict[str, np.ndarray], step_s: float, end_s: float
+    trips: list[Trip], queue_m: dict[str, np.ndarray], sample_s: float, end_s: float
 ) -> list[dict]:
     """Per street and 5-minute bin: delay and stops of the vehicles whose desired
     arrival falls in the bin, and the time-averaged queue over the bin."""
@@ -168,7 +168,7 @@ def time_series(
     for street in STREETS:
         street_trips = [t for t in trips if t.street == street]
         samples = queue_m[street]
-        sample_times = (np.arange(len(samples)) + 1) * step_s
+        sample_times = (np.arange(len(samples)) + 1) * sample_s
         for begin_s, stop_s in zip(edges[:-1].tolist(), edges[1:].tolist()):
             if begin_s >= end_s:
                 break

@@ -42,6 +42,11 @@ from tuner.network import (
 )
 from tuner.scenario import STREETS, Intersection
 
+# The queue is measured once a second (every step at steps of 1 s or more): at
+# 0.5 s steps, sampling every step cost about 4 % of the run for a mean queue that
+# moved by under 1 %; the controller's own end-of-red queues are read when needed.
+QUEUE_SAMPLE_S = 1.0
+
 
 @dataclass
 class RawRun:
@@ -51,7 +56,7 @@ class RawRun:
     queue_m: dict[str, np.ndarray]
     served: dict[str, int]
     greens: list[GreenRecord]
-    step_s: float
+    queue_sample_s: float
     end_s: float
 
 
@@ -221,7 +226,8 @@ def _simulate(
     signal = controller.signal()
     traci.trafficlight.setRedYellowGreenState(SUBJECT_TLS, _state_string(links, signal))
     n_steps = int(round(end_s / step_s))
-    queue_m: list[list[float]] = [[] for _ in approaches]  # one sample a step
+    steps_per_sample = max(1, round(QUEUE_SAMPLE_S / step_s))
+    queue_m: list[list[float]] = [[] for _ in approaches]  # one sample a second
     entry_time_loss_s: dict[str, float] = {}
     entry_waiting_count: dict[str, int] = {}
     gaps_s = _StopBarGaps([a.stop_bar for a in approaches])
@@ -254,8 +260,9 @@ def _simulate(
             for phase, state in enumerate(signal):
                 if state == RED:
                     cv_queues[phase].update(time_s)
-        for approach, samples_m in zip(approaches, queue_m):
-            samples_m.append(approach.queue_m())
+        if (k + 1) % steps_per_sample == 0:
+            for approach, samples_m in zip(approaches, queue_m):
+                samples_m.append(approach.queue_m())
         if platoon:
             for vid in traci.inductionloop.getLastStepVehicleIDs(ENTRY_DETECTOR):
                 if vid not in entry_time_loss_s:
@@ -272,7 +279,7 @@ def _simulate(
         "queue_m": {street: np.array(samples_m) for street, samples_m in zip(STREETS, queue_m)},
         "served": served,
         "greens": controller.greens,
-        "step_s": step_s,
+        "queue_sample_s": steps_per_sample * step_s,
         "end_s": end_s,
         "entry": (platoon, entry_time_loss_s, entry_waiting_count),
     }
