@@ -600,18 +600,12 @@ def score(calibration: Calibration, intersection: Intersection, jobs: int) -> li
         position = by_key[key].index(i)
         values = [done[(seed, json.dumps(key))][position] for seed in calibration.heldout_seeds]
         mean = stats.fmean(values)
-        low, high = mean_ci(_array(values)) if len(values) > 1 else (math.nan, math.nan)
+        low, high = mean_ci(values)  # (NaN, NaN) for one seed
         out.append(target.row() | {
             "role": role, "simulated": mean, "ci_low": low, "ci_high": high,
             "seeds": len(values), "error_pct": 100.0 * relative_error(mean, target.value),
         })  # fmt: skip
     return out
-
-
-def _array(values):
-    import numpy as np
-
-    return np.asarray(values, dtype=float)
 
 
 # ---------------------------------------------------------------- output
