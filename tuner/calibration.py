@@ -32,7 +32,6 @@ import argparse
 import csv
 import dataclasses
 import datetime
-import hashlib
 import json
 import math
 import statistics as stats
@@ -44,6 +43,7 @@ from tuner.controller import make_policy, parse_params
 from tuner.errors import InputError, ignore_ctrl_c_in_worker
 from tuner.experiment import _get, _seeds, search_budget
 from tuner.network import ARRIVALS, Demand, sumo_version
+from tuner.paths import digest, shown, shown_url
 from tuner.scenario import (
     INTERSECTIONS_DIR,
     STREETS,
@@ -512,7 +512,7 @@ class CalibrationSearch(Search):
     def config(self) -> dict:
         c = self.calibration
         config = {
-            "base": _digest(c.base),
+            "base": digest(c.base),
             "targets": [dataclasses.asdict(t) | {"profile": t.row()["profile"]}
                         for t in c.targets],  # fmt: skip
             "training_seeds": list(c.training_seeds),
@@ -534,11 +534,6 @@ class CalibrationSearch(Search):
         if not start or any(t.user_attrs.get("start") for t in optuna_study.get_trials()):
             return
         optuna_study.enqueue_trial(start, user_attrs={"start": True})
-
-
-def _digest(value) -> str:
-    text = json.dumps(dataclasses.asdict(value), sort_keys=True, default=str)
-    return hashlib.sha256(text.encode()).hexdigest()[:16]
 
 
 # ---------------------------------------------------------------- held-out scores
@@ -563,7 +558,7 @@ def score(calibration: Calibration, intersection: Intersection, jobs: int) -> li
     everything = tuple(t for _, t in rows)
     by_key = groups(everything)
     journal = calibration.output.with_suffix(".journal.jsonl")
-    settings = _digest(intersection.simulation) + str(calibration.horizon_s)
+    settings = digest(intersection.simulation) + str(calibration.horizon_s)
     done: dict[tuple[int, str], list[float]] = {}
     if journal.exists():
         for line in journal.read_text().splitlines():
@@ -620,7 +615,7 @@ def write_intersection(calibration: Calibration, params: dict, provenance: dict)
     table["timing"]["min_green_s"] = list(table["timing"]["min_green_s"])
     table["calibration"] = provenance
     header = (
-        f"# Written by `tuner calibrate {_shown(calibration.path)}`: the {calibration.base_name}"
+        f"# Written by `tuner calibrate {shown(calibration.path)}`: the {calibration.base_name}"
         " intersection\n# with the simulation settings that fit the calibration targets best "
         "(see [calibration]).\n# Regenerate with `make calibrate`; do not edit by hand.\n\n"
     )
@@ -629,19 +624,6 @@ def write_intersection(calibration: Calibration, params: dict, provenance: dict)
     tmp.write_text(header + tomli_w.dumps(table))
     tmp.replace(calibration.output)
     return calibration.output
-
-
-def _shown_url(url: str) -> str:
-    """A SQLite URL with its path relative to the current directory, if inside it."""
-    prefix = "sqlite:///"
-    return prefix + _shown(Path(url[len(prefix):])) if url.startswith(prefix) else url
-
-
-def _shown(path: Path) -> str:
-    try:
-        return str(path.relative_to(Path.cwd()))
-    except ValueError:
-        return str(path)
 
 
 def write_scores(calibration: Calibration, scores: list[dict]) -> Path:
@@ -699,10 +681,10 @@ def calibrate(calibration: Calibration, jobs: int = 1, trials: int | None = None
     scores = score(calibration, intersection, jobs)
     write_scores(calibration, scores)
     provenance = {
-        "source": _shown(calibration.path),
+        "source": shown(calibration.path),
         "description": calibration.description,
         "base": calibration.base_name,
-        "storage": _shown_url(url),
+        "storage": shown_url(url),
         "study": calibration.name,
         "objective": OBJECTIVES[calibration.objective],
         "objective_value": round(outcome.best_value, 5),
@@ -722,7 +704,7 @@ def calibrate(calibration: Calibration, jobs: int = 1, trials: int | None = None
     print(f"calibrated settings: {settings}; saturation flow {saturation:,.0f} veh/h")
     for key, value in summary(scores).items():
         print(f"held-out {key.replace('_', ' ')}: {value:.1f}")
-    print(f"intersection: {_shown(path)}\nscores: {_shown(calibration.scores_path)}")
+    print(f"intersection: {shown(path)}\nscores: {shown(calibration.scores_path)}")
     return path
 
 

@@ -12,9 +12,7 @@ Edge and detector ids used by the simulation are the constants below.
 from __future__ import annotations
 
 import dataclasses
-import hashlib
 import inspect
-import json
 import os
 import shutil
 import subprocess
@@ -25,6 +23,7 @@ from pathlib import Path
 import sumo
 
 from tuner.errors import InputError
+from tuner.paths import digest
 from tuner.scenario import STREETS, Intersection, Profile
 
 ARRIVALS = ("random", "platoon")
@@ -263,17 +262,6 @@ def _sumocfg(intersection: Intersection, demand: Demand) -> str:
 """
 
 
-def _digest(*parts) -> str:
-    text = json.dumps(parts, sort_keys=True, default=_plain)
-    return hashlib.sha256(text.encode()).hexdigest()[:16]
-
-
-def _plain(value):
-    if dataclasses.is_dataclass(value):
-        return dataclasses.asdict(value)
-    raise TypeError(type(value))
-
-
 def _source(*functions) -> list[str]:
     """The source of the functions that write a cache entry, for its key: an
     edit to a template builds new files."""
@@ -306,7 +294,7 @@ def _write_atomically(target: Path, write) -> None:
 def build_network(intersection: Intersection) -> Path:
     """Run netconvert once per geometry; return the cached network file."""
     geometry = dataclasses.asdict(intersection.geometry)
-    key = _digest(geometry, sumo.__version__, _source(_nodes_and_edges, build_network))
+    key = digest(geometry, sumo.__version__, _source(_nodes_and_edges, build_network))
     directory = cache_dir() / f"net-{key}"
 
     def write(tmp: Path) -> None:
@@ -336,7 +324,7 @@ def build_scenario(intersection: Intersection, demand: Demand) -> ScenarioFiles:
     settings = (intersection.geometry, intersection.timing, intersection.upstream_signal,
                 intersection.simulation)  # fmt: skip
     templates = _source(_additional, _routes, Demand.flows, _sumocfg, build_scenario)
-    key = _digest(*settings, demand, net.parent.name, templates)  # the net's key has SUMO's version
+    key = digest(*settings, demand, net.parent.name, templates)  # the net's key has SUMO's version
     files = ScenarioFiles(cache_dir() / f"scenario-{key}")
 
     def write(tmp: Path) -> None:

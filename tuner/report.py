@@ -26,6 +26,7 @@ import pandas as pd
 from tuner import paper_values as pv
 from tuner.calibration_report import calibration_section, scenario_1_1, scenario_1_1_section
 from tuner.errors import InputError
+from tuner.paths import shown
 from tuner.robustness import is_base
 
 CONTROLLERS = ("typical", "ql")
@@ -124,13 +125,6 @@ class Notes:
             self.skipped.append(text)
 
 
-def _shown(path: Path) -> str:
-    try:
-        return str(Path(path).resolve().relative_to(Path.cwd().resolve()))
-    except ValueError:
-        return str(path)
-
-
 def _trials_frame(optuna_study, study) -> pd.DataFrame:
     """Finished trials (complete, or pruned with a partial mean) in number order,
     with cumulative simulations and the best complete value so far."""
@@ -188,14 +182,14 @@ def load_studies(experiment, storage: str | None, notes: Notes) -> list[StudyDat
     if not loaded:
         raise InputError(
             f"no tuned studies for {experiment.name} in {_shown_url(url)}: "
-            f"run `tuner tune {_shown(experiment.path)}` first"
+            f"run `tuner tune {shown(experiment.path)}` first"
         )
     return loaded
 
 
 def _shown_url(url: str) -> str:
     if url.startswith("sqlite:///"):
-        return _shown(Path(url[len("sqlite:///") :]))
+        return shown(Path(url[len("sqlite:///") :]))
     return url
 
 
@@ -468,7 +462,7 @@ def load_estimation(experiment, notes: Notes) -> dict:
     found: dict = {"dir": folder, "table3": None, "errors": None, "figure": None}
     table3_path = folder / ESTIMATION_FILES["table3"]
     if not table3_path.exists():
-        notes.add(f"Table 3 (queue estimators): no {_shown(table3_path)}; run `tuner "
+        notes.add(f"Table 3 (queue estimators): no {shown(table3_path)}; run `tuner "
                   "estimation` first.")  # fmt: skip
         return found
     try:
@@ -477,7 +471,7 @@ def load_estimation(experiment, notes: Notes) -> dict:
         if errors_path.exists():
             found["errors"] = pd.read_csv(errors_path)
     except (OSError, ValueError, pd.errors.ParserError) as error:
-        notes.add(f"Table 3 (queue estimators): cannot read {_shown(folder)} ({error}); rerun "
+        notes.add(f"Table 3 (queue estimators): cannot read {shown(folder)} ({error}); rerun "
                   "`tuner estimation`.")  # fmt: skip
         found["table3"] = found["errors"] = None
         return found
@@ -891,7 +885,7 @@ def _cv_data(experiment, results, source, out, notes, plots) -> dict:
     if table.empty:
         if present:
             notes.add("Penetration sweep: no sweep runs stored; run `tuner robustness "
-                      f"{_shown(experiment.path)}` to add them.")  # fmt: skip
+                      f"{shown(experiment.path)}` to add them.")  # fmt: skip
         return cv
     write_csv(table, out / "penetration_sweep.csv")
     name = "penetration_sweep.png"
@@ -927,7 +921,7 @@ Comert, Cetin and Begashaw, *A Simple Traffic Signal Control Using Queue Length 
 recomputed with tuner in SUMO beside the paper's published numbers, with what the paper leaves
 out: confidence intervals and paired tests.
 
-- Experiment `{_shown(experiment.path)}`: profiles {", ".join(experiment.profiles)};
+- Experiment `{shown(experiment.path)}`: profiles {", ".join(experiment.profiles)};
   {len(studies)} tuned stud{plural}; simulated horizon: {horizon}.
 - Robustness stage: {len(seeds)} held-out seed{"s" if len(seeds) != 1 else ""}
   ({_seed_range(seeds)}), the same for both controllers, so every comparison is paired (the
@@ -1292,7 +1286,7 @@ def _missing(value) -> bool:
 
 
 def _md_cv(experiment, cv: dict) -> str:
-    folder = _shown(cv["estimation"]["dir"])
+    folder = shown(cv["estimation"]["dir"])
     lines = ["## Queue lengths from connected vehicles", "",
              "The paper (section 2.2) estimates each cycle's end-of-red queue from the connected "
              "vehicles (CVs) in it at penetration rate p, then evaluates its control with true "
@@ -1352,11 +1346,11 @@ def _md_cv(experiment, cv: dict) -> str:
     if not rob.penetration_rates:
         lines.append("No penetration sweep in this experiment: set `robustness.penetration_rates` "
                      "(and, if wanted, `sweep_scenarios` and `estimator`) in "
-                     f"`{_shown(experiment.path)}` and rerun `tuner robustness`.")  # fmt: skip
+                     f"`{shown(experiment.path)}` and rerun `tuner robustness`.")  # fmt: skip
         return "\n".join(lines)
     if table.empty:
         lines.append("No sweep runs stored yet: run `tuner robustness "
-                     f"{_shown(experiment.path)}`.")  # fmt: skip
+                     f"{shown(experiment.path)}`.")  # fmt: skip
         return "\n".join(lines)
     estimators = ", ".join(sorted(set(table.loc[table["estimator"] != "true", "estimator"])))
     n = int(table["n"].min())
@@ -1656,4 +1650,4 @@ def _command(args) -> None:
 
     experiment = load_experiment(args.experiment)
     path = build_report(experiment, args.storage, measure_saturation=not args.no_saturation)
-    print(f"report {experiment.name} -> {_shown(path)}")
+    print(f"report {experiment.name} -> {shown(path)}")

@@ -62,6 +62,7 @@ from pathlib import Path
 
 from tuner.controller import PARAMETERS
 from tuner.errors import InputError, ignore_ctrl_c_in_worker
+from tuner.paths import shown
 
 CONTROLLERS = tuple(PARAMETERS)  # ("typical", "ql")
 PARAMS_SOURCES = ("best", "paper")
@@ -338,13 +339,6 @@ def results_path(experiment) -> Path:
     return Path(experiment.results_dir) / DB_NAME
 
 
-def _shown(path: Path) -> str:
-    try:
-        return str(path.resolve().relative_to(Path.cwd().resolve()))
-    except ValueError:
-        return str(path)
-
-
 def _read_only(path: Path) -> sqlite3.Connection:
     """Open without any chance of writing (a refused database stays byte-identical)."""
     return sqlite3.connect(f"{path.resolve().as_uri()}?mode=ro", uri=True)
@@ -364,7 +358,7 @@ def _read_meta(path: Path) -> dict[str, str] | None:
             conn.close()
     except sqlite3.DatabaseError as error:
         raise InputError(
-            f"{_shown(path)}: not a tuner results database ({error}); move it away and rerun"
+            f"{shown(path)}: not a tuner results database ({error}); move it away and rerun"
         ) from None
 
 
@@ -377,12 +371,12 @@ def _check_identity(path: Path, experiment, config: dict, frozen: dict) -> bool:
     meta = _read_meta(path)
     if meta is None:
         return False
-    shown = _shown(path)
+    where = shown(path)
     if "_unknown" in meta or "identity" not in meta:
-        raise InputError(f"{shown}: results without an experiment record; move it away and rerun")
+        raise InputError(f"{where}: results without an experiment record; move it away and rerun")
     if meta.get("name") != experiment.name:
         raise InputError(
-            f"{shown}: holds results of experiment {meta.get('name')!r}, not "
+            f"{where}: holds results of experiment {meta.get('name')!r}, not "
             f"{experiment.name!r}; move it away or use that experiment's file"
         )
     _check_schema(path, meta)
@@ -391,7 +385,7 @@ def _check_identity(path: Path, experiment, config: dict, frozen: dict) -> bool:
         changed = [k for k in config if json.dumps(stored.get(k), sort_keys=True)
                    != json.dumps(config[k], sort_keys=True)]  # fmt: skip
         raise InputError(
-            f"{shown}: made with other settings (changed: {', '.join(changed) or 'unknown'}); "
+            f"{where}: made with other settings (changed: {', '.join(changed) or 'unknown'}); "
             "move the file away to start afresh"
         )
     stored_frozen = json.loads(meta.get("frozen", "{}"))
@@ -411,7 +405,7 @@ def _check_identity(path: Path, experiment, config: dict, frozen: dict) -> bool:
 def _check_schema(path: Path, meta: dict) -> None:
     if meta.get("schema") != SCHEMA_VERSION:
         raise InputError(
-            f"{_shown(path)}: made by another tuner version (results schema "
+            f"{shown(path)}: made by another tuner version (results schema "
             f"{meta.get('schema', '?')}, this one writes {SCHEMA_VERSION}); move it away and rerun"
         )
 
@@ -647,7 +641,7 @@ def _connect_results(experiment) -> sqlite3.Connection:
     path = results_path(experiment)
     missing = InputError(
         f"no robustness results for {experiment.name}: "
-        f"run `tuner robustness {_shown(experiment.path)}` first"
+        f"run `tuner robustness {shown(experiment.path)}` first"
     )
     if not path.exists():
         raise missing
@@ -656,7 +650,7 @@ def _connect_results(experiment) -> sqlite3.Connection:
         raise missing
     if meta.get("name") != experiment.name:
         raise InputError(
-            f"{_shown(path)}: holds results of experiment {meta.get('name')!r}, "
+            f"{shown(path)}: holds results of experiment {meta.get('name')!r}, "
             f"not {experiment.name!r}; move it away and rerun the stage"
         )
     _check_schema(path, meta)
@@ -703,7 +697,7 @@ def load_results(experiment, sweep: bool = False):
     if df.empty:
         raise InputError(
             f"no robustness results for {experiment.name}: "
-            f"run `tuner robustness {_shown(experiment.path)}` first"
+            f"run `tuner robustness {shown(experiment.path)}` first"
         )
     return df
 
@@ -755,7 +749,7 @@ def load_run(
             f"no robustness run {profile} {scenario} {arrivals} {controller} seed {seed}"
             + (f" ({params_source} params)" if params_source else "")
             + ("" if estimator == "true" else f" from {estimator} at p = {penetration:g}")
-            + f" in {experiment.name}: run `tuner robustness {_shown(experiment.path)}`"
+            + f" in {experiment.name}: run `tuner robustness {shown(experiment.path)}`"
         )
     return json.loads(found[params_source])
 
@@ -800,7 +794,7 @@ def _command(args) -> None:
         f"done, {summary.ran} run now"
         + (f" by {summary.simulated} simulations" if summary.simulated != summary.ran else "")
         + (f" on {summary.jobs} jobs in {summary.wall_s:.1f} s" if summary.ran else "")
-        + f") -> {_shown(summary.path)}"
+        + f") -> {shown(summary.path)}"
     )
     _print_overview(experiment)
 

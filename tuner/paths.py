@@ -1,0 +1,34 @@
+"""How paths and storage URLs are shown to people, and short content digests."""
+
+from __future__ import annotations
+
+import dataclasses
+import hashlib
+import json
+from pathlib import Path
+
+
+def shown(path: Path | str) -> str:
+    """A path relative to the current directory when inside it, else as given."""
+    try:
+        return str(Path(path).resolve().relative_to(Path.cwd().resolve()))
+    except ValueError:
+        return str(path)
+
+
+def shown_url(url: str) -> str:
+    """A storage URL, with a SQLite file's path shown as `shown` shows it."""
+    prefix = "sqlite:///"
+    return prefix + shown(url[len(prefix):]) if url.startswith(prefix) else url
+
+
+def digest(*parts) -> str:
+    """16 hex digits of SHA-256 over the parts as sorted JSON (dataclasses as dicts)."""
+    text = json.dumps(parts, sort_keys=True, default=_plain)
+    return hashlib.sha256(text.encode()).hexdigest()[:16]
+
+
+def _plain(value):
+    if dataclasses.is_dataclass(value):
+        return dataclasses.asdict(value)
+    raise TypeError(type(value))
