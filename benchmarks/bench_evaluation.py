@@ -22,7 +22,7 @@ from pathlib import Path
 
 from tuner.evaluation import evaluate
 from tuner.network import Demand, build_scenario
-from tuner.scenario import load_intersection, load_profile
+from tuner.scenario import INTERSECTION_FILE, load_intersection, load_profile
 from tuner.simulation import sumo_args
 
 REPEATS = 11
@@ -32,9 +32,7 @@ def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--intersection", help="intersection name or .toml file")
     args = parser.parse_args()
-    intersection = (
-        load_intersection(args.intersection) if args.intersection else load_intersection()
-    )
+    intersection = load_intersection(args.intersection or INTERSECTION_FILE)
     demand = Demand(load_profile("profile1"))
     files = build_scenario(intersection, demand)
     params = {"gmax1": 75, "gmax2": 15}
