@@ -1,7 +1,8 @@
 """tuner.tuning: studies that create, resume, prune, survive killed workers and run in parallel.
 
-Every study here runs on a 10-minute horizon (about 0.1 s a simulation) with
-6-8 training seeds, so the whole file takes about a minute on 2 cores.
+Studies here run on a 10-minute horizon (about 0.1 s a simulation; 20 minutes
+where a test acts on a running trial) with 6-8 training seeds, so the whole file
+takes about a minute on 2 cores.
 """
 
 from __future__ import annotations
@@ -24,6 +25,10 @@ from tuner.experiment import load_experiment
 from tuner.network import Demand
 
 TUNER = [sys.executable, "-m", "tuner.cli"]
+# Tests that act on a trial seen running use 20-minute runs: a trial then lasts
+# seconds, so it is still running when the test acts (with 10-minute runs a
+# trial could finish between two polls and the next ones with it).
+LONG_TRIAL_HORIZON_S = 1200.0
 ROOT = Path(__file__).resolve().parent.parent
 
 # A 2 x 2 grid around the paper's profile 1 optimum (75, 15): (10, 5) is worse
@@ -280,7 +285,7 @@ def test_resume_tops_up_and_a_changed_study_is_refused(tmp_path, capsys):
 
 @pytest.mark.sumo
 def test_killed_worker_is_retried_in_the_same_run(tmp_path):
-    path = write_experiment(tmp_path, trials=5)
+    path = write_experiment(tmp_path, trials=5, horizon_s=LONG_TRIAL_HORIZON_S)
     proc = subprocess.Popen(
         [*TUNER, "tune", str(path)], stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
         cwd=ROOT,
@@ -301,9 +306,7 @@ def test_killed_worker_is_retried_in_the_same_run(tmp_path):
 
 @pytest.mark.sumo
 def test_killed_run_resumes_with_every_trial_accounted_for(tmp_path):
-    # 20-minute runs: a trial lasts a few seconds, so the kill lands inside it even
-    # on a loaded machine (the window between seeing it run and killing it)
-    path = write_experiment(tmp_path, trials=5, horizon_s=1200.0)
+    path = write_experiment(tmp_path, trials=5, horizon_s=LONG_TRIAL_HORIZON_S)
     proc = subprocess.Popen(
         [*TUNER, "tune", str(path)], stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL,
         cwd=ROOT, start_new_session=True,
@@ -330,7 +333,7 @@ def test_killed_run_resumes_with_every_trial_accounted_for(tmp_path):
 
 @pytest.mark.sumo
 def test_ctrl_c_leaves_a_resumable_study(tmp_path, default_ctrl_c):
-    path = write_experiment(tmp_path, trials=4)
+    path = write_experiment(tmp_path, trials=4, horizon_s=LONG_TRIAL_HORIZON_S)
     proc = subprocess.Popen(
         [*TUNER, "tune", str(path)], stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
         cwd=ROOT, start_new_session=True,
