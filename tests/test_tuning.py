@@ -101,7 +101,8 @@ def assert_accounted_for(trials, target: int) -> None:
         assert retries[-1].params == failed.params
 
 
-def wait_for(predicate, timeout: float = 60.0, what: str = "condition"):
+def wait_for(predicate, timeout: float = 180.0, what: str = "condition"):
+    # generous: a poll and the tuner can wait on each other's SQLite lock (60 s timeout)
     deadline = time.monotonic() + timeout
     while time.monotonic() < deadline:
         value = predicate()
