@@ -20,10 +20,12 @@ import tempfile
 import time
 from pathlib import Path
 
-from tuner.evaluation import evaluate
-from tuner.network import Demand, build_scenario
-from tuner.scenario import INTERSECTION_FILE, load_intersection, load_profile
-from tuner.simulation import sumo_args
+from tuner.simulation.evaluation import evaluate
+from tuner.simulation.loop import sumo_args
+from tuner.simulation.network import build_scenario
+from tuner.site.demand import Demand
+from tuner.site.intersection import INTERSECTION_FILE, load_intersection
+from tuner.site.profile import load_profile
 
 REPEATS = 11
 

@@ -3,7 +3,7 @@
 Profile 1, typical actuated controller. The grid is the full one the paper's
 method implies, gmax1 30..90 step 5 x gmax2 10..40 step 5 (91 points), each on
 every training seed. The sampler is tuner's default (seeded TPE with Wilcoxon
-pruning over seeds, run through `tuner.tuning.tune`) on the same stepped space
+pruning over seeds, run through `tuner.stages.tuning.tune`) on the same stepped space
 and the same training seeds, with a much smaller trial budget. Each method's
 chosen parameters are then simulated on held-out seeds (the same seeds for
 both, so the comparison is paired) and the table reports the simulations each
@@ -30,12 +30,14 @@ from pathlib import Path
 from joblib import Parallel, delayed
 from scipy import stats
 
-from tuner import tuning
-from tuner.evaluation import evaluate
 from tuner.experiment import load_experiment
-from tuner.network import Demand, cache_dir
-from tuner.scenario import INTERSECTION_FILE, load_intersection, load_profile
-from tuner.trials import simulations_used
+from tuner.search.trials import simulations_used
+from tuner.simulation.evaluation import evaluate
+from tuner.simulation.network import cache_dir
+from tuner.site.demand import Demand
+from tuner.site.intersection import INTERSECTION_FILE, load_intersection
+from tuner.site.profile import load_profile
+from tuner.stages import tuning
 
 PROFILE = "profile1"
 CONTROLLER = "typical"

@@ -10,7 +10,8 @@ from pathlib import Path
 import pg_server
 import pytest
 
-from tuner.scenario import INTERSECTIONS_DIR, load_intersection, load_profile
+from tuner.site.intersection import INTERSECTIONS_DIR, load_intersection
+from tuner.site.profile import load_profile
 
 TPE_SPACE = "{ gmax1 = [20, 120, 1], gmax2 = [5, 60, 1] }"
 QL_SPACE = "{ beta = [0.5, 8.0], lb1 = [10, 120, 1], lb2 = [5, 60, 1] }"

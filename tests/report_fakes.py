@@ -1,6 +1,6 @@
 """Fake inputs for the report's tests: tiny Optuna studies written to a temporary
 SQLite file, and robustness results, runs and sweep served through a monkeypatched
-tuner.results. No simulation runs.
+tuner.stages.results. No simulation runs.
 
 The `fake` fixture is registered for every test in conftest.py (pytest_plugins)."""
 
@@ -123,8 +123,8 @@ def write_studies(experiment, trials: int = 14) -> None:
 
 
 def fake_results(experiment, seeds=None) -> pd.DataFrame:
-    """One row per run and street, like tuner.results.load_results."""
-    from tuner import tuning
+    """One row per run and street, like tuner.stages.results.load_results."""
+    from tuner.stages import tuning
 
     rng = np.random.default_rng(3)
     seeds = seeds or list(experiment.robustness.seeds)
@@ -171,7 +171,7 @@ def fake_results(experiment, seeds=None) -> pd.DataFrame:
 
 
 def fake_run(experiment, profile, scenario, arrivals, controller, seed, params_source=None):
-    """One run's details, like tuner.results.load_run: 60 cycles, 12 bins."""
+    """One run's details, like tuner.stages.results.load_run: 60 cycles, 12 bins."""
     rng = np.random.default_rng([seed, controller == "ql", int(scenario[-1])])
     cycles, t = [], 0.0
     for k in range(60):
@@ -202,8 +202,8 @@ def fake_run(experiment, profile, scenario, arrivals, controller, seed, params_s
 
 def fake_sweep(results: pd.DataFrame, rates) -> pd.DataFrame:
     """QL-B runs of scenarios 1-1 and 3-1 from est2 estimates, like
-    tuner.results.load_sweep: the true-queue run's measures, 10 % worse at p -> 0."""
-    from tuner import results as results_db
+    tuner.stages.results.load_sweep: the true-queue run's measures, 10 % worse at p -> 0."""
+    from tuner.stages import results as results_db
 
     ql = results[results["scenario"].isin(["1-1", "3-1"]) & (results["controller"] == "ql")
                  & (results["params_source"] == "best")]  # fmt: skip
@@ -236,7 +236,12 @@ def write_estimation(root: Path, with_errors: bool = True) -> Path:
                                                 float_format="%.4f")  # fmt: skip
     if with_errors:
         errors.to_csv(folder / "estimation_errors.csv", index=False, float_format="%.4f")
-    (folder / "estimation.png").write_bytes(b"\x89PNG fake estimation figure" + b"." * 20_000)
+    cycles = pd.DataFrame(
+        [{"rho": rho, "seed": 0, "cycle": c, "penetration": p, "true_veh": 6.0 + c % 4,
+          **{name: 6.0 + c % 4 + j - 1 for j, name in enumerate(("est1", "est2", "est3"))}}
+         for rho in (0.5, 0.985) for c in range(10) for p in (0.1, 0.5, 1.0)]
+    )  # fmt: skip
+    cycles.to_csv(folder / "estimation_cycles.csv", index=False, float_format="%.4f")
     return folder
 
 
@@ -253,14 +258,14 @@ def _placeholder(*args, **kwargs):
 def fake(tmp_path, monkeypatch):
     """Build an experiment with fake studies and results; returns a factory. A profile
     "own" is the README's main-and-5th (no paper values)."""
-    from tuner import plots
-    from tuner import results as results_db
+    from tuner.report import plots
+    from tuner.stages import results as results_db
 
     def make(profiles=("profile1", "profile2", "profile3"), name="fake", horizon_s=None,
              figures=False, sweep="", estimation=False):  # fmt: skip
         if not figures:  # drawing is slow; tests that look at figures ask for them
             for name_ in ("green_times", "time_series", "convergence", "landscape",
-                          "improvements", "penetration_sweep"):  # fmt: skip
+                          "improvements", "penetration_sweep", "estimation"):  # fmt: skip
                 monkeypatch.setattr(plots, name_, _placeholder)
         files = [write_own_profile(tmp_path) if p == "own" else p for p in profiles]
         path = write_experiment(tmp_path, files, name, horizon_s, sweep=sweep,

@@ -1,4 +1,4 @@
-"""A scripted `tuner.controller.Observation` and a driver, for controller tests
+"""A scripted `tuner.controllers.base.Observation` and a driver, for controller tests
 without SUMO."""
 
 from collections.abc import Callable, Sequence

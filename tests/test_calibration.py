@@ -1,4 +1,4 @@
-"""tuner.calibration: calibration files, bad input, and a smoke calibration."""
+"""tuner.stages.calibration: calibration files, bad input, and a smoke calibration."""
 
 from __future__ import annotations
 
@@ -11,10 +11,10 @@ from types import SimpleNamespace
 import optuna
 import pytest
 
-from tuner import calibration as cal
-from tuner.calibration_targets import TARGET_COLUMNS
 from tuner.errors import InputError
-from tuner.scenario import INTERSECTIONS_DIR, load_intersection
+from tuner.site.intersection import INTERSECTIONS_DIR, load_intersection
+from tuner.stages import calibration as cal
+from tuner.stages.calibration_targets import TARGET_COLUMNS
 
 TUNER = [sys.executable, "-m", "tuner.cli"]
 HEADER = ",".join(TARGET_COLUMNS[:11])

@@ -1,4 +1,4 @@
-"""tuner.calibration_targets: reading a targets CSV, one simulation per run key,
+"""tuner.stages.calibration_targets: reading a targets CSV, one simulation per run key,
 period targets from the time series, and the objective."""
 
 from __future__ import annotations
@@ -8,9 +8,9 @@ from types import SimpleNamespace
 
 import pytest
 
-from tuner import calibration_targets as ct
 from tuner.errors import InputError
-from tuner.scenario import load_intersection
+from tuner.site.intersection import load_intersection
+from tuner.stages import calibration_targets as ct
 
 HEADER = ",".join(ct.TARGET_COLUMNS[:11])
 DELAY_ROW = '1-1,profile1,1.2,1.2,random,typical,"gmax1=75,gmax2=15",overall,delay_s,39.94,1'

@@ -1,4 +1,4 @@
-"""The robustness stage on a Dask cluster (`--cluster`, tuner.cluster): a real
+"""The robustness stage on a Dask cluster (`--cluster`, tuner.stages.cluster): a real
 LocalCluster of two one-thread worker processes, started by the tests
 (conftest's `dask_cluster`). Results as the local run's, a killed worker loses
 and doubles nothing, Ctrl-C leaves a resumable stage, libsumo's errors arrive
@@ -14,8 +14,9 @@ import pytest
 from stage_files import load_experiment, write_experiment
 from test_robustness import assert_exactly_once
 
-from tuner import cli, cluster, results
-from tuner.robustness import plan, run_robustness
+from tuner import cli
+from tuner.stages import cluster, results
+from tuner.stages.robustness import plan, run_robustness
 
 pytestmark = pytest.mark.sumo
 
@@ -86,11 +87,12 @@ def unknown_vehicle(intersection, profile) -> None:
     """A task that makes libsumo raise its (unpicklable) TraCIException mid-simulation."""
     import libsumo
 
-    from tuner import simulation
-    from tuner.network import Demand, build_scenario
+    from tuner.simulation import loop
+    from tuner.simulation.network import build_scenario
+    from tuner.site.demand import Demand
 
     files = build_scenario(intersection, Demand(profile, horizon_s=60.0))
-    with simulation._running(files, seed=1):
+    with loop._running(files, seed=1):
         libsumo.simulationStep()
         libsumo.vehicle.getSpeed("no-such-vehicle")
 

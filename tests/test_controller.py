@@ -3,18 +3,15 @@
 import pytest
 
 from tests.scripted import Scripted, intervals
-from tuner.controller import (
-    GREEN,
-    RED,
-    YELLOW,
+from tuner.controllers.actuated import (
     ActuatedController,
     FixedMaxGreen,
     QueueLengthMaxGreen,
     make_policy,
-    parse_params,
 )
+from tuner.controllers.base import GREEN, RED, YELLOW, parse_params
 from tuner.errors import InputError
-from tuner.scenario import Timing
+from tuner.site.intersection import Timing
 
 TIMING = Timing(
     min_green_s=(10.0, 5.0), yellow_s=2.0, all_red_s=1.0, gap_s=3.0, max_green_upper_bound_s=300.0

@@ -3,13 +3,13 @@
 import pytest
 
 from tests.scripted import Scripted, play
-from tuner import dynamic_max
-from tuner.controller import GreenRecord
-from tuner.dynamic_max import DynamicMaxGreen
+from tuner.controllers import dynamic_max
+from tuner.controllers.base import GreenRecord
+from tuner.controllers.dynamic_max import DynamicMaxGreen
 from tuner.errors import InputError
-from tuner.evaluation import evaluate
-from tuner.network import Demand
-from tuner.scenario import Timing
+from tuner.simulation.evaluation import evaluate
+from tuner.site.demand import Demand
+from tuner.site.intersection import Timing
 from tuner.vocabulary import STREETS
 
 TIMING = Timing(

@@ -4,10 +4,10 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from tuner.estimation import errors, green_for_capacity_s, observe, overflow_errors
-from tuner.estimators import QueueSource, akcelik_overflow_queue_veh, is_connected
-from tuner.evaluation import evaluate
-from tuner.network import Demand
+from tuner.simulation.estimators import QueueSource, akcelik_overflow_queue_veh, is_connected
+from tuner.simulation.evaluation import evaluate
+from tuner.site.demand import Demand
+from tuner.stages.estimation import errors, green_for_capacity_s, observe, overflow_errors
 
 
 def test_cv_draw_is_deterministic_coupled_and_has_rate_p():
@@ -106,7 +106,7 @@ def test_a_cv_that_stops_in_the_last_step_of_red_joined_then(monkeypatch):
     # the step's update has run.
     from types import SimpleNamespace
 
-    from tuner import simulation
+    from tuner.simulation import loop
 
     lane_ids: list[str] = []
     fake = SimpleNamespace(
@@ -114,8 +114,8 @@ def test_a_cv_that_stops_in_the_last_step_of_red_joined_then(monkeypatch):
         vehicle=SimpleNamespace(getSpeed=lambda vid: 0.0),
         simulation=SimpleNamespace(getDeltaT=lambda: 1.0),
     )
-    monkeypatch.setattr(simulation, "traci", fake)
-    queue = simulation._ConnectedQueue(SimpleNamespace(lane="minor_0"), 1, penetration=1.0)
+    monkeypatch.setattr(loop, "traci", fake)
+    queue = loop._ConnectedQueue(SimpleNamespace(lane="minor_0"), 1, penetration=1.0)
     queue.start_red(0.0)
     for time_s in range(1, 10):
         queue.update(float(time_s))
@@ -129,8 +129,10 @@ def test_a_cv_that_stops_in_the_last_step_of_red_joined_then(monkeypatch):
 def test_the_stage_runs_on_the_given_intersection_and_records_it(tmp_path, monkeypatch):
     # SUMO-free: the simulations are faked; what is checked is which
     # intersection they are given and what the stored settings say.
-    from tuner import estimation, plots, simulation
-    from tuner.scenario import load_intersection
+    from tuner.report import plots
+    from tuner.simulation import loop
+    from tuner.site.intersection import load_intersection
+    from tuner.stages import estimation
 
     hcm, default = load_intersection("hcm"), load_intersection()
     given = []
@@ -145,7 +147,7 @@ def test_the_stage_runs_on_the_given_intersection_and_records_it(tmp_path, monke
         return pd.DataFrame({"rho": rho, "seed": seed, "cycle": [0], "penetration": 0.5,
                              "true_veh": 4.0, **estimates})  # fmt: skip
 
-    monkeypatch.setattr(simulation, "measure_saturation_flow", saturation_flow)
+    monkeypatch.setattr(loop, "measure_saturation_flow", saturation_flow)
     monkeypatch.setenv("TUNER_CACHE_DIR", str(tmp_path / "cache"))
     monkeypatch.setattr(estimation, "observe", one_cycle)
     monkeypatch.setattr(plots, "estimation", lambda observations, table, path: path)
@@ -159,8 +161,9 @@ def test_the_stage_runs_on_the_given_intersection_and_records_it(tmp_path, monke
 def test_tuner_estimation_writes_where_the_report_reads(monkeypatch):
     from pathlib import Path
 
-    from tuner import cli, estimation
+    from tuner import cli
     from tuner.experiment import load_experiment
+    from tuner.stages import estimation
 
     path = Path(__file__).parents[1] / "studies" / "quick.toml"
     calls = []

@@ -1,4 +1,4 @@
-"""Hand-worked tests for tuner.estimators (paper section 2.2, Eqs. 4-9, Tables 1-2)."""
+"""Hand-worked tests for tuner.simulation.estimators (paper section 2.2, Eqs. 4-9, Tables 1-2)."""
 
 import dataclasses
 import math
@@ -6,7 +6,7 @@ import re
 
 import pytest
 
-from tuner.estimators import (
+from tuner.simulation.estimators import (
     ESTIMATORS,
     CVObservation,
     akcelik_overflow_queue_veh,

@@ -1,4 +1,4 @@
-"""tuner.evaluation: one run's measures, from the raw simulation, paired across
+"""tuner.simulation.evaluation: one run's measures, from the raw simulation, paired across
 controllers by the seed. SUMO tests run 10 minutes of profile 1."""
 
 import dataclasses
@@ -7,11 +7,11 @@ import json
 import numpy as np
 import pytest
 
-from tuner import evaluation, measures, simulation
 from tuner.errors import InputError
-from tuner.estimators import QueueSource
-from tuner.evaluation import evaluate
-from tuner.network import Demand
+from tuner.simulation import evaluation, loop, measures
+from tuner.simulation.estimators import QueueSource
+from tuner.simulation.evaluation import evaluate
+from tuner.site.demand import Demand
 from tuner.vocabulary import STREETS
 
 TYPICAL = {"gmax1": 75, "gmax2": 15}
@@ -22,13 +22,13 @@ QL = {"beta": 2.5, "lb1": 55, "lb2": 10}
 def raw_runs(monkeypatch):
     """Every RawRun that `evaluate` gets from the simulation, in order."""
     seen = []
-    real = simulation.run
+    real = loop.run
 
     def recorded(*args, **kwargs):
         seen.append(real(*args, **kwargs))
         return seen[-1]
 
-    monkeypatch.setattr(simulation, "run", recorded)
+    monkeypatch.setattr(loop, "run", recorded)
     return seen
 
 
@@ -108,6 +108,6 @@ def test_bad_controller_or_parameters_are_refused_before_simulating(
         raise AssertionError("simulated despite bad input")
 
     monkeypatch.setattr(evaluation, "build_scenario", must_not_run)
-    monkeypatch.setattr(simulation, "run", must_not_run)
+    monkeypatch.setattr(loop, "run", must_not_run)
     with pytest.raises(InputError, match="^" + message.replace("(", r"\(")):
         evaluate(intersection, Demand(profile1), controller, params, 1)

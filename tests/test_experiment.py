@@ -7,11 +7,11 @@ import re
 
 import pytest
 
-from tuner import results, robustness, tuning
 from tuner.cli import main
 from tuner.errors import InputError
 from tuner.experiment import Estimation, load_experiment
-from tuner.scenario import INTERSECTIONS_DIR
+from tuner.site.intersection import INTERSECTIONS_DIR
+from tuner.stages import results, robustness, tuning
 
 STUDIES = "\n".join(f'[[study]]\nprofile = "profile1"\ncontroller = "{c}"\n' for c in
                     ("typical", "ql"))  # fmt: skip

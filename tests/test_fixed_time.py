@@ -3,12 +3,13 @@
 import pytest
 
 from tests.scripted import Scripted, intervals, play
-from tuner import fixed_time, registry
-from tuner.controller import GREEN, RED, YELLOW
+from tuner.controllers import fixed_time, registry
+from tuner.controllers.base import GREEN, RED, YELLOW
 from tuner.errors import InputError
-from tuner.evaluation import evaluate
-from tuner.network import Demand
-from tuner.scenario import Profile, Timing
+from tuner.simulation.evaluation import evaluate
+from tuner.site.demand import Demand
+from tuner.site.intersection import Timing
+from tuner.site.profile import Profile
 from tuner.vocabulary import STREETS
 
 TIMING = Timing(
@@ -153,11 +154,11 @@ def test_webster_delay_formula_anchors_the_simulated_delay(intersection, major_v
     street, whose vehicles a stop slows from the full speed. Both streets are
     also checked to lose at least Webster's delay, since time loss includes it.
     """
-    from tuner.saturation import saturation_flow_veh_h
+    from tuner.simulation.saturation import controller_context, saturation_flow_veh_h
 
     profile = Profile("steady", "", 900.0, (major_veh_h,) * 4, (minor_veh_h,) * 4)
     demand = Demand(profile)
-    controller = registry.build("webster", {}, registry.Context(intersection, demand))
+    controller = registry.build("webster", {}, controller_context(intersection, demand, "webster"))
     greens_s = controller.plans_s[0]
     cycle_s = sum(greens_s) + fixed_time.lost_time_s(intersection.timing)
     saturation_veh_h = saturation_flow_veh_h(intersection)

@@ -3,8 +3,8 @@
 import numpy as np
 import pytest
 
-from tuner.controller import GreenRecord
-from tuner.measures import (
+from tuner.controllers.base import GreenRecord
+from tuner.simulation.measures import (
     Trip,
     cycles,
     queue_length_m,

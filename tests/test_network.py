@@ -2,8 +2,9 @@
 
 import pytest
 
-from tuner import network
-from tuner.network import Demand, build_scenario
+from tuner.simulation import network
+from tuner.simulation.network import build_scenario
+from tuner.site.demand import Demand
 
 pytestmark = pytest.mark.sumo
 

@@ -1,10 +1,10 @@
-"""tuner.paper_values: the paper's tables as transcribed agree with themselves."""
+"""tuner.report.paper_values: the paper's tables as transcribed agree with themselves."""
 
 from __future__ import annotations
 
 import numpy as np
 
-from tuner import paper_values as pv
+from tuner.report import paper_values as pv
 
 PAPER_SCENARIOS = [f"{p}-{s}" for p in (1, 2, 3) for s in (1, 2, 3, 4)]
 

@@ -1,4 +1,4 @@
-"""tuner.plots: each figure drawn from a small hand-made frame.
+"""tuner.report.plots: each figure drawn from a small hand-made frame.
 
 Every function writes a PNG; the matplotlib Figure it saved is caught on its way
 to `plots._save`, so each test also checks what was drawn."""
@@ -9,7 +9,7 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from tuner import plots
+from tuner.report import plots
 
 
 @pytest.fixture

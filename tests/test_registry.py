@@ -3,11 +3,12 @@ default search ranges, and one error for a name it does not know."""
 
 import pytest
 
-from tuner import registry
-from tuner.controller import SignalController
+from tuner.controllers import registry
+from tuner.controllers.base import SignalController
+from tuner.controllers.sumo_programs import SumoProgram
 from tuner.errors import InputError
-from tuner.network import Demand
-from tuner.sumo_programs import SumoProgram
+from tuner.simulation.saturation import controller_context
+from tuner.site.demand import Demand
 
 
 def test_names_labels_and_the_baseline():
@@ -34,13 +35,15 @@ def test_every_corner_of_the_default_ranges_builds(name, corner, intersection, p
 def test_webster_is_computed_from_the_design_demand(intersection, profile1):
     spec = registry.get("webster")
     assert not spec.tuned and spec.parameters == ()
-    base = registry.build("webster", {}, registry.Context(intersection, Demand(profile1)))
-    scaled = registry.build(
-        "webster", {}, registry.Context(intersection, Demand(profile1, major_scale=1.2))
-    )
+    def build(demand):
+        return registry.build("webster", {}, controller_context(intersection, demand, "webster"))
+
+    base, scaled = build(Demand(profile1)), build(Demand(profile1, major_scale=1.2))
     assert base.plans_s == scaled.plans_s  # frozen under perturbed demand, like any plan
     with pytest.raises(InputError, match="webster: needs the demand profile"):
         registry.build("webster", {}, registry.Context(intersection))
+    with pytest.raises(InputError, match="webster: needs the intersection's saturation flow"):
+        registry.build("webster", {}, registry.Context(intersection, Demand(profile1)))
 
 
 def test_an_unknown_controller_names_the_known_ones():

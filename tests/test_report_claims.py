@@ -1,11 +1,11 @@
-"""tuner.report.claims: each of the paper's claims, its side read from tuner.paper_values."""
+"""tuner.report.claims: each of the paper's claims, its side read from tuner.report.paper_values."""
 
 from __future__ import annotations
 
 import pandas as pd
 
-from tuner import paper_values as pv
 from tuner.report import claims
+from tuner.report import paper_values as pv
 from tuner.report.build import build_report
 
 
@@ -104,7 +104,7 @@ def test_the_report_prints_the_papers_side_from_paper_values(fake, monkeypatch):
 def test_a_measure_with_no_numbers_is_shown_as_a_dash(fake, monkeypatch):
     """Typical control delays no random-arrival vehicle (QL-B some): no delay
     improvement can be computed (NaN), and the claim about the largest says so."""
-    from tuner import results as results_db
+    from tuner.stages import results as results_db
 
     experiment = fake()
     results = results_db.load_results(experiment)

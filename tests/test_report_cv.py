@@ -7,7 +7,7 @@ import pandas as pd
 import pytest
 from report_fakes import read, write_estimation
 
-from tuner import paper_values as pv
+from tuner.report import paper_values as pv
 from tuner.report.build import build_report
 
 SWEEP = 'penetration_rates = [0.1, 0.5, 1.0]\nsweep_scenarios = ["1-1", "3-1"]'
@@ -88,7 +88,7 @@ def test_cv_section_without_estimation_or_sweep(fake):
 def test_cv_section_sweep_set_but_not_run(fake, tmp_path, monkeypatch):
     """Rates set but no sweep runs stored (an older stage): say to rerun the stage;
     Table 3 without the errors file still shows."""
-    from tuner import results as results_db
+    from tuner.stages import results as results_db
 
     experiment = fake(sweep=SWEEP, estimation=True)
     monkeypatch.setattr(results_db, "load_sweep",

@@ -9,7 +9,8 @@ import pandas as pd
 
 from tuner.report import intersection as ri
 from tuner.report.inputs import load_scores
-from tuner.scenario import load_intersection, load_profile
+from tuner.site.intersection import load_intersection
+from tuner.site.profile import load_profile
 
 COLUMNS = ["role", "label", "profile", "arrivals", "controller", "street", "measure", "period",
            "weight", "observed", "simulated", "ci_low", "ci_high", "seeds", "error_pct"]
@@ -115,7 +116,7 @@ def test_simulator_section_has_the_papers_column_only_for_the_paper():
     from types import SimpleNamespace
 
     from tuner.experiment import load_experiment
-    from tuner.scenario import SCENARIOS_DIR
+    from tuner.site.intersection import SCENARIOS_DIR
 
     experiment = load_experiment(SCENARIOS_DIR.parent / "studies" / "smoke.toml")
     inputs = SimpleNamespace(experiment=experiment, saturation_flow_veh_h=None,

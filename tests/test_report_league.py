@@ -5,9 +5,9 @@ from __future__ import annotations
 import pandas as pd
 from report_fakes import read
 
-from tuner import results as results_db
 from tuner.report import league
 from tuner.report.build import build_report
+from tuner.stages import results as results_db
 
 
 def with_peer(results: pd.DataFrame, controller: str, factor: float) -> pd.DataFrame:

@@ -6,7 +6,7 @@ from __future__ import annotations
 import pandas as pd
 from report_fakes import PAPER_SCENARIOS, read
 
-from tuner import paper_values as pv
+from tuner.report import paper_values as pv
 from tuner.report import tables
 from tuner.report.build import build_report
 from tuner.report.inputs import gather
@@ -60,7 +60,7 @@ def test_tables_have_the_papers_rows_and_columns(fake):
 
 
 def test_results_in_another_order_give_the_same_tables(fake, monkeypatch):
-    from tuner import results as results_db
+    from tuner.stages import results as results_db
 
     experiment = fake()
     out = build_report(experiment).parent
@@ -120,7 +120,7 @@ def test_sweep_table_of_no_runs_is_empty():
 
 
 def test_studies_tuned_after_their_robustness_runs_are_stale(fake, monkeypatch):
-    from tuner import results as results_db
+    from tuner.stages import results as results_db
 
     experiment = fake(profiles=("profile1", "own"), name="stale")
     results = results_db.load_results(experiment)

@@ -12,10 +12,11 @@ import pytest
 
 from tests.checks import assert_one_line_error
 from tests.stage_files import load_experiment, write_experiment
-from tuner import cli, results, robustness
+from tuner import cli
 from tuner.errors import InputError
 from tuner.paths import shown
-from tuner.results import Run
+from tuner.stages import results, robustness
+from tuner.stages.results import Run
 from tuner.vocabulary import RUN_MEASURES, STREET_ROWS
 
 SATURATION = {"veh_h": 1900.0, "source": "simulated", "sumo": "Eclipse SUMO sumo 1.28.0",

@@ -18,10 +18,12 @@ import pytest
 
 from tests.checks import assert_one_line_error
 from tests.stage_files import load_experiment, write_experiment
-from tuner import cli, results, robustness, simulation, tuning
+from tuner import cli
 from tuner.errors import InputError
-from tuner.results import load_results, load_run
-from tuner.robustness import is_complete, plan, run_robustness
+from tuner.simulation import loop
+from tuner.stages import results, robustness, tuning
+from tuner.stages.results import load_results, load_run
+from tuner.stages.robustness import is_complete, plan, run_robustness
 from tuner.vocabulary import scenarios
 
 TUNER = str(Path(sys.executable).with_name("tuner"))
@@ -495,14 +497,14 @@ def test_the_stage_measures_the_saturation_flow_once(tmp_path, monkeypatch):
     """An intersection without a calibration: measured in SUMO when the database is
     made, not on a rerun; a database from before it was stored gets it on the next
     run, with nothing else run and the identity unchanged."""
-    real = simulation.measure_saturation_flow
+    real = loop.measure_saturation_flow
     calls = []
 
     def counted(site, seeds):
         calls.append(site)
         return real(site, seeds=seeds)
 
-    monkeypatch.setattr(simulation, "measure_saturation_flow", counted)
+    monkeypatch.setattr(loop, "measure_saturation_flow", counted)
     monkeypatch.setenv("TUNER_CACHE_DIR", str(tmp_path / "cache"))
     experiment = load_experiment(write_experiment(tmp_path, seeds=1, horizon_s=300.0,
                                                   intersection="hcm"))  # fmt: skip
@@ -522,7 +524,7 @@ def test_the_stage_measures_the_saturation_flow_once(tmp_path, monkeypatch):
     assert results.saturation_flow_veh_h(experiment) is None
     assert not is_complete(experiment, "paper")  # so `tuner run` runs the stage
     assert run_robustness(experiment, "paper", jobs=1, progress=False).ran == 0
-    # stored again from tuner.saturation's cache, not simulated again
+    # stored again from tuner.simulation.saturation's cache, not simulated again
     assert len(calls) == 1 and results.saturation_flow_veh_h(experiment) == flow
     assert results.read_meta(db)["identity"] == identity and is_complete(experiment, "paper")
 

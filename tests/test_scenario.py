@@ -3,8 +3,9 @@
 import pytest
 
 from tuner.errors import InputError
-from tuner.network import Demand
-from tuner.scenario import load_intersection, load_profile
+from tuner.site.demand import Demand
+from tuner.site.intersection import load_intersection
+from tuner.site.profile import load_profile
 
 
 def write(tmp_path, text, name="mine.toml"):
@@ -63,7 +64,7 @@ def test_unknown_profile_lists_the_known_ones():
 
 
 def test_bad_intersection_names_the_field(tmp_path):
-    from tuner.scenario import INTERSECTION_FILE
+    from tuner.site.intersection import INTERSECTION_FILE
 
     text = INTERSECTION_FILE.read_text().replace("gap_s = 3.0", "gap_s = -3.0")
     with pytest.raises(InputError, match=r"timing\.gap_s: must be > 0"):

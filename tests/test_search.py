@@ -1,4 +1,4 @@
-"""tuner.search: the trial engine. A toy search (no SUMO) for creating, resuming,
+"""tuner.search.engine: the trial engine. A toy search (no SUMO) for creating, resuming,
 topping up and refusing a changed study, and a trial whose worker died before
 its first heartbeat; tuning studies for what needs real processes: killed
 workers, a killed run, Ctrl-C, two jobs on one storage, and two `tuner tune`
@@ -21,11 +21,11 @@ from pathlib import Path
 import optuna
 import pytest
 
-from tuner import tuning
 from tuner.errors import InputError
 from tuner.experiment import load_experiment
-from tuner.search import Search, TrialObjective, run_search
-from tuner.storage import heartbeat_settings, open_storage
+from tuner.search.engine import Search, TrialObjective, run_search
+from tuner.search.storage import heartbeat_settings, open_storage
+from tuner.stages import tuning
 
 TUNER = [sys.executable, "-m", "tuner.cli"]
 # Tests that act on a trial seen running use 20-minute runs: a trial then lasts
@@ -363,7 +363,8 @@ def test_processes_released_at_once_meet_the_exact_target_on_postgresql(postgres
     """Toy trials take milliseconds, so without the study's lock processes released at
     once overshoot the target and enqueue the paper's point more than once."""
     start_at = time.time() + 4  # after every process has imported everything
-    code = ("import time; from test_search import ToySearch; from tuner.search import run_search; "
+    code = ("import time; from test_search import ToySearch; "
+            "from tuner.search.engine import run_search; "
             f"time.sleep(max(0, {start_at} - time.time())); "
             f"run_search(ToySearch(), {postgres_url!r}, jobs=2, trials=30)")  # fmt: skip
     processes = [subprocess.Popen([sys.executable, "-c", code], cwd=Path(__file__).parent,

@@ -6,10 +6,10 @@ import json
 import pytest
 
 from tuner.errors import InputError
-from tuner.evaluation import evaluate
-from tuner.network import Demand
-from tuner.scenario import load_intersection
-from tuner.simulation import measure_saturation_flow
+from tuner.simulation.evaluation import evaluate
+from tuner.simulation.loop import measure_saturation_flow
+from tuner.site.demand import Demand
+from tuner.site.intersection import load_intersection
 
 pytestmark = pytest.mark.sumo
 
@@ -123,15 +123,15 @@ def test_every_demanded_vehicle_is_counted_even_if_never_inserted(profile1):
 
 @pytest.mark.parametrize("name", ["calibrated", "hcm"])  # steps of 0.5 s and 1 s
 def test_the_queue_is_sampled_once_a_second(name, profile1):
-    from tuner import simulation
-    from tuner.controller import ActuatedController, make_policy
-    from tuner.network import build_scenario
+    from tuner.controllers.actuated import ActuatedController, make_policy
+    from tuner.simulation import loop
+    from tuner.simulation.network import build_scenario
 
     intersection = load_intersection(name)
     demand = Demand(profile1, horizon_s=300.0)
     policy = make_policy("typical", {"gmax1": 75, "gmax2": 15}, intersection.timing)
     controller = ActuatedController(intersection.timing, policy)
-    raw = simulation.run(build_scenario(intersection, demand), intersection, controller, 1, 300.0,
+    raw = loop.run(build_scenario(intersection, demand), intersection, controller, 1, 300.0,
                          platoon=False)  # fmt: skip
     assert raw.queue_sample_s == 1.0
     assert all(len(samples) == 300 for samples in raw.queue_m.values())

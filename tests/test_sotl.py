@@ -3,12 +3,12 @@
 import pytest
 
 from tests.scripted import Scripted, intervals, play
-from tuner import sotl
-from tuner.controller import GREEN, RED
+from tuner.controllers import sotl
+from tuner.controllers.base import GREEN, RED
 from tuner.errors import InputError
-from tuner.evaluation import evaluate
-from tuner.network import Demand
-from tuner.scenario import Timing
+from tuner.simulation.evaluation import evaluate
+from tuner.site.demand import Demand
+from tuner.site.intersection import Timing
 
 TIMING = Timing(
     min_green_s=(10.0, 5.0), yellow_s=2.0, all_red_s=1.0, gap_s=3.0, max_green_upper_bound_s=300.0
@@ -117,12 +117,12 @@ def test_runs_in_sumo_and_serves_both_streets(intersection, profile1):
 def test_sumo_counts_the_vehicles_within_a_distance_of_the_stop_line(intersection, profile1):
     import libsumo
 
-    from tuner import simulation
-    from tuner.network import VEHICLE_TYPE, build_scenario
+    from tuner.simulation import loop
+    from tuner.simulation.network import VEHICLE_TYPE, build_scenario
 
     files = build_scenario(intersection, Demand(profile1, horizon_s=300.0))
-    with simulation._running(files, seed=1):
-        approach = simulation._Approach("minor", libsumo.vehicletype.getLength(VEHICLE_TYPE))
+    with loop._running(files, seed=1):
+        approach = loop._Approach("minor", libsumo.vehicletype.getLength(VEHICLE_TYPE))
         while libsumo.simulation.getTime() < 240.0:
             libsumo.simulationStep()
         distances_m = [

@@ -1,12 +1,12 @@
-"""tuner.statistics on a small hand-made table, every expected value worked by hand."""
+"""tuner.stages.statistics on a small hand-made table, every expected value worked by hand."""
 
 import math
 
 import pandas as pd
 import pytest
 
-from tuner import statistics
-from tuner.statistics import (
+from tuner.stages import statistics
+from tuner.stages.statistics import (
     average_improvements,
     improvement_pct,
     max_outs,
@@ -196,7 +196,7 @@ def sweep_tables():
 
 
 def test_penetration_sweep_by_hand():
-    from tuner.statistics import penetration_sweep
+    from tuner.stages.statistics import penetration_sweep
 
     main, sweep = sweep_tables()
     result = penetration_sweep(main, sweep, ("delay_s", "stops"))

@@ -1,4 +1,4 @@
-"""tuner.storage and tuner.claim against a real PostgreSQL server (started by the
+"""tuner.search.storage and tuner.search.claim against a real PostgreSQL server (started by the
 tests, `pg_server`): one-line errors that never show the password, Optuna's
 tables created by many processes at once, and the study lock."""
 
@@ -13,10 +13,11 @@ from pathlib import Path
 import pg_server
 import pytest
 
-from tuner import cli, storage
-from tuner.claim import StudyLock
+from tuner import cli
 from tuner.errors import InputError
-from tuner.storage import open_storage
+from tuner.search import storage
+from tuner.search.postgres import StudyLock
+from tuner.search.storage import open_storage
 
 BAD_PASSWORD = "not-the-password"
 CALIBRATION = Path(__file__).resolve().parents[1] / "scenarios" / "calibration" / "paper.toml"
@@ -81,7 +82,7 @@ def test_each_command_says_one_line_and_exits_2(postgres_server, write_experimen
 
 def test_processes_create_the_tables_at_once(postgres_url):
     """Without a lock around it, 1 to 3 of 4 processes fail (UniqueViolation)."""
-    code = f"from tuner.storage import open_storage; open_storage({postgres_url!r})"
+    code = f"from tuner.search.storage import open_storage; open_storage({postgres_url!r})"
     processes = [subprocess.Popen([sys.executable, "-c", code], stderr=subprocess.PIPE,
                                   text=True) for _ in range(4)]  # fmt: skip
     errors = [p.communicate(timeout=120)[1] for p in processes]
@@ -91,7 +92,7 @@ def test_processes_create_the_tables_at_once(postgres_url):
 
 def test_the_study_lock_excludes_and_dies_with_its_holder(postgres_url):
     holder = subprocess.Popen(
-        [sys.executable, "-c", "import sys, time; from tuner.claim import StudyLock; "
+        [sys.executable, "-c", "import sys, time; from tuner.search.claim import StudyLock; "
          f"StudyLock({postgres_url!r}, 's').acquire(); print('held', flush=True); time.sleep(60)"],
         stdout=subprocess.PIPE, text=True,
     )  # fmt: skip

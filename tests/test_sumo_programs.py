@@ -7,12 +7,13 @@ import xml.etree.ElementTree as ET
 
 import pytest
 
-from tuner import simulation
+from tuner.controllers.sumo_programs import PARAMETERS, make_program
 from tuner.errors import InputError
-from tuner.evaluation import evaluate
-from tuner.network import Demand, build_scenario, program_additional
-from tuner.scenario import Timing
-from tuner.sumo_programs import PARAMETERS, make_program
+from tuner.simulation import loop
+from tuner.simulation.evaluation import evaluate
+from tuner.simulation.network import build_scenario, program_additional
+from tuner.site.demand import Demand
+from tuner.site.intersection import Timing
 
 TIMING = Timing(
     min_green_s=(10.0, 5.0), yellow_s=2.0, all_red_s=1.0, gap_s=3.0, max_green_upper_bound_s=300.0
@@ -80,7 +81,7 @@ def _run(intersection, profile, controller, params, seed=3, **scales):
     demand = Demand(profile, horizon_s=900.0, **scales)
     files = build_scenario(intersection, demand)
     program = make_program(controller, params, intersection.timing)
-    return simulation.run_sumo_program(files, program, seed, demand.end_s, platoon=False)
+    return loop.run_sumo_program(files, program, seed, demand.end_s, platoon=False)
 
 
 @pytest.fixture(scope="module")

@@ -1,4 +1,4 @@
-"""tuner.tuning: controller studies that prune, enqueue the paper's optimum once,
+"""tuner.stages.tuning: controller studies that prune, enqueue the paper's optimum once,
 resume, refuse a changed study, and the helpers that read a tuned study.
 
 Studies here run on a 10-minute horizon (about 0.1 s a simulation) with 6-8
@@ -11,13 +11,13 @@ from __future__ import annotations
 import optuna
 import pytest
 
-from tuner import tuning
 from tuner.cli import main
 from tuner.errors import InputError
-from tuner.evaluation import evaluate
 from tuner.experiment import load_experiment
-from tuner.network import Demand
-from tuner.trials import simulations_used
+from tuner.search.trials import simulations_used
+from tuner.simulation.evaluation import evaluate
+from tuner.site.demand import Demand
+from tuner.stages import tuning
 
 # A 2 x 2 grid around the paper's profile 1 optimum (75, 15): (10, 5) is worse
 # than (75, 15) on every early seed, so the Wilcoxon test prunes it after 4.

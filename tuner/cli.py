@@ -17,7 +17,7 @@ EPILOG = """examples:
 
 
 def _add_evaluate(subparsers) -> None:
-    from tuner.registry import CONTROLLERS
+    from tuner.controllers.registry import CONTROLLERS
 
     parser = subparsers.add_parser(
         "evaluate",
@@ -34,7 +34,7 @@ def _add_evaluate(subparsers) -> None:
     )  # fmt: skip
     parser.add_argument(
         "--controller", required=True,
-        help="a controller of tuner.registry: " + ", ".join(CONTROLLERS),
+        help="a controller of tuner.controllers.registry: " + ", ".join(CONTROLLERS),
     )  # fmt: skip
     parser.add_argument(
         "--params", required=True,
@@ -63,11 +63,12 @@ def _add_evaluate(subparsers) -> None:
 
 
 def _evaluate(args) -> None:
-    from tuner.controller import parse_params
-    from tuner.estimators import QueueSource
-    from tuner.evaluation import evaluate
-    from tuner.network import Demand
-    from tuner.scenario import INTERSECTION_FILE, load_intersection, load_profile
+    from tuner.controllers.base import parse_params
+    from tuner.simulation.estimators import QueueSource
+    from tuner.simulation.evaluation import evaluate
+    from tuner.site.demand import Demand
+    from tuner.site.intersection import INTERSECTION_FILE, load_intersection
+    from tuner.site.profile import load_profile
 
     try:
         intersection = load_intersection(args.intersection or INTERSECTION_FILE)
@@ -99,8 +100,9 @@ def build_parser() -> argparse.ArgumentParser:
     )
     subparsers = parser.add_subparsers(dest="command", required=True, metavar="COMMAND")
     _add_evaluate(subparsers)
-    from tuner import calibration, estimation, pipeline, robustness, tuning
+    from tuner import pipeline
     from tuner.report import build as report
+    from tuner.stages import calibration, estimation, robustness, tuning
 
     for stage in (calibration, tuning, robustness, report, pipeline, estimation):
         stage.add_parser(subparsers)

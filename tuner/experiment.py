@@ -21,20 +21,20 @@ import re
 from dataclasses import dataclass
 from pathlib import Path
 
-from tuner import registry
 from tuner.config import Table, read_toml
+from tuner.controllers import registry
 from tuner.errors import InputError
-from tuner.estimators import ESTIMATORS
-from tuner.network import ARRIVALS, Demand
-from tuner.scenario import (
+from tuner.search.engine import SAMPLERS, search_budget
+from tuner.simulation.estimators import ESTIMATORS
+from tuner.simulation.saturation import controller_context
+from tuner.site.demand import ARRIVALS, Demand
+from tuner.site.intersection import (
     INTERSECTION_FILE,
     Intersection,
-    Profile,
     intersection_path,
     load_intersection,
-    load_profile,
 )
-from tuner.search import SAMPLERS, search_budget
+from tuner.site.profile import Profile, load_profile
 
 # The scenarios where QL control matters most (the paper's Figs. 7-10).
 SWEEP_SCENARIOS = ("1-1", "3-1")
@@ -289,8 +289,8 @@ def _stage_controllers(rob: Table, studies, intersection: Intersection) -> tuple
         for profile in {s.profile.name: s.profile for s in studies}.values():
             if not tuned:
                 try:
-                    registry.get(controller).validate(
-                        {}, registry.Context(intersection, Demand(profile)))
+                    context = controller_context(intersection, Demand(profile), controller)
+                    registry.get(controller).validate({}, context)
                 except InputError as error:
                     raise rob.error("controllers", f"{controller} on {profile.name}: {error}"
                                     ) from None  # fmt: skip

@@ -20,8 +20,8 @@ import argparse
 import os
 from pathlib import Path
 
-from tuner import robustness
 from tuner.experiment import add_root_argument, load_experiment
+from tuner.stages import robustness
 
 
 def run_experiment(path: Path, jobs: int | None = None, root: Path | None = None,
@@ -29,8 +29,8 @@ def run_experiment(path: Path, jobs: int | None = None, root: Path | None = None
     """Run every stage of an experiment file, the studies in `storage` (default:
     the experiment's) and the robustness stage on the Dask scheduler at `cluster`
     (default: local processes); return the report's path."""
-    from tuner import estimation, tuning
     from tuner.report.build import build_report
+    from tuner.stages import estimation, tuning
 
     experiment = load_experiment(path, root)
     jobs = jobs or os.cpu_count() or 1
@@ -74,7 +74,7 @@ def run_experiment(path: Path, jobs: int | None = None, root: Path | None = None
 
 def _incomplete(experiment, storage: str | None) -> list:
     """The studies short of their trial target."""
-    from tuner import tuning
+    from tuner.stages import tuning
 
     return [s for s in experiment.studies if not tuning.is_complete(experiment, s, storage)]
 

@@ -7,7 +7,7 @@ Glossary:
   labels them, "P-k" (P the profile number, k = 0 base demand, 1-4 the +-20 %
   perturbations); `scenarios` lists them;
 - *scenario files*: the SUMO network, routes and detectors built for one
-  intersection, profile and arrival type (`tuner.network.ScenarioFiles`).
+  intersection, profile and arrival type (`tuner.simulation.network.ScenarioFiles`).
 """
 
 from __future__ import annotations

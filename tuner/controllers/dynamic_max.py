@@ -9,7 +9,7 @@ at each further consecutive gap-out; a gap-out after a max-out (or the
 reverse) leaves it. It stays between the max green and the limit: the limit
 bounds it from above when it is larger than the max green (the usual setting),
 from below when smaller; a step that would pass a bound stops at it. The phase
-machine is the paper's (`tuner.controller.ActuatedController`), with its min
+machine is the paper's (`tuner.controllers.actuated.ActuatedController`), with its min
 greens, gap, yellow and all-red; only the max green in force differs from
 typical actuated control.
 
@@ -24,16 +24,10 @@ from __future__ import annotations
 
 from collections.abc import Mapping, Sequence
 
-from tuner.controller import (
-    ActuatedController,
-    GreenRecord,
-    MaxGreenPolicy,
-    ParameterSpec,
-    check_green_s,
-    check_names,
-)
+from tuner.controllers.actuated import ActuatedController, MaxGreenPolicy
+from tuner.controllers.base import GreenRecord, ParameterSpec, check_green_s, check_names
 from tuner.errors import InputError
-from tuner.scenario import Timing
+from tuner.site.intersection import Timing
 
 PARAMETERS = {
     "dynamic-max": (

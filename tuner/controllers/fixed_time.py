@@ -28,7 +28,7 @@ import math
 from collections.abc import Mapping, Sequence
 from typing import TYPE_CHECKING
 
-from tuner.controller import (
+from tuner.controllers.base import (
     Observation,
     ParameterSpec,
     SignalController,
@@ -36,11 +36,11 @@ from tuner.controller import (
     check_names,
 )
 from tuner.errors import InputError
-from tuner.scenario import Timing
+from tuner.site.intersection import Timing
 from tuner.vocabulary import STREETS
 
 if TYPE_CHECKING:
-    from tuner.network import Demand
+    from tuner.site.demand import Demand
 
 PARAMETERS = {
     "fixed": (

@@ -22,9 +22,9 @@ from __future__ import annotations
 
 from collections.abc import Mapping
 
-from tuner.controller import Observation, ParameterSpec, SignalController, check_names
+from tuner.controllers.base import Observation, ParameterSpec, SignalController, check_names
 from tuner.errors import InputError
-from tuner.scenario import Timing
+from tuner.site.intersection import Timing
 
 PARAMETERS = {
     "max-pressure": (

@@ -16,18 +16,13 @@ from __future__ import annotations
 from collections.abc import Callable, Mapping
 from dataclasses import dataclass
 
-from tuner import dynamic_max, fixed_time, max_pressure, sotl, sumo_programs
-from tuner.controller import (
-    PARAMETERS,
-    ActuatedController,
-    ParameterSpec,
-    SignalController,
-    make_policy,
-)
+from tuner.controllers import dynamic_max, fixed_time, max_pressure, sotl, sumo_programs
+from tuner.controllers.actuated import PARAMETERS, ActuatedController, make_policy
+from tuner.controllers.base import ParameterSpec, SignalController
+from tuner.controllers.sumo_programs import SumoProgram
 from tuner.errors import InputError
-from tuner.network import Demand
-from tuner.scenario import Intersection
-from tuner.sumo_programs import SumoProgram
+from tuner.site.demand import Demand
+from tuner.site.intersection import Intersection
 
 BASELINE = "typical"
 
@@ -35,10 +30,13 @@ BASELINE = "typical"
 @dataclass(frozen=True)
 class Context:
     """What building a controller may need besides its parameters: the
-    intersection, and the demand profile a computed plan (Webster) is designed on."""
+    intersection, and for a computed plan (Webster) the demand profile it is
+    designed on and the intersection's stop-line saturation flow
+    (`tuner.simulation.saturation.controller_context` fills it in)."""
 
     intersection: Intersection
     demand: Demand | None = None
+    saturation_flow_veh_h: float | None = None
 
 
 Built = SignalController | SumoProgram  # a SumoProgram is run by SUMO itself
@@ -54,6 +52,7 @@ class Controller:
     rule: str
     build: Callable[[Mapping[str, float], Context], Built]
     tuned: bool = True  # False: computed from the demand (Webster)
+    reads_saturation_flow: bool = False  # built from Context.saturation_flow_veh_h
     reads_queues: bool = False  # its decisions use the queue source (CV estimates apply)
 
     @property
@@ -74,14 +73,14 @@ def _actuated(name: str) -> Callable[[Mapping[str, float], Context], Built]:
 
 
 def _webster(params: Mapping[str, float], context: Context) -> Built:
-    from tuner.saturation import saturation_flow_veh_h
-
     if context.demand is None:
         raise InputError("webster: needs the demand profile its plan is computed from")
+    if context.saturation_flow_veh_h is None:
+        raise InputError("webster: needs the intersection's saturation flow")
     design = Demand(context.demand.profile)  # the profile's own volumes, as designed
     return fixed_time.build_webster(
         params, context.intersection.timing, demand=design,
-        saturation_flow_veh_h=saturation_flow_veh_h(context.intersection),
+        saturation_flow_veh_h=context.saturation_flow_veh_h,
     )  # fmt: skip
 
 
@@ -130,7 +129,7 @@ _CONTROLLERS = (
         "webster", "Webster", fixed_time.PARAMETERS["webster"],
         "fixed time, Webster's cycle and greens for each 15-minute interval of the profile "
         "(Webster 1958)",
-        _webster, tuned=False,
+        _webster, tuned=False, reads_saturation_flow=True,
     ),
     Controller(
         "fixed", "Fixed time", fixed_time.PARAMETERS["fixed"],

@@ -21,9 +21,9 @@ from __future__ import annotations
 
 from collections.abc import Mapping
 
-from tuner.controller import Observation, ParameterSpec, SignalController, check_names
+from tuner.controllers.base import Observation, ParameterSpec, SignalController, check_names
 from tuner.errors import InputError
-from tuner.scenario import Timing
+from tuner.site.intersection import Timing
 
 # How far from the stop line kappa counts (m): about 14 s of travel at the
 # 50 km/h speed limit, a radar's or camera's detection zone, and longer than

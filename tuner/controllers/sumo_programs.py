@@ -47,9 +47,9 @@ import math
 from collections.abc import Mapping
 from dataclasses import dataclass
 
-from tuner.controller import GREEN, RED, YELLOW, ParameterSpec
+from tuner.controllers.base import GREEN, RED, YELLOW, ParameterSpec
 from tuner.errors import InputError
-from tuner.scenario import Timing
+from tuner.site.intersection import Timing
 
 _MAX_GREENS = (
     ParameterSpec("gmax1", "s", True, (20, 120), "major maxDur"),

@@ -17,13 +17,22 @@ from pathlib import Path
 
 import pandas as pd
 
-from tuner import paper_values as pv
 from tuner.experiment import add_root_argument
 from tuner.paths import shown
-from tuner.report import claims, cv, engineer, figures, intersection, league, paper, tables
+from tuner.report import (
+    claims,
+    cv,
+    engineer,
+    figures,
+    intersection,
+    league,
+    paper,
+    plots,
+    tables,
+)
+from tuner.report import paper_values as pv
 from tuner.report.csvfile import write_csv
 from tuner.report.inputs import gather
-from tuner.report.labels import ESTIMATION_FILES
 from tuner.report.markdown import Figure
 
 
@@ -152,9 +161,9 @@ def _cv_tables(inputs, save, out: Path, notes: Notes) -> CvTables:
         t3 = save(tables.table3(est.table3), "table3_estimators.csv")
     if est is not None and est.errors is not None:
         errors = save(tables.errors_vs_penetration(est.errors), "estimation_errors_vs_p.csv")
-    if est is not None and est.figure is not None:
-        shutil.copyfile(est.figure, out / ESTIMATION_FILES["figure"])
-        figure = Figure(ESTIMATION_FILES["figure"], figures.CAPTIONS["estimation"])
+    if est is not None and est.cycles is not None and est.errors is not None:
+        path = plots.estimation(est.cycles, est.errors, out / "estimation.png")
+        figure = Figure(path.name, figures.CAPTIONS["estimation"])
     sweep = save(tables.sweep_table(inputs.results, inputs.sweep, inputs.source),
                  "penetration_sweep.csv")  # fmt: skip
     if sweep.empty and experiment.robustness.penetration_rates and inputs.sweep_scenarios:

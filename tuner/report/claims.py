@@ -2,7 +2,7 @@
 
 Each claim is a small function of the report's tables (`Evidence`) returning a
 `Claim`: the paper's words with its numbers (the template and the numbers both
-from tuner.paper_values, or the profiles' [paper_optimum] for its Table 4), the
+from tuner.report.paper_values, or the profiles' [paper_optimum] for its Table 4), the
 verdict here, and our numbers. A verdict compares our result with the paper's
 side wherever the paper gives one, so a different paper value gives a different
 verdict; None means the experiment cannot test the claim.
@@ -16,7 +16,7 @@ from dataclasses import dataclass, field
 
 import pandas as pd
 
-from tuner import paper_values as pv
+from tuner.report import paper_values as pv
 from tuner.report.labels import SHORT, paper_key
 from tuner.report.markdown import num
 

@@ -4,9 +4,9 @@ QL-B run from CV estimates in the penetration sweep."""
 
 from __future__ import annotations
 
-from tuner import paper_values as pv
 from tuner.paths import shown
 from tuner.report import markdown as md
+from tuner.report import paper_values as pv
 from tuner.report.labels import ESTIMATION_FILES, SHORT
 
 QUEUE_SOURCE_NAMES = {"true": "true queues"}

@@ -9,9 +9,9 @@ import math
 
 import pandas as pd
 
-from tuner import paper_values as pv
 from tuner.paths import shown
 from tuner.report import markdown as md
+from tuner.report import paper_values as pv
 from tuner.report import tables
 from tuner.report.labels import ALPHA, CONTROLLER_NAMES, SHORT
 

@@ -1,4 +1,4 @@
-"""The report's figures: the data each one draws, and every call to tuner.plots.
+"""The report's figures: the data each one draws, and every call to tuner.report.plots.
 
 `draw` writes every PNG into the report directory and returns them with their
 captions by section; `section` is the markdown that shows them.
@@ -11,13 +11,13 @@ import math
 import numpy as np
 import pandas as pd
 
-from tuner import paper_values as pv
-from tuner import plots
-from tuner.measures import TIME_SERIES_BIN_S
 from tuner.report import markdown as md
+from tuner.report import paper_values as pv
+from tuner.report import plots
 from tuner.report.labels import CONTROLLER_NAMES, PAPER_CONTROLLERS, PARAMS, SHORT
 from tuner.report.markdown import Figure
 from tuner.report.tables import grid_simulations
+from tuner.simulation.measures import TIME_SERIES_BIN_S
 
 CAPTIONS = {
     "series": (

@@ -1,8 +1,8 @@
 """Everything the report reads, gathered once into one frozen `Inputs`.
 
 The only module of the report that reads the other stages: the tuned studies
-(tuner.tuning), the robustness results, runs and penetration sweep
-(tuner.results), the estimator experiment's files (`tuner estimation`), the
+(tuner.stages.tuning), the robustness results, runs and penetration sweep
+(tuner.stages.results), the estimator experiment's files (`tuner estimation`), the
 calibration's held-out scores and the stored saturation flow. It simulates
 nothing. Every other module of tuner.report receives the `Inputs`.
 """
@@ -17,8 +17,6 @@ from pathlib import Path
 
 import pandas as pd
 
-from tuner import results as results_db
-from tuner import robustness, tuning
 from tuner.errors import InputError
 from tuner.paths import shown, shown_url
 from tuner.report.labels import (
@@ -30,9 +28,11 @@ from tuner.report.labels import (
     has_paper_values,
     paper_key,
 )
-from tuner.scenario import load_profile
-from tuner.storage import open_storage
-from tuner.trials import simulations_used
+from tuner.search.storage import open_storage
+from tuner.search.trials import simulations_used
+from tuner.site.profile import load_profile
+from tuner.stages import results as results_db
+from tuner.stages import robustness, tuning
 from tuner.vocabulary import is_base
 
 # The estimator experiment (`tuner estimation`) writes here, beside reports/<name>/.
@@ -60,7 +60,7 @@ class EstimatorExperiment:
     dir: Path
     table3: pd.DataFrame | None = None
     errors: pd.DataFrame | None = None
-    figure: Path | None = None
+    cycles: pd.DataFrame | None = None  # each cycle's true queue and estimates
 
 
 @dataclass(frozen=True)
@@ -86,10 +86,10 @@ class Inputs:
 
     experiment: object  # tuner.experiment.Experiment
     studies: tuple[StudyData, ...]
-    results: pd.DataFrame  # tuner.results.load_results
+    results: pd.DataFrame  # tuner.stages.results.load_results
     source: str  # the params_source of the perturbed scenarios
     estimation: EstimatorExperiment | None  # None: the experiment has no [estimation]
-    sweep: pd.DataFrame  # tuner.results.load_sweep (empty: no sweep runs)
+    sweep: pd.DataFrame  # tuner.stages.results.load_sweep (empty: no sweep runs)
     sweep_scenarios: tuple[str, ...]  # the sweep's scenario labels in this experiment
     sweep_skipped: tuple[str, ...]  # sweep scenarios whose profile is not in the experiment
     scores: tuple[dict, ...] | None  # the calibration's held-out scores
@@ -222,16 +222,16 @@ def _load_estimation(experiment, notes: list[str]) -> EstimatorExperiment:
         notes.append(f"Table 3 (queue estimators): no {shown(table3_path)}; run `tuner "
                      "estimation` first.")  # fmt: skip
         return EstimatorExperiment(folder)
-    errors_path = folder / ESTIMATION_FILES["errors"]
+    errors_path, cycles_path = (folder / ESTIMATION_FILES[k] for k in ("errors", "cycles"))
     try:
         table3 = pd.read_csv(table3_path)
         errors = pd.read_csv(errors_path) if errors_path.exists() else None
+        cycles = pd.read_csv(cycles_path) if cycles_path.exists() else None
     except (OSError, ValueError, pd.errors.ParserError) as error:
         notes.append(f"Table 3 (queue estimators): cannot read {shown(folder)} ({error}); rerun "
                      "`tuner estimation`.")  # fmt: skip
         return EstimatorExperiment(folder)
-    figure = folder / ESTIMATION_FILES["figure"]
-    return EstimatorExperiment(folder, table3, errors, figure if figure.exists() else None)
+    return EstimatorExperiment(folder, table3, errors, cycles)
 
 
 def _load_sweep(experiment) -> pd.DataFrame:
@@ -278,7 +278,7 @@ def _paper_optimum(experiment) -> dict[str, dict]:
 
 
 def _sumo_version() -> str:
-    from tuner.network import sumo_version
+    from tuner.simulation.network import sumo_version
 
     try:
         return sumo_version()

@@ -10,10 +10,10 @@ import statistics as stats
 
 import pandas as pd
 
-from tuner import paper_values as pv
-from tuner.network import QUEUE_SPEED_M_S
 from tuner.report import markdown as md
+from tuner.report import paper_values as pv
 from tuner.report.labels import CONTROLLER_NAMES
+from tuner.simulation.network import QUEUE_SPEED_M_S
 
 MEASURE_NAMES = {"delay_s": "delay (s/veh)", "stops": "stops/veh", "queue_m": "queue (m)",
                  "saturation_flow_veh_h": "saturation flow (veh/h)"}  # fmt: skip

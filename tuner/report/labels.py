@@ -5,7 +5,7 @@ from __future__ import annotations
 
 import re
 
-from tuner import registry
+from tuner.controllers import registry
 
 CONTROLLERS = tuple(registry.CONTROLLERS)  # the registry's order: the baseline first
 PAPER_CONTROLLERS = ("typical", "ql")  # the paper's two, compared in its tables and figures
@@ -15,7 +15,7 @@ ALPHA = 0.05  # the significance level the report counts "p < ALPHA" at
 SHORT = {"delay_s": "delay", "stops": "stops", "queue_m": "queue"}
 # What `tuner estimation` writes, as the report reads it.
 ESTIMATION_FILES = {"table3": "table3_estimators.csv", "errors": "estimation_errors.csv",
-                    "figure": "estimation.png"}  # fmt: skip
+                    "cycles": "estimation_cycles.csv"}  # fmt: skip
 PAPER_PROFILES = ("profile1", "profile2", "profile3")  # the paper's Table 2
 # The paper's Figs. 7-10: these scenarios, platoon arrivals, and their figure numbers
 # (time series, green times).

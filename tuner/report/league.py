@@ -10,10 +10,12 @@ from pathlib import Path
 
 import pandas as pd
 
-from tuner import plots, registry, statistics
-from tuner.network import ARRIVALS
+from tuner.controllers import registry
 from tuner.report import markdown as md
+from tuner.report import plots
 from tuner.report.labels import ALPHA, CONTROLLER_NAMES, PAPER_CONTROLLERS, SHORT, scenario_order
+from tuner.site.demand import ARRIVALS
+from tuner.stages import statistics
 from tuner.vocabulary import PAPER_MEASURES
 
 FIGURE = "league.png"

@@ -197,7 +197,7 @@ def paper_row(arrivals: str, scenario: str) -> dict[str, float] | None:
 
 
 def table3_row(rho: float) -> dict[str, float] | None:
-    """One rho of Table 3 as a flat dict with tuner.estimation's column names
+    """One rho of Table 3 as a flat dict with tuner.stages.estimation's column names
     (true_mean_veh, est1_mean_veh, est1_rmse_veh, est1_rmse_pct, ...), or None
     when the paper has no row for that rho."""
     for paper_rho, (true, means, rmses, pcts) in TABLE3_ESTIMATORS.items():

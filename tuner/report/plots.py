@@ -300,7 +300,7 @@ def estimation(observations: pd.DataFrame, errors: pd.DataFrame, path: Path,
     Top rows: for each rho, the true end-of-red queue and each estimator's
     value, cycle by cycle, for the first seed at `penetration`. Bottom row:
     each estimator's RMSE relative to the true mean queue against p, one line
-    per rho. `observations` and `errors` are tuner.estimation's frames.
+    per rho. `observations` and `errors` are tuner.stages.estimation's frames.
     """
     rhos = sorted(observations["rho"].unique())
     estimators = [c for c in ("est1", "est2", "est3") if c in observations]

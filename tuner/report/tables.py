@@ -1,7 +1,7 @@
 """The report's tables: pure functions from the gathered inputs to DataFrames.
 
-tuner.statistics computes every comparison; these functions select, pair with
-the paper's values (tuner.paper_values) and lay out. Rows are sorted so that the
+tuner.stages.statistics computes every comparison; these functions select, pair with
+the paper's values (tuner.report.paper_values) and lay out. Rows are sorted so that the
 same inputs in any order give the same table.
 """
 
@@ -13,8 +13,7 @@ import math
 import numpy as np
 import pandas as pd
 
-from tuner import paper_values as pv
-from tuner import statistics
+from tuner.report import paper_values as pv
 from tuner.report.labels import (
     CONTROLLERS,
     FIGURE_SCENARIOS,
@@ -23,6 +22,7 @@ from tuner.report.labels import (
     paper_key,
     scenario_order,
 )
+from tuner.stages import statistics
 from tuner.vocabulary import is_base
 
 ARRIVALS_ORDER = {"random": 0, "platoon": 1}
@@ -118,7 +118,7 @@ def tuned_vs_paper(results: pd.DataFrame) -> pd.DataFrame:
 
 
 def _paired_columns(m, short: str) -> dict:
-    """One measure's paired comparison (a tuner.statistics row) as table columns."""
+    """One measure's paired comparison (a tuner.stages.statistics row) as table columns."""
     return {
         f"{short}_typ": m["typical_mean"],
         f"{short}_ql": m["ql_mean"],
@@ -194,7 +194,7 @@ def comparison(results: pd.DataFrame, source: str) -> pd.DataFrame:
 def timing_sheet(studies, data_by_name: dict, timing) -> pd.DataFrame:
     """The recommended signal timing: per profile and controller, each tuned
     parameter with its unit and meaning, then the intersection's timing constants
-    (tuner.scenario.Timing) that both controllers share. Values are text, as an
+    (tuner.site.intersection.Timing) that both controllers share. Values are text, as an
     engineer would key them in (whole seconds; beta to 0.01 s/veh)."""
     rows = []
     for study in studies:
@@ -269,7 +269,7 @@ def table3(ours: pd.DataFrame) -> pd.DataFrame:
     """The paper's Table 3 (estimators at p = 50 %) beside ours, one row per rho
     of either: rho, cycles (ours), then for the true queue and each estimator
     the mean (veh), RMSE (veh) and RMSE relative to the true mean (%), ours and
-    the paper's (`paper_` columns). `ours` is tuner.estimation's
+    the paper's (`paper_` columns). `ours` is tuner.stages.estimation's
     table3_estimators.csv."""
     if "penetration" in ours.columns:
         ours = ours[(ours["penetration"] - pv.TABLE3_PENETRATION).abs() < 1e-9]
@@ -291,7 +291,7 @@ def table3(ours: pd.DataFrame) -> pd.DataFrame:
 
 
 def errors_vs_penetration(errors: pd.DataFrame) -> pd.DataFrame:
-    """tuner.estimation's errors per rho and p, sorted by p then rho: the true
+    """tuner.stages.estimation's errors per rho and p, sorted by p then rho: the true
     mean queue and each estimator's mean, RMSE and relative RMSE."""
     columns = ["penetration", "rho", "cycles", "true_mean_veh"] + [
         f"{e}_{part}" for e in pv.ESTIMATORS for part in ("mean_veh", "rmse_veh", "rmse_pct")

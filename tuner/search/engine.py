@@ -1,9 +1,9 @@
 """The trial engine: one Optuna study searched by worker processes, resumable.
 
 A `Search` (its settings, identity and `TrialObjective`) is created or resumed
-by `run_search` in a storage (`tuner.storage`) and topped up to its target of
-finished trials: tuning a controller (`tuner.tuning`) or calibrating the
-simulation (`tuner.calibration`).
+by `run_search` in a storage (`tuner.search.storage`) and topped up to its target of
+finished trials: tuning a controller (`tuner.stages.tuning`) or calibrating the
+simulation (`tuner.stages.calibration`).
 
 A trial runs instance by instance (training seeds, or simulations x seeds),
 reporting each instance's value as a pruning step, so a WilcoxonPruner can stop
@@ -14,7 +14,7 @@ mean over the instances it ran and is marked `user_attrs["pruned"] = True`
 Parallel work uses worker *processes* (libsumo runs one simulation per process;
 Optuna's `n_jobs` uses threads, which return wrong numbers without an error).
 Every worker calls `study.optimize(n_trials=1)` in a loop against the shared
-storage; the study's lock (`tuner.claim`: the local workers' on SQLite, every
+storage; the study's lock (`tuner.search.claim`: the local workers' on SQLite, every
 process's on every machine on PostgreSQL) serialises "fail the dead, count,
 ask, suggest" so the study never overshoots its target and two workers never
 sample at once. Trials of a dead worker are failed by their lapsed (or missing)
@@ -35,12 +35,12 @@ import sys
 import time
 from typing import TYPE_CHECKING, Protocol
 
-from tuner.claim import fail_dead, parent_lock, workers_lock
 from tuner.errors import InputError, WorkerError
 from tuner.paths import shown_url
-from tuner.progress import Progress
-from tuner.storage import heartbeat_settings, open_storage
-from tuner.trials import best_trial, claimed, finished, paper_trial, snapshot, state
+from tuner.search.claim import fail_dead, parent_lock, workers_lock
+from tuner.search.progress import Progress
+from tuner.search.storage import heartbeat_settings, open_storage
+from tuner.search.trials import best_trial, claimed, finished, paper_trial, snapshot, state
 
 if TYPE_CHECKING:  # imported lazily: optuna costs half a second at start-up
     import optuna

@@ -6,7 +6,7 @@ parameters retried (RetryHeartbeatStaleTrialCallback). SQLite files (the
 default) serve the workers of one machine; a PostgreSQL database
 (`postgresql://user:password@host/db`, the `[cluster]` extra's psycopg driver)
 serves processes on any number of machines, their claiming coordinated by
-`tuner.claim`. Opening one fails on one line that says why and never shows the
+`tuner.search.claim`. Opening one fails on one line that says why and never shows the
 password (`shown_url`).
 """
 
@@ -20,6 +20,13 @@ from typing import TYPE_CHECKING
 
 from tuner.errors import InputError
 from tuner.paths import shown_url
+from tuner.search.postgres import (
+    CONNECT_TIMEOUT_S,
+    POSTGRES_CONNECT_ARGS,
+    TABLES,
+    StudyLock,
+    is_postgres,
+)
 
 if TYPE_CHECKING:  # imported lazily: optuna costs half a second at start-up
     import optuna
@@ -29,16 +36,6 @@ if TYPE_CHECKING:  # imported lazily: optuna costs half a second at start-up
 HEARTBEAT_INTERVAL_S = 10
 GRACE_FACTOR = 3
 SQLITE_TIMEOUT_S = 60
-CONNECT_TIMEOUT_S = 10  # libpq waits for ever on a host that drops packets
-# libpq parameters. Keepalives on both ends: a connection to a machine that vanished
-# (and the study lock it held, `tuner.claim`) is dropped within about a minute.
-_KEEPALIVES = {"idle": 30, "interval": 10, "count": 3}  # s, s, unanswered probes
-POSTGRES_CONNECT_ARGS = {
-    "connect_timeout": CONNECT_TIMEOUT_S,
-    "keepalives": 1,
-    **{f"keepalives_{k}": v for k, v in _KEEPALIVES.items()},
-    "options": " ".join(f"-c tcp_keepalives_{k}={v}" for k, v in _KEEPALIVES.items()),
-}
 # Why a PostgreSQL connection failed, told apart by libpq's text (there is no SQLSTATE
 # before the server answers): (words in the message, what to tell the user).
 _POSTGRES_REASONS = (
@@ -71,10 +68,6 @@ def _quiet() -> None:
     optuna.logging.set_verbosity(optuna.logging.ERROR)
     warnings.filterwarnings("ignore", category=optuna.exceptions.ExperimentalWarning)
     warnings.filterwarnings("ignore", category=FutureWarning, module="optuna")
-
-
-def is_postgres(url: str) -> bool:
-    return url.startswith("postgresql")
 
 
 def _postgres_reason(error: BaseException) -> str:
@@ -113,8 +106,6 @@ def open_storage(url: str, must_exist: bool = False) -> optuna.storages.RDBStora
             )
         engine_kwargs = {"connect_args": {"timeout": SQLITE_TIMEOUT_S}}
     elif is_postgres(url):
-        from tuner.claim import TABLES, StudyLock
-
         engine_kwargs = {"pool_pre_ping": True, "connect_args": POSTGRES_CONNECT_ARGS}
         # Processes creating Optuna's tables in an empty database at once collide
         # (UniqueViolation in PostgreSQL's catalogue): one at a time.

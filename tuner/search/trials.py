@@ -1,6 +1,6 @@
 """What a study's trials say: counts, simulations, the best and the paper's trial.
 
-Read by the engine (`tuner.search`) while it runs and by the stages that use
+Read by the engine (`tuner.search.engine`) while it runs and by the stages that use
 a finished study (the tuned parameters, the report).
 """
 
@@ -8,7 +8,7 @@ from __future__ import annotations
 
 from typing import TYPE_CHECKING
 
-from tuner.progress import Snapshot
+from tuner.search.progress import Snapshot
 
 if TYPE_CHECKING:  # imported lazily: optuna costs half a second at start-up
     import optuna

@@ -12,12 +12,16 @@ import dataclasses
 from collections.abc import Mapping
 from dataclasses import dataclass
 
-from tuner import measures, registry, simulation
+from tuner.controllers import registry
+from tuner.controllers.sumo_programs import SumoProgram
 from tuner.errors import InputError
-from tuner.estimators import TRUE_QUEUES, QueueSource
-from tuner.network import Demand, build_scenario
-from tuner.scenario import STREETS, Intersection
-from tuner.sumo_programs import SumoProgram
+from tuner.simulation import loop, measures
+from tuner.simulation.estimators import TRUE_QUEUES, QueueSource
+from tuner.simulation.network import build_scenario
+from tuner.simulation.saturation import controller_context
+from tuner.site.demand import Demand
+from tuner.site.intersection import Intersection
+from tuner.vocabulary import STREETS
 
 
 @dataclass(frozen=True)
@@ -88,7 +92,7 @@ def evaluate(
     seed: int,
     queue_source: QueueSource = TRUE_QUEUES,
 ) -> Evaluation:
-    """Simulate one run of a registered controller (`tuner.registry`) and compute
+    """Simulate one run of a registered controller (`tuner.controllers.registry`) and compute
     every measure.
 
     `queue_source` says where a queue-reading controller's queues come from: true
@@ -98,13 +102,13 @@ def evaluate(
     spec = registry.get(controller)
     if queue_source != TRUE_QUEUES and not spec.reads_queues:
         raise InputError(f"queue_source: {controller} reads no queues; use true queues")
-    built = spec.build(params, registry.Context(intersection, demand))
+    built = spec.build(params, controller_context(intersection, demand, controller))
     files = build_scenario(intersection, demand)
     platoon = demand.arrivals == "platoon"
     if isinstance(built, SumoProgram):
-        raw = simulation.run_sumo_program(files, built, seed, demand.end_s, platoon)
+        raw = loop.run_sumo_program(files, built, seed, demand.end_s, platoon)
     else:
-        raw = simulation.run(
+        raw = loop.run(
             files, intersection, built, seed, demand.end_s, platoon=platoon,
             queue_source=queue_source, arrival_rate_veh_s=demand.rate_veh_s,
         )  # fmt: skip

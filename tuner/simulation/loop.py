@@ -20,17 +20,18 @@ from pathlib import Path
 import libsumo as traci
 import numpy as np
 
-from tuner import measures
-from tuner.controller import GREEN, RED, GreenRecord, SignalController
+from tuner.controllers.base import GREEN, RED, GreenRecord, SignalController
+from tuner.controllers.sumo_programs import SumoProgram
 from tuner.errors import InputError
-from tuner.estimators import (
+from tuner.simulation import measures
+from tuner.simulation.estimators import (
     TRUE_QUEUES,
     CVObservation,
     QueueSource,
     estimate_queue_veh,
     is_connected,
 )
-from tuner.network import (
+from tuner.simulation.network import (
     APPROACH,
     ENTRY_DETECTOR,
     LINK_STREETS,
@@ -46,8 +47,8 @@ from tuner.network import (
     program_additional,
     sumo_binary,
 )
-from tuner.scenario import STREETS, Intersection
-from tuner.sumo_programs import SumoProgram
+from tuner.site.intersection import Intersection
+from tuner.vocabulary import STREETS
 
 # The queue is measured once a second (every step at steps of 1 s or more): at
 # 0.5 s steps, sampling every step cost about 4 % of the run for a mean queue that
@@ -152,7 +153,7 @@ class _StopBarGaps(Sequence[float]):
 
 
 class _Observation:
-    """The controller's view of one step (`tuner.controller.Observation`), read
+    """The controller's view of one step (`tuner.controllers.base.Observation`), read
     from SUMO only when asked; `read_queue` applies the run's queue source."""
 
     def __init__(self, approaches: list[_Approach], read_queue: Callable[[int], float]):
@@ -442,8 +443,9 @@ def measure_saturation_flow(
     the window is long and pooled over seeds. Fewer than `last` crossings is an
     InputError: the intersection's vehicles discharge implausibly slowly.
     """
-    from tuner.network import SERVED_DETECTOR, Demand, build_scenario
-    from tuner.scenario import Profile
+    from tuner.simulation.network import SERVED_DETECTOR, build_scenario
+    from tuner.site.demand import Demand
+    from tuner.site.profile import Profile
 
     profile = Profile("saturation", "", red_s + 200.0, (0.0,), (1500.0,))
     demand = Demand(profile)

@@ -14,8 +14,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from tuner.controller import GreenRecord
-from tuner.scenario import STREETS
+from tuner.controllers.base import GreenRecord
+from tuner.vocabulary import STREETS
 
 TIME_SERIES_BIN_S = 300.0
 

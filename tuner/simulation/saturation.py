@@ -14,9 +14,11 @@ import json
 import os
 import tempfile
 
-from tuner import network
+from tuner.controllers import registry
 from tuner.paths import digest
-from tuner.scenario import Intersection
+from tuner.simulation import network
+from tuner.site.demand import Demand
+from tuner.site.intersection import Intersection
 
 SEEDS = tuple(range(10))  # measure_saturation_flow's pooled seeds
 
@@ -31,7 +33,7 @@ def saturation_flow(intersection: Intersection) -> dict:
     path = network.cache_dir() / "saturation" / f"{digest(settings, version)}.json"
     if path.exists():
         return json.loads(path.read_text())
-    from tuner.simulation import measure_saturation_flow
+    from tuner.simulation.loop import measure_saturation_flow
 
     veh_h = measure_saturation_flow(intersection, seeds=SEEDS)
     record = {"veh_h": round(veh_h, 1), "source": "simulated", "sumo": version,
@@ -46,3 +48,13 @@ def saturation_flow(intersection: Intersection) -> dict:
 def saturation_flow_veh_h(intersection: Intersection) -> float:
     """The saturation flow's value alone."""
     return saturation_flow(intersection)["veh_h"]
+
+
+def controller_context(
+    intersection: Intersection, demand: Demand | None, controller: str
+) -> registry.Context:
+    """What building `controller` needs, the saturation flow included when its
+    plan is computed from it (Webster's), measured once."""
+    reads = registry.get(controller).reads_saturation_flow
+    veh_h = saturation_flow_veh_h(intersection) if reads else None
+    return registry.Context(intersection, demand, veh_h)

@@ -1,12 +1,10 @@
-"""The intersection and its demand profiles: frozen, validated data read from TOML.
+"""The intersection: frozen, validated data read from TOML.
 
 Each file in `scenarios/intersections/` holds one intersection (geometry, signal
 timing constants, the upstream signal, simulation settings): `calibrated`, the
 default, is the paper's intersection calibrated to its VISSIM results by
 `tuner calibrate`; `hcm` the same site with an HCM-like saturation flow of about
-1,960 veh/h. Each file in `scenarios/profiles/` holds one demand profile (the
-paper's Table 2). A user adds an intersection's demand by writing a profile
-file: no code changes.
+1,960 veh/h. Its demand is a profile (`tuner.site.profile`).
 """
 
 from __future__ import annotations
@@ -18,12 +16,10 @@ from pathlib import Path
 
 from tuner.config import Table, did_you_mean, read_toml
 from tuner.errors import InputError
-from tuner.vocabulary import STREETS
 
-SCENARIOS_DIR = Path(__file__).resolve().parents[1] / "scenarios"
+SCENARIOS_DIR = Path(__file__).resolve().parents[2] / "scenarios"
 INTERSECTIONS_DIR = SCENARIOS_DIR / "intersections"
 INTERSECTION_FILE = INTERSECTIONS_DIR / "calibrated.toml"
-PROFILES_DIR = SCENARIOS_DIR / "profiles"
 
 CAR_FOLLOWING_MODELS = ("Krauss", "IDM", "EIDM", "ACC", "CACC", "W99", "Wiedemann")
 # Numeric SUMO vType attributes that shape discharge and delay at a signal
@@ -34,7 +30,10 @@ VTYPE_ATTRIBUTES = (
 )  # fmt: skip
 
 
-def _positive(obj, table: Table, names: typing.Iterable[str], allow_zero: bool = False) -> None:
+def check_positive(
+    obj, table: Table, names: typing.Iterable[str], allow_zero: bool = False
+) -> None:
+    """Each named field of `obj` is > 0 (>= 0 with `allow_zero`), or an error on `table`."""
     for name in names:
         value = getattr(obj, name)
         ok = value >= 0 if allow_zero else value > 0
@@ -54,7 +53,7 @@ class Geometry:
     stop_bar_detector_m: float
 
     def validate(self, table: Table) -> None:
-        _positive(self, table, [f.name for f in dataclasses.fields(self)])
+        check_positive(self, table, [f.name for f in dataclasses.fields(self)])
         table.check(
             self.upstream_two_lane_m + 50.0 <= self.upstream_distance_m,
             "upstream_two_lane_m",
@@ -81,8 +80,8 @@ class Timing:
         table.check(len(self.min_green_s) == 2, "min_green_s", "give [major, minor]")
         for i, value in enumerate(self.min_green_s):
             table.check(value > 0, f"min_green_s[{i}]", f"must be > 0, got {value:g}")
-        _positive(self, table, ["yellow_s", "gap_s", "max_green_upper_bound_s"])
-        _positive(self, table, ["all_red_s"], allow_zero=True)
+        check_positive(self, table, ["yellow_s", "gap_s", "max_green_upper_bound_s"])
+        check_positive(self, table, ["all_red_s"], allow_zero=True)
         table.check(
             self.max_green_upper_bound_s >= max(self.min_green_s),
             "max_green_upper_bound_s",
@@ -99,7 +98,7 @@ class UpstreamSignal:
     yellow_s: float
 
     def validate(self, table: Table) -> None:
-        _positive(self, table, ["cycle_s", "major_green_s", "yellow_s"])
+        check_positive(self, table, ["cycle_s", "major_green_s", "yellow_s"])
         table.check(
             self.major_green_s + self.yellow_s < self.cycle_s,
             "major_green_s",
@@ -116,7 +115,7 @@ class SimulationSettings:
     vehicle: dict = field(default_factory=dict)
 
     def validate(self, table: Table) -> None:
-        _positive(self, table, ["step_length_s"])
+        check_positive(self, table, ["step_length_s"])
         model = self.car_following_model
         table.check(model in CAR_FOLLOWING_MODELS, "car_following_model",
                     f"unknown model {model!r}", did_you_mean(model, CAR_FOLLOWING_MODELS, "choose"))
@@ -158,48 +157,6 @@ class Intersection:
                 getattr(self, f.name).validate(table.table(f.name))
 
 
-@dataclass(frozen=True)
-class Profile:
-    """One demand profile: constant volumes (veh/h) in consecutive intervals."""
-
-    name: str
-    description: str
-    interval_s: float
-    major_veh_h: tuple[float, ...]
-    minor_veh_h: tuple[float, ...]
-    paper_optimum: dict = field(default_factory=dict, compare=False)
-
-    def validate(self, table: Table) -> None:
-        _positive(self, table, ["interval_s"])
-        for street in STREETS:
-            volumes = getattr(self, f"{street}_veh_h")
-            table.check(len(volumes) > 0, f"{street}_veh_h", "give at least one interval")
-            for i, value in enumerate(volumes):
-                table.check(value >= 0, f"{street}_veh_h[{i}]",
-                            f"volumes must be >= 0 veh/h, got {value:g}")  # fmt: skip
-        table.check(
-            len(self.major_veh_h) == len(self.minor_veh_h),
-            "minor_veh_h",
-            f"has {len(self.minor_veh_h)} intervals but major_veh_h has "
-            f"{len(self.major_veh_h)}",
-            "give one volume per interval for each street",
-        )
-        for controller, params in self.paper_optimum.items():
-            table.check(
-                controller in ("typical", "ql") and isinstance(params, dict),
-                f"paper_optimum.{controller}",
-                "not a controller's table",
-                "use tables named typical or ql",
-            )
-
-    @property
-    def duration_s(self) -> float:
-        return self.interval_s * len(self.major_veh_h)
-
-    def volumes_veh_h(self, street: str) -> tuple[float, ...]:
-        return getattr(self, f"{street}_veh_h")
-
-
 def intersection_names() -> list[str]:
     return sorted(p.stem for p in INTERSECTIONS_DIR.glob("*.toml"))
 
@@ -226,24 +183,3 @@ def load_intersection(name_or_path: Path | str = INTERSECTION_FILE) -> Intersect
     intersection = table.to(Intersection)
     intersection.validate(table)
     return intersection
-
-
-def profile_names() -> list[str]:
-    return sorted(p.stem for p in PROFILES_DIR.glob("*.toml"))
-
-
-def load_profile(name_or_path: str) -> Profile:
-    """Read a profile by name (a file in scenarios/profiles/) or by path."""
-    path = Path(name_or_path)
-    if path.suffix != ".toml":
-        path = PROFILES_DIR / f"{name_or_path}.toml"
-        if not path.exists():
-            raise InputError(
-                f"unknown profile {name_or_path!r}; choose one of "
-                f"{', '.join(profile_names())} or give a path to a .toml profile file"
-            )
-    table = Table({"name": path.stem, "description": "", **read_toml(path, "profile").data},
-                  path.name)  # fmt: skip
-    profile = table.to(Profile)
-    profile.validate(table)
-    return profile

@@ -12,7 +12,7 @@ saturation flow; then every target and validation row is scored on held-out
 seeds.
 
 The objective, the weighted RMS (or mean absolute) relative error over the
-targets, is defined in `tuner.calibration_targets`; each (seed, simulation) is
+targets, is defined in `tuner.stages.calibration_targets`; each (seed, simulation) is
 one pruning step reporting that error over the targets the simulation measures.
 """
 
@@ -28,7 +28,20 @@ import sys
 from dataclasses import dataclass
 from pathlib import Path
 
-from tuner.calibration_targets import (
+from tuner.config import Table, read_toml
+from tuner.errors import InputError, ignore_ctrl_c_in_worker
+from tuner.paths import digest, shown, shown_url
+from tuner.search.engine import Search, TrialObjective, run_search, search_budget
+from tuner.search.storage import open_storage
+from tuner.simulation.network import sumo_version
+from tuner.site.intersection import (
+    INTERSECTIONS_DIR,
+    Intersection,
+    check_vtype_attribute,
+    intersection_path,
+    load_intersection,
+)
+from tuner.stages.calibration_targets import (
     Target,
     groups,
     load_targets,
@@ -36,19 +49,6 @@ from tuner.calibration_targets import (
     relative_error,
     simulate,
 )
-from tuner.config import Table, read_toml
-from tuner.errors import InputError, ignore_ctrl_c_in_worker
-from tuner.network import sumo_version
-from tuner.paths import digest, shown, shown_url
-from tuner.scenario import (
-    INTERSECTIONS_DIR,
-    Intersection,
-    check_vtype_attribute,
-    intersection_path,
-    load_intersection,
-)
-from tuner.search import Search, TrialObjective, run_search, search_budget
-from tuner.storage import open_storage
 
 STEP = "step_length_s"
 TAU_DEFAULT_S = 1.0  # SUMO's default tau
@@ -258,7 +258,7 @@ class CalibrationObjective(TrialObjective):
 
 @dataclass(frozen=True)
 class CalibrationSearch(Search):
-    """The calibration study, for the trial engine of `tuner.search`."""
+    """The calibration study, for the trial engine of `tuner.search.engine`."""
 
     calibration: Calibration
 
@@ -313,7 +313,7 @@ def score(calibration: Calibration, intersection: Intersection, jobs: int) -> li
     from joblib import Parallel, delayed
     from tqdm import tqdm
 
-    from tuner.statistics import mean_ci
+    from tuner.stages.statistics import mean_ci
 
     rows = [("calibration", t) for t in calibration.targets]
     rows += [("validation", t) for t in calibration.validation]
@@ -417,7 +417,7 @@ def summary(scores: list[dict]) -> dict:
 def calibrate(calibration: Calibration, jobs: int = 1, trials: int | None = None,
               storage: str | None = None) -> Path:  # fmt: skip
     """Search, write the calibrated intersection, score it on held-out seeds."""
-    from tuner.simulation import measure_saturation_flow
+    from tuner.simulation.loop import measure_saturation_flow
 
     if jobs < 1:
         raise InputError(f"--jobs: must be >= 1, got {jobs}")

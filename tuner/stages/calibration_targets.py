@@ -28,14 +28,16 @@ from dataclasses import dataclass
 from pathlib import Path
 
 from tuner.config import Table, read_csv
-from tuner.controller import make_policy, parse_params
+from tuner.controllers.actuated import make_policy
+from tuner.controllers.base import parse_params
 from tuner.errors import InputError
-from tuner.network import ARRIVALS, Demand
-from tuner.scenario import Intersection, Profile, load_profile
+from tuner.site.demand import ARRIVALS, Demand
+from tuner.site.intersection import Intersection
+from tuner.site.profile import Profile, load_profile
 from tuner.vocabulary import RUN_MEASURES, STREET_ROWS, STREETS
 
 SATURATION_FLOW = "saturation_flow_veh_h"
-# Per-run measures (tuner.measures.StreetMeasures), and the stop-line saturation flow.
+# Per-run measures (tuner.simulation.measures.StreetMeasures), and the stop-line saturation flow.
 MEASURES = (*RUN_MEASURES, SATURATION_FLOW)
 # Measures that a period (begin_s, end_s) can restrict, from the 5-minute time series.
 PERIOD_MEASURES = ("delay_s", "stops", "queue_m", "vehicles")
@@ -121,7 +123,7 @@ def _target(row: Table, base: Intersection, profiles: dict[str, Profile]) -> Tar
 
 
 def _check_period(row: Table, begin_s, end_s, measure: str, profile: Profile) -> None:
-    from tuner.measures import TIME_SERIES_BIN_S
+    from tuner.simulation.measures import TIME_SERIES_BIN_S
 
     row.check(measure in PERIOD_MEASURES, "begin_s",
               f"a period applies to {', '.join(PERIOD_MEASURES)}, not {measure}")  # fmt: skip
@@ -144,8 +146,8 @@ def groups(targets: tuple[Target, ...]) -> dict[tuple, list[int]]:
 def simulate(intersection: Intersection, targets: list[Target], seed: int,
              horizon_s: float | None) -> list[float]:  # fmt: skip
     """One simulation (one run key) on one seed: the simulated value of each target."""
-    from tuner.evaluation import evaluate
-    from tuner.simulation import measure_saturation_flow
+    from tuner.simulation.evaluation import evaluate
+    from tuner.simulation.loop import measure_saturation_flow
 
     first = targets[0]
     if first.measure == SATURATION_FLOW:

@@ -89,16 +89,15 @@ def workers(client) -> int:
     return len(client.nthreads())
 
 
-def execute(client, experiment, runs: list, on_result: Callable) -> None:
-    """`robustness.execute` on the cluster: simulate `runs` on its workers and call
-    `on_result(run, details, wall_s, cpu_s)` here as each finishes (in any order).
-    An exception from `on_result` (or Ctrl-C) cancels the runs not yet done."""
+def execute(client, simulate: Callable, experiment, runs: list, on_result: Callable) -> None:
+    """`robustness.execute` on the cluster: `simulate(intersection, profile,
+    horizon_s, run)` each of `runs` on its workers and call `on_result(run,
+    details, wall_s, cpu_s)` here as each finishes (in any order). An exception
+    from `on_result` (or Ctrl-C) cancels the runs not yet done."""
     from distributed import KilledWorker, as_completed
 
-    from tuner.robustness import _simulate
-
     profiles = {s.profile.name: s.profile for s in experiment.studies}
-    task = plain_errors(_simulate)
+    task = plain_errors(simulate)
     batch = uuid.uuid4().hex[:8]  # keys of this call only: never an earlier stage's results
     futures = [client.submit(task, experiment.intersection, profiles[run.profile],
                              experiment.horizon_s, run, key=f"tuner-run-{batch}-{i}", pure=False)

@@ -29,16 +29,18 @@ import numpy as np
 import pandas as pd
 
 from tuner.errors import InputError, ignore_ctrl_c_in_worker
-from tuner.estimators import (
+from tuner.experiment import add_root_argument
+from tuner.simulation.estimators import (
     ESTIMATORS,
     akcelik_overflow_queue_veh,
     est_overflow,
     estimate_queue_veh,
 )
-from tuner.experiment import add_root_argument
-from tuner.network import Demand, build_scenario
-from tuner.saturation import saturation_flow_veh_h
-from tuner.scenario import Intersection, Profile
+from tuner.simulation.network import build_scenario
+from tuner.simulation.saturation import saturation_flow_veh_h
+from tuner.site.demand import Demand
+from tuner.site.intersection import Intersection
+from tuner.site.profile import Profile
 
 RHOS = (0.5, 0.6, 0.7, 0.8, 0.88, 0.985)
 PENETRATIONS = (0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8, 0.9, 1.0)
@@ -59,7 +61,7 @@ def green_for_capacity_s(saturation_veh_h: float) -> float:
 def observe(intersection, rho: float, seed: int, green_s: float, horizon_s: float,
             penetrations=PENETRATIONS) -> pd.DataFrame:  # fmt: skip
     """One run: a row per end of red and penetration rate, with every estimate."""
-    from tuner.simulation import observe_fixed_time_queues
+    from tuner.simulation.loop import observe_fixed_time_queues
 
     ignore_ctrl_c_in_worker()
     volume_veh_h = rho * CAPACITY_VEH_H
@@ -173,9 +175,6 @@ def run_estimation(
     )
     overflow = overflow_errors(table)
     overflow.to_csv(paths["overflow"], index=False, float_format="%.4f")
-    from tuner import plots
-
-    paths["figure"] = plots.estimation(observations, table, out_dir / "estimation.png")
     print(f"saturation flow {saturation_veh_h:.0f} veh/h; fixed time green {green_s:g} s, "
           f"red {RED_S:g} s")  # fmt: skip
     print(table[table["penetration"] == TABLE3_PENETRATION].round(2).to_string(index=False))
@@ -192,8 +191,8 @@ def add_parser(subparsers) -> None:
         "fixed-time signal (45 s red, about 1,000 veh/h capacity) at rho = 0.5 ... 0.985: the "
         "true end-of-red queue against estimators est1-est3 from connected vehicles at "
         "p = 0.1 ... 1.0, and est_overflow (the paper's Eq. 6, with an overflow queue) with "
-        "its %dEN errors for rho > 0.8. Writes CSVs and a figure where the experiment's "
-        "report reads them.",
+        "its %dEN errors for rho > 0.8. Writes CSVs where the experiment's report reads "
+        "them (and draws them).",
         epilog="example:\n  tuner estimation studies/quick.toml --seeds 5",
         formatter_class=argparse.RawDescriptionHelpFormatter,
     )

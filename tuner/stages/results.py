@@ -29,8 +29,8 @@ from dataclasses import dataclass
 from pathlib import Path
 
 from tuner.errors import InputError
-from tuner.estimators import TRUE_QUEUES, QueueSource
 from tuner.paths import shown
+from tuner.simulation.estimators import TRUE_QUEUES, QueueSource
 from tuner.vocabulary import RUN_MEASURES, STREET_ROWS
 
 MEASURES = RUN_MEASURES

@@ -24,11 +24,11 @@ vehicles are the same). Main-stage runs have queue source ``estimator="true"``,
 
 The stage also stores the intersection's stop-line saturation flow, once per
 results database: the value `tuner calibrate` recorded when it was measured by
-this SUMO version, else measured (`tuner.saturation`).
+this SUMO version, else measured (`tuner.simulation.saturation`).
 
-Results go to one SQLite database (`tuner.results`, which also reads them).
+Results go to one SQLite database (`tuner.stages.results`, which also reads them).
 Worker processes (joblib, loky) simulate, or the workers of a Dask cluster
-(`--cluster`, `tuner.cluster`); the parent writes each finished run in one
+(`--cluster`, `tuner.stages.cluster`); the parent writes each finished run in one
 transaction as it arrives, so a killed stage keeps every finished run and a
 rerun computes only what is missing.
 """
@@ -47,12 +47,14 @@ from collections.abc import Callable
 from dataclasses import dataclass
 from pathlib import Path
 
-from tuner import registry, results
+from tuner.controllers import registry
 from tuner.errors import InputError, ignore_ctrl_c_in_worker
 from tuner.experiment import add_root_argument
 from tuner.paths import shown
-from tuner.results import Run
-from tuner.saturation import saturation_flow
+from tuner.simulation.saturation import saturation_flow
+from tuner.stages import cluster as dask_cluster
+from tuner.stages import results
+from tuner.stages.results import Run
 from tuner.vocabulary import is_base, profile_numbers, scenarios
 
 PARAMS_SOURCES = ("best", "paper")
@@ -97,7 +99,7 @@ def _studies_by_profile(experiment) -> dict[str, dict]:
 
 
 def _best_params(experiment, study, storage: str | None) -> dict:
-    from tuner.tuning import best_params
+    from tuner.stages.tuning import best_params
 
     return dict(best_params(experiment, study, storage))
 
@@ -283,8 +285,6 @@ def run_robustness(
     initialised = results.check_identity(path, experiment.name, config, frozen)
     client = None
     if cluster is not None:
-        from tuner import cluster as dask_cluster
-
         client = dask_cluster.connect(cluster)
     conn = results.open_for_writing(path, experiment.name, config, frozen, initialised)
     start = time.perf_counter()
@@ -298,7 +298,7 @@ def run_robustness(
             simulate = functools.partial(execute, jobs=n_jobs)
         else:
             n_jobs = dask_cluster.workers(client)
-            simulate = functools.partial(dask_cluster.execute, client)
+            simulate = functools.partial(dask_cluster.execute, client, _simulate)
         simulated = 0
         if pending:
             simulated = _run_pending(conn, experiment, len(runs), pending, simulate, callback,
@@ -374,9 +374,9 @@ def execute(experiment, runs: list[Run], jobs: int,
 def _simulate(intersection, profile, horizon_s, run: Run) -> tuple[Run, dict, float, float]:
     """Worker: one simulation (a separate process under loky); also its wall and
     CPU seconds (CPU time does not grow when other programs share the cores)."""
-    from tuner.estimators import QueueSource
-    from tuner.evaluation import evaluate
-    from tuner.network import Demand
+    from tuner.simulation.estimators import QueueSource
+    from tuner.simulation.evaluation import evaluate
+    from tuner.site.demand import Demand
 
     ignore_ctrl_c_in_worker()
     start, cpu = time.perf_counter(), time.process_time()
@@ -484,7 +484,7 @@ def _command(args) -> None:
 
 
 def _print_overview(experiment) -> None:
-    from tuner import statistics
+    from tuner.stages import statistics
 
     table = statistics.paired_comparison(results.load_results(experiment), "delay_s")
     table = table[table["street"] == "overall"]

@@ -1,6 +1,6 @@
 """Paired statistics of the robustness stage: pure functions on DataFrames.
 
-Input is a table like `tuner.results.load_results`: one row per run and
+Input is a table like `tuner.stages.results.load_results`: one row per run and
 street, with at least the columns scenario, arrivals, street, controller
 ("typical" or "ql"), seed and the measure; profile, major_scale, minor_scale and
 params_source are used as grouping keys when present.
@@ -30,7 +30,7 @@ import numpy as np
 import pandas as pd
 from scipy import stats
 
-from tuner.estimators import TRUE_QUEUES
+from tuner.simulation.estimators import TRUE_QUEUES
 from tuner.vocabulary import PAPER_MEASURES, is_base
 
 TYPICAL, QL = "typical", "ql"
@@ -147,9 +147,9 @@ def penetration_sweep(results: pd.DataFrame, sweep: pd.DataFrame, measures=PAPER
                       streets=("overall",)) -> pd.DataFrame:  # fmt: skip
     """QL-B's improvement over typical control against the CV penetration rate.
 
-    `results` is the main stage (`tuner.results.load_results`: true queues):
+    `results` is the main stage (`tuner.stages.results.load_results`: true queues):
     it gives the typical baseline and QL-B from true queues. `sweep` is
-    `tuner.results.load_sweep`: QL-B from an estimator (column estimator) at
+    `tuner.stages.results.load_sweep`: QL-B from an estimator (column estimator) at
     rate p (column penetration). Only the sweep's scenarios (profile, scenario,
     arrivals, params_source, as present) and seeds are used, and the streets in
     `streets`.

@@ -1,7 +1,7 @@
 """Tuning: Optuna studies that replace the paper's grid search (section 2.1, Table 4).
 
 Each `Study` of an experiment file becomes one plain Optuna study, searched by
-the engine of `tuner.search` (worker processes, pruning, resume, heartbeats) in
+the engine of `tuner.search.engine` (worker processes, pruning, resume, heartbeats) in
 ROOT/studies/<name>.db unless `--storage` names another. A trial evaluates one
 parameter set seed by seed on the training seeds; each seed's overall average
 delay is one pruning step. The paper's Table 4 optimum is enqueued once.
@@ -23,7 +23,7 @@ from typing import TYPE_CHECKING
 from tuner.errors import InputError
 from tuner.experiment import Experiment, Study, add_root_argument, load_experiment
 from tuner.paths import shown_url
-from tuner.search import (
+from tuner.search.engine import (
     Outcome,
     Search,
     TrialObjective,
@@ -32,8 +32,8 @@ from tuner.search import (
     run_search,
     target_trials,
 )
-from tuner.storage import open_storage
-from tuner.trials import best_trial, finished, same_params, state
+from tuner.search.storage import open_storage
+from tuner.search.trials import best_trial, finished, same_params, state
 
 if TYPE_CHECKING:  # imported lazily: optuna costs half a second at start-up
     import optuna
@@ -88,7 +88,7 @@ class Objective(TrialObjective):
     """Mean overall delay over the training seeds, evaluated and reported seed by seed."""
 
     def __init__(self, experiment: Experiment, study: Study, lock=None):
-        from tuner.network import Demand
+        from tuner.site.demand import Demand
 
         super().__init__(study.pruner, lock)
         self.experiment = experiment
@@ -103,7 +103,7 @@ class Objective(TrialObjective):
         return list(self.study.training_seeds)
 
     def run(self, params: dict, seed: int) -> tuple[float, int]:
-        from tuner.evaluation import evaluate
+        from tuner.simulation.evaluation import evaluate
 
         result = evaluate(
             self.experiment.intersection, self.demand, self.study.controller, params, seed
