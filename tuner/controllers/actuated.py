@@ -6,7 +6,8 @@ The actuated phase machine (paper section 2 and 3):
 - past the min green it ends on a gap-out (no detection for `gap_s`) only if
   another phase has a call; with no conflicting call it rests in green;
 - the max-green timer starts when a conflicting call arrives (at green start if
-  one is already waiting) and ends the green at max green (a max-out);
+  one is already waiting) and ends the green at max green (a max-out, also when
+  the green gaps out on that same step);
 - then yellow, then all-red, then the next phase with a call.
 A call on a red phase is any detection since its red began (locking memory).
 
