@@ -23,22 +23,39 @@ class Scripted:
         return sum(distance_m <= within_m for distance_m in self.distances_m[phase])
 
 
-def play(controller, seconds: int, script: Callable[[int], Scripted] = lambda t: Scripted()):
-    """Step once a second with `script(t)`; the signal shown from each second on."""
-    shown = {0: controller.signal()}
-    for t in range(1, seconds + 1):
-        shown[t] = controller.step(float(t), script(t))
+def detected(*times_s: Sequence[float], queues: Callable[[float], Sequence[float]] | None = None):
+    """A script for `play`: phase k's stop-bar loop sees a vehicle at each time in
+    `times_s[k]` (its time since detection is 0 then); `queues(t)` are the queues."""
+
+    def since_s(times: Sequence[float], t: float) -> float:
+        seen = [time_s for time_s in times if time_s <= t]
+        return t - max(seen) if seen else NEVER_S
+
+    def script(t: float) -> Scripted:
+        gaps_s = tuple(since_s(times, t) for times in times_s)
+        return Scripted(gaps_s, queues(t) if queues else (0.0,) * len(times_s))
+
+    return script
+
+
+def play(controller, seconds: float, script: Callable[[float], Scripted] = lambda t: Scripted(),
+         step_s: float = 1.0):  # fmt: skip
+    """Step every `step_s` seconds with `script(t)`; the signal shown from each step on."""
+    shown = {0.0: controller.signal()}
+    for k in range(1, round(seconds / step_s) + 1):
+        shown[k * step_s] = controller.step(k * step_s, script(k * step_s))
     return shown
 
 
 def intervals(shown: dict, phase: int) -> list[tuple]:
-    """[(state, start, end)] of one phase's signal."""
+    """[(state, start, end)] of one phase's signal; the last one ends a step past the last step."""
+    times = sorted(shown)
+    step_s = times[1] - times[0]
     out = []
-    for t in sorted(shown):
+    for t in times:
         state = shown[t][phase]
         if out and out[-1][0] == state:
-            out[-1][2] = t + 1
+            out[-1][2] = t + step_s
         else:
-            out.append([state, t, t + 1])
+            out.append([state, t, t + step_s])
     return [tuple(x) for x in out]
-

@@ -2,10 +2,11 @@
 
 import pytest
 
-from tests.scripted import Scripted, intervals
+from tests.scripted import Scripted, detected, intervals, play
 from tuner.controllers.actuated import (
     ActuatedController,
     FixedMaxGreen,
+    MaxGreenPolicy,
     QueueLengthMaxGreen,
     make_policy,
 )
@@ -30,6 +31,11 @@ def drive(controller, seconds, detections, queues=(0.0, 0.0)):
         gaps = [t - seen for seen in last_seen]
         shown[t] = controller.step(float(t), Scripted(gaps, queues))
     return shown
+
+
+def greens(controller) -> list[tuple]:
+    """(phase, start, end, max-out) of each green the controller showed."""
+    return [(g.phase, g.start_s, g.end_s, g.max_out) for g in controller.greens]
 
 
 def test_rests_in_green_without_conflicting_call():
@@ -64,11 +70,15 @@ def test_green_extends_within_gap_and_gaps_out_after():
 def test_max_out_timed_from_the_conflicting_call_not_from_green_start():
     controller = ActuatedController(TIMING, FixedMaxGreen((20.0, 15.0)))
     # major detector always occupied; minor call arrives at t=50
-    shown = drive(controller, 100, lambda phase, t: phase == 0 or (phase == 1 and t == 50))
+    shown = drive(controller, 200, lambda phase, t: phase == 0 or (phase == 1 and t == 50))
     major = intervals(shown, 0)
     assert major[0] == (GREEN, 0, 70)  # 50 + gmax1 20
     assert controller.greens[0].max_out is True
     assert controller.greens[0].max_green_s == 20.0
+    # the minor green (73) gaps out at its min green (78); the minor vehicle seen at 50
+    # was served by it, so the major green from 81 rests to the end with its detector busy
+    controller.finish(200.0)
+    assert greens(controller) == [(0, 0, 70, True), (1, 73, 78, False), (0, 81, 200, False)]
 
 
 def test_max_timer_starts_at_green_start_when_a_call_is_waiting():
@@ -106,6 +116,85 @@ def test_clearance_intervals_between_every_pair_of_greens():
                 assert shown[t + 1] != (RED, RED)
 
 
+def test_locking_call_memory_counts_only_detections_during_the_red():
+    controller = ActuatedController(TIMING, FixedMaxGreen((20.0, 15.0)))
+    # minor vehicles at 1 (minor red: a call) and 15 (minor's own green: no call);
+    # major vehicle at 40 (major red: a call); minor vehicle at 70 (minor red: a call)
+    play(controller, 120, detected([40], [1, 15, 70]))
+    controller.finish(120.0)
+    assert greens(controller) == [
+        (0, 0, 10, False),  # the call from 1: gap-out at the min green, clearance 10-13
+        (1, 13, 40, False),  # rests past its min (18) and max (28) until the major call at 40
+        (0, 43, 70, False),  # the minor vehicle at 15 left no call: rests until 70
+        (1, 73, 120, False),  # the major vehicle at 40 left no call either: rests to the end
+    ]
+
+
+def test_rest_in_green_until_a_call_then_gap_out_or_max_out_from_that_call():
+    controller = ActuatedController(TIMING, FixedMaxGreen((20.0, 15.0)))
+    # major vehicles at 2 and 4 only; minor vehicles at 60, then every 2 s from 64
+    # (each within the 3 s gap of the one before); a major call at 90
+    shown = play(controller, 110, detected([2, 4, 90], [60, *range(64, 111, 2)]))
+    # no conflicting call: the major green outlasts its gap (7), min (10) and max (20)
+    assert all(shown[t] == (GREEN, RED) for t in range(60))
+    assert greens(controller) == [
+        (0, 0, 60, False),  # gaps out the moment the minor call arrives
+        # the minor green keeps extending and rests past its max (63 + 15 = 78) with no
+        # call; the major call at 90 starts the max timer: a max-out at 90 + 15
+        (1, 63, 105, True),
+    ]
+
+
+def test_half_second_steps_keep_every_interval_exact():
+    controller = ActuatedController(TIMING, FixedMaxGreen((20.0, 15.0)))
+    major = [14.0, *[26.0 + k / 2 for k in range(73)]]  # at 14, then every step from 26
+    minor = [0.5, *range(14, 21), 30.5]  # a call at 0.5, vehicles 14-20 s, a call at 30.5
+    shown = play(controller, 62, detected(major, minor), step_s=0.5)
+    assert greens(controller) == [
+        (0, 0.0, 10.0, False),  # min green 10 s: the minor call waits from 0.5
+        (1, 13.0, 23.0, False),  # gap 3 s after the last minor vehicle at 20
+        (0, 26.0, 50.5, True),  # max green 20 s from the minor call at 30.5
+        (1, 53.5, 58.5, False),  # min green 5 s, the call from 30.5 served
+    ]
+    # yellow 2 s and all-red 1 s after each green; the last interval runs past the end
+    assert intervals(shown, 0)[:-1] == [(GREEN, 0, 10), (YELLOW, 10, 12), (RED, 12, 26),
+                                        (GREEN, 26, 50.5), (YELLOW, 50.5, 52.5),
+                                        (RED, 52.5, 61.5)]  # fmt: skip
+    assert intervals(shown, 1)[:-1] == [(RED, 0, 13), (GREEN, 13, 23), (YELLOW, 23, 25),
+                                        (RED, 25, 53.5), (GREEN, 53.5, 58.5),
+                                        (YELLOW, 58.5, 60.5)]  # fmt: skip
+
+
+def test_an_uncalled_phase_is_skipped_for_the_next_called_one():
+    timing = Timing((10.0, 5.0, 5.0), 2.0, 1.0, 3.0, 300.0)
+    controller = ActuatedController(timing, FixedMaxGreen((20.0, 15.0, 15.0)))
+    # phase 2 is called at 1, phase 1 at 20; phase 0 never
+    play(controller, 40, detected([], [20], [1]))
+    controller.finish(40.0)
+    assert greens(controller) == [
+        (0, 0, 10, False),  # then phase 1, uncalled, is skipped
+        (2, 13, 20, False),  # rests past its min until the call at 20; phase 0 is skipped
+        (1, 23, 40, False),
+    ]
+
+
+@pytest.mark.parametrize(
+    "last_major_s, end_s, max_out",
+    [
+        (26, 29, False),  # gap-out (26 + 3) before the max-out at 30
+        # gap-out and max-out on the same step: recorded as a max-out, the rule as it
+        # stands (the max timer is tested first). Both of NEMA's reasons to end a
+        # green hold here, the passage (gap) timer's and the max timer's.
+        (27, 30, True),
+        (28, 30, True),  # max-out (minor call at 10 + 20) before the gap-out at 31
+    ],
+)
+def test_gap_out_and_max_out_on_one_step_is_a_max_out(last_major_s, end_s, max_out):
+    controller = ActuatedController(TIMING, FixedMaxGreen((20.0, 15.0)))
+    play(controller, 32, detected(range(last_major_s + 1), [10]))
+    assert greens(controller)[0] == (0, 0, end_s, max_out)
+
+
 @pytest.mark.parametrize(
     "queues, expected_s",
     [
@@ -140,6 +229,49 @@ def test_ql_max_green_uses_queue_at_end_of_red():
     assert second.duration_s == pytest.approx(22.5, abs=1.0)
     major = [g for g in controller.greens if g.phase == 0][1]
     assert major.max_green_s == pytest.approx(max(10.0, 2.5 * 16 / 16))
+
+
+class Heard(MaxGreenPolicy):
+    """A policy that notes the queues it is given."""
+
+    def __init__(self, policy: MaxGreenPolicy):
+        self.policy, self.queues_veh = policy, []
+
+    def max_green_s(self, phase, queues_veh):
+        self.queues_veh.append((phase, tuple(queues_veh)))
+        return self.policy.max_green_s(phase, queues_veh)
+
+
+def test_ql_queue_is_the_one_at_the_end_of_the_red_as_it_grows():
+    policy = Heard(QueueLengthMaxGreen(beta=2.5, lower_bounds_s=(10.0, 5.0), upper_bound_s=300.0))
+    controller = ActuatedController(TIMING, policy)
+    queues_veh = [0, 0]
+
+    def growing_queues(t):
+        """One vehicle joins a phase's queue in every second its signal is not
+        green (the signal shown over the second before t); its green empties it."""
+        for phase, state in enumerate(controller.signal()):
+            queues_veh[phase] = 0 if state == GREEN else queues_veh[phase] + 1
+        return tuple(queues_veh)
+
+    # minor call at 1: major gaps out at 10, minor green 13; major call at 14: minor
+    # gaps out at 18, major green 21; minor call at 22: major gaps out at 31, minor
+    # green 34, resting to the end
+    play(controller, 40, detected([14], [1, 22], queues=growing_queues))
+    controller.finish(40.0)
+    assert [(g.phase, g.start_s, g.end_s) for g in controller.greens] == [
+        (0, 0, 10), (1, 13, 18), (0, 21, 31), (1, 34, 40)]  # fmt: skip
+    # each green's own queue is counted when its red ends: minor not green 0-13
+    # (13 veh), major 10-21 (11 veh), minor 18-34 (16 veh; 2 when its red began at 20)
+    assert [g.queue_at_red_end_veh for g in controller.greens] == [0, 13, 11, 16]
+    assert policy.queues_veh == [(0, (0, 0)), (1, (0, 13)), (0, (11, 13)), (1, (11, 16))]
+    # Eqs. 1-2: max(LB_i, min(UB, 2.5 N_i^2 / (N_i + N_j)))
+    assert [g.max_green_s for g in controller.greens] == pytest.approx([
+        10.0,  # no queue yet: LB1
+        2.5 * 13**2 / (13 + 0),  # 32.5 s
+        max(10.0, 2.5 * 11**2 / (11 + 13)),  # 12.6 s
+        2.5 * 16**2 / (16 + 11),  # 23.7 s
+    ])  # fmt: skip
 
 
 def test_make_policy_validates_parameters():
