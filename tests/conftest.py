@@ -1,6 +1,7 @@
-"""Shared fixtures: the paper's intersection, a private scenario cache, small
-experiment files, Ctrl-C's default disposition, a PostgreSQL server and a Dask
-cluster started by the tests, and (from report_fakes) the report's fake inputs."""
+"""Shared fixtures: the paper's intersection, a private scenario cache, the raw runs
+behind `evaluate`, small experiment files, Ctrl-C's default disposition, a PostgreSQL
+server and a Dask cluster started by the tests, and (from report_fakes) the report's
+fake inputs."""
 
 import itertools
 import logging
@@ -36,6 +37,22 @@ def intersection():
 @pytest.fixture(scope="session")
 def profile1():
     return load_profile("profile1")
+
+
+@pytest.fixture
+def raw_runs(monkeypatch):
+    """Every RawRun that `evaluate` gets from the simulation, in order."""
+    from tuner.simulation import loop
+
+    seen = []
+    real = loop.run
+
+    def recorded(*args, **kwargs):
+        seen.append(real(*args, **kwargs))
+        return seen[-1]
+
+    monkeypatch.setattr(loop, "run", recorded)
+    return seen
 
 
 @pytest.fixture

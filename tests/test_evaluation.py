@@ -18,20 +18,6 @@ TYPICAL = {"gmax1": 75, "gmax2": 15}
 QL = {"beta": 2.5, "lb1": 55, "lb2": 10}
 
 
-@pytest.fixture
-def raw_runs(monkeypatch):
-    """Every RawRun that `evaluate` gets from the simulation, in order."""
-    seen = []
-    real = loop.run
-
-    def recorded(*args, **kwargs):
-        seen.append(real(*args, **kwargs))
-        return seen[-1]
-
-    monkeypatch.setattr(loop, "run", recorded)
-    return seen
-
-
 def arrivals(raw) -> dict[str, list[float]]:
     return {s: sorted(t.desired_arrival_s for t in raw.trips if t.street == s) for s in STREETS}
 

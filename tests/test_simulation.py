@@ -1,21 +1,43 @@
 """The evaluation on real SUMO output: timing invariants, determinism, common
-random numbers, and the stop line's saturation flow."""
+random numbers, QL control's max greens against queues counted apart, the arrivals
+(platoons, demanded counts), and the stop line's saturation flow."""
 
 import json
+import math
 
+import libsumo
+import numpy as np
 import pytest
 
 from tuner.errors import InputError
 from tuner.simulation.evaluation import evaluate
 from tuner.simulation.loop import measure_saturation_flow
-from tuner.site.demand import Demand
+from tuner.simulation.network import APPROACH, ENTRY_DETECTOR
+from tuner.site.demand import ARRIVALS, Demand
 from tuner.site.intersection import load_intersection
+from tuner.vocabulary import STREETS
 
 pytestmark = pytest.mark.sumo
 
 TYPICAL = {"gmax1": 75, "gmax2": 15}
 QL = {"beta": 2.5, "lb1": 55, "lb2": 10}
 CLEARANCE_S = 2 * (2.0 + 1.0)  # yellow + all-red after each of the two greens
+
+
+@pytest.fixture
+def after_each_step(monkeypatch):
+    """Register `probe(time_s)` to be called after every SUMO step of this test's runs
+    (libsumo's simulationStep, which the simulation calls, wrapped)."""
+    probes = []
+    step = libsumo.simulationStep
+
+    def step_and_probe(*args):
+        step(*args)
+        for probe in probes:
+            probe(libsumo.simulation.getTime())
+
+    monkeypatch.setattr(libsumo, "simulationStep", step_and_probe)
+    return probes.append
 
 
 @pytest.fixture(scope="module")
@@ -88,6 +110,101 @@ def test_measures_are_consistent(runs):
             assert m["served"] <= m["vehicles"]
             max_outs = sum(c[f"{street}_max_out"] for c in data["cycles"])
             assert m["max_outs"] == max_outs
+
+
+def test_ql_max_greens_follow_eqs_1_2_from_queues_counted_at_each_red_end(
+    intersection, profile1, raw_runs, after_each_step
+):
+    """Each green's max green, replayed from Eqs. 1-2 with queues this test counts
+    itself after every step: the vehicles on the approach lane at or below 10 km/h,
+    from their speeds (not the controller's lane-area detector), plus any waiting to
+    enter the lane."""
+    queued_veh = {}
+
+    def count(time_s):
+        queued_veh[time_s] = [
+            sum(libsumo.vehicle.getSpeed(vid) <= 10 / 3.6
+                for vid in libsumo.lane.getLastStepVehicleIDs(f"{APPROACH[street]}_0"))
+            + len(libsumo.edge.getPendingVehicles(APPROACH[street]))
+            for street in STREETS
+        ]  # fmt: skip
+
+    after_each_step(count)
+    beta, lower_s = 8.0, (15.0, 5.0)  # beta high enough that the queues set most max greens
+    params = {"beta": beta, "lb1": lower_s[0], "lb2": lower_s[1]}
+    evaluate(intersection, Demand(profile1, horizon_s=900.0), "ql", params, seed=3)
+    greens = raw_runs[0].greens
+    upper_s = intersection.timing.max_green_upper_bound_s
+    latest_veh = [0, 0]  # N_i at the end of each phase's latest red; none before the first
+    for green in greens:
+        own_veh = queued_veh[green.start_s][green.phase] if green.start_s > 0 else 0
+        assert green.queue_at_red_end_veh == own_veh, green
+        latest_veh[green.phase] = own_veh
+        demand_s = beta * own_veh**2 / sum(latest_veh) if sum(latest_veh) else 0.0
+        assert green.max_green_s == pytest.approx(
+            max(lower_s[green.phase], min(upper_s, demand_s))
+        ), green
+    assert len(greens) > 40
+    assert sum(g.max_green_s > lower_s[g.phase] for g in greens) > len(greens) / 3
+    # the queue moves during the red: read when the red began it would differ in most
+    # greens (each phase's red begins a yellow after its previous green)
+    yellow_s = intersection.timing.yellow_s
+    reds = [(g.phase, before.end_s + yellow_s, g.start_s)
+            for before, g in zip(greens, greens[2:])]  # fmt: skip
+    moved = sum(queued_veh[begin_s][phase] != queued_veh[end_s][phase]
+                for phase, begin_s, end_s in reds)  # fmt: skip
+    assert moved > 0.8 * len(reds)
+
+
+def test_platoon_arrivals_come_bunched_by_the_upstream_signal(
+    intersection, profile1, after_each_step
+):
+    """Arrivals at the subject approach (its entry loop): with platoon arrivals they come
+    in the upstream signal's green and yellow, moved on by the ride from it; random
+    arrivals on the same seed come at any time."""
+    entered_s = {}
+
+    def note_entries(time_s):
+        for vid in libsumo.inductionloop.getLastStepVehicleIDs(ENTRY_DETECTOR):
+            entered_s.setdefault(vid, time_s)
+
+    after_each_step(note_entries)
+    upstream, geometry = intersection.upstream_signal, intersection.geometry
+    window_s = upstream.major_green_s + upstream.yellow_s  # 62 of its 92 s cycle
+    ride_s = geometry.upstream_two_lane_m / geometry.speed_limit_m_s  # about 11 s
+    share, headway_cv = {}, {}
+    for arrivals in ARRIVALS:
+        entered_s.clear()
+        demand = Demand(profile1, arrivals, horizon_s=900.0)
+        evaluate(intersection, demand, "typical", TYPICAL, seed=3)
+        times_s = np.array(sorted(entered_s.values()))
+        in_cycle_s = (times_s - ride_s) % upstream.cycle_s  # from the green's projected start
+        share[arrivals] = float(np.mean(in_cycle_s < window_s))
+        headways_s = np.diff(times_s)
+        headway_cv[arrivals] = float(headways_s.std() / headways_s.mean())
+        assert len(times_s) > 150
+    assert share["platoon"] > 0.95
+    assert share["random"] < 0.8  # uniform in the cycle: 62 / 92 = 0.67
+    assert headway_cv["platoon"] > 1.4
+    assert headway_cv["random"] < 1.1  # Poisson: 1
+
+
+def test_demanded_counts_match_the_profile_in_every_interval(intersection, profile1):
+    """Random arrivals are Poisson: over n seeds an interval's demanded vehicles
+    number about n x veh/h x 0.25 h, within 3.5 Poisson standard deviations."""
+    demand = Demand(profile1, major_scale=1.2, minor_scale=0.8)
+    seeds = range(6)
+    counted = {}  # (street, interval) -> demanded vehicles over the seeds
+    for seed in seeds:
+        run = evaluate(intersection, demand, "typical", TYPICAL, seed=seed)
+        for row in run.time_series:  # 5-minute bins by desired arrival
+            key = (row["street"], int(row["begin_s"] // profile1.interval_s))
+            counted[key] = counted.get(key, 0) + row["vehicles"]
+    assert len(counted) == 2 * len(profile1.major_veh_h)
+    for (street, k), vehicles in counted.items():
+        veh_h = profile1.volumes_veh_h(street)[k] * demand.scale(street)
+        expected = len(seeds) * veh_h * profile1.interval_s / 3600.0
+        assert abs(vehicles - expected) < 3.5 * math.sqrt(expected), (street, k, vehicles)
 
 
 def test_hcm_saturation_flow_between_1800_and_2000():
