@@ -4,6 +4,7 @@ short SUMO runs whose greens keep to the program SUMO was given."""
 import math
 import statistics
 import xml.etree.ElementTree as ET
+from pathlib import Path
 
 import pytest
 
@@ -11,9 +12,15 @@ from tuner.controllers.sumo_programs import PARAMETERS, make_program
 from tuner.errors import InputError
 from tuner.simulation import loop
 from tuner.simulation.evaluation import evaluate
-from tuner.simulation.network import build_scenario, program_additional
+from tuner.simulation.network import (
+    LINK_STREETS,
+    SUBJECT_TLS,
+    build_scenario,
+    program_additional,
+)
 from tuner.site.demand import Demand
 from tuner.site.intersection import Timing
+from tuner.vocabulary import STREETS
 
 TIMING = Timing(
     min_green_s=(10.0, 5.0), yellow_s=2.0, all_red_s=1.0, gap_s=3.0, max_green_upper_bound_s=300.0
@@ -77,20 +84,45 @@ def test_the_program_file_uses_the_keys_sumo_reads():
     assert [p.get("state") for p in logic.iter("phase")] == ["rG", "ry", "rr", "Gr", "yr", "rr"]
 
 
-def _run(intersection, profile, controller, params, seed=3, **scales):
+def _run(intersection, profile, controller, params, seed=3, switches: Path | None = None,
+         **scales):  # fmt: skip
+    """A 15-minute run of a SUMO program; SUMO writes its own record of every switch of
+    the subject signal to `switches` if given."""
     demand = Demand(profile, horizon_s=900.0, **scales)
     files = build_scenario(intersection, demand)
     program = make_program(controller, params, intersection.timing)
-    return loop.run_sumo_program(files, program, seed, demand.end_s, platoon=False)
+    with pytest.MonkeyPatch.context() as mp:
+        if switches is not None:
+            event = (f'<timedEvent type="SaveTLSSwitchStates" source="{SUBJECT_TLS}" '
+                     f'dest="{switches}"/>\n</additional>')  # fmt: skip
+            mp.setattr(loop, "program_additional",
+                       lambda p: program_additional(p).replace("</additional>", event))
+        return loop.run_sumo_program(files, program, seed, demand.end_s, platoon=False)
+
+
+def _sumo_greens(switches: Path) -> list[tuple[int, float, float]]:
+    """(phase, start, end) of each green, from SUMO's own record of its switches."""
+    states = [(float(e.get("time")), e.get("state"))
+              for e in ET.parse(switches).getroot().iter("tlsState")]  # fmt: skip
+    return [(STREETS.index(LINK_STREETS[state.index("G")]), start_s, end_s)
+            for (start_s, state), (end_s, _) in zip(states, states[1:]) if "G" in state]
 
 
 @pytest.fixture(scope="module")
-def runs(intersection, profile1):
-    return {
-        controller: _run(intersection, profile1, controller, params, major_scale=1.2,
-                         minor_scale=1.2)
-        for controller, params in PROGRAMS.items()
-    }  # fmt: skip
+def recorded(intersection, profile1, tmp_path_factory):
+    """Each program's run at +20 % on both streets, with SUMO's own greens."""
+    out = {}
+    for controller, params in PROGRAMS.items():
+        switches = tmp_path_factory.mktemp("switches") / f"{controller}.xml"
+        raw = _run(intersection, profile1, controller, params, switches=switches,
+                   major_scale=1.2, minor_scale=1.2)  # fmt: skip
+        out[controller] = (raw, _sumo_greens(switches))
+    return out
+
+
+@pytest.fixture(scope="module")
+def runs(recorded):
+    return {controller: raw for controller, (raw, _) in recorded.items()}
 
 
 @pytest.mark.sumo
@@ -109,15 +141,20 @@ def test_each_program_serves_both_streets_in_turn(runs, controller, intersection
 @pytest.mark.sumo
 @pytest.mark.parametrize("controller", PROGRAMS)
 def test_every_green_lasts_from_min_dur_to_max_dur_and_maxes_out_only_there(
-    runs, controller, intersection
+    recorded, controller, intersection
 ):
-    greens = runs[controller].greens[:-1]  # the last may be cut short by the end of the run
-    for green in greens:
-        min_s = intersection.timing.min_green_s[green.phase]
-        max_s = PROGRAMS[controller][f"gmax{green.phase + 1}"]
+    raw, sumo_greens = recorded[controller]
+    greens = raw.greens[:-1]  # the last may be cut short by the end of the run
+    # the greens recorded are the ones SUMO switched, at SUMO's own switch times
+    assert [(g.phase, g.start_s, g.end_s) for g in greens] == sumo_greens[: len(greens)]
+    for green, (phase, start_s, end_s) in zip(greens, sumo_greens):
+        min_s = intersection.timing.min_green_s[phase]
+        max_s = PROGRAMS[controller][f"gmax{phase + 1}"]
         assert green.max_green_s == max_s
-        assert min_s <= green.duration_s <= max_s
-        assert green.max_out == (green.duration_s > max_s - 0.25)  # within half a 0.5 s step
+        assert min_s <= end_s - start_s <= max_s
+        # a max-out is a green SUMO ran for exactly its maxDur (sumo-delay-based may end
+        # one step before it: no max-out)
+        assert green.max_out == (end_s - start_s == max_s)
     assert {g.max_out for g in greens} == {True, False}  # both kinds of ending occur
     if controller == "sumo-actuated":
         assert all(g.duration_s.is_integer() for g in greens)  # SUMO's whole-second greens
