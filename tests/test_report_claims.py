@@ -120,3 +120,86 @@ def test_claims_that_need_what_is_absent_are_left_out_or_not_testable():
     found = claims.check(evidence(), estimation=False)
     assert [c.verdict for c in found] == [None, None]  # largest, cv_ignorable
     assert len(claims.check(evidence(), estimation=True)) == 3
+
+
+def scenario_table(*improvements_pct, scenarios=("1-1", "1-2")) -> pd.DataFrame:
+    """A Table 5 of our improvements: one (delay, stops, queue) triple per scenario."""
+    rows = [{"scenario": s, "paper_scenario": s, "delay_imp_pct": d, "stops_imp_pct": n,
+             "queue_imp_pct": q} for s, (d, n, q) in zip(scenarios, improvements_pct)]  # fmt: skip
+    return pd.DataFrame(rows)
+
+
+def test_all_better_holds_only_if_ql_b_is_better_in_every_pair():
+    better = scenario_table((30.0, 20.0, 40.0), (2.0, 1.0, 5.0))
+    claim = claims.all_better(evidence(scenario_tables={"random": better}))
+    assert claim.verdict is True and "not better in 0 of 6" in claim.numbers
+    # the paper's own rows 1-1 and 1-2: stops -1 % in 1-2
+    assert "not better in 1 of 6, worse in 1" in claim.text
+    tied = scenario_table((30.0, 20.0, 40.0), (2.0, 0.0, 5.0))  # no improvement is not better
+    claim = claims.all_better(evidence(scenario_tables={"random": tied}))
+    assert claim.verdict is False and "not better in 1 of 6" in claim.numbers
+
+
+def test_minor_street_holds_if_the_minor_street_saves_more_as_in_the_paper(monkeypatch):
+    ev = evidence(table8=table8((8.0, 7.0, 9.0)))  # delay: major 2 %, minor 6 %, both arrivals
+    claim = claims.minor_street(ev)
+    assert claim.verdict is True and "major 3 % / minor 7 % random" in claim.text
+    ev.table8.loc[0, "platoon_major_pct"] = 7.0  # platoon: the major street saves more
+    claim = claims.minor_street(ev)
+    assert claim.verdict is False and "platoon: major 7.0 %, minor 6.0 %" in claim.numbers
+    # had the paper's platoon savings been larger on the major street, that would agree
+    monkeypatch.setitem(pv.TABLE8_AVERAGE["platoon"]["delay_s"], "major", 9)
+    assert claims.minor_street(ev).verdict is True
+
+
+def test_platoon_smaller_holds_if_platoon_delay_improves_less(monkeypatch):
+    smaller = evidence(table8=table8((8.0, 7.0, 9.0), (3.0, 3.0, 3.0)))
+    claim = claims.platoon_smaller(smaller)
+    assert claim.verdict is True and "paper: delay 6 % random, 3 % platoon" in claim.text
+    claim = claims.platoon_smaller(evidence(table8=table8((3.0, 7.0, 9.0), (8.0, 3.0, 3.0))))
+    assert claim.verdict is False and "delay 3.0 % random, 8.0 % platoon" in claim.numbers
+    # had the paper's platoon improvement been the larger, a smaller one would contradict it
+    monkeypatch.setitem(pv.TABLE8_AVERAGE["platoon"]["delay_s"], "overall", 9)
+    assert claims.platoon_smaller(smaller).verdict is False
+
+
+def test_optimum_fails_only_if_a_tuned_optimum_is_significantly_better():
+    def vs_paper(*rows):  # (diff_mean, ci_low, ci_high): tuned minus the paper's delay
+        return pd.DataFrame([{"profile": f"profile{k + 1}", "controller": "typical",
+                              "diff_mean": d, "ci_low": lo, "ci_high": hi}
+                             for k, (d, lo, hi) in enumerate(rows)])  # fmt: skip
+
+    # lower but not significantly (the CI spans 0), and significantly higher
+    claim = claims.optimum(evidence(vs_paper=vs_paper((-1.0, -3.0, 1.0), (2.0, 1.0, 3.0))))
+    assert claim.verdict is True
+    assert "in 1 of 2 studies (CI excludes 0 in 0; the paper's is significantly better in 1)" in (
+        claim.numbers
+    )
+    claim = claims.optimum(evidence(vs_paper=vs_paper((-1.0, -3.0, 1.0), (-2.0, -3.0, -0.5))))
+    assert claim.verdict is False and "CI excludes 0 in 1" in claim.numbers
+
+
+def test_beta_same_holds_if_our_betas_are_within_10_pct_and_the_papers_one():
+    def table4(*betas):
+        return pd.DataFrame([{"profile": f"profile{k + 1}", "controller": "ql", "source": "tuned",
+                              "beta": b} for k, b in enumerate(betas)])  # fmt: skip
+
+    paper = {f"profile{k}": {"ql": {"beta": 2.5, "lb1": 55, "lb2": 10}} for k in (1, 2, 3)}
+    claim = claims.beta_same(evidence(table4=table4(2.5, 2.6, 2.55), paper_params=paper))
+    assert claim.verdict is True and "beta is the same (2.5)" in claim.text
+    assert "(spread 4 % of the mean)" in claim.numbers  # 0.1 / 2.55
+    claim = claims.beta_same(evidence(table4=table4(2.0, 3.0, 2.5), paper_params=paper))
+    assert claim.verdict is False and "(spread 40 % of the mean)" in claim.numbers
+    paper["profile3"]["ql"]["beta"] = 3.0  # the paper's betas differ: the claim is not its own
+    claim = claims.beta_same(evidence(table4=table4(2.5, 2.6, 2.55), paper_params=paper))
+    assert claim.verdict is False and "beta is the same (2.5, 3)" in claim.text
+
+
+def test_queue_growth_holds_if_the_1_1_peak_is_at_least_twice_the_3_1_peak(monkeypatch):
+    claim = claims.queue_growth(evidence(peaks_m={"1-1": 120.0, "3-1": 60.0}))  # just twice
+    assert claim.verdict is True and "about 300 m against 65 m" in claim.text
+    claim = claims.queue_growth(evidence(peaks_m={"1-1": 119.0, "3-1": 60.0}))
+    assert claim.verdict is False and "119 m in 1-1, 60 m in 3-1" in claim.numbers
+    # had the paper's two queues been alike, ours alike too would agree with it
+    monkeypatch.setitem(pv.TEXT_TYPICAL_MINOR_QUEUE_M, "1-1", 100.0)
+    assert claims.queue_growth(evidence(peaks_m={"1-1": 119.0, "3-1": 60.0})).verdict is True
