@@ -4,7 +4,8 @@ VENV := .venv
 BIN := $(VENV)/bin
 STAMP := $(VENV)/.installed
 
-.PHONY: run test postgres-server smoke calibrate paper peers bench bench-tuning bench-cluster lint \
+.PHONY: run test postgres-server smoke calibrate paper peers bench bench-tuning bench-cluster \
+	bench-batches lint \
 	clean distclean
 
 $(STAMP): pyproject.toml
@@ -45,6 +46,9 @@ bench: $(STAMP)  ## evaluation speed against bare sumo; robustness-stage scaling
 
 bench-tuning: $(STAMP)  ## Optuna with pruning against the full grid
 	$(BIN)/python benchmarks/bench_tuning.py
+
+bench-batches: $(STAMP)  ## reproducible (batched) tuning against asynchronous workers
+	$(BIN)/python benchmarks/bench_batches.py
 
 bench-cluster: $(STAMP) postgres-server  ## the stage on Dask against the pool; tuning on PostgreSQL
 	$(BIN)/python benchmarks/bench_cluster.py

@@ -92,7 +92,7 @@ def write_experiment(tmp_path):
     def write(*, studies: str | None = None, seeds: int = 6, trials: int = 6,
               horizon_s: float = 600.0, typical_space: str = TPE_SPACE, name: str = "exp",
               robustness: str = "seeds = { first = 10000, count = 2 }",
-              extra: str = "") -> Path:  # fmt: skip
+              extra: str = "", defaults: str = "") -> Path:  # fmt: skip
         if studies is None:
             studies = '[[study]]\nprofile = "profile1"\ncontroller = "typical"\n'
         path = tmp_path / f"{name}.toml"
@@ -106,6 +106,7 @@ def write_experiment(tmp_path):
             f"trials = {trials}\n"
             f"space.typical = {typical_space}\n"
             f"space.ql = {QL_SPACE}\n"
+            f"{defaults}\n"
             f"{studies}\n"
             f"[robustness]\n{robustness}\n"
         )

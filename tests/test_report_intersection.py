@@ -34,7 +34,7 @@ def write_calibrated(tmp_path, rows):
                   "simulations": 40, "training_seeds": [0, 1, 2], "objective_value": 0.1,
                   "objective": "weighted mean absolute relative error over the targets",
                   "saturation_flow_veh_h": 2500.0, "scores": "cal.scores.csv",
-                  "date": "2026-12-13", "sumo": "SUMO 1.28.0"}  # fmt: skip
+                  "sumo": "SUMO 1.28.0"}  # fmt: skip
     return dataclasses.replace(load_intersection("hcm"), calibration=provenance)
 
 

@@ -32,6 +32,8 @@ TUNER = [sys.executable, "-m", "tuner.cli"]
 # seconds, so it is still running when the test acts (with 10-minute runs a
 # trial could finish between two polls and the next ones with it).
 LONG_TRIAL_HORIZON_S = 1200.0
+# The asynchronous workers: their failed and retried trials (batches: test_batches.py).
+ASYNC = 'parallel = "async"'
 
 
 @pytest.fixture(autouse=True)
@@ -57,6 +59,8 @@ class ToySettings:
     sampler_seed: int = 0
     pruner: str = "none"
     p_threshold: float = 0.1
+    parallel: str = "async"  # these tests are of the asynchronous workers (batches: test_batches)
+    batch_size: int = 4
 
 
 class ToyObjective(TrialObjective):
@@ -220,7 +224,8 @@ def mid_trial(path: Path, done: int, running: int = 1, storage: str | None = Non
 
 def worker_pids(parent: int) -> list[int]:
     """The parent's multiprocessing workers (not its resource tracker)."""
-    children = Path(f"/proc/{parent}/task/{parent}/children").read_text().split()
+    children = [pid for task in Path(f"/proc/{parent}/task").iterdir()  # any thread's children
+                for pid in (task / "children").read_text().split()]  # fmt: skip
     pids = []
     for pid in children:
         try:
@@ -241,7 +246,7 @@ def test_unwritable_storage_via_real_cli(write_experiment):
 
 @pytest.mark.sumo
 def test_killed_worker_is_retried_in_the_same_run(write_experiment):
-    path = write_experiment(trials=5, horizon_s=LONG_TRIAL_HORIZON_S)
+    path = write_experiment(trials=5, horizon_s=LONG_TRIAL_HORIZON_S, defaults=ASYNC)
     proc = subprocess.Popen(
         [*TUNER, "tune", str(path)], stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
     )  # fmt: skip
@@ -261,7 +266,7 @@ def test_killed_worker_is_retried_in_the_same_run(write_experiment):
 
 @pytest.mark.sumo
 def test_killed_run_resumes_with_every_trial_accounted_for(write_experiment):
-    path = write_experiment(trials=5, horizon_s=LONG_TRIAL_HORIZON_S)
+    path = write_experiment(trials=5, horizon_s=LONG_TRIAL_HORIZON_S, defaults=ASYNC)
     proc = subprocess.Popen(
         [*TUNER, "tune", str(path)], stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL,
         start_new_session=True,
@@ -288,7 +293,7 @@ def test_killed_run_resumes_with_every_trial_accounted_for(write_experiment):
 
 @pytest.mark.sumo
 def test_ctrl_c_leaves_a_resumable_study(write_experiment, default_ctrl_c):
-    path = write_experiment(trials=4, horizon_s=LONG_TRIAL_HORIZON_S)
+    path = write_experiment(trials=4, horizon_s=LONG_TRIAL_HORIZON_S, defaults=ASYNC)
     proc = subprocess.Popen(
         [*TUNER, "tune", str(path)], stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
         start_new_session=True,
@@ -312,7 +317,7 @@ def test_ctrl_c_leaves_a_resumable_study(write_experiment, default_ctrl_c):
 @pytest.mark.sumo
 def test_two_jobs_share_the_storage(write_experiment):
     studies = '[[study]]\nprofile = "profile1"\ncontroller = "ql"\nsampler = "random"\n'
-    path = write_experiment(studies=studies, trials=6)
+    path = write_experiment(studies=studies, trials=6, defaults=ASYNC)
     out = run_cli("tune", str(path), "--jobs", "2")
     assert out.returncode == 0, out.stderr
     assert "locked" not in out.stderr and "Traceback" not in out.stderr
@@ -378,7 +383,7 @@ def test_processes_released_at_once_meet_the_exact_target_on_postgresql(postgres
 
 @pytest.mark.sumo
 def test_two_processes_meet_the_exact_target_on_postgresql(write_experiment, postgres_url):
-    path = write_experiment(trials=8, horizon_s=300.0)
+    path = write_experiment(trials=8, horizon_s=300.0, defaults=ASYNC)
     outs = finish(start_tuners(path, postgres_url))
     trials = trials_of(path, storage=postgres_url)
     assert_accounted_for(trials, 8)
@@ -391,7 +396,7 @@ def test_two_processes_meet_the_exact_target_on_postgresql(write_experiment, pos
 @pytest.mark.sumo
 def test_a_killed_worker_on_postgresql_is_retried_by_either_process(write_experiment,
                                                                     postgres_url):  # fmt: skip
-    path = write_experiment(trials=6, horizon_s=600.0)
+    path = write_experiment(trials=6, horizon_s=600.0, defaults=ASYNC)
     processes = start_tuners(path, postgres_url)
     try:
         wait_for(mid_trial(path, 1, running=2, storage=postgres_url),

@@ -24,7 +24,8 @@ from pathlib import Path
 from tuner.config import Table, read_toml
 from tuner.controllers import registry
 from tuner.errors import InputError
-from tuner.search.engine import SAMPLERS, search_budget
+from tuner.search.engine import search_budget, search_mode
+from tuner.search.samplers import SAMPLERS
 from tuner.simulation.estimators import ESTIMATORS
 from tuner.simulation.saturation import controller_context
 from tuner.site.demand import ARRIVALS, Demand
@@ -41,7 +42,8 @@ SWEEP_SCENARIOS = ("1-1", "3-1")
 FIELDS = ("name", "intersection", "horizon_s", "training_seeds", "defaults", "study",
           "robustness", "estimation")  # fmt: skip
 STUDY_FIELDS = ("name", "profile", "controller", "space", "trials", "sampler", "sampler_seed",
-                "pruner", "p_threshold", "arrivals", "enqueue_paper")  # fmt: skip
+                "pruner", "p_threshold", "parallel", "batch_size", "arrivals",
+                "enqueue_paper")  # fmt: skip
 ROBUSTNESS_FIELDS = ("seeds", "perturbation", "arrivals", "penetration_rates", "sweep_scenarios",
                      "estimator", "controllers")  # fmt: skip
 ROOT_HELP = ("the directory for outputs: ROOT/studies/<name>.db, ROOT/results/<name>/ and "
@@ -77,6 +79,8 @@ class Study:
     sampler_seed: int
     pruner: str
     p_threshold: float
+    parallel: str  # "batches" (the same trials whatever the workers) or "async"
+    batch_size: int
     arrivals: str
     training_seeds: tuple[int, ...]
     enqueue_paper: bool
@@ -227,6 +231,7 @@ def _study(table: Table, training_seeds, intersection: Intersection) -> Study:
     trials, pruner, p_threshold = search_budget(
         table, len(training_seeds), "training seeds", "raise training_seeds.count"
     )
+    parallel, batch_size = search_mode(table)
     study = Study(
         name=table.string("name", f"{profile.name}-{controller}"),
         profile=profile,
@@ -237,6 +242,8 @@ def _study(table: Table, training_seeds, intersection: Intersection) -> Study:
         sampler_seed=table.integer("sampler_seed", 0),
         pruner=pruner,
         p_threshold=p_threshold,
+        parallel=parallel,
+        batch_size=batch_size,
         arrivals=table.string("arrivals", "random", choices=ARRIVALS),
         training_seeds=training_seeds,
         enqueue_paper=table.boolean("enqueue_paper", True),

@@ -162,7 +162,7 @@ def calibration(intersection, intersection_file, scores, paper: bool = True) -> 
     lines.append(
         f"`{intersection_file.name}` holds the `{provenance.get('base')}` site with simulation "
         f"settings fitted by `tuner calibrate {provenance.get('source')}` "
-        f"({provenance.get('date')}, {provenance.get('sumo')}): {settings}. The search ran "
+        f"({provenance.get('sumo')}): {settings}. The search ran "
         f"{provenance.get('trials')} trials ({provenance.get('pruned')} pruned), "
         f"{provenance.get('simulations'):,} simulations on training seeds "
         f"{_seeds(provenance.get('training_seeds'))}, minimising the "

@@ -25,6 +25,7 @@ retried on the next run, so a grid keeps no holes.
 from __future__ import annotations
 
 import abc
+import concurrent.futures
 import ctypes
 import dataclasses
 import math
@@ -37,8 +38,10 @@ from typing import TYPE_CHECKING, Protocol
 
 from tuner.errors import InputError, WorkerError
 from tuner.paths import shown_url
+from tuner.search import batches
 from tuner.search.claim import fail_dead, parent_lock, workers_lock
 from tuner.search.progress import Progress
+from tuner.search.samplers import PRUNERS, make_pruner, make_sampler
 from tuner.search.storage import heartbeat_settings, open_storage
 from tuner.search.trials import best_trial, claimed, finished, paper_trial, snapshot, state
 
@@ -47,8 +50,10 @@ if TYPE_CHECKING:  # imported lazily: optuna costs half a second at start-up
 
     from tuner.config import Table
 
-SAMPLERS = ("tpe", "grid", "random")
-PRUNERS = ("wilcoxon", "none")
+# "batches": the same trials whatever the workers (`tuner.search.batches`);
+# "async": each worker samples as soon as it is free (more throughput, no reruns).
+PARALLEL = ("batches", "async")
+BATCH_SIZE = 4
 # With n paired seeds the exact Wilcoxon p-value cannot fall below 2**-n, so at
 # p = 0.1 nothing is pruned before 4 seeds; below 6 seeds pruning barely bites.
 MIN_SEEDS_FOR_PRUNING = 6
@@ -69,6 +74,13 @@ def search_budget(table: Table, steps: int, what: str, more: str) -> tuple[int, 
     return trials, pruner, table.number("p_threshold", 0.1, gt=0, lt=1)
 
 
+def search_mode(table: Table) -> tuple[str, int]:
+    """(parallel, batch_size) of a search, read from its file."""
+    parallel = table.string("parallel", "batches", choices=PARALLEL)
+    batch_size = table.integer("batch_size", BATCH_SIZE, ge=1)
+    return parallel, batch_size
+
+
 class Settings(Protocol):
     """What the engine reads of a search's settings (an experiment's `Study`, a
     `Calibration`; a grid study's `space` too)."""
@@ -79,6 +91,16 @@ class Settings(Protocol):
     sampler_seed: int
     pruner: str
     p_threshold: float
+    parallel: str
+    batch_size: int
+
+
+def mode_config(study: Settings) -> dict:
+    """How a study's trials are sampled in parallel, for its identity: batches of
+    another size sample other trials."""
+    if study.parallel == "batches":
+        return {"parallel": "batches", "batch_size": study.batch_size}
+    return {}  # asynchronous, as every study was before batches
 
 
 def target_trials(study: Settings, trials: int | None = None) -> int:
@@ -116,25 +138,6 @@ class Search(abc.ABC):
     def reference_params(self) -> dict | None:
         """Published parameters to report beside the best (the paper's optimum)."""
         return None
-
-
-def make_sampler(study: Settings, seed: int | None = None) -> optuna.samplers.BaseSampler:
-    import optuna
-
-    samplers = {
-        "tpe": optuna.samplers.TPESampler,  # Optuna 5: multivariate and constant_liar by default
-        "random": optuna.samplers.RandomSampler,
-        "grid": optuna.samplers.BruteForceSampler,  # deduplicates an enqueued on-grid point
-    }
-    return samplers[study.sampler](seed=study.sampler_seed if seed is None else seed)
-
-
-def make_pruner(study: Settings) -> optuna.pruners.BasePruner:
-    import optuna
-
-    if study.pruner == "wilcoxon":
-        return optuna.pruners.WilcoxonPruner(p_threshold=study.p_threshold)
-    return optuna.pruners.NopPruner()
 
 
 class TrialObjective(abc.ABC):
@@ -217,13 +220,13 @@ def _create(search: Search, url: str) -> optuna.Study:
             raise
         reason = str(error).strip().splitlines()[0]
         raise InputError(f"--storage: cannot write to {shown_url(url)} ({reason})") from None
-    config = search.config()
+    config = {**search.config(), **mode_config(study)}
     stored = optuna_study.user_attrs.get("config")
     if stored is None:
         optuna_study.set_user_attr("config", config)
         optuna_study.set_user_attr("experiment", search.owner)
     elif stored != config:
-        changed = ", ".join(k for k in config if stored.get(k) != config[k])
+        changed = ", ".join(k for k in {**stored, **config} if stored.get(k) != config.get(k))
         raise InputError(
             f"study {study.name!r} in {shown_url(url)} was tuned with different settings "
             f"({changed}); delete that study (`optuna delete-study`) or pass another --storage"
@@ -392,6 +395,36 @@ class Outcome:
         return "; ".join(parts)
 
 
+def _run_async(search, url, target, jobs, optuna_study, lock, progress) -> None:
+    """Workers that each sample as soon as they are free, until the target."""
+    study = search.study
+    for _ in range(3 * target + 3):  # each round makes progress or stops
+        if len(finished(optuna_study.get_trials(deepcopy=False))) >= target:
+            break
+        free = target - claimed(optuna_study)
+        if free <= 0:  # RUNNING trials, none of them ours
+            if _wait_for_stale(optuna_study, lock, progress):
+                continue
+            break
+        codes = _run_workers(search, url, target, min(jobs, free), optuna_study, progress)
+        errors = [c for c in codes if c is not None and c > 0]
+        if errors:
+            raise WorkerError(
+                f"{study.name}: a worker exited with status {errors[0]} (see above); "
+                "finished trials are saved, rerun to resume"
+            )
+        if any(c is not None and c < 0 for c in codes):
+            progress.note("a worker was killed; its trial will be retried")
+        with lock:
+            fail_dead(optuna_study)
+
+
+def _start_pool(jobs: int) -> concurrent.futures.ProcessPoolExecutor:
+    """Worker processes for batch trials (spawned: libsumo is not fork-safe)."""
+    return concurrent.futures.ProcessPoolExecutor(jobs, mp_context=SPAWN,
+                                                  initializer=_die_with_parent)  # fmt: skip
+
+
 def run_search(search: Search, url: str, jobs: int = 1, trials: int | None = None) -> Outcome:
     """Create or resume one study and top it up to its target of finished trials."""
     study = search.study
@@ -400,30 +433,17 @@ def run_search(search: Search, url: str, jobs: int = 1, trials: int | None = Non
     optuna_study = _create(search, url)
     lock = parent_lock(url, study.name)
     with lock:  # once, whatever other processes do meanwhile
-        fail_dead(optuna_study)
-        _retry_interrupted(optuna_study)
+        if study.parallel == "async":  # batch trials are never failed: they are claimed again
+            fail_dead(optuna_study)
+            _retry_interrupted(optuna_study)
         search.enqueue(optuna_study)
     progress = Progress(study.name, target, snapshot(optuna_study), search.unit)
     try:
-        for _ in range(3 * target + 3):  # each round makes progress or stops
-            if len(finished(optuna_study.get_trials(deepcopy=False))) >= target:
-                break
-            free = target - claimed(optuna_study)
-            if free <= 0:  # RUNNING trials, none of them ours
-                if _wait_for_stale(optuna_study, lock, progress):
-                    continue
-                break
-            codes = _run_workers(search, url, target, min(jobs, free), optuna_study, progress)
-            errors = [c for c in codes if c is not None and c > 0]
-            if errors:
-                raise WorkerError(
-                    f"{study.name}: a worker exited with status {errors[0]} (see above); "
-                    "finished trials are saved, rerun to resume"
-                )
-            if any(c is not None and c < 0 for c in codes):
-                progress.note("a worker was killed; its trial will be retried")
-            with lock:
-                fail_dead(optuna_study)
+        if study.parallel == "batches":
+            batches.run_batches(search, optuna_study, lock, _start_pool, target,
+                                study.batch_size, jobs, progress, POLL_S)  # fmt: skip
+        else:
+            _run_async(search, url, target, jobs, optuna_study, lock, progress)
         progress.update(snapshot(optuna_study))
     finally:
         progress.close()

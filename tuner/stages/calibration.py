@@ -21,7 +21,6 @@ from __future__ import annotations
 import argparse
 import csv
 import dataclasses
-import datetime
 import json
 import statistics as stats
 import sys
@@ -31,7 +30,7 @@ from pathlib import Path
 from tuner.config import Table, read_toml
 from tuner.errors import InputError, ignore_ctrl_c_in_worker
 from tuner.paths import digest, shown, shown_url
-from tuner.search.engine import Search, TrialObjective, run_search, search_budget
+from tuner.search.engine import Search, TrialObjective, run_search, search_budget, search_mode
 from tuner.search.storage import open_storage
 from tuner.simulation.network import sumo_version
 from tuner.site.intersection import (
@@ -55,8 +54,8 @@ TAU_DEFAULT_S = 1.0  # SUMO's default tau
 OBJECTIVES = {"rms": "weighted RMS relative error over the targets",
               "mean_abs": "weighted mean absolute relative error over the targets"}  # fmt: skip
 FIELDS = ("name", "description", "base", "targets", "validation", "output", "objective", "trials",
-          "sampler_seed", "pruner", "p_threshold", "training_seeds", "heldout_seeds",
-          "horizon_s", "space", "start")  # fmt: skip
+          "sampler_seed", "pruner", "p_threshold", "parallel", "batch_size", "training_seeds",
+          "heldout_seeds", "horizon_s", "space", "start")  # fmt: skip
 
 
 @dataclass(frozen=True)
@@ -87,6 +86,8 @@ class Calibration:
     sampler_seed: int
     pruner: str
     p_threshold: float
+    parallel: str  # "batches" (the same trials whatever the workers) or "async"
+    batch_size: int
     training_seeds: tuple[int, ...]
     heldout_seeds: tuple[int, ...]
     horizon_s: float | None
@@ -186,6 +187,7 @@ def load_calibration(path: Path | str) -> Calibration:
     table.check(not set(training_seeds) & set(heldout_seeds), "heldout_seeds",
                 "overlaps the training seeds", "raise heldout_seeds.first")  # fmt: skip
     steps = len(groups(targets)) * len(training_seeds)
+    parallel, batch_size = search_mode(table)
     trials, pruner, p_threshold = search_budget(
         table, steps, "simulations per trial", "add training seeds"
     )
@@ -204,6 +206,8 @@ def load_calibration(path: Path | str) -> Calibration:
         sampler_seed=table.integer("sampler_seed", 0),
         pruner=pruner,
         p_threshold=p_threshold,
+        parallel=parallel,
+        batch_size=batch_size,
         training_seeds=training_seeds,
         heldout_seeds=heldout_seeds,
         horizon_s=table.number("horizon_s", None, gt=0),
@@ -456,8 +460,7 @@ def calibrate(calibration: Calibration, jobs: int = 1, trials: int | None = None
         "heldout_seeds": [calibration.heldout_seeds[0], calibration.heldout_seeds[-1]],
         "saturation_flow_veh_h": round(saturation, 1),
         "scores": calibration.scores_path.name,
-        "sumo": sumo_version(),
-        "date": datetime.date.today().isoformat(),
+        "sumo": sumo_version(),  # no date: a rerun writes the same bytes (git has the date)
         **{k: round(v, 4) for k, v in summary(scores).items()},
     }
     path = write_intersection(calibration, params, provenance)

@@ -27,11 +27,10 @@ from tuner.search.engine import (
     Outcome,
     Search,
     TrialObjective,
-    make_pruner,
-    make_sampler,
     run_search,
     target_trials,
 )
+from tuner.search.samplers import make_pruner, make_sampler
 from tuner.search.storage import open_storage
 from tuner.search.trials import best_trial, finished, same_params, state
 

@@ -1,0 +1,223 @@
+"""tuner.search.batches: the same trials whatever the workers, the processes
+sharing a study, or an interrupt in between."""
+
+from __future__ import annotations
+
+import dataclasses
+import os
+import signal
+import subprocess
+import sys
+from pathlib import Path
+
+import optuna
+import pytest
+from test_search import (
+    LONG_TRIAL_HORIZON_S,
+    TUNER,
+    ToySearch,
+    ToySettings,
+    finish,
+    run_cli,
+    start_tuners,
+    trials_of,
+    wait_for,
+    worker_pids,
+)
+
+from tuner.errors import InputError
+from tuner.experiment import load_experiment
+from tuner.search.batches import BatchTrial, batch_seed
+from tuner.search.engine import TrialObjective, run_search
+
+
+@pytest.fixture(autouse=True)
+def in_tmp_path(tmp_path, monkeypatch):
+    """Each test runs in its tmp_path, the root of its experiments' outputs."""
+    monkeypatch.chdir(tmp_path)
+
+
+STEPS = 8  # enough paired steps for the Wilcoxon pruner to prune (2**-8 < 0.1)
+
+
+class NoisyObjective(TrialObjective):
+    """(x - 3)^2 plus a fixed wobble per step: clearly worse trials get pruned."""
+
+    def __init__(self, pruner, lock=None):
+        super().__init__(pruner, lock)
+        self.values: dict[int, float] = {}
+
+    def suggest(self, trial):
+        return {"x": trial.suggest_float("x", 0.0, 10.0)}
+
+    def instances(self):
+        return list(range(STEPS))
+
+    def run(self, params, instance):
+        self.values[instance] = (params["x"] - 3.0) ** 2 + 0.3 * ((instance * 7) % 5)
+        return self.values[instance], 1
+
+    def value(self, trial, done):
+        return sum(self.values[i] for i in done) / len(done)
+
+
+class InterruptedObjective(NoisyObjective):
+    """Ctrl-C in the middle of trial `STOP_AT` the first time it runs (a marker
+    file, given by $TOY_MARKER, records that it happened)."""
+
+    STOP_AT = 5
+
+    def __call__(self, trial):
+        marker = Path(os.environ["TOY_MARKER"])
+        if trial.number == self.STOP_AT and not marker.exists():
+            marker.write_text("interrupted")
+            raise KeyboardInterrupt
+        return super().__call__(trial)
+
+
+@dataclasses.dataclass(frozen=True)
+class NoisySearch(ToySearch):
+    study: ToySettings = ToySettings(trials=14, sampler="tpe", pruner="wilcoxon",
+                                     parallel="batches", batch_size=3)  # fmt: skip
+    objective_class: type = NoisyObjective
+
+    def objective(self, lock=None) -> TrialObjective:
+        return self.objective_class(self.study.pruner, lock)
+
+
+def fingerprint(url: str, name: str = "toy") -> list[tuple]:
+    """What must not depend on the workers: numbers, parameters, states, values,
+    pruning, steps and batches."""
+    trials = optuna.load_study(study_name=name, storage=url).trials
+    return [(t.number, t.params, t.state.name, t.value, t.user_attrs.get("pruned"),
+             t.intermediate_values, t.user_attrs.get("batch")) for t in trials]  # fmt: skip
+
+
+def test_the_trials_do_not_depend_on_the_number_of_workers(tmp_path):
+    runs = {}
+    for jobs in (1, 2, 3):
+        url = f"sqlite:///{tmp_path / f'jobs{jobs}.db'}"
+        run_search(NoisySearch(), url, jobs=jobs)
+        runs[jobs] = fingerprint(url)
+    assert runs[1] == runs[2] == runs[3]
+    trials = runs[1]
+    assert len(trials) == 14 and {t[2] for t in trials} == {"COMPLETE"}
+    assert [t[6] for t in trials] == [0, 0, 0, 1, 1, 1, 2, 2, 2, 3, 3, 3, 4, 4]
+    assert any(t[4] for t in trials), "the toy must prune, or pruning goes untested"
+    assert trials[0][1] == {"x": 3.0}  # the enqueued point is the first trial
+
+
+def test_another_batch_size_or_seed_samples_other_trials_and_is_refused_on_resume(tmp_path):
+    url = f"sqlite:///{tmp_path / 'toy.db'}"
+    run_search(NoisySearch(), url, jobs=2)
+    other = dataclasses.replace(NoisySearch().study, batch_size=2)
+    with pytest.raises(Exception, match=r"different settings \(batch_size\)"):
+        run_search(NoisySearch(study=other), url)
+    assert batch_seed(0, 1) != batch_seed(0, 2) and batch_seed(0, 1) != batch_seed(1, 1)
+
+
+def test_an_interrupted_search_resumes_with_the_very_trials_it_would_have_run(tmp_path,
+                                                                              monkeypatch):
+    whole = f"sqlite:///{tmp_path / 'whole.db'}"
+    run_search(NoisySearch(), whole, jobs=2)
+    monkeypatch.setenv("TOY_MARKER", str(tmp_path / "marker"))
+    broken = f"sqlite:///{tmp_path / 'broken.db'}"
+    search = NoisySearch(objective_class=InterruptedObjective)
+    with pytest.raises(KeyboardInterrupt):
+        run_search(search, broken, jobs=2)
+    left = optuna.load_study(study_name="toy", storage=broken).trials
+    assert left[InterruptedObjective.STOP_AT].state.name == "RUNNING"  # kept, not failed
+    run_search(search, broken, jobs=2)
+    assert fingerprint(broken) == fingerprint(whole)
+
+
+def test_a_batch_trial_is_pruned_only_against_its_frozen_reference():
+    reference = optuna.trial.create_trial(
+        params={"x": 3.0}, distributions={"x": optuna.distributions.FloatDistribution(0, 10)},
+        value=0.0, intermediate_values=dict.fromkeys(range(STEPS), 0.0),
+    )  # fmt: skip
+    pruner = optuna.pruners.WilcoxonPruner(p_threshold=0.1)
+    worse = BatchTrial(7, {"x": 6.0}, pruner, reference)
+    for step in range(STEPS):
+        worse.report(9.0, step)
+    assert worse.should_prune()
+    assert not BatchTrial(7, {"x": 6.0}, pruner, None).should_prune()  # batch 0: no reference
+    better = BatchTrial(8, {"x": 3.0}, pruner, reference)
+    for step in range(STEPS):
+        better.report(0.0, step)
+    assert not better.should_prune()
+    assert worse.suggest_float("x", 0.0, 10.0) == 6.0 and worse.intermediate_values[3] == 9.0
+
+
+def test_processes_sharing_a_postgresql_study_sample_the_same_trials(tmp_path, postgres_url):
+    local = f"sqlite:///{tmp_path / 'local.db'}"
+    run_search(NoisySearch(), local, jobs=1)
+    code = ("from test_batches import NoisySearch; from tuner.search.engine import run_search; "
+            f"run_search(NoisySearch(), {postgres_url!r}, jobs=1)")  # fmt: skip
+    processes = [subprocess.Popen([sys.executable, "-c", code], cwd=Path(__file__).parent,
+                                  stderr=subprocess.PIPE, text=True) for _ in range(2)]  # fmt: skip
+    errors = [p.communicate(timeout=180)[1] for p in processes]
+    assert [p.returncode for p in processes] == [0, 0], errors
+    assert fingerprint(postgres_url) == fingerprint(local)
+
+
+@pytest.mark.sumo
+def test_tuner_tune_gives_the_same_trials_on_1_or_2_workers_and_2_processes(
+    tmp_path, write_experiment, postgres_url
+):
+    """The experiment's own studies, simulated: --jobs 1, --jobs 2, and two
+    `tuner tune` processes sharing a PostgreSQL study, as on two machines."""
+    path = write_experiment(trials=7, horizon_s=300.0)  # batches of 4: 4 + 3 trials
+    seen = {}
+    for jobs in ("1", "2"):
+        storage = f"sqlite:///{tmp_path / f'jobs{jobs}.db'}"
+        result = subprocess.run([*TUNER, "tune", str(path), "--jobs", jobs, "--storage", storage],
+                                capture_output=True, text=True, timeout=300)  # fmt: skip
+        assert result.returncode == 0, result.stderr
+        seen[jobs] = fingerprint(storage, "profile1-typical")
+    finish(start_tuners(path, postgres_url))
+    seen["2 processes"] = fingerprint(postgres_url, "profile1-typical")
+    assert seen["1"] == seen["2"] == seen["2 processes"]
+    assert [t[6] for t in seen["1"]] == [0, 0, 0, 0, 1, 1, 1]
+
+
+def _complete(path: Path, at_least: int):
+    def check():
+        try:
+            trials = trials_of(path)
+        except InputError:
+            return False
+        return sum(t.state.name == "COMPLETE" for t in trials) >= at_least
+
+    return check
+
+
+@pytest.mark.sumo
+@pytest.mark.parametrize("interrupt", ["ctrl-c", "killed worker"])
+def test_an_interrupted_tuner_tune_ends_with_the_trials_of_an_uninterrupted_one(
+    tmp_path, write_experiment, default_ctrl_c, interrupt
+):
+    path = write_experiment(trials=5, horizon_s=LONG_TRIAL_HORIZON_S)
+    whole = f"sqlite:///{tmp_path / 'whole.db'}"
+    assert run_cli("tune", str(path), "--storage", whole, timeout=600).returncode == 0
+    proc = subprocess.Popen([*TUNER, "tune", str(path)], stdout=subprocess.PIPE,
+                            stderr=subprocess.PIPE, text=True, start_new_session=True)  # fmt: skip
+    try:
+        wait_for(_complete(path, 1), what="a finished trial")
+        if interrupt == "ctrl-c":
+            os.killpg(proc.pid, signal.SIGINT)  # what Ctrl-C sends: the whole process group
+        else:
+            os.kill(worker_pids(proc.pid)[0], signal.SIGKILL)
+        _, err = proc.communicate(timeout=300)
+    finally:
+        proc.kill()
+    trials = trials_of(path)
+    assert "FAIL" not in {t.state.name for t in trials} and "Traceback" not in err
+    if interrupt == "ctrl-c":
+        assert proc.returncode == 130 and "resume" in err.strip().splitlines()[-1], err
+        assert {t.user_attrs.get("claim") for t in trials if t.state.name == "RUNNING"} == {None}
+        assert run_cli("tune", str(path), timeout=600).returncode == 0
+    else:
+        assert proc.returncode == 0 and "killed" in err, err
+    assert fingerprint(load_experiment(path).storage_url, "profile1-typical") == fingerprint(
+        whole, "profile1-typical")

@@ -1,0 +1,30 @@
+"""The samplers and pruners a search may name, seeded from its file."""
+
+from __future__ import annotations
+
+from typing import TYPE_CHECKING
+
+if TYPE_CHECKING:  # imported lazily: optuna costs half a second at start-up
+    import optuna
+
+SAMPLERS = ("tpe", "grid", "random")
+PRUNERS = ("wilcoxon", "none")
+
+
+def make_sampler(study, seed: int | None = None) -> optuna.samplers.BaseSampler:
+    import optuna
+
+    samplers = {
+        "tpe": optuna.samplers.TPESampler,  # Optuna 5: multivariate and constant_liar by default
+        "random": optuna.samplers.RandomSampler,
+        "grid": optuna.samplers.BruteForceSampler,  # deduplicates an enqueued on-grid point
+    }
+    return samplers[study.sampler](seed=study.sampler_seed if seed is None else seed)
+
+
+def make_pruner(study) -> optuna.pruners.BasePruner:
+    import optuna
+
+    if study.pruner == "wilcoxon":
+        return optuna.pruners.WilcoxonPruner(p_threshold=study.p_threshold)
+    return optuna.pruners.NopPruner()
