@@ -29,6 +29,7 @@ def run(args, **kwargs):
           "--queue-source", "est2", "--penetration", "1.5"], "penetration"),
         (["--profile", "profile1", "--controller", "ql", "--params", "beta=2,lb1=50,lb2=10",
           "--queue-source", "est9", "--penetration", "0.5"], "unknown estimator"),
+        (["--profile", "profile1", "--controller", "sotl"], "sotl takes exactly theta, omega, mu"),
     ],
 )  # fmt: skip
 def test_bad_input_is_one_line_exit_2(args, field):
@@ -64,6 +65,32 @@ def test_evaluate_writes_json_twice_identically(tmp_path):
     assert "max_outs" in data["major"] and "max_outs" in data["minor"]
     assert {"major_green_s", "minor_green_s", "major_max_green_s", "minor_max_green_s",
             "length_s"} <= set(data["cycles"][0])  # fmt: skip
+
+
+@pytest.mark.sumo
+@pytest.mark.parametrize("params", [[], ["--params", ""]])
+def test_a_controller_without_parameters_needs_no_params(params):
+    result = run([*EVALUATE, "--profile", "profile1", "--controller", "webster", *params,
+                  "--horizon", "600"], timeout=120)  # fmt: skip
+    assert result.returncode == 0, result.stderr
+    assert result.stdout.startswith("webster (), seed 1") and "delay s/veh" in result.stdout
+
+
+def test_evaluate_help_lists_every_controller_parameter_with_its_unit(monkeypatch):
+    from tuner.cli import build_parser
+    from tuner.controllers import registry
+    from tuner.controllers.base import ParameterSpec
+
+    added = registry.Controller("greedy", "Greedy", (
+        ParameterSpec("reach_m", "m", True, (10, 100), "how far it looks"),), "a test's",
+        lambda params, context: None)  # fmt: skip
+    monkeypatch.setitem(registry.CONTROLLERS, "greedy", added)
+    subparsers = next(a for a in build_parser()._actions if a.dest == "command")
+    text = " ".join(subparsers.choices["evaluate"].format_help().split())
+    for name, controller in registry.CONTROLLERS.items():
+        listed = ", ".join(f"{p.name} ({p.unit})" for p in controller.parameters) or "none"
+        assert f"{name}: {listed}" in text, name
+    assert "sotl: theta (veh*s), omega (m), mu (veh)" in text
 
 
 def test_every_subcommand_has_help_with_an_example():

@@ -16,6 +16,17 @@ EPILOG = """examples:
 """
 
 
+def _parameters_text(controllers) -> str:
+    """Each controller's parameters with their units, one line each, for the help."""
+    width = max(map(len, controllers)) + 2
+    lines = [
+        f"  {name + ':':{width}}"
+        + (", ".join(f"{p.name} ({p.unit})" for p in c.parameters) or "none: omit --params")
+        for name, c in controllers.items()
+    ]
+    return "\n".join(["parameters of each controller (--params name=value,...):", *lines])
+
+
 def _add_evaluate(subparsers) -> None:
     from tuner.controllers.registry import CONTROLLERS
 
@@ -24,8 +35,9 @@ def _add_evaluate(subparsers) -> None:
         help="simulate one controller on one demand and seed, and print its measures",
         description="Simulate one hour (or the profile's length) of the paper's intersection "
         "under one controller and print delay, stops, queue and max-outs, overall and per street.",
-        epilog="example:\n  tuner evaluate --profile profile1 --controller ql "
-        "--params beta=2.5,lb1=55,lb2=10 --seed 3 --arrivals platoon --json run.json",
+        epilog=_parameters_text(CONTROLLERS) + "\n\nexamples:\n  tuner evaluate --profile "
+        "profile1 --controller ql --params beta=2.5,lb1=55,lb2=10 --seed 3 --arrivals platoon "
+        "--json run.json\n  tuner evaluate --profile profile1 --controller webster --seed 1",
         formatter_class=argparse.RawDescriptionHelpFormatter,
     )
     parser.add_argument(
@@ -37,8 +49,9 @@ def _add_evaluate(subparsers) -> None:
         help="a controller of tuner.controllers.registry: " + ", ".join(CONTROLLERS),
     )  # fmt: skip
     parser.add_argument(
-        "--params", required=True,
-        help="name=value pairs: gmax1,gmax2 for typical; beta,lb1,lb2 for ql",
+        "--params", default="",
+        help="the controller's parameters as name=value pairs separated by commas (each "
+        "controller's are listed below); none for a controller without parameters",
     )  # fmt: skip
     parser.add_argument("--seed", type=int, required=True, help="SUMO's random seed")
     parser.add_argument("--arrivals", default="random", help="random (default) or platoon")
