@@ -91,6 +91,31 @@ def test_timing_sheet_has_each_parameter_with_its_unit_and_the_shared_timing(fak
     assert len(sheet) == 2 + 4 + 5
 
 
+def test_timing_sheet_takes_units_and_meanings_from_the_registry(fake):
+    from types import SimpleNamespace
+
+    from tuner.controllers import registry
+
+    experiment = fake(profiles=("own",))
+    timing = experiment.intersection.timing
+    studies, by_name = [], {}
+    for name, controller in registry.CONTROLLERS.items():
+        studies.append(SimpleNamespace(name=name, controller=name,
+                                       profile=SimpleNamespace(name="own")))  # fmt: skip
+        best = {p.name: p.search_range[0] + 0.25 for p in controller.parameters}
+        by_name[name] = SimpleNamespace(best=best)
+    sheet = tables.timing_sheet(studies, by_name, timing)
+    rows = {(r.controller, r.parameter): r for r in sheet.itertuples(index=False)}
+    for name, controller in registry.CONTROLLERS.items():
+        for p in controller.parameters:
+            row = rows[(name, p.name)]
+            assert (row.unit, row.meaning) == (p.unit, p.meaning), (name, p.name)
+            low = p.search_range[0] + 0.25
+            assert row.value == (f"{low:.0f}" if p.integer else f"{low:.2f}"), (name, p.name)
+    beta = rows[("ql", "beta")].meaning
+    assert "Eq. 1" in beta and "max(LB_i, min(UB, beta N_i^2 / (N_i + N_j)))" in beta
+
+
 def test_comparison_has_every_demand_level_and_arrival_type(fake):
     experiment = fake(profiles=("own",))
     inputs = gather(experiment)

@@ -21,7 +21,7 @@ def _parameters_text(controllers) -> str:
     width = max(map(len, controllers)) + 2
     lines = [
         f"  {name + ':':{width}}"
-        + (", ".join(f"{p.name} ({p.unit})" for p in c.parameters) or "none: omit --params")
+        + (", ".join(p.label for p in c.parameters) or "none: omit --params")
         for name, c in controllers.items()
     ]
     return "\n".join(["parameters of each controller (--params name=value,...):", *lines])

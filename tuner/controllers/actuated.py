@@ -35,13 +35,21 @@ from tuner.site.intersection import Timing
 # The paper's two controllers (their optima, one per profile, are in the profile files).
 PARAMETERS = {
     "typical": (
-        ParameterSpec("gmax1", "s", True, (20, 120), "major max green"),
-        ParameterSpec("gmax2", "s", True, (5, 60), "minor max green"),
+        ParameterSpec("gmax1", "s", True, (20, 120),
+                      "max green of the major street, the same every cycle"),
+        ParameterSpec("gmax2", "s", True, (5, 60),
+                      "max green of the minor street, the same every cycle"),
     ),
     "ql": (
-        ParameterSpec("beta", "s/veh", False, (0.5, 8.0), "max green per queued vehicle share"),
-        ParameterSpec("lb1", "s", True, (10, 120), "major max green's lower bound LB1"),
-        ParameterSpec("lb2", "s", True, (5, 60), "minor max green's lower bound LB2"),
+        ParameterSpec("beta", "s/veh", False, (0.5, 8.0),
+                      "weight of the queues in the paper's Eq. 1 (Eq. 2 for the minor street): "
+                      "max green of street i = max(LB_i, min(UB, beta N_i^2 / (N_i + N_j))), "
+                      "N_i its queue (veh) at the end of its red, N_j the other street's at the "
+                      "end of its latest red"),
+        ParameterSpec("lb1", "s", True, (10, 120),
+                      "lower bound LB_1 of the major street's max green (Eq. 1)"),
+        ParameterSpec("lb2", "s", True, (5, 60),
+                      "lower bound LB_2 of the minor street's max green (Eq. 2)"),
     ),
 }
 

@@ -32,8 +32,13 @@ class ParameterSpec:
     unit: str
     integer: bool
     search_range: tuple[float, float]  # the default [low, high] to tune over
-    meaning: str
+    meaning: str  # what it does, for help texts and the report's timing sheet
     default: float | None = None  # the value a program uses untuned (SUMO's default)
+
+    @property
+    def label(self) -> str:
+        """Its name with its unit, e.g. "beta (s/veh)"."""
+        return f"{self.name} ({self.unit})"
 
 
 class Observation(Protocol):

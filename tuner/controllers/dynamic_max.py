@@ -31,11 +31,22 @@ from tuner.site.intersection import Timing
 
 PARAMETERS = {
     "dynamic-max": (
-        ParameterSpec("gmax1", "s", True, (20, 120), "major max green: the running max at start"),
-        ParameterSpec("gmax2", "s", True, (5, 60), "minor max green: the running max at start"),
-        ParameterSpec("limit1", "s", True, (10, 180), "major phaseDynamicMaxLimit"),
-        ParameterSpec("limit2", "s", True, (5, 90), "minor phaseDynamicMaxLimit"),
-        ParameterSpec("step", "s", True, (1, 5), "phaseDynamicMaxStep, both phases"),
+        ParameterSpec("gmax1", "s", True, (20, 120),
+                      "max green of the major street: its running max starts here and stays "
+                      "between it and limit1"),
+        ParameterSpec("gmax2", "s", True, (5, 60),
+                      "max green of the minor street: its running max starts here and stays "
+                      "between it and limit2"),
+        ParameterSpec("limit1", "s", True, (10, 180),
+                      "phaseDynamicMaxLimit of the major street: the running max's other bound "
+                      "(its upper one when above gmax1)"),
+        ParameterSpec("limit2", "s", True, (5, 90),
+                      "phaseDynamicMaxLimit of the minor street: the running max's other bound "
+                      "(its upper one when above gmax2)"),
+        ParameterSpec("step", "s", True, (1, 5),
+                      "phaseDynamicMaxStep, both streets: the running max rises this much at "
+                      "each max-out from the second in a row, falls as much at each gap-out "
+                      "from the second in a row"),
     ),
 }
 

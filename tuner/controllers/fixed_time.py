@@ -44,8 +44,8 @@ if TYPE_CHECKING:
 
 PARAMETERS = {
     "fixed": (
-        ParameterSpec("green1_s", "s", True, (10, 120), "major green"),
-        ParameterSpec("green2_s", "s", True, (5, 60), "minor green"),
+        ParameterSpec("green1_s", "s", True, (10, 120), "green of the major street, every cycle"),
+        ParameterSpec("green2_s", "s", True, (5, 60), "green of the minor street, every cycle"),
     ),
     "webster": (),
 }

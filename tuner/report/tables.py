@@ -13,6 +13,7 @@ import math
 import numpy as np
 import pandas as pd
 
+from tuner.controllers import registry
 from tuner.report import paper_values as pv
 from tuner.report.labels import (
     CONTROLLERS,
@@ -27,11 +28,6 @@ from tuner.vocabulary import is_base
 
 ARRIVALS_ORDER = {"random": 0, "platoon": 1}
 STREETS_ORDER = {"major": 0, "minor": 1}
-UNITS = {"gmax1": "s", "gmax2": "s", "beta": "s/veh", "lb1": "s", "lb2": "s"}
-MEANINGS = {"gmax1": "max green, major street", "gmax2": "max green, minor street",
-            "beta": "green per queued vehicle (max green = LB + beta x queue)",
-            "lb1": "lower bound of the max green, major street",
-            "lb2": "lower bound of the max green, minor street"}  # fmt: skip
 
 
 def _base_random(results: pd.DataFrame) -> pd.DataFrame:
@@ -193,20 +189,21 @@ def comparison(results: pd.DataFrame, source: str) -> pd.DataFrame:
 
 def timing_sheet(studies, data_by_name: dict, timing) -> pd.DataFrame:
     """The recommended signal timing: per profile and controller, each tuned
-    parameter with its unit and meaning, then the intersection's timing constants
-    (tuner.site.intersection.Timing) that both controllers share. Values are text, as an
-    engineer would key them in (whole seconds; beta to 0.01 s/veh)."""
+    parameter with its unit and meaning (the registry's `ParameterSpec`), then the
+    intersection's timing constants (tuner.site.intersection.Timing) that both
+    controllers share. Values are text, as an engineer would key them in (whole
+    numbers for whole parameters, e.g. seconds; others, like beta, to 0.01)."""
     rows = []
     for study in studies:
         data = data_by_name.get(study.name)
         if data is None:
             continue
-        for name in PARAMS[study.controller]:
-            value = float(data.best[name])
+        for spec in registry.get(study.controller).parameters:
+            value = float(data.best[spec.name])
             rows.append({"profile": study.profile.name, "controller": study.controller,
-                         "parameter": name, "value": f"{value:.2f}" if name == "beta"
-                         else f"{value:.0f}", "unit": UNITS[name],
-                         "meaning": MEANINGS[name]})  # fmt: skip
+                         "parameter": spec.name,
+                         "value": f"{value:.0f}" if spec.integer else f"{value:.2f}",
+                         "unit": spec.unit, "meaning": spec.meaning})  # fmt: skip
         if study.controller == "ql":
             rows.append({"profile": study.profile.name, "controller": "ql", "parameter": "ub",
                          "value": f"{timing.max_green_upper_bound_s:g}", "unit": "s",
