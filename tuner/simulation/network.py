@@ -14,6 +14,7 @@ Edge and detector ids used by the simulation are the constants below.
 from __future__ import annotations
 
 import dataclasses
+import functools
 import inspect
 import os
 import shutil
@@ -253,10 +254,12 @@ def _sumocfg(intersection: Intersection, demand: Demand) -> str:
 """
 
 
-def _source(*functions) -> list[str]:
+@functools.cache
+def _source(*functions) -> tuple[str, ...]:
     """The source of the functions (or modules) that write a cache entry, for its
-    key: an edit to a template builds new files."""
-    return [inspect.getsource(function) for function in functions]
+    key: an edit to a template builds new files. Read once per process (it is
+    hashed as the list it was before, so the keys are unchanged)."""
+    return tuple(inspect.getsource(function) for function in functions)
 
 
 def cache_dir() -> Path:
