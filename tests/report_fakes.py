@@ -15,10 +15,9 @@ import pandas as pd
 import pytest
 
 from tuner.experiment import load_experiment
-from tuner.vocabulary import profile_numbers
+from tuner.vocabulary import profile_numbers, scenarios
 
 PAPER_SCENARIOS = [f"{p}-{s}" for p in (1, 2, 3) for s in (1, 2, 3, 4)]
-SCALES = {0: (1.0, 1.0), 1: (1.2, 1.2), 2: (1.2, 0.8), 3: (0.8, 1.2), 4: (0.8, 0.8)}
 
 
 # An engineer's own profile, as in the README (no paper values; a reference for typical only).
@@ -43,7 +42,8 @@ def write_own_profile(tmp_path) -> str:
 
 
 def write_experiment(tmp_path, profiles=("profile1", "profile2", "profile3"), name="fake",
-                     horizon_s=None, seeds=3, sweep="", estimation=False):  # fmt: skip
+                     horizon_s=None, seeds=3, sweep="", estimation=False,
+                     perturbation=0.2):  # fmt: skip
     """An experiment file in tmp_path/studies/, so storage, results and report
     directories all land under tmp_path."""
     studies = "\n".join(
@@ -64,6 +64,7 @@ space.ql = {{ beta = [0.5, 8.0], lb1 = [10, 120, 1], lb2 = [5, 60, 1] }}
 [robustness]
 seeds = {{ first = 10000, count = {seeds} }}
 arrivals = ["random", "platoon"]
+perturbation = {perturbation}
 {sweep}
 {"[estimation]" if estimation else ""}
 """
@@ -136,8 +137,8 @@ def fake_results(experiment, seeds=None) -> pd.DataFrame:
                 if s.profile.name == profile}  # fmt: skip
         paper = {s.controller: s.paper_params for s in experiment.studies
                  if s.profile.name == profile}  # fmt: skip
-        for k, (major_scale, minor_scale) in SCALES.items():
-            scenario = f"{number}-{k}"
+        for k, (scenario, major_scale, minor_scale) in enumerate(
+                scenarios(number, experiment.robustness.perturbation)):  # fmt: skip
             sources = ["best", "paper"] if k == 0 and all(paper.values()) else ["best"]
             for source in sources:
                 for arrivals in ("random", "platoon"):
@@ -197,7 +198,10 @@ def fake_run(experiment, profile, scenario, arrivals, controller, seed, params_s
                            "stops": 0.5 * peak, "queue_m": 20 * peak * (2 if street == "minor"
                                                                        else 1),
                            "vehicles": 80})  # fmt: skip
-    return {"controller": controller, "cycles": cycles, "time_series": series}
+    levels = scenarios(1, experiment.robustness.perturbation) if experiment else scenarios(1)
+    _, major_scale, minor_scale = levels[int(scenario[-1])]
+    return {"controller": controller, "major_scale": major_scale, "minor_scale": minor_scale,
+            "cycles": cycles, "time_series": series}
 
 
 def fake_sweep(results: pd.DataFrame, rates) -> pd.DataFrame:
@@ -262,14 +266,14 @@ def fake(tmp_path, monkeypatch):
     from tuner.stages import results as results_db
 
     def make(profiles=("profile1", "profile2", "profile3"), name="fake", horizon_s=None,
-             figures=False, sweep="", estimation=False):  # fmt: skip
+             figures=False, sweep="", estimation=False, perturbation=0.2):  # fmt: skip
         if not figures:  # drawing is slow; tests that look at figures ask for them
             for name_ in ("green_times", "time_series", "convergence", "landscape",
                           "improvements", "penetration_sweep", "estimation"):  # fmt: skip
                 monkeypatch.setattr(plots, name_, _placeholder)
         files = [write_own_profile(tmp_path) if p == "own" else p for p in profiles]
         path = write_experiment(tmp_path, files, name, horizon_s, sweep=sweep,
-                                estimation=estimation)
+                                estimation=estimation, perturbation=perturbation)
         experiment = load_experiment(path)
         db = path.with_suffix(".db")
         if profiles in _STUDIES_CACHE:  # writing trials one by one to SQLite is slow

@@ -71,6 +71,20 @@ def test_results_in_another_order_give_the_same_tables(fake, monkeypatch):
     assert {p.name: p.read_bytes() for p in sorted(out.glob("*.csv"))} == first
 
 
+def test_demand_labels_follow_the_robustness_perturbation(fake):
+    experiment = fake(profiles=("profile1",), perturbation=0.1)
+    path = build_report(experiment)
+    levels = ["+10%+10%", "+10%-10%", "-10%+10%", "-10%-10%"]
+    for name in ("table5_random", "table6_platoon"):
+        assert list(read(path.parent / f"{name}.csv")["demand"]) == levels
+    text = path.read_text()
+    for level in levels:
+        assert f"| 1-{levels.index(level) + 1} | {level} |" in text
+    assert "scenario 1-1 (demand +10%+10%)" in text  # Fig. 7's caption
+    assert "the paper's at +-20 %" in text
+    assert "+20%" not in text and "-20%" not in text
+
+
 def test_timing_sheet_has_each_parameter_with_its_unit_and_the_shared_timing(fake):
     experiment = fake(profiles=("own",))
     inputs = gather(experiment)

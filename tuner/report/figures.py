@@ -16,7 +16,7 @@ from tuner.report import paper_values as pv
 from tuner.report import plots
 from tuner.report.labels import CONTROLLER_NAMES, PAPER_CONTROLLERS, PARAMS, SHORT
 from tuner.report.markdown import Figure
-from tuner.report.tables import grid_simulations
+from tuner.report.tables import demand_label, grid_simulations
 from tuner.simulation.measures import TIME_SERIES_BIN_S
 
 CAPTIONS = {
@@ -184,7 +184,9 @@ def _scenario_figures(case, out, notes, figures) -> None:
     names = (f"fig{paper[0]}_series_{case.label}.png", f"fig{paper[1]}_greens_{case.label}.png"
              ) if paper else (f"series_{case.profile}.png", f"greens_{case.profile}.png")
     fig = ("Fig. {0} (the paper's Fig. {0}): " if paper else "").format
-    where = (f"scenario {case.label} (demand {pv.demand_change(case.label)})" if paper
+    run = case.runs[PAPER_CONTROLLERS[0]][0]  # a run's scales: its demand as simulated
+    demand = demand_label(run["major_scale"], run["minor_scale"])
+    where = (f"scenario {case.label} (demand {demand})" if paper
              else f"{case.profile} at base demand")  # fmt: skip
     title = f"Scenario {case.label}" if paper else f"{case.profile}, base demand"
     plural = "s" if len(seeds) > 1 else ""

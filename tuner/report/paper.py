@@ -128,8 +128,13 @@ def table4(inputs, t4: pd.DataFrame, vs_paper: pd.DataFrame) -> str:
 def scenarios(arrivals: str, table: pd.DataFrame, source: str) -> str:
     number, _ = ARRIVAL_TABLES[arrivals]
     n = int(table["n"].min())
+    records = table.to_dict("records")
+    other_demand = any(r["paper_scenario"] and r["demand"] != pv.demand_change(r["paper_scenario"])
+                       for r in records)  # fmt: skip
+    demand = (f"; the demand column is ours, the paper's at +-{pv.PERTURBATION * 100:.0f} %"
+              if other_demand else "")  # fmt: skip
     lines = [f"## {number}: performance measures per demand scenario, {arrivals} arrivals", "",
-             f"Scenario P-S: profile P, demand change S (major, minor street). Ours: mean "
+             f"Scenario P-S: profile P, demand change S (major, minor street){demand}. Ours: mean "
              f"over {n} paired seed{'s' if n != 1 else ''}"
              f"{'' if source == 'best' else ' (paper parameters)'}; paper: as printed."]
     sic = {(scenario, key): value for (a, scenario, key), value in pv.CORRECTIONS.items()
@@ -140,7 +145,7 @@ def scenarios(arrivals: str, table: pd.DataFrame, source: str) -> str:
         short = SHORT[measure]
         lines += ["", f"**{pv.MEASURE_LABELS[measure]}**", ""]
         rows = []
-        for r in table.to_dict("records"):
+        for r in records:
             paper = {part: md.paper_num(r[f"paper_{short}_{part}"]) for part in ("typ", "ql")}
             for part in paper:
                 if (r["paper_scenario"], f"{measure}_{part}") in sic:

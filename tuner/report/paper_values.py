@@ -24,7 +24,9 @@ MEASURE_LABELS = {"delay_s": "AvgDelay (s)", "stops": "NStops", "queue_m": "AvgQ
 STREET_LABELS = {"overall": "Overall", "major": "Major St.", "minor": "Minor St."}
 ARRIVAL_TYPES = ("random", "platoon")
 
-# Scenario number -> (major street change, minor street change), as the paper prints it.
+# Scenario number -> (major street change, minor street change), as the paper prints it:
+# each street's demand +-PERTURBATION.
+PERTURBATION = 0.2
 DEMAND_CHANGES = {
     1: ("+20%", "+20%"),
     2: ("+20%", "-20%"),

@@ -146,8 +146,10 @@ def scenario_table(results: pd.DataFrame, arrivals: str, source: str) -> pd.Data
     rows = []
     for (profile, scenario), sub in long.groupby(["profile", "scenario"], sort=False):
         key = paper_key(profile, scenario)
+        first = sub.iloc[0]
         row = {"profile": profile, "scenario": scenario, "paper_scenario": key or "",
-               "demand": pv.demand_change(scenario), "n": int(sub["n"].min())}  # fmt: skip
+               "demand": demand_label(first["major_scale"], first["minor_scale"]),
+               "n": int(sub["n"].min())}  # fmt: skip
         paper = pv.paper_row(arrivals, key) if key else None
         for measure in pv.MEASURES:
             m = sub[sub["measure"] == measure].iloc[0]
@@ -164,6 +166,14 @@ def demand_text(major_scale: float, minor_scale: float) -> str:
     if major_scale == 1 and minor_scale == 1:
         return "base"
     return f"major {(major_scale - 1) * 100:+.0f} %, minor {(minor_scale - 1) * 100:+.0f} %"
+
+
+def demand_label(major_scale: float, minor_scale: float) -> str:
+    """The same in the paper's demand column: "base", or major then minor street,
+    e.g. "+20%-20%" (the robustness perturbation's, whatever it is)."""
+    if major_scale == 1 and minor_scale == 1:
+        return "base"
+    return f"{(major_scale - 1) * 100:+.0f}%{(minor_scale - 1) * 100:+.0f}%"
 
 
 def comparison(results: pd.DataFrame, source: str) -> pd.DataFrame:

@@ -420,10 +420,11 @@ def is_complete(experiment, params: str = "best", storage: str | None = None) ->
 def add_parser(subparsers) -> None:
     parser = subparsers.add_parser(
         "robustness",
-        help="score the frozen optima under +-20 %% demand, random and platoon arrivals",
+        help="score the frozen optima under perturbed demand, random and platoon arrivals",
         description="The paper's sensitivity analysis (section 4, Tables 5, 6, 8): freeze each "
-        "controller's parameters and run every profile at base demand and the four +-20 % "
-        "perturbations, for each arrival type and held-out seed, both controllers on the same "
+        "controller's parameters and run every profile at base demand and the four "
+        "perturbations of each street's demand by +-robustness.perturbation (the paper's 20 %, "
+        "the default), for each arrival type and held-out seed, both controllers on the same "
         "seeds. With robustness.penetration_rates set, also the penetration sweep: QL-B from "
         "connected-vehicle queue estimates at each rate on robustness.sweep_scenarios. Results "
         "go to ROOT/results/<name>/robustness.db; an interrupted stage resumes.",
