@@ -43,7 +43,7 @@ def write_own_profile(tmp_path) -> str:
 
 def write_experiment(tmp_path, profiles=("profile1", "profile2", "profile3"), name="fake",
                      horizon_s=None, seeds=3, sweep="", estimation=False,
-                     perturbation=0.2):  # fmt: skip
+                     perturbation=0.2, pruner="wilcoxon"):  # fmt: skip
     """An experiment file in tmp_path/studies/, so storage, results and report
     directories all land under tmp_path."""
     studies = "\n".join(
@@ -56,7 +56,7 @@ def write_experiment(tmp_path, profiles=("profile1", "profile2", "profile3"), na
 
 [defaults]
 trials = 12
-pruner = "wilcoxon"
+pruner = "{pruner}"
 space.typical = {{ gmax1 = [20, 120, 1], gmax2 = [5, 60, 1] }}
 space.ql = {{ beta = [0.5, 8.0], lb1 = [10, 120, 1], lb2 = [5, 60, 1] }}
 
@@ -112,7 +112,7 @@ def write_studies(experiment, trials: int = 14) -> None:
                           for p in study.space}  # fmt: skip
                 paper = False
             value = _fake_delay(study.controller, params, index // 2)
-            pruned = number % 4 == 3
+            pruned = study.pruner == "wilcoxon" and number % 4 == 3
             sims = 3 if pruned else len(study.training_seeds)
             attrs = {"pruned": pruned, "simulations": sims, "paper": paper,
                      "delay_s": [value] * sims}  # fmt: skip
@@ -266,21 +266,22 @@ def fake(tmp_path, monkeypatch):
     from tuner.stages import results as results_db
 
     def make(profiles=("profile1", "profile2", "profile3"), name="fake", horizon_s=None,
-             figures=False, sweep="", estimation=False, perturbation=0.2):  # fmt: skip
+             figures=False, sweep="", estimation=False, perturbation=0.2,
+             pruner="wilcoxon"):  # fmt: skip
         if not figures:  # drawing is slow; tests that look at figures ask for them
             for name_ in ("green_times", "time_series", "convergence", "landscape",
                           "improvements", "penetration_sweep", "estimation"):  # fmt: skip
                 monkeypatch.setattr(plots, name_, _placeholder)
         files = [write_own_profile(tmp_path) if p == "own" else p for p in profiles]
         path = write_experiment(tmp_path, files, name, horizon_s, sweep=sweep,
-                                estimation=estimation, perturbation=perturbation)
+                                estimation=estimation, perturbation=perturbation, pruner=pruner)
         experiment = load_experiment(path)
         db = path.with_suffix(".db")
-        if profiles in _STUDIES_CACHE:  # writing trials one by one to SQLite is slow
-            db.write_bytes(_STUDIES_CACHE[profiles])
+        if (profiles, pruner) in _STUDIES_CACHE:  # writing trials one by one to SQLite is slow
+            db.write_bytes(_STUDIES_CACHE[profiles, pruner])
         else:
             write_studies(experiment)
-            _STUDIES_CACHE[profiles] = db.read_bytes()
+            _STUDIES_CACHE[profiles, pruner] = db.read_bytes()
         results = fake_results(experiment)
         monkeypatch.setattr(results_db, "load_results", lambda e: results.copy())
         monkeypatch.setattr(results_db, "load_run", fake_run)

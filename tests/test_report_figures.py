@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import math
+from types import SimpleNamespace
 
 from report_fakes import fake_run
 
@@ -43,3 +44,16 @@ def test_cycles_frame_numbers_complete_cycles():
     frame = figures.cycles_frame(run)
     assert list(frame["cycle"]) == list(range(1, 60))  # the last cycle is incomplete
     assert frame["major_max_out"].dtype == bool
+
+
+def test_the_convergence_caption_names_the_pruner_the_studies_used(fake):
+    def caption(pruner):
+        text = build_report(fake(profiles=("profile1",), name=pruner, pruner=pruner)).read_text()
+        return next(line for line in text.splitlines() if "mean training delay against" in line)
+
+    assert "trials stopped by the Wilcoxon pruner" in caption("wilcoxon")
+    unpruned = caption("none")
+    assert "Wilcoxon" not in unpruned and 'pruner "none"' in unpruned
+    studies = [SimpleNamespace(study=SimpleNamespace(name=name, pruner=pruner))
+               for name, pruner in (("a-typical", "wilcoxon"), ("a-ql", "none"))]  # fmt: skip
+    assert "Wilcoxon pruner (in a-typical; the others: none)" in figures._pruning(studies)

@@ -35,11 +35,15 @@ CAPTIONS = {
     ),
     "convergence": (
         "Tuning: each trial's mean training delay against the simulations used so far, per "
-        "study. Filled dots: complete trials; hollow grey: trials stopped by the Wilcoxon "
-        "pruner (their value is the mean over the seeds they ran, shown but never taken as "
-        "best); star: {reference}, enqueued as a trial; line: the best complete trial so far. "
-        "The y axis is cut at the 90th percentile of the trials."
+        "study. Filled dots: complete trials; {pruning}; star: {reference}, enqueued as a "
+        "trial; line: the best complete trial so far. The y axis is cut at the 90th percentile "
+        "of the trials."
     ),
+    "pruned": (
+        "hollow grey: trials stopped by the Wilcoxon pruner{which} (their value is the mean "
+        "over the seeds they ran, shown but never taken as best)"
+    ),
+    "unpruned": 'no trial pruned (pruner "none": every trial ran every training seed)',
     "grid": (
         " A full grid over the same stepped search space on the same training seeds would "
         "cost: {costs} simulations."
@@ -212,6 +216,15 @@ def _scenario_figures(case, out, notes, figures) -> None:
     figures["greens"].append(Figure(names[1], caption[0].upper() + caption[1:]))
 
 
+def _pruning(studies) -> str:
+    """The convergence caption's words for the pruner the studies used."""
+    pruned = [d.study.name for d in studies if d.study.pruner == "wilcoxon"]
+    if not pruned:
+        return CAPTIONS["unpruned"]
+    which = "" if len(pruned) == len(studies) else f" (in {', '.join(pruned)}; the others: none)"
+    return CAPTIONS["pruned"].format(which=which)
+
+
 def draw(inputs, scenario_tables: dict, sweep: pd.DataFrame, out, notes) -> dict:
     """Draw every figure into `out`; return {section: [Figure, ...]} (section
     "sweep" for the connected-vehicle section). Figures that cannot be drawn are
@@ -226,7 +239,8 @@ def draw(inputs, scenario_tables: dict, sweep: pd.DataFrame, out, notes) -> dict
     plots.convergence(panels, out / "tuning_convergence.png", reference=legend)
     costs = [f"{d.study.name} {grid_simulations(d.study):,}" for d in inputs.studies
              if grid_simulations(d.study) is not None]  # fmt: skip
-    caption = CAPTIONS["convergence"].format(reference=reference)
+    caption = CAPTIONS["convergence"].format(reference=reference,
+                                             pruning=_pruning(inputs.studies))  # fmt: skip
     if costs:
         caption += CAPTIONS["grid"].format(costs="; ".join(costs))
     figures["tuning"].append(Figure("tuning_convergence.png", caption))
