@@ -12,6 +12,7 @@ import optuna
 import pytest
 
 from tuner.errors import InputError
+from tuner.paths import digest
 from tuner.site.intersection import INTERSECTIONS_DIR, load_intersection
 from tuner.stages import calibration as cal
 from tuner.stages.calibration_targets import TARGET_COLUMNS
@@ -55,6 +56,25 @@ def test_settings_apply_step_and_vtype_attributes():
     assert intersection.simulation.step_length_s == 0.5
     assert intersection.simulation.vehicle == {"sigma": 0.3, "tau": 0.8, "minGap": 2.0}
     assert intersection.geometry == c.base.geometry
+
+
+def test_a_study_s_identity_holds_its_base_s_settings_not_the_base_s_record(tmp_path):
+    text = (INTERSECTIONS_DIR / "calibrated.toml").read_text()
+    base = tmp_path / "base.toml"
+    path = write_calibration(tmp_path, swap=('base = "hcm"', 'base = "base.toml"'))
+
+    def config(base_text):
+        base.write_text(base_text)
+        return cal.CalibrationSearch(cal.load_calibration(path)).config()
+
+    first = config(text)
+    assert config(text.replace('date = "2026-12-13"', 'date = "2027-01-02"')) == first
+    changed = config(text.replace("tau = 0.767", "tau = 0.8"))
+    assert [key for key in first if changed[key] != first[key]] == ["base"]
+    # A base without a record (hcm) keeps the digest its studies were made with.
+    (tmp_path / "hcm").mkdir()
+    hcm = cal.CalibrationSearch(cal.load_calibration(write_calibration(tmp_path / "hcm")))
+    assert hcm.config()["base"] == digest(load_intersection("hcm"))
 
 
 @pytest.mark.parametrize(

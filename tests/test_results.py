@@ -15,6 +15,7 @@ from tests.stage_files import load_experiment, write_experiment
 from tuner import cli
 from tuner.errors import InputError
 from tuner.paths import shown
+from tuner.site.intersection import INTERSECTIONS_DIR
 from tuner.stages import results, robustness
 from tuner.stages.results import Run
 from tuner.vocabulary import RUN_MEASURES, STREET_ROWS
@@ -35,10 +36,11 @@ def made_up_details(run: Run) -> dict:
     return out
 
 
-def store(experiment, params="paper", saturation=True) -> Path:
-    """The stage's database for every planned run, written as the stage writes it."""
+def store(experiment, params="paper", saturation=True, config=None) -> Path:
+    """The stage's database for every planned run, written as the stage writes it
+    (`config`: another identity record than the stage's)."""
     frozen = robustness.frozen_params(experiment, params)
-    config = robustness._config(experiment)
+    config = config or robustness._config(experiment)
     path = results.results_path(experiment)
     initialised = results.check_identity(path, experiment.name, config, frozen)
     conn = results.open_for_writing(path, experiment.name, config, frozen, initialised)
@@ -189,6 +191,35 @@ def test_refused_input_leaves_results_untouched(tmp_path, capsys):
     assert cli.main(["robustness", str(path), "--root", str(tmp_path), "--params", "paper"]) == 0
     assert "20 runs (20 already done, 0 run now)" in capsys.readouterr().out
     assert fingerprint(db)[0] == before[0]
+
+
+def test_the_intersection_s_calibration_record_is_no_part_of_the_identity(tmp_path, capsys):
+    """Results stay valid when only the intersection's [calibration] record changes (a
+    rerun of `tuner calibrate`), also results whose identity held the record (before
+    it was left out); a changed simulated setting is refused, naming the field."""
+    site = tmp_path / "site.toml"
+    text = (INTERSECTIONS_DIR / "calibrated.toml").read_text()
+    site.write_text(text)
+    path = write_experiment(tmp_path, intersection=str(site))
+    experiment = load_experiment(path)
+    with_record = robustness._config(experiment)
+    with_record["intersection"]["calibration"] = experiment.intersection.calibration
+    for config in (None, with_record):
+        site.write_text(text)
+        db = store(load_experiment(path), config=config)
+        before = fingerprint(db)
+        site.write_text(text.replace('date = "2026-12-13"', 'date = "2027-01-02"')
+                        .replace("trials = 40", "trials = 41"))  # fmt: skip
+        assert load_experiment(path).intersection.calibration["trials"] == 41
+        assert robustness.is_complete(load_experiment(path), "paper")
+        assert cli.main(["robustness", str(path), "--root", str(tmp_path), "--params",
+                         "paper"]) == 0  # fmt: skip
+        assert "20 runs (20 already done, 0 run now)" in capsys.readouterr().out
+        site.write_text(text.replace("tau = 0.767", "tau = 0.8"))
+        assert_one_line_error(*run_cli(capsys, path, "--params", "paper"), "other settings",
+                              "(changed: intersection.simulation.vehicle.tau)")  # fmt: skip
+        assert fingerprint(db)[0] == before[0]
+        db.unlink()
 
 
 def test_results_of_an_older_schema_are_refused(tmp_path, capsys):

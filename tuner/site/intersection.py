@@ -157,6 +157,14 @@ class Intersection:
                 getattr(self, f.name).validate(table.table(f.name))
 
 
+def simulated_settings(intersection: Intersection) -> dict:
+    """The intersection as plain data for a results identity: every field but the
+    calibration record, which changes no simulation."""
+    site = dataclasses.asdict(intersection)
+    site.pop("calibration")
+    return site
+
+
 def intersection_names() -> list[str]:
     return sorted(p.stem for p in INTERSECTIONS_DIR.glob("*.toml"))
 

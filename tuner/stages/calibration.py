@@ -277,7 +277,7 @@ class CalibrationSearch(Search):
     def config(self) -> dict:
         c = self.calibration
         config = {
-            "base": digest(c.base),
+            "base": digest(c.settings({})),  # as trials simulate it: without its [calibration]
             "targets": [dataclasses.asdict(t) | {"profile": t.row()["profile"]}
                         for t in c.targets],  # fmt: skip
             "training_seeds": list(c.training_seeds),

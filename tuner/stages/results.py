@@ -109,11 +109,32 @@ def results_path(experiment) -> Path:
     return Path(experiment.results_dir) / DB_NAME
 
 
+# Settings that results of an earlier tuner recorded in their config and this one leaves
+# out, since they change no simulation (the intersection's calibration record): ignored.
+_NOT_SIMULATED = (("intersection", "calibration"),)
+
+
 def identity(config: dict) -> str:
     """The settings' hash recorded in meta (this form since schema 1: kept so
     existing results stay valid)."""
     text = json.dumps(config, sort_keys=True)
     return hashlib.sha256(text.encode()).hexdigest()[:16]
+
+
+def _changed_settings(stored: dict, config: dict) -> list[str]:
+    """The settings that differ between a stored config and this one, as dotted
+    names down to the changed field ("intersection.simulation.vehicle.tau")."""
+    stored = json.loads(json.dumps(stored))
+    for parent, key in _NOT_SIMULATED:
+        stored.get(parent, {}).pop(key, None)
+    return _differences(stored, json.loads(json.dumps(config)), "")
+
+
+def _differences(old, new, name: str) -> list[str]:
+    if isinstance(old, dict) and isinstance(new, dict):
+        return [changed for key in sorted(old.keys() | new.keys())
+                for changed in _differences(old.get(key), new.get(key), f"{name}{key}.")]
+    return [] if old == new else [name.rstrip(".")]
 
 
 # --------------------------------------------------------------------------- checks
@@ -147,8 +168,9 @@ def read_meta(path: Path) -> dict[str, str] | None:
 
 def check_identity(path: Path, name: str, config: dict, frozen: dict) -> bool:
     """Refuse (InputError) a database made by another experiment, other
-    settings or other parameters for a (profile, params source) it holds,
-    without touching it. Returns True when it is ours and initialised."""
+    settings (naming each changed field) or other parameters for a (profile,
+    params source) it holds, without touching it. Returns True when it is ours
+    and initialised."""
     meta = read_meta(path)
     if meta is None:
         return False
@@ -161,12 +183,11 @@ def check_identity(path: Path, name: str, config: dict, frozen: dict) -> bool:
             f"{name!r}; move it away or use that experiment's file"
         )
     _check_schema(path, meta)
-    if meta["identity"] != identity(config):
-        stored = json.loads(meta.get("config", "{}"))
-        changed = [k for k in config if json.dumps(stored.get(k), sort_keys=True)
-                   != json.dumps(config[k], sort_keys=True)]  # fmt: skip
+    stored = json.loads(meta.get("config", "{}"))
+    changed = _changed_settings(stored, config) if meta["identity"] != identity(config) else []
+    if changed:
         raise InputError(
-            f"{where}: made with other settings (changed: {', '.join(changed) or 'unknown'}); "
+            f"{where}: made with other settings (changed: {', '.join(changed)}); "
             "move the file away to start afresh"
         )
     stored_frozen = json.loads(meta.get("frozen", "{}"))
