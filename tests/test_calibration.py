@@ -11,6 +11,7 @@ from types import SimpleNamespace
 import optuna
 import pytest
 
+from tuner import cli
 from tuner.errors import InputError
 from tuner.paths import digest
 from tuner.site.intersection import INTERSECTIONS_DIR, load_intersection
@@ -48,6 +49,42 @@ def test_a_calibration_file_loads_its_targets_and_validation(tmp_path):
     assert c.training_seeds == (0,) and c.heldout_seeds == (100, 101)
     assert [d.name for d in c.dimensions] == ["step_length_s", "tau", "startupDelay"]
     assert (c.objective, c.pruner, c.horizon_s, c.start) == ("rms", "none", 300.0, ())
+
+
+def test_outputs_go_under_root_when_given_else_where_they_always_went(tmp_path):
+    path = write_calibration(tmp_path)
+    root = tmp_path / "out"
+    root.mkdir()
+    c = cal.load_calibration(path, root=root)
+    assert c.output == root.resolve() / "scenarios" / "intersections" / "mini.toml"
+    assert c.storage_url == f"sqlite:///{root.resolve() / 'scenarios' / 'calibration' / 'cal.db'}"
+    assert cal.load_calibration(path).storage_url == f"sqlite:///{path.resolve().parent / 'cal.db'}"
+    shipped = cal.load_calibration("scenarios/calibration/paper.toml")  # make calibrate's
+    assert shipped.output == (INTERSECTIONS_DIR / "calibrated.toml").resolve()
+    assert shipped.storage_url.endswith("/scenarios/calibration/paper.db")
+    with pytest.raises(InputError, match=r"^--root: .*nowhere is not a directory"):
+        cal.load_calibration(path, root=tmp_path / "nowhere")
+    subparsers = next(a for a in cli.build_parser()._actions if a.dest == "command")
+    text = " ".join(subparsers.choices["calibrate"].format_help().split())
+    assert "--root DIR" in text and "ROOT/scenarios/intersections/" in text
+
+
+@pytest.mark.sumo
+def test_a_calibration_under_a_root_writes_nothing_beside_its_file(tmp_path):
+    path = write_calibration(tmp_path, trials=1)
+    root = tmp_path / "out"
+    root.mkdir()
+    out = subprocess.run([*TUNER, "calibrate", str(path), "--root", str(root)],
+                         capture_output=True, text=True, cwd=tmp_path, timeout=600)  # fmt: skip
+    assert out.returncode == 0, out.stderr
+    written = sorted(str(p.relative_to(root)) for p in root.rglob("*") if p.is_file())
+    assert written == ["scenarios/calibration/cal.db", "scenarios/intersections/mini.journal.jsonl",
+                       "scenarios/intersections/mini.scores.csv",
+                       "scenarios/intersections/mini.toml"]  # fmt: skip
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["cal.toml", "out", "targets.csv",
+                                                          "validation.csv"]  # fmt: skip
+    calibrated = load_intersection(root / "scenarios" / "intersections" / "mini.toml")
+    assert calibrated.calibration["trials"] == 1
 
 
 def test_settings_apply_step_and_vtype_attributes():

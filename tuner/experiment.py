@@ -160,9 +160,17 @@ class Experiment:
         raise InputError(f"--only: no study named {name!r} in {self.path.name}; known: {known}")
 
 
-def add_root_argument(parser) -> None:
+def add_root_argument(parser, help: str = ROOT_HELP) -> None:
     """The `--root DIR` option of every command that reads or writes outputs."""
-    parser.add_argument("--root", type=Path, metavar="DIR", help=ROOT_HELP)
+    parser.add_argument("--root", type=Path, metavar="DIR", help=help)
+
+
+def output_root(root: Path | str | None) -> Path:
+    """Where outputs go: `root`, an existing directory, or the current one."""
+    root = Path.cwd() if root is None else Path(root)
+    if not root.is_dir():
+        raise InputError(f"--root: {root} is not a directory; create it or give another")
+    return root.resolve()
 
 
 def _space(space: Table | None, controller: str, sampler: str, context,
@@ -309,9 +317,7 @@ def load_experiment(path: Path | str, root: Path | str | None = None) -> Experim
     """Read and validate an experiment file; its outputs go under `root` (an
     existing directory; default: the current directory)."""
     path = Path(path)
-    root = Path.cwd() if root is None else Path(root)
-    if not root.is_dir():
-        raise InputError(f"--root: {root} is not a directory; create it or give another")
+    root = output_root(root)
     table = read_toml(path, "experiment")
     table.allow(FIELDS)
     name = table.string("name", path.stem)
@@ -336,7 +342,7 @@ def load_experiment(path: Path | str, root: Path | str | None = None) -> Experim
     return Experiment(
         name=name,
         path=path.resolve(),
-        root=root.resolve(),
+        root=root,
         intersection=intersection,
         intersection_file=intersection_file,
         horizon_s=table.number("horizon_s", None, gt=0),

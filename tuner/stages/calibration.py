@@ -30,6 +30,7 @@ from pathlib import Path
 
 from tuner.config import Table, read_toml
 from tuner.errors import InputError, ignore_ctrl_c_in_worker
+from tuner.experiment import add_root_argument, output_root
 from tuner.paths import digest, shown, shown_url
 from tuner.search.engine import Search, TrialObjective, run_search, search_budget
 from tuner.search.storage import open_storage
@@ -50,6 +51,9 @@ from tuner.stages.calibration_targets import (
     simulate,
 )
 
+ROOT_HELP = ("the directory for outputs: ROOT/scenarios/intersections/<output>.toml with its "
+             "scores, and the study in ROOT/scenarios/calibration/<file>.db (default: the "
+             "file's output, e.g. scenarios/intersections/, and the study beside the file)")
 STEP = "step_length_s"
 TAU_DEFAULT_S = 1.0  # SUMO's default tau
 OBJECTIVES = {"rms": "weighted RMS relative error over the targets",
@@ -92,11 +96,12 @@ class Calibration:
     horizon_s: float | None
     dimensions: tuple[Dimension, ...]
     start: tuple[tuple[str, float], ...]
+    storage_path: Path  # the default storage's SQLite file
     sampler: str = "tpe"
 
     @property
     def storage_url(self) -> str:
-        return f"sqlite:///{self.path.with_suffix('.db')}"
+        return f"sqlite:///{self.storage_path}"
 
     @property
     def scores_path(self) -> Path:
@@ -165,8 +170,9 @@ def _path(value: str, folder: Path) -> Path:
     return path if path.is_absolute() else folder / path
 
 
-def load_calibration(path: Path | str) -> Calibration:
-    """Read and validate a calibration file and its targets."""
+def load_calibration(path: Path | str, root: Path | str | None = None) -> Calibration:
+    """Read and validate a calibration file and its targets. Its outputs go where
+    the file says, the study beside it; with a `root`, under ROOT/scenarios/ (`ROOT_HELP`)."""
     path = Path(path)
     table = read_toml(path, "calibration")
     table.allow(FIELDS)
@@ -177,10 +183,16 @@ def load_calibration(path: Path | str) -> Calibration:
     if "validation" in table:
         validation = load_targets(_input(table, "validation", path.parent), base)
     output_text = table.string("output")
-    output = (
-        _path(output_text, path.parent) if output_text.endswith(".toml")
-        else INTERSECTIONS_DIR / f"{output_text}.toml"
-    )  # fmt: skip
+    if root is None:
+        output = (
+            _path(output_text, path.parent) if output_text.endswith(".toml")
+            else INTERSECTIONS_DIR / f"{output_text}.toml"
+        )  # fmt: skip
+        storage = path.with_suffix(".db")
+    else:
+        scenarios = output_root(root) / "scenarios"
+        output = scenarios / "intersections" / f"{Path(output_text).stem}.toml"
+        storage = scenarios / "calibration" / f"{path.stem}.db"
     training_seeds = table.seeds("training_seeds")
     heldout_seeds = table.seeds("heldout_seeds", 10_000)
     table.check(not set(training_seeds) & set(heldout_seeds), "heldout_seeds",
@@ -209,6 +221,7 @@ def load_calibration(path: Path | str) -> Calibration:
         horizon_s=table.number("horizon_s", None, gt=0),
         dimensions=dims,
         start=_start(table.table("start", None), dims),
+        storage_path=storage.resolve(),
     )
 
 
@@ -423,8 +436,11 @@ def calibrate(calibration: Calibration, jobs: int = 1, trials: int | None = None
         raise InputError(f"--jobs: must be >= 1, got {jobs}")
     if trials is not None and trials < 1:
         raise InputError(f"--trials: must be >= 1, got {trials}")
+    if storage is None:
+        calibration.storage_path.parent.mkdir(parents=True, exist_ok=True)
     url = storage or calibration.storage_url
     open_storage(url)  # fail on a bad storage before any work
+    calibration.output.parent.mkdir(parents=True, exist_ok=True)  # its journal comes first
     print(f"[1/3] calibrating {calibration.name}: {len(calibration.targets)} targets, "
           f"{len(groups(calibration.targets))} simulations x {len(calibration.training_seeds)} "
           "seeds per trial", flush=True)  # fmt: skip
@@ -490,6 +506,8 @@ def add_parser(subparsers) -> None:
     parser.add_argument("--jobs", type=int, default=1, metavar="N",
                         help="worker processes (default 1; one simulation each)")  # fmt: skip
     parser.add_argument("--storage", metavar="URL", help="an Optuna storage URL (default: "
-                        "sqlite:///<file>.db beside the calibration file)")  # fmt: skip
+                        "sqlite:///<file>.db beside the calibration file, or under ROOT)")
+    add_root_argument(parser, ROOT_HELP)
     parser.set_defaults(func=lambda args: calibrate(
-        load_calibration(args.calibration), args.jobs, args.trials, args.storage))  # fmt: skip
+        load_calibration(args.calibration, args.root), args.jobs, args.trials,
+        args.storage))  # fmt: skip
