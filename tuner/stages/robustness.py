@@ -36,7 +36,6 @@ rerun computes only what is missing.
 from __future__ import annotations
 
 import argparse
-import dataclasses
 import functools
 import json
 import os
@@ -52,6 +51,7 @@ from tuner.errors import InputError, ignore_ctrl_c_in_worker
 from tuner.experiment import add_root_argument
 from tuner.paths import shown
 from tuner.simulation.saturation import saturation_flow
+from tuner.site.intersection import simulated_settings
 from tuner.stages import cluster as dask_cluster
 from tuner.stages import results
 from tuner.stages.results import Run
@@ -232,7 +232,7 @@ def _config(experiment) -> dict:
         "arrivals": list(rob.arrivals),
         "horizon_s": experiment.horizon_s,
         "profiles": profiles,
-        "intersection": dataclasses.asdict(experiment.intersection),
+        "intersection": simulated_settings(experiment.intersection),
         "sweep": sweep_config(experiment),
     }
 
@@ -420,10 +420,11 @@ def is_complete(experiment, params: str = "best", storage: str | None = None) ->
 def add_parser(subparsers) -> None:
     parser = subparsers.add_parser(
         "robustness",
-        help="score the frozen optima under +-20 %% demand, random and platoon arrivals",
+        help="score the frozen optima under perturbed demand, random and platoon arrivals",
         description="The paper's sensitivity analysis (section 4, Tables 5, 6, 8): freeze each "
-        "controller's parameters and run every profile at base demand and the four +-20 % "
-        "perturbations, for each arrival type and held-out seed, both controllers on the same "
+        "controller's parameters and run every profile at base demand and the four "
+        "perturbations of each street's demand by +-robustness.perturbation (the paper's 20 %, "
+        "the default), for each arrival type and held-out seed, both controllers on the same "
         "seeds. With robustness.penetration_rates set, also the penetration sweep: QL-B from "
         "connected-vehicle queue estimates at each rate on robustness.sweep_scenarios. Results "
         "go to ROOT/results/<name>/robustness.db; an interrupted stage resumes.",
