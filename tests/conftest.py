@@ -82,6 +82,16 @@ def dask_cluster():
         yield cluster
 
 
+@pytest.fixture(scope="session")
+def dask_client(dask_cluster):
+    """A client of that cluster, for what a test asks its scheduler (the scheduler
+    runs in this process, but its state belongs to its event loop's thread)."""
+    from distributed import Client
+
+    with Client(dask_cluster, set_as_default=False) as client:
+        yield client
+
+
 @pytest.fixture
 def write_experiment(tmp_path):
     """A factory for experiment files in tmp_path: studies of the paper's profiles

@@ -1,6 +1,7 @@
 """The exception types that the command line turns into a one-line message,
 and how pool workers leave Ctrl-C to the parent."""
 
+import contextlib
 import multiprocessing
 import signal
 import threading
@@ -19,12 +20,30 @@ class WorkerError(RuntimeError):
     `tuner` prints one line and exits with status 1."""
 
 
+@contextlib.contextmanager
+def workers_ignore_ctrl_c():
+    """Start a pool's worker processes in this block: they ignore Ctrl-C from birth.
+    Ctrl-C reaches the whole process group, and only the parent should handle it
+    (it stops the pool and reports one line; finished work is already saved); a
+    worker that got it while starting printed a traceback. An ignored signal stays
+    ignored through fork and exec, and Python then leaves it so: this process
+    ignores Ctrl-C for the block (the pool starting, milliseconds) and handles it
+    again after. Outside the main thread, where signals cannot be set, it does nothing."""
+    if threading.current_thread() is not threading.main_thread():
+        yield
+        return
+    previous = signal.signal(signal.SIGINT, signal.SIG_IGN)
+    try:
+        yield
+    finally:
+        signal.signal(signal.SIGINT, previous)
+
+
 def ignore_ctrl_c_in_worker() -> None:
-    """Call at the start of a pool task: in a worker process, ignore Ctrl-C. It
-    reaches the whole process group, and only the parent should handle it (it
-    stops the pool and reports one line; finished work is already saved). A
-    task run in the main process (one job) leaves Ctrl-C alone, and so does one
-    in a thread (a Dask worker's: the worker handles its signals)."""
+    """Call at the start of a pool task: in a worker process, ignore Ctrl-C, for a
+    worker the pool started outside `workers_ignore_ctrl_c` (one replacing a dead
+    worker). A task run in the main process (one job) leaves Ctrl-C alone, and so
+    does one in a thread (a Dask worker's: the worker handles its signals)."""
     in_worker = multiprocessing.current_process().name != "MainProcess"
     if in_worker and threading.current_thread() is threading.main_thread():
         signal.signal(signal.SIGINT, signal.SIG_IGN)

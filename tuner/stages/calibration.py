@@ -29,7 +29,7 @@ from dataclasses import dataclass
 from pathlib import Path
 
 from tuner.config import Table, read_toml
-from tuner.errors import InputError, ignore_ctrl_c_in_worker
+from tuner.errors import InputError, ignore_ctrl_c_in_worker, workers_ignore_ctrl_c
 from tuner.paths import digest, shown, shown_url
 from tuner.search.engine import Search, TrialObjective, run_search, search_budget
 from tuner.search.storage import open_storage
@@ -341,8 +341,10 @@ def score(calibration: Calibration, intersection: Intersection, jobs: int) -> li
         if pending:
             parallel = Parallel(n_jobs=min(jobs, len(pending)), backend="loky", batch_size=1,
                                 return_as="generator_unordered")  # fmt: skip
+            with workers_ignore_ctrl_c():  # the pool starts here
+                finished = parallel(tasks)
             with open(journal, "a") as handle:
-                for seed, key, values in parallel(tasks):
+                for seed, key, values in finished:
                     record = {"settings": settings, "seed": seed, "key": json.dumps(key),
                               "values": values}  # fmt: skip
                     handle.write(json.dumps(record) + "\n")

@@ -48,7 +48,7 @@ from dataclasses import dataclass
 from pathlib import Path
 
 from tuner.controllers import registry
-from tuner.errors import InputError, ignore_ctrl_c_in_worker
+from tuner.errors import InputError, ignore_ctrl_c_in_worker, workers_ignore_ctrl_c
 from tuner.experiment import add_root_argument
 from tuner.paths import shown
 from tuner.simulation.saturation import saturation_flow
@@ -361,7 +361,8 @@ def execute(experiment, runs: list[Run], jobs: int,
                                 experiment.horizon_s, run) for run in runs)  # fmt: skip
     parallel = Parallel(n_jobs=min(jobs, len(runs)), backend="loky", batch_size=1,
                         return_as="generator_unordered")  # fmt: skip
-    finished = parallel(tasks)
+    with workers_ignore_ctrl_c():  # the pool starts here
+        finished = parallel(tasks)
     try:
         for run, details, wall_s, cpu_s in finished:
             on_result(run, details, wall_s, cpu_s)

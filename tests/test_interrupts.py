@@ -1,0 +1,125 @@
+"""Ctrl-C for real. `tuner robustness` and `tuner run` are
+started as a terminal starts them (a session of their own) and sent SIGINT, to
+the whole process group as a terminal sends it, once some work is saved: exit
+status 130, one line saying how to resume and no traceback, no process left
+behind (local workers, or runs on the Dask cluster), and the same command then
+finishes the job with nothing lost, doubled or changed.
+
+Short runs (5 or 10 simulated minutes) keep each test to seconds; a stage has
+tens of runs left when it is interrupted after its first, so it is still running.
+"""
+
+import re
+import signal
+import subprocess
+import sys
+
+import pytest
+
+from tests.checks import assert_interrupted
+from tests.processes import (
+    alive_in_session,
+    ignores_ctrl_c,
+    interrupt,
+    killed_at_exit,
+    run_tuner,
+    start_tuner,
+    wait_for,
+    wait_while_running,
+)
+from tests.stage_files import (
+    assert_exactly_once,
+    load_experiment,
+    saved_runs,
+    stored_rows,
+    write_experiment,
+)
+from tuner.errors import workers_ignore_ctrl_c
+from tuner.stages import results
+from tuner.stages.robustness import is_complete, plan
+
+def runs_left(client) -> int:
+    """The tuner runs the Dask cluster still holds."""
+
+    def count(dask_scheduler) -> int:
+        return sum(str(key).startswith("tuner-run-") for key in dask_scheduler.tasks)
+
+    return client.run_on_scheduler(count)
+
+
+@pytest.mark.sumo
+@pytest.mark.parametrize("executor", ["local", "dask"])
+@pytest.mark.parametrize("command", ["robustness", "run"])
+def test_ctrl_c_in_the_robustness_stage_resumes_exactly(tmp_path, request, command, executor):
+    """40 runs (44 with `tuner run`'s paper baseline) on 2 local workers or the
+    test's Dask cluster, interrupted once one is saved; rerun, the stage runs the
+    others only and keeps the saved rows as they were."""
+    path = write_experiment(tmp_path, seeds=2, horizon_s=300.0, arrivals=("random", "platoon"))
+    experiment = load_experiment(path)
+    db = results.results_path(experiment)
+    mode = "paper" if command == "robustness" else "best"  # `tuner run` tunes first
+    cluster = request.getfixturevalue("dask_cluster") if executor == "dask" else None
+    on = ["--cluster", cluster.scheduler_address] if cluster else ["--jobs", "2"]
+    argv = [command, path, "--root", tmp_path, *on]
+    argv += ["--params", mode] if command == "robustness" else []
+
+    with killed_at_exit(start_tuner(*argv)) as process:
+        wait_while_running(process, lambda: saved_runs(db) >= 1, "a saved run")
+        code, _, err = interrupt(process)
+    assert_interrupted(code, err)
+    wait_for(lambda: not alive_in_session(process.pid), timeout=30,
+             what="the stage's processes to end")  # fmt: skip
+    if cluster:
+        client = request.getfixturevalue("dask_client")
+        wait_for(lambda: not runs_left(client), timeout=30, what="the cluster to drop the runs")
+    before = stored_rows(db)
+    planned = len(plan(experiment, mode))
+    assert 1 <= len(before["run_details"]) < planned  # interrupted mid-stage
+    assert not is_complete(experiment, mode)
+
+    rerun = run_tuner(*argv)
+    assert rerun.returncode == 0, rerun.stderr[-3000:]
+    start = re.search(r"robustness: .*?\| (\d+)/(\d+) \[", rerun.stderr)  # the bar's first
+    assert start.groups() == (str(len(before["run_details"])), str(planned)), rerun.stderr
+    after = stored_rows(db)
+    assert before["runs"] <= after["runs"] and before["run_details"] <= after["run_details"]
+    assert_exactly_once(experiment, mode)
+    assert is_complete(experiment, mode)
+
+
+def pool_workers(session: int) -> list[int]:
+    """The loky workers of a command's session (its pool: not the resource trackers)."""
+    return [int(p.split()[0]) for p in alive_in_session(session) if "popen_loky_posix" in p]
+
+
+@pytest.mark.sumo
+@pytest.mark.parametrize("command", ["robustness"])
+def test_ctrl_c_while_the_workers_start(tmp_path, command):
+    """The pool's workers ignore Ctrl-C from birth: a Ctrl-C while they were still
+    starting Python and importing tuner (before their first run) made them print
+    'Fatal Python error' and tracebacks. (The stage ignores Ctrl-C itself for the
+    milliseconds it takes to start them: the test waits for it to handle it again.)"""
+    path = write_experiment(tmp_path, tail="[estimation]\nseeds = 2\nhorizon_s = 600.0")
+    params = ["--params", "paper"] if command == "robustness" else []
+    with killed_at_exit(start_tuner(command, path, "--root", tmp_path, "--jobs", "2",
+                                    *params)) as process:  # fmt: skip
+        workers = wait_while_running(
+            process, lambda: not ignores_ctrl_c(process.pid) and pool_workers(process.pid),
+            "the pool's workers, and the stage handling Ctrl-C")  # fmt: skip
+        assert [pid for pid in workers if not ignores_ctrl_c(pid)] == [], "not ignoring Ctrl-C"
+        code, _, err = interrupt(process)
+    assert_interrupted(code, err)
+    wait_for(lambda: not alive_in_session(process.pid), timeout=30,
+             what="the stage's processes to end")  # fmt: skip
+
+
+def test_workers_started_in_the_block_ignore_ctrl_c_from_birth(default_ctrl_c):
+    code = "import signal; print(signal.getsignal(signal.SIGINT) is signal.SIG_IGN)"
+    with workers_ignore_ctrl_c():
+        child = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
+                               timeout=60)  # fmt: skip
+    assert child.stdout == "True\n", child.stderr
+    assert signal.getsignal(signal.SIGINT) is signal.default_int_handler  # this one handles it
+    started_after = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
+                                   timeout=60)  # fmt: skip
+    assert started_after.stdout == "False\n", started_after.stderr
