@@ -1,4 +1,4 @@
-"""Ctrl-C for real. `tuner robustness` and `tuner run` are
+"""Ctrl-C for real. `tuner robustness`, `tuner run` and `tuner estimation` are
 started as a terminal starts them (a session of their own) and sent SIGINT, to
 the whole process group as a terminal sends it, once some work is saved: exit
 status 130, one line saying how to resume and no traceback, no process left
@@ -14,9 +14,10 @@ import signal
 import subprocess
 import sys
 
+import pandas as pd
 import pytest
 
-from tests.checks import assert_interrupted
+from tests.checks import assert_interrupted, fingerprint
 from tests.processes import (
     alive_in_session,
     ignores_ctrl_c,
@@ -35,7 +36,8 @@ from tests.stage_files import (
     write_experiment,
 )
 from tuner.errors import workers_ignore_ctrl_c
-from tuner.stages import results
+from tuner.simulation.saturation import saturation_flow_veh_h
+from tuner.stages import estimation, results
 from tuner.stages.robustness import is_complete, plan
 
 def runs_left(client) -> int:
@@ -93,7 +95,7 @@ def pool_workers(session: int) -> list[int]:
 
 
 @pytest.mark.sumo
-@pytest.mark.parametrize("command", ["robustness"])
+@pytest.mark.parametrize("command", ["robustness", "estimation"])
 def test_ctrl_c_while_the_workers_start(tmp_path, command):
     """The pool's workers ignore Ctrl-C from birth: a Ctrl-C while they were still
     starting Python and importing tuner (before their first run) made them print
@@ -123,3 +125,51 @@ def test_workers_started_in_the_block_ignore_ctrl_c_from_birth(default_ctrl_c):
     started_after = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
                                    timeout=60)  # fmt: skip
     assert started_after.stdout == "False\n", started_after.stderr
+
+
+ESTIMATION_CSVS = ("estimation_cycles.csv", "estimation_errors.csv", "table3_estimators.csv",
+                   "estimation_overflow.csv")  # fmt: skip
+
+
+@pytest.mark.sumo
+def test_ctrl_c_in_the_estimator_experiment_resumes_with_the_missing_runs(tmp_path, monkeypatch):
+    """Interrupted once some runs are saved, the experiment resumes with the others
+    only, and its tables are byte for byte those of an uninterrupted run."""
+    path = write_experiment(tmp_path, tail="[estimation]\nseeds = 2\nhorizon_s = 600.0")
+    experiment = load_experiment(path)
+    out_dir, runs_dir = experiment.estimation_dir, experiment.estimation_dir / estimation.RUNS_DIR
+    every = {(rho, seed) for rho in estimation.RHOS for seed in range(2)}
+
+    with killed_at_exit(start_tuner("estimation", path, "--root", tmp_path, "--jobs", "2")) as p:
+        wait_while_running(p, lambda: list(runs_dir.glob("*.csv")), "a saved run")
+        code, _, err = interrupt(p)
+    assert_interrupted(code, err)
+    wait_for(lambda: not alive_in_session(p.pid), timeout=30, what="the workers to end")
+    saved = {run: fingerprint(run) for run in runs_dir.glob("*.csv")}
+    assert 1 <= len(saved) < len(every)
+    assert not estimation.is_current(out_dir, experiment.intersection, 2, 600.0)
+
+    simulated = []
+    observe = estimation.observe
+
+    def counted(intersection, rho, seed, *args):
+        simulated.append((rho, seed))
+        return observe(intersection, rho, seed, *args)
+
+    monkeypatch.setattr(estimation, "observe", counted)  # one job: runs in this process
+    estimation.run_estimation(experiment.intersection, out_dir, 2, 600.0, jobs=1)
+    assert len(simulated) == len(set(simulated)) == len(every) - len(saved)
+    assert {estimation._run_path(runs_dir, *run) for run in simulated}.isdisjoint(saved)
+    assert {run: fingerprint(run) for run in saved} == saved  # not written again
+    assert estimation.is_current(out_dir, experiment.intersection, 2, 600.0)
+    (rho, seed) = simulated[0]  # saved at full precision: as observed
+    green_s = estimation.green_for_capacity_s(saturation_flow_veh_h(experiment.intersection))
+    fresh = observe(experiment.intersection, rho, seed, green_s, 600.0)
+    pd.testing.assert_frame_equal(estimation._read_run(estimation._run_path(runs_dir, rho, seed)),
+                                  fresh, check_exact=True)  # fmt: skip
+
+    monkeypatch.setattr(estimation, "observe", observe)
+    reference = tmp_path / "uninterrupted"
+    estimation.run_estimation(experiment.intersection, reference, 2, 600.0, jobs=2)
+    for name in ESTIMATION_CSVS:
+        assert (out_dir / name).read_bytes() == (reference / name).read_bytes(), name

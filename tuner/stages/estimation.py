@@ -16,6 +16,10 @@ For a queued CV, Eq. 6 with (p_hat_1, lambda_hat_1) or (p_hat_2, lambda_hat_2)
 is est2 or est3 (its t' term cannot be observed here; see `est_overflow`), so
 their %dEN is the analogue of the paper's columns. The paper's %dCV rests on
 its model variance V(D_i), whose terms it leaves undefined: not computed.
+
+Each finished (rho, seed) run is saved in `RUNS_DIR` beside the tables, under
+the settings that change it, so an interrupted experiment resumes with the runs
+it lacks (and one with more seeds reuses the runs it has).
 """
 
 from __future__ import annotations
@@ -23,12 +27,15 @@ from __future__ import annotations
 import argparse
 import dataclasses
 import json
+import os
+import sys
+import warnings
 from pathlib import Path
 
 import numpy as np
 import pandas as pd
 
-from tuner.errors import InputError, ignore_ctrl_c_in_worker
+from tuner.errors import InputError, ignore_ctrl_c_in_worker, workers_ignore_ctrl_c
 from tuner.experiment import add_root_argument
 from tuner.simulation.estimators import (
     ESTIMATORS,
@@ -118,6 +125,7 @@ def overflow_errors(table: pd.DataFrame) -> pd.DataFrame:
 
 
 SETTINGS_FILE = "estimation_settings.json"
+RUNS_DIR = "runs"  # one CSV per finished (rho, seed) run, and the settings they were run with
 
 
 def _settings(intersection: Intersection, seeds: int, horizon_s: float) -> dict:
@@ -127,14 +135,61 @@ def _settings(intersection: Intersection, seeds: int, horizon_s: float) -> dict:
             "penetrations": PENETRATIONS, "estimates": ESTIMATES}  # fmt: skip
 
 
+def _run_settings(intersection: Intersection, horizon_s: float) -> dict:
+    """What changes one (rho, seed) run's observations: not how many seeds or rhos."""
+    every = _settings(intersection, 0, horizon_s)
+    return {key: value for key, value in every.items() if key not in ("seeds", "rhos")}
+
+
 def is_current(out_dir: Path, intersection: Intersection, seeds: int, horizon_s: float) -> bool:
     """Whether `out_dir` holds this experiment's results for this intersection
     and these settings."""
+    stored = _read_json(out_dir / SETTINGS_FILE)
+    return stored == _as_stored(_settings(intersection, seeds, horizon_s))
+
+
+def _read_json(path: Path):
     try:
-        stored = json.loads((out_dir / SETTINGS_FILE).read_text())
+        return json.loads(path.read_text())
     except (OSError, ValueError):
-        return False
-    return stored == json.loads(json.dumps(_settings(intersection, seeds, horizon_s)))
+        return None
+
+
+def _as_stored(settings: dict) -> dict:
+    return json.loads(json.dumps(settings))  # tuples as lists
+
+
+def _write_atomically(path: Path, text: str) -> None:
+    """Write `path` whole or not at all (a Ctrl-C or a kill leaves the old file or none)."""
+    partial = path.with_name(path.name + ".partial")
+    partial.write_text(text)
+    os.replace(partial, path)
+
+
+def _runs_for(runs_dir: Path, settings: dict) -> Path:
+    """`runs_dir`, holding only runs made with `settings`: runs of other settings
+    (another intersection or horizon) are deleted."""
+    runs_dir.mkdir(parents=True, exist_ok=True)
+    if _read_json(runs_dir / SETTINGS_FILE) != _as_stored(settings):
+        for stale in runs_dir.glob("*.csv"):
+            stale.unlink()
+        _write_atomically(runs_dir / SETTINGS_FILE, json.dumps(settings) + "\n")
+    return runs_dir
+
+
+def _run_path(runs_dir: Path, rho: float, seed: int) -> Path:
+    return runs_dir / f"rho{rho:g}-seed{seed}.csv"
+
+
+def _read_run(path: Path) -> pd.DataFrame:
+    """A saved run's observations, exactly as observed: the python engine parses with
+    float(), which gives back every value `to_csv` wrote (shortest repr)."""
+    return pd.read_csv(path, engine="python")
+
+
+def _observe_run(intersection, rho: float, seed: int, green_s: float, horizon_s: float):
+    """Worker: one run, and which it was."""
+    return rho, seed, observe(intersection, rho, seed, green_s, horizon_s)
 
 
 def run_estimation(
@@ -142,7 +197,9 @@ def run_estimation(
     jobs: int | None = None,
 ) -> dict[str, Path]:  # fmt: skip
     """Run every rho and seed on `intersection`'s minor approach, in parallel
-    processes; write the CSVs and figure."""
+    processes; write the CSVs. Each run's observations are saved as it finishes
+    (`RUNS_DIR`, at full precision), so an interrupted experiment resumes with
+    the runs it lacks, and the tables come from the saved runs either way."""
     from joblib import Parallel, delayed
     from tqdm import tqdm
 
@@ -150,24 +207,40 @@ def run_estimation(
         raise InputError(f"--seeds: must be >= 1, got {seeds}")
     saturation_veh_h = saturation_flow_veh_h(intersection)
     green_s = green_for_capacity_s(saturation_veh_h)
+    runs_dir = _runs_for(out_dir / RUNS_DIR, _run_settings(intersection, horizon_s))
     tasks = [(rho, seed) for rho in RHOS for seed in range(seeds)]
-    parallel = Parallel(n_jobs=jobs or -1, return_as="generator_unordered")
-    frames = list(tqdm(
-        parallel(delayed(observe)(intersection, rho, seed, green_s, horizon_s)
-                 for rho, seed in tasks),
-        total=len(tasks), desc="estimation runs", unit="run",
-    ))  # fmt: skip
+    pending = [(rho, seed) for rho, seed in tasks if not _run_path(runs_dir, rho, seed).exists()]
+    bar = tqdm(total=len(tasks), initial=len(tasks) - len(pending), desc="estimation runs",
+               unit="run", file=sys.stderr, dynamic_ncols=True)  # fmt: skip
+    try:
+        if pending:
+            n_jobs = min(jobs or os.cpu_count() or 1, len(pending))
+            parallel = Parallel(n_jobs=n_jobs, backend="loky", batch_size=1,
+                                return_as="generator_unordered")  # fmt: skip
+            runs = (delayed(_observe_run)(intersection, rho, seed, green_s, horizon_s)
+                    for rho, seed in pending)  # fmt: skip
+            with workers_ignore_ctrl_c():  # the pool starts here
+                finished = parallel(runs)
+            try:
+                for rho, seed, frame in finished:
+                    _write_atomically(_run_path(runs_dir, rho, seed), frame.to_csv(index=False))
+                    bar.update(1)
+            finally:
+                with warnings.catch_warnings():  # "N tasks ... have been cancelled" after Ctrl-C
+                    warnings.simplefilter("ignore", UserWarning)
+                    finished.close()
+    finally:
+        bar.close()
+    frames = [_read_run(_run_path(runs_dir, rho, seed)) for rho, seed in tasks]
     observations = pd.concat(frames).sort_values(["rho", "seed", "cycle", "penetration"])
     table = errors(observations)
-    out_dir.mkdir(parents=True, exist_ok=True)
     paths = {
         "observations": out_dir / "estimation_cycles.csv",
         "errors": out_dir / "estimation_errors.csv",
         "table3": out_dir / "table3_estimators.csv",
         "overflow": out_dir / "estimation_overflow.csv",
     }
-    settings = _settings(intersection, seeds, horizon_s)
-    (out_dir / SETTINGS_FILE).write_text(json.dumps(settings) + "\n")
+    (out_dir / SETTINGS_FILE).unlink(missing_ok=True)  # the tables are being rewritten
     observations.to_csv(paths["observations"], index=False, float_format="%.4f")
     table.to_csv(paths["errors"], index=False, float_format="%.4f")
     table[table["penetration"] == TABLE3_PENETRATION].to_csv(
@@ -175,6 +248,9 @@ def run_estimation(
     )
     overflow = overflow_errors(table)
     overflow.to_csv(paths["overflow"], index=False, float_format="%.4f")
+    # Last: the settings say the tables are current (`is_current`).
+    settings = _settings(intersection, seeds, horizon_s)
+    _write_atomically(out_dir / SETTINGS_FILE, json.dumps(settings) + "\n")
     print(f"saturation flow {saturation_veh_h:.0f} veh/h; fixed time green {green_s:g} s, "
           f"red {RED_S:g} s")  # fmt: skip
     print(table[table["penetration"] == TABLE3_PENETRATION].round(2).to_string(index=False))
@@ -192,7 +268,7 @@ def add_parser(subparsers) -> None:
         "true end-of-red queue against estimators est1-est3 from connected vehicles at "
         "p = 0.1 ... 1.0, and est_overflow (the paper's Eq. 6, with an overflow queue) with "
         "its %dEN errors for rho > 0.8. Writes CSVs where the experiment's report reads "
-        "them (and draws them).",
+        "them (and draws them); an interrupted experiment resumes.",
         epilog="example:\n  tuner estimation studies/quick.toml --seeds 5",
         formatter_class=argparse.RawDescriptionHelpFormatter,
     )
