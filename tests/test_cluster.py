@@ -1,8 +1,8 @@
 """The robustness stage on a Dask cluster (`--cluster`, tuner.stages.cluster): a real
 LocalCluster of two one-thread worker processes, started by the tests
 (conftest's `dask_cluster`). Results as the local run's, a killed worker loses
-and doubles nothing, Ctrl-C leaves a resumable stage, libsumo's errors arrive
-readable, and a crowded or absent cluster is refused on one line.
+and doubles nothing, libsumo's errors arrive readable, and a crowded or absent
+cluster is refused on one line. (Ctrl-C on the cluster: test_interrupts.)
 """
 
 import logging
@@ -11,9 +11,10 @@ import signal
 
 import pg_server
 import pytest
-from stage_files import load_experiment, write_experiment
-from test_robustness import assert_exactly_once
 
+from tests.checks import assert_one_line_error
+from tests.processes import wait_for
+from tests.stage_files import assert_exactly_once, load_experiment, write_experiment
 from tuner import cli
 from tuner.stages import cluster, results
 from tuner.stages.robustness import plan, run_robustness
@@ -45,42 +46,27 @@ def test_the_cluster_gives_the_local_results(tmp_path, dask_cluster):
     assert table(remote).equals(table(local))
 
 
-def test_a_killed_worker_loses_and_doubles_nothing(tmp_path, dask_cluster):
+def test_a_killed_worker_loses_and_doubles_nothing(tmp_path, dask_cluster, dask_client):
     experiment = stage(tmp_path, "killed", horizon_s=900.0)  # runs long enough to kill one
-    workers = dask_cluster.scheduler.workers  # the scheduler runs in this process
-    pids = {w.pid for w in workers.values()}
-    saved = []
+    saved, killed = [], []
 
     def kill_a_busy_worker(run, details):
         saved.append(run.key)
-        if len(saved) == 2:
-            (busy, *_) = [w for w in workers.values() if w.processing]
-            os.kill(busy.pid, signal.SIGKILL)
+        if len(saved) == 2:  # 38 runs to go: both workers have some
+            busy = next(address for address, keys in dask_client.processing().items() if keys)
+            os.kill(dask_client.run(os.getpid, workers=[busy])[busy], signal.SIGKILL)
+            killed.append(busy)
 
     run_robustness(experiment, "paper", cluster=dask_cluster.scheduler_address,
                    callback=kill_a_busy_worker, progress=False)  # fmt: skip
-    dask_cluster.wait_for_workers(2, timeout=60)
-    assert {w.pid for w in workers.values()} != pids  # the nanny replaced the killed worker
     assert sorted(saved) == sorted({r.key for r in plan(experiment, "paper")})
     assert_exactly_once(experiment)
 
+    def replaced():  # by its nanny, under another address
+        workers = dask_client.scheduler_info()["workers"]
+        return len(workers) == 2 and killed[0] not in workers
 
-def test_ctrl_c_leaves_a_resumable_stage(tmp_path, dask_cluster):
-    experiment = stage(tmp_path, "interrupted")
-    first = []
-
-    def interrupt_after_5(run, details):
-        first.append(run.key)
-        if len(first) == 5:
-            raise KeyboardInterrupt
-
-    with pytest.raises(KeyboardInterrupt):
-        run_robustness(experiment, "paper", cluster=dask_cluster.scheduler_address,
-                       callback=interrupt_after_5, progress=False)  # fmt: skip
-    summary = run_robustness(experiment, "paper", cluster=dask_cluster.scheduler_address,
-                             progress=False)  # fmt: skip
-    assert (summary.already_done, summary.ran) == (5, len(plan(experiment, "paper")) - 5)
-    assert_exactly_once(experiment)
+    wait_for(replaced, timeout=60, what="the nanny to replace the killed worker")
 
 
 def unknown_vehicle(intersection, profile) -> None:
@@ -114,9 +100,8 @@ def test_workers_with_two_threads_are_refused(tmp_path, capsys):
                       dashboard_address=":0", silence_logs=logging.ERROR) as crowded:  # fmt: skip
         code = cli.main(["robustness", str(experiment.path), "--params", "paper", "--root",
                          str(experiment.root), "--cluster", crowded.scheduler_address])  # fmt: skip
-    err = capsys.readouterr().err
-    assert code == 2 and err.count("\n") == 1 and "runs 2 threads" in err, err
-    assert "--nthreads 1" in err and not experiment.results_dir.exists()
+    assert_one_line_error(code, capsys.readouterr().err, "runs 2 threads", "--nthreads 1")
+    assert not experiment.results_dir.exists()
 
 
 def test_no_scheduler_there(tmp_path, capsys, monkeypatch):
@@ -125,6 +110,5 @@ def test_no_scheduler_there(tmp_path, capsys, monkeypatch):
     address = f"tcp://127.0.0.1:{pg_server.free_port()}"  # nothing listens there
     code = cli.main(["robustness", str(experiment.path), "--params", "paper", "--root",
                      str(experiment.root), "--cluster", address])  # fmt: skip
-    err = capsys.readouterr().err
-    assert code == 2 and err.count("\n") == 1, err
-    assert f"no Dask scheduler at {address}" in err and not experiment.results_dir.exists()
+    assert_one_line_error(code, capsys.readouterr().err, f"no Dask scheduler at {address}")
+    assert not experiment.results_dir.exists()

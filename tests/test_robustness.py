@@ -3,21 +3,26 @@
 SUMO tests use a 10-minute horizon and 2 seeds, so a whole stage is a few seconds.
 """
 
-import hashlib
 import json
 import os
 import signal
 import sqlite3
 import subprocess
-import sys
-import time
 import types
 from pathlib import Path
 
 import pytest
 
-from tests.checks import assert_one_line_error
-from tests.stage_files import load_experiment, write_experiment
+from tests.checks import assert_one_line_error, fingerprint
+from tests.processes import killed_at_exit, run_tuner, start_tuner, wait_while_running
+from tests.stage_files import (
+    assert_exactly_once,
+    keys_in_db,
+    load_experiment,
+    robustness_cli,
+    saved_runs,
+    write_experiment,
+)
 from tuner import cli
 from tuner.errors import InputError
 from tuner.simulation import loop
@@ -26,38 +31,7 @@ from tuner.stages.results import load_results, load_run
 from tuner.stages.robustness import is_complete, plan, run_robustness
 from tuner.vocabulary import scenarios
 
-TUNER = str(Path(sys.executable).with_name("tuner"))
 BEST = {"typical": {"gmax1": 60, "gmax2": 20}, "ql": {"beta": 2.0, "lb1": 50, "lb2": 12}}
-
-
-def fingerprint(path: Path) -> tuple:
-    return hashlib.sha256(path.read_bytes()).hexdigest(), path.stat().st_mtime_ns
-
-
-def run_cli(capsys, *argv) -> tuple[int, str]:
-    root = Path(argv[0]).parents[1]
-    code = cli.main(["robustness", *map(str, argv), "--root", str(root)])
-    return code, capsys.readouterr().err
-
-
-def keys_in_db(path: Path) -> tuple[list, list]:
-    conn = sqlite3.connect(path)
-    try:
-        key = ", ".join(results.KEY)  # ..., params_source, estimator, penetration, seed
-        runs = conn.execute(f"SELECT {key}, street FROM runs").fetchall()
-        details = conn.execute(f"SELECT {key} FROM run_details").fetchall()
-    finally:
-        conn.close()
-    return runs, details
-
-
-def assert_exactly_once(experiment, params="paper") -> None:
-    expected = {r.key for r in plan(experiment, params)}
-    runs, details = keys_in_db(results.results_path(experiment))
-    assert len(details) == len(set(details)) == len(expected)
-    assert set(details) == expected
-    assert len(runs) == len(set(runs)) == 3 * len(expected)
-    assert {r[:-1] for r in runs} == expected
 
 
 @pytest.fixture
@@ -165,61 +139,20 @@ def test_pairing_same_demanded_arrivals(finished):
 
 
 @pytest.mark.sumo
-def test_resume_after_interrupt(tmp_path):
-    experiment = load_experiment(write_experiment(tmp_path))
-    total = len(plan(experiment, "paper"))  # 5 x 1 x 2 x 2 = 20
-    first = []
-
-    def interrupt_after_7(run, details):
-        first.append(run.key)
-        if len(first) == 7:
-            raise KeyboardInterrupt
-
-    with pytest.raises(KeyboardInterrupt):
-        run_robustness(experiment, "paper", jobs=2, callback=interrupt_after_7, progress=False)
-    assert not is_complete(experiment, "paper")
-    _, details = keys_in_db(results.results_path(experiment))
-    assert sorted(details) == sorted(first)
-
-    second = []
-    summary = run_robustness(experiment, "paper", jobs=2, progress=False,
-                             callback=lambda run, d: second.append(run.key))  # fmt: skip
-    # Nothing recomputed: the second call ran exactly the missing runs.
-    assert (summary.planned, summary.already_done, summary.ran) == (total, 7, total - 7)
-    assert not set(first) & set(second) and len(first) + len(second) == total
-    assert_exactly_once(experiment)
-    assert is_complete(experiment, "paper") and not is_complete(experiment, "best")
-    # A third call has nothing to do.
-    assert run_robustness(experiment, "paper", jobs=2, progress=False).ran == 0
-
-
-@pytest.mark.sumo
 def test_resume_after_kill(tmp_path):
     """SIGKILL of a running stage (no chance to clean up) loses only unfinished runs."""
     path = write_experiment(tmp_path)
     experiment = load_experiment(path)
     db = results.results_path(experiment)
-    process = subprocess.Popen(
-        [TUNER, "robustness", str(path), "--params", "paper", "--jobs", "1", "--root", tmp_path],
-        stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, start_new_session=True,
-    )  # fmt: skip
-    try:
-        deadline = time.monotonic() + 60
-        while time.monotonic() < deadline:
-            if db.exists():
-                try:
-                    if len(keys_in_db(db)[1]) >= 4:
-                        break
-                except sqlite3.OperationalError:
-                    pass
-            time.sleep(0.05)
+    argv = ["robustness", path, "--params", "paper", "--jobs", "1", "--root", tmp_path]
+    quiet = {"stdout": subprocess.DEVNULL, "stderr": subprocess.DEVNULL}
+    with killed_at_exit(start_tuner(*argv, **quiet)) as process:
+        wait_while_running(process, lambda: saved_runs(db) >= 4, "four saved runs")
         os.killpg(process.pid, signal.SIGKILL)
-    finally:
-        process.wait(timeout=30)
     conn = sqlite3.connect(db)
     assert conn.execute("PRAGMA integrity_check").fetchone() == ("ok",)
     conn.close()
-    saved = len(keys_in_db(db)[1])
+    saved = saved_runs(db)
     assert 4 <= saved < 20
     summary = run_robustness(experiment, "paper", jobs=1, progress=False)
     assert summary.already_done == saved and summary.ran == 20 - saved
@@ -327,7 +260,7 @@ def test_study_missing_or_without_trials(tmp_path, capsys, monkeypatch):
                          f"run `tuner tune {experiment.path.name}` first")  # fmt: skip
 
     monkeypatch.setattr(tuning, "best_params", no_study)
-    assert_one_line_error(*run_cli(capsys, path), "study profile1-typical: not found")
+    assert_one_line_error(*robustness_cli(capsys, path), "study profile1-typical: not found")
     assert fingerprint(db) == before
 
 
@@ -343,10 +276,10 @@ def test_study_missing_real_tuning(tmp_path, capsys):
     db = results.results_path(experiment)
     before = fingerprint(db)
 
-    assert_one_line_error(*run_cli(capsys, path, "--params", "best"), "tuner tune")
+    assert_one_line_error(*robustness_cli(capsys, path, "--params", "best"), "tuner tune")
     optuna.logging.set_verbosity(optuna.logging.WARNING)
     optuna.create_study(study_name="profile1-typical", storage=experiment.storage_url)
-    assert_one_line_error(*run_cli(capsys, path, "--params", "best"), "no complete trial")
+    assert_one_line_error(*robustness_cli(capsys, path, "--params", "best"), "no complete trial")
     assert fingerprint(db) == before
 
 
@@ -462,7 +395,7 @@ def test_sweep_runs_pair_and_resume(tmp_path, capsys):
     for changed in ('penetration_rates = [0.5, 1.0]\nsweep_scenarios = ["1-1"]',
                     'penetration_rates = [1.0, 0.3]\nestimator = "est3"'):  # fmt: skip
         write_experiment(tmp_path, horizon_s=600.0, sweep=changed)
-        assert_one_line_error(*run_cli(capsys, path, "--params", "paper"), "other settings",
+        assert_one_line_error(*robustness_cli(capsys, path, "--params", "paper"), "other settings",
                               "changed: sweep")  # fmt: skip
         assert not is_complete(load_experiment(path), "paper")
     assert fingerprint(db) == before
@@ -481,11 +414,8 @@ def test_sweep_runs_pair_and_resume(tmp_path, capsys):
 )  # fmt: skip
 def test_bad_sweep_settings_one_line_exit_2(tmp_path, lines, field):
     path = write_experiment(tmp_path, sweep=lines)
-    result = subprocess.run([TUNER, "robustness", str(path), "--params", "paper", "--root",
-                             tmp_path], capture_output=True, text=True, timeout=60)  # fmt: skip
-    assert result.returncode == 2, result.stderr
-    assert result.stderr.count("\n") == 1 and "Traceback" not in result.stderr
-    assert result.stderr.startswith("tuner: error: rob.toml: ") and field in result.stderr
+    result = run_tuner("robustness", path, "--params", "paper", "--root", tmp_path)
+    assert_one_line_error(result.returncode, result.stderr, "tuner: error: rob.toml: ", field)
     assert not (tmp_path / "results").exists()
 
 

@@ -10,24 +10,36 @@ minutes where a test acts on a running trial) with 6 training seeds.
 
 from __future__ import annotations
 
+import contextlib
 import dataclasses
 import os
 import signal
 import subprocess
 import sys
-import time
 from pathlib import Path
 
 import optuna
 import pytest
 
+from tests.checks import assert_interrupted, assert_one_line_error
+from tests.processes import (
+    TIMEOUT_S,
+    alive_in_session,
+    interrupt,
+    killed_at_exit,
+    run_tuner,
+    start_tuner,
+    wait_for,
+    wait_while_running,
+    worker_pids,
+)
 from tuner.errors import InputError
 from tuner.experiment import load_experiment
 from tuner.search.engine import Search, TrialObjective, run_search
+from tuner.search.postgres import StudyLock
 from tuner.search.storage import heartbeat_settings, open_storage
 from tuner.stages import tuning
 
-TUNER = [sys.executable, "-m", "tuner.cli"]
 # Tests that act on a trial seen running use 20-minute runs: a trial then lasts
 # seconds, so it is still running when the test acts (with 10-minute runs a
 # trial could finish between two polls and the next ones with it).
@@ -169,10 +181,6 @@ def trials_of(path: Path, name: str = "profile1-typical",
     return tuning.load_study(experiment, name, storage).get_trials()
 
 
-def run_cli(*args: str, timeout: float = 120) -> subprocess.CompletedProcess:
-    return subprocess.run([*TUNER, *args], capture_output=True, text=True, timeout=timeout)
-
-
 def assert_accounted_for(trials, target: int) -> None:
     """`target` COMPLETE trials, none RUNNING or WAITING, every FAIL retried with its params."""
     states = optuna.trial.TrialState
@@ -187,17 +195,6 @@ def assert_accounted_for(trials, target: int) -> None:
         ]  # fmt: skip
         assert retries, f"trial {failed.number} failed and was never retried"
         assert retries[-1].params == failed.params
-
-
-def wait_for(predicate, timeout: float = 180.0, what: str = "condition"):
-    # generous: a poll and the tuner can wait on each other's SQLite lock (60 s timeout)
-    deadline = time.monotonic() + timeout
-    while time.monotonic() < deadline:
-        value = predicate()
-        if value:
-            return value
-        time.sleep(0.1)
-    raise AssertionError(f"timed out waiting for {what}")
 
 
 def mid_trial(path: Path, done: int, running: int = 1, storage: str | None = None):
@@ -218,40 +215,20 @@ def mid_trial(path: Path, done: int, running: int = 1, storage: str | None = Non
     return check
 
 
-def worker_pids(parent: int) -> list[int]:
-    """The parent's multiprocessing workers (not its resource tracker)."""
-    children = Path(f"/proc/{parent}/task/{parent}/children").read_text().split()
-    pids = []
-    for pid in children:
-        try:
-            cmdline = Path(f"/proc/{pid}/cmdline").read_bytes()
-        except FileNotFoundError:
-            continue
-        if b"spawn_main" in cmdline:
-            pids.append(int(pid))
-    return pids
-
-
 def test_unwritable_storage_via_real_cli(write_experiment):
     path = write_experiment()
-    out = run_cli("tune", str(path), "--storage", "sqlite:////nonexistent/dir/x.db")
-    assert out.returncode == 2
-    assert out.stderr.count("\n") == 1 and "--storage" in out.stderr, out.stderr
+    out = run_tuner("tune", path, "--storage", "sqlite:////nonexistent/dir/x.db")
+    assert_one_line_error(out.returncode, out.stderr, "--storage")
 
 
 @pytest.mark.sumo
 def test_killed_worker_is_retried_in_the_same_run(write_experiment):
     path = write_experiment(trials=5, horizon_s=LONG_TRIAL_HORIZON_S)
-    proc = subprocess.Popen(
-        [*TUNER, "tune", str(path)], stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
-    )  # fmt: skip
-    try:
-        wait_for(mid_trial(path, 2), what="two finished trials and a third running")
+    with killed_at_exit(start_tuner("tune", path)) as proc:
+        wait_while_running(proc, mid_trial(path, 2), "two finished trials and a third running")
         (pid,) = worker_pids(proc.pid)
         os.kill(pid, signal.SIGKILL)
-        out, err = proc.communicate(timeout=120)
-    finally:
-        proc.kill()
+        _, err = proc.communicate(timeout=TIMEOUT_S)
     assert proc.returncode == 0, err
     assert "killed" in err and "Traceback" not in err
     trials = trials_of(path)
@@ -262,22 +239,16 @@ def test_killed_worker_is_retried_in_the_same_run(write_experiment):
 @pytest.mark.sumo
 def test_killed_run_resumes_with_every_trial_accounted_for(write_experiment):
     path = write_experiment(trials=5, horizon_s=LONG_TRIAL_HORIZON_S)
-    proc = subprocess.Popen(
-        [*TUNER, "tune", str(path)], stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL,
-        start_new_session=True,
-    )  # fmt: skip
-    try:
-        wait_for(mid_trial(path, 2), what="two finished trials and a third running")
+    quiet = {"stdout": subprocess.DEVNULL, "stderr": subprocess.DEVNULL}
+    with killed_at_exit(start_tuner("tune", path, **quiet)) as proc:
+        wait_while_running(proc, mid_trial(path, 2), "two finished trials and a third running")
         before = {t.number: t.value for t in trials_of(path) if t.value is not None}
         os.killpg(proc.pid, signal.SIGKILL)  # the tuner and its worker, mid-trial
-        proc.wait(timeout=10)
-    finally:
-        proc.kill()
-    time.sleep(0.5)
+    wait_for(lambda: not alive_in_session(proc.pid), what="the killed worker to be gone")
     states = [t.state for t in trials_of(path)]
     assert optuna.trial.TrialState.RUNNING in states
 
-    out = run_cli("tune", str(path))
+    out = run_tuner("tune", str(path))
     assert out.returncode == 0, out.stderr
     trials = trials_of(path)
     assert_accounted_for(trials, 5)
@@ -289,22 +260,14 @@ def test_killed_run_resumes_with_every_trial_accounted_for(write_experiment):
 @pytest.mark.sumo
 def test_ctrl_c_leaves_a_resumable_study(write_experiment, default_ctrl_c):
     path = write_experiment(trials=4, horizon_s=LONG_TRIAL_HORIZON_S)
-    proc = subprocess.Popen(
-        [*TUNER, "tune", str(path)], stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
-        start_new_session=True,
-    )  # fmt: skip
-    try:
-        wait_for(mid_trial(path, 1), what="a finished trial and a second running")
-        os.killpg(proc.pid, signal.SIGINT)  # what Ctrl-C sends: the whole process group
-        _, err = proc.communicate(timeout=60)
-    finally:
-        proc.kill()
-    assert proc.returncode == 130, err
-    assert "resume" in err and "Traceback" not in err
+    with killed_at_exit(start_tuner("tune", path)) as proc:
+        wait_while_running(proc, mid_trial(path, 1), "a finished trial and a second running")
+        code, _, err = interrupt(proc)
+    assert_interrupted(code, err)
     interrupted = [t for t in trials_of(path) if t.user_attrs.get("interrupted")]
     assert interrupted and interrupted[0].state == optuna.trial.TrialState.FAIL
 
-    out = run_cli("tune", str(path))
+    out = run_tuner("tune", str(path))
     assert out.returncode == 0, out.stderr
     assert_accounted_for(trials_of(path), 4)
 
@@ -313,18 +276,18 @@ def test_ctrl_c_leaves_a_resumable_study(write_experiment, default_ctrl_c):
 def test_two_jobs_share_the_storage(write_experiment):
     studies = '[[study]]\nprofile = "profile1"\ncontroller = "ql"\nsampler = "random"\n'
     path = write_experiment(studies=studies, trials=6)
-    out = run_cli("tune", str(path), "--jobs", "2")
-    assert out.returncode == 0, out.stderr
-    assert "locked" not in out.stderr and "Traceback" not in out.stderr
-    assert "profile1-ql: 6/6 trials" in out.stdout
+    with killed_at_exit(start_tuner("tune", path, "--jobs", "2")) as proc:
+        wait_while_running(proc, lambda: len(worker_pids(proc.pid)) == 2,
+                           "both workers running at once")  # fmt: skip
+        out, err = proc.communicate(timeout=TIMEOUT_S)
+    assert proc.returncode == 0, err
+    assert "locked" not in err and "Traceback" not in err
+    assert "profile1-ql: 6/6 trials" in out
     trials = trials_of(path, "profile1-ql")
     assert_accounted_for(trials, 6)
     assert not [t for t in trials if t.state == optuna.trial.TrialState.FAIL]
     assert len({tuple(t.params.values()) for t in trials}) == 6  # workers sample apart
     assert sum(bool(t.user_attrs.get("paper")) for t in trials) == 1
-    # Both workers ran trials at the same time.
-    spans = sorted((t.datetime_start, t.datetime_complete) for t in trials)
-    assert any(b[0] < a[1] for a, b in zip(spans, spans[1:]))
 
     listed = subprocess.run(
         [str(Path(sys.executable).with_name("optuna")), "studies", "--storage",
@@ -339,19 +302,28 @@ def test_two_jobs_share_the_storage(write_experiment):
 
 def start_tuners(path: Path, url: str, processes: int = 2) -> list[subprocess.Popen]:
     """`tuner tune` processes started at once on one storage, as on as many machines."""
-    return [subprocess.Popen([*TUNER, "tune", str(path), "--storage", url],
-                             stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
-            for _ in range(processes)]  # fmt: skip
+    return [start_tuner("tune", path, "--storage", url) for _ in range(processes)]
 
 
 def finish(processes: list[subprocess.Popen]) -> list[tuple[str, str]]:
-    try:
-        outs = [p.communicate(timeout=240) for p in processes]
-    finally:
+    with contextlib.ExitStack() as stack:
         for p in processes:
-            p.kill()
+            stack.enter_context(killed_at_exit(p))
+        outs = [p.communicate(timeout=TIMEOUT_S) for p in processes]
     assert [p.returncode for p in processes] == [0] * len(processes), outs
     return outs
+
+
+def waiting_for_a_lock(url: str) -> int:
+    """How many sessions of the PostgreSQL database at `url` wait for an advisory lock."""
+    import sqlalchemy
+
+    engine = sqlalchemy.create_engine(url, poolclass=sqlalchemy.pool.NullPool)
+    with engine.connect() as connection:
+        return connection.execute(sqlalchemy.text(
+            "SELECT count(*) FROM pg_locks l JOIN pg_database d ON d.oid = l.database "
+            "WHERE l.locktype = 'advisory' AND NOT l.granted AND d.datname = current_database()"
+        )).scalar()  # fmt: skip
 
 
 def assert_paper_once(trials) -> None:
@@ -362,14 +334,21 @@ def assert_paper_once(trials) -> None:
 def test_processes_released_at_once_meet_the_exact_target_on_postgresql(postgres_url):
     """Toy trials take milliseconds, so without the study's lock processes released at
     once overshoot the target and enqueue the paper's point more than once."""
-    start_at = time.time() + 4  # after every process has imported everything
-    code = ("import time; from test_search import ToySearch; "
+    code = ("import sys; from tests.test_search import ToySearch; "
             "from tuner.search.engine import run_search; "
-            f"time.sleep(max(0, {start_at} - time.time())); "
+            "print('ready', flush=True); sys.stdin.readline(); "  # imported: wait for the go
             f"run_search(ToySearch(), {postgres_url!r}, jobs=2, trials=30)")  # fmt: skip
-    processes = [subprocess.Popen([sys.executable, "-c", code], cwd=Path(__file__).parent,
+    processes = [subprocess.Popen([sys.executable, "-c", code], cwd=Path(__file__).parents[1],
+                                  stdin=subprocess.PIPE, stdout=subprocess.PIPE,
                                   stderr=subprocess.PIPE, text=True) for _ in range(3)]  # fmt: skip
-    errors = [p.communicate(timeout=120)[1] for p in processes]
+    with contextlib.ExitStack() as stack:
+        for p in processes:
+            stack.enter_context(killed_at_exit(p))
+        assert [p.stdout.readline() for p in processes] == ["ready\n"] * 3
+        for p in processes:  # released at once
+            p.stdin.write("go\n")
+            p.stdin.flush()
+        errors = [p.communicate(timeout=TIMEOUT_S)[1] for p in processes]
     assert [p.returncode for p in processes] == [0, 0, 0], errors
     trials = optuna.load_study(study_name="toy", storage=postgres_url).get_trials()
     assert_accounted_for(trials, 30)
@@ -379,13 +358,15 @@ def test_processes_released_at_once_meet_the_exact_target_on_postgresql(postgres
 @pytest.mark.sumo
 def test_two_processes_meet_the_exact_target_on_postgresql(write_experiment, postgres_url):
     path = write_experiment(trials=8, horizon_s=300.0)
-    outs = finish(start_tuners(path, postgres_url))
+    with StudyLock(postgres_url, "profile1-typical"):  # held here: both wait for the study
+        processes = start_tuners(path, postgres_url)
+        wait_for(lambda: waiting_for_a_lock(postgres_url) == 2 or any(p.poll() is not None
+                 for p in processes), what="both processes at the study's lock")  # fmt: skip
+    outs = finish(processes)  # released at once
     trials = trials_of(path, storage=postgres_url)
     assert_accounted_for(trials, 8)
     assert len(trials) == 8 and "Traceback" not in "".join(err for _, err in outs)
     assert_paper_once(trials)
-    spans = sorted((t.datetime_start, t.datetime_complete) for t in trials)
-    assert any(b[0] < a[1] for a, b in zip(spans, spans[1:]))  # the processes ran at once
 
 
 @pytest.mark.sumo

@@ -7,12 +7,13 @@ import signal
 import socket
 import subprocess
 import sys
-import time
 from pathlib import Path
 
 import pg_server
 import pytest
 
+from tests.checks import assert_one_line_error
+from tests.processes import killed_at_exit
 from tuner import cli
 from tuner.errors import InputError
 from tuner.search import storage
@@ -74,9 +75,9 @@ def test_each_command_says_one_line_and_exits_2(postgres_server, write_experimen
     commands = (["tune", experiment], ["run", experiment], ["robustness", experiment],
                 ["report", experiment], ["calibrate", str(CALIBRATION)])
     for command in commands:
-        assert cli.main([*command, "--storage", url]) == 2, command
+        code = cli.main([*command, "--storage", url])
         err = capsys.readouterr().err
-        assert err.count("\n") == 1 and "wrong user name or password" in err, (command, err)
+        assert_one_line_error(code, err, "wrong user name or password")
         assert BAD_PASSWORD not in err
 
 
@@ -92,11 +93,12 @@ def test_processes_create_the_tables_at_once(postgres_url):
 
 def test_the_study_lock_excludes_and_dies_with_its_holder(postgres_url):
     holder = subprocess.Popen(
-        [sys.executable, "-c", "import sys, time; from tuner.search.claim import StudyLock; "
-         f"StudyLock({postgres_url!r}, 's').acquire(); print('held', flush=True); time.sleep(60)"],
-        stdout=subprocess.PIPE, text=True,
+        [sys.executable, "-c", "import sys; from tuner.search.claim import StudyLock; "
+         f"StudyLock({postgres_url!r}, 's').acquire(); print('held', flush=True); "
+         "sys.stdin.read()"],  # holds it until killed
+        stdin=subprocess.PIPE, stdout=subprocess.PIPE, text=True,
     )  # fmt: skip
-    try:
+    with killed_at_exit(holder):
         assert holder.stdout.readline() == "held\n"
         lock = StudyLock(postgres_url, "s")
         assert not lock.acquire(timeout=0.2)
@@ -104,10 +106,7 @@ def test_the_study_lock_excludes_and_dies_with_its_holder(postgres_url):
         assert other.acquire(timeout=0.2)
         other.release()
         os.kill(holder.pid, signal.SIGKILL)
-        started = time.monotonic()
-        assert lock.acquire(timeout=10)  # the server dropped the dead holder's lock
-        assert time.monotonic() - started < 2
+        # The server drops the dead holder's lock with its connection, not after the
+        # keepalive timeouts (a minute): 10 s is the deadline of that wait, no speed.
+        assert lock.acquire(timeout=10)
         lock.release()
-    finally:
-        holder.kill()
-        holder.wait()
