@@ -10,11 +10,10 @@ from pathlib import Path
 import pg_server
 import pytest
 
+from tests import stage_files
+from tests.stage_files import TYPICAL_SPACE
 from tuner.site.intersection import INTERSECTIONS_DIR, load_intersection
 from tuner.site.profile import load_profile
-
-TPE_SPACE = "{ gmax1 = [20, 120, 1], gmax2 = [5, 60, 1] }"
-QL_SPACE = "{ beta = [0.5, 8.0], lb1 = [10, 120, 1], lb2 = [5, 60, 1] }"
 
 pytest_plugins = ["report_fakes"]  # the report tests' `fake` fixture
 
@@ -94,31 +93,22 @@ def dask_client(dask_cluster):
 
 @pytest.fixture
 def write_experiment(tmp_path):
-    """A factory for experiment files in tmp_path: studies of the paper's profiles
-    on the `hcm` intersection (by absolute path) with short runs. By default one
-    study, profile 1 with typical control; `robustness` holds the lines of that
-    table, `extra` lines added at the top."""
+    """A factory for experiment files in tmp_path (stage_files.write_experiment):
+    studies of the paper's profiles on the `hcm` intersection (by absolute path)
+    with short runs. By default one study, profile 1 with typical control; `seeds`
+    are the training seeds, `robustness` holds the lines of that table, `extra`
+    lines added at the top."""
 
     def write(*, studies: str | None = None, seeds: int = 6, trials: int = 6,
-              horizon_s: float = 600.0, typical_space: str = TPE_SPACE, name: str = "exp",
+              horizon_s: float = 600.0, typical_space: str = TYPICAL_SPACE, name: str = "exp",
               robustness: str = "seeds = { first = 10000, count = 2 }",
               extra: str = "") -> Path:  # fmt: skip
         if studies is None:
             studies = '[[study]]\nprofile = "profile1"\ncontroller = "typical"\n'
-        path = tmp_path / f"{name}.toml"
-        path.write_text(
-            f'name = "{name}"\n'
-            f'intersection = "{INTERSECTIONS_DIR / "hcm.toml"}"\n'
-            f"horizon_s = {horizon_s}\n"
-            f"training_seeds = {{ count = {seeds} }}\n"
-            f"{extra}\n"
-            "[defaults]\n"
-            f"trials = {trials}\n"
-            f"space.typical = {typical_space}\n"
-            f"space.ql = {QL_SPACE}\n"
-            f"{studies}\n"
-            f"[robustness]\n{robustness}\n"
-        )
-        return path
+        return stage_files.write_experiment(
+            tmp_path, name, folder="", studies=studies, intersection=INTERSECTIONS_DIR / "hcm.toml",
+            horizon_s=horizon_s, training_seeds=seeds, trials=trials, pruner=None,
+            typical_space=typical_space, robustness=robustness, extra=extra,
+        )  # fmt: skip
 
     return write

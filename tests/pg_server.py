@@ -94,8 +94,12 @@ def _as_server_user() -> dict:
     return {"user": user.pw_uid, "group": user.pw_gid, "extra_groups": []}
 
 
-def _run(args: list, drop: dict, what: str, **kwargs) -> None:
-    done = subprocess.run(args, capture_output=True, text=True, **drop, **kwargs)
+def _run(args: list, drop: dict, what: str, timeout_s: float = 120, **kwargs) -> None:
+    try:
+        done = subprocess.run(args, capture_output=True, text=True, timeout=timeout_s, **drop,
+                              **kwargs)  # fmt: skip
+    except subprocess.TimeoutExpired:
+        raise ServerError(f"{what} did not finish within {timeout_s:g} s") from None
     if done.returncode != 0:
         lines = (done.stderr or done.stdout).strip().splitlines() or ["(no output)"]
         raise ServerError(f"{what} failed (exit {done.returncode}): {lines[-1]}")

@@ -14,6 +14,7 @@ import numpy as np
 import pandas as pd
 import pytest
 
+from tests import stage_files
 from tuner.experiment import load_experiment
 from tuner.vocabulary import profile_numbers
 
@@ -44,33 +45,13 @@ def write_own_profile(tmp_path) -> str:
 
 def write_experiment(tmp_path, profiles=("profile1", "profile2", "profile3"), name="fake",
                      horizon_s=None, seeds=3, sweep="", estimation=False):  # fmt: skip
-    """An experiment file in tmp_path/studies/, so storage, results and report
-    directories all land under tmp_path."""
-    studies = "\n".join(
-        f'[[study]]\nprofile = "{p}"\ncontroller = "{c}"\n' for p in profiles
-        for c in ("typical", "ql")
+    """An experiment file in tmp_path/studies/ (stage_files.write_experiment), so
+    storage, results and report directories all land under tmp_path."""
+    return stage_files.write_experiment(
+        tmp_path, name, profiles=profiles, intersection=None, horizon_s=horizon_s, trials=12,
+        pruner="wilcoxon", seeds=seeds, arrivals=("random", "platoon"), sweep=sweep,
+        tail="[estimation]" if estimation else "",
     )  # fmt: skip
-    horizon = f"horizon_s = {horizon_s}\n" if horizon_s else ""
-    text = f"""name = "{name}"
-{horizon}training_seeds = {{ count = 6 }}
-
-[defaults]
-trials = 12
-pruner = "wilcoxon"
-space.typical = {{ gmax1 = [20, 120, 1], gmax2 = [5, 60, 1] }}
-space.ql = {{ beta = [0.5, 8.0], lb1 = [10, 120, 1], lb2 = [5, 60, 1] }}
-
-{studies}
-[robustness]
-seeds = {{ first = 10000, count = {seeds} }}
-arrivals = ["random", "platoon"]
-{sweep}
-{"[estimation]" if estimation else ""}
-"""
-    path = tmp_path / "studies" / f"{name}.toml"
-    path.parent.mkdir(parents=True, exist_ok=True)
-    path.write_text(text)
-    return path
 
 
 def _fake_delay(controller: str, params: dict, profile_index: int) -> float:

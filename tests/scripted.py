@@ -1,10 +1,16 @@
-"""A scripted `tuner.controllers.base.Observation` and a driver, for controller tests
-without SUMO."""
+"""A scripted `tuner.controllers.base.Observation`, a driver and the timing the
+controller tests share, for controller tests without SUMO."""
 
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 
+from tuner.site.intersection import Timing
+
 NEVER_S = 1e9  # time since detection of a detector that has seen nothing
+# The paper's timing constants: min greens 10 s / 5 s, 2 s yellow, 1 s all-red, 3 s gap.
+TIMING = Timing(
+    min_green_s=(10.0, 5.0), yellow_s=2.0, all_red_s=1.0, gap_s=3.0, max_green_upper_bound_s=300.0
+)
 
 
 @dataclass

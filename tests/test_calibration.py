@@ -3,20 +3,19 @@
 from __future__ import annotations
 
 import csv
-import subprocess
-import sys
 from pathlib import Path
 from types import SimpleNamespace
 
 import optuna
 import pytest
 
+from tests.checks import assert_one_line_error
+from tests.processes import run_tuner
 from tuner.errors import InputError
 from tuner.site.intersection import INTERSECTIONS_DIR, load_intersection
 from tuner.stages import calibration as cal
 from tuner.stages.calibration_targets import TARGET_COLUMNS
 
-TUNER = [sys.executable, "-m", "tuner.cli"]
 HEADER = ",".join(TARGET_COLUMNS[:11])
 DELAY_ROW = '1-1,profile1,1.2,1.2,random,typical,"gmax1=75,gmax2=15",overall,delay_s,39.94,1'
 SATURATION_ROW = "sat,,,,,,,,saturation_flow_veh_h,2400,0.5"
@@ -89,9 +88,8 @@ def test_bad_calibration_input_names_the_field(tmp_path, change, message):
 
 def test_bad_input_via_cli_is_one_line_exit_2(tmp_path):
     path = write_calibration(tmp_path, space="sigma = [0.5, 0.1]")
-    out = subprocess.run([*TUNER, "calibrate", str(path)], capture_output=True, text=True)
-    assert out.returncode == 2
-    assert out.stderr.count("\n") == 1 and "space.sigma" in out.stderr, out.stderr
+    out = run_tuner("calibrate", path)
+    assert_one_line_error(out.returncode, out.stderr, "space.sigma")
 
 
 def test_intersection_file_rejects_tau_below_the_step(tmp_path):
@@ -105,8 +103,7 @@ def test_intersection_file_rejects_tau_below_the_step(tmp_path):
 @pytest.mark.sumo
 def test_smoke_calibration_writes_a_usable_intersection_and_resumes(tmp_path):
     path = write_calibration(tmp_path, extra='start = { step_length_s = 0.5, tau = 1.0 }')
-    out = subprocess.run([*TUNER, "calibrate", str(path), "--jobs", "2"], capture_output=True,
-                         text=True, cwd=tmp_path)  # fmt: skip
+    out = run_tuner("calibrate", path, "--jobs", "2", cwd=tmp_path)
     assert out.returncode == 0, out.stderr
     calibrated = load_intersection(tmp_path / "mini.toml")
     provenance = calibrated.calibration
@@ -131,8 +128,7 @@ def test_smoke_calibration_writes_a_usable_intersection_and_resumes(tmp_path):
     assert runs == 3 * 2  # three simulations (two targets' runs and the validation's) x 2 seeds
 
     # Resume to 3 trials: one more trial; scores of unchanged settings come from the journal.
-    out = subprocess.run([*TUNER, "calibrate", str(path), "--trials", "3"], capture_output=True,
-                         text=True, cwd=tmp_path)  # fmt: skip
+    out = run_tuner("calibrate", path, "--trials", "3", cwd=tmp_path)
     assert out.returncode == 0, out.stderr
     study = optuna.load_study(study_name="mini", storage=f"sqlite:///{tmp_path / 'cal.db'}")
     assert len(study.trials) == 3

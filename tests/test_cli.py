@@ -1,17 +1,13 @@
 """The command line: one-line errors with exit status 2, and a JSON file."""
 
 import json
-import subprocess
-import sys
 
 import pytest
 
-TUNER = [sys.executable, "-m", "tuner.cli"]
-EVALUATE = [*TUNER, "evaluate", "--seed", "1"]
+from tests.checks import assert_one_line_error
+from tests.processes import run_tuner
 
-
-def run(args, **kwargs):
-    return subprocess.run(args, capture_output=True, text=True, **kwargs)
+EVALUATE = ["evaluate", "--seed", "1"]
 
 
 @pytest.mark.parametrize(
@@ -32,19 +28,16 @@ def run(args, **kwargs):
     ],
 )  # fmt: skip
 def test_bad_input_is_one_line_exit_2(args, field):
-    result = run([*EVALUATE, *args])
-    assert result.returncode == 2
-    assert result.stderr.count("\n") == 1 and "Traceback" not in result.stderr
-    assert field in result.stderr
+    result = run_tuner(*EVALUATE, *args)
+    assert_one_line_error(result.returncode, result.stderr, field)
 
 
 def test_bad_profile_file_is_one_line(tmp_path):
     path = tmp_path / "bad.toml"
     path.write_text("interval_s = 900\nmajor_veh_h = [800, 900]\nminor_veh_h = [300, -1]\n")
-    result = run([*EVALUATE, "--profile", str(path), "--controller", "typical",
-                  "--params", "gmax1=75,gmax2=15"])  # fmt: skip
-    assert result.returncode == 2 and result.stderr.count("\n") == 1
-    assert "minor_veh_h[1]" in result.stderr
+    result = run_tuner(*EVALUATE, "--profile", path, "--controller", "typical",
+                       "--params", "gmax1=75,gmax2=15")  # fmt: skip
+    assert_one_line_error(result.returncode, result.stderr, "minor_veh_h[1]")
 
 
 @pytest.mark.sumo
@@ -53,7 +46,7 @@ def test_evaluate_writes_json_twice_identically(tmp_path):
             "--horizon", "600"]  # fmt: skip
     texts = []
     for name in ("a.json", "b.json"):
-        result = run([*EVALUATE, *args, "--json", str(tmp_path / name)])
+        result = run_tuner(*EVALUATE, *args, "--json", tmp_path / name)
         assert result.returncode == 0, result.stderr
         assert "delay s/veh" in result.stdout
         texts.append((tmp_path / name).read_text())

@@ -2,7 +2,7 @@
 
 import pytest
 
-from tests.scripted import Scripted, intervals
+from tests.scripted import TIMING, Scripted, intervals
 from tuner.controllers.actuated import (
     ActuatedController,
     FixedMaxGreen,
@@ -11,11 +11,6 @@ from tuner.controllers.actuated import (
 )
 from tuner.controllers.base import GREEN, RED, YELLOW, parse_params
 from tuner.errors import InputError
-from tuner.site.intersection import Timing
-
-TIMING = Timing(
-    min_green_s=(10.0, 5.0), yellow_s=2.0, all_red_s=1.0, gap_s=3.0, max_green_upper_bound_s=300.0
-)
 
 
 def drive(controller, seconds, detections, queues=(0.0, 0.0)):

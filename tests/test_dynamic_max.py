@@ -2,19 +2,15 @@
 
 import pytest
 
-from tests.scripted import Scripted, play
+from tests.scripted import TIMING, Scripted, play
 from tuner.controllers import dynamic_max
 from tuner.controllers.base import GreenRecord
 from tuner.controllers.dynamic_max import DynamicMaxGreen
 from tuner.errors import InputError
 from tuner.simulation.evaluation import evaluate
 from tuner.site.demand import Demand
-from tuner.site.intersection import Timing
 from tuner.vocabulary import STREETS
 
-TIMING = Timing(
-    min_green_s=(10.0, 5.0), yellow_s=2.0, all_red_s=1.0, gap_s=3.0, max_green_upper_bound_s=300.0
-)
 PARAMS = {"gmax1": 20, "gmax2": 8, "limit1": 30, "limit2": 8, "step": 5}
 
 

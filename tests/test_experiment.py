@@ -7,6 +7,7 @@ import re
 
 import pytest
 
+from tests.checks import assert_one_line_error
 from tuner.cli import main
 from tuner.errors import InputError
 from tuner.experiment import Estimation, load_experiment
@@ -292,10 +293,9 @@ def test_every_command_refuses_a_bad_file_on_loading(tmp_path, capsys, write_exp
     """tuning.validate's checks used to run only when tuning started."""
     path = write_experiment(studies=STUDIES)
     path.write_text(path.read_text().replace("gmax2 = [5, 60, 1]", "gmax2 = [2, 60, 1]"))
-    assert main([command, str(path)]) == 2
+    code = main([command, str(path)])
     err = capsys.readouterr().err
-    assert err.count("\n") == 1 and "Traceback" not in err
-    assert err.startswith("tuner: error: exp.toml: defaults.space.typical: its corner ")
+    assert_one_line_error(code, err, "tuner: error: exp.toml: defaults.space.typical: its corner ")
     assert sorted(p.name for p in tmp_path.iterdir()) == ["exp.toml"]  # nothing written
 
 
@@ -345,7 +345,6 @@ def test_webster_above_saturation_is_refused_on_load_in_one_line(tmp_path, write
     studies = f'[[study]]\nprofile = "{tmp_path / "jam.toml"}"\ncontroller = "typical"\n'
     path = write_experiment(studies=studies, robustness="seeds = { first = 10000, count = 2 }\n"
                             'controllers = ["typical", "webster"]')  # fmt: skip
-    assert main(["robustness", str(path), "--root", str(tmp_path)]) == 2
-    err = capsys.readouterr().err
-    assert err.count("\n") == 1 and "Traceback" not in err
-    assert "robustness.controllers: webster on jam: " in err and "Y = " in err
+    code = main(["robustness", str(path), "--root", str(tmp_path)])
+    assert_one_line_error(code, capsys.readouterr().err, "robustness.controllers: webster on jam: ",
+                          "Y = ")  # fmt: skip

@@ -2,19 +2,15 @@
 
 import pytest
 
-from tests.scripted import Scripted, intervals, play
+from tests.scripted import TIMING, Scripted, intervals, play
 from tuner.controllers import fixed_time, registry
 from tuner.controllers.base import GREEN, RED, YELLOW
 from tuner.errors import InputError
 from tuner.simulation.evaluation import evaluate
 from tuner.site.demand import Demand
-from tuner.site.intersection import Timing
 from tuner.site.profile import Profile
 from tuner.vocabulary import STREETS
 
-TIMING = Timing(
-    min_green_s=(10.0, 5.0), yellow_s=2.0, all_red_s=1.0, gap_s=3.0, max_green_upper_bound_s=300.0
-)
 # Two 15-minute intervals; with s = 1,800 veh/h both have Y = 0.6 (worked below)
 PROFILE = Profile("worked", "", 900.0, (720.0, 900.0), (360.0, 180.0))
 

@@ -2,11 +2,11 @@
 root and nowhere else, and a second run is a no-op that says each stage is done."""
 
 import json
-import subprocess
-import sys
 
 import optuna
 import pytest
+
+from tests.processes import TIMEOUT_S, killed_at_exit, run_tuner, start_tuner
 
 pytestmark = pytest.mark.sumo
 
@@ -17,11 +17,7 @@ STUDIES = "\n".join(
 
 
 def run(experiment, root, cwd):
-    result = subprocess.run(
-        [sys.executable, "-m", "tuner.cli", "run", str(experiment), "--root", str(root),
-         "--jobs", "2"],
-        cwd=cwd, capture_output=True, text=True, timeout=600,
-    )  # fmt: skip
+    result = run_tuner("run", experiment, "--root", root, "--jobs", "2", cwd=cwd)
     assert result.returncode == 0, result.stderr[-2000:]
     return result.stdout
 
@@ -99,22 +95,19 @@ def test_run_on_many_machines_waits_for_a_trial_running_elsewhere(
                               kwargs={"n_trials": 1})  # fmt: skip
     remote.start()
     with open(tmp_path / "stderr.txt", "w") as stderr:
-        run = subprocess.Popen(
-            [sys.executable, "-m", "tuner.cli", "run", str(path), "--root", str(tmp_path),
-             "--jobs", "1", "--storage", postgres_url, "--cluster", dask_cluster.scheduler_address],
-            stdout=subprocess.PIPE, stderr=stderr, text=True,
-        )  # fmt: skip
+        run = start_tuner("run", path, "--root", tmp_path, "--jobs", "1", "--storage", postgres_url,
+                          "--cluster", dask_cluster.scheduler_address, stderr=stderr)  # fmt: skip
         try:
-            lines = []
-            for line in run.stdout:
-                lines.append(line)
-                if "waiting for trials of profile1-typical running elsewhere" in line:
-                    assert not (tmp_path / "results").exists()  # no stage before it is complete
-                    go.set()
-            run.wait(timeout=300)
+            with killed_at_exit(run):  # and so the lines end, should it hang
+                lines = []
+                for line in run.stdout:
+                    lines.append(line)
+                    if "waiting for trials of profile1-typical running elsewhere" in line:
+                        assert not (tmp_path / "results").exists()  # no stage before it is done
+                        go.set()
+                run.wait(timeout=TIMEOUT_S)
         finally:
             go.set()
-            run.kill()
             remote.join()
     assert run.returncode == 0, (tmp_path / "stderr.txt").read_text()[-2000:]
     out = "".join(lines)

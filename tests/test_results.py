@@ -2,7 +2,6 @@
 experiment, settings or tuner is refused without being touched, and the stored
 saturation flow. Databases are written here with made-up measures (no SUMO)."""
 
-import hashlib
 import json
 import re
 import sqlite3
@@ -10,8 +9,8 @@ from pathlib import Path
 
 import pytest
 
-from tests.checks import assert_one_line_error
-from tests.stage_files import load_experiment, write_experiment
+from tests.checks import assert_one_line_error, fingerprint
+from tests.stage_files import load_experiment, robustness_cli, write_experiment
 from tuner import cli
 from tuner.errors import InputError
 from tuner.paths import shown
@@ -50,16 +49,6 @@ def store(experiment, params="paper", saturation=True) -> Path:
     finally:
         conn.close()
     return path
-
-
-def fingerprint(path: Path) -> tuple:
-    return hashlib.sha256(path.read_bytes()).hexdigest(), path.stat().st_mtime_ns
-
-
-def run_cli(capsys, path, *argv) -> tuple[int, str]:
-    """`tuner robustness` on an experiment file, its outputs under the file's root."""
-    code = cli.main(["robustness", str(path), "--root", str(Path(path).parents[1]), *argv])
-    return code, capsys.readouterr().err
 
 
 @pytest.fixture
@@ -150,9 +139,10 @@ def test_refused_input_leaves_results_untouched(tmp_path, capsys):
     db = store(load_experiment(path))
     before = fingerprint(db)
 
-    assert_one_line_error(*run_cli(capsys, path, "--params", "tuned"), "--params", "best or paper")
-    assert_one_line_error(*run_cli(capsys, path, "--params", "paper", "--seeds", "0"), "--seeds")
-    assert_one_line_error(*run_cli(capsys, path, "--params", "paper", "--jobs", "0"), "--jobs")
+    for argv, fragments in ((["--params", "tuned"], ["--params", "best or paper"]),
+                            (["--params", "paper", "--seeds", "0"], ["--seeds"]),
+                            (["--params", "paper", "--jobs", "0"], ["--jobs"])):  # fmt: skip
+        assert_one_line_error(*robustness_cli(capsys, path, *argv), *fragments)
     # Same name, other settings (perturbation, held-out seeds).
     for changed in ({"perturbation": 0.25}, {"first": 20_000}):
         other = write_experiment(tmp_path / "x", **changed)
@@ -160,7 +150,7 @@ def test_refused_input_leaves_results_untouched(tmp_path, capsys):
         other_db.parent.mkdir(parents=True, exist_ok=True)
         other_db.write_bytes(db.read_bytes())
         mark = fingerprint(other_db)
-        assert_one_line_error(*run_cli(capsys, other, "--params", "paper"), "other settings",
+        assert_one_line_error(*robustness_cli(capsys, other, "--params", "paper"), "other settings",
                               "perturbation" if "perturbation" in changed else "seeds")  # fmt: skip
         assert fingerprint(other_db) == mark
     # A results file of another experiment copied into this one's results directory.
@@ -169,7 +159,8 @@ def test_refused_input_leaves_results_untouched(tmp_path, capsys):
     foreign_db.parent.mkdir(parents=True)
     foreign_db.write_bytes(db.read_bytes())
     mark = fingerprint(foreign_db)
-    assert_one_line_error(*run_cli(capsys, foreign.path, "--params", "paper"), "experiment 'rob'")
+    refused = robustness_cli(capsys, foreign.path, "--params", "paper")
+    assert_one_line_error(*refused, "experiment 'rob'")
     for reader in (results.load_results, results.saturation_flow_veh_h):
         with pytest.raises(InputError, match="holds results of experiment 'rob', not 'other'"):
             reader(foreign)
@@ -180,7 +171,7 @@ def test_refused_input_leaves_results_untouched(tmp_path, capsys):
     junk_db = results.results_path(load_experiment(junk))
     junk_db.parent.mkdir(parents=True)
     junk_db.write_text("half a file")
-    assert_one_line_error(*run_cli(capsys, junk, "--params", "paper"), "not a tuner results")
+    assert_one_line_error(*robustness_cli(capsys, junk, "--params", "paper"), "not a tuner results")
     assert junk_db.read_text() == "half a file"
 
     assert fingerprint(db) == before
@@ -205,7 +196,7 @@ def test_results_of_an_older_schema_are_refused(tmp_path, capsys):
                          [("name", "rob"), ("identity", "0" * 16), ("schema", "1")])  # fmt: skip
     conn.close()
     before = fingerprint(db)
-    assert_one_line_error(*run_cli(capsys, path, "--params", "paper"), "results schema 1")
+    assert_one_line_error(*robustness_cli(capsys, path, "--params", "paper"), "results schema 1")
     for reader in (results.load_results, results.saturation_flow_veh_h):
         with pytest.raises(InputError, match="results schema 1"):
             reader(experiment)

@@ -3,12 +3,12 @@ report, then a rerun that only rebuilds the report."""
 
 import shutil
 import sqlite3
-import subprocess
-import sys
 from pathlib import Path
 
 import optuna
 import pytest
+
+from tests.processes import run_tuner
 
 ROOT = Path(__file__).resolve().parents[1]
 
@@ -21,15 +21,12 @@ def smoke(tmp_path_factory):
     root = tmp_path_factory.mktemp("smoke")
     (root / "studies").mkdir()
     shutil.copy(ROOT / "studies" / "smoke.toml", root / "studies" / "smoke.toml")
-    first = run_tuner(root)
+    first = run_smoke(root)
     return root, first
 
 
-def run_tuner(root):
-    result = subprocess.run(
-        [sys.executable, "-m", "tuner.cli", "run", "studies/smoke.toml", "--jobs", "2"],
-        cwd=root, capture_output=True, text=True, timeout=600,
-    )  # fmt: skip
+def run_smoke(root):
+    result = run_tuner("run", "studies/smoke.toml", "--jobs", "2", cwd=root)
     assert result.returncode == 0, result.stderr[-2000:]
     return result
 
@@ -78,7 +75,7 @@ def test_report_has_its_tables_and_figures(smoke):
 def test_rerun_only_rebuilds_the_report(smoke):
     root, _ = smoke
     tables = {p.name: p.read_bytes() for p in (root / "reports" / "smoke").glob("*.csv")}
-    second = run_tuner(root)
+    second = run_smoke(root)
     assert "every study is complete" in second.stdout
     assert "every run is stored" in second.stdout
     assert tables == {p.name: p.read_bytes() for p in (root / "reports" / "smoke").glob("*.csv")}

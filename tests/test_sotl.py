@@ -2,17 +2,13 @@
 
 import pytest
 
-from tests.scripted import Scripted, intervals, play
+from tests.scripted import TIMING, Scripted, intervals, play
 from tuner.controllers import sotl
 from tuner.controllers.base import GREEN, RED
 from tuner.errors import InputError
 from tuner.simulation.evaluation import evaluate
 from tuner.site.demand import Demand
-from tuner.site.intersection import Timing
 
-TIMING = Timing(
-    min_green_s=(10.0, 5.0), yellow_s=2.0, all_red_s=1.0, gap_s=3.0, max_green_upper_bound_s=300.0
-)
 PARAMS = {"theta": 30, "omega": 50, "mu": 2}
 MINOR_WAITING = (10.0, 20.0, 30.0)  # three vehicles on the minor approach, metres from the line
 

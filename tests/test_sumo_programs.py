@@ -7,6 +7,7 @@ import xml.etree.ElementTree as ET
 
 import pytest
 
+from tests.scripted import TIMING
 from tuner.controllers.sumo_programs import PARAMETERS, make_program
 from tuner.errors import InputError
 from tuner.simulation import loop
@@ -15,9 +16,6 @@ from tuner.simulation.network import build_scenario, program_additional
 from tuner.site.demand import Demand
 from tuner.site.intersection import Timing
 
-TIMING = Timing(
-    min_green_s=(10.0, 5.0), yellow_s=2.0, all_red_s=1.0, gap_s=3.0, max_green_upper_bound_s=300.0
-)
 ACTUATED = {"gmax1": 20, "gmax2": 8, "max_gap_s": 3.0, "detector_gap_s": 2.0, "passing_time_s": 1.9}
 DELAY_BASED = {"gmax1": 20, "gmax2": 8, "detector_range_m": 100.0, "min_time_loss_s": 1.0}
 PROGRAMS = {"sumo-actuated": ACTUATED, "sumo-delay-based": DELAY_BASED}

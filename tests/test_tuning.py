@@ -11,6 +11,7 @@ from __future__ import annotations
 import optuna
 import pytest
 
+from tests.checks import assert_one_line_error
 from tuner.cli import main
 from tuner.errors import InputError
 from tuner.experiment import load_experiment
@@ -44,12 +45,9 @@ def all_complete(trials, target: int) -> bool:
 
 
 def check_error(capsys, argv, *needles: str) -> str:
-    assert main(argv) == 2
+    code = main(argv)
     err = capsys.readouterr().err
-    assert err.startswith("tuner: error: ") and err.count("\n") == 1, err
-    assert "Traceback" not in err
-    for needle in needles:
-        assert needle in err, err
+    assert_one_line_error(code, err, *needles)
     return err
 
 
