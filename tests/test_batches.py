@@ -12,19 +12,9 @@ from pathlib import Path
 
 import optuna
 import pytest
-from test_search import (
-    LONG_TRIAL_HORIZON_S,
-    TUNER,
-    ToySearch,
-    ToySettings,
-    finish,
-    run_cli,
-    start_tuners,
-    trials_of,
-    wait_for,
-    worker_pids,
-)
+from test_search import ToySearch, ToySettings, finish, start_tuners, trials_of
 
+from tests.processes import TUNER, run_tuner, wait_for, worker_pids
 from tuner.errors import InputError
 from tuner.experiment import load_experiment
 from tuner.search.batches import BatchTrial, batch_seed
@@ -37,6 +27,7 @@ def in_tmp_path(tmp_path, monkeypatch):
     monkeypatch.chdir(tmp_path)
 
 
+LONG_HORIZON_S = 1200.0  # trials long enough to interrupt mid-batch
 STEPS = 8  # enough paired steps for the Wilcoxon pruner to prune (2**-8 < 0.1)
 
 
@@ -197,9 +188,9 @@ def _complete(path: Path, at_least: int):
 def test_an_interrupted_tuner_tune_ends_with_the_trials_of_an_uninterrupted_one(
     tmp_path, write_experiment, default_ctrl_c, interrupt
 ):
-    path = write_experiment(trials=5, horizon_s=LONG_TRIAL_HORIZON_S)
+    path = write_experiment(trials=5, horizon_s=LONG_HORIZON_S)
     whole = f"sqlite:///{tmp_path / 'whole.db'}"
-    assert run_cli("tune", str(path), "--storage", whole, timeout=600).returncode == 0
+    assert run_tuner("tune", path, "--storage", whole).returncode == 0
     proc = subprocess.Popen([*TUNER, "tune", str(path)], stdout=subprocess.PIPE,
                             stderr=subprocess.PIPE, text=True, start_new_session=True)  # fmt: skip
     try:
@@ -216,7 +207,7 @@ def test_an_interrupted_tuner_tune_ends_with_the_trials_of_an_uninterrupted_one(
     if interrupt == "ctrl-c":
         assert proc.returncode == 130 and "resume" in err.strip().splitlines()[-1], err
         assert {t.user_attrs.get("claim") for t in trials if t.state.name == "RUNNING"} == {None}
-        assert run_cli("tune", str(path), timeout=600).returncode == 0
+        assert run_tuner("tune", path).returncode == 0
     else:
         assert proc.returncode == 0 and "killed" in err, err
     assert fingerprint(load_experiment(path).storage_url, "profile1-typical") == fingerprint(

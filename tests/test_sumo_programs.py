@@ -8,6 +8,7 @@ from pathlib import Path
 
 import pytest
 
+from tests.scripted import TIMING
 from tuner.controllers.sumo_programs import PARAMETERS, make_program
 from tuner.errors import InputError
 from tuner.simulation import loop
@@ -22,9 +23,6 @@ from tuner.site.demand import Demand
 from tuner.site.intersection import Timing
 from tuner.vocabulary import STREETS
 
-TIMING = Timing(
-    min_green_s=(10.0, 5.0), yellow_s=2.0, all_red_s=1.0, gap_s=3.0, max_green_upper_bound_s=300.0
-)
 ACTUATED = {"gmax1": 20, "gmax2": 8, "max_gap_s": 3.0, "detector_gap_s": 2.0, "passing_time_s": 1.9}
 DELAY_BASED = {"gmax1": 20, "gmax2": 8, "detector_range_m": 100.0, "min_time_loss_s": 1.0}
 PROGRAMS = {"sumo-actuated": ACTUATED, "sumo-delay-based": DELAY_BASED}
