@@ -12,6 +12,7 @@ from tuner.simulation import evaluation, loop, measures
 from tuner.simulation.estimators import QueueSource
 from tuner.simulation.evaluation import evaluate
 from tuner.site.demand import Demand
+from tuner.site.intersection import EvaluationSettings
 from tuner.vocabulary import STREETS
 
 TYPICAL = {"gmax1": 75, "gmax2": 15}
@@ -111,3 +112,26 @@ def test_bad_controller_or_parameters_are_refused_before_simulating(
     monkeypatch.setattr(loop, "run", must_not_run)
     with pytest.raises(InputError, match="^" + message.replace("(", r"\(")):
         evaluate(intersection, Demand(profile1), controller, params, 1)
+
+
+@pytest.mark.sumo
+def test_the_route_area_adds_what_platoons_lose_upstream_and_nothing_else(intersection, profile1):
+    route = dataclasses.replace(intersection, evaluation=EvaluationSettings("route"))
+    random = Demand(profile1, "random", 1.2, 1.2, horizon_s=600.0)
+    assert (evaluate(route, random, "typical", TYPICAL, 5).to_dict()
+            == evaluate(intersection, random, "typical", TYPICAL, 5).to_dict())  # fmt: skip
+    platoon = Demand(profile1, "platoon", 1.2, 1.2, horizon_s=600.0)
+    whole = evaluate(route, platoon, "typical", TYPICAL, 5)
+    subject = evaluate(intersection, platoon, "typical", TYPICAL, 5)
+    assert whole.streets["minor"] == subject.streets["minor"]
+    major, major_subject = whole.streets["major"], subject.streets["major"]
+    # every major vehicle demanded, those still upstream of the subject approach too,
+    # each with the time lost and the stops made at the upstream signal
+    assert major.vehicles > major_subject.vehicles
+    assert major.delay_s > major_subject.delay_s + 5.0
+    assert major.stops > major_subject.stops
+    assert whole.overall.delay_s > subject.overall.delay_s
+    # the queues, served vehicles and the signal are the subject intersection's in both
+    assert (major.queue_m, major.max_queue_m, major.served) == (
+        major_subject.queue_m, major_subject.max_queue_m, major_subject.served)
+    assert whole.cycles == subject.cycles

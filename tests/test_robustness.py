@@ -3,6 +3,7 @@
 SUMO tests use a 10-minute horizon and 2 seeds, so a whole stage is a few seconds.
 """
 
+import dataclasses
 import hashlib
 import json
 import os
@@ -563,3 +564,20 @@ def test_the_stage_needs_the_baseline(tmp_path, fake_tuning):
     path = write_peers(tmp_path, controllers='["ql", "sotl"]')
     with pytest.raises(InputError, match="robustness.controllers: the baseline typical is "):
         plan(load_experiment(path), "best")
+
+
+def test_the_evaluation_area_enters_the_identity_away_from_its_default(tmp_path):
+    from tuner.site.intersection import INTERSECTION_FILE
+
+    default = load_experiment(write_experiment(tmp_path / "default"))
+    config = robustness._config(default)
+    # as recorded before the setting existed, so older results stay valid
+    before = {k: v for k, v in dataclasses.asdict(default.intersection).items()
+              if k != "evaluation"}  # fmt: skip
+    assert config["intersection"] == before
+    site = tmp_path / "route.toml"
+    site.write_text(INTERSECTION_FILE.read_text() + '\n[evaluation]\narea = "route"\n')
+    route = load_experiment(write_experiment(tmp_path / "route", intersection=str(site)))
+    assert results.identity(robustness._config(route)) != results.identity(config)
+    assert robustness._config(route) == config | {"intersection": before | {
+        "evaluation": {"area": "route"}}}

@@ -71,6 +71,39 @@ def test_bad_intersection_names_the_field(tmp_path):
         load_intersection(write(tmp_path, text))
 
 
+def with_evaluation(tmp_path, table: str, name="mine.toml") -> str:
+    """The calibrated intersection file with an [evaluation] table."""
+    from tuner.site.intersection import INTERSECTION_FILE
+
+    return write(tmp_path, f"{INTERSECTION_FILE.read_text()}\n[evaluation]\n{table}\n", name)
+
+
+def test_the_evaluation_area_is_read_and_recorded_only_away_from_its_default(tmp_path):
+    default = load_intersection()
+    assert default.evaluation.area == "subject" and "evaluation" not in default.record()
+    subject = load_intersection(with_evaluation(tmp_path, 'area = "subject"'))
+    assert subject == default and subject.record() == default.record()
+    route = load_intersection(with_evaluation(tmp_path, 'area = "route"', "route.toml"))
+    assert route.evaluation.area == "route" and route != default
+    assert route.record() == {**default.record(), "evaluation": {"area": "route"}}
+
+
+@pytest.mark.parametrize(
+    "table, message",
+    [
+        ('area = "everywhere"', 'mine.toml: evaluation.area: unknown "everywhere"; '
+         "choose subject, route"),
+        ('area = "routes"', 'mine.toml: evaluation.area: unknown "routes"; did you mean route?'),
+        ("area = 1", "mine.toml: evaluation.area: must be a string, got 1"),
+        ('region = "route"', "mine.toml: evaluation.region: unknown field; known: area"),
+    ],
+)  # fmt: skip
+def test_a_bad_evaluation_area_is_one_line_naming_the_field(tmp_path, table, message):
+    with pytest.raises(InputError) as error:
+        load_intersection(with_evaluation(tmp_path, table))
+    assert str(error.value) == message
+
+
 def test_demand_scales_and_sorts_flows(profile1):
     flows = Demand(profile1, major_scale=1.2, minor_scale=0.8).flows()
     assert [f[0] for f in flows] == sorted(f[0] for f in flows)  # SUMO needs sorted flows

@@ -132,7 +132,7 @@ def test_the_queue_is_sampled_once_a_second(name, profile1):
     policy = make_policy("typical", {"gmax1": 75, "gmax2": 15}, intersection.timing)
     controller = ActuatedController(intersection.timing, policy)
     raw = loop.run(build_scenario(intersection, demand), intersection, controller, 1, 300.0,
-                         platoon=False)  # fmt: skip
+                         from_entry=False)  # fmt: skip
     assert raw.queue_sample_s == 1.0
     assert all(len(samples) == 300 for samples in raw.queue_m.values())
     assert raw.queue_m["minor"].max() > 0  # the minor street queues at its red

@@ -81,7 +81,7 @@ def _run(intersection, profile, controller, params, seed=3, **scales):
     demand = Demand(profile, horizon_s=900.0, **scales)
     files = build_scenario(intersection, demand)
     program = make_program(controller, params, intersection.timing)
-    return loop.run_sumo_program(files, program, seed, demand.end_s, platoon=False)
+    return loop.run_sumo_program(files, program, seed, demand.end_s, from_entry=False)
 
 
 @pytest.fixture(scope="module")

@@ -17,6 +17,7 @@ from tuner.experiment import load_experiment
 from tuner.search.trials import simulations_used
 from tuner.simulation.evaluation import evaluate
 from tuner.site.demand import Demand
+from tuner.site.intersection import INTERSECTIONS_DIR
 from tuner.stages import tuning
 
 # A 2 x 2 grid around the paper's profile 1 optimum (75, 15): (10, 5) is worse
@@ -152,3 +153,17 @@ def test_resume_tops_up_and_a_changed_study_is_refused(capsys, write_experiment)
 
     path.write_text(path.read_text().replace("count = 6", "count = 7"))
     check_error(capsys, ["tune", str(path)], "different settings", "training_seeds")
+
+
+def test_a_study_resumed_in_another_evaluation_area_is_refused(tmp_path, capsys, write_experiment):
+    site = tmp_path / "site.toml"
+    site.write_text((INTERSECTIONS_DIR / "hcm.toml").read_text())
+    path = write_experiment(trials=2)
+    path.write_text(path.read_text().replace(str(INTERSECTIONS_DIR / "hcm.toml"), str(site)))
+    experiment = load_experiment(path)
+    search = tuning.ControllerSearch(experiment, experiment.studies[0])
+    assert "evaluation" not in search.config()  # studies tuned before the setting stay valid
+    assert main(["tune", str(path)]) == 0
+    capsys.readouterr()
+    site.write_text(site.read_text() + '\n[evaluation]\narea = "route"\n')
+    check_error(capsys, ["tune", str(path)], "different settings", "evaluation")

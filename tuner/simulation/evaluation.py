@@ -97,22 +97,30 @@ def evaluate(
 
     `queue_source` says where a queue-reading controller's queues come from: true
     counts (the paper's experiments) or CV-based estimates at rate p. SUMO's own
-    programs are run by SUMO.
+    programs are run by SUMO. The intersection's evaluation area says where the
+    delay and stops are measured (`measured_from_entry`).
     """
     spec = registry.get(controller)
     if queue_source != TRUE_QUEUES and not spec.reads_queues:
         raise InputError(f"queue_source: {controller} reads no queues; use true queues")
     built = spec.build(params, controller_context(intersection, demand, controller))
     files = build_scenario(intersection, demand)
-    platoon = demand.arrivals == "platoon"
+    from_entry = measured_from_entry(intersection, demand)
     if isinstance(built, SumoProgram):
-        raw = loop.run_sumo_program(files, built, seed, demand.end_s, platoon)
+        raw = loop.run_sumo_program(files, built, seed, demand.end_s, from_entry)
     else:
         raw = loop.run(
-            files, intersection, built, seed, demand.end_s, platoon=platoon,
+            files, intersection, built, seed, demand.end_s, from_entry=from_entry,
             queue_source=queue_source, arrival_rate_veh_s=demand.rate_veh_s,
         )  # fmt: skip
     return _evaluation(raw, demand, controller, params, seed, queue_source)
+
+
+def measured_from_entry(intersection: Intersection, demand: Demand) -> bool:
+    """Whether major vehicles are measured from their entry to the subject approach:
+    with platoon arrivals in the `subject` evaluation area; in the `route` area
+    they are measured over their whole route, through the upstream signal."""
+    return demand.arrivals == "platoon" and intersection.evaluation.area == "subject"
 
 
 def _evaluation(raw, demand, controller, params, seed, queue_source) -> Evaluation:

@@ -232,11 +232,11 @@ def _state_string(links: list[str], signal: tuple[str, ...]) -> str:
 
 class _Recorder:
     """What every run measures each step, whoever drives the signal: each
-    approach's queue once a second, and the time loss and stops each major
-    vehicle brings into the subject approach (platoon arrivals)."""
+    approach's queue once a second, and, `from_entry`, the time loss and stops
+    each major vehicle brings into the subject approach."""
 
-    def __init__(self, approaches: list[_Approach], step_s: float, platoon: bool):
-        self.approaches, self.platoon = approaches, platoon
+    def __init__(self, approaches: list[_Approach], step_s: float, from_entry: bool):
+        self.approaches, self.from_entry = approaches, from_entry
         self.steps_per_sample = max(1, round(QUEUE_SAMPLE_S / step_s))
         self.queue_m: list[list[float]] = [[] for _ in approaches]
         self.entry_time_loss_s: dict[str, float] = {}
@@ -247,7 +247,7 @@ class _Recorder:
         if (k + 1) % self.steps_per_sample == 0:
             for approach, samples_m in zip(self.approaches, self.queue_m):
                 samples_m.append(approach.queue_m())
-        if self.platoon:
+        if self.from_entry:
             for vid in traci.inductionloop.getLastStepVehicleIDs(ENTRY_DETECTOR):
                 if vid not in self.entry_time_loss_s:
                     self.entry_time_loss_s[vid] = traci.vehicle.getTimeLoss(vid)
@@ -267,7 +267,7 @@ class _Recorder:
             "greens": greens,
             "queue_sample_s": self.steps_per_sample * step_s,
             "end_s": end_s,
-            "entry": (self.platoon, self.entry_time_loss_s, self.entry_waiting_count),
+            "entry": (self.from_entry, self.entry_time_loss_s, self.entry_waiting_count),
         }
 
 
@@ -277,27 +277,30 @@ def run(
     controller: SignalController,
     seed: int,
     end_s: float,
-    platoon: bool,
+    from_entry: bool,
     queue_source: QueueSource = TRUE_QUEUES,
     arrival_rate_veh_s: Callable[[str, float], float] | None = None,
 ) -> RawRun:
     """Simulate until `end_s` with `controller`, a fresh one, driving the subject signal.
 
-    The controller's queues come from `queue_source`; estimator est1 is also
-    given the true demand rate, `arrival_rate_veh_s(street, t)`.
+    With `from_entry` a major vehicle is measured from its entry to the subject
+    approach: one still upstream of it is left out, and what it lost before is
+    not its delay (platoon arrivals, the `subject` evaluation area). The
+    controller's queues come from `queue_source`; estimator est1 is also given
+    the true demand rate, `arrival_rate_veh_s(street, t)`.
     """
     with tempfile.TemporaryDirectory(prefix="tuner-") as tmp:
         tripinfo = Path(tmp) / "tripinfo.xml"
         with _running(files, seed, tripinfo):
             raw = _simulate(
-                intersection, controller, end_s, platoon, seed, queue_source, arrival_rate_veh_s
+                intersection, controller, end_s, from_entry, seed, queue_source, arrival_rate_veh_s
             )
         trips = _read_trips(tripinfo, end_s, *raw.pop("entry"))
     return RawRun(trips=trips, **raw)
 
 
 def _simulate(
-    intersection, controller, end_s, platoon, seed, queue_source, arrival_rate_veh_s
+    intersection, controller, end_s, from_entry, seed, queue_source, arrival_rate_veh_s
 ) -> dict:
     step_s = traci.simulation.getDeltaT()
     traci.trafficlight.setProgram(UPSTREAM_TLS, "tuner")
@@ -307,7 +310,7 @@ def _simulate(
     signal = controller.signal()
     traci.trafficlight.setRedYellowGreenState(SUBJECT_TLS, _state_string(links, signal))
     n_steps = int(round(end_s / step_s))
-    recorder = _Recorder(approaches, step_s, platoon)
+    recorder = _Recorder(approaches, step_s, from_entry)
 
     cv_queues = None
     if queue_source.estimator != "true":
@@ -344,9 +347,10 @@ def _simulate(
 
 
 def run_sumo_program(
-    files: ScenarioFiles, program: SumoProgram, seed: int, end_s: float, platoon: bool
+    files: ScenarioFiles, program: SumoProgram, seed: int, end_s: float, from_entry: bool
 ) -> RawRun:
-    """Simulate until `end_s` with SUMO running `program` at the subject signal.
+    """Simulate until `end_s` with SUMO running `program` at the subject signal
+    (`from_entry` as for `run`).
 
     The program is written to a file for this run only. Its greens are recorded
     from the phase SUMO shows: start and end at SUMO's switch times, max green =
@@ -359,12 +363,12 @@ def run_sumo_program(
         additional = Path(tmp) / "program.add.xml"
         additional.write_text(program_additional(program))
         with _running(files, seed, tripinfo, additional):
-            raw = _simulate_program(program, end_s, platoon)
+            raw = _simulate_program(program, end_s, from_entry)
         trips = _read_trips(tripinfo, end_s, *raw.pop("entry"))
     return RawRun(trips=trips, **raw)
 
 
-def _simulate_program(program: SumoProgram, end_s: float, platoon: bool) -> dict:
+def _simulate_program(program: SumoProgram, end_s: float, from_entry: bool) -> dict:
     step_s = traci.simulation.getDeltaT()
     traci.trafficlight.setProgram(UPSTREAM_TLS, "tuner")
     if tuple(_link_streets()) != LINK_STREETS:
@@ -374,7 +378,7 @@ def _simulate_program(program: SumoProgram, end_s: float, platoon: bool) -> dict
     vehicle_length_m = traci.vehicletype.getLength(VEHICLE_TYPE)
     approaches = [_Approach(street, vehicle_length_m) for street in STREETS]
     n_steps = int(round(end_s / step_s))
-    recorder = _Recorder(approaches, step_s, platoon)
+    recorder = _Recorder(approaches, step_s, from_entry)
     greens: list[GreenRecord] = []
     index = traci.trafficlight.getPhase(SUBJECT_TLS)
     start_s, queue_at_red_end_veh, queue_now_veh = 0.0, 0.0, 0.0
@@ -402,13 +406,13 @@ def _simulate_program(program: SumoProgram, end_s: float, platoon: bool) -> dict
     return recorder.result(greens, step_s, end_s)
 
 
-def _read_trips(tripinfo: Path, end_s: float, platoon: bool, entry_time_loss_s,
+def _read_trips(tripinfo: Path, end_s: float, from_entry: bool, entry_time_loss_s,
                 entry_waiting_count) -> list[measures.Trip]:  # fmt: skip
     trips = []
     for element in ET.parse(tripinfo).getroot().iter("tripinfo"):
         vid = element.get("id")
         street = vid.split(".", 1)[0]
-        if platoon and street == "major" and vid not in entry_time_loss_s:
+        if from_entry and street == "major" and vid not in entry_time_loss_s:
             continue  # still upstream of the subject approach
         depart_delay_s = float(element.get("departDelay"))
         depart_s = float(element.get("depart"))

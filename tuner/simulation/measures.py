@@ -3,8 +3,10 @@
 Population: every vehicle demanded in the run, including vehicles still in the
 network at the end and vehicles SUMO could not yet insert (tripinfo's
 `write-unfinished` and `write-undeparted`). Leaving them out flatters a plan
-that lets queues grow. With platoon arrivals the major street's population is
-the vehicles that reached the subject approach (past the upstream signal).
+that lets queues grow. With platoon arrivals, in the intersection's `subject`
+evaluation area, the major street's population is the vehicles that reached the
+subject approach (past the upstream signal), measured from there; in the `route`
+area it is every major vehicle, over its whole route.
 """
 
 from __future__ import annotations
@@ -22,7 +24,7 @@ TIME_SERIES_BIN_S = 300.0
 
 @dataclass(frozen=True)
 class Trip:
-    """One vehicle's record at the subject intersection."""
+    """One vehicle's record in the evaluation area."""
 
     street: str
     desired_arrival_s: float
@@ -37,15 +39,16 @@ def vehicle_delay_s(time_loss_s: float, depart_delay_s: float, entry_time_loss_s
     i.e. the time lost against driving at the desired speed; it excludes the
     wait before insertion, which SUMO reports as `departDelay`. Delay here is
     timeLoss + departDelay, less the time lost before the vehicle entered the
-    subject approach (non-zero only behind the upstream signal). VISSIM's delay,
-    actual minus ideal travel time, is the same quantity; like it, this is never
-    negative.
+    subject approach (non-zero only behind the upstream signal, and only in the
+    `subject` evaluation area). VISSIM's delay, actual minus ideal travel time,
+    is the same quantity; like it, this is never negative.
     """
     return max(0.0, time_loss_s + depart_delay_s - entry_time_loss_s)
 
 
 def vehicle_stops(waiting_count: int, entry_waiting_count: int) -> int:
-    """Stops of one vehicle at the intersection.
+    """Stops of one vehicle in the evaluation area (those before its entry to the
+    subject approach left out as for `vehicle_delay_s`).
 
     SUMO's `waitingCount` (tripinfo) counts each time the speed drops to 0.1 m/s
     or below, with no hysteresis. VISSIM counts a stop when a vehicle comes to a

@@ -18,7 +18,7 @@ from tuner.controllers import registry
 from tuner.paths import digest
 from tuner.simulation import network
 from tuner.site.demand import Demand
-from tuner.site.intersection import Intersection
+from tuner.site.intersection import EvaluationSettings, Intersection
 
 SEEDS = tuple(range(10))  # measure_saturation_flow's pooled seeds
 
@@ -29,8 +29,9 @@ def saturation_flow(intersection: Intersection) -> dict:
     calibrated = intersection.calibration.get("saturation_flow_veh_h")
     if calibrated is not None and intersection.calibration.get("sumo") == version:
         return {"veh_h": float(calibrated), "source": "calibration", "sumo": version}
-    settings = dataclasses.replace(intersection, calibration={})
-    path = network.cache_dir() / "saturation" / f"{digest(settings, version)}.json"
+    # the evaluation area changes what is measured of a run, not the stop line's discharge
+    settings = dataclasses.replace(intersection, calibration={}, evaluation=EvaluationSettings())
+    path = network.cache_dir() / "saturation" / f"{digest(settings.record(), version)}.json"
     if path.exists():
         return json.loads(path.read_text())
     from tuner.simulation.loop import measure_saturation_flow

@@ -1,7 +1,8 @@
 """The intersection: frozen, validated data read from TOML.
 
 Each file in `scenarios/intersections/` holds one intersection (geometry, signal
-timing constants, the upstream signal, simulation settings): `calibrated`, the
+timing constants, the upstream signal, simulation settings, optionally the
+evaluation area): `calibrated`, the
 default, is the paper's intersection calibrated to its VISSIM results by
 `tuner calibrate`; `hcm` the same site with an HCM-like saturation flow of about
 1,960 veh/h. Its demand is a profile (`tuner.site.profile`).
@@ -133,6 +134,28 @@ class SimulationSettings:
         )
 
 
+# Where the measures are taken: `subject`, the subject intersection's approaches (a major
+# vehicle behind the upstream signal counts from its entry to the subject approach);
+# `route`, each vehicle's whole route, through the upstream signal with platoon arrivals.
+EVALUATION_AREAS = ("subject", "route")
+
+
+@dataclass(frozen=True)
+class EvaluationSettings:
+    """The [evaluation] table: which part of the network the measures cover.
+
+    Delay and stops are a vehicle's over its route through the area; the queue
+    is always the subject approaches' (the upstream signal's queue is its fixed-
+    time program's, whatever the subject controller does). With random arrivals
+    no route passes the upstream signal, so both areas measure the same.
+    """
+
+    area: str = "subject"
+
+    def validate(self, table: Table) -> None:
+        table.string("area", "subject", choices=EVALUATION_AREAS)
+
+
 def check_vtype_attribute(table: Table, name: str) -> None:
     """A one-line error for an attribute that is not a numeric SUMO vType attribute."""
     table.check(name in VTYPE_ATTRIBUTES, name, f"unknown vType attribute {name!r}",
@@ -147,6 +170,7 @@ class Intersection:
     timing: Timing
     upstream_signal: UpstreamSignal
     simulation: SimulationSettings
+    evaluation: EvaluationSettings = field(default_factory=EvaluationSettings)
     # Where calibrated settings came from (written by `tuner calibrate`); it
     # changes no simulation, so it stays out of equality and cache keys.
     calibration: dict = field(default_factory=dict, compare=False)
@@ -154,7 +178,17 @@ class Intersection:
     def validate(self, table: Table) -> None:
         for f in dataclasses.fields(self):
             if f.name != "calibration":
-                getattr(self, f.name).validate(table.table(f.name))
+                empty = Table({}, table.file, f.name)  # an optional table left out
+                getattr(self, f.name).validate(table.table(f.name, empty))
+
+    def record(self) -> dict:
+        """The intersection as results' identities record it (`dataclasses.asdict`),
+        without its [evaluation] table while that holds the default, so identities
+        recorded before the table existed stay valid."""
+        record = dataclasses.asdict(self)
+        if self.evaluation == EvaluationSettings():
+            del record["evaluation"]
+        return record
 
 
 def intersection_names() -> list[str]:

@@ -277,7 +277,7 @@ class CalibrationSearch(Search):
     def config(self) -> dict:
         c = self.calibration
         config = {
-            "base": digest(c.base),
+            "base": digest(c.base.record()),
             "targets": [dataclasses.asdict(t) | {"profile": t.row()["profile"]}
                         for t in c.targets],  # fmt: skip
             "training_seeds": list(c.training_seeds),
@@ -320,7 +320,7 @@ def score(calibration: Calibration, intersection: Intersection, jobs: int) -> li
     everything = tuple(t for _, t in rows)
     by_key = groups(everything)
     journal = calibration.output.with_suffix(".journal.jsonl")
-    settings = digest(intersection.simulation) + str(calibration.horizon_s)
+    settings = digest(intersection.simulation, intersection.evaluation, calibration.horizon_s)
     done: dict[tuple[int, str], list[float]] = {}
     if journal.exists():
         for line in journal.read_text().splitlines():
@@ -373,7 +373,7 @@ def write_intersection(calibration: Calibration, params: dict, provenance: dict)
     import tomli_w
 
     intersection = calibration.settings(params)
-    table = dataclasses.asdict(intersection)
+    table = intersection.record()
     table["timing"]["min_green_s"] = list(table["timing"]["min_green_s"])
     table["calibration"] = provenance
     header = (

@@ -123,6 +123,7 @@ SETTINGS_FILE = "estimation_settings.json"
 def _settings(intersection: Intersection, seeds: int, horizon_s: float) -> dict:
     site = dataclasses.asdict(intersection)
     site.pop("calibration")  # provenance only; changes no simulation
+    site.pop("evaluation")  # the minor approach alone: the same in every area
     return {"intersection": site, "seeds": seeds, "horizon_s": horizon_s, "rhos": RHOS,
             "penetrations": PENETRATIONS, "estimates": ESTIMATES}  # fmt: skip
 

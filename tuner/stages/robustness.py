@@ -36,7 +36,6 @@ rerun computes only what is missing.
 from __future__ import annotations
 
 import argparse
-import dataclasses
 import functools
 import json
 import os
@@ -232,7 +231,7 @@ def _config(experiment) -> dict:
         "arrivals": list(rob.arrivals),
         "horizon_s": experiment.horizon_s,
         "profiles": profiles,
-        "intersection": dataclasses.asdict(experiment.intersection),
+        "intersection": experiment.intersection.record(),
         "sweep": sweep_config(experiment),
     }
 

@@ -52,7 +52,7 @@ class ControllerSearch(Search):
 
     def config(self) -> dict:
         study = self.study
-        return {
+        config = {
             "profile": study.profile.name,
             "controller": study.controller,
             "arrivals": study.arrivals,
@@ -60,6 +60,9 @@ class ControllerSearch(Search):
             "horizon_s": self.experiment.horizon_s,
             "space": {p.name: [p.low, p.high, p.step] for p in study.space},
         }
+        # recorded only away from its default, as `Intersection.record` does
+        evaluation = self.experiment.intersection.record().get("evaluation")
+        return config if evaluation is None else config | {"evaluation": evaluation}
 
     def objective(self, lock=None) -> Objective:
         return Objective(self.experiment, self.study, lock)
