@@ -11,6 +11,7 @@ from types import SimpleNamespace
 import optuna
 import pytest
 
+from tuner.cli import main as cli_main
 from tuner.errors import InputError
 from tuner.site.intersection import INTERSECTIONS_DIR, load_intersection
 from tuner.stages import calibration as cal
@@ -139,3 +140,49 @@ def test_smoke_calibration_writes_a_usable_intersection_and_resumes(tmp_path):
     assert load_intersection(tmp_path / "mini.toml").calibration["trials"] == 3
     same = study.best_trial.number != 2
     assert (len(journal.read_text().splitlines()) == runs) == same
+
+
+PLATOON_ROW = '1-1 P,profile1,1.2,1.2,platoon,typical,"gmax1=75,gmax2=15",overall,delay_s,39.18,'
+
+
+def write_calibrated(tmp_path: Path, heldout_seeds=(100, 101)) -> Path:
+    """A calibration file whose output, mini.toml, is written (the hcm site, as if calibrated)."""
+    path = write_calibration(tmp_path, rows=(DELAY_ROW,))
+    (tmp_path / "validation.csv").write_text("\n".join([HEADER, PLATOON_ROW]) + "\n")
+    (tmp_path / "mini.toml").write_text((INTERSECTIONS_DIR / "hcm.toml").read_text()
+                                        + f"\n[calibration]\nheldout_seeds = {list(heldout_seeds)}"
+                                        '\nscores = "mini.scores.csv"\n')  # fmt: skip
+    return path
+
+
+def test_scoring_in_an_area_needs_the_written_intersection_and_its_seeds(tmp_path, capsys):
+    path = write_calibration(tmp_path)
+    with pytest.raises(InputError, match=r"mini\.toml: not written yet; run `tuner calibrate "):
+        cal.score_area(cal.load_calibration(path), "route")
+    path = write_calibrated(tmp_path, heldout_seeds=(100, 109))
+    with pytest.raises(InputError, match=r"mini\.toml: records held-out seeds \[100, 109\], "
+                                         r"cal\.toml gives \[100, 101\]"):  # fmt: skip
+        cal.score_area(cal.load_calibration(path), "route")
+    with pytest.raises(InputError, match="^--score-area: unknown 'all'; choose subject, route$"):
+        cal.score_area(cal.load_calibration(path), "all")
+    assert cli_main(["calibrate", str(path), "--score-area", "route", "--trials", "3"]) == 2
+    assert capsys.readouterr().err == ("tuner: error: --trials: --score-area runs no search; "
+                                       "leave it out\n")  # fmt: skip
+
+
+@pytest.mark.sumo
+def test_scores_in_each_area_differ_only_where_platoons_pass_the_upstream_signal(tmp_path):
+    path = write_calibrated(tmp_path)
+    for area in ("subject", "route"):
+        out = subprocess.run([*TUNER, "calibrate", str(path), "--score-area", area, "--jobs", "2"],
+                             capture_output=True, text=True, cwd=tmp_path, timeout=300)
+        assert out.returncode == 0, out.stderr
+    with open(tmp_path / "mini.scores.csv") as handle:
+        subject = list(csv.DictReader(handle))
+    with open(tmp_path / "mini.route.scores.csv") as handle:
+        route = list(csv.DictReader(handle))
+    assert [(r["role"], r["arrivals"]) for r in route] == [("calibration", "random"),
+                                                           ("validation", "platoon")]
+    assert route[0] == subject[0]  # random arrivals: the same in both areas
+    assert float(route[1]["simulated"]) > float(subject[1]["simulated"])
+    assert load_intersection(tmp_path / "mini.toml").evaluation.area == "subject"  # untouched

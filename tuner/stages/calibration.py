@@ -35,7 +35,9 @@ from tuner.search.engine import Search, TrialObjective, run_search, search_budge
 from tuner.search.storage import open_storage
 from tuner.simulation.network import sumo_version
 from tuner.site.intersection import (
+    EVALUATION_AREAS,
     INTERSECTIONS_DIR,
+    EvaluationSettings,
     Intersection,
     check_vtype_attribute,
     intersection_path,
@@ -388,8 +390,13 @@ def write_intersection(calibration: Calibration, params: dict, provenance: dict)
     return calibration.output
 
 
-def write_scores(calibration: Calibration, scores: list[dict]) -> Path:
-    path = calibration.scores_path
+def area_scores_path(intersection_file: Path, area: str) -> Path:
+    """Where `tuner calibrate --score-area AREA` writes the held-out scores of a
+    calibrated intersection in an evaluation area other than its own."""
+    return Path(intersection_file).with_suffix(f".{area}.scores.csv")
+
+
+def write_scores(path: Path, scores: list[dict]) -> Path:
     columns = ["role", "label", "profile", "arrivals", "controller", "street", "measure",
                "period", "weight", "observed", "simulated", "ci_low", "ci_high", "seeds",
                "error_pct"]  # fmt: skip
@@ -440,7 +447,7 @@ def calibrate(calibration: Calibration, jobs: int = 1, trials: int | None = None
     saturation = measure_saturation_flow(intersection, seeds=calibration.heldout_seeds)
     print("[3/3] scoring every target and validation row on held-out seeds", flush=True)
     scores = score(calibration, intersection, jobs)
-    write_scores(calibration, scores)
+    write_scores(calibration.scores_path, scores)
     provenance = {
         "source": shown(calibration.path),
         "description": calibration.description,
@@ -469,6 +476,35 @@ def calibrate(calibration: Calibration, jobs: int = 1, trials: int | None = None
     return path
 
 
+def score_area(calibration: Calibration, area: str, jobs: int = 1) -> Path:
+    """Score the calibrated intersection already written, no search, on the
+    held-out seeds it records, in evaluation area `area`: its scores file in its
+    own area, `area_scores_path` in another."""
+    if area not in EVALUATION_AREAS:
+        raise InputError(f"--score-area: unknown {area!r}; choose {', '.join(EVALUATION_AREAS)}")
+    if jobs < 1:
+        raise InputError(f"--jobs: must be >= 1, got {jobs}")
+    where = shown(calibration.output)
+    if not calibration.output.exists():
+        raise InputError(f"{where}: not written yet; run `tuner calibrate "
+                         f"{shown(calibration.path)}` first")  # fmt: skip
+    written = load_intersection(calibration.output)
+    recorded = written.calibration.get("heldout_seeds")
+    seeds = [calibration.heldout_seeds[0], calibration.heldout_seeds[-1]]
+    if recorded != seeds:
+        raise InputError(f"{where}: records held-out seeds {recorded}, "
+                         f"{calibration.path.name} gives {seeds}; score with the file that "
+                         "wrote it")  # fmt: skip
+    intersection = dataclasses.replace(written, evaluation=EvaluationSettings(area))
+    own = area == written.evaluation.area
+    path = calibration.scores_path if own else area_scores_path(calibration.output, area)
+    print(f"scoring {where} in the {area} evaluation area on held-out seeds "
+          f"{seeds[0]}-{seeds[1]}", flush=True)  # fmt: skip
+    write_scores(path, score(calibration, intersection, jobs))
+    print(f"scores: {shown(path)}")
+    return path
+
+
 def add_parser(subparsers) -> None:
     parser = subparsers.add_parser(
         "calibrate",
@@ -491,5 +527,20 @@ def add_parser(subparsers) -> None:
                         help="worker processes (default 1; one simulation each)")  # fmt: skip
     parser.add_argument("--storage", metavar="URL", help="an Optuna storage URL (default: "
                         "sqlite:///<file>.db beside the calibration file)")  # fmt: skip
-    parser.set_defaults(func=lambda args: calibrate(
-        load_calibration(args.calibration), args.jobs, args.trials, args.storage))  # fmt: skip
+    parser.add_argument("--score-area", metavar="AREA",
+                        help="no search: score the intersection the file wrote on its held-out "
+                        f"seeds in evaluation area AREA ({', '.join(EVALUATION_AREAS)}); "
+                        "writes <output>.AREA.scores.csv, or <output>.scores.csv in the "
+                        "output's own area")  # fmt: skip
+    parser.set_defaults(func=_main)
+
+
+def _main(args) -> None:
+    calibration = load_calibration(args.calibration)
+    if args.score_area is not None:
+        for name in ("trials", "storage"):
+            if getattr(args, name) is not None:
+                raise InputError(f"--{name}: --score-area runs no search; leave it out")
+        score_area(calibration, args.score_area, args.jobs)
+    else:
+        calibrate(calibration, args.jobs, args.trials, args.storage)
