@@ -26,6 +26,16 @@ def test_saturation_flow_is_read_never_simulated(fake, monkeypatch):
     assert ri.gather(experiment).saturation_flow_veh_h is None
 
 
+def test_the_shipped_scores_in_both_evaluation_areas_reach_the_report(fake):
+    experiment = fake(profiles=("profile1",))  # on the calibrated intersection
+    gathered = ri.gather(experiment)
+    assert list(gathered.area_scores) == ["route"]
+    assert len(gathered.area_scores["route"]) == len(gathered.scores)
+    text = build_report(experiment).read_text()
+    assert "#### Table 6 in each evaluation area" in text
+    assert "| Median |error|, `subject` | Median |error|, `route` |" in text
+
+
 def test_each_run_is_read_once(fake, monkeypatch):
     """Figs. 7 and 9 and the scenario 1-1 section share scenario 1-1's platoon runs."""
     experiment = fake(profiles=("profile1",))

@@ -8,7 +8,7 @@ import dataclasses
 import pandas as pd
 
 from tuner.report import intersection as ri
-from tuner.report.inputs import load_scores
+from tuner.report.inputs import load_area_scores, load_scores
 from tuner.site.intersection import load_intersection
 from tuner.site.profile import load_profile
 
@@ -25,11 +25,15 @@ def _score(role, label, measure, observed, simulated, arrivals="random", control
             "error_pct": 100 * (simulated / observed - 1)}  # fmt: skip
 
 
-def write_calibrated(tmp_path, rows):
-    with open(tmp_path / "cal.scores.csv", "w", newline="") as handle:
+def write_scores(path, rows):
+    with open(path, "w", newline="") as handle:
         writer = csv.DictWriter(handle, COLUMNS)
         writer.writeheader()
         writer.writerows(rows)
+
+
+def write_calibrated(tmp_path, rows):
+    write_scores(tmp_path / "cal.scores.csv", rows)
     provenance = {"source": "paper.toml", "base": "hcm", "trials": 5, "pruned": 2,
                   "simulations": 40, "training_seeds": [0, 1, 2], "objective_value": 0.1,
                   "objective": "weighted mean absolute relative error over the targets",
@@ -66,6 +70,38 @@ def test_calibration_section_reports_delay_errors_and_validation(tmp_path):
     assert "median |error| **10.0 %**" in own and "<details>" in own
     assert "| QL-B, random arrivals | delay (s/veh) | 1 | 25.0 % | 25.0 % |" in own
     assert "Table" not in own
+
+
+def test_calibration_section_shows_table_6_in_both_evaluation_areas(tmp_path):
+    def platoon(label, controller, observed, subject, route, measure="delay_s"):
+        args = ("validation", label, measure, observed)
+        return (_score(*args, subject, "platoon", controller),
+                _score(*args, route, "platoon", controller))
+
+    pairs = [platoon("1-2", "typical", 30.0, 15.0, 27.0),  # -50 % / -10 %
+             platoon("2-1", "typical", 40.0, 16.0, 30.0),  # -60 % / -25 %
+             platoon("1-4", "typical", 13.0, 11.7, 18.2),  # -10 % / +40 %
+             platoon("1-2", "typical", 4.0, 0.4, 0.9, "stops"),
+             platoon("1-2", "ql", 30.0, 15.0, 24.0)]  # -50 % / -20 %  # fmt: skip
+    intersection = write_calibrated(tmp_path, [p[0] for p in pairs])
+    alone = section(intersection, tmp_path)
+    assert "`tuner calibrate --score-area AREA` scores them in another" in alone
+    assert "in each evaluation area" not in alone
+    write_scores(tmp_path / "cal.route.scores.csv", [p[1] for p in pairs])
+    area_scores = load_area_scores(intersection, tmp_path / "cal.toml")
+    assert list(area_scores) == ["route"]
+    scores = load_scores(tmp_path / "cal.toml", intersection.calibration)
+    text = ri.calibration(intersection, tmp_path / "cal.toml", scores, area_scores=area_scores)
+    assert ("| Rows | Measure | n | Median |error|, `subject` | Median |error|, `route` | "
+            "Largest |error|, `subject` | Largest |error|, `route` |") in text
+    assert ("| Typical, platoon arrivals | delay (s/veh) | 3 | 50.0 % | 25.0 % | 60.0 % | "
+            "40.0 % |") in text
+    assert ("Typical, median |error| over 3 rows **25.0 %** in `route` against 50.0 % in "
+            "`subject` (25.0 points better; the closer in 2 of the 3 rows: 1-2, 2-1); QL-B, "
+            "median |error| over 1 rows **20.0 %** in `route`") in text
+    assert ("| 1-2 | Typ | 30.00 | 15.00 [14.00, 16.00] | 27.00 [26.00, 28.00] | -50.0 % | "
+            "-10.0 % | 4.00 / 0.40 / 0.90 |") in text
+    assert "| 1-4 | Typ | 13.00 | 11.70 [10.70, 12.70] | 18.20 [17.20, 19.20] |" in text
 
 
 def test_uncalibrated_and_missing_scores_are_said(tmp_path):
@@ -126,3 +162,4 @@ def test_simulator_section_has_the_papers_column_only_for_the_paper():
     own = ri.simulator(inputs, paper=False)
     assert "VISSIM" not in own and "| Simulator | SUMO x, driven through libsumo |" in own
     assert "| Saturation flow | not measured" in own
+    assert "| Evaluation area | `subject`: delay and stops at the subject intersection;" in own

@@ -223,7 +223,8 @@ def _sections(inputs, theirs, mine, cvt: CvTables, drawn, csv_files, notes,
     sections.append(peers)
     sections += [intersection.simulator(inputs, paper=bool(theirs)),
                  intersection.calibration(experiment.intersection, experiment.intersection_file,
-                                          inputs.scores, paper=bool(theirs))]  # fmt: skip
+                                          inputs.scores, paper=bool(theirs),
+                                          area_scores=inputs.area_scores)]  # fmt: skip
     if theirs:
         sections.append(paper.table4(inputs, theirs.table4, theirs.vs_paper))
         sections += [paper.scenarios(a, t, source) for a, t in theirs.scenarios.items()]

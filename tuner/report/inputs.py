@@ -30,9 +30,11 @@ from tuner.report.labels import (
 )
 from tuner.search.storage import open_storage
 from tuner.search.trials import simulations_used
+from tuner.site.intersection import EVALUATION_AREAS
 from tuner.site.profile import load_profile
 from tuner.stages import results as results_db
 from tuner.stages import robustness, tuning
+from tuner.stages.calibration import area_scores_path
 from tuner.vocabulary import is_base
 
 # The estimator experiment (`tuner estimation`) writes here, beside reports/<name>/.
@@ -93,6 +95,8 @@ class Inputs:
     sweep_scenarios: tuple[str, ...]  # the sweep's scenario labels in this experiment
     sweep_skipped: tuple[str, ...]  # sweep scenarios whose profile is not in the experiment
     scores: tuple[dict, ...] | None  # the calibration's held-out scores
+    # the same rows scored in the other evaluation areas (`tuner calibrate --score-area`)
+    area_scores: Mapping[str, tuple[dict, ...]]
     figure_runs: tuple[ScenarioRuns, ...]
     cycles_1_1: Mapping[tuple[str, str], tuple[dict, ...]]  # (arrivals, controller) -> cycles
     paper_optimum: Mapping[str, Mapping[str, dict]]  # the paper's Table 4, profile -> controller
@@ -133,6 +137,7 @@ def gather(experiment, storage: str | None = None) -> Inputs:
         sweep_skipped=tuple(s for s in experiment.robustness.sweep_scenarios
                             if experiment.robustness.penetration_rates and s not in present),
         scores=load_scores(experiment.intersection_file, experiment.intersection.calibration),
+        area_scores=load_area_scores(experiment.intersection, experiment.intersection_file),
         figure_runs=tuple(_figure_runs(experiment, results, source, runs)),
         cycles_1_1=_cycles_1_1(results, source, runs),
         paper_optimum=_paper_optimum(experiment),
@@ -256,12 +261,29 @@ def load_scores(intersection_file: Path, provenance: dict) -> tuple[dict, ...] |
     path = Path(intersection_file).parent / name if name else None
     if path is None or not path.exists():
         return None
+    return _read_scores(path)
+
+
+def _read_scores(path: Path) -> tuple[dict, ...]:
     with open(path, newline="") as handle:
         rows = list(csv.DictReader(handle))
     for row in rows:
         for key in SCORE_NUMBERS:
             row[key] = _number(row.get(key))
     return tuple(rows)
+
+
+def load_area_scores(intersection, intersection_file: Path) -> dict[str, tuple[dict, ...]]:
+    """The held-out scores of a calibrated intersection in the evaluation areas
+    other than its own that `tuner calibrate --score-area` wrote, by area."""
+    if not intersection.calibration:
+        return {}
+    out = {}
+    for area in EVALUATION_AREAS:
+        path = area_scores_path(intersection_file, area)
+        if area != intersection.evaluation.area and path.exists():
+            out[area] = _read_scores(path)
+    return out
 
 
 def _paper_optimum(experiment) -> dict[str, dict]:

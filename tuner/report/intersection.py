@@ -18,6 +18,13 @@ from tuner.simulation.network import QUEUE_SPEED_M_S
 MEASURE_NAMES = {"delay_s": "delay (s/veh)", "stops": "stops/veh", "queue_m": "queue (m)",
                  "saturation_flow_veh_h": "saturation flow (veh/h)"}  # fmt: skip
 CONTROLLER_ORDER = {"typical": 0, "ql": 1}
+# The intersection's [evaluation] area, for the simulator table.
+AREA_TEXT = {
+    "subject": "`subject`: delay and stops at the subject intersection; with platoon arrivals a "
+               "major vehicle counts from its entry to the subject approach",
+    "route": "`route`: delay and stops over each vehicle's whole route, through the upstream "
+             "signal with platoon arrivals; queues at the subject approaches",
+}  # fmt: skip
 
 
 def simulator(inputs, paper: bool) -> str:
@@ -53,6 +60,9 @@ def simulator(inputs, paper: bool) -> str:
         ["Delay", "SUMO's timeLoss + departDelay, over every demanded vehicle, including those "
          "still queued or not yet inserted at the end",
          "VISSIM's node delay (actual minus ideal travel time)"],
+        ["Evaluation area", AREA_TEXT[experiment.intersection.evaluation.area],
+         "a VISSIM node evaluation \"such that ... the QLs never extend beyond the evaluation "
+         "area\"; whether it takes in the upstream signal is not stated"],
         ["Platoon arrivals",
          f"fixed-time signal {geo.upstream_distance_m:g} m upstream, {up.cycle_s:g} s cycle, "
          f"{up.major_green_s:g} s major green; two lanes for {geo.upstream_two_lane_m:g} m "
@@ -109,7 +119,7 @@ def _seeds(seeds) -> str:
 
 
 def _platoon_puzzle(scenarios=("1-2", "2-1", "2-2")) -> str:
-    """Why the paper's platoon rows of these scenarios cannot be the subject
+    """Why the paper's platoon rows of these scenarios can hardly be the subject
     intersection's alone: its Table 6 against its Table 5 for the same demands."""
 
     def span(arrivals: str, measure: str) -> tuple[float, float]:
@@ -122,32 +132,124 @@ def _platoon_puzzle(scenarios=("1-2", "2-1", "2-2")) -> str:
             f"{stops_p[0]:.0f}-{stops_p[1]:.0f} stops per vehicle in {', '.join(scenarios[:-1])} "
             f"and {scenarios[-1]}, where the same demands with random arrivals average "
             f"{delay_r[0]:.0f}-{delay_r[1]:.0f} s and {stops_r[0]:.1f}-{stops_r[1]:.1f} stops, "
-            "can hardly come from the subject intersection alone: the paper's evaluation area "
-            "seems to include the upstream signal, which tuner leaves out (it measures the "
-            "subject approach).")
+            "can hardly come from the subject intersection alone.")
 
 
-def _validation_summary(validation) -> list[list[str]]:
-    """Median and largest |error| per arrival type, controller and measure."""
+def _validation(rows, arrivals: str, controller: str, measure: str) -> dict[str, dict]:
+    """The validation rows of one arrival type, controller and measure, by label."""
+    return {r["label"]: r for r in rows if r["role"] == "validation" and r["arrivals"] == arrivals
+            and r["controller"] == controller and r["measure"] == measure}  # fmt: skip
+
+
+def _validation_summary(by_area: dict[str, list[dict]]) -> tuple[list[str], list[list[str]]]:
+    """Headers and rows: median and largest |error| per arrival type, controller
+    and measure, one pair of columns per evaluation area when there are several."""
+    validation = [r for r in next(iter(by_area.values())) if r["role"] == "validation"]
     groups = sorted({(r["arrivals"], r["controller"]) for r in validation},
                     key=lambda g: (g[0] != "random", CONTROLLER_ORDER.get(g[1], 2)))
     rows = []
     for arrivals, controller in groups:
         for measure in ("delay_s", "stops", "queue_m"):
-            errs = [abs(r["error_pct"]) for r in validation if r["arrivals"] == arrivals
-                    and r["controller"] == controller and r["measure"] == measure]  # fmt: skip
-            if errs:
+            errs = [[abs(r["error_pct"]) for r in _validation(rows_, arrivals, controller,
+                                                              measure).values()]
+                    for rows_ in by_area.values()]  # fmt: skip
+            if all(errs):
                 name = CONTROLLER_NAMES.get(controller, controller)
                 rows.append([f"{name}, {arrivals} arrivals", MEASURE_NAMES[measure],
-                             str(len(errs)), f"{stats.median(errs):.1f} %", f"{max(errs):.1f} %"])
-    return rows
+                             str(len(errs[0])), *(f"{stats.median(e):.1f} %" for e in errs),
+                             *(f"{max(e):.1f} %" for e in errs)])  # fmt: skip
+    names = [f", `{a}`" if len(by_area) > 1 else "" for a in by_area]
+    headers = ["Rows", "Measure", "n", *(f"Median |error|{n}" for n in names),
+               *(f"Largest |error|{n}" for n in names)]  # fmt: skip
+    return headers, rows
 
 
-def calibration(intersection, intersection_file, scores, paper: bool = True) -> str:
+def area_fit(by_area: dict[str, list[dict]]) -> dict[str, dict]:
+    """Table 6 (the platoon validation rows) in each evaluation area, per
+    controller: how many rows are scored in every area, the median |delay error|
+    in each area, and the rows where each area is strictly the closest to the paper."""
+    out = {}
+    for controller in ("typical", "ql"):
+        errs = {a: {label: abs(r["error_pct"])
+                    for label, r in _validation(rows, "platoon", controller, "delay_s").items()}
+                for a, rows in by_area.items()}  # fmt: skip
+        labels = sorted(set.intersection(*(set(e) for e in errs.values())))
+        if not labels:
+            continue
+        out[controller] = {
+            "n": len(labels),
+            "median": {a: stats.median(e[k] for k in labels) for a, e in errs.items()},
+            "closest": {a: [k for k in labels if all(e[k] < other[k] for b, other
+                                                      in errs.items() if b != a)]
+                        for a, e in errs.items()},
+        }  # fmt: skip
+    return out
+
+
+def _area_verdict(fit: dict[str, dict]) -> str:
+    """Which evaluation area fits Table 6's delays better, per controller."""
+    parts = []
+    for controller, f in fit.items():
+        median = {a: round(m, 1) for a, m in f["median"].items()}  # as shown
+        ranked = sorted(median, key=median.get)
+        best, worst = ranked[0], ranked[-1]
+        closest = f["closest"][best]
+        parts.append(
+            f"{CONTROLLER_NAMES.get(controller, controller)}, median |error| over "
+            f"{f['n']} rows **{median[best]:.1f} %** in `{best}` against "
+            f"{median[worst]:.1f} % in `{worst}` ({median[worst] - median[best]:.1f} points "
+            f"better; the closer in {len(closest)} of the {f['n']} rows"
+            + (f": {', '.join(closest)})" if closest else ")")
+        )
+    return "Table 6's delays: " + "; ".join(parts) + "."
+
+
+def _area_rows(by_area: dict[str, list[dict]]) -> list[list[str]]:
+    """Table 6's rows, delay and stops, in each evaluation area side by side."""
+    out = []
+    for controller in ("typical", "ql"):
+        delays = [_validation(rows, "platoon", controller, "delay_s") for rows in by_area.values()]
+        stops = [_validation(rows, "platoon", controller, "stops") for rows in by_area.values()]
+        for label in sorted(set.intersection(*(set(d) for d in delays))):
+            row = [d[label] for d in delays]
+            stop = [s.get(label) for s in stops]
+            out.append([
+                label, "Typ" if controller == "typical" else "QL-B", md.num(row[0]["observed"]),
+                *(f"{md.num(r['simulated'])} {md.ci(r['ci_low'], r['ci_high'])}" for r in row),
+                *(f"{r['error_pct']:+.1f} %" for r in row),
+                " / ".join([md.num(stop[0]["observed"]) if stop[0] else "-",
+                            *(md.num(r["simulated"]) if r else "-" for r in stop)]),
+            ])  # fmt: skip
+    return sorted(out, key=lambda r: r[0])
+
+
+def _areas_section(by_area: dict[str, list[dict]]) -> list[str]:
+    """Table 6 scored in each evaluation area: the verdict and the rows."""
+    fit = area_fit(by_area)
+    if len(by_area) < 2 or not fit:
+        return []
+    areas = list(by_area)
+    headers = ["Scenario", "Control", "Delay paper",
+               *(f"`{a}` [95 % CI]" for a in areas), *(f"Error `{a}`" for a in areas),
+               "Stops paper / " + " / ".join(f"`{a}`" for a in areas)]  # fmt: skip
+    return [
+        "", "#### Table 6 in each evaluation area", "",
+        "The intersection file's `[evaluation] area` says where delay and stops are measured: "
+        "`subject` measures a major vehicle from its entry to the subject approach (what it lost "
+        "at the upstream signal left out), `route` over its whole route through the upstream "
+        "signal; the queue is the subject approaches' in both, and with random arrivals the two "
+        "are the same. " + _area_verdict(fit), "",
+        md.table(headers, _area_rows(by_area), "ll" + "r" * (len(headers) - 2)),
+    ]  # fmt: skip
+
+
+def calibration(intersection, intersection_file, scores, paper: bool = True,
+                area_scores=None) -> str:  # fmt: skip
     """Where the settings came from, each target observed against simulated on
     held-out seeds, and the validation rows (never fitted). `scores`: the held-out
-    scores file's rows (tuner.report.inputs.load_scores), or None; `paper`: say
-    what the paper's validation rows tell."""
+    scores file's rows (tuner.report.inputs.load_scores), or None; `area_scores`:
+    rows scored in other evaluation areas, by area; `paper`: say what the paper's
+    validation rows tell."""
     sim = intersection.simulation
     settings = f"step {sim.step_length_s:g} s, " + ", ".join(
         f"{k} {v:g}" for k, v in sim.vehicle.items())
@@ -176,6 +278,8 @@ def calibration(intersection, intersection_file, scores, paper: bool = True) -> 
                                   "rerun `make calibrate`."])  # fmt: skip
     fitted = [r for r in scores if r["role"] == "calibration"]
     validation = [r for r in scores if r["role"] == "validation"]
+    by_area = {intersection.evaluation.area: scores, **(area_scores or {})}
+    summary_headers, summary = _validation_summary(by_area)
     seeds = fitted[0]["seeds"] if fitted else "?"
     errors = delay_errors(scores)
     lines += ["", f"Every target on {seeds} held-out seeds (simulated mean and 95 % "
@@ -196,20 +300,23 @@ def calibration(intersection, intersection_file, scores, paper: bool = True) -> 
                     for r, row in zip(validation, _score_rows(validation, False))]  # fmt: skip
             lines += ["", "<details><summary>Validation rows, never fitted (median |error| "
                       "per group first)</summary>", "",
-                      md.table(["Rows", "Measure", "n", "Median |error|", "Largest |error|"],
-                               _validation_summary(validation), "llrrr"), "",
-                      md.table(headers, rows, "lllrrrr"), "", "</details>"]  # fmt: skip
+                      md.table(summary_headers, summary, "llr" + "r" * (len(summary_headers) - 3)),
+                      "", md.table(headers, rows, "lllrrrr"), "", "</details>"]  # fmt: skip
         return "\n".join(lines)
     lines += ["", "Weight 0: scored and shown, not fitted.", "",
               md.table([*headers[:3], "Weight", *headers[3:]], _score_rows(fitted, True),
                        "lllrrrrr")]  # fmt: skip
     if validation:
+        areas = ", ".join(f"`{a}`" for a in by_area)
+        where = (f"Scored in the evaluation areas {areas} (see below)." if len(by_area) > 1 else
+                 f"Scored in the `{intersection.evaluation.area}` evaluation area; `tuner "
+                 "calibrate --score-area AREA` scores them in another.")  # fmt: skip
         lines += ["", "### Validation: rows the calibration never saw", "",
                   "The paper's other columns, simulated on the calibrated intersection with the "
                   "paper's Table 4 parameters: none of them enters the objective. "
-                  + _platoon_puzzle(), ""]  # fmt: skip
-        lines += [md.table(["Rows", "Measure", "n", "Median |error|", "Largest |error|"],
-                           _validation_summary(validation), "llrrr"), ""]  # fmt: skip
+                  + _platoon_puzzle() + " " + where, ""]  # fmt: skip
+        lines += [md.table(summary_headers, summary, "llr" + "r" * (len(summary_headers) - 3)),
+                  *_areas_section(by_area), ""]  # fmt: skip
         rows = [[f"{r['label']} {r['arrivals']} {r['controller']}", *row[1:]]
                 for r, row in zip(validation, _score_rows(validation, False))]  # fmt: skip
         lines += ["<details><summary>Every validation row</summary>", "",
