@@ -183,6 +183,7 @@ def test_scores_in_each_area_differ_only_where_platoons_pass_the_upstream_signal
         route = list(csv.DictReader(handle))
     assert [(r["role"], r["arrivals"]) for r in route] == [("calibration", "random"),
                                                            ("validation", "platoon")]
-    assert route[0] == subject[0]  # random arrivals: the same in both areas
+    assert {r["area"] for r in subject} == {"subject"} and {r["area"] for r in route} == {"route"}
+    assert route[0] | {"area": "subject"} == subject[0]  # random arrivals: the same in both
     assert float(route[1]["simulated"]) > float(subject[1]["simulated"])
     assert load_intersection(tmp_path / "mini.toml").evaluation.area == "subject"  # untouched

@@ -71,6 +71,7 @@ def test_scores_are_read_with_numbers(tmp_path):
     (tmp_path / "x.scores.csv").write_text("role,label,observed,simulated,ci_low,ci_high,"
                                            "error_pct,weight\ncalibration,1-1,2,,x,3,1.5,1\n")
     (row,) = ri.load_scores(tmp_path / "x.toml", {"scores": "x.scores.csv"})
+    assert row["area"] == "subject"  # written before the evaluation area was recorded
     assert row["observed"] == 2.0 and row["weight"] == 1.0 and row["error_pct"] == 1.5
     assert row["simulated"] != row["simulated"] and row["ci_low"] != row["ci_low"]  # NaN
     assert ri.load_scores(tmp_path / "x.toml", {}) is None

@@ -9,7 +9,7 @@ import pandas as pd
 
 from tuner.report import intersection as ri
 from tuner.report.inputs import load_area_scores, load_scores
-from tuner.site.intersection import load_intersection
+from tuner.site.intersection import EvaluationSettings, load_intersection
 from tuner.site.profile import load_profile
 
 COLUMNS = ["role", "label", "profile", "arrivals", "controller", "street", "measure", "period",
@@ -88,9 +88,9 @@ def test_calibration_section_shows_table_6_in_both_evaluation_areas(tmp_path):
     assert "`tuner calibrate --score-area AREA` scores them in another" in alone
     assert "in each evaluation area" not in alone
     write_scores(tmp_path / "cal.route.scores.csv", [p[1] for p in pairs])
-    area_scores = load_area_scores(intersection, tmp_path / "cal.toml")
-    assert list(area_scores) == ["route"]
     scores = load_scores(tmp_path / "cal.toml", intersection.calibration)
+    area_scores = load_area_scores(tmp_path / "cal.toml", scores)
+    assert list(area_scores) == ["route"]
     text = ri.calibration(intersection, tmp_path / "cal.toml", scores, area_scores=area_scores)
     assert ("| Rows | Measure | n | Median |error|, `subject` | Median |error|, `route` | "
             "Largest |error|, `subject` | Largest |error|, `route` |") in text
@@ -102,6 +102,9 @@ def test_calibration_section_shows_table_6_in_both_evaluation_areas(tmp_path):
     assert ("| 1-2 | Typ | 30.00 | 15.00 [14.00, 16.00] | 27.00 [26.00, 28.00] | -50.0 % | "
             "-10.0 % | 4.00 / 0.40 / 0.90 |") in text
     assert "| 1-4 | Typ | 13.00 | 11.70 [10.70, 12.70] | 18.20 [17.20, 19.20] |" in text
+    # the rows say where they were scored, not the intersection (a copy set to route)
+    copy = dataclasses.replace(intersection, evaluation=EvaluationSettings("route"))
+    assert ri.calibration(copy, tmp_path / "cal.toml", scores, area_scores=area_scores) == text
 
 
 def test_uncalibrated_and_missing_scores_are_said(tmp_path):

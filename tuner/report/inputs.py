@@ -126,6 +126,7 @@ def gather(experiment, storage: str | None = None) -> Inputs:
     source = main_source(results)
     present = tuple(label for _, label, _, _ in robustness.sweep_scenarios(experiment))
     runs = _RunCache(experiment, source)
+    scores = load_scores(experiment.intersection_file, experiment.intersection.calibration)
     return Inputs(
         experiment=experiment,
         studies=studies,
@@ -136,8 +137,8 @@ def gather(experiment, storage: str | None = None) -> Inputs:
         sweep_scenarios=present,
         sweep_skipped=tuple(s for s in experiment.robustness.sweep_scenarios
                             if experiment.robustness.penetration_rates and s not in present),
-        scores=load_scores(experiment.intersection_file, experiment.intersection.calibration),
-        area_scores=load_area_scores(experiment.intersection, experiment.intersection_file),
+        scores=scores,
+        area_scores=load_area_scores(experiment.intersection_file, scores),
         figure_runs=tuple(_figure_runs(experiment, results, source, runs)),
         cycles_1_1=_cycles_1_1(results, source, runs),
         paper_optimum=_paper_optimum(experiment),
@@ -261,28 +262,31 @@ def load_scores(intersection_file: Path, provenance: dict) -> tuple[dict, ...] |
     path = Path(intersection_file).parent / name if name else None
     if path is None or not path.exists():
         return None
-    return _read_scores(path)
+    return _read_scores(path, "subject")  # a file older than the area column: subject
 
 
-def _read_scores(path: Path) -> tuple[dict, ...]:
+def _read_scores(path: Path, area: str) -> tuple[dict, ...]:
+    """A scores file's rows, in evaluation `area` unless they say which."""
     with open(path, newline="") as handle:
         rows = list(csv.DictReader(handle))
     for row in rows:
+        row["area"] = row.get("area") or area
         for key in SCORE_NUMBERS:
             row[key] = _number(row.get(key))
     return tuple(rows)
 
 
-def load_area_scores(intersection, intersection_file: Path) -> dict[str, tuple[dict, ...]]:
-    """The held-out scores of a calibrated intersection in the evaluation areas
-    other than its own that `tuner calibrate --score-area` wrote, by area."""
-    if not intersection.calibration:
+def load_area_scores(intersection_file: Path, scores) -> dict[str, tuple[dict, ...]]:
+    """Beside a calibrated intersection's held-out `scores` (`load_scores`), the
+    same rows in the other evaluation areas that `tuner calibrate --score-area`
+    wrote, by area."""
+    if not scores:
         return {}
     out = {}
     for area in EVALUATION_AREAS:
         path = area_scores_path(intersection_file, area)
-        if area != intersection.evaluation.area and path.exists():
-            out[area] = _read_scores(path)
+        if area != scores[0]["area"] and path.exists():
+            out[area] = _read_scores(path, area)
     return out
 
 

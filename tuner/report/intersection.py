@@ -278,7 +278,8 @@ def calibration(intersection, intersection_file, scores, paper: bool = True,
                                   "rerun `make calibrate`."])  # fmt: skip
     fitted = [r for r in scores if r["role"] == "calibration"]
     validation = [r for r in scores if r["role"] == "validation"]
-    by_area = {intersection.evaluation.area: scores, **(area_scores or {})}
+    own_area = scores[0]["area"] if scores else intersection.evaluation.area
+    by_area = {own_area: scores, **(area_scores or {})}
     summary_headers, summary = _validation_summary(by_area)
     seeds = fitted[0]["seeds"] if fitted else "?"
     errors = delay_errors(scores)

@@ -2,10 +2,10 @@
 
 Each file in `scenarios/intersections/` holds one intersection (geometry, signal
 timing constants, the upstream signal, simulation settings, optionally the
-evaluation area): `calibrated`, the
-default, is the paper's intersection calibrated to its VISSIM results by
-`tuner calibrate`; `hcm` the same site with an HCM-like saturation flow of about
-1,960 veh/h. Its demand is a profile (`tuner.site.profile`).
+evaluation area): `calibrated`, the default, is the paper's intersection
+calibrated to its VISSIM results by `tuner calibrate`; `hcm` the same site with
+an HCM-like saturation flow of about 1,960 veh/h. Its demand is a profile
+(`tuner.site.profile`).
 """
 
 from __future__ import annotations

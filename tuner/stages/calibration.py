@@ -9,7 +9,7 @@ budget. One Optuna study searches the space with the engine `tuner tune` uses
 (seeded TPE, worker processes, Wilcoxon pruning, resume, heartbeats); the best
 settings are written as an intersection file with their provenance and
 saturation flow; then every target and validation row is scored on held-out
-seeds.
+seeds. `--score-area` scores a written intersection again, in an evaluation area.
 
 The objective, the weighted RMS (or mean absolute) relative error over the
 targets, is defined in `tuner.stages.calibration_targets`; each (seed, simulation) is
@@ -310,7 +310,8 @@ def _heldout_task(intersection, targets, seed, horizon_s):
 
 def score(calibration: Calibration, intersection: Intersection, jobs: int) -> list[dict]:
     """Every target and validation row on the held-out seeds: observed, simulated
-    mean with a 95 % t-interval over seeds, relative error. Each run is appended
+    mean with a 95 % t-interval over seeds, relative error, and the intersection's
+    evaluation area. Each run is appended
     to a journal as it finishes, so an interrupted scoring resumes."""
     from joblib import Parallel, delayed
     from tqdm import tqdm
@@ -363,6 +364,7 @@ def score(calibration: Calibration, intersection: Intersection, jobs: int) -> li
         out.append(target.row() | {
             "role": role, "simulated": mean, "ci_low": low, "ci_high": high,
             "seeds": len(values), "error_pct": 100.0 * relative_error(mean, target.value),
+            "area": intersection.evaluation.area,
         })  # fmt: skip
     return out
 
@@ -399,7 +401,7 @@ def area_scores_path(intersection_file: Path, area: str) -> Path:
 def write_scores(path: Path, scores: list[dict]) -> Path:
     columns = ["role", "label", "profile", "arrivals", "controller", "street", "measure",
                "period", "weight", "observed", "simulated", "ci_low", "ci_high", "seeds",
-               "error_pct"]  # fmt: skip
+               "error_pct", "area"]  # fmt: skip
     tmp = path.with_suffix(".csv.tmp")
     with open(tmp, "w", newline="") as handle:
         writer = csv.DictWriter(handle, columns, extrasaction="ignore")
