@@ -95,7 +95,7 @@ def _run(intersection, profile, controller, params, seed=3, switches: Path | Non
                      f'dest="{switches}"/>\n</additional>')  # fmt: skip
             mp.setattr(loop, "program_additional",
                        lambda p: program_additional(p).replace("</additional>", event))
-        return loop.run_sumo_program(files, program, seed, demand.end_s, platoon=False)
+        return loop.run_sumo_program(files, program, seed, demand.end_s, from_entry=False)
 
 
 def _sumo_greens(switches: Path) -> list[tuple[int, float, float]]:

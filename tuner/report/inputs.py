@@ -30,9 +30,11 @@ from tuner.report.labels import (
 )
 from tuner.search.storage import open_storage
 from tuner.search.trials import simulations_used
+from tuner.site.intersection import EVALUATION_AREAS
 from tuner.site.profile import load_profile
 from tuner.stages import results as results_db
 from tuner.stages import robustness, tuning
+from tuner.stages.calibration import area_scores_path
 from tuner.vocabulary import is_base
 
 # The estimator experiment (`tuner estimation`) writes here, beside reports/<name>/.
@@ -93,6 +95,8 @@ class Inputs:
     sweep_scenarios: tuple[str, ...]  # the sweep's scenario labels in this experiment
     sweep_skipped: tuple[str, ...]  # sweep scenarios whose profile is not in the experiment
     scores: tuple[dict, ...] | None  # the calibration's held-out scores
+    # the same rows scored in the other evaluation areas (`tuner calibrate --score-area`)
+    area_scores: Mapping[str, tuple[dict, ...]]
     figure_runs: tuple[ScenarioRuns, ...]
     cycles_1_1: Mapping[tuple[str, str], tuple[dict, ...]]  # (arrivals, controller) -> cycles
     paper_optimum: Mapping[str, Mapping[str, dict]]  # the paper's Table 4, profile -> controller
@@ -122,6 +126,7 @@ def gather(experiment, storage: str | None = None) -> Inputs:
     source = main_source(results)
     present = tuple(label for _, label, _, _ in robustness.sweep_scenarios(experiment))
     runs = _RunCache(experiment, source)
+    scores = load_scores(experiment.intersection_file, experiment.intersection.calibration)
     return Inputs(
         experiment=experiment,
         studies=studies,
@@ -132,7 +137,8 @@ def gather(experiment, storage: str | None = None) -> Inputs:
         sweep_scenarios=present,
         sweep_skipped=tuple(s for s in experiment.robustness.sweep_scenarios
                             if experiment.robustness.penetration_rates and s not in present),
-        scores=load_scores(experiment.intersection_file, experiment.intersection.calibration),
+        scores=scores,
+        area_scores=load_area_scores(experiment.intersection_file, scores),
         figure_runs=tuple(_figure_runs(experiment, results, source, runs)),
         cycles_1_1=_cycles_1_1(results, source, runs),
         paper_optimum=_paper_optimum(experiment),
@@ -256,12 +262,32 @@ def load_scores(intersection_file: Path, provenance: dict) -> tuple[dict, ...] |
     path = Path(intersection_file).parent / name if name else None
     if path is None or not path.exists():
         return None
+    return _read_scores(path, "subject")  # a file older than the area column: subject
+
+
+def _read_scores(path: Path, area: str) -> tuple[dict, ...]:
+    """A scores file's rows, in evaluation `area` unless they say which."""
     with open(path, newline="") as handle:
         rows = list(csv.DictReader(handle))
     for row in rows:
+        row["area"] = row.get("area") or area
         for key in SCORE_NUMBERS:
             row[key] = _number(row.get(key))
     return tuple(rows)
+
+
+def load_area_scores(intersection_file: Path, scores) -> dict[str, tuple[dict, ...]]:
+    """Beside a calibrated intersection's held-out `scores` (`load_scores`), the
+    same rows in the other evaluation areas that `tuner calibrate --score-area`
+    wrote, by area."""
+    if not scores:
+        return {}
+    out = {}
+    for area in EVALUATION_AREAS:
+        path = area_scores_path(intersection_file, area)
+        if area != scores[0]["area"] and path.exists():
+            out[area] = _read_scores(path, area)
+    return out
 
 
 def _paper_optimum(experiment) -> dict[str, dict]:

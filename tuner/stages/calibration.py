@@ -9,7 +9,7 @@ budget. One Optuna study searches the space with the engine `tuner tune` uses
 (seeded TPE, worker processes, Wilcoxon pruning, resume, heartbeats); the best
 settings are written as an intersection file with their provenance and
 saturation flow; then every target and validation row is scored on held-out
-seeds.
+seeds. `--score-area` scores a written intersection again, in an evaluation area.
 
 The objective, the weighted RMS (or mean absolute) relative error over the
 targets, is defined in `tuner.stages.calibration_targets`; each (seed, simulation) is
@@ -35,11 +35,14 @@ from tuner.search.engine import Search, TrialObjective, run_search, search_budge
 from tuner.search.storage import open_storage
 from tuner.simulation.network import sumo_version
 from tuner.site.intersection import (
+    EVALUATION_AREAS,
     INTERSECTIONS_DIR,
+    EvaluationSettings,
     Intersection,
     check_vtype_attribute,
     intersection_path,
     load_intersection,
+    simulated_settings,
 )
 from tuner.stages.calibration_targets import (
     Target,
@@ -294,7 +297,7 @@ class CalibrationSearch(Search):
     def config(self) -> dict:
         c = self.calibration
         config = {
-            "base": digest(c.settings({})),  # as trials simulate it: without its [calibration]
+            "base": digest(simulated_settings(c.base)),  # without its [calibration]
             "targets": [dataclasses.asdict(t) | {"profile": t.row()["profile"]}
                         for t in c.targets],  # fmt: skip
             "training_seeds": list(c.training_seeds),
@@ -325,7 +328,8 @@ def _heldout_task(intersection, targets, seed, horizon_s):
 
 def score(calibration: Calibration, intersection: Intersection, jobs: int) -> list[dict]:
     """Every target and validation row on the held-out seeds: observed, simulated
-    mean with a 95 % t-interval over seeds, relative error. Each run is appended
+    mean with a 95 % t-interval over seeds, relative error, and the intersection's
+    evaluation area. Each run is appended
     to a journal as it finishes, so an interrupted scoring resumes."""
     from joblib import Parallel, delayed
     from tqdm import tqdm
@@ -337,7 +341,7 @@ def score(calibration: Calibration, intersection: Intersection, jobs: int) -> li
     everything = tuple(t for _, t in rows)
     by_key = groups(everything)
     journal = calibration.output.with_suffix(".journal.jsonl")
-    settings = digest(intersection.simulation) + str(calibration.horizon_s)
+    settings = digest(intersection.simulation, intersection.evaluation, calibration.horizon_s)
     done: dict[tuple[int, str], list[float]] = {}
     if journal.exists():
         for line in journal.read_text().splitlines():
@@ -380,6 +384,7 @@ def score(calibration: Calibration, intersection: Intersection, jobs: int) -> li
         out.append(target.row() | {
             "role": role, "simulated": mean, "ci_low": low, "ci_high": high,
             "seeds": len(values), "error_pct": 100.0 * relative_error(mean, target.value),
+            "area": intersection.evaluation.area,
         })  # fmt: skip
     return out
 
@@ -392,7 +397,7 @@ def write_intersection(calibration: Calibration, params: dict, provenance: dict)
     import tomli_w
 
     intersection = calibration.settings(params)
-    table = dataclasses.asdict(intersection)
+    table = intersection.record()
     table["timing"]["min_green_s"] = list(table["timing"]["min_green_s"])
     table["calibration"] = provenance
     header = (
@@ -407,11 +412,16 @@ def write_intersection(calibration: Calibration, params: dict, provenance: dict)
     return calibration.output
 
 
-def write_scores(calibration: Calibration, scores: list[dict]) -> Path:
-    path = calibration.scores_path
+def area_scores_path(intersection_file: Path, area: str) -> Path:
+    """Where `tuner calibrate --score-area AREA` writes the held-out scores of a
+    calibrated intersection in an evaluation area other than its own."""
+    return Path(intersection_file).with_suffix(f".{area}.scores.csv")
+
+
+def write_scores(path: Path, scores: list[dict]) -> Path:
     columns = ["role", "label", "profile", "arrivals", "controller", "street", "measure",
                "period", "weight", "observed", "simulated", "ci_low", "ci_high", "seeds",
-               "error_pct"]  # fmt: skip
+               "error_pct", "area"]  # fmt: skip
     tmp = path.with_suffix(".csv.tmp")
     with open(tmp, "w", newline="") as handle:
         writer = csv.DictWriter(handle, columns, extrasaction="ignore")
@@ -462,7 +472,7 @@ def calibrate(calibration: Calibration, jobs: int = 1, trials: int | None = None
     saturation = measure_saturation_flow(intersection, seeds=calibration.heldout_seeds)
     print("[3/3] scoring every target and validation row on held-out seeds", flush=True)
     scores = score(calibration, intersection, jobs)
-    write_scores(calibration, scores)
+    write_scores(calibration.scores_path, scores)
     provenance = {
         "source": shown(calibration.path),
         "description": calibration.description,
@@ -490,6 +500,35 @@ def calibrate(calibration: Calibration, jobs: int = 1, trials: int | None = None
     return path
 
 
+def score_area(calibration: Calibration, area: str, jobs: int = 1) -> Path:
+    """Score the calibrated intersection already written, no search, on the
+    held-out seeds it records, in evaluation area `area`: its scores file in its
+    own area, `area_scores_path` in another."""
+    if area not in EVALUATION_AREAS:
+        raise InputError(f"--score-area: unknown {area!r}; choose {', '.join(EVALUATION_AREAS)}")
+    if jobs < 1:
+        raise InputError(f"--jobs: must be >= 1, got {jobs}")
+    where = shown(calibration.output)
+    if not calibration.output.exists():
+        raise InputError(f"{where}: not written yet; run `tuner calibrate "
+                         f"{shown(calibration.path)}` first")  # fmt: skip
+    written = load_intersection(calibration.output)
+    recorded = written.calibration.get("heldout_seeds")
+    seeds = [calibration.heldout_seeds[0], calibration.heldout_seeds[-1]]
+    if recorded != seeds:
+        raise InputError(f"{where}: records held-out seeds {recorded}, "
+                         f"{calibration.path.name} gives {seeds}; score with the file that "
+                         "wrote it")  # fmt: skip
+    intersection = dataclasses.replace(written, evaluation=EvaluationSettings(area))
+    own = area == written.evaluation.area
+    path = calibration.scores_path if own else area_scores_path(calibration.output, area)
+    print(f"scoring {where} in the {area} evaluation area on held-out seeds "
+          f"{seeds[0]}-{seeds[1]}", flush=True)  # fmt: skip
+    write_scores(path, score(calibration, intersection, jobs))
+    print(f"scores: {shown(path)}")
+    return path
+
+
 def add_parser(subparsers) -> None:
     parser = subparsers.add_parser(
         "calibrate",
@@ -512,7 +551,21 @@ def add_parser(subparsers) -> None:
                         help="worker processes (default 1; one simulation each)")  # fmt: skip
     parser.add_argument("--storage", metavar="URL", help="an Optuna storage URL (default: "
                         "sqlite:///<file>.db beside the calibration file, or under ROOT)")
+    parser.add_argument("--score-area", metavar="AREA",
+                        help="no search: score the intersection the file wrote on its held-out "
+                        f"seeds in evaluation area AREA ({', '.join(EVALUATION_AREAS)}); "
+                        "writes <output>.AREA.scores.csv, or <output>.scores.csv in the "
+                        "output's own area")  # fmt: skip
     add_root_argument(parser, ROOT_HELP)
-    parser.set_defaults(func=lambda args: calibrate(
-        load_calibration(args.calibration, args.root), args.jobs, args.trials,
-        args.storage))  # fmt: skip
+    parser.set_defaults(func=_main)
+
+
+def _main(args) -> None:
+    calibration = load_calibration(args.calibration, args.root)
+    if args.score_area is not None:
+        for name in ("trials", "storage"):
+            if getattr(args, name) is not None:
+                raise InputError(f"--{name}: --score-area runs no search; leave it out")
+        score_area(calibration, args.score_area, args.jobs)
+    else:
+        calibrate(calibration, args.jobs, args.trials, args.storage)

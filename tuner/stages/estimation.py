@@ -128,7 +128,9 @@ RUNS_DIR = "runs"  # one CSV per finished (rho, seed) run, and the settings they
 
 
 def _settings(intersection: Intersection, seeds: int, horizon_s: float) -> dict:
-    return {"intersection": simulated_settings(intersection), "seeds": seeds,
+    site = simulated_settings(intersection)
+    site.pop("evaluation", None)  # the minor approach alone: the same in every area
+    return {"intersection": site, "seeds": seeds,
             "horizon_s": horizon_s, "rhos": RHOS, "penetrations": PENETRATIONS,
             "estimates": ESTIMATES}  # fmt: skip
 
