@@ -12,9 +12,9 @@ from pathlib import Path
 
 import optuna
 import pytest
-from test_search import ToySearch, ToySettings, finish, start_tuners, trials_of
 
 from tests.processes import TUNER, run_tuner, wait_for, worker_pids
+from tests.test_search import ToySearch, ToySettings, finish, start_tuners, trials_of
 from tuner.errors import InputError
 from tuner.experiment import load_experiment
 from tuner.search.batches import BatchTrial, batch_seed
@@ -143,9 +143,10 @@ def test_a_batch_trial_is_pruned_only_against_its_frozen_reference():
 def test_processes_sharing_a_postgresql_study_sample_the_same_trials(tmp_path, postgres_url):
     local = f"sqlite:///{tmp_path / 'local.db'}"
     run_search(NoisySearch(), local, jobs=1)
-    code = ("from test_batches import NoisySearch; from tuner.search.engine import run_search; "
+    code = ("from tests.test_batches import NoisySearch; "
+            "from tuner.search.engine import run_search; "
             f"run_search(NoisySearch(), {postgres_url!r}, jobs=1)")  # fmt: skip
-    processes = [subprocess.Popen([sys.executable, "-c", code], cwd=Path(__file__).parent,
+    processes = [subprocess.Popen([sys.executable, "-c", code], cwd=Path(__file__).parents[1],
                                   stderr=subprocess.PIPE, text=True) for _ in range(2)]  # fmt: skip
     errors = [p.communicate(timeout=180)[1] for p in processes]
     assert [p.returncode for p in processes] == [0, 0], errors
