@@ -5,7 +5,7 @@ BIN := $(VENV)/bin
 STAMP := $(VENV)/.installed
 
 .PHONY: run test postgres-server smoke calibrate paper peers bench bench-tuning bench-cluster \
-	bench-batches lint \
+	bench-batches mutation lint \
 	clean distclean
 
 $(STAMP): pyproject.toml
@@ -53,8 +53,17 @@ bench-batches: $(STAMP)  ## reproducible (batched) tuning against asynchronous w
 bench-cluster: $(STAMP) postgres-server  ## the stage on Dask against the pool; tuning on PostgreSQL
 	$(BIN)/python benchmarks/bench_cluster.py
 
+$(VENV)/.mutation: $(STAMP) pyproject.toml
+	$(BIN)/python -m pip install --quiet -e '.[dev,cluster,mutation]'
+	touch $@
+
+mutation: $(VENV)/.mutation  ## mutation score of the pure modules on the fast tests (15-30 min)
+	rm -rf mutants
+	$(BIN)/mutmut run
+	$(BIN)/python benchmarks/mutation_score.py
+
 clean:  ## generated files, never studies or results
-	rm -rf .pytest_cache .ruff_cache build *.egg-info
+	rm -rf .pytest_cache .ruff_cache build *.egg-info mutants
 	find . -name __pycache__ -type d -prune -exec rm -rf {} +
 
 distclean: clean  ## also studies, results, reports and the venv
