@@ -1,5 +1,7 @@
 """The phase machine and the max-green policies, without SUMO."""
 
+import re
+
 import pytest
 
 from tests.scripted import Scripted, detected, intervals, play
@@ -36,6 +38,22 @@ def drive(controller, seconds, detections, queues=(0.0, 0.0)):
 def greens(controller) -> list[tuple]:
     """(phase, start, end, max-out) of each green the controller showed."""
     return [(g.phase, g.start_s, g.end_s, g.max_out) for g in controller.greens]
+
+
+def test_a_controller_started_late_times_its_first_green_from_its_start():
+    controller = ActuatedController(TIMING, FixedMaxGreen((60.0, 15.0)), start_s=100.0)
+    for t in range(101, 115):  # the minor detector busy throughout, the major one idle
+        controller.step(float(t), Scripted((1e9, 0.0)))
+    # the major's min green of 10 s runs from 100, so it gaps out at 110
+    assert greens(controller) == [(0, 100.0, 110.0, False)]
+
+
+def test_a_detection_at_the_instant_the_red_began_is_a_call():
+    controller = ActuatedController(TIMING, FixedMaxGreen((60.0, 15.0)))
+    # the minor's red began at 0 and its loop saw a vehicle at 0, never again: a call,
+    # so the major gaps out at its min green
+    play(controller, 20, detected([], [0.0]))
+    assert greens(controller)[0] == (0, 0.0, 10.0, False)
 
 
 def test_rests_in_green_without_conflicting_call():
@@ -209,6 +227,15 @@ def test_ql_formula_hand_worked(queues, expected_s):
     assert policy.max_green_s(0, queues) == pytest.approx(expected_s)
 
 
+def test_ql_formula_for_an_estimated_queue_below_one_vehicle():
+    # an estimator's queue may be fractional: 30 * 0.5^2 / 0.5 = 15 s, above LB = 5
+    policy = QueueLengthMaxGreen(beta=30.0, lower_bounds_s=(5.0, 5.0), upper_bound_s=300.0)
+    assert policy.max_green_s(0, (0.5, 0.0)) == pytest.approx(15.0)
+    # no queue at all: the fraction is 0, so the max green is LB (here 0)
+    unbounded = QueueLengthMaxGreen(beta=30.0, lower_bounds_s=(0.0, 0.0), upper_bound_s=300.0)
+    assert unbounded.max_green_s(0, (0.0, 0.0)) == 0.0
+
+
 def test_ql_third_phase_only_adds_to_the_denominator():
     policy = QueueLengthMaxGreen(beta=2.0, lower_bounds_s=(0.0, 0.0, 0.0), upper_bound_s=300.0)
     assert policy.max_green_s(1, (10.0, 20.0, 10.0)) == pytest.approx(2.0 * 400 / 40)
@@ -283,9 +310,16 @@ def test_make_policy_validates_parameters():
         make_policy("fixed", {}, TIMING)
     with pytest.raises(InputError, match="takes exactly gmax1, gmax2"):
         make_policy("typical", {"gmax1": 50}, TIMING)
+    with pytest.raises(InputError, match="^params: typical takes exactly gmax1, gmax2; got none$"):
+        make_policy("typical", {}, TIMING)
     with pytest.raises(InputError, match="beta"):
         make_policy("ql", {"beta": 0, "lb1": 50, "lb2": 10}, TIMING)
     assert make_policy("typical", {"gmax1": 75, "gmax2": 15}, TIMING) == FixedMaxGreen((75, 15))
+    # a max green equal to UB (300 s) is allowed; beta reaches the QL policy
+    assert make_policy("typical", {"gmax1": 300, "gmax2": 15}, TIMING) == FixedMaxGreen((300, 15))
+    assert make_policy("ql", {"beta": 2.5, "lb1": 50, "lb2": 10}, TIMING) == QueueLengthMaxGreen(
+        2.5, (50, 10), 300.0
+    )
 
 
 def test_parse_params():
@@ -293,3 +327,7 @@ def test_parse_params():
     for bad in ("gmax1", "gmax1=x", "gmax1=75;gmax2=15"):
         with pytest.raises(InputError, match="--params"):
             parse_params(bad)
+    expected = ("--params: cannot read 'gmax1'; write name=value pairs separated by commas, "
+                "e.g. gmax1=75,gmax2=15")  # fmt: skip
+    with pytest.raises(InputError, match=f"^{re.escape(expected)}$"):
+        parse_params("gmax1, gmax2=15")

@@ -44,6 +44,11 @@ def test_a_limit_below_the_max_green_bounds_from_below():
     assert running_max_after(policy, outcomes) == [20, 20, 20, 17, 14, 12, 12, 12, 15, 18, 20, 20]
 
 
+def test_the_first_gap_out_starts_a_streak_and_the_second_steps_down():
+    policy = DynamicMaxGreen((20.0, 8.0), (12.0, 8.0), step_s=3.0)
+    assert running_max_after(policy, "GG") == [20, 17]
+
+
 def test_alternating_outcomes_leave_the_running_max():
     policy = DynamicMaxGreen((20.0, 8.0), (30.0, 8.0), step_s=4.0)
     assert running_max_after(policy, "MGMGMG") == [20] * 6

@@ -1,5 +1,7 @@
 """Pretimed control: a fixed plan's timing and Webster's cycle and split."""
 
+import re
+
 import pytest
 
 from tests.scripted import Scripted, intervals, play
@@ -29,7 +31,7 @@ def test_fixed_plan_timing_whatever_the_traffic():
                                            (GREEN, 34, 54)]  # fmt: skip
         assert intervals(shown, 1)[:4] == [(RED, 0, 23), (GREEN, 23, 31), (YELLOW, 31, 33),
                                            (RED, 33, 57)]  # fmt: skip
-        assert not any(green.max_out for green in controller.greens)
+        assert all(green.max_out is False for green in controller.greens)
         assert [g.max_green_s for g in controller.greens] == [20, 8, 20, 8]
 
 
@@ -75,6 +77,35 @@ def test_webster_oversaturated_interval_is_an_error_naming_it():
         fixed_time.build_webster(
             {}, TIMING, demand=Demand(PROFILE, major_scale=2.0), saturation_flow_veh_h=1800.0
         )
+
+
+def test_webster_error_names_a_later_interval_and_the_fix():
+    # major x1.9: interval 0 y = (0.76, 0.2), Y = 0.96; interval 1 y = (0.95, 0.1), Y = 1.05
+    expected = ("webster: demand interval 1 (900-1800 s) has Y = sum q/s = 1.050 >= 1 at a "
+                "saturation flow of 1800 veh/h: oversaturated, Webster's cycle is undefined; "
+                "lower the demand")  # fmt: skip
+    with pytest.raises(InputError, match=f"^{re.escape(expected)}$"):
+        fixed_time.build_webster(
+            {}, TIMING, demand=Demand(PROFILE, major_scale=1.9), saturation_flow_veh_h=1800.0
+        )
+
+
+def test_webster_takes_any_positive_saturation_flow():
+    # 0.5 veh/h is a saturation flow (> 0), far too low: Y = (720 + 360) / 0.5 = 2160
+    with pytest.raises(InputError, match=r"interval 0 \(0-900 s\) has Y = sum q/s = 2160\.000"):
+        fixed_time.build_webster({}, TIMING, demand=Demand(PROFILE), saturation_flow_veh_h=0.5)
+
+
+def test_webster_switches_to_the_next_interval_s_plan():
+    controller = fixed_time.build_webster(
+        {}, TIMING, demand=Demand(PROFILE), saturation_flow_veh_h=1800.0
+    )
+    play(controller, 930)
+    # in 1-s steps plan 0's greens (19.33, 9.67 s) last 20 and 10 s: 36-s cycles, the
+    # 26th starting at 900 s, in interval 1, whose major green is 24.17 s (25 s shown)
+    majors = {g.start_s: g for g in controller.greens if g.phase == 0}
+    assert majors[864.0].max_green_s == pytest.approx(58 / 3) and majors[864.0].duration_s == 20
+    assert majors[900.0].max_green_s == pytest.approx(29 * 5 / 6) and majors[900.0].end_s == 925
 
 
 @pytest.mark.parametrize(

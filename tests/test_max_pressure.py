@@ -47,6 +47,13 @@ def test_decides_only_every_interval_after_the_min_green():
     assert intervals(shown, 1)[1] == (GREEN, 18, 28)
 
 
+def test_decisions_keep_the_interval_after_the_second_one():
+    controller = max_pressure.build({"interval_s": 5, "margin_veh": 2}, TIMING, step_length_s=1.0)
+    # decisions at 10, 15, 20, ...: a lead from t = 16 on waits for the one at 20
+    shown = play(controller, 30, queues(lambda t: (3, 6 if t >= 16 else 4)))
+    assert intervals(shown, 0)[0] == (GREEN, 0, 20)
+
+
 def test_serves_the_phase_with_the_largest_queue_and_breaks_ties_in_turn():
     three = Timing((10.0, 5.0, 5.0), 2.0, 1.0, 3.0, 300.0)
     controller = max_pressure.MaxPressureController(three, interval_s=1.0, margin_veh=0.0)

@@ -66,6 +66,15 @@ def test_kappa_restarts_at_each_switch():
     assert intervals(shown, 1)[1] == (GREEN, 14, 45)
 
 
+def test_the_min_green_counts_from_each_green_s_own_start():
+    controller = sotl.build(PARAMS, TIMING)
+    # major green to 11, minor green from 14; then 40 major vehicles approach: kappa = 40
+    # > 30 at once, but the minor's min green of 5 s runs from 14, to 19
+    many = tuple(float(d) for d in range(5, 205, 5))
+    shown = play(controller, 30, lambda t: approaching() if t <= 14 else approaching(many, ()))
+    assert intervals(shown, 1)[1] == (GREEN, 14, 19)
+
+
 def test_kappa_is_in_vehicle_seconds_whatever_the_step():
     controller = sotl.build(PARAMS, TIMING)
     for k in range(1, 41):  # half-second steps: 3 vehicles add 1.5 veh*s a step
@@ -79,6 +88,10 @@ def test_rests_without_vehicles_on_red_and_caps_a_held_green_at_the_upper_bound(
     assert all(signal == (GREEN, RED) for signal in shown.values())
     controller = sotl.build(PARAMS, TIMING)
     play(controller, 320, lambda t: approaching(major=(40.0,)))  # a platoon that never ends
+    assert controller.greens[0].end_s == 300.0 and controller.greens[0].max_out is True
+    # a single vehicle-second on red (one vehicle for one step) is enough for the cap
+    controller = sotl.build(PARAMS, TIMING)
+    play(controller, 310, lambda t: approaching(minor=(50.0,) if t == 5 else ()))
     assert controller.greens[0].end_s == 300.0 and controller.greens[0].max_out is True
 
 

@@ -2,6 +2,7 @@
 short SUMO runs whose greens keep to the program SUMO was given."""
 
 import math
+import re
 import statistics
 import xml.etree.ElementTree as ET
 from pathlib import Path
@@ -33,22 +34,38 @@ PROGRAMS = {"sumo-actuated": ACTUATED, "sumo-delay-based": DELAY_BASED}
 @pytest.mark.parametrize(
     "controller, change, message",
     [
-        ("sumo-actuated", {"gmax1": 9}, "params.gmax1: 9 s is below the min green of 10 s"),
-        ("sumo-delay-based", {"gmax2": 301}, "params.gmax2: 301 s is above the upper bound"),
+        ("sumo-actuated", {"gmax1": 9},
+         "params.gmax1: 9 s is below the min green of 10 s; raise it"),
+        ("sumo-delay-based", {"gmax2": 301},
+         "params.gmax2: 301 s is above the upper bound UB = 300 s; lower it"),
         ("sumo-actuated", {"max_gap_s": 0}, "params.max_gap_s: must be > 0, got 0"),
-        ("sumo-actuated", {"detector_gap_s": -1}, "params.detector_gap_s: must be >= 0"),
-        ("sumo-actuated", {"passing_time_s": math.nan}, "params.passing_time_s: must be a finite"),
-        ("sumo-delay-based", {"detector_range_m": 0}, "params.detector_range_m: must be > 0"),
-        ("sumo-delay-based", {"min_time_loss_s": -0.5}, "params.min_time_loss_s: must be >= 0"),
-        ("sumo-delay-based", {"max_gap_s": 3}, "params: sumo-delay-based takes exactly gmax1"),
-        ("sumo-nema", {}, "controller: unknown SUMO program 'sumo-nema'"),
+        ("sumo-actuated", {"detector_gap_s": -1}, "params.detector_gap_s: must be >= 0, got -1"),
+        ("sumo-actuated", {"passing_time_s": math.nan},
+         "params.passing_time_s: must be a finite number, got nan"),
+        ("sumo-delay-based", {"detector_range_m": 0},
+         "params.detector_range_m: must be > 0, got 0"),
+        ("sumo-delay-based", {"min_time_loss_s": -0.5},
+         "params.min_time_loss_s: must be >= 0, got -0.5"),
+        ("sumo-delay-based", {"max_gap_s": 3},
+         "params: sumo-delay-based takes exactly gmax1, gmax2, detector_range_m, min_time_loss_s;"
+         " got gmax1, gmax2, detector_range_m, min_time_loss_s, max_gap_s"),
+        ("sumo-nema", {},
+         "controller: unknown SUMO program 'sumo-nema'; choose sumo-actuated or sumo-delay-based"),
     ],
-)
+)  # fmt: skip
 def test_bad_parameters_are_one_line_errors_naming_the_field(controller, change, message):
     params = {**PROGRAMS.get(controller, ACTUATED), **change}
-    with pytest.raises(InputError, match=message.replace("(", r"\(")) as error:
+    with pytest.raises(InputError, match=f"^{re.escape(message)}$"):
         make_program(controller, params, TIMING)
-    assert "\n" not in str(error.value)
+
+
+def test_no_parameters_are_named_as_none_and_a_max_green_may_equal_the_upper_bound():
+    expected = ("params: sumo-actuated takes exactly gmax1, gmax2, max_gap_s, detector_gap_s, "
+                "passing_time_s; got none")  # fmt: skip
+    with pytest.raises(InputError, match=f"^{re.escape(expected)}$"):
+        make_program("sumo-actuated", {}, TIMING)
+    at_upper_bound = {**ACTUATED, "gmax1": 300}  # UB = 300 s
+    assert make_program("sumo-actuated", at_upper_bound, TIMING).max_greens_s == (300.0, 8.0)
 
 
 @pytest.mark.parametrize("controller", PARAMETERS)

@@ -92,7 +92,6 @@ class SignalController(abc.ABC):
         ]
         self._phase = 0
         self._red_since_s = [start_s] * self.n_phases
-        self._max_green_s = timing.max_green_upper_bound_s
         self._start_green(start_s, None)
 
     def signal(self) -> tuple[str, ...]:
