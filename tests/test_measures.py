@@ -5,8 +5,10 @@ import pytest
 
 from tuner.controllers.base import GreenRecord
 from tuner.simulation.measures import (
+    StreetMeasures,
     Trip,
     cycles,
+    overall_measures,
     queue_length_m,
     street_measures,
     time_series,
@@ -60,6 +62,14 @@ def test_reading_stops_at_the_last_queued_vehicle():
     assert length == pytest.approx(17.0) and seen == [0, 1]
 
 
+def test_the_boundaries_of_the_line_and_of_queued_belong_to_the_queue():
+    # a car exactly 20 m (max gap) behind the stop line joins the line; one exactly at
+    # 10 km/h is queued: its rear at 480 - 5 = 475 -> 25 m
+    assert queue([(480, QUEUE_SPEED)]) == pytest.approx(25.0)
+    # the same gap from the first car's rear (495 - 5 = 490 to 470): 30 m
+    assert queue([(495, 0), (470, QUEUE_SPEED)]) == pytest.approx(35.0)
+
+
 def test_vehicle_delay_and_stops():
     # 20 s lost driving + 5 s waiting to enter, 3 s of it lost before the approach
     assert vehicle_delay_s(20.0, 5.0, 3.0) == 22.0
@@ -75,9 +85,10 @@ def test_cycles_and_max_outs():
     greens = [green(0, 0, 30), green(1, 33, 48, 15, True), green(0, 51, 71),
               green(1, 74, 79), green(0, 82, 100)]  # fmt: skip
     rows = cycles(greens, end_s=100.0)
-    assert [r["length_s"] for r in rows] == [51.0, 31.0, 18.0]
+    assert [(r["start_s"], r["length_s"]) for r in rows] == [(0, 51.0), (51, 31.0), (82, 18.0)]
     assert [r["complete"] for r in rows] == [True, True, False]
     assert rows[0]["major_green_s"] == 30 and rows[0]["minor_green_s"] == 15
+    assert (rows[0]["minor_max_green_s"], rows[0]["minor_queue_veh"]) == (15, 4.0)
     assert rows[0]["minor_max_out"] and not rows[1]["minor_max_out"]
     assert rows[2]["minor_green_s"] == 0.0 and rows[2]["minor_max_green_s"] is None
     trips = [Trip("minor", 10.0, 30.0, 1), Trip("minor", 20.0, 10.0, 0)]
@@ -85,11 +96,44 @@ def test_cycles_and_max_outs():
     assert (m.delay_s, m.stops, m.queue_m, m.max_queue_m, m.max_outs) == (20.0, 0.5, 10.0, 20.0, 1)
 
 
+def test_street_measures_count_trips_and_served_and_an_empty_street_is_zero():
+    trips = [Trip("major", 0.0, 4.0, 1), Trip("major", 5.0, 8.0, 3), Trip("major", 9.0, 0.0, 2)]
+    greens = [green(0, 0, 30, max_out=True), green(1, 33, 48, max_out=True), green(0, 51, 71)]
+    m = street_measures(trips, np.array([0.0, 6.0, 12.0]), 2, greens, phase=0)
+    assert m == StreetMeasures(delay_s=4.0, stops=2.0, queue_m=6.0, max_queue_m=12.0,
+                               vehicles=3, served=2, max_outs=1)  # fmt: skip
+    empty = street_measures([], np.array([]), 0, [], phase=1)
+    assert empty == StreetMeasures(0.0, 0.0, 0.0, 0.0, 0, 0, 0)
+
+
+def test_overall_measures_weigh_delay_by_vehicle_and_average_the_queues():
+    streets = {
+        "major": StreetMeasures(9.0, 1.0, 20.0, 50.0, vehicles=3, served=2, max_outs=1),
+        "minor": StreetMeasures(33.0, 1.0, 10.0, 30.0, vehicles=1, served=1, max_outs=2),
+    }
+    trips = [Trip("major", 0.0, 6.0, 1), Trip("major", 1.0, 9.0, 1), Trip("major", 2.0, 12.0, 2),
+             Trip("minor", 3.0, 33.0, 0)]  # fmt: skip
+    # delay (6 + 9 + 12 + 33) / 4 = 15 per vehicle, not the streets' mean 21
+    assert overall_measures(streets, trips) == StreetMeasures(
+        delay_s=15.0, stops=1.0, queue_m=15.0, max_queue_m=50.0, vehicles=4, served=3, max_outs=3
+    )
+
+
 def test_time_series_bins_by_desired_arrival():
     trips = [Trip("major", 10.0, 4.0, 1), Trip("major", 299.0, 8.0, 0),
              Trip("major", 300.0, 30.0, 2)]  # fmt: skip
     queue_m = {"major": np.array([1.0] * 300 + [3.0] * 300), "minor": np.zeros(600)}
     rows = [r for r in time_series(trips, queue_m, 1.0, 600.0) if r["street"] == "major"]
-    assert [(r["begin_s"], r["vehicles"], r["delay_s"]) for r in rows] == [
-        (0.0, 2, 6.0), (300.0, 1, 30.0)]  # fmt: skip
+    assert [(r["begin_s"], r["vehicles"], r["delay_s"], r["stops"]) for r in rows] == [
+        (0.0, 2, 6.0, 0.5), (300.0, 1, 30.0, 2.0)]  # fmt: skip
     assert [r["queue_m"] for r in rows] == [1.0, 3.0]
+
+
+def test_time_series_bins_end_at_their_last_sample_whatever_the_sample_interval():
+    # a sample every 2 s, the k-th (from 0) at 2 (k + 1) s: bin 0 holds those at 2..300 s;
+    # only the one at 300 s is not zero, so bin 0 averages 150 / 150 = 1 m and bin 1 0 m
+    samples = np.zeros(300)
+    samples[149] = 150.0
+    queue_m = {"major": samples, "minor": np.zeros(300)}
+    rows = [r for r in time_series([], queue_m, 2.0, 600.0) if r["street"] == "major"]
+    assert [(r["begin_s"], r["queue_m"]) for r in rows] == [(0.0, 1.0), (300.0, 0.0)]

@@ -170,8 +170,6 @@ def time_series(
         samples = queue_m[street]
         sample_times = (np.arange(len(samples)) + 1) * sample_s
         for begin_s, stop_s in zip(edges[:-1].tolist(), edges[1:].tolist()):
-            if begin_s >= end_s:
-                break
             in_bin = [t for t in street_trips if begin_s <= t.desired_arrival_s < stop_s]
             in_samples = samples[(sample_times > begin_s) & (sample_times <= stop_s)]
             rows.append(
