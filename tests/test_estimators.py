@@ -6,14 +6,17 @@ import re
 
 import pytest
 
+from tuner.errors import InputError
 from tuner.simulation.estimators import (
     ESTIMATORS,
     CVObservation,
+    QueueSource,
     akcelik_overflow_queue_veh,
     est1_known,
     est2,
     est3,
     est_overflow,
+    estimate_queue_veh,
     get_estimator,
     validate_penetration,
 )
@@ -75,6 +78,14 @@ def test_est1_rejects_bad_arrival_rate(bad_rate):
         est1_known(BASE, 0.5, bad_rate)
 
 
+def test_est1_bad_arrival_rate_says_what_to_pass():
+    expected = (
+        "arrival_rate_veh_s must be a finite number >= 0, got -0.1: pass the arrival rate in veh/s"
+    )
+    with pytest.raises(ValueError, match=f"^{re.escape(expected)}$"):
+        est1_known(BASE, 0.5, -0.1)
+
+
 def test_est1_rejects_bad_penetration():
     with pytest.raises(ValueError, match=re.escape("penetration must be in (0, 1]")):
         est1_known(BASE, 0.0, 0.2)
@@ -103,6 +114,13 @@ def test_est2_equals_eq5_with_p1_lambda1():
 def test_est2_no_cv_returns_zero():
     # l = 0: nothing to scale -> 0.0 (lower bound)
     assert est2(EMPTY) == 0.0
+
+
+def test_est2_and_est3_with_one_cv_queued():
+    # l = m = 1 (the only queued vehicle seen is a CV): est2 = 1 + 0 * (1 - 10/45) = 1.0,
+    # est3 = 1 + 45 * 0 / 10 = 1.0; l = 1 is an observed queue, not the l = 0 lower bound
+    one = obs(1, 10.0, 1, 45.0)
+    assert est2(one) == 1.0 and est3(one) == 1.0
 
 
 def test_est2_at_t_zero():
@@ -188,9 +206,38 @@ def test_observation_validation_names_the_field(kwargs, field):
         obs(**kwargs)
 
 
+@pytest.mark.parametrize(
+    ("args", "expected"),
+    [
+        ((-1, 0.0, 0, 45.0), "last_cv_position_veh must be an int >= 0, got -1: pass the last "
+         "CV's queue position counted from the stop line, or 0 if no CV is queued"),
+        ((3, 10.0, 1.5, 45.0),
+         "cvs_in_queue must be an int >= 0, got 1.5: pass the number of CVs in the queue"),
+        ((3, 0.0, 1, "60"),
+         "red_s must be a finite number > 0, got '60': pass the red duration in seconds"),
+        ((3, 0.0, 1, True),
+         "red_s must be a finite number > 0, got True: pass the red duration in seconds"),
+        ((3, -1.0, 1, 45.0), "last_cv_join_time_s must be a finite number >= 0, got -1.0: pass "
+         "the seconds after the start of red at which the last CV queued"),
+        ((3, 50.0, 1, 45.0), "last_cv_join_time_s must be <= red_s (45.0), got 50.0: the last "
+         "CV must join the queue during the red"),
+        ((0, 0.0, 1, 45.0), "cvs_in_queue must be 0 when last_cv_position_veh is 0, got 1: set "
+         "last_cv_position_veh to the last CV's queue position"),
+        ((3, 10.0, 4, 45.0), "cvs_in_queue must be <= last_cv_position_veh (3), got 4: no CV "
+         "can be queued behind the last CV"),
+        ((1, 10.0, 0, 45.0), "cvs_in_queue must be >= 1 when last_cv_position_veh >= 1 (got "
+         "l=1, m=0): the last CV is itself in the queue"),
+    ],
+)  # fmt: skip
+def test_observation_errors_say_what_to_pass(args, expected):
+    with pytest.raises(ValueError, match=f"^{re.escape(expected)}$"):
+        obs(*args)
+
+
 def test_observation_valid_edges_construct():
     assert EMPTY.last_cv_position_veh == 0
     assert obs(3, 45.0, 3, 45.0).last_cv_join_time_s == 45.0  # t = R and m = l allowed
+    assert obs(1, 0.5, 1, 0.5).red_s == 0.5  # a red shorter than a second
 
 
 def test_observation_is_frozen():
@@ -252,6 +299,31 @@ def test_akcelik_validation(args, field):
         akcelik_overflow_queue_veh(*args)
 
 
+@pytest.mark.parametrize(
+    ("args", "expected"),
+    [
+        ((-0.1, 24, 1), "degree_of_saturation must be a finite number >= 0, got -0.1: "
+                        "pass rho_hat = lambda_hat * C / X"),
+        ((1.2, math.inf, 1), "capacity_veh_per_cycle must be a finite number > 0, got inf: "
+                             "pass X, the capacity in vehicles per cycle (the paper uses 24)"),
+    ],
+)  # fmt: skip
+def test_akcelik_errors_say_what_to_pass(args, expected):
+    with pytest.raises(ValueError, match=f"^{re.escape(expected)}$"):
+        akcelik_overflow_queue_veh(*args)
+
+
+def test_akcelik_accepts_a_capacity_of_one_vehicle_per_cycle():
+    # X = 1, i = 1, rho = 1: rho0 = 0.67 + 1/600; (1/4) sqrt(12 (1 - rho0)) = 0.4962
+    assert akcelik_overflow_queue_veh(1.0, 1, 1) == pytest.approx(0.25 * math.sqrt(3.94))
+
+
+def test_akcelik_is_zero_at_rho0_even_when_rho0_is_above_one():
+    # X = 300: rho0 = 0.67 + 0.5 = 1.17; at rho = rho0 the queue is 0 (the formula past
+    # rho0 would give 300/4 * 2 * 0.17 = 25.5 there)
+    assert akcelik_overflow_queue_veh(0.67 + 300 / 600, 300, 1) == 0.0
+
+
 # ---------------------------------------------------------------- Eq. 6 overflow estimator
 
 
@@ -265,6 +337,11 @@ def test_est_overflow_no_cv_adds_the_unseen_overflow_queue():
 def test_est_overflow_last_cv_in_new_arrivals():
     # l=6, t=30, p=0.5, lambda=0.2: theta = 0.1, delta = 45 - 30 = 15: 6 + 0.1*15 = 7.5
     assert est_overflow(BASE, 0.5, 0.2, 8.4) == pytest.approx(7.5)
+
+
+def test_est_overflow_with_one_cv_queued_is_est1():
+    # l = 1, t = 30, p = 0.5, lambda = 0.2: 1 + 0.1 * 15 = 2.5, not the l = 0 term 8.7
+    assert est_overflow(obs(1, 30.0, 1, 45.0), 0.5, 0.2, 8.4) == pytest.approx(2.5)
 
 
 def test_est_overflow_last_cv_in_overflow_queue():
@@ -286,6 +363,20 @@ def test_est_overflow_validation(args, message):
         est_overflow(*args)
 
 
+@pytest.mark.parametrize(
+    ("args", "expected"),
+    [
+        ((EMPTY, 0.5, 0.2, -0.15), "overflow_queue_veh must be a finite number >= 0, got -0.15: "
+                                   "pass E(Q_i), e.g. akcelik_overflow_queue_veh"),
+        ((EMPTY, 0.5, -0.2, 1.0), "arrival_rate_veh_s must be a finite number >= 0, got -0.2: "
+                                  "pass the arrival rate in veh/s"),
+    ],
+)  # fmt: skip
+def test_est_overflow_errors_say_what_to_pass(args, expected):
+    with pytest.raises(ValueError, match=f"^{re.escape(expected)}$"):
+        est_overflow(*args)
+
+
 # ---------------------------------------------------------------- registry and penetration
 
 
@@ -295,11 +386,34 @@ def test_registry_contents():
     assert get_estimator("est3")(BASE) == pytest.approx(7.5)  # 3 + 45*3/30
 
 
+def test_estimate_queue_veh_gives_est1_the_true_p_and_lambda_and_the_others_the_cvs():
+    # BASE (l=6, t=30, m=3, R=45) at p = 0.5, lambda = 0.4: est1 = 6 + 0.5 * 0.4 * 15 = 9.0;
+    # est2 = 6 + 3 * (1 - 30/45) = 7.0 and est3 = 3 + 45 * 3 / 30 = 7.5 whatever p and lambda
+    assert estimate_queue_veh("est1", BASE, 0.5, 0.4) == pytest.approx(9.0)
+    assert estimate_queue_veh("est2", BASE, 0.5, 0.4) == pytest.approx(7.0)
+    assert estimate_queue_veh("est3", BASE, 0.5, 0.4) == pytest.approx(7.5)
+    with pytest.raises(ValueError, match="unknown estimator 'true'"):
+        estimate_queue_veh("true", BASE, 0.5, 0.4)
+
+
 @pytest.mark.parametrize("name", ["x", "est4", "EST1", ""])
 def test_unknown_estimator(name):
     expected = f"unknown estimator '{name}': choose one of est1, est2, est3"
     with pytest.raises(ValueError, match=f"^{re.escape(expected)}$"):
         get_estimator(name)
+
+
+def test_queue_source_is_true_counts_or_an_estimator_at_a_penetration():
+    assert (QueueSource().estimator, QueueSource().penetration) == ("true", 1.0)
+    assert QueueSource("est2", 0.5).penetration == 0.5
+    with pytest.raises(InputError, match="^unknown estimator 'bogus': choose one of est1, est2"):
+        QueueSource("bogus")
+    expected = ("penetration: true queues need no CVs; choose an estimator (est1, est2, est3) "
+                "to control from CVs at p < 1")  # fmt: skip
+    with pytest.raises(InputError, match=f"^{re.escape(expected)}$"):
+        QueueSource("true", 0.5)
+    with pytest.raises(InputError, match=re.escape("penetration must be in (0, 1], got 0")):
+        QueueSource("est2", 0)
 
 
 @pytest.mark.parametrize("p", [0.0, -0.1, 1.01, 2, math.nan])
