@@ -16,6 +16,7 @@ from tuner.errors import InputError
 from tuner.paths import digest
 from tuner.site.intersection import INTERSECTIONS_DIR, load_intersection
 from tuner.stages import calibration as cal
+from tuner.stages import calibration_scores
 from tuner.stages.calibration_targets import TARGET_COLUMNS
 
 HEADER = ",".join(TARGET_COLUMNS[:11])
@@ -109,7 +110,7 @@ def test_a_study_s_identity_holds_its_base_s_settings_not_the_base_s_record(tmp_
     # A base without a record (hcm) keeps the digest its studies were made with.
     (tmp_path / "hcm").mkdir()
     hcm = cal.CalibrationSearch(cal.load_calibration(write_calibration(tmp_path / "hcm")))
-    assert hcm.config()["base"] == digest(load_intersection("hcm"))
+    assert hcm.config()["base"] == digest(load_intersection("hcm").record())
 
 
 @pytest.mark.parametrize(
@@ -209,13 +210,13 @@ def write_calibrated(tmp_path: Path, heldout_seeds=(100, 101)) -> Path:
 def test_scoring_in_an_area_needs_the_written_intersection_and_its_seeds(tmp_path, capsys):
     path = write_calibration(tmp_path)
     with pytest.raises(InputError, match=r"mini\.toml: not written yet; run `tuner calibrate "):
-        cal.score_area(cal.load_calibration(path), "route")
+        calibration_scores.score_area(cal.load_calibration(path), "route")
     path = write_calibrated(tmp_path, heldout_seeds=(100, 109))
     with pytest.raises(InputError, match=r"mini\.toml: records held-out seeds \[100, 109\], "
                                          r"cal\.toml gives \[100, 101\]"):  # fmt: skip
-        cal.score_area(cal.load_calibration(path), "route")
+        calibration_scores.score_area(cal.load_calibration(path), "route")
     with pytest.raises(InputError, match="^--score-area: unknown 'all'; choose subject, route$"):
-        cal.score_area(cal.load_calibration(path), "all")
+        calibration_scores.score_area(cal.load_calibration(path), "all")
     assert cli.main(["calibrate", str(path), "--score-area", "route", "--trials", "3"]) == 2
     assert capsys.readouterr().err == ("tuner: error: --trials: --score-area runs no search; "
                                        "leave it out\n")  # fmt: skip

@@ -34,7 +34,7 @@ from tuner.site.intersection import EVALUATION_AREAS
 from tuner.site.profile import load_profile
 from tuner.stages import results as results_db
 from tuner.stages import robustness, tuning
-from tuner.stages.calibration import area_scores_path
+from tuner.stages.calibration_scores import area_scores_path
 from tuner.vocabulary import is_base
 
 # The estimator experiment (`tuner estimation`) writes here, beside reports/<name>/.
