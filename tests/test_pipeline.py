@@ -80,6 +80,7 @@ def test_run_on_many_machines_waits_for_a_trial_running_elsewhere(
     path = write_experiment(
         studies=STUDIES, seeds=2, trials=2, horizon_s=300.0, name="many",
         robustness='seeds = { first = 10000, count = 1 }\narrivals = ["random"]',
+        defaults='parallel = "async"',  # the other machine's worker samples as Optuna's do
     )  # fmt: skip
     experiment = load_experiment(path, tmp_path)
     typical = experiment.study("profile1-typical")

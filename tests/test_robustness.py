@@ -503,7 +503,7 @@ def test_the_evaluation_area_enters_the_identity_away_from_its_default(tmp_path)
     config = robustness._config(default)
     # as recorded before the setting existed, so older results stay valid
     before = {k: v for k, v in dataclasses.asdict(default.intersection).items()
-              if k != "evaluation"}  # fmt: skip
+              if k not in ("evaluation", "calibration")}  # fmt: skip
     assert config["intersection"] == before
     site = tmp_path / "route.toml"
     site.write_text(INTERSECTION_FILE.read_text() + '\n[evaluation]\narea = "route"\n')

@@ -84,6 +84,7 @@ def test_grid_study_prunes_and_enqueues_the_paper_trial(tmp_path, capsys, write_
     path = write_experiment(
         typical_space=GRID_SPACE, seeds=8,
         studies='[[study]]\nprofile = "profile1"\ncontroller = "typical"\nsampler = "grid"\n',
+        defaults="batch_size = 1",  # each trial pruned against the ones before it
     )  # fmt: skip
     assert main(["tune", str(path)]) == 0
     out = capsys.readouterr().out

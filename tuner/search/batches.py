@@ -167,7 +167,11 @@ def _save(optuna_study, lock, trial, value, user_attrs, steps) -> None:
             if storage.get_trial(trial._trial_id).state.is_finished():
                 return
             storage.set_trial_user_attr(trial._trial_id, CLAIM, None)
-            optuna_study.tell(trial.number, value)
+            # Straight to the storage, not `tell`: the sampler's after-trial hook is for
+            # optimize loops (BruteForceSampler stops one on an exhausted grid, which the
+            # target already counts).
+            storage.set_trial_state_values(trial._trial_id, optuna.trial.TrialState.COMPLETE,
+                                           [float(value)])  # fmt: skip
     except optuna.exceptions.UpdateFinishedTrialError:
         pass
 
