@@ -1,8 +1,10 @@
 """The phase machine and the max-green policies, without SUMO."""
 
+import dataclasses
+
 import pytest
 
-from tests.scripted import Scripted, intervals
+from tests.scripted import Scripted, intervals, play
 from tuner.controllers.actuated import (
     ActuatedController,
     FixedMaxGreen,
@@ -140,6 +142,28 @@ def test_ql_max_green_uses_queue_at_end_of_red():
     assert second.duration_s == pytest.approx(22.5, abs=1.0)
     major = [g for g in controller.greens if g.phase == 0][1]
     assert major.max_green_s == pytest.approx(max(10.0, 2.5 * 16 / 16))
+
+
+@pytest.mark.parametrize("queue_index, minor_max_greens_s", [
+    ("latest", [30.0, 22.5, 11.25]),
+    ("paper", [30.0, 30.0, 22.5]),
+])  # fmt: skip
+def test_eq2_queue_index_picks_the_major_queue_of_this_cycle_or_the_last(queue_index,
+                                                                        minor_max_greens_s):
+    """Both detectors always busy (every green maxes out), minor queue 12, major queue 4
+    until t = 60 and 20 after. beta 2.5, LB (10, 5). Major greens start at 0 (no reading:
+    N1 = 0), 47 (N1 = 4) and 86 or 93 (N1 = 20); each minor green follows its cycle's
+    major green. Minor max green = 2.5 * 144 / (12 + N1): "latest" reads this cycle's
+    N1 (0, 4, 20: 30, 22.5, 11.25 s), "paper" the previous cycle's (0, 0, 4: 30, 30,
+    22.5 s). The major max greens read the minor queue of cycle k either way: LB1 10 s
+    twice (N1 0 and 4 give 0 and 2.5 * 16 / 16 = 2.5 s), then 2.5 * 400 / 32 = 31.25 s."""
+    timing = dataclasses.replace(TIMING, queue_index=queue_index)
+    controller = ActuatedController(timing, QueueLengthMaxGreen(2.5, (10.0, 5.0), 300.0))
+    play(controller, 200, lambda t: Scripted((0.0, 0.0), (4.0 if t < 60 else 20.0, 12.0)))
+    greens = {phase: [g.max_green_s for g in controller.greens if g.phase == phase][:3]
+              for phase in (0, 1)}  # fmt: skip
+    assert greens[0] == pytest.approx([10.0, 10.0, 31.25])
+    assert greens[1] == pytest.approx(minor_max_greens_s)
 
 
 def test_make_policy_validates_parameters():

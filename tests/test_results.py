@@ -139,6 +139,23 @@ def test_other_parameters_for_a_stored_source_are_refused_naming_the_file(experi
         results.check_identity(path, experiment.name, robustness._config(experiment), frozen)
 
 
+def test_eq2_queue_index_is_in_the_identity_only_when_not_the_default(experiment):
+    """Results stored before the field existed keep their identity; the printed Eq. 2
+    ("paper") makes other results, refused by a database of the default's."""
+    import dataclasses
+
+    config = robustness._config(experiment)
+    assert "queue_index" not in config["intersection"]["timing"]
+    path = store(experiment)
+    site = experiment.intersection
+    paper = dataclasses.replace(site, timing=dataclasses.replace(site.timing, queue_index="paper"))
+    other = dataclasses.replace(experiment, intersection=paper)
+    assert robustness._config(other)["intersection"]["timing"]["queue_index"] == "paper"
+    with pytest.raises(InputError, match=r"made with other settings \(changed: intersection\)"):
+        results.check_identity(path, experiment.name, robustness._config(other),
+                               robustness.frozen_params(other, "paper"))  # fmt: skip
+
+
 def test_load_results_without_results(experiment):
     with pytest.raises(InputError, match=r"no robustness results for rob: run `tuner robustness"):
         results.load_results(experiment)

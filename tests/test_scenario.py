@@ -71,6 +71,21 @@ def test_bad_intersection_names_the_field(tmp_path):
         load_intersection(write(tmp_path, text))
 
 
+def test_queue_index_is_latest_unless_the_file_says_paper(tmp_path, intersection):
+    from tuner.site.intersection import INTERSECTION_FILE
+
+    assert intersection.timing.queue_index == "latest"
+    text = INTERSECTION_FILE.read_text()
+
+    def with_index(value: str) -> str:
+        return write(tmp_path, text.replace("gap_s = 3.0", f'gap_s = 3.0\nqueue_index = "{value}"'))
+
+    assert load_intersection(with_index("paper")).timing.queue_index == "paper"
+    refused = r'timing\.queue_index: unknown "papr"; did you mean paper'
+    with pytest.raises(InputError, match=refused):
+        load_intersection(with_index("papr"))
+
+
 def test_demand_scales_and_sorts_flows(profile1):
     flows = Demand(profile1, major_scale=1.2, minor_scale=0.8).flows()
     assert [f[0] for f in flows] == sorted(f[0] for f in flows)  # SUMO needs sorted flows

@@ -13,6 +13,13 @@ A call on a red phase is any detection since its red began (locking memory).
 The max green in force for each green is set by a `MaxGreenPolicy` at green
 start, from the queues seen at the end of each phase's red; the policy is told
 how each green ended.
+
+Which queue of another phase Eq. 2 reads is the intersection's
+`timing.queue_index`. A cycle serves phase 1 (the major street) first, then
+phase 2. Eq. 2 as printed takes the other phase's queue of the previous cycle,
+N_j,k ("paper"); the default ("latest") takes its latest one, which for the
+minor street's max green is the major queue counted earlier in the same cycle,
+N_1,k+1. For the major street's max green both read the minor queue of cycle k.
 """
 
 from __future__ import annotations
@@ -51,10 +58,11 @@ class MaxGreenPolicy(abc.ABC):
 
     @abc.abstractmethod
     def max_green_s(self, phase: int, queues_veh: Sequence[float]) -> float:
-        """Max green for `phase`, given the latest end-of-red queue of every phase.
+        """Max green for `phase`, given an end-of-red queue of every phase.
 
         `queues_veh[phase]` was counted just now, at the end of this phase's red
-        (N_i,k+1 in the paper); the others at the end of their latest red (N_j,k).
+        (N_i,k+1 in the paper); the others are those the controller's
+        `timing.queue_index` picks (module docstring).
         """
 
     def green_ended(self, green: GreenRecord) -> None:  # noqa: B027 - most policies ignore it
@@ -75,8 +83,10 @@ class FixedMaxGreen(MaxGreenPolicy):
 class QueueLengthMaxGreen(MaxGreenPolicy):
     """QL-based control, paper Eqs. 1-2.
 
-    Gmax_i,k+1 = max(LB_i, min(UB, beta * N_i,k+1^2 / (N_i,k+1 + sum_j N_j,k))).
-    A third phase only adds its queue to the denominator. With no queue at all
+    Gmax_i,k+1 = max(LB_i, min(UB, beta * N_i,k+1^2 / (N_i,k+1 + sum_j N_j))), N_j
+    the other phases' queues as the controller picks them: N_j,k as printed, or
+    the latest count (`timing.queue_index`). A third phase only adds its queue to
+    the denominator. With no queue at all
     the fraction is taken as 0, so the max green is LB_i.
     """
 
@@ -116,6 +126,7 @@ class ActuatedController(SignalController):
     def __init__(self, timing: Timing, policy: MaxGreenPolicy, start_s: float = 0.0):
         self.policy = policy
         self._latest_queues_veh = [0.0] * len(timing.min_green_s)
+        self._previous_queues_veh = [0.0] * len(timing.min_green_s)  # each one before the latest
         self._max_timer_start_s: float | None = None
         super().__init__(timing, start_s)
 
@@ -139,11 +150,21 @@ class ActuatedController(SignalController):
 
     def _green_started(self, time_s: float, observation: Observation | None) -> None:
         phase = self._phase
+        self._previous_queues_veh[phase] = self._latest_queues_veh[phase]
         self._latest_queues_veh[phase] = self._queue_at_red_end_veh
-        self._max_green_s = self.policy.max_green_s(phase, self._latest_queues_veh)
+        self._max_green_s = self.policy.max_green_s(phase, self._eq2_queues_veh(phase))
         self._max_timer_start_s = None
         if observation is not None and self._has_call(time_s, observation.time_since_detection_s):
             self._max_timer_start_s = time_s
+
+    def _eq2_queues_veh(self, phase: int) -> list[float]:
+        """The queues Eq. 2 reads for `phase`'s max green: its own just counted, and
+        each other phase's latest ("latest"), or ("paper") that of the previous cycle:
+        the count before the latest for a phase already served in this cycle."""
+        if self.timing.queue_index == "latest":
+            return self._latest_queues_veh
+        return [self._previous_queues_veh[j] if j < phase else self._latest_queues_veh[j]
+                for j in range(self.n_phases)]  # fmt: skip
 
     def _end_green(self, time_s: float, max_out: bool) -> None:
         super()._end_green(time_s, max_out)

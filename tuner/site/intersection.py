@@ -14,7 +14,7 @@ import typing
 from dataclasses import dataclass, field
 from pathlib import Path
 
-from tuner.config import Table, did_you_mean, read_toml
+from tuner.config import Table, as_written, did_you_mean, read_toml
 from tuner.errors import InputError
 
 SCENARIOS_DIR = Path(__file__).resolve().parents[2] / "scenarios"
@@ -66,15 +66,23 @@ class Geometry:
         return self.upstream_distance_m - self.upstream_two_lane_m
 
 
+# Which end-of-red queue of the other phase QL-B's Eq. 2 reads (`Timing.queue_index`).
+QUEUE_INDEXES = ("latest", "paper")
+
+
 @dataclass(frozen=True)
 class Timing:
-    """Signal timing constants shared by both controllers (paper section 3)."""
+    """Signal timing constants shared by both controllers (paper section 3), and
+    how QL-B reads its queues: `queue_index` "latest" (the default) gives Eq. 2 each
+    other phase's latest end-of-red queue, "paper" the one of the previous cycle,
+    N_j,k as Eq. 2 prints it (tuner.controllers.actuated)."""
 
     min_green_s: tuple[float, ...]
     yellow_s: float
     all_red_s: float
     gap_s: float
     max_green_upper_bound_s: float
+    queue_index: str = "latest"
 
     def validate(self, table: Table) -> None:
         table.check(len(self.min_green_s) == 2, "min_green_s", "give [major, minor]")
@@ -87,6 +95,9 @@ class Timing:
             "max_green_upper_bound_s",
             "must be at least the longest min green",
         )
+        table.check(self.queue_index in QUEUE_INDEXES, "queue_index",
+                    f"unknown {as_written(self.queue_index)}",
+                    did_you_mean(self.queue_index, QUEUE_INDEXES, "choose"))  # fmt: skip
 
 
 @dataclass(frozen=True)
@@ -155,6 +166,16 @@ class Intersection:
         for f in dataclasses.fields(self):
             if f.name != "calibration":
                 getattr(self, f.name).validate(table.table(f.name))
+
+
+def identity_record(intersection: Intersection) -> dict:
+    """The intersection as stored results hash it into their identity: every field,
+    but `timing.queue_index` only when it is not "latest" (the field came later; the
+    results stored before it stay valid)."""
+    record = dataclasses.asdict(intersection)
+    if record["timing"]["queue_index"] == "latest":
+        del record["timing"]["queue_index"]
+    return record
 
 
 def intersection_names() -> list[str]:

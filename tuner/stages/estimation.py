@@ -21,7 +21,6 @@ its model variance V(D_i), whose terms it leaves undefined: not computed.
 from __future__ import annotations
 
 import argparse
-import dataclasses
 import json
 from pathlib import Path
 
@@ -39,7 +38,7 @@ from tuner.simulation.estimators import (
 from tuner.simulation.network import build_scenario
 from tuner.simulation.saturation import saturation_flow_veh_h
 from tuner.site.demand import Demand
-from tuner.site.intersection import Intersection
+from tuner.site.intersection import Intersection, identity_record
 from tuner.site.profile import Profile
 
 RHOS = (0.5, 0.6, 0.7, 0.8, 0.88, 0.985)
@@ -121,7 +120,7 @@ SETTINGS_FILE = "estimation_settings.json"
 
 
 def _settings(intersection: Intersection, seeds: int, horizon_s: float) -> dict:
-    site = dataclasses.asdict(intersection)
+    site = identity_record(intersection)
     site.pop("calibration")  # provenance only; changes no simulation
     return {"intersection": site, "seeds": seeds, "horizon_s": horizon_s, "rhos": RHOS,
             "penetrations": PENETRATIONS, "estimates": ESTIMATES}  # fmt: skip

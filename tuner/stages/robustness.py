@@ -36,7 +36,6 @@ rerun computes only what is missing.
 from __future__ import annotations
 
 import argparse
-import dataclasses
 import functools
 import json
 import os
@@ -52,6 +51,7 @@ from tuner.errors import InputError, ignore_ctrl_c_in_worker
 from tuner.experiment import add_root_argument
 from tuner.paths import shown
 from tuner.simulation.saturation import saturation_flow
+from tuner.site.intersection import identity_record
 from tuner.stages import cluster as dask_cluster
 from tuner.stages import results
 from tuner.stages.results import Run
@@ -232,7 +232,7 @@ def _config(experiment) -> dict:
         "arrivals": list(rob.arrivals),
         "horizon_s": experiment.horizon_s,
         "profiles": profiles,
-        "intersection": dataclasses.asdict(experiment.intersection),
+        "intersection": identity_record(experiment.intersection),
         "sweep": sweep_config(experiment),
     }
 
