@@ -8,6 +8,9 @@ import pytest
 from tuner.stages import statistics
 from tuner.stages.statistics import (
     average_improvements,
+    comparison_table,
+    equivalence,
+    holm,
     improvement_pct,
     max_outs,
     paired_comparison,
@@ -62,7 +65,8 @@ def test_paired_comparison_by_hand(table):
     result = paired_comparison(table, "delay_s")
     assert list(result.columns) == [
         "profile", "scenario", "arrivals", "params_source", "street", "measure", "n",
-        "typical_mean", "ql_mean", "improvement_pct", "diff_mean", "ci_low", "ci_high", "p_value",
+        "typical_mean", "ql_mean", "improvement_pct", "diff_mean", "diff_sd", "ci_low", "ci_high",
+        "p_value",
     ]  # fmt: skip
     assert len(result) == 7
 
@@ -116,6 +120,65 @@ def test_paired_comparison_by_hand(table):
     # The base scenario keeps its two sources apart.
     assert get(result, scenario="1-0", params_source="best").improvement_pct == 100.0
     assert get(result, scenario="1-0", params_source="paper").improvement_pct == 0.0
+
+
+def test_comparison_table_adjusts_its_p_values_as_one_family(table):
+    """The delay tests of the fixture: 1-1 random p 0.125, 1-2 0.1875, 1-0 (best)
+    d = [10, 10] and 1-1 platoon d = [-1, -2] p 0.5 each (n = 2, one sign:
+    2 x 1/4); 1-3, 1-4 and 1-0 (paper) have no test. Holm over m = 4: 0.125 x 4
+    = 0.5, 0.1875 x 3 = 0.5625, 0.5 x 2 = 1, then max(1, 0.5 x 1) = 1."""
+    result = comparison_table(table, ("delay_s",))
+    p = {(r.scenario, r.arrivals, r.params_source): r.p_holm for r in result.itertuples()}
+    assert p[("1-1", "random", "best")] == pytest.approx(0.5)
+    assert p[("1-2", "random", "best")] == pytest.approx(0.5625)
+    assert p[("1-0", "random", "best")] == pytest.approx(1.0)
+    assert p[("1-1", "platoon", "best")] == pytest.approx(1.0)
+    assert math.isnan(p[("1-3", "random", "best")]) and math.isnan(p[("1-0", "random", "paper")])
+
+
+def test_holm_by_hand():
+    # Sorted: 0.005 x 4 = 0.02, 0.01 x 3 = 0.03, 0.03 x 2 = 0.06, 0.04 x 1 = 0.04 -> 0.06
+    # (never below a smaller p's); the NaN is no test and not counted in m = 4.
+    adjusted = holm([0.01, 0.04, 0.03, 0.005, math.nan])
+    assert adjusted[:4] == pytest.approx([0.03, 0.06, 0.06, 0.02]) and math.isnan(adjusted[4])
+    assert list(holm([0.5, 0.6])) == [1.0, 1.0]  # 0.5 x 2 = 1, capped; then max(1, 0.6)
+    assert len(holm([])) == 0
+
+
+def test_wilcoxon_is_exact_on_the_nonzero_differences():
+    """Zeros are dropped and the exact distribution is used at every n, whatever
+    scipy's default would do."""
+    # 0, 0 and four positive differences: n = 4, W- = 0, 1 of 2^4 patterns: 2 / 16.
+    assert wilcoxon_p([0.0, 0.0, 1.0, 2.0, 3.0, 4.0]) == pytest.approx(0.125)
+    # One zero and 14 positive: exactly 2 / 2^14 = 1 / 8192. (The normal approximation
+    # scipy's default falls back to from n = 14 with a zero gives 0.00098.)
+    assert wilcoxon_p([0.0, *range(1, 15)]) == pytest.approx(1 / 8192, rel=1e-9)
+    # Tied |d|: -1, 1 share rank 1.5, W- = 1.5 is rounded up to 2 (conservative):
+    # P(W- <= 2) = 3/32 ({}, {1}, {2}), two-sided 6/32.
+    assert wilcoxon_p([-1.0, 1.0, 2.0, 3.0, 4.0]) == pytest.approx(0.1875)
+
+
+def test_equivalence_tost_by_hand():
+    """d = [1, 2, 3]: mean 2, sd 1, se 1/sqrt(3). With 2 degrees of freedom the t
+    CDF is F(t) = 1/2 + t / (2 sqrt(2 + t^2)), so with margin 4:
+    P(T >= (2 + 4) / se = 6 sqrt(3)) = 1/2 - 3 sqrt(3) / sqrt(110) = 0.0045663,
+    P(T <= (2 - 4) / se = -2 sqrt(3)) = 1/2 - sqrt(3/14) = 0.0370900: TOST p 0.03709.
+    The 90 % interval: t(0.95, 2) = 0.9 / sqrt(0.095) = 2.9199856, half 1.6858545."""
+    eq = equivalence(2.0, 1.0, 3, margin=4.0)
+    assert eq.p_value == pytest.approx(0.5 - math.sqrt(3 / 14), abs=1e-9)
+    assert (eq.ci_low, eq.ci_high) == pytest.approx((2 - 1.6858545, 2 + 1.6858545), abs=1e-6)
+    assert eq.equivalent and eq.not_below and eq.testable
+    # Margin 3: P(T <= -sqrt(3)) = 1/2 - sqrt(3) / (2 sqrt(5)) = 0.1127017; the interval
+    # (width 3.37 < 6) reaches 3.69 > 3: testable, not shown equivalent, but above -3.
+    eq = equivalence(2.0, 1.0, 3, margin=3.0)
+    assert eq.p_value == pytest.approx(0.5 - math.sqrt(3) / (2 * math.sqrt(5)), abs=1e-9)
+    assert eq.testable and not eq.equivalent and eq.not_below
+    # Margin 1.5: the interval is wider than the band (3.37 >= 3): not testable.
+    assert not equivalence(2.0, 1.0, 3, margin=1.5).testable
+    # No spread: shown exactly when the mean is inside; one pair: no test.
+    assert equivalence(2.0, 0.0, 3, margin=3.0).p_value == 0.0
+    assert equivalence(2.0, 0.0, 3, margin=1.0).p_value == 1.0
+    assert math.isnan(equivalence(2.0, math.nan, 1, margin=1.0).p_value)
 
 
 def test_average_improvements_table8(table):
@@ -229,6 +292,11 @@ def test_penetration_sweep_by_hand():
     assert r.loss_ci_low == pytest.approx(5 / 6 - 0.7171088, abs=1e-6)
     assert r.loss_ci_high == pytest.approx(5 / 6 + 0.7171088, abs=1e-6)
     assert r.loss_p == pytest.approx(0.25)
+    assert r.loss_sd == pytest.approx(0.2886751, abs=1e-6) and r.true_ql_mean == 10.0
+    # Two families: six improvement tests (delay and stops of three rows), each p 0.25:
+    # 6 x 0.25 capped at 1; two loss tests (p = 1.0 has none): 2 x 0.25.
+    assert list(result["p_holm"]) == [1.0] * 6
+    assert r.loss_p_holm == pytest.approx(0.5)
 
     # p = 1.0 with est2 equal to true queues: the same improvement, no loss to test.
     one = get(delay, estimator="est2", penetration=1.0)
@@ -285,3 +353,7 @@ def test_league_table_by_hand():
     assert webster["n_pairs"] == 2 and webster["baseline_mean"] == 13
     assert webster["diff_mean"] == -3 and webster["improvement_pct"] == pytest.approx(-300 / 13)
     assert by.loc["typical", "diff_mean"] == 0 and math.isnan(by.loc["typical", "p_value"])
+    # One family: ql p = 2 / 2^3 = 0.25, webster (n = 2, both negative) 2 / 4 = 0.5;
+    # Holm: 0.25 x 2 = 0.5, then max(0.5, 0.5 x 1).
+    assert ql["p_value"] == pytest.approx(0.25) and ql["p_holm"] == pytest.approx(0.5)
+    assert webster["p_holm"] == pytest.approx(0.5) and math.isnan(by.loc["typical", "p_holm"])

@@ -18,13 +18,20 @@ connected-vehicle estimates at rate p against typical control on the same
 scenario and seeds, and against QL-B from true queues (the loss the estimates
 cost).
 
+Tests, all at level ALPHA:
+- a difference: the two-sided Wilcoxon signed-rank test (`wilcoxon_p`), with
+  Holm's adjustment (`holm`) over each table's tests, a family: `comparison_table`,
+  `league_table` and `penetration_sweep` add it as p_holm;
+- no difference: two one-sided t-tests (TOST, `equivalence`) against a margin
+  the caller states.
+
 Nothing here simulates, plots or reads files.
 """
 
 from __future__ import annotations
 
 import math
-import warnings
+from dataclasses import dataclass
 
 import numpy as np
 import pandas as pd
@@ -37,7 +44,8 @@ TYPICAL, QL = "typical", "ql"
 _GROUP = ("profile", "scenario", "major_scale", "minor_scale", "arrivals", "params_source",
           "estimator", "penetration", "street")  # fmt: skip
 _SWEEP_KEYS = ("profile", "scenario", "major_scale", "minor_scale", "arrivals", "params_source")
-CONFIDENCE = 0.95
+ALPHA = 0.05  # the level of every test
+CONFIDENCE = 0.95  # of every t-interval of a mean; 1 - ALPHA
 
 
 def _group_keys(df: pd.DataFrame) -> list[str]:
@@ -87,16 +95,88 @@ def mean_ci(diff: np.ndarray, confidence: float = CONFIDENCE) -> tuple[float, fl
 def wilcoxon_p(diff: np.ndarray) -> float:
     """Two-sided Wilcoxon signed-rank p-value of paired differences.
 
-    scipy's defaults: zero differences are dropped (zero_method="wilcox"), the
-    exact distribution for small samples without ties, else the normal
-    approximation. NaN when n < 2 or every difference is zero (no test).
+    Pinned, not scipy's version-dependent default: zero differences are dropped
+    (zero_method="wilcox", Wilcoxon's own rule: a seed on which both controllers
+    did the same says nothing about which is better), then the exact null
+    distribution of the n nonzero differences (method="exact": for our n of 4 to
+    30 the normal approximation is poor at the small end, e.g. 0.068 for four
+    positive differences against the exact 2 / 2^4 = 0.125, and exact is cheap).
+    Tied |differences| get mid-ranks and the p-value is then conservative
+    (scipy rounds the statistic toward the centre); measures in seconds, stops
+    and metres rarely tie. NaN when fewer than 2 differences or every one is zero.
     """
     diff = np.asarray(diff, dtype=float)
     if len(diff) < 2 or not np.any(diff != 0):
         return math.nan
-    with warnings.catch_warnings(), np.errstate(all="ignore"):
-        warnings.simplefilter("ignore")
-        return float(stats.wilcoxon(diff).pvalue)
+    return float(stats.wilcoxon(diff, zero_method="wilcox", method="exact").pvalue)
+
+
+def holm(p_values) -> np.ndarray:
+    """Holm's step-down adjustment of one family of p-values; NaN (no test) stays
+    NaN and is not counted.
+
+    Sorted ascending, the k-th smallest of m becomes max over j <= k of
+    min(1, (m - j + 1) p_(j)). Rejecting where the adjusted p < ALPHA keeps the
+    chance of any false rejection in the family at or below ALPHA whatever the
+    tests' dependence (they share seeds and scenarios here), and rejects at least
+    what Bonferroni does.
+    """
+    p = np.asarray(p_values, dtype=float)
+    out = np.full(p.shape, np.nan)
+    tested = np.flatnonzero(~np.isnan(p))
+    order = tested[np.argsort(p[tested], kind="mergesort")]
+    m = len(order)
+    scaled = np.minimum(1.0, (m - np.arange(m)) * p[order])
+    out[order] = np.maximum.accumulate(scaled)
+    return out
+
+
+@dataclass(frozen=True)
+class Equivalence:
+    """Two one-sided t-tests (TOST) of a mean paired difference against +-margin.
+
+    `ci_low`, `ci_high` is the (1 - 2 ALPHA) t-interval of the mean: it lies
+    inside (-margin, margin) exactly when both one-sided tests reject at ALPHA
+    (`p_value`, the larger of their two p, < ALPHA). NaN for n < 2."""
+
+    margin: float
+    ci_low: float
+    ci_high: float
+    p_value: float
+
+    @property
+    def testable(self) -> bool:
+        """Whether these seeds could show it at all: the interval is narrower
+        than the margin's band (2 x margin); else "not testable with n seeds"."""
+        return self.ci_high - self.ci_low < 2 * self.margin
+
+    @property
+    def equivalent(self) -> bool:
+        """The difference is shown within +-margin (TOST)."""
+        return -self.margin < self.ci_low and self.ci_high < self.margin
+
+    @property
+    def not_below(self) -> bool:
+        """The difference is shown above -margin (the lower of the two tests alone:
+        non-inferiority at ALPHA)."""
+        return -self.margin < self.ci_low
+
+
+def equivalence(diff_mean: float, diff_sd: float, n: int, margin: float) -> Equivalence:
+    """TOST of paired differences (mean, sd with ddof=1, n) against +-margin (> 0):
+    p = max(P(T >= (mean + margin) / se), P(T <= (mean - margin) / se)), T with
+    n - 1 degrees of freedom, se = sd / sqrt(n)."""
+    if n < 2 or math.isnan(diff_sd):
+        return Equivalence(margin, math.nan, math.nan, math.nan)
+    se = diff_sd / math.sqrt(n)
+    half = stats.t.ppf(1 - ALPHA, n - 1) * se
+    if se == 0:
+        p = 0.0 if abs(diff_mean) < margin else 1.0
+    else:
+        above = stats.t.sf((diff_mean + margin) / se, n - 1)  # H0: mean <= -margin
+        below = stats.t.cdf((diff_mean - margin) / se, n - 1)  # H0: mean >= margin
+        p = float(max(above, below))
+    return Equivalence(margin, float(diff_mean - half), float(diff_mean + half), p)
 
 
 def paired_comparison(df: pd.DataFrame, measure: str) -> pd.DataFrame:
@@ -109,6 +189,7 @@ def paired_comparison(df: pd.DataFrame, measure: str) -> pd.DataFrame:
     - typical_mean, ql_mean: means over those seeds;
     - improvement_pct: (typical_mean - ql_mean) / typical_mean * 100 (the paper's);
     - diff_mean: mean of typical - ql per seed (= typical_mean - ql_mean);
+    - diff_sd: their standard deviation (ddof=1; NaN for n < 2), for `equivalence`;
     - ci_low, ci_high: 95 % t-interval of diff_mean (NaN for n < 2);
     - p_value: two-sided Wilcoxon signed-rank p of the differences (NaN for
       n < 2 or all differences zero).
@@ -119,7 +200,8 @@ def paired_comparison(df: pd.DataFrame, measure: str) -> pd.DataFrame:
     for group, sub in pairs.groupby(keys, sort=False, dropna=False):
         group = group if isinstance(group, tuple) else (group,)
         typical_mean, ql_mean = float(sub[TYPICAL].mean()), float(sub[QL].mean())
-        low, high = mean_ci(sub["diff"].to_numpy())
+        diff = sub["diff"].to_numpy()
+        low, high = mean_ci(diff)
         rows.append({
             **dict(zip(keys, group, strict=True)),
             "measure": measure,
@@ -127,20 +209,25 @@ def paired_comparison(df: pd.DataFrame, measure: str) -> pd.DataFrame:
             "typical_mean": typical_mean,
             "ql_mean": ql_mean,
             "improvement_pct": improvement_pct(typical_mean, ql_mean),
-            "diff_mean": float(sub["diff"].mean()),
+            "diff_mean": float(diff.mean()),
+            "diff_sd": float(diff.std(ddof=1)) if len(diff) > 1 else math.nan,
             "ci_low": low,
             "ci_high": high,
-            "p_value": wilcoxon_p(sub["diff"].to_numpy()),
+            "p_value": wilcoxon_p(diff),
         })  # fmt: skip
     columns = [*keys, "measure", "n", "typical_mean", "ql_mean", "improvement_pct", "diff_mean",
-               "ci_low", "ci_high", "p_value"]  # fmt: skip
+               "diff_sd", "ci_low", "ci_high", "p_value"]  # fmt: skip
     return pd.DataFrame(rows, columns=columns)
 
 
 def comparison_table(df: pd.DataFrame, measures=PAPER_MEASURES) -> pd.DataFrame:
-    """`paired_comparison` for several measures, stacked (long format; same columns).
-    Tables 5 and 6: filter arrivals and street "overall", pivot on measure."""
-    return pd.concat([paired_comparison(df, m) for m in measures], ignore_index=True)
+    """`paired_comparison` for several measures, stacked (long format), plus p_holm:
+    every row's p_value adjusted by `holm` over the whole table, one family (so pass
+    one table's runs: Table 5 is the perturbed scenarios' random arrivals, street
+    "overall"; pivot on measure)."""
+    table = pd.concat([paired_comparison(df, m) for m in measures], ignore_index=True)
+    table["p_holm"] = holm(table["p_value"])
+    return table
 
 
 def penetration_sweep(results: pd.DataFrame, sweep: pd.DataFrame, measures=PAPER_MEASURES,
@@ -157,16 +244,18 @@ def penetration_sweep(results: pd.DataFrame, sweep: pd.DataFrame, measures=PAPER
     One row per scenario, arrivals, params source, street, measure and queue
     source: each (estimator, penetration) of the sweep, and the true-queue
     reference (estimator "true", penetration 1.0). Columns: the group keys,
-    estimator, penetration, street, then those of `paired_comparison` (n,
-    typical_mean, ql_mean, improvement_pct, diff_mean, ci_low, ci_high: the 95 %
-    t-interval of the mean paired difference typical - ql, p_value: Wilcoxon),
-    and
+    estimator, penetration, street, then those of `comparison_table` (n,
+    typical_mean, ql_mean, improvement_pct, diff_mean, diff_sd, ci_low, ci_high:
+    the 95 % t-interval of the mean paired difference typical - ql, p_value:
+    Wilcoxon, p_holm: adjusted over the whole table), and
     - improvement_ci_low, improvement_ci_high: that interval as a % of
       typical_mean (typical_mean taken as fixed), the error bar of
       improvement_pct;
-    - loss_n, loss_mean, loss_ci_low, loss_ci_high, loss_p: QL-B from estimates
-      minus QL-B from true queues, paired by seed (positive: the estimates cost
-      that much); NaN on the reference rows.
+    - loss_n, loss_mean, loss_sd, loss_ci_low, loss_ci_high, loss_p,
+      loss_p_holm (a family of its own: every loss test of the table): QL-B from
+      estimates minus QL-B from true queues, paired by seed (positive: the
+      estimates cost that much), and true_ql_mean, QL-B from true queues on those
+      seeds; NaN on the reference rows.
 
     Rows are sorted by the group keys, measure (in the order given), then the
     sweep's rates ascending, the reference last.
@@ -175,9 +264,10 @@ def penetration_sweep(results: pd.DataFrame, sweep: pd.DataFrame, measures=PAPER
     sweep = sweep[sweep["street"].isin(streets)]
     if sweep.empty:
         columns = [*keys, "estimator", "penetration", "street", "measure", "n", "typical_mean",
-                   "ql_mean", "improvement_pct", "diff_mean", "ci_low", "ci_high", "p_value",
-                   "improvement_ci_low", "improvement_ci_high", "loss_n", "loss_mean",
-                   "loss_ci_low", "loss_ci_high", "loss_p"]  # fmt: skip
+                   "ql_mean", "improvement_pct", "diff_mean", "diff_sd", "ci_low", "ci_high",
+                   "p_value", "p_holm", "improvement_ci_low", "improvement_ci_high", "loss_n",
+                   "loss_mean", "loss_sd", "loss_ci_low", "loss_ci_high", "loss_p",
+                   "loss_p_holm", "true_ql_mean"]  # fmt: skip
         return pd.DataFrame(columns=columns)
     wanted = sweep[[*keys, "seed"]].drop_duplicates()
     base = results[results["street"].isin(streets)].merge(wanted, on=[*keys, "seed"])
@@ -202,9 +292,12 @@ def penetration_sweep(results: pd.DataFrame, sweep: pd.DataFrame, measures=PAPER
         **{k: loss[k] for k in group},
         "loss_n": loss["n"],
         "loss_mean": -loss["diff_mean"],
+        "loss_sd": loss["diff_sd"],
         "loss_ci_low": -loss["ci_high"],
         "loss_ci_high": -loss["ci_low"],
         "loss_p": loss["p_value"],
+        "loss_p_holm": loss["p_holm"],
+        "true_ql_mean": loss["typical_mean"],
     })  # fmt: skip
     table = table.merge(loss, on=group, how="left")
     order = {m: k for k, m in enumerate(measures)}
@@ -289,8 +382,9 @@ def league_table(df: pd.DataFrame, measures=PAPER_MEASURES, baseline: str = TYPI
     ci_high (t-interval of its mean over seeds), rank (1 = the lowest mean of the
     group and measure), then against the baseline on the seeds both ran:
     n_pairs, baseline_mean, diff_mean (baseline - controller: positive is
-    better), diff_ci_low, diff_ci_high, p_value (Wilcoxon) and improvement_pct.
-    The baseline's own row compares it with itself (diff 0, p NaN).
+    better), diff_ci_low, diff_ci_high, p_value (Wilcoxon), p_holm (adjusted over
+    every test of the table, one family) and improvement_pct. The baseline's own
+    row compares it with itself (diff 0, p NaN).
     """
     keys = _group_keys(df)
     index = [*keys, "seed", "controller"]
@@ -331,10 +425,11 @@ def league_table(df: pd.DataFrame, measures=PAPER_MEASURES, baseline: str = TYPI
                 })  # fmt: skip
     columns = [*keys, "measure", "controller", "n", "mean", "ci_low", "ci_high", "rank",
                "n_pairs", "baseline_mean", "diff_mean", "diff_ci_low", "diff_ci_high", "p_value",
-               "improvement_pct"]  # fmt: skip
+               "p_holm", "improvement_pct"]  # fmt: skip
     table = pd.DataFrame(rows)
     if table.empty:
         return pd.DataFrame(columns=columns)
+    table["p_holm"] = holm(table["p_value"])
     table["rank"] = table.groupby([*keys, "measure"], dropna=False)["mean"].rank(method="min")
     table["rank"] = table["rank"].astype(int)
     return table[columns]
