@@ -50,20 +50,122 @@ def test_largest_improvement_is_looked_for_where_the_paper_has_it(monkeypatch):
     assert claim.verdict is False and "scenario 2-3" in claim.text and "60 %" in claim.text
 
 
-def test_gmax_gap_is_measured_against_the_papers_largest():
+def scenario_table(imp_pct, p_holm, n=4) -> pd.DataFrame:
+    """A Table 5 of len(imp_pct) scenarios, every measure with these improvements and
+    Holm-adjusted p (the raw p 0.01 everywhere: it must not count)."""
+    table = pd.DataFrame({"scenario": [f"1-{k + 1}" for k in range(len(imp_pct))],
+                          "paper_scenario": [f"1-{k + 1}" for k in range(len(imp_pct))],
+                          "n": n})  # fmt: skip
+    for measure in pv.MEASURES:
+        short = {"delay_s": "delay", "stops": "stops", "queue_m": "queue"}[measure]
+        table[f"{short}_imp_pct"], table[f"{short}_p_holm"] = imp_pct, p_holm
+        table[f"{short}_p"] = 0.01
+    return table
+
+
+def test_all_better_counts_only_significant_cells():
+    holds = claims.all_better(evidence(scenario_tables={"random": scenario_table(
+        [5.0, 3.0], [0.01, 0.04])}))  # fmt: skip
+    assert holds.verdict is True and "significantly better (Holm-adjusted p < 0.05) in 6 of 6" \
+        in holds.numbers
+    # Better in sign everywhere, raw p 0.01, but not once adjusted: not testable, with
+    # the sign count beside.
+    open_ = claims.all_better(evidence(scenario_tables={"random": scenario_table(
+        [5.0, 0.007], [0.01, 0.2])}))  # fmt: skip
+    assert open_.verdict is None and open_.verdict_text == "**not testable with 4 seeds**"
+    assert "in 3 of 6" in open_.numbers and "its mean is lower in 6 of 6" in open_.numbers
+    fails = claims.all_better(evidence(scenario_tables={"random": scenario_table(
+        [5.0, -3.0], [0.5, 0.01])}))  # fmt: skip
+    assert fails.verdict is False and "significantly worse in 3" in fails.numbers
+
+
+def vs_paper(*intervals, controller="typical", margin_s=0.3, n=4) -> pd.DataFrame:
+    """tables.tuned_vs_paper rows, one per (eq_ci_low, eq_ci_high): tuned - paper."""
+    return pd.DataFrame([{"profile": f"profile{k + 1}", "controller": controller, "n": n,
+                          "diff_mean": (low + high) / 2, "margin_s": margin_s, "eq_ci_low": low,
+                          "eq_ci_high": high, "tost_p": 0.5}
+                         for k, (low, high) in enumerate(intervals)])  # fmt: skip
+
+
+def test_optimum_holds_only_where_the_seeds_show_it():
+    # The tuned optimum shown no better than the paper's by more than 0.3 s, in both
+    # studies (the second is worse: that does not contradict the paper).
+    claim = claims.optimum(evidence(vs_paper=vs_paper((-0.2, 0.1), (0.5, 1.0))))
+    assert claim.verdict is True and "more than 2 % of it" in claim.text
+    assert "shown in 2 of 2 studies" in claim.numbers
+    # A tuned optimum shown better by up to 0.8 s with an interval narrow enough to tell.
+    claim = claims.optimum(evidence(vs_paper=vs_paper((-0.2, 0.1), (-0.8, -0.5))))
+    assert claim.verdict is False and "not shown in 1" in claim.numbers
+    # No CI excludes 0, but one interval (2.5 s) is wider than the band (0.6 s): the old
+    # "nothing significant" verdict would hold; here it cannot be tested.
+    claim = claims.optimum(evidence(vs_paper=vs_paper((-0.2, 0.1), (-1.5, 1.0))))
+    assert claim.verdict is None and claim.verdict_text == "**not testable with 4 seeds**"
+    assert "0.30-2.50 s/veh wide" in claim.numbers
+
+
+def test_beta_same_is_judged_on_held_out_ties_not_on_the_winners():
+    paper = {f"profile{k}": {"ql": {"beta": 2.5, "lb1": 55, "lb2": 10}} for k in (1, 2)}
+    t4 = pd.DataFrame([{"profile": f"profile{k}", "controller": "ql", "source": "tuned",
+                        "beta": beta, "trials": 12} for k, beta in ((1, 1.3), (2, 4.2))])
+    # Betas 1.3 and 4.2 apart, but the paper's beta 2.5 does as well in both profiles.
+    claim = claims.beta_same(evidence(vs_paper=vs_paper((-0.1, 0.2), (-0.25, 0.0),
+                                                        controller="ql"),
+                                      table4=t4, paper_params=paper))  # fmt: skip
+    assert claim.verdict is True and "beta is the same (2.5)" in claim.text
+    assert "winners of 12-trial studies: profile1 1.30, profile2 4.20" in claim.numbers
+    # The interval of profile 2 wider than the band: not testable with these seeds.
+    claim = claims.beta_same(evidence(vs_paper=vs_paper((-0.1, 0.2), (-1.0, 0.5),
+                                                        controller="ql"),
+                                      table4=t4, paper_params=paper))  # fmt: skip
+    assert claim.verdict is None and claim.untestable == "with 4 seeds"
+    # The tuned QL-B shown better in profile 2: the paper's LBs differ too, so whether
+    # beta is why needs runs the stage does not make.
+    claim = claims.beta_same(evidence(vs_paper=vs_paper((-0.1, 0.2), (-0.9, -0.6),
+                                                        controller="ql"),
+                                      table4=t4, paper_params=paper))  # fmt: skip
+    assert claim.verdict is None and claim.verdict_text == "**not testable here**"
+    assert "needs held-out runs of each profile's tuned LBs with beta 2.5" in claim.numbers
+
+
+def test_gmax_close_lb_is_not_judged_on_the_winners_values():
     t4 = pd.DataFrame([
-        {"profile": "profile1", "controller": "typical", "source": "tuned", "gmax1": 70.0,
-         "gmax2": 20.0, "beta": float("nan"), "lb1": float("nan"), "lb2": float("nan")},
+        {"profile": "profile1", "controller": "typical", "source": "tuned", "gmax1": 55.0,
+         "gmax2": 10.0, "beta": float("nan"), "lb1": float("nan"), "lb2": float("nan"),
+         "trials": 12},
         {"profile": "profile1", "controller": "ql", "source": "tuned", "gmax1": float("nan"),
-         "gmax2": float("nan"), "beta": 2.0, "lb1": 55.0, "lb2": 10.0},
+         "gmax2": float("nan"), "beta": 2.0, "lb1": 55.0, "lb2": 10.0, "trials": 12},
     ])  # fmt: skip
     paper = {"profile1": {"typical": {"gmax1": 75, "gmax2": 15},
                           "ql": {"beta": 2.5, "lb1": 55, "lb2": 10}}}  # fmt: skip
+    # Our winners' gap is 0 s, which once "held": the winners of 12 trials say nothing.
     claim = claims.gmax_close_lb(evidence(table4=t4, paper_params=paper))
-    assert claim.verdict is True and "largest gap: 20 s" in claim.text  # ours: 15 s
-    paper["profile1"]["typical"]["gmax1"] = 65  # the paper's largest gap: 10 s
-    claim = claims.gmax_close_lb(evidence(table4=t4, paper_params=paper))
-    assert claim.verdict is False and "largest gap: 10 s" in claim.text
+    assert claim.verdict is None and "largest gap: 20 s" in claim.text
+    assert "needs held-out runs of typical control with QL-B's LB1, LB2" in claim.numbers
+    assert "gmax1 55 / LB1 55" in claim.numbers and "12-trial" in claim.numbers
+
+
+def sweep(*intervals, margin=0.3, n=4) -> pd.DataFrame:
+    """tables.sweep_table rows at p = 0.5 and 1.0, one per (eq_ci_low, eq_ci_high) of the
+    loss (QL-B from estimates minus from true queues), and a true-queue row."""
+    rows = [{"scenario": "1-1", "arrivals": "random", "estimator": "est2", "penetration": p,
+             "n": n, "delay_loss": (low + high) / 2, "delay_loss_margin": margin,
+             "delay_loss_eq_ci_low": low, "delay_loss_eq_ci_high": high,
+             "delay_loss_tost_p": 0.5} for p, (low, high) in zip((0.5, 1.0), intervals)]
+    rows.append({"scenario": "1-1", "arrivals": "random", "estimator": "true",
+                 "penetration": 1.0, "n": n, "delay_loss": float("nan")})
+    return pd.DataFrame(rows)
+
+
+def test_cv_ignorable_is_an_equivalence_test():
+    claim = claims.cv_ignorable(evidence(sweep=sweep((-0.1, 0.2), (0.0, 0.0))))
+    assert claim.verdict is True and "within +-2 % of its delay from true queues" in claim.text
+    assert "shown in 2 of 2 scenario x arrivals x p cases" in claim.numbers
+    # A loss of 0.4-0.6 s/veh, shown beyond the 0.3 s margin.
+    assert claims.cv_ignorable(evidence(sweep=sweep((0.4, 0.6), (0.0, 0.0)))).verdict is False
+    # Nothing significant (the interval holds 0) but 2 s wide against a 0.6 s band: the
+    # old "not significantly worse" held; it cannot be tested with 4 seeds.
+    claim = claims.cv_ignorable(evidence(sweep=sweep((-0.9, 1.1), (0.0, 0.0))))
+    assert claim.verdict is None and claim.verdict_text == "**not testable with 4 seeds**"
 
 
 def test_estimator_claims_use_the_papers_table3(monkeypatch):
@@ -120,3 +222,16 @@ def test_claims_that_need_what_is_absent_are_left_out_or_not_testable():
     found = claims.check(evidence(), estimation=False)
     assert [c.verdict for c in found] == [None, None]  # largest, cv_ignorable
     assert len(claims.check(evidence(), estimation=True)) == 3
+
+
+def test_summary_counts_significant_cells_after_holm_with_the_sign_count_beside():
+    from types import SimpleNamespace
+
+    from tuner.report import paper
+
+    experiment = SimpleNamespace(horizon_s=None, studies=[])
+    table = scenario_table([5.0, 0.007], [0.01, 0.2], n=30)  # raw p 0.01 in both
+    text = paper.summary(experiment, {"random": table}, [])
+    assert ("QL-B is significantly better in average delay in 1 of 2 scenarios (its mean "
+            "lower in 2)") in text  # fmt: skip
+    assert "one family of 6 tests" in text and "about 0.3 false ones" in text

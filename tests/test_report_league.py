@@ -42,18 +42,22 @@ def test_a_peer_10_percent_worse_ranks_last_and_is_significantly_worse(fake, mon
     standings = read(out / "league_standings.csv").set_index(["arrivals", "controller"])
     assert standings.loc[("random", "sotl"), ["better", "worse"]].tolist() == [0, 0]
     assert "## The league: every controller against typical actuated control" in text
-    assert "| SOTL | 3.0 | 0 / 0 | -10.0 |" in text
+    assert "| SOTL | 3.0 | 0 / 0 (0) | -10.0 |" in text
     assert (out / "league.png").stat().st_size > 0
 
 
 def test_standings_count_significant_scenarios_on_delay():
+    """Better or worse on the Holm-adjusted p, the sign of the mean difference saying
+    which; the last scenario's raw p 0.01 is not significant once adjusted (0.2)."""
     rows = []
-    for k, (p, low, high, pct) in enumerate([(0.01, 0.5, 2.0, 8.0), (0.01, -3.0, -1.0, -9.0),
-                                             (0.30, -1.0, 2.0, 1.0), (0.01, 0.2, 0.9, 4.0)]):
+    for k, (p, p_holm, diff, pct) in enumerate([(0.001, 0.01, 1.2, 8.0), (0.001, 0.01, -2.0, -9.0),
+                                                (0.30, 0.9, 0.5, 1.0), (0.01, 0.2, 0.5, 4.0)]):
         rows.append({"profile": "p", "scenario": f"1-{k}", "arrivals": "random",
                      "measure": "delay_s", "controller": "sotl", "rank": k % 2 + 1,
-                     "p_value": p, "diff_ci_low": low, "diff_ci_high": high,
-                     "improvement_pct": pct})
+                     "p_value": p, "p_holm": p_holm, "diff_mean": diff,
+                     "diff_ci_low": diff - 0.4, "diff_ci_high": diff + 0.4,
+                     "improvement_pct": pct})  # fmt: skip
     standing = league.standings(pd.DataFrame(rows)).iloc[0]
-    assert (standing["better"], standing["worse"], standing["scenarios"]) == (2, 1, 4)
+    assert (standing["better"], standing["worse"], standing["scenarios"]) == (1, 1, 4)
+    assert standing["lower"] == 3
     assert standing["median_improvement_pct"] == 2.5 and standing["mean_rank"] == 1.5

@@ -4,6 +4,7 @@ and the engineer's timing sheet and controller comparison."""
 from __future__ import annotations
 
 import pandas as pd
+import pytest
 from report_fakes import PAPER_SCENARIOS, read
 
 from tuner.report import paper_values as pv
@@ -134,3 +135,29 @@ def test_studies_tuned_after_their_robustness_runs_are_stale(fake, monkeypatch):
     text = build_report(experiment).read_text()
     assert "Note: main-and-5th-ql was tuned further after its held-out runs" in text
     assert "Note: the robustness results for" not in text  # profile1's are current
+
+
+def test_tuned_vs_paper_tests_equivalence_within_the_margin():
+    """Base demand, three seeds. Typical: paper 10 s, tuned 9.9, 10.0, 10.1: d = tuned -
+    paper = [-0.1, 0, 0.1], mean 0, sd 0.1, se 0.1 / sqrt(3); the margin is 2 % of 10 s
+    = 0.2 s; the 90 % interval 0 +- t(0.95, 2) se = +-2.9199856 x 0.0577350 = +-0.1685854;
+    TOST p = P(T2 >= 0.2 / se = 2 sqrt(3)) = 1/2 - sqrt(3/14). Wilcoxon: the zero is
+    dropped, -0.1 and 0.1 tie: p 1 (capped). QL-B: paper 20 s, tuned 19, 18, 17: p 2 / 2^3
+    = 0.25. Holm over the two rows: 0.25 x 2 = 0.5, then 1."""
+    rows = []
+    for controller, paper_s, tuned_s in (("typical", 10.0, (9.9, 10.0, 10.1)),
+                                         ("ql", 20.0, (19.0, 18.0, 17.0))):  # fmt: skip
+        for seed, tuned in enumerate(tuned_s):
+            for source, value in (("paper", paper_s), ("best", tuned)):
+                rows.append({"profile": "profile1", "scenario": "1-0", "arrivals": "random",
+                             "street": "overall", "controller": controller, "seed": seed,
+                             "params_source": source, "delay_s": value})
+    table = tables.tuned_vs_paper(pd.DataFrame(rows)).set_index("controller")
+    typical = table.loc["typical"]
+    assert typical["margin_s"] == pytest.approx(0.2) and typical["reference_mean"] == 10.0
+    assert (typical["eq_ci_low"], typical["eq_ci_high"]) == pytest.approx((-0.1685854, 0.1685854),
+                                                                          abs=1e-6)
+    assert typical["tost_p"] == pytest.approx(0.5 - (3 / 14) ** 0.5, abs=1e-9)
+    assert typical["p_value"] == 1.0 and typical["p_holm"] == 1.0
+    assert table.loc["ql", "p_value"] == pytest.approx(0.25)
+    assert table.loc["ql", "p_holm"] == pytest.approx(0.5)

@@ -5,7 +5,15 @@ Each claim is a small function of the report's tables (`Evidence`) returning a
 from tuner.report.paper_values, or the profiles' [paper_optimum] for its Table 4), the
 verdict here, and our numbers. A verdict compares our result with the paper's
 side wherever the paper gives one, so a different paper value gives a different
-verdict; None means the experiment cannot test the claim.
+verdict; None means the experiment cannot test the claim, or its seeds cannot.
+
+Claims over tests say only what the tests show: a difference counts where its
+Holm-adjusted Wilcoxon p < ALPHA (tuner.stages.statistics); a claim of no
+difference holds where an equivalence test (TOST, margin
+pv.EQUIVALENCE_MARGIN_PCT) shows it, fails where one with a narrow enough
+interval does not, and is not testable where the interval is wider than the
+margin allows. A claim over several cases needs every case shown, each at
+ALPHA (an intersection-union test, no adjustment needed).
 """
 
 from __future__ import annotations
@@ -19,13 +27,21 @@ import pandas as pd
 from tuner.report import paper_values as pv
 from tuner.report.labels import SHORT, paper_key
 from tuner.report.markdown import num
+from tuner.stages.statistics import ALPHA, Equivalence
+
+VERDICTS = {True: "**holds**", False: "**does not hold**"}
 
 
 @dataclass(frozen=True)
 class Claim:
     text: str  # the paper's claim, with the paper's numbers
-    verdict: bool | None  # holds, does not hold, or None: not testable here
+    verdict: bool | None  # holds, does not hold, or None: not testable
     numbers: str  # ours
+    untestable: str = "here"  # when None: "here" (nothing here tests it), "with 4 seeds"
+
+    @property
+    def verdict_text(self) -> str:
+        return VERDICTS.get(self.verdict, f"**not testable {self.untestable}**")
 
 
 @dataclass(frozen=True)
@@ -60,21 +76,34 @@ def abstract(ev: Evidence, arrivals: str) -> Claim | None:
                  f"ours {num(ours[0], 1)} %, {num(ours[1], 1)} %, {num(ours[2], 1)} % (Table 8)")
 
 
+def _seeds(n: int) -> str:
+    return f"with {n} seed{'s' if n != 1 else ''}"
+
+
 def all_better(ev: Evidence) -> Claim | None:
+    """Holds when QL-B is significantly better (Holm) in every scenario-measure pair,
+    fails when it is significantly worse in one; the sign count is shown beside."""
     if not ev.scenario_tables:
         return None
-    total = worse = 0
+    total = better = worse = lower = 0
     for table in ev.scenario_tables.values():
         for measure in pv.MEASURES:
-            col = table[f"{SHORT[measure]}_imp_pct"]
-            total, worse = total + len(col), worse + int((col <= 0).sum())
+            imp = table[f"{SHORT[measure]}_imp_pct"]
+            significant = table[f"{SHORT[measure]}_p_holm"] < ALPHA
+            total += len(imp)
+            better += int((significant & (imp > 0)).sum())
+            worse += int((significant & (imp < 0)).sum())
+            lower += int((imp > 0).sum())
     paper = [imp for arrivals, table in ev.scenario_tables.items()
              for key in table["paper_scenario"] if key in pv.TABLES_BY_ARRIVALS[arrivals]
              for _, _, imp in pv.TABLES_BY_ARRIVALS[arrivals][key]]  # fmt: skip
     text = _say("all_better", not_better=sum(i <= 0 for i in paper), pairs=len(paper),
                 worse=sum(i < 0 for i in paper))  # fmt: skip
-    return Claim(text, worse == 0, f"QL-B is not better in {worse} of {total} scenario-measure "
-                 "pairs")  # fmt: skip
+    verdict = True if better == total else False if worse else None
+    n = min(int(t["n"].min()) for t in ev.scenario_tables.values())
+    return Claim(text, verdict, f"QL-B is significantly better (Holm-adjusted p < {ALPHA:g}) in "
+                 f"{better} of {total} scenario-measure pairs and significantly worse in "
+                 f"{worse}; its mean is lower in {lower} of {total}", _seeds(n))  # fmt: skip
 
 
 def _demand_words(scenario: str) -> str:
@@ -132,34 +161,94 @@ def platoon_smaller(ev: Evidence) -> Claim | None:
                  f"ours: delay {num(r, 1)} % random, {num(p, 1)} % platoon")  # fmt: skip
 
 
+def _case(eq: Equivalence, lower_only: bool = False) -> bool | None:
+    """One case of a claim of no difference: shown (True), testable but not shown
+    (False), or not testable with these seeds (None). `lower_only`: only that the
+    difference is not below -margin (the lower of TOST's two tests)."""
+    if eq.not_below if lower_only else eq.equivalent:
+        return True
+    return False if eq.testable else None
+
+
+def _all_shown(cases: list[bool | None]) -> bool | None:
+    if all(c is True for c in cases):
+        return True
+    return False if any(c is False for c in cases) else None
+
+
+def _tally(cases: list[bool | None], eqs: list[Equivalence], of: str, unit: str) -> str:
+    text = (f"shown in {sum(c is True for c in cases)} of {len(cases)} {of}, not shown in "
+            f"{sum(c is False for c in cases)}, not testable in "
+            f"{sum(c is None for c in cases)}")  # fmt: skip
+    widths = [e.ci_high - e.ci_low for e in eqs if not math.isnan(e.ci_low)]
+    if not widths:
+        return text + " (no intervals: fewer than 2 seeds)"
+    margins = [e.margin for e in eqs]
+    return (text + f" (90 % intervals {min(widths):.2f}-{max(widths):.2f} {unit} wide, margins "
+            f"+-{min(margins):.2f}-{max(margins):.2f} {unit})")  # fmt: skip
+
+
+def _vs_paper_cases(vs: pd.DataFrame) -> tuple[list[bool | None], list[Equivalence]]:
+    """Tuned minus paper, each study: the paper's no worse than the tuned optimum by
+    more than the margin (`_case` with lower_only)."""
+    eqs = [Equivalence(r.margin_s, r.eq_ci_low, r.eq_ci_high, r.tost_p)
+           for r in vs.itertuples()]  # fmt: skip
+    return [_case(e, lower_only=True) for e in eqs], eqs
+
+
 def optimum(ev: Evidence) -> Claim | None:
-    """No tuned optimum beats the paper's Table 4 significantly at base demand."""
+    """No tuned optimum beats the paper's Table 4 by more than the margin at base
+    demand: shown study by study by the lower one-sided test of TOST (the tuned
+    optimum doing worse does not contradict the paper's)."""
     vs = ev.vs_paper
     if vs.empty:
         return None
-    better = vs["diff_mean"] < 0
-    sig = better & (vs["ci_high"] < 0)
-    worse_sig = (vs["diff_mean"] > 0) & (vs["ci_low"] > 0)
-    return Claim(_say("optimum"), bool(not sig.any()),
-                 f"our tuned optimum has lower held-out delay at base demand in "
-                 f"{int(better.sum())} of {len(vs)} studies (CI excludes 0 in {int(sig.sum())}; "
-                 f"the paper's is significantly better in {int(worse_sig.sum())})")  # fmt: skip
+    cases, eqs = _vs_paper_cases(vs)
+    better = int((vs["diff_mean"] < 0).sum())
+    return Claim(_say("optimum", margin_pct=pv.EQUIVALENCE_MARGIN_PCT), _all_shown(cases),
+                 _tally(cases, eqs, "studies", "s/veh") + f"; the tuned optimum's mean is lower "
+                 f"in {better} of {len(vs)}", _seeds(int(vs["n"].min())))  # fmt: skip
+
+
+def _tuned(ev: Evidence) -> pd.DataFrame:
+    return ev.table4[ev.table4["source"] == "tuned"] if len(ev.table4) else ev.table4
+
+
+def _winners(tuned: pd.DataFrame) -> str:
+    """"the winners of 12-trial studies", or "the tuned winners" without trial counts."""
+    trials = sorted({int(t) for t in tuned["trials"].dropna()}) if "trials" in tuned else []
+    if not trials:
+        return "the tuned winners"
+    return f"the winners of {'/'.join(str(t) for t in trials)}-trial studies"
 
 
 def beta_same(ev: Evidence) -> Claim | None:
-    tuned = ev.table4[ev.table4["source"] == "tuned"] if len(ev.table4) else ev.table4
-    betas = tuned.loc[tuned["controller"] == "ql", ["profile", "beta"]] if len(tuned) else tuned
-    if len(betas) < 2:
-        return None
+    """Judged on held-out ties, not on the tuned winners' betas (which 12-trial
+    studies do not identify): the paper's parameters, one beta for every profile,
+    shown no worse than each profile's tuned QL-B. Where they are not, their LBs
+    differ too, so that is not testable here."""
     paper = sorted({float(p["ql"]["beta"]) for p in ev.paper_params.values() if "ql" in p})
-    if not paper:
+    vs = ev.vs_paper[ev.vs_paper["controller"] == "ql"] if len(ev.vs_paper) else ev.vs_paper
+    if not paper or vs.empty:
         return None
-    values = betas["beta"].to_numpy(dtype=float)
-    spread = (values.max() - values.min()) / values.mean() * 100
-    return Claim(_say("beta_same", beta=", ".join(f"{b:g}" for b in paper)),
-                 bool(spread < 10 and len(paper) == 1),
-                 "ours: " + ", ".join(f"{p} {b:.2f}" for p, b in betas.itertuples(index=False))
-                 + f" (spread {spread:.0f} % of the mean)")  # fmt: skip
+    text = _say("beta_same", beta=", ".join(f"{b:g}" for b in paper),
+                margin_pct=pv.EQUIVALENCE_MARGIN_PCT)  # fmt: skip
+    tuned = _tuned(ev)
+    betas = tuned[tuned["controller"] == "ql"]
+    winners = (f"; beta of {_winners(betas)}: "
+               + ", ".join(f"{r.profile} {r.beta:.2f}" for r in betas.itertuples())
+               if len(betas) else "")  # fmt: skip
+    if len(paper) > 1:
+        return Claim(text, None, "the paper's own Table 4 gives several betas" + winners)
+    cases, eqs = _vs_paper_cases(vs)
+    numbers = _tally(cases, eqs, "profiles", "s/veh") + winners
+    verdict = _all_shown(cases)
+    if verdict is False:
+        return Claim(text, None, numbers + "; where the tuned parameters do better, the "
+                     "paper's LB1 and LB2 differ from them too, so beta need not be why: needs "
+                     "held-out runs of each profile's tuned LBs with beta "
+                     f"{paper[0]:g}")  # fmt: skip
+    return Claim(text, verdict, numbers, _seeds(int(vs["n"].min())))
 
 
 def _gap_s(typical: Mapping, ql: Mapping) -> float:
@@ -167,10 +256,12 @@ def _gap_s(typical: Mapping, ql: Mapping) -> float:
 
 
 def gmax_close_lb(ev: Evidence) -> Claim | None:
-    """Our gmax-LB gaps are no larger than the paper's largest."""
+    """Not the tuned winners' values (12-trial studies do not identify them) but
+    whether typical control with QL-B's LBs as max greens ties with its tuned max
+    greens on held-out seeds: the stage makes no such runs, so not testable here."""
     paper = [_gap_s(p["typical"], p["ql"]) for p in ev.paper_params.values()
              if "typical" in p and "ql" in p]  # fmt: skip
-    tuned = ev.table4[ev.table4["source"] == "tuned"] if len(ev.table4) else ev.table4
+    tuned = _tuned(ev)
     pairs = []
     for profile in ev.paper_params:
         typ = tuned[(tuned["profile"] == profile) & (tuned["controller"] == "typical")]
@@ -179,10 +270,13 @@ def gmax_close_lb(ev: Evidence) -> Claim | None:
             pairs.append((profile, typ.iloc[0], ql.iloc[0]))
     if not pairs or not paper:
         return None
-    text = "; ".join(f"{p}: gmax1 {t['gmax1']:.0f} / LB1 {q['lb1']:.0f}, gmax2 "
-                     f"{t['gmax2']:.0f} / LB2 {q['lb2']:.0f}" for p, t, q in pairs)  # fmt: skip
-    ok = max(_gap_s(t, q) for _, t, q in pairs) <= max(paper)
-    return Claim(_say("gmax_close_lb", gap_s=max(paper)), bool(ok), text)
+    values = "; ".join(f"{p}: gmax1 {t['gmax1']:.0f} / LB1 {q['lb1']:.0f}, gmax2 "
+                       f"{t['gmax2']:.0f} / LB2 {q['lb2']:.0f}" for p, t, q in pairs)  # fmt: skip
+    winners = _winners(tuned[tuned["profile"].isin([p for p, _, _ in pairs])])
+    return Claim(_say("gmax_close_lb", gap_s=max(paper)), None,
+                 "needs held-out runs of typical control with QL-B's LB1, LB2 as max greens, "
+                 f"which the stage does not make; {winners}, which the data do not identify: "
+                 f"{values}")  # fmt: skip
 
 
 def max_outs_minor(ev: Evidence, key: str = "1-1") -> Claim | None:
@@ -252,23 +346,27 @@ def estimators(ev: Evidence) -> list[Claim]:
 
 
 def cv_ignorable(ev: Evidence) -> Claim:
-    """From the paper's rate on, QL-B from CV estimates is not significantly worse."""
+    """From the paper's rate on, QL-B's delay from CV estimates is shown within the
+    margin of its delay from true queues (TOST), in every case of the sweep."""
     p_min = pv.CV_IGNORABLE_PENETRATION
-    text = _say("cv_ignorable", p_pct=p_min * 100)
+    text = _say("cv_ignorable", p_pct=p_min * 100, margin_pct=pv.EQUIVALENCE_MARGIN_PCT)
     table = ev.sweep
     if table.empty:
         return Claim(text, None, "needs the penetration sweep (robustness.penetration_rates)")
     high = table[(table["estimator"] != "true") & (table["penetration"] >= p_min)]
-    high = high.dropna(subset=["delay_loss", "delay_loss_ci_low"])
+    high = high.dropna(subset=["delay_loss", "delay_loss_eq_ci_low"])
     if high.empty:
         return Claim(text, None, f"needs sweep rates p >= {p_min:g} and at least 2 seeds")
-    worse = high[high["delay_loss_ci_low"] > 0]
+    eqs = [Equivalence(r.delay_loss_margin, r.delay_loss_eq_ci_low, r.delay_loss_eq_ci_high,
+                       r.delay_loss_tost_p) for r in high.itertuples()]  # fmt: skip
+    cases = [_case(e) for e in eqs]
     top = high.loc[high["delay_loss"].idxmax()]
-    return Claim(text, worse.empty,
-                 f"delay: significantly worse (95 % CI above 0) in {len(worse)} of {len(high)} "
-                 f"scenario x arrivals x p cases; largest loss {num(top['delay_loss'], 2, True)} "
-                 f"s/veh ({top['scenario']} {top['arrivals']}, {top['estimator']} at p = "
-                 f"{top['penetration']:g})")  # fmt: skip
+    return Claim(text, _all_shown(cases),
+                 "delay, QL-B from estimates minus from true queues: "
+                 + _tally(cases, eqs, "scenario x arrivals x p cases", "s/veh")
+                 + f"; largest mean loss {num(top['delay_loss'], 2, True)} s/veh "
+                 f"({top['scenario']} {top['arrivals']}, {top['estimator']} at p = "
+                 f"{top['penetration']:g})", _seeds(int(high["n"].min())))  # fmt: skip
 
 
 def check(ev: Evidence, estimation: bool) -> list[Claim]:

@@ -19,6 +19,7 @@ from tuner.report.markdown import no_negative_zero
 INT_COLUMNS = {"n", "heldout_seeds", "trials", "complete_trials", "pruned_trials", "simulations",
                "n_scenarios", "seed", "gmax1", "gmax2", "lb1", "lb2",
                "paper_typical", "cycles", "loss_n"}  # fmt: skip
+P_COLUMN_ENDINGS = ("_p", "p_holm", "tost_p")  # p-values: raw, Holm-adjusted, TOST
 
 
 def cell(value, column: str) -> str:
@@ -33,7 +34,7 @@ def cell(value, column: str) -> str:
             return ""
         if column in INT_COLUMNS or (column.startswith("paper_") and column.endswith("pct")):
             return str(int(round(value)))
-        if column.endswith("_p") or column == "p_value":
+        if column.endswith(P_COLUMN_ENDINGS) or column == "p_value":
             return f"{value:.4g}"
         return no_negative_zero(f"{value:.4f}")
     return str(value)

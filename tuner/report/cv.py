@@ -81,11 +81,16 @@ def _sweep(inputs, table, figure) -> list[str]:
         "demanded vehicles are those of the main stage), against typical actuated control on "
         f"the same scenario and {n} seed{'s' if n != 1 else ''}; the last row of each scenario "
         "is QL-B from true queues. %Imp: (Typ - QL-B) / Typ; its 95 % CI is that of the mean "
-        "paired difference, as a % of Typ; p: Wilcoxon. QL-B - true: QL-B from estimates minus "
-        "QL-B from true queues, paired by seed (positive: the estimates cost that much).",
+        "paired difference, as a % of Typ; p: Wilcoxon; Holm: that p adjusted over the "
+        "sweep's tests against Typ (every row and measure), one family. QL-B - true: QL-B "
+        "from estimates minus QL-B from true queues, paired by seed (positive: the estimates "
+        "cost that much), its tests a second family; TOST: the 90 % interval that shows it "
+        f"within +-{pv.EQUIVALENCE_MARGIN_PCT:g} % of QL-B's mean from true queues (the "
+        "margin) when inside it.",
     ]  # fmt: skip
     headers = ["Scenario", "Arrivals", "Queues", "CV rate p", "Seeds", "Typ", "QL-B", "%Imp",
-               "95 % CI of %Imp", "p", "QL-B - true", "95 % CI", "p (vs true)"]  # fmt: skip
+               "95 % CI of %Imp", "p", "Holm", "QL-B - true", "95 % CI", "p (vs true)", "Holm",
+               "Margin", "TOST 90 % CI"]  # fmt: skip
     for measure in pv.MEASURES:
         short = SHORT[measure]
         lines += ["", f"**{pv.MEASURE_LABELS[measure]}**", ""]
@@ -98,12 +103,16 @@ def _sweep(inputs, table, figure) -> list[str]:
                          md.num(r[f"{short}_typ"]), md.num(r[f"{short}_ql"]),
                          md.num(r[f"{short}_imp_pct"], 1) + " %",
                          md.ci(r[f"{short}_imp_ci_low"], r[f"{short}_imp_ci_high"], 1),
-                         md.p_value(r[f"{short}_p"]),
+                         md.p_value(r[f"{short}_p"]), md.p_value(r[f"{short}_p_holm"]),
                          md.DASH if ref else md.num(r[f"{short}_loss"], 2, True),
                          md.DASH if ref else md.ci(r[f"{short}_loss_ci_low"],
                                                    r[f"{short}_loss_ci_high"]),
-                         md.DASH if ref else md.p_value(r[f"{short}_loss_p"])])  # fmt: skip
-        lines.append(md.table(headers, rows, "llll" + "r" * 9))
+                         md.DASH if ref else md.p_value(r[f"{short}_loss_p"]),
+                         md.DASH if ref else md.p_value(r[f"{short}_loss_p_holm"]),
+                         md.DASH if ref else "+-" + md.num(r[f"{short}_loss_margin"]),
+                         md.DASH if ref else md.ci(r[f"{short}_loss_eq_ci_low"],
+                                                   r[f"{short}_loss_eq_ci_high"])])  # fmt: skip
+        lines.append(md.table(headers, rows, "llll" + "r" * 13))
     if figure is not None:
         lines += md.image(figure)
     return lines

@@ -13,7 +13,8 @@ from tuner.paths import shown
 from tuner.report import markdown as md
 from tuner.report import paper_values as pv
 from tuner.report import tables
-from tuner.report.labels import ALPHA, CONTROLLER_NAMES, SHORT
+from tuner.report.labels import CONTROLLER_NAMES, SHORT
+from tuner.stages.statistics import ALPHA
 
 CONTROLLER_TITLES = {"typical": "Typical actuated (fixed max greens)",
                      "ql": "QL-B (max greens from the queues at the end of red)",
@@ -47,7 +48,9 @@ def header(inputs, csv_files: list[str]) -> str:
 - Both controllers run on the same seeds, so every comparison is paired by seed. % improvement =
   (Typ - QL-B) / Typ x 100 (positive: QL-B better); "95 % CI" is the t-interval of the mean
   paired difference Typ - QL-B; p is the two-sided Wilcoxon signed-rank test of the same
-  differences.
+  differences (exact, zero differences dropped), p (Holm) that p adjusted over every test of
+  its table, one family: significant means p (Holm) < {ALPHA:g}, which keeps the chance of
+  even one false "significant" in the table at or below {ALPHA:g}.
 - Every table is also a CSV file beside this one: {files}.
 """
 
@@ -77,15 +80,14 @@ def summary(experiment, table: pd.DataFrame, mixed: bool = False) -> str:
                 f"{md.num(-b['delay_imp_pct'], 1, True)} % ({md.num(b['delay_typ'])} -> "
                 f"{md.num(b['delay_ql'])} s/veh; 95 % CI of Typ - QL-B "
                 f"{md.ci(b['delay_diff_ci_low'], b['delay_diff_ci_high'])} s, p "
-                f"{md.p_value(b['delay_p'])}).")  # fmt: skip
+                f"{md.p_value(b['delay_p'])}, Holm {md.p_value(b['delay_p_holm'])}).")  # fmt: skip
         for measure in pv.MEASURES:
             short = SHORT[measure]
-            better = (sub[f"{short}_imp_pct"] > 0) & (sub[f"{short}_p"] < ALPHA)
-            worse = (sub[f"{short}_imp_pct"] < 0) & (sub[f"{short}_p"] < ALPHA)
-            lines.append(f"- {profile}, {MEASURE_NAMES[measure].lower()}: QL-B is lower in "
-                         f"{int((sub[f'{short}_imp_pct'] > 0).sum())} of {len(sub)} demand x "
-                         f"arrival cases (p < {ALPHA:g} in {int(better.sum())}), significantly "
-                         f"higher in {int(worse.sum())}.")  # fmt: skip
+            imp, significant = sub[f"{short}_imp_pct"], sub[f"{short}_p_holm"] < ALPHA
+            lines.append(f"- {profile}, {MEASURE_NAMES[measure].lower()}: QL-B is significantly "
+                         f"lower (Holm) in {int((significant & (imp > 0)).sum())} of {len(sub)} "
+                         f"demand x arrival cases (its mean lower in {int((imp > 0).sum())}), "
+                         f"significantly higher in {int((significant & (imp < 0)).sum())}.")
     return "\n".join(lines)
 
 
@@ -125,7 +127,10 @@ def timing_sheet(inputs, sheet: pd.DataFrame, t4: pd.DataFrame, vs_ref: pd.DataF
                            "Simulations"], rows, "llll" + "r" * 6))  # fmt: skip
     if not vs_ref.empty:
         lines += ["", "Tuned minus reference, held-out delay at your demand, paired by seed "
-                  "(negative: the tuned timing is better):", ""]  # fmt: skip
+                  "(negative: the tuned timing is better); p (Holm) over these rows; margin: "
+                  f"{pv.EQUIVALENCE_MARGIN_PCT:g} % of the reference's delay, and the 90 % "
+                  "interval of TOST against it (inside +-margin: the two are shown to be the "
+                  "same within it):", ""]  # fmt: skip
         lines.append(md.tuned_minus(vs_ref, CONTROLLER_NAMES, "reference"))
     profiles = set(t4["profile"])
     stale = tables.stale_studies(inputs.studies, inputs.results, profiles)
@@ -148,13 +153,14 @@ def comparison(table: pd.DataFrame, source: str) -> str:
              "stage's perturbation; arrivals: random, or platoons from the upstream signal on "
              "the major street."]  # fmt: skip
     headers = ["Profile", "Demand", "Arrivals", "Seeds", "Typ", "QL-B", "%Imp",
-               "95 % CI Typ-QL", "p"]  # fmt: skip
+               "95 % CI Typ-QL", "p", "p (Holm)"]  # fmt: skip
     for measure in pv.MEASURES:
         short = SHORT[measure]
         lines += ["", f"**{MEASURE_NAMES[measure]}**", ""]
         rows = [[r["profile"], r["demand"], r["arrivals"], str(r["n"]), md.num(r[f"{short}_typ"]),
                  md.num(r[f"{short}_ql"]), md.num(r[f"{short}_imp_pct"], 1) + " %",
                  md.ci(r[f"{short}_diff_ci_low"], r[f"{short}_diff_ci_high"]),
-                 md.p_value(r[f"{short}_p"])] for r in table.to_dict("records")]  # fmt: skip
-        lines.append(md.table(headers, rows, "lll" + "r" * 6))
+                 md.p_value(r[f"{short}_p"]), md.p_value(r[f"{short}_p_holm"])]
+                for r in table.to_dict("records")]  # fmt: skip
+        lines.append(md.table(headers, rows, "lll" + "r" * 7))
     return "\n".join(lines)

@@ -11,7 +11,6 @@ CONTROLLERS = tuple(registry.CONTROLLERS)  # the registry's order: the baseline 
 PAPER_CONTROLLERS = ("typical", "ql")  # the paper's two, compared in its tables and figures
 CONTROLLER_NAMES = {name: c.label for name, c in registry.CONTROLLERS.items()}
 PARAMS = {name: c.parameter_names for name, c in registry.CONTROLLERS.items()}
-ALPHA = 0.05  # the significance level the report counts "p < ALPHA" at
 SHORT = {"delay_s": "delay", "stops": "stops", "queue_m": "queue"}
 # What `tuner estimation` writes, as the report reads it.
 ESTIMATION_FILES = {"table3": "table3_estimators.csv", "errors": "estimation_errors.csv",

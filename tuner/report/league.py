@@ -13,9 +13,10 @@ import pandas as pd
 from tuner.controllers import registry
 from tuner.report import markdown as md
 from tuner.report import plots
-from tuner.report.labels import ALPHA, CONTROLLER_NAMES, PAPER_CONTROLLERS, SHORT, scenario_order
+from tuner.report.labels import CONTROLLER_NAMES, PAPER_CONTROLLERS, SHORT, scenario_order
 from tuner.site.demand import ARRIVALS
 from tuner.stages import statistics
+from tuner.stages.statistics import ALPHA
 from tuner.vocabulary import PAPER_MEASURES
 
 FIGURE = "league.png"
@@ -45,19 +46,21 @@ def table(results: pd.DataFrame, source: str) -> pd.DataFrame:
 def standings(league: pd.DataFrame) -> pd.DataFrame:
     """Per arrival type and controller, over the scenarios, on delay: the mean
     rank, the scenarios where it is significantly better or worse than typical
-    control (Wilcoxon p < ALPHA and the paired CI excluding 0), and the median
-    % improvement."""
+    control (Holm-adjusted Wilcoxon p < ALPHA over the whole league, the sign of
+    the mean difference saying which), those where its mean is lower (a sign
+    count, beside), and the median % improvement."""
     delay = league[league["measure"] == "delay_s"]
     rows = []
     for (arrivals, controller), sub in delay.groupby(["arrivals", "controller"], sort=False):
-        significant = (sub["p_value"] < ALPHA)
+        significant = sub["p_holm"] < ALPHA
         rows.append({
             "arrivals": arrivals,
             "controller": controller,
             "scenarios": len(sub),
             "mean_rank": float(sub["rank"].mean()),
-            "better": int((significant & (sub["diff_ci_low"] > 0)).sum()),
-            "worse": int((significant & (sub["diff_ci_high"] < 0)).sum()),
+            "better": int((significant & (sub["diff_mean"] > 0)).sum()),
+            "worse": int((significant & (sub["diff_mean"] < 0)).sum()),
+            "lower": int((sub["diff_mean"] > 0).sum()),
             "median_improvement_pct": float(sub["improvement_pct"].median()),
         })  # fmt: skip
     out = pd.DataFrame(rows)
@@ -78,21 +81,25 @@ def figure(league: pd.DataFrame, out: Path) -> md.Figure:
 
 
 def section(league: pd.DataFrame, ranking: pd.DataFrame, fig: md.Figure | None) -> str:
+    tests = int(league["p_holm"].notna().sum())
     lines = ["## The league: every controller against typical actuated control", "",
              "Each controller ran with its tuned parameters (Webster's plan computed from the "
              "profile) on the same held-out seeds as typical actuated control, so every "
              "comparison is paired by seed. Improvement = (typical - controller) / typical; "
-             f"better or worse means Wilcoxon p < {ALPHA:g} and a 95 % CI of the paired "
-             "difference that excludes 0. All rows: `league.csv`.", ""]  # fmt: skip
+             f"better or worse means a Holm-adjusted Wilcoxon p < {ALPHA:g}, the whole league "
+             f"(every controller, scenario, arrival type and measure: {tests} tests) one "
+             "family, so that the chance of even one false \"better\" or "
+             f"\"worse\" in it stays at or below {ALPHA:g}; lower: the mean is lower, whether "
+             "significant or not. All rows: `league.csv`.", ""]  # fmt: skip
     for arrivals, sub in ranking.groupby("arrivals", sort=False):
         lines += [f"**{arrivals.capitalize()} arrivals, delay over {sub['scenarios'].max()} "
                   "scenarios**", ""]
         rows = [[CONTROLLER_NAMES.get(r.controller, r.controller), md.num(r.mean_rank, 1),
-                 f"{r.better} / {r.worse}", md.num(r.median_improvement_pct, 1, True),
+                 f"{r.better} / {r.worse} ({r.lower})", md.num(r.median_improvement_pct, 1, True),
                  registry.CONTROLLERS[r.controller].rule if r.controller in registry.CONTROLLERS
                  else ""] for r in sub.itertuples()]  # fmt: skip
-        lines += [md.table(["Controller", "Mean rank", "Better / worse", "Median improvement %",
-                            "Rule"], rows, "lrrrl"), ""]  # fmt: skip
+        lines += [md.table(["Controller", "Mean rank", "Better / worse (lower)",
+                            "Median improvement %", "Rule"], rows, "lrrrl"), ""]  # fmt: skip
     if fig is not None:
         lines += md.image(fig) + [""]
     for (profile, scenario, arrivals), sub in league.groupby(
@@ -108,9 +115,9 @@ def section(league: pd.DataFrame, ranking: pd.DataFrame, fig: md.Figure | None) 
                 m = wide.loc[(r.controller, measure)]
                 cells.append(f"{md.num(m['mean'])} {md.ci(m['ci_low'], m['ci_high'])}")
             cells += [f"{md.num(r.diff_mean, 2, True)} {md.ci(r.diff_ci_low, r.diff_ci_high)}",
-                      md.p_value(r.p_value)]  # fmt: skip
+                      md.p_value(r.p_value), md.p_value(r.p_holm)]  # fmt: skip
             rows.append(cells)
         headers = ["Rank", "Controller", *(SHORT[m] for m in PAPER_MEASURES),
-                   "delay saving vs typical", "p"]  # fmt: skip
-        lines += [md.table(headers, rows, "rlrrrrr"), "", "</details>", ""]
+                   "delay saving vs typical", "p", "p (Holm)"]  # fmt: skip
+        lines += [md.table(headers, rows, "rlrrrrrr"), "", "</details>", ""]
     return "\n".join(lines)

@@ -100,6 +100,8 @@ def tuned_minus(differences, names: dict, reference: str) -> str:
     """The held-out delay of each tuned optimum minus its `reference`'s ("paper",
     "reference"), paired by seed: a table of `tables.tuned_vs_paper` rows."""
     rows = [[r.profile, names[r.controller], str(r.n), num(r.diff_mean, 2, True),
-             ci(r.ci_low, r.ci_high), p_value(r.p_value)] for r in differences.itertuples()]
-    return table(["Profile", "Controller", "Seeds", f"Tuned - {reference} (s)", "95 % CI", "p"],
-                 rows, "llrrrr")
+             ci(r.ci_low, r.ci_high), p_value(r.p_value), p_value(r.p_holm),
+             f"+-{num(r.margin_s)}", ci(r.eq_ci_low, r.eq_ci_high)]
+            for r in differences.itertuples()]  # fmt: skip
+    return table(["Profile", "Controller", "Seeds", f"Tuned - {reference} (s)", "95 % CI", "p",
+                  "p (Holm)", "Margin (s)", "90 % CI"], rows, "llrrrrrrr")

@@ -11,10 +11,10 @@ from tuner.paths import shown
 from tuner.report import markdown as md
 from tuner.report import paper_values as pv
 from tuner.report import tables
-from tuner.report.labels import ALPHA, CONTROLLER_NAMES, PAPER_PROFILES, SHORT
+from tuner.report.labels import CONTROLLER_NAMES, PAPER_PROFILES, SHORT
+from tuner.stages.statistics import ALPHA
 
 ARRIVAL_TABLES = {"random": ("Table 5", "table5_random"), "platoon": ("Table 6", "table6_platoon")}
-VERDICTS = {True: "**holds**", False: "**does not hold**", None: "**not testable here**"}
 WORDS = {"delay_s": "average delay", "stops": "stops", "queue_m": "average queue"}
 
 
@@ -40,7 +40,8 @@ out: confidence intervals and paired tests.
   paper: 30 seeds, no intervals). The perturbed scenarios use {source_text}.
 - Conventions: % improvement = (Typ - QL-B) / Typ x 100, as the paper computes it. "95 % CI" is
   the t-interval of the mean paired difference Typ - QL-B (positive: QL-B better); p is the
-  two-sided Wilcoxon signed-rank test of the same differences.
+  two-sided Wilcoxon signed-rank test of the same differences (exact, zero differences
+  dropped), and p (Holm) that p adjusted over its table's tests (below).
 - Every table is also a CSV file beside this one: {files}.
 """
 
@@ -61,25 +62,43 @@ def caveats(experiment, n_min: int) -> list[str]:
     return lines
 
 
+def _family_note(scenario_tables: dict) -> list[str]:
+    """How significance is counted, with the size of each table's family."""
+    sizes = sorted({int(sum(t[f"{SHORT[m]}_p_holm"].notna().sum() for m in pv.MEASURES))
+                    for t in scenario_tables.values()})  # fmt: skip
+    m = max(sizes, default=0)
+    return [f"Significant means a Holm-adjusted p < {ALPHA:g}. Each table of scenarios (Tables "
+            f"5 and 6) is one family of {' / '.join(str(k) for k in sizes)} tests (scenario x "
+            "measure); Holm's step-down adjustment keeps the chance of even one false "
+            f"\"significant\" in a family at or below {ALPHA:g} without assuming the tests "
+            "independent (they share seeds and demand). Counting raw p < "
+            f"{ALPHA:g} instead, {m} tests of two equal controllers would give about "
+            f"{m * ALPHA:.1f} false ones. A claim of no difference is an equivalence test "
+            "(two one-sided t-tests, TOST, at 5 %) within +-"
+            f"{pv.EQUIVALENCE_MARGIN_PCT:g} % of the reference's mean delay: it holds where the "
+            "90 % interval of the paired difference lies inside that margin, and is not "
+            "testable with these seeds where the interval is wider than the margin's band.", ""]
+
+
 def summary(experiment, scenario_tables: dict, claims) -> str:
     lines = ["## Summary: which of the paper's conclusions hold here", ""]
     n_min = min((int(t["n"].min()) for t in scenario_tables.values()), default=0)
     lines += caveats(experiment, n_min)
+    if scenario_tables:
+        lines += _family_note(scenario_tables)
     for arrivals, table in scenario_tables.items():
         parts, worse_sig = [], 0
         for measure in pv.MEASURES:
             short = SHORT[measure]
-            better = table[f"{short}_imp_pct"] > 0
-            sig = better & (table[f"{short}_p"] < ALPHA)
-            worse_sig += int(((table[f"{short}_imp_pct"] < 0) & (table[f"{short}_p"] < ALPHA))
-                             .sum())  # fmt: skip
-            parts.append(f"{WORDS[measure]} in {int(better.sum())} of {len(table)} scenarios "
-                         f"(p < {ALPHA:g} in {int(sig.sum())})")  # fmt: skip
-        lines.append(f"- {arrivals.capitalize()} arrivals: QL-B lowers " + ", ".join(parts)
-                     + f"; it is significantly worse in {worse_sig} scenario-measure "
-                     f"pair{'s' if worse_sig != 1 else ''}.")  # fmt: skip
+            imp, significant = table[f"{short}_imp_pct"], table[f"{short}_p_holm"] < ALPHA
+            worse_sig += int((significant & (imp < 0)).sum())
+            parts.append(f"{WORDS[measure]} in {int((significant & (imp > 0)).sum())} of "
+                         f"{len(table)} scenarios (its mean lower in {int((imp > 0).sum())})")
+        lines.append(f"- {arrivals.capitalize()} arrivals: QL-B is significantly better in "
+                     + ", ".join(parts) + f"; it is significantly worse in {worse_sig} "
+                     f"scenario-measure pair{'s' if worse_sig != 1 else ''}.")  # fmt: skip
     lines += ["", "| Paper's claim | Here | Our numbers |", "|:--|:--|:--|"]
-    lines += [f"| {c.text} | {VERDICTS[c.verdict]} | {c.numbers} |" for c in claims]
+    lines += [f"| {c.text} | {c.verdict_text} | {c.numbers} |" for c in claims]
     return "\n".join(lines)
 
 
@@ -119,7 +138,10 @@ def table4(inputs, t4: pd.DataFrame, vs_paper: pd.DataFrame) -> str:
     lines.append(md.table(headers, rows, "llll" + "r" * 6))
     if not vs_paper.empty:
         lines += ["", "Tuned minus paper, held-out delay at base demand, paired by seed "
-                  "(negative: the tuned optimum is better):", ""]  # fmt: skip
+                  "(negative: the tuned optimum is better); p (Holm) over these rows; the margin "
+                  f"is {pv.EQUIVALENCE_MARGIN_PCT:g} % of the paper parameters' delay, and the "
+                  "paper's are shown to be the optimum within it where the 90 % interval's lower "
+                  "end is above -margin (TOST's lower test):", ""]  # fmt: skip
         lines.append(md.tuned_minus(vs_paper, CONTROLLER_NAMES, "paper"))
     lines += tuning_notes(inputs, set(t4["profile"]))
     return "\n".join(lines)
@@ -131,11 +153,12 @@ def scenarios(arrivals: str, table: pd.DataFrame, source: str) -> str:
     lines = [f"## {number}: performance measures per demand scenario, {arrivals} arrivals", "",
              f"Scenario P-S: profile P, demand change S (major, minor street). Ours: mean "
              f"over {n} paired seed{'s' if n != 1 else ''}"
-             f"{'' if source == 'best' else ' (paper parameters)'}; paper: as printed."]
+             f"{'' if source == 'best' else ' (paper parameters)'}; paper: as printed. p (Holm): "
+             "adjusted over the table's tests (every scenario and measure below), one family."]
     sic = {(scenario, key): value for (a, scenario, key), value in pv.CORRECTIONS.items()
            if a == arrivals and (table["paper_scenario"] == scenario).any()}  # fmt: skip
-    headers = ["Scenario", "Demand", "Typ", "QL-B", "%Imp", "95 % CI Typ-QL", "p", "Paper Typ",
-               "Paper QL-B", "Paper %Imp"]  # fmt: skip
+    headers = ["Scenario", "Demand", "Typ", "QL-B", "%Imp", "95 % CI Typ-QL", "p", "p (Holm)",
+               "Paper Typ", "Paper QL-B", "Paper %Imp"]  # fmt: skip
     for measure in pv.MEASURES:
         short = SHORT[measure]
         lines += ["", f"**{pv.MEASURE_LABELS[measure]}**", ""]
@@ -148,9 +171,10 @@ def scenarios(arrivals: str, table: pd.DataFrame, source: str) -> str:
             rows.append([r["scenario"], r["demand"], md.num(r[f"{short}_typ"]),
                          md.num(r[f"{short}_ql"]), md.num(r[f"{short}_imp_pct"], 1) + " %",
                          md.ci(r[f"{short}_diff_ci_low"], r[f"{short}_diff_ci_high"]),
-                         md.p_value(r[f"{short}_p"]), paper["typ"], paper["ql"],
+                         md.p_value(r[f"{short}_p"]), md.p_value(r[f"{short}_p_holm"]),
+                         paper["typ"], paper["ql"],
                          md.paper_num(r[f"paper_{short}_imp_pct"], pct=True)])
-        lines.append(md.table(headers, rows, "ll" + "r" * 8))
+        lines.append(md.table(headers, rows, "ll" + "r" * 9))
     for (scenario, key), value in sic.items():
         printed = pv.paper_row(arrivals, scenario)
         lines += ["", f"(sic): in {scenario} the paper prints {printed[key]:.2f}; with its "

@@ -129,6 +129,13 @@ TEXT_TYPICAL_MINOR_QUEUE_M = {"1-1": 300.0, "3-1": 65.0}
 # ignored with p >= 50 %").
 CV_IGNORABLE_PENETRATION = 0.5
 
+# Not the paper's: the margin of the claims of no difference (optimum, beta_same,
+# cv_ignorable), as a % of the reference's mean delay (the paper's parameters', or
+# QL-B's from true queues). Two delays closer than this count as the same, if the
+# held-out seeds show it (two one-sided tests, TOST, at 5 %). A third of the paper's
+# average delay gain with random arrivals (6 %), under its platoon gain (3 %).
+EQUIVALENCE_MARGIN_PCT = 2.0
+
 # The paper's claims, each checked against our numbers in the report's summary: the
 # paper's words as templates, their numbers filled in from the tables above (and from
 # the profiles' [paper_optimum], its Table 4) by tuner.report.claims.
@@ -144,11 +151,15 @@ CLAIMS = {
     "{platoon_minor:.0f} % platoon)",
     "platoon_smaller": "improvements are smaller with platoon arrivals (paper: delay "
     "{random:.0f} % random, {platoon:.0f} % platoon)",
-    "optimum": "the paper's Table 4 parameters are the optimum (here: no tuned optimum beats "
-    "them significantly at base demand)",
-    "beta_same": "beta is the same ({beta}) for every profile",
+    "optimum": "the paper's Table 4 parameters are the optimum (here: in every study, the "
+    "tuned optimum's held-out delay at base demand is shown to be no lower than theirs by "
+    "more than {margin_pct:g} % of it: the lower one-sided test of TOST)",
+    "beta_same": "beta is the same ({beta}) for every profile (here: the paper's parameters, "
+    "with that beta in every profile, are shown to be as good as each profile's tuned QL-B "
+    "parameters on held-out seeds, within {margin_pct:g} % of their delay)",
     "gmax_close_lb": "gmax1 is close to LB1 and gmax2 to LB2 (the paper's largest gap: "
-    "{gap_s:.0f} s)",
+    "{gap_s:.0f} s; here: typical control with QL-B's LBs as its max greens ties with its "
+    "tuned max greens on held-out seeds)",
     "max_outs_minor": "in scenario {scenario} typical control maxes out mostly on the minor "
     "street (paper, per hour: major {random_major} / minor {random_minor} random, "
     "{platoon_major} / {platoon_minor} platoon)",
@@ -160,7 +171,8 @@ CLAIMS = {
     "est2_rmse": "Est. 2's RMSE is {low:.0f} % to {high:.0f} % of the true mean queue (text "
     "before Table 3)",
     "cv_ignorable": "at p >= {p_pct:.0f} % the estimation errors can be ignored in control "
-    "(section 2.2): QL-B from CV estimates is not significantly worse than from true queues",
+    "(section 2.2): QL-B's delay from CV estimates is shown to be within +-{margin_pct:g} % "
+    "of its delay from true queues (TOST)",
 }
 
 # The paper's own inconsistencies, kept as printed and listed here for the report.

@@ -98,8 +98,10 @@ def table4(studies, data_by_name: dict, results: pd.DataFrame) -> pd.DataFrame:
 def tuned_vs_paper(results: pd.DataFrame) -> pd.DataFrame:
     """Held-out delay of the tuned optimum against the paper's Table 4 (or a
     profile's own reference parameters) at base demand, random arrivals, paired
-    by seed: per profile and controller, the mean difference tuned - paper with
-    its 95 % CI and Wilcoxon p."""
+    by seed: per profile and controller, the reference's mean delay, the mean
+    difference tuned - paper with its 95 % CI, Wilcoxon p and p_holm (Holm over
+    the table's rows), and TOST against +-margin_s, pv.EQUIVALENCE_MARGIN_PCT of the
+    reference's mean: eq_ci_low, eq_ci_high (the 90 % interval) and tost_p."""
     base = _base_random(results)
     rows = []
     groups = sorted(base.groupby(["profile", "controller"], sort=False),
@@ -108,13 +110,23 @@ def tuned_vs_paper(results: pd.DataFrame) -> pd.DataFrame:
         wide = sub.pivot_table(index="seed", columns="params_source", values="delay_s")
         if not {"best", "paper"} <= set(wide.columns):
             continue
-        diff = (wide["best"] - wide["paper"]).dropna().sort_index().to_numpy()
+        both = wide[["best", "paper"]].dropna().sort_index()
+        diff = (both["best"] - both["paper"]).to_numpy()
         low, high = statistics.mean_ci(diff)
+        margin_s = pv.EQUIVALENCE_MARGIN_PCT / 100 * float(both["paper"].mean())
+        sd = float(diff.std(ddof=1)) if len(diff) > 1 else math.nan
+        eq = statistics.equivalence(float(diff.mean()), sd, len(diff), margin_s)
         rows.append({"profile": profile, "controller": controller, "n": len(diff),
+                     "reference_mean": float(both["paper"].mean()),
                      "diff_mean": float(diff.mean()), "ci_low": low, "ci_high": high,
-                     "p_value": statistics.wilcoxon_p(diff)})  # fmt: skip
-    return pd.DataFrame(rows, columns=["profile", "controller", "n", "diff_mean", "ci_low",
-                                       "ci_high", "p_value"])  # fmt: skip
+                     "p_value": statistics.wilcoxon_p(diff), "margin_s": margin_s,
+                     "eq_ci_low": eq.ci_low, "eq_ci_high": eq.ci_high,
+                     "tost_p": eq.p_value})  # fmt: skip
+    columns = ["profile", "controller", "n", "reference_mean", "diff_mean", "ci_low", "ci_high",
+               "p_value", "p_holm", "margin_s", "eq_ci_low", "eq_ci_high", "tost_p"]
+    table = pd.DataFrame(rows, columns=columns)
+    table["p_holm"] = statistics.holm(table["p_value"])
+    return table
 
 
 def _paired_columns(m, short: str) -> dict:
@@ -126,6 +138,7 @@ def _paired_columns(m, short: str) -> dict:
         f"{short}_diff_ci_low": m["ci_low"],
         f"{short}_diff_ci_high": m["ci_high"],
         f"{short}_p": m["p_value"],
+        f"{short}_p_holm": m["p_holm"],
     }
 
 
@@ -305,8 +318,10 @@ def sweep_table(results: pd.DataFrame, sweep: pd.DataFrame, source: str) -> pd.D
     (each estimator and rate p, then true queues), for each of the paper's
     measures (overall): typical and QL-B means, QL-B's % improvement with the
     95 % CI of the paired difference (seconds, veh or m, and as % of typical),
-    the Wilcoxon p, and QL-B from estimates minus QL-B from true queues (paired,
-    with CI and p)."""
+    the Wilcoxon p and its Holm adjustment, and QL-B from estimates minus QL-B from
+    true queues (paired, with CI, p, Holm-adjusted p and TOST against
+    +-pv.EQUIVALENCE_MARGIN_PCT of QL-B's mean from true queues: the margin, the 90 %
+    interval, p)."""
     if sweep.empty:
         return pd.DataFrame()
     sweep = sweep[sweep["params_source"] == source]
@@ -329,6 +344,13 @@ def sweep_table(results: pd.DataFrame, sweep: pd.DataFrame, source: str) -> pd.D
             row[f"{short}_loss_ci_low"] = m["loss_ci_low"]
             row[f"{short}_loss_ci_high"] = m["loss_ci_high"]
             row[f"{short}_loss_p"] = m["loss_p"]
+            row[f"{short}_loss_p_holm"] = m["loss_p_holm"]
+            margin = pv.EQUIVALENCE_MARGIN_PCT / 100 * m["true_ql_mean"]
+            eq = statistics.equivalence(m["loss_mean"], m["loss_sd"], m["loss_n"], margin)
+            row[f"{short}_loss_margin"] = margin
+            row[f"{short}_loss_eq_ci_low"] = eq.ci_low
+            row[f"{short}_loss_eq_ci_high"] = eq.ci_high
+            row[f"{short}_loss_tost_p"] = eq.p_value
         rows.append(row)
     out = pd.DataFrame(rows)
     out["_o"] = out["scenario"].map(scenario_order)
