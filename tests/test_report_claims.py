@@ -92,14 +92,18 @@ def test_optimum_holds_only_where_the_seeds_show_it():
     # studies (the second is worse: that does not contradict the paper).
     claim = claims.optimum(evidence(vs_paper=vs_paper((-0.2, 0.1), (0.5, 1.0))))
     assert claim.verdict is True and "more than 2 % of it" in claim.text
-    assert "shown in 2 of 2 studies" in claim.numbers
-    # A tuned optimum shown better by up to 0.8 s with an interval narrow enough to tell.
+    assert "shown within the margin in 2 of 2 studies" in claim.numbers
+    # A tuned optimum shown better by more than the margin: 0.5 to 0.8 s.
     claim = claims.optimum(evidence(vs_paper=vs_paper((-0.2, 0.1), (-0.8, -0.5))))
-    assert claim.verdict is False and "not shown in 1" in claim.numbers
+    assert claim.verdict is False and "beyond it in 1" in claim.numbers
+    # An interval narrow enough (0.4 s < 0.6 s) but across the margin's edge: not settled.
+    claim = claims.optimum(evidence(vs_paper=vs_paper((-0.2, 0.1), (-0.5, -0.1))))
+    assert claim.verdict is None and "neither in 1 (0 with intervals wider" in claim.numbers
     # No CI excludes 0, but one interval (2.5 s) is wider than the band (0.6 s): the old
     # "nothing significant" verdict would hold; here it cannot be tested.
     claim = claims.optimum(evidence(vs_paper=vs_paper((-0.2, 0.1), (-1.5, 1.0))))
     assert claim.verdict is None and claim.verdict_text == "**not testable with 4 seeds**"
+    assert "neither in 1 (1 with intervals wider" in claim.numbers
     assert "0.30-2.50 s/veh wide" in claim.numbers
 
 
@@ -159,7 +163,7 @@ def sweep(*intervals, margin=0.3, n=4) -> pd.DataFrame:
 def test_cv_ignorable_is_an_equivalence_test():
     claim = claims.cv_ignorable(evidence(sweep=sweep((-0.1, 0.2), (0.0, 0.0))))
     assert claim.verdict is True and "within +-2 % of its delay from true queues" in claim.text
-    assert "shown in 2 of 2 scenario x arrivals x p cases" in claim.numbers
+    assert "shown within the margin in 2 of 2 scenario x arrivals x p cases" in claim.numbers
     # A loss of 0.4-0.6 s/veh, shown beyond the 0.3 s margin.
     assert claims.cv_ignorable(evidence(sweep=sweep((0.4, 0.6), (0.0, 0.0)))).verdict is False
     # Nothing significant (the interval holds 0) but 2 s wide against a 0.6 s band: the

@@ -62,7 +62,7 @@ def test_cv_section_with_estimation_and_sweep(fake, tmp_path):
     assert "penetration_sweep.csv" in text.split("## Summary")[0]  # listed in the header
     # The paper's claims about estimation, checked in the summary.
     assert "Est. 2 has the lowest RMSE" in text and "at p >= 50 %" in text
-    assert "delay, QL-B from estimates minus from true queues: shown in" in text
+    assert "delay, QL-B from estimates minus from true queues: shown within the margin in" in text
     # Rebuilt from the same inputs: the same bytes.
     first = {p.name: p.read_bytes() for p in sorted(out.glob("*.csv"))}
     build_report(experiment)

@@ -172,7 +172,10 @@ def test_equivalence_tost_by_hand():
     # (width 3.37 < 6) reaches 3.69 > 3: testable, not shown equivalent, but above -3.
     eq = equivalence(2.0, 1.0, 3, margin=3.0)
     assert eq.p_value == pytest.approx(0.5 - math.sqrt(3) / (2 * math.sqrt(5)), abs=1e-9)
-    assert eq.testable and not eq.equivalent and eq.not_below
+    assert eq.testable and not eq.equivalent and not eq.different and eq.not_below
+    # Margin 0.2: the interval [0.31, 3.69] lies wholly above it: shown beyond the margin.
+    eq = equivalence(2.0, 1.0, 3, margin=0.2)
+    assert eq.different and not eq.below and not eq.equivalent
     # Margin 1.5: the interval is wider than the band (3.37 >= 3): not testable.
     assert not equivalence(2.0, 1.0, 3, margin=1.5).testable
     # No spread: shown exactly when the mean is inside; one pair: no test.

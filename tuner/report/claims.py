@@ -10,10 +10,11 @@ verdict; None means the experiment cannot test the claim, or its seeds cannot.
 Claims over tests say only what the tests show: a difference counts where its
 Holm-adjusted Wilcoxon p < ALPHA (tuner.stages.statistics); a claim of no
 difference holds where an equivalence test (TOST, margin
-pv.EQUIVALENCE_MARGIN_PCT) shows it, fails where one with a narrow enough
-interval does not, and is not testable where the interval is wider than the
-margin allows. A claim over several cases needs every case shown, each at
-ALPHA (an intersection-union test, no adjustment needed).
+pv.EQUIVALENCE_MARGIN_PCT) shows it, fails where the difference is shown beyond
+the margin, and is not testable with these seeds otherwise (an interval wider
+than the margin's band, or across its edge). A claim over several cases needs
+every case shown, each at ALPHA (an intersection-union test, no adjustment
+needed), and fails when one case is shown beyond the margin.
 """
 
 from __future__ import annotations
@@ -162,12 +163,13 @@ def platoon_smaller(ev: Evidence) -> Claim | None:
 
 
 def _case(eq: Equivalence, lower_only: bool = False) -> bool | None:
-    """One case of a claim of no difference: shown (True), testable but not shown
-    (False), or not testable with these seeds (None). `lower_only`: only that the
+    """One case of a claim of no difference: shown within the margin (True), shown
+    beyond it (False), or neither with these seeds (None: the interval is wider than
+    the margin's band, or reaches across its edge). `lower_only`: only that the
     difference is not below -margin (the lower of TOST's two tests)."""
     if eq.not_below if lower_only else eq.equivalent:
         return True
-    return False if eq.testable else None
+    return False if (eq.below if lower_only else eq.different) else None
 
 
 def _all_shown(cases: list[bool | None]) -> bool | None:
@@ -177,15 +179,17 @@ def _all_shown(cases: list[bool | None]) -> bool | None:
 
 
 def _tally(cases: list[bool | None], eqs: list[Equivalence], of: str, unit: str) -> str:
-    text = (f"shown in {sum(c is True for c in cases)} of {len(cases)} {of}, not shown in "
-            f"{sum(c is False for c in cases)}, not testable in "
-            f"{sum(c is None for c in cases)}")  # fmt: skip
+    wide = sum(c is None and not e.testable for c, e in zip(cases, eqs))
+    text = (f"shown within the margin in {sum(c is True for c in cases)} of {len(cases)} {of}, "
+            f"beyond it in {sum(c is False for c in cases)}, neither in "
+            f"{sum(c is None for c in cases)} ({wide} with intervals wider than the margin's "
+            "band)")  # fmt: skip
     widths = [e.ci_high - e.ci_low for e in eqs if not math.isnan(e.ci_low)]
     if not widths:
-        return text + " (no intervals: fewer than 2 seeds)"
+        return text + "; no intervals: fewer than 2 seeds"
     margins = [e.margin for e in eqs]
-    return (text + f" (90 % intervals {min(widths):.2f}-{max(widths):.2f} {unit} wide, margins "
-            f"+-{min(margins):.2f}-{max(margins):.2f} {unit})")  # fmt: skip
+    return (text + f"; 90 % intervals {min(widths):.2f}-{max(widths):.2f} {unit} wide, margins "
+            f"+-{min(margins):.2f}-{max(margins):.2f} {unit}")  # fmt: skip
 
 
 def _vs_paper_cases(vs: pd.DataFrame) -> tuple[list[bool | None], list[Equivalence]]:

@@ -76,8 +76,9 @@ def _family_note(scenario_tables: dict) -> list[str]:
             f"{m * ALPHA:.1f} false ones. A claim of no difference is an equivalence test "
             "(two one-sided t-tests, TOST, at 5 %) within +-"
             f"{pv.EQUIVALENCE_MARGIN_PCT:g} % of the reference's mean delay: it holds where the "
-            "90 % interval of the paired difference lies inside that margin, and is not "
-            "testable with these seeds where the interval is wider than the margin's band.", ""]
+            "90 % interval of the paired difference lies inside that margin, fails where it lies "
+            "wholly beyond it, and is not testable with these seeds otherwise (an interval wider "
+            "than the margin's band, or across its edge).", ""]
 
 
 def summary(experiment, scenario_tables: dict, claims) -> str:

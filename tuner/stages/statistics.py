@@ -146,8 +146,8 @@ class Equivalence:
 
     @property
     def testable(self) -> bool:
-        """Whether these seeds could show it at all: the interval is narrower
-        than the margin's band (2 x margin); else "not testable with n seeds"."""
+        """Whether these seeds could show equivalence at all: the interval is
+        narrower than the margin's band (2 x margin)."""
         return self.ci_high - self.ci_low < 2 * self.margin
 
     @property
@@ -156,10 +156,21 @@ class Equivalence:
         return -self.margin < self.ci_low and self.ci_high < self.margin
 
     @property
+    def different(self) -> bool:
+        """The difference is shown beyond the margin: the interval lies wholly
+        above +margin or below -margin (the one-sided test at ALPHA)."""
+        return self.ci_low > self.margin or self.ci_high < -self.margin
+
+    @property
     def not_below(self) -> bool:
         """The difference is shown above -margin (the lower of the two tests alone:
         non-inferiority at ALPHA)."""
         return -self.margin < self.ci_low
+
+    @property
+    def below(self) -> bool:
+        """The difference is shown below -margin."""
+        return self.ci_high < -self.margin
 
 
 def equivalence(diff_mean: float, diff_sd: float, n: int, margin: float) -> Equivalence:
