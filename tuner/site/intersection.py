@@ -15,7 +15,7 @@ import typing
 from dataclasses import dataclass, field
 from pathlib import Path
 
-from tuner.config import Table, did_you_mean, read_toml
+from tuner.config import Table, as_written, did_you_mean, read_toml
 from tuner.errors import InputError
 
 SCENARIOS_DIR = Path(__file__).resolve().parents[2] / "scenarios"
@@ -67,15 +67,23 @@ class Geometry:
         return self.upstream_distance_m - self.upstream_two_lane_m
 
 
+# Which end-of-red queue of the other phase QL-B's Eq. 2 reads (`Timing.queue_index`).
+QUEUE_INDEXES = ("latest", "paper")
+
+
 @dataclass(frozen=True)
 class Timing:
-    """Signal timing constants shared by both controllers (paper section 3)."""
+    """Signal timing constants shared by both controllers (paper section 3), and
+    how QL-B reads its queues: `queue_index` "latest" (the default) gives Eq. 2 each
+    other phase's latest end-of-red queue, "paper" the one of the previous cycle,
+    N_j,k as Eq. 2 prints it (tuner.controllers.actuated)."""
 
     min_green_s: tuple[float, ...]
     yellow_s: float
     all_red_s: float
     gap_s: float
     max_green_upper_bound_s: float
+    queue_index: str = "latest"
 
     def validate(self, table: Table) -> None:
         table.check(len(self.min_green_s) == 2, "min_green_s", "give [major, minor]")
@@ -88,6 +96,9 @@ class Timing:
             "max_green_upper_bound_s",
             "must be at least the longest min green",
         )
+        table.check(self.queue_index in QUEUE_INDEXES, "queue_index",
+                    f"unknown {as_written(self.queue_index)}",
+                    did_you_mean(self.queue_index, QUEUE_INDEXES, "choose"))  # fmt: skip
 
 
 @dataclass(frozen=True)
@@ -182,12 +193,14 @@ class Intersection:
                 getattr(self, f.name).validate(table.table(f.name, empty))
 
     def record(self) -> dict:
-        """The intersection as plain data (`dataclasses.asdict`), without its
-        [evaluation] table while that holds the default, so identities recorded
-        before the table existed stay valid."""
+        """The intersection as plain data (`dataclasses.asdict`), without the
+        settings that came later while they hold their defaults (the [evaluation]
+        table, `timing.queue_index`), so identities recorded before them stay valid."""
         record = dataclasses.asdict(self)
         if self.evaluation == EvaluationSettings():
             del record["evaluation"]
+        if self.timing.queue_index == "latest":
+            del record["timing"]["queue_index"]
         return record
 
 
@@ -197,6 +210,7 @@ def simulated_settings(intersection: Intersection) -> dict:
     site = intersection.record()
     site.pop("calibration")
     return site
+
 
 
 def intersection_names() -> list[str]:
