@@ -1,0 +1,3 @@
+"""The only code that talks to SUMO: its files (`network`), one run (`loop`), the
+measures, the connected-vehicle queue estimators, the saturation flow and one
+evaluation of a registered controller."""
