@@ -14,7 +14,14 @@ import optuna
 import pytest
 
 from tests.processes import TUNER, run_tuner, wait_for, worker_pids
-from tests.test_search import ToySearch, ToySettings, finish, start_tuners, trials_of
+from tests.test_search import (
+    ToyObjective,
+    ToySearch,
+    ToySettings,
+    finish,
+    start_tuners,
+    trials_of,
+)
 from tuner.errors import InputError
 from tuner.experiment import load_experiment
 from tuner.search.batches import BatchTrial, batch_seed
@@ -31,15 +38,8 @@ LONG_HORIZON_S = 1200.0  # trials long enough to interrupt mid-batch
 STEPS = 8  # enough paired steps for the Wilcoxon pruner to prune (2**-8 < 0.1)
 
 
-class NoisyObjective(TrialObjective):
+class NoisyObjective(ToyObjective):
     """(x - 3)^2 plus a fixed wobble per step: clearly worse trials get pruned."""
-
-    def __init__(self, pruner, lock=None):
-        super().__init__(pruner, lock)
-        self.values: dict[int, float] = {}
-
-    def suggest(self, trial):
-        return {"x": trial.suggest_float("x", 0.0, 10.0)}
 
     def instances(self):
         return list(range(STEPS))
@@ -47,9 +47,6 @@ class NoisyObjective(TrialObjective):
     def run(self, params, instance):
         self.values[instance] = (params["x"] - 3.0) ** 2 + 0.3 * ((instance * 7) % 5)
         return self.values[instance], 1
-
-    def value(self, trial, done):
-        return sum(self.values[i] for i in done) / len(done)
 
 
 class InterruptedObjective(NoisyObjective):
