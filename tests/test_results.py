@@ -142,7 +142,8 @@ def test_eq2_queue_index_is_in_the_identity_only_when_not_the_default(experiment
     paper = dataclasses.replace(site, timing=dataclasses.replace(site.timing, queue_index="paper"))
     other = dataclasses.replace(experiment, intersection=paper)
     assert robustness._config(other)["intersection"]["timing"]["queue_index"] == "paper"
-    with pytest.raises(InputError, match=r"made with other settings \(changed: intersection\)"):
+    changed = r"made with other settings \(changed: intersection\.timing\.queue_index\)"
+    with pytest.raises(InputError, match=changed):
         results.check_identity(path, experiment.name, robustness._config(other),
                                robustness.frozen_params(other, "paper"))  # fmt: skip
 

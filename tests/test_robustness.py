@@ -504,6 +504,7 @@ def test_the_evaluation_area_enters_the_identity_away_from_its_default(tmp_path)
     # as recorded before the setting existed, so older results stay valid
     before = {k: v for k, v in dataclasses.asdict(default.intersection).items()
               if k not in ("evaluation", "calibration")}  # fmt: skip
+    del before["timing"]["queue_index"]  # a later default, left out like the area
     assert config["intersection"] == before
     site = tmp_path / "route.toml"
     site.write_text(INTERSECTION_FILE.read_text() + '\n[evaluation]\narea = "route"\n')
