@@ -47,7 +47,14 @@ import math
 from collections.abc import Mapping
 from dataclasses import dataclass
 
-from tuner.controllers.base import GREEN, RED, YELLOW, ParameterSpec
+from tuner.controllers.base import (
+    GREEN,
+    RED,
+    YELLOW,
+    ParameterSpec,
+    check_green_s,
+    check_names,
+)
 from tuner.errors import InputError
 from tuner.site.intersection import Timing
 
@@ -130,28 +137,13 @@ def make_program(controller: str, params: Mapping[str, float], timing: Timing) -
             f"controller: unknown SUMO program {controller!r}; choose {' or '.join(PARAMETERS)}"
         )
     expected = [p.name for p in PARAMETERS[controller]]
-    if set(params) != set(expected):
-        raise InputError(
-            f"params: {controller} takes exactly {', '.join(expected)}; got "
-            f"{', '.join(params) or 'none'}"
-        )
+    check_names(controller, params, expected)
     values = {name: float(params[name]) for name in expected}
     for name, value in values.items():
         if not math.isfinite(value):
             raise InputError(f"params.{name}: must be a finite number, got {value}")
-    upper_s = timing.max_green_upper_bound_s
     for phase, name in enumerate(("gmax1", "gmax2")):
-        min_s = timing.min_green_s[phase]
-        if values[name] < min_s:
-            raise InputError(
-                f"params.{name}: {values[name]:g} s is below the min green of {min_s:g} s; "
-                "raise it"
-            )
-        if values[name] > upper_s:
-            raise InputError(
-                f"params.{name}: {values[name]:g} s is above the upper bound UB = "
-                f"{upper_s:g} s; lower it"
-            )
+        check_green_s(name, values[name], phase, timing)
     for name in expected[len(_MAX_GREENS):]:
         if values[name] < 0 or (values[name] == 0 and name not in _MAY_BE_ZERO):
             bound = ">= 0" if name in _MAY_BE_ZERO else "> 0"
