@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import csv
+import shutil
 from pathlib import Path
 from types import SimpleNamespace
 
@@ -51,7 +52,7 @@ def test_a_calibration_file_loads_its_targets_and_validation(tmp_path):
     assert (c.objective, c.pruner, c.horizon_s, c.start) == ("rms", "none", 300.0, ())
 
 
-def test_outputs_go_under_root_when_given_else_where_they_always_went(tmp_path):
+def test_outputs_go_under_root_when_given_else_where_the_file_says(tmp_path):
     path = write_calibration(tmp_path)
     root = tmp_path / "out"
     root.mkdir()
@@ -62,6 +63,14 @@ def test_outputs_go_under_root_when_given_else_where_they_always_went(tmp_path):
     shipped = cal.load_calibration("scenarios/calibration/paper.toml")  # make calibrate's
     assert shipped.output == (INTERSECTIONS_DIR / "calibrated.toml").resolve()
     assert shipped.storage_url.endswith("/scenarios/calibration/paper.db")
+    # a copy of the shipped files elsewhere (a clone beside the installed package)
+    # writes into its own tree, never into the package's scenarios/intersections/
+    clone = tmp_path / "clone" / "scenarios"
+    shutil.copytree(Path("scenarios/calibration"), clone / "calibration")
+    shutil.copytree(INTERSECTIONS_DIR, clone / "intersections")
+    copied = cal.load_calibration(clone / "calibration" / "paper.toml")
+    assert copied.output == (clone / "intersections" / "calibrated.toml").resolve()
+    assert copied.base == shipped.base
     with pytest.raises(InputError, match=r"^--root: .*nowhere is not a directory"):
         cal.load_calibration(path, root=tmp_path / "nowhere")
     subparsers = next(a for a in cli.build_parser()._actions if a.dest == "command")
@@ -135,6 +144,8 @@ def test_a_study_s_identity_holds_its_base_s_settings_not_the_base_s_record(tmp_
          r"cal\.toml: heldout_seeds: overlaps the training"),
         ({"swap": ('targets = "targets.csv"', 'targets = "gone.csv"')},
          r"cal\.toml: targets: .*gone\.csv does not exist"),
+        ({"swap": ('output = "mini.toml"', 'output = "mini"')},
+         r'cal\.toml: output: "mini" is not a \.toml file; give .*relative to this file'),
         ({"swap": ("= 2\n", "= 2\n[")}, r"cal\.toml: line \d+, column \d+: not valid TOML"),
     ],
 )  # fmt: skip

@@ -25,7 +25,7 @@ import statistics as stats
 from dataclasses import dataclass
 from pathlib import Path
 
-from tuner.config import Table, read_toml
+from tuner.config import Table, as_written, read_toml
 from tuner.errors import InputError
 from tuner.experiment import add_root_argument, output_root
 from tuner.paths import digest, shown, shown_url
@@ -34,7 +34,6 @@ from tuner.search.storage import open_storage
 from tuner.simulation.network import sumo_version
 from tuner.site.intersection import (
     EVALUATION_AREAS,
-    INTERSECTIONS_DIR,
     Intersection,
     check_vtype_attribute,
     intersection_path,
@@ -51,7 +50,7 @@ from tuner.stages.calibration_targets import (
 
 ROOT_HELP = ("the directory for outputs: ROOT/scenarios/intersections/<output>.toml with its "
              "scores, and the study in ROOT/scenarios/calibration/<file>.db (default: the "
-             "file's output, e.g. scenarios/intersections/, and the study beside the file)")
+             "output the file names, relative to it, and the study beside the file)")
 STEP = "step_length_s"
 TAU_DEFAULT_S = 1.0  # SUMO's default tau
 OBJECTIVES = {"rms": "weighted RMS relative error over the targets",
@@ -183,11 +182,12 @@ def load_calibration(path: Path | str, root: Path | str | None = None) -> Calibr
     if "validation" in table:
         validation = load_targets(_input(table, "validation", path.parent), base)
     output_text = table.string("output")
+    table.check(output_text.endswith(".toml"), "output",
+                f"{as_written(output_text)} is not a .toml file",
+                "give the calibrated intersection's path, relative to this file, e.g. "
+                '"../intersections/calibrated.toml"')  # fmt: skip
     if root is None:
-        output = (
-            _path(output_text, path.parent) if output_text.endswith(".toml")
-            else INTERSECTIONS_DIR / f"{output_text}.toml"
-        )  # fmt: skip
+        output = _path(output_text, path.parent)
         storage = path.with_suffix(".db")
     else:
         scenarios = output_root(root) / "scenarios"
@@ -327,9 +327,10 @@ def write_intersection(calibration: Calibration, params: dict, provenance: dict)
     table["timing"]["min_green_s"] = list(table["timing"]["min_green_s"])
     table["calibration"] = provenance
     header = (
-        f"# Written by `tuner calibrate {shown(calibration.path)}`: the {calibration.base_name}"
-        " intersection\n# with the simulation settings that fit the calibration targets best "
-        "(see [calibration]).\n# Regenerate with `make calibrate`; do not edit by hand.\n\n"
+        f"# Written by `tuner calibrate {shown(calibration.path)}`: the "
+        f"{Path(calibration.base_name).stem} intersection\n# with the simulation settings that "
+        "fit the calibration targets best (see [calibration]).\n"
+        "# Regenerate with `make calibrate`; do not edit by hand.\n\n"
     )
     calibration.output.parent.mkdir(parents=True, exist_ok=True)
     tmp = calibration.output.with_suffix(".toml.tmp")
