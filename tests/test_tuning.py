@@ -154,15 +154,18 @@ def test_resume_tops_up_and_a_changed_study_is_refused(capsys, write_experiment)
     check_error(capsys, ["tune", str(path)], "different settings", "training_seeds")
 
 
-def test_a_study_resumed_in_another_evaluation_area_is_refused(tmp_path, capsys, write_experiment):
+@pytest.mark.parametrize(
+    ("old", "new"),
+    [("exit_m = 200.0", "exit_m = 250.0"), ("{ sigma = 0.3 }", "{ sigma = 0.2 }"),
+     ("[timing]", '[evaluation]\narea = "route"\n\n[timing]')],
+)  # fmt: skip
+def test_a_study_resumed_on_another_site_is_refused(tmp_path, capsys, write_experiment, old, new):
     site = tmp_path / "site.toml"
     site.write_text((INTERSECTIONS_DIR / "hcm.toml").read_text())
     path = write_experiment(trials=2)
     path.write_text(path.read_text().replace(str(INTERSECTIONS_DIR / "hcm.toml"), str(site)))
-    experiment = load_experiment(path)
-    search = tuning.ControllerSearch(experiment, experiment.studies[0])
-    assert "evaluation" not in search.config()  # studies tuned before the setting stay valid
     assert main(["tune", str(path)]) == 0
     capsys.readouterr()
-    site.write_text(site.read_text() + '\n[evaluation]\narea = "route"\n')
-    check_error(capsys, ["tune", str(path)], "different settings", "evaluation")
+    assert old in site.read_text()
+    site.write_text(site.read_text().replace(old, new))
+    check_error(capsys, ["tune", str(path)], "different settings", "intersection")

@@ -28,6 +28,7 @@ import abc
 import concurrent.futures
 import ctypes
 import dataclasses
+import json
 import math
 import multiprocessing
 import os
@@ -220,7 +221,8 @@ def _create(search: Search, url: str) -> optuna.Study:
             raise
         reason = str(error).strip().splitlines()[0]
         raise InputError(f"--storage: cannot write to {shown_url(url)} ({reason})") from None
-    config = {**search.config(), **mode_config(study)}
+    # as the storage gives it back (JSON: tuples become lists)
+    config = json.loads(json.dumps({**search.config(), **mode_config(study)}))
     stored = optuna_study.user_attrs.get("config")
     if stored is None:
         optuna_study.set_user_attr("config", config)

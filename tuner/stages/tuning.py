@@ -33,6 +33,7 @@ from tuner.search.engine import (
 from tuner.search.samplers import make_pruner, make_sampler
 from tuner.search.storage import open_storage
 from tuner.search.trials import best_trial, finished, same_params, state
+from tuner.site.intersection import simulated_settings
 
 if TYPE_CHECKING:  # imported lazily: optuna costs half a second at start-up
     import optuna
@@ -58,10 +59,10 @@ class ControllerSearch(Search):
             "training_seeds": list(study.training_seeds),
             "horizon_s": self.experiment.horizon_s,
             "space": {p.name: [p.low, p.high, p.step] for p in study.space},
+            # the site simulated: a study resumed on another one is refused
+            "intersection": simulated_settings(self.experiment.intersection),
         }
-        # recorded only away from its default, as `Intersection.record` does
-        evaluation = self.experiment.intersection.record().get("evaluation")
-        return config if evaluation is None else config | {"evaluation": evaluation}
+        return config
 
     def objective(self, lock=None) -> Objective:
         return Objective(self.experiment, self.study, lock)
