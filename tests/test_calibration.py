@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import csv
+import re
 import shutil
 from pathlib import Path
 from types import SimpleNamespace
@@ -113,8 +114,8 @@ def test_a_study_s_identity_holds_its_base_s_settings_not_the_base_s_record(tmp_
         return cal.CalibrationSearch(cal.load_calibration(path)).config()
 
     first = config(text)
-    assert config(text.replace('date = "2026-12-13"', 'date = "2027-01-02"')) == first
-    changed = config(text.replace("tau = 0.767", "tau = 0.8"))
+    assert config(re.sub(r"(?m)^objective_value = .*$", "objective_value = 0.5", text)) == first
+    changed = config(re.sub(r"(?m)^tau = .*$", "tau = 0.95", text))
     assert [key for key in first if changed[key] != first[key]] == ["base"]
     # A base without a record (hcm) keeps the digest its studies were made with.
     (tmp_path / "hcm").mkdir()

@@ -217,14 +217,14 @@ def test_the_intersection_s_calibration_record_is_no_part_of_the_identity(tmp_pa
         site.write_text(text)
         db = store(load_experiment(path), config=config)
         before = fingerprint(db)
-        site.write_text(text.replace('date = "2026-12-13"', 'date = "2027-01-02"')
-                        .replace("trials = 40", "trials = 41"))  # fmt: skip
-        assert load_experiment(path).intersection.calibration["trials"] == 41
+        trials = experiment.intersection.calibration["trials"]
+        site.write_text(text.replace(f"trials = {trials}\n", f"trials = {trials + 1}\n"))
+        assert load_experiment(path).intersection.calibration["trials"] == trials + 1
         assert robustness.is_complete(load_experiment(path), "paper")
         assert cli.main(["robustness", str(path), "--root", str(tmp_path), "--params",
                          "paper"]) == 0  # fmt: skip
         assert "20 runs (20 already done, 0 run now)" in capsys.readouterr().out
-        site.write_text(text.replace("tau = 0.767", "tau = 0.8"))
+        site.write_text(re.sub(r"(?m)^tau = .*$", "tau = 0.95", text))
         assert_one_line_error(*robustness_cli(capsys, path, "--params", "paper"), "other settings",
                               "(changed: intersection.simulation.vehicle.tau)")  # fmt: skip
         assert fingerprint(db)[0] == before[0]
