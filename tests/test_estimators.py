@@ -18,6 +18,7 @@ from tuner.simulation.estimators import (
     est_overflow,
     estimate_queue_veh,
     get_estimator,
+    is_connected,
     validate_penetration,
 )
 
@@ -425,3 +426,12 @@ def test_penetration_outside_range(p):
 @pytest.mark.parametrize("p", [1e-9, 0.3, 1, 1.0])
 def test_penetration_inside_range(p):
     assert validate_penetration(p) == pytest.approx(float(p))
+
+
+def test_a_vehicle_is_connected_exactly_when_its_draw_is_below_p():
+    """The draw of vehicle major.0.1 with seed 7 is its blake2b digest 0x2396a793f35e435a
+    as a fraction of 2^64, 0.13901755678249922: a CV at any p above it, not at p equal to
+    it (draws below p, so the share of CVs is p)."""
+    draw = 0x2396A793F35E435A / 2.0**64
+    assert not is_connected(7, "major.0.1", draw)
+    assert is_connected(7, "major.0.1", math.nextafter(draw, 1.0))

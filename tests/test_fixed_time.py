@@ -202,3 +202,19 @@ def test_webster_delay_formula_anchors_the_simulated_delay(intersection, major_v
         stops = sum(r.streets[street].stops for r in runs) / len(runs)
         assert delay_s > expected_s
         assert delay_s - stops * stop_loss_s == pytest.approx(expected_s, rel=0.25)
+
+
+def test_a_cycle_takes_the_plan_of_the_interval_demand_says_it_starts_in():
+    """Plans and demand agree on an instant's interval even at a floating-point edge:
+    with intervals of 34/3 s (the float 11.333333333333334, above 34/3), the second
+    cycle starts at 34 s, below 3 x 11.333333333333334, so in interval 2 for Demand,
+    though 34 / 11.333333333333334 rounds to 3.0."""
+    interval_s = 34 / 3
+    demand = Demand(Profile("thirds", "", interval_s, (100.0, 200.0, 300.0, 400.0), (50.0,) * 4))
+    assert demand.rate_veh_s("major", 34.0) == 300.0 / 3600.0  # interval 2's volume
+    plans = [(20.0, 8.0), (21.0, 8.0), (22.0, 8.0), (23.0, 8.0)]
+    controller = fixed_time.FixedTimeController(TIMING, plans, interval_s)
+    play(controller, 60)
+    # green 20, lost 3, green 8, lost 3: the second cycle starts at 34 s with plan 2
+    assert [(g.start_s, g.max_green_s) for g in controller.greens[:3]] == [
+        (0.0, 20.0), (23.0, 8.0), (34.0, 22.0)]

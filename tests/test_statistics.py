@@ -360,3 +360,192 @@ def test_league_table_by_hand():
     # Holm: 0.25 x 2 = 0.5, then max(0.5, 0.5 x 1).
     assert ql["p_value"] == pytest.approx(0.25) and ql["p_holm"] == pytest.approx(0.5)
     assert webster["p_holm"] == pytest.approx(0.5) and math.isnan(by.loc["typical", "p_holm"])
+
+
+# --------------------------------------------------------------------------- edges and contracts
+
+
+def test_a_seed_run_twice_is_refused_naming_the_keys_even_with_different_values():
+    df = pd.DataFrame(rows("1-1", "random", [1, 2], [1, 2]) + rows("1-1", "random", [5], [6]))
+    message = ("duplicate runs for the same profile, scenario, arrivals, params_source, street, "
+               "seed, controller")  # fmt: skip
+    with pytest.raises(ValueError) as paired:
+        paired_differences(df, "delay_s")
+    with pytest.raises(ValueError) as league:
+        statistics.league_table(df, measures=("delay_s",))
+    assert str(paired.value) == str(league.value) == message
+
+
+def test_equivalence_with_one_degree_of_freedom_and_a_negative_mean():
+    """d with mean 2, sd 1, n = 2: se = 1/sqrt(2), and with 1 degree of freedom the t
+    CDF is F(t) = 1/2 + atan(t) / pi. Margin 4: P(T >= 6 sqrt(2)) = 0.0374, P(T <=
+    -2 sqrt(2)) = 1/2 - atan(2 sqrt(2)) / pi = 0.1081734: TOST p 0.1081734. t(0.95, 1)
+    = tan(0.45 pi) = 6.3137515, half 4.4644963."""
+    eq = equivalence(2.0, 1.0, 2, margin=4.0)
+    assert eq.p_value == pytest.approx(0.5 - math.atan(2 * math.sqrt(2)) / math.pi, abs=1e-9)
+    half = math.tan(0.45 * math.pi) / math.sqrt(2)
+    assert (eq.ci_low, eq.ci_high) == pytest.approx((2 - half, 2 + half), abs=1e-9)
+    # The mirror image, mean -2 (n = 3 as in test_equivalence_tost_by_hand): now the
+    # test against -margin is the larger, P(T >= (-2 + 4) / se = 2 sqrt(3)) = 0.0370900.
+    eq = equivalence(-2.0, 1.0, 3, margin=4.0)
+    assert eq.p_value == pytest.approx(0.5 - math.sqrt(3 / 14), abs=1e-9)
+    assert eq.equivalent and not eq.below
+
+
+def test_equivalence_of_one_pair_or_none_is_no_test_whatever_the_sd():
+    for eq in (equivalence(2.0, 0.0, 1, margin=3.0), equivalence(2.0, math.nan, 4, margin=3.0)):
+        assert eq.margin == 3.0
+        assert math.isnan(eq.p_value) and math.isnan(eq.ci_low) and math.isnan(eq.ci_high)
+        assert not (eq.testable or eq.equivalent or eq.different or eq.not_below or eq.below)
+
+
+def test_equivalence_without_spread_on_the_margin_is_not_shown():
+    """sd 0 and the mean exactly at the margin: the interval [3, 3] is not inside (-3, 3)."""
+    eq = equivalence(3.0, 0.0, 3, margin=3.0)
+    assert eq.p_value == 1.0 and not eq.equivalent and not eq.different
+
+
+def test_paired_sd_by_hand(table):
+    """diff_sd, ddof 1: sqrt(5/3) for d = [1, 2, 3, 4], sqrt(7.7) for [1, -2, 3, 4, 5],
+    sqrt(0.5) for the two pairs [-1, -2]; NaN for one pair."""
+    result = paired_comparison(table, "delay_s")
+    assert get(result, scenario="1-1", arrivals="random").diff_sd == pytest.approx(
+        math.sqrt(5 / 3))
+    assert get(result, scenario="1-2").diff_sd == pytest.approx(math.sqrt(7.7))
+    assert get(result, scenario="1-1", arrivals="platoon").diff_sd == pytest.approx(
+        math.sqrt(0.5))
+    assert math.isnan(get(result, scenario="1-4").diff_sd)
+
+
+def test_one_pair_and_no_common_seed_give_nan_without_warnings(table, recwarn):
+    """A group of one pair (1-4) and a controller that shares no seed with the baseline
+    give NaN, not numpy's "Degrees of freedom <= 0" or "Mean of empty slice"."""
+    paired_comparison(table, "delay_s")
+    df = pd.DataFrame([{"scenario": "1-1", "arrivals": "random", "street": "overall",
+                        "controller": c, "seed": s, "delay_s": v}
+                       for c, s, v in (("typical", 1, 10.0), ("typical", 2, 12.0),
+                                       ("webster", 3, 11.0))])  # fmt: skip
+    webster = get(statistics.league_table(df, measures=("delay_s",)), controller="webster")
+    assert webster.n == 1 and webster.n_pairs == 0
+    assert math.isnan(webster.baseline_mean) and math.isnan(webster.diff_mean)
+    assert math.isnan(webster.improvement_pct) and math.isnan(webster.p_value)
+    assert [str(w.message) for w in recwarn] == []
+
+
+def test_a_group_key_left_empty_is_a_group_of_its_own():
+    """Scenarios without a demand scale (major_scale NaN) are kept, not dropped by a groupby."""
+    data = rows("1-1", "random", [10, 12], [9, 10]) + rows("1-2", "random", [5, 6], [4, 4])
+    df = pd.DataFrame(data)
+    df["major_scale"] = [1.2 if s == "1-1" else math.nan for s in df["scenario"]]
+    df["max_outs"] = 3
+    assert list(paired_comparison(df, "delay_s")["n"]) == [2, 2]
+    assert len(max_outs(df)) == 2
+    league = statistics.league_table(df, measures=("delay_s",))
+    assert len(league) == 4 and list(league["rank"]) == [1, 2, 1, 2]  # ql, typical
+
+
+def test_no_pairs_give_empty_tables_with_their_columns():
+    """Only typical control ran: nothing to pair, compare or average."""
+    df = pd.DataFrame(rows("1-1", "random", [10, 12], []))
+    paired = paired_comparison(df, "delay_s")
+    assert paired.empty and list(paired.columns)[-4:] == ["diff_sd", "ci_low", "ci_high",
+                                                          "p_value"]  # fmt: skip
+    table = comparison_table(df, ("delay_s", "stops"))
+    assert table.empty and list(table.columns) == [*paired.columns, "p_holm"]
+    average = average_improvements(df, measures=("delay_s",))
+    assert average.empty and list(average.columns) == [
+        "arrivals", "street", "measure", "improvement_pct", "n_scenarios", "min_pct", "max_pct"]
+    league = statistics.league_table(df.assign(controller="ql"), measures=("delay_s",))
+    assert league.empty and list(league.columns) == [
+        "profile", "scenario", "arrivals", "params_source", "street", "measure", "controller",
+        "n", "mean", "ci_low", "ci_high", "rank", "n_pairs", "baseline_mean", "diff_mean",
+        "diff_ci_low", "diff_ci_high", "p_value", "p_holm", "improvement_pct"]  # fmt: skip
+
+
+def test_comparison_table_rows_have_one_label_each(table):
+    result = comparison_table(table, ("delay_s", "stops"))
+    assert list(result.index) == list(range(14))
+
+
+def test_average_improvements_keeps_the_measures_order_and_names_the_street(table):
+    result = average_improvements(table, measures=("stops", "delay_s"))
+    assert list(result["measure"]) == ["stops", "stops", "delay_s", "delay_s"]
+    assert set(result["street"]) == {"overall"}
+
+
+def test_average_improvements_refuses_two_sources_in_the_perturbed_scenarios(table):
+    mixed = pd.concat([table, pd.DataFrame(rows("1-2", "random", [5], [4], source="paper"))])
+    with pytest.raises(ValueError) as error:
+        average_improvements(mixed, measures=("delay_s",))
+    assert str(error.value) == ("several params_source values in perturbed scenarios: "
+                                "['best', 'paper']; filter the table to one")  # fmt: skip
+
+
+def test_max_outs_of_a_controller_that_did_not_run():
+    """ql ran on the minor street only; typical nowhere: no mean, zero runs (integers)."""
+    df = pd.DataFrame([{"scenario": "1-1", "arrivals": "random", "street": street,
+                        "controller": "ql", "seed": 1, "max_outs": 7} for street in
+                       ("minor", "major")][:1])  # fmt: skip
+    result = max_outs(df)
+    r = get(result, street="minor")
+    assert math.isnan(r.typical) and r.n_typical == 0 and (r.ql, r.n_ql) == (7, 1)
+    both = pd.concat([df, df.assign(street="major", controller="typical", max_outs=4)])
+    result = max_outs(both)
+    assert get(result, street="major").n_ql == 0 and get(result, street="minor").n_typical == 0
+    assert result["n_ql"].dtype.kind == result["n_typical"].dtype.kind == "i"
+
+
+def test_league_table_goes_on_past_a_controller_absent_from_a_group():
+    """max_pressure (first in the controllers' order) ran in 1-1 only; 1-2 still ranks the
+    other two. Ranks are integers."""
+    data = []
+    for scenario, controllers in (("1-1", ("max_pressure", "ql", "typical")),
+                                  ("1-2", ("ql", "typical"))):  # fmt: skip
+        for k, controller in enumerate(controllers):
+            data += [{"scenario": scenario, "arrivals": "random", "street": "overall",
+                      "controller": controller, "seed": s, "delay_s": 10.0 + k + s}
+                     for s in (1, 2)]  # fmt: skip
+    league = statistics.league_table(pd.DataFrame(data), measures=("delay_s",))
+    assert list(zip(league["scenario"], league["controller"], league["rank"])) == [
+        ("1-1", "max_pressure", 1), ("1-1", "ql", 2), ("1-1", "typical", 3),
+        ("1-2", "ql", 1), ("1-2", "typical", 2)]  # fmt: skip
+    assert league["rank"].dtype.kind == "i"
+
+
+def test_penetration_sweep_columns_empty_or_not():
+    from tuner.stages.statistics import penetration_sweep
+
+    main, sweep = sweep_tables()
+    columns = ["profile", "scenario", "arrivals", "params_source", "estimator", "penetration",
+               "street", "measure", "n", "typical_mean", "ql_mean", "improvement_pct",
+               "diff_mean", "diff_sd", "ci_low", "ci_high", "p_value", "p_holm",
+               "improvement_ci_low", "improvement_ci_high", "loss_n", "loss_mean", "loss_sd",
+               "loss_ci_low", "loss_ci_high", "loss_p", "loss_p_holm", "true_ql_mean"]  # fmt: skip
+    assert list(penetration_sweep(main, sweep, ("delay_s",)).columns) == columns
+    assert list(penetration_sweep(main, sweep.iloc[0:0], ("delay_s",)).columns) == columns
+
+
+def test_penetration_sweep_pairs_on_the_keys_both_tables_have():
+    """The main stage without params_source: the sweep's is ignored, the numbers stand."""
+    from tuner.stages.statistics import penetration_sweep
+
+    main, sweep = sweep_tables()
+    result = penetration_sweep(main.drop(columns="params_source"), sweep, ("delay_s",))
+    assert "params_source" not in result.columns
+    assert get(result, estimator="est2", penetration=0.5).diff_mean == pytest.approx(7 / 6)
+
+
+def test_penetration_sweep_puts_the_reference_last_whatever_the_estimators_name():
+    from tuner.stages.statistics import penetration_sweep
+
+    main, sweep = sweep_tables()
+    result = penetration_sweep(main, sweep.assign(estimator="window"), ("delay_s",))
+    assert list(zip(result["estimator"], result["penetration"])) == [
+        ("window", 0.5), ("window", 1.0), ("true", 1.0)]
+
+
+def test_max_outs_rows_in_the_order_the_groups_come():
+    df = pd.DataFrame([{"scenario": scenario, "arrivals": "random", "street": "minor",
+                        "controller": "typical", "seed": 1, "max_outs": m}
+                       for scenario, m in (("1-2", 5), ("1-1", 9), ("1-0", 1))])  # fmt: skip
+    assert list(max_outs(df)["scenario"]) == ["1-2", "1-1", "1-0"]

@@ -209,7 +209,6 @@ def paired_comparison(df: pd.DataFrame, measure: str) -> pd.DataFrame:
     keys = _group_keys(df)
     rows = []
     for group, sub in pairs.groupby(keys, sort=False, dropna=False):
-        group = group if isinstance(group, tuple) else (group,)
         typical_mean, ql_mean = float(sub[TYPICAL].mean()), float(sub[QL].mean())
         diff = sub["diff"].to_numpy()
         low, high = mean_ci(diff)
@@ -374,10 +373,10 @@ def average_improvements(
             "arrivals": arrivals,
             "street": street,
             "measure": measure,
-            "improvement_pct": float(values.mean()) if len(values) else math.nan,
+            "improvement_pct": float(values.mean()),
             "n_scenarios": len(values),
-            "min_pct": float(values.min()) if len(values) else math.nan,
-            "max_pct": float(values.max()) if len(values) else math.nan,
+            "min_pct": float(values.min()),
+            "max_pct": float(values.max()),
         })  # fmt: skip
     columns = ["arrivals", "street", "measure", "improvement_pct", "n_scenarios", "min_pct",
                "max_pct"]  # fmt: skip
@@ -407,7 +406,6 @@ def league_table(df: pd.DataFrame, measures=PAPER_MEASURES, baseline: str = TYPI
         if baseline not in wide.columns:
             continue
         for group, sub in wide.groupby(level=list(range(len(keys))), sort=False, dropna=False):
-            group = group if isinstance(group, tuple) else (group,)
             for controller in sub.columns:
                 values = sub[controller].dropna().to_numpy(dtype=float)
                 if not len(values):
