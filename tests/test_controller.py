@@ -348,3 +348,15 @@ def test_parse_params():
                 "e.g. gmax1=75,gmax2=15")  # fmt: skip
     with pytest.raises(InputError, match=f"^{re.escape(expected)}$"):
         parse_params("gmax1, gmax2=15")
+
+
+def test_eq2_as_printed_counts_a_phase_not_served_yet_as_no_queue():
+    """Three phases, queue_index "paper": phase 1 is never called, so phase 2 follows
+    phase 0 in the first cycle. Its Eq. 2 reads phase 1's count before the latest,
+    which does not exist yet: 0 veh, so 2.5 x 12^2 / (12 + 0 + 0) = 30 s."""
+    timing = Timing((10.0, 5.0, 5.0), 2.0, 1.0, 3.0, 300.0, queue_index="paper")
+    controller = ActuatedController(timing, QueueLengthMaxGreen(2.5, (10.0, 5.0, 5.0), 300.0))
+    play(controller, 40, detected([], [], [1], queues=lambda t: (0.0, 0.0, 12.0)))
+    controller.finish(40.0)
+    assert [(g.phase, g.start_s, g.max_green_s) for g in controller.greens] == [
+        (0, 0.0, 10.0), (2, 13.0, 30.0)]
