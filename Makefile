@@ -57,7 +57,7 @@ $(VENV)/.mutation: $(STAMP) pyproject.toml
 	$(BIN)/python -m pip install --quiet -e '.[dev,cluster,mutation]'
 	touch $@
 
-mutation: $(VENV)/.mutation  ## mutation score of the pure modules on the fast tests (15-30 min)
+mutation: $(VENV)/.mutation  ## mutation score of the pure modules on the fast tests (about 9 min on 2 cores)
 	rm -rf mutants
 	$(BIN)/mutmut run
 	$(BIN)/python benchmarks/mutation_score.py
