@@ -15,6 +15,8 @@ from __future__ import annotations
 import re
 
 STREETS = ("major", "minor")  # the phases, in order
+# A phase's intervals, written as the letters of SUMO's signal states (G also: protected green).
+GREEN, YELLOW, RED = "G", "y", "r"
 STREET_ROWS = ("overall", *STREETS)  # a run's result rows
 PAPER_MEASURES = ("delay_s", "stops", "queue_m")  # the paper's three measures
 RUN_MEASURES = (*PAPER_MEASURES, "max_queue_m", "vehicles", "served", "max_outs")

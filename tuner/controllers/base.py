@@ -18,8 +18,7 @@ from typing import Protocol
 
 from tuner.errors import InputError
 from tuner.site.intersection import Timing
-
-GREEN, YELLOW, RED = "G", "y", "r"
+from tuner.vocabulary import GREEN, RED, YELLOW
 
 
 @dataclass(frozen=True)

@@ -28,9 +28,11 @@ import sumo
 from tuner.controllers import sumo_programs
 from tuner.controllers.base import RED
 from tuner.paths import digest
+from tuner.simulation.sumo_net import read_signal
 from tuner.site.demand import Demand
 from tuner.site.intersection import Intersection
 from tuner.site.profile import Profile
+from tuner.site.signal import Signal
 from tuner.vocabulary import STREETS
 
 SUBJECT_TLS = "C"
@@ -310,6 +312,18 @@ def build_network(intersection: Intersection) -> Path:
 
     _write_atomically(directory, write)
     return directory / "network.net.xml"
+
+
+def subject_signal(intersection: Intersection) -> Signal:
+    """The subject signal read from the built network, its phases those of the
+    streets (`STREETS`: each street's one approach lane) with their min greens."""
+    signal = read_signal(build_network(intersection), SUBJECT_TLS)
+    by_lanes = {phase.lanes: phase for phase in signal.phases}
+    phases = tuple(
+        dataclasses.replace(by_lanes[(f"{APPROACH[street]}_0",)], name=street, min_green_s=min_s)
+        for street, min_s in zip(STREETS, intersection.timing.min_green_s)
+    )
+    return dataclasses.replace(signal, phases=phases)
 
 
 def build_scenario(intersection: Intersection, demand: Demand) -> ScenarioFiles:

@@ -1,0 +1,97 @@
+"""A traffic signal as data (no SUMO): its links, its green phases and its own program.
+
+A link is one connection the signal controls, named by its index in SUMO's signal
+state. A green phase shows some links protected green ('G': they have right of way)
+and some permitted green ('g': they yield, as a left turn across oncoming traffic
+does). tuner shows one green phase at a time, then yellow on that phase's green
+links, then all red, so any two green phases are shown apart and no conflict table
+is needed. `program` is the signal's own fixed-time program, the `fixed` reference.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+from tuner.errors import InputError
+from tuner.vocabulary import GREEN, RED, YELLOW
+
+PERMITTED = "g"  # SUMO's letter for a permitted (yielding) green
+
+
+@dataclass(frozen=True)
+class GreenPhase:
+    """One green phase: its links and the incoming lanes they leave from (each
+    lane once, in link order; the stop-bar detectors of the phase sit on them)."""
+
+    name: str
+    protected_links: tuple[int, ...]
+    permitted_links: tuple[int, ...]
+    lanes: tuple[str, ...]
+    min_green_s: float
+
+    @property
+    def green_links(self) -> tuple[int, ...]:
+        return tuple(sorted(self.protected_links + self.permitted_links))
+
+
+@dataclass(frozen=True)
+class ProgramPhase:
+    """One phase of the signal's own program as SUMO states it; a min or max
+    duration is None where the program gives none."""
+
+    state: str
+    duration_s: float
+    min_duration_s: float | None = None
+    max_duration_s: float | None = None
+
+
+@dataclass(frozen=True)
+class Signal:
+    """A signal of `link_count` links, its green phases in cycle order and its own
+    program; invalid data raises InputError naming the signal."""
+
+    tls_id: str
+    link_count: int
+    phases: tuple[GreenPhase, ...]
+    program: tuple[ProgramPhase, ...] = ()
+
+    def __post_init__(self) -> None:
+        where = f"signal {self.tls_id!r}"
+        if not self.phases:
+            raise InputError(f"{where}: no green phase; its program must show a G or g")
+        names = [p.name for p in self.phases]
+        if len(set(names)) != len(names):
+            raise InputError(f"{where}: phase names repeat ({', '.join(names)}); make them unique")
+        for p in self.phases:
+            links = p.green_links
+            if not links:
+                raise InputError(f"{where}: phase {p.name!r} shows no link green")
+            if len(set(links)) != len(links):
+                raise InputError(f"{where}: phase {p.name!r} shows a link both G and g")
+            if links[0] < 0 or links[-1] >= self.link_count:
+                raise InputError(f"{where}: phase {p.name!r} names a link outside its links "
+                                 f"0-{self.link_count - 1}")
+            if not p.min_green_s > 0:
+                raise InputError(f"{where}: phase {p.name!r} min green must be > 0 s")
+        for k, step in enumerate(self.program):
+            if len(step.state) != self.link_count or not step.duration_s > 0:
+                raise InputError(
+                    f"{where}: program phase {k} ({step.state!r}, {step.duration_s:g} s) needs "
+                    f"{self.link_count} letters and a duration > 0 s"
+                )
+
+    def state(self, phase: int, interval: str) -> str:
+        """SUMO's state string for an interval of a phase: its links G or g in the
+        green, y in the yellow, and every other link (and every link in the red) r."""
+        letters = [RED] * self.link_count
+        if interval == GREEN:
+            for link in self.phases[phase].protected_links:
+                letters[link] = GREEN
+            for link in self.phases[phase].permitted_links:
+                letters[link] = PERMITTED
+        elif interval == YELLOW:
+            for link in self.phases[phase].green_links:
+                letters[link] = YELLOW
+        elif interval != RED:
+            raise ValueError(f"interval {interval!r} is none of {GREEN}, {YELLOW}, {RED}")
+        return "".join(letters)
