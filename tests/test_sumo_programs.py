@@ -14,19 +14,18 @@ from tuner.controllers.sumo_programs import PARAMETERS, make_program
 from tuner.errors import InputError
 from tuner.simulation import loop
 from tuner.simulation.evaluation import evaluate
-from tuner.simulation.network import (
-    LINK_STREETS,
-    SUBJECT_TLS,
-    build_scenario,
-    program_additional,
-)
+from tuner.simulation.network import SUBJECT_TLS, build_scenario, program_additional, subject_signal
 from tuner.site.demand import Demand
 from tuner.site.intersection import Timing
-from tuner.vocabulary import STREETS
+from tuner.site.signal import GreenPhase, Signal
 
 ACTUATED = {"gmax1": 20, "gmax2": 8, "max_gap_s": 3.0, "detector_gap_s": 2.0, "passing_time_s": 1.9}
 DELAY_BASED = {"gmax1": 20, "gmax2": 8, "detector_range_m": 100.0, "min_time_loss_s": 1.0}
 PROGRAMS = {"sumo-actuated": ACTUATED, "sumo-delay-based": DELAY_BASED}
+# The paper's subject signal as its built network has it: link 0 the minor street, link 1
+# the major one (test_sumo_net reads it so).
+PAPER_SIGNAL = Signal("C", 2, (GreenPhase("major", (1,), (), ("major_approach_0",), 10.0),
+                               GreenPhase("minor", (0,), (), ("minor_approach_0",), 5.0)))
 
 
 @pytest.mark.parametrize(
@@ -90,7 +89,7 @@ def test_the_program_cycles_green_yellow_all_red_for_each_street():
 
 def test_the_program_file_uses_the_keys_sumo_reads():
     program = make_program("sumo-delay-based", DELAY_BASED, TIMING)
-    logic = ET.fromstring(program_additional(program)).find("tlLogic")
+    logic = ET.fromstring(program_additional(program, PAPER_SIGNAL)).find("tlLogic")
     assert (logic.get("type"), logic.get("programID")) == ("delay_based", "sumo-delay-based")
     # SUMO 1.28 reads "minTimeloss"; the documented "minTimeLoss" is ignored
     keys = {p.get("key"): float(p.get("value")) for p in logic.iter("param")}
@@ -111,15 +110,16 @@ def _run(intersection, profile, controller, params, seed=3, switches: Path | Non
             event = (f'<timedEvent type="SaveTLSSwitchStates" source="{SUBJECT_TLS}" '
                      f'dest="{switches}"/>\n</additional>')  # fmt: skip
             mp.setattr(loop, "program_additional",
-                       lambda p: program_additional(p).replace("</additional>", event))
+                       lambda p, s: program_additional(p, s).replace("</additional>", event))
         return loop.run_sumo_program(files, program, seed, demand.end_s, from_entry=False)
 
 
-def _sumo_greens(switches: Path) -> list[tuple[int, float, float]]:
+def _sumo_greens(switches: Path, signal: Signal) -> list[tuple[int, float, float]]:
     """(phase, start, end) of each green, from SUMO's own record of its switches."""
     states = [(float(e.get("time")), e.get("state"))
               for e in ET.parse(switches).getroot().iter("tlsState")]  # fmt: skip
-    return [(STREETS.index(LINK_STREETS[state.index("G")]), start_s, end_s)
+    phase = {signal.state(k, "G"): k for k in range(len(signal.phases))}
+    return [(phase[state], start_s, end_s)
             for (start_s, state), (end_s, _) in zip(states, states[1:]) if "G" in state]
 
 
@@ -131,7 +131,7 @@ def recorded(intersection, profile1, tmp_path_factory):
         switches = tmp_path_factory.mktemp("switches") / f"{controller}.xml"
         raw = _run(intersection, profile1, controller, params, switches=switches,
                    major_scale=1.2, minor_scale=1.2)  # fmt: skip
-        out[controller] = (raw, _sumo_greens(switches))
+        out[controller] = (raw, _sumo_greens(switches, subject_signal(intersection)))
     return out
 
 

@@ -34,20 +34,20 @@ from tuner.simulation.estimators import (
 from tuner.simulation.network import (
     APPROACH,
     ENTRY_DETECTOR,
-    LINK_STREETS,
     QUEUE_DETECTOR,
     QUEUE_MAX_GAP_M,
     QUEUE_SPEED_M_S,
     SERVED_DETECTOR,
-    STOP_BAR_DETECTOR,
     SUBJECT_TLS,
     UPSTREAM_TLS,
     VEHICLE_TYPE,
     ScenarioFiles,
     program_additional,
+    stop_bar_detector,
     sumo_binary,
 )
 from tuner.site.intersection import Intersection
+from tuner.site.signal import Signal
 from tuner.vocabulary import STREETS
 
 # The queue is measured once a second (every step at steps of 1 s or more): at
@@ -108,7 +108,6 @@ class _Approach:
         self.edge = APPROACH[street]
         self.length_m = traci.lane.getLength(self.lane)
         self.vehicle_length_m = vehicle_length_m
-        self.stop_bar = STOP_BAR_DETECTOR[street]
         self.queue_detector = QUEUE_DETECTOR[street]
 
     def queue_m(self) -> float:
@@ -139,14 +138,14 @@ class _Approach:
 
 
 class _StopBarGaps(Sequence[float]):
-    """Each phase's time since its stop-bar detector last saw a vehicle (s),
-    read from SUMO only when the controller asks."""
+    """Each phase's time since one of its stop-bar detectors (one per incoming
+    lane) last saw a vehicle (s), read from SUMO only when the controller asks."""
 
-    def __init__(self, detectors: list[str]):
-        self.detectors = detectors
+    def __init__(self, signal: Signal):
+        self.detectors = [[stop_bar_detector(lane) for lane in p.lanes] for p in signal.phases]
 
     def __getitem__(self, phase: int) -> float:
-        return traci.inductionloop.getTimeSinceDetection(self.detectors[phase])
+        return min(map(traci.inductionloop.getTimeSinceDetection, self.detectors[phase]))
 
     def __len__(self) -> int:
         return len(self.detectors)
@@ -156,8 +155,10 @@ class _Observation:
     """The controller's view of one step (`tuner.controllers.base.Observation`), read
     from SUMO only when asked; `read_queue` applies the run's queue source."""
 
-    def __init__(self, approaches: list[_Approach], read_queue: Callable[[int], float]):
-        self.time_since_detection_s = _StopBarGaps([a.stop_bar for a in approaches])
+    def __init__(
+        self, signal: Signal, approaches: list[_Approach], read_queue: Callable[[int], float]
+    ):
+        self.time_since_detection_s = _StopBarGaps(signal)
         self.approaches = approaches
         self.read_queue = read_queue
 
@@ -218,16 +219,11 @@ class _ConnectedQueue:
         return CVObservation(last, joined_s - self._red_start_s if last else 0.0, cvs, red_s)
 
 
-def _link_streets() -> list[str]:
-    """The street of each link index of the subject signal."""
-    return [
-        next(s for s in STREETS if lanes[0][0].startswith(APPROACH[s]))
-        for lanes in traci.trafficlight.getControlledLinks(SUBJECT_TLS)
-    ]
-
-
-def _state_string(links: list[str], signal: tuple[str, ...]) -> str:
-    return "".join(signal[STREETS.index(street)] for street in links)
+def _state_string(signal: Signal, shown: tuple[str, ...]) -> str:
+    """SUMO's state for what a controller shows (each phase's interval, at most
+    one not red)."""
+    phase = next((k for k, interval in enumerate(shown) if interval != RED), 0)
+    return signal.state(phase, shown[phase])
 
 
 class _Recorder:
@@ -292,23 +288,21 @@ def run(
     with tempfile.TemporaryDirectory(prefix="tuner-") as tmp:
         tripinfo = Path(tmp) / "tripinfo.xml"
         with _running(files, seed, tripinfo):
-            raw = _simulate(
-                intersection, controller, end_s, from_entry, seed, queue_source, arrival_rate_veh_s
-            )
+            raw = _simulate(files.signal, controller, end_s, from_entry, seed, queue_source,
+                            arrival_rate_veh_s)  # fmt: skip
         trips = _read_trips(tripinfo, end_s, *raw.pop("entry"))
     return RawRun(trips=trips, **raw)
 
 
 def _simulate(
-    intersection, controller, end_s, from_entry, seed, queue_source, arrival_rate_veh_s
+    subject, controller, end_s, from_entry, seed, queue_source, arrival_rate_veh_s
 ) -> dict:
     step_s = traci.simulation.getDeltaT()
     traci.trafficlight.setProgram(UPSTREAM_TLS, "tuner")
-    links = _link_streets()
     vehicle_length_m = traci.vehicletype.getLength(VEHICLE_TYPE)
     approaches = [_Approach(street, vehicle_length_m) for street in STREETS]
     signal = controller.signal()
-    traci.trafficlight.setRedYellowGreenState(SUBJECT_TLS, _state_string(links, signal))
+    traci.trafficlight.setRedYellowGreenState(SUBJECT_TLS, _state_string(subject, signal))
     n_steps = int(round(end_s / step_s))
     recorder = _Recorder(approaches, step_s, from_entry)
 
@@ -325,7 +319,7 @@ def _simulate(
             queue_source.estimator, observation, queue_source.penetration, rate
         )
 
-    observation = _Observation(approaches, read_queue)
+    observation = _Observation(subject, approaches, read_queue)
     for k in range(n_steps):
         traci.simulationStep()
         time_s = (k + 1) * step_s
@@ -336,7 +330,7 @@ def _simulate(
                     if new == RED and old != RED:
                         cv_queues[phase].start_red(time_s)
             signal = new_signal
-            traci.trafficlight.setRedYellowGreenState(SUBJECT_TLS, _state_string(links, signal))
+            traci.trafficlight.setRedYellowGreenState(SUBJECT_TLS, _state_string(subject, signal))
         if cv_queues is not None:
             for phase, state in enumerate(signal):
                 if state == RED:
@@ -361,7 +355,7 @@ def run_sumo_program(
     with tempfile.TemporaryDirectory(prefix="tuner-") as tmp:
         tripinfo = Path(tmp) / "tripinfo.xml"
         additional = Path(tmp) / "program.add.xml"
-        additional.write_text(program_additional(program))
+        additional.write_text(program_additional(program, files.signal))
         with _running(files, seed, tripinfo, additional):
             raw = _simulate_program(program, end_s, from_entry)
         trips = _read_trips(tripinfo, end_s, *raw.pop("entry"))
@@ -371,8 +365,6 @@ def run_sumo_program(
 def _simulate_program(program: SumoProgram, end_s: float, from_entry: bool) -> dict:
     step_s = traci.simulation.getDeltaT()
     traci.trafficlight.setProgram(UPSTREAM_TLS, "tuner")
-    if tuple(_link_streets()) != LINK_STREETS:
-        raise RuntimeError(f"subject signal links are {_link_streets()}, not {LINK_STREETS}")
     traci.trafficlight.setProgram(SUBJECT_TLS, program.controller)
     phases = program.phases()
     vehicle_length_m = traci.vehicletype.getLength(VEHICLE_TYPE)
@@ -454,16 +446,15 @@ def measure_saturation_flow(
     profile = Profile("saturation", "", red_s + 200.0, (0.0,), (1500.0,))
     demand = Demand(profile)
     files = build_scenario(intersection, demand)
+    red = files.signal.state(STREETS.index("major"), GREEN)  # the minor approach's red
+    green = files.signal.state(STREETS.index("minor"), GREEN)
     spans_s = []
     for seed in seeds:
         with _running(files, seed):
-            links = _link_streets()
-            red = _state_string(links, (GREEN, RED))
             traci.trafficlight.setRedYellowGreenState(SUBJECT_TLS, red)
             crossings: dict[str, float] = {}
             while traci.simulation.getTime() < demand.end_s:
                 if traci.simulation.getTime() >= red_s:
-                    green = _state_string(links, (RED, GREEN))
                     traci.trafficlight.setRedYellowGreenState(SUBJECT_TLS, green)
                 traci.simulationStep()
                 for vid in traci.inductionloop.getLastStepVehicleIDs(SERVED_DETECTOR["minor"]):
@@ -491,8 +482,9 @@ def observe_fixed_time_queues(
     across rates and independent of the arrivals, so one run serves every p.
     """
     rows = []
+    minor = STREETS.index("minor")
+    minor_green, all_red = files.signal.state(minor, GREEN), files.signal.state(minor, RED)
     with _running(files, seed):
-        minor_green = _state_string(_link_streets(), (RED, GREEN))
         approach = _Approach("minor", traci.vehicletype.getLength(VEHICLE_TYPE))
         cv_queues = {p: _ConnectedQueue(approach, seed, p) for p in penetrations}
         cycle_s = green_s + red_s
@@ -501,7 +493,7 @@ def observe_fixed_time_queues(
             time_s = traci.simulation.getTime()
             red_now = time_s % cycle_s >= green_s
             if red_now and not in_red:
-                traci.trafficlight.setRedYellowGreenState(SUBJECT_TLS, RED * len(LINK_STREETS))
+                traci.trafficlight.setRedYellowGreenState(SUBJECT_TLS, all_red)
                 for cv_queue in cv_queues.values():
                     cv_queue.start_red(time_s)
             elif not red_now and (in_red or k == 0):

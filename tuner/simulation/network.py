@@ -8,7 +8,9 @@ timings stands in for tuner's controller). One of SUMO's programs with tuned
 parameters (`sumo_programs`) is a small extra file per run (`program_additional`),
 so the cache does not grow with the parameter sets a search tries.
 
-Edge and detector ids used by the simulation are the constants below.
+Edge and detector ids used by the simulation are the constants below; the subject
+signal (its links, phases and their lanes) is read from the built network
+(`subject_signal`) and travels with the files (`ScenarioFiles.signal`).
 """
 
 from __future__ import annotations
@@ -26,7 +28,6 @@ from pathlib import Path
 import sumo
 
 from tuner.controllers import sumo_programs
-from tuner.controllers.base import RED
 from tuner.paths import digest
 from tuner.simulation.sumo_net import read_signal
 from tuner.site.demand import Demand
@@ -39,7 +40,6 @@ SUBJECT_TLS = "C"
 UPSTREAM_TLS = "U"
 APPROACH = {"major": "major_approach", "minor": "minor_approach"}
 EXIT = {"major": "major_exit", "minor": "minor_exit"}
-STOP_BAR_DETECTOR = {street: f"{street}_stop_bar" for street in STREETS}
 QUEUE_DETECTOR = {street: f"{street}_queue" for street in STREETS}
 SERVED_DETECTOR = {street: f"{street}_served" for street in STREETS}
 ENTRY_DETECTOR = "major_approach_entry"
@@ -48,8 +48,6 @@ QUEUE_SPEED_M_S = 10.0 / 3.6
 # VISSIM's default max clear distance between vehicles of one queue.
 QUEUE_MAX_GAP_M = 20.0
 VEHICLE_TYPE = "car"
-# The streets of the subject signal's link indices (netconvert orders the links by edge).
-LINK_STREETS = ("minor", "major")
 # SUMO's names: the programs' types and their parameters' keys ("minTimeloss" with a
 # small l; SUMO 1.28 silently ignores the documented "minTimeLoss").
 _SUMO_TYPES = {"sumo-actuated": "actuated", "sumo-delay-based": "delay_based"}
@@ -72,11 +70,17 @@ def sumo_version() -> str:
     return out.stdout.splitlines()[0].split("Version")[-1].strip()
 
 
+def stop_bar_detector(lane: str) -> str:
+    """The id of the stop-bar presence loop on an incoming lane of the subject signal."""
+    return f"stop_bar.{lane}"
+
+
 @dataclass(frozen=True)
 class ScenarioFiles:
-    """Paths of one scenario's SUMO files."""
+    """Paths of one scenario's SUMO files, and the subject signal they were written for."""
 
     directory: Path
+    signal: Signal
 
     @property
     def sumocfg(self) -> Path:
@@ -134,10 +138,11 @@ def _nodes_and_edges(intersection: Intersection) -> tuple[str, str, str]:
     )
 
 
-def _additional(intersection: Intersection, profile: Profile) -> str:
-    """Detectors, and signal programs: SUMO's actuated one at C (for sumo-gui and
-    the benchmark; tuner drives C itself) with the profile's published max greens,
-    and the fixed-time one upstream."""
+def _additional(intersection: Intersection, profile: Profile, signal: Signal) -> str:
+    """Detectors (a stop-bar loop on every incoming lane of a phase; per street a
+    queue detector and a loop where it leaves), and signal programs: SUMO's actuated
+    one at C (for sumo-gui and the benchmark; tuner drives C itself) with the
+    profile's published max greens, and the fixed-time one upstream."""
     t = intersection.timing
     ub_s = t.max_green_upper_bound_s
     typical = profile.paper_optimum.get("typical", {})
@@ -145,13 +150,14 @@ def _additional(intersection: Intersection, profile: Profile) -> str:
     u = intersection.upstream_signal
     det_m = intersection.geometry.stop_bar_detector_m
     lines = ["<additional>"]
-    for street in STREETS:
-        lane = f"{APPROACH[street]}_0"
+    for lane in dict.fromkeys(lane for phase in signal.phases for lane in phase.lanes):
         lines.append(
-            f'  <inductionLoop id="{STOP_BAR_DETECTOR[street]}" lane="{lane}" '
+            f'  <inductionLoop id="{stop_bar_detector(lane)}" lane="{lane}" '
             f'pos="{-det_m / 2:.2f}" length="{det_m}" period="86400" file="NUL" '
             'friendlyPos="true"/>'
         )
+    for street in STREETS:
+        lane = f"{APPROACH[street]}_0"
         lines.append(
             f'  <laneAreaDetector id="{QUEUE_DETECTOR[street]}" lane="{lane}" pos="0" '
             f'endPos="-0.1" speedThreshold="{QUEUE_SPEED_M_S:.6f}" timeThreshold="0" '
@@ -168,7 +174,7 @@ def _additional(intersection: Intersection, profile: Profile) -> str:
     actuated = sumo_programs.PARAMETERS["sumo-actuated"]
     defaults = {p.name: p.default for p in actuated if p.default is not None}
     gui = {**defaults, "gmax1": gmax1, "gmax2": gmax2, "max_gap_s": t.gap_s}
-    lines += _tl_logic(sumo_programs.make_program("sumo-actuated", gui, t), program_id="tuner")
+    lines += _tl_logic(sumo_programs.make_program("sumo-actuated", gui, t), "tuner", signal)
     lines += [
         f'  <tlLogic id="{UPSTREAM_TLS}" type="static" programID="tuner" offset="0">',
         f'    <phase duration="{u.major_green_s}" state="GG"/>',
@@ -180,7 +186,7 @@ def _additional(intersection: Intersection, profile: Profile) -> str:
     return "\n".join(lines) + "\n"
 
 
-def _tl_logic(program: sumo_programs.SumoProgram, program_id: str) -> list[str]:
+def _tl_logic(program: sumo_programs.SumoProgram, program_id: str, signal: Signal) -> list[str]:
     """One of SUMO's programs for the subject signal, as tlLogic lines."""
     lines = [
         f'  <tlLogic id="{SUBJECT_TLS}" type="{_SUMO_TYPES[program.controller]}" '
@@ -190,18 +196,17 @@ def _tl_logic(program: sumo_programs.SumoProgram, program_id: str) -> list[str]:
         if name in _SUMO_KEYS:
             lines.append(f'    <param key="{_SUMO_KEYS[name]}" value="{value!r}"/>')
     for p in program.phases():
-        signal = {street: p.interval if k == p.phase else RED for k, street in enumerate(STREETS)}
-        state = "".join(signal[street] for street in LINK_STREETS)
+        state = signal.state(p.phase, p.interval)
         limits = "" if p.min_s is None else f' minDur="{p.min_s!r}" maxDur="{p.max_s!r}"'
         lines.append(f'    <phase duration="{p.duration_s!r}"{limits} state="{state}"/>')
     return [*lines, "  </tlLogic>"]
 
 
-def program_additional(program: sumo_programs.SumoProgram) -> str:
+def program_additional(program: sumo_programs.SumoProgram, signal: Signal) -> str:
     """An additional file with one of SUMO's programs for the subject signal, its
     programID the controller's name; loaded after the scenario's own file, it is
     the program SUMO runs there."""
-    lines = ["<additional>", *_tl_logic(program, program.controller), "</additional>"]
+    lines = ["<additional>", *_tl_logic(program, program.controller, signal), "</additional>"]
     return "\n".join(lines) + "\n"
 
 
@@ -329,17 +334,19 @@ def subject_signal(intersection: Intersection) -> Signal:
 def build_scenario(intersection: Intersection, demand: Demand) -> ScenarioFiles:
     """Write (once) every file SUMO needs for this intersection and demand."""
     net = build_network(intersection)
+    signal = subject_signal(intersection)
     settings = (intersection.geometry, intersection.timing, intersection.upstream_signal,
                 intersection.simulation)  # fmt: skip
     templates = _source(
-        _additional, _tl_logic, sumo_programs, _routes, Demand.flows, _sumocfg, build_scenario
+        _additional, _tl_logic, sumo_programs, _routes, Demand.flows, _sumocfg, build_scenario,
+        stop_bar_detector, subject_signal, read_signal, Signal,
     )
     key = digest(*settings, demand, net.parent.name, templates)  # the net's key has SUMO's version
-    files = ScenarioFiles(cache_dir() / f"scenario-{key}")
+    files = ScenarioFiles(cache_dir() / f"scenario-{key}", signal)
 
     def write(tmp: Path) -> None:
         shutil.copyfile(net, tmp / "network.net.xml")
-        (tmp / files.additional.name).write_text(_additional(intersection, demand.profile))
+        (tmp / files.additional.name).write_text(_additional(intersection, demand.profile, signal))
         (tmp / "demand.rou.xml").write_text(_routes(intersection, demand))
         (tmp / "scenario.sumocfg").write_text(_sumocfg(intersection, demand))
 
