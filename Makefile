@@ -5,7 +5,7 @@ BIN := $(VENV)/bin
 STAMP := $(VENV)/.installed
 
 .PHONY: run test postgres-server smoke calibrate paper peers bench bench-tuning bench-cluster \
-	bench-batches mutation lint \
+	bench-batches bench-resco mutation lint \
 	clean distclean
 
 $(STAMP): pyproject.toml
@@ -46,6 +46,9 @@ bench: $(STAMP)  ## evaluation speed against bare sumo; robustness-stage scaling
 
 bench-tuning: $(STAMP)  ## Optuna with pruning against the full grid
 	$(BIN)/python benchmarks/bench_tuning.py
+
+bench-resco: $(STAMP)  ## bare sumo on RESCO's cologne1 and ingolstadt1 under their own programs
+	$(BIN)/python benchmarks/bench_resco_fixed.py
 
 bench-batches: $(STAMP)  ## reproducible (batched) tuning against asynchronous workers
 	$(BIN)/python benchmarks/bench_batches.py
