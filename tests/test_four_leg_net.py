@@ -62,10 +62,13 @@ def test_the_program_is_each_green_then_its_yellow_then_all_red(site):
 
 
 @pytest.mark.sumo
-@pytest.mark.parametrize("kind", ["four legs", "a T"])
+@pytest.mark.parametrize("kind", ["four legs", "a T with a u-turn"])
 def test_the_net_turns_its_lanes_and_runs_the_phase_plan(tmp_path, site, kind):
-    if kind == "a T":
-        site = load_four_leg(write(tmp_path, T_SITE))
+    if kind != "four legs":
+        u_turn = T_SITE.replace('lanes = ["l", "s"]', 'lanes = ["ul", "s"]').replace(
+            'permitted = ["east.l"]', 'permitted = ["east.l", "east.u"]')  # fmt: skip
+        site = load_four_leg(write(tmp_path, u_turn))
+        assert "east.u" in site.movements
     net = read_net(build_net(site))
     assert [tls.getID() for tls in net.getTrafficLights()] == [TLS_ID]
     by_link = link_movements(net)
