@@ -171,7 +171,7 @@ def test_webster_delay_formula_anchors_the_simulated_delay(intersection, major_v
     deceleration time, is Webster's delay within 25 %.
 
     Why that correction and that tolerance: Webster's d is queueing delay with
-    departures at the saturation flow s (the one measured, 2,503 veh/h); SUMO's
+    departures at the saturation flow s (the one measured, 2,491 veh/h); SUMO's
     time loss also counts the speed changes of a stop, v/(2 accel) + v/(2 decel)
     = 3.4 s here, so a stop costs that much more (measured: raw delays 1.8-2.5 s
     above Webster's). What remains is the formula's own approximation (Webster
