@@ -174,3 +174,16 @@ def test_tuner_estimation_writes_where_the_report_reads(monkeypatch):
     assert out_dir == experiment.estimation_dir
     assert intersection == experiment.intersection
     assert (seeds, horizon_s) == (experiment.estimation.seeds, experiment.estimation.horizon_s)
+
+
+@pytest.mark.sumo
+def test_the_experiment_gives_the_same_tables_on_one_worker_or_two(tmp_path, intersection):
+    """Seed-determined: which worker finishes first changes no byte of its tables."""
+    from tuner.stages import estimation
+
+    written = {}
+    for jobs in (1, 2):
+        paths = estimation.run_estimation(intersection, tmp_path / f"jobs{jobs}", seeds=2,
+                                          horizon_s=600.0, jobs=jobs)  # fmt: skip
+        written[jobs] = {name: path.read_bytes() for name, path in paths.items()}
+    assert written[1] and written[1] == written[2]
