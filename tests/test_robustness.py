@@ -12,6 +12,7 @@ import subprocess
 import types
 from pathlib import Path
 
+import pandas as pd
 import pytest
 
 from tests.checks import assert_one_line_error, fingerprint
@@ -92,6 +93,19 @@ def finished(tmp_path_factory):
     summary = run_robustness(experiment, "paper", jobs=2, progress=False)
     assert summary.ran == summary.planned == 5 * 2 * 2 * 2
     return experiment
+
+
+@pytest.mark.sumo
+def test_one_worker_gives_the_results_of_two(finished, tmp_path):
+    """Seed-determined: the stage on one worker stores what two stored, run for run."""
+    experiment = load_experiment(write_experiment(tmp_path, arrivals=("random", "platoon")))
+    run_robustness(experiment, "paper", jobs=1, progress=False)
+    keys = ["profile", "scenario", "arrivals", "controller", "seed", "street"]
+
+    def sorted_results(e):
+        return load_results(e).sort_values(keys).reset_index(drop=True)
+
+    pd.testing.assert_frame_equal(sorted_results(experiment), sorted_results(finished))
 
 
 @pytest.mark.sumo
