@@ -1,16 +1,25 @@
-"""RESCO's fixed-time reference on this SUMO: bare `sumo` on RESCO's cologne1 and
-ingolstadt1 (scenarios/networks/) under each network's own program.
+"""RESCO's fixed-time reference on this SUMO, and tuner's cost on it: RESCO's cologne1
+and ingolstadt1 (scenarios/intersections/, from scenarios/networks/) under each
+network's own program.
 
-SUMO runs as RESCO runs it (`resco_benchmark/multi_signal.py`: `--time-to-teleport -1`,
-`--tripinfo-output.write-unfinished`, no step log, no warnings; the net and route file
-over RESCO's begin and end times), with `--seed` 1-3 in place of RESCO's `--random` so a
-run can be repeated. The delay is RESCO's (`utils/readXML.py`): the mean over every
-tripinfo record, unfinished vehicles included, of timeLoss + departDelay. Its term for
-vehicles never inserted counts only `<vehicle>` elements; both route files hold
-`<trip>`s, so it adds nothing here, and a trip still waiting for insertion at the end
-is left out (one on ingolstadt1 on SUMO 1.28: 1,715 of 1,716 records; tuner's
-delay, with `write-undeparted`, counts it). Prints each run and the median of three in delay
-and wall time; RESCO recorded 56.6 s (cologne1) and 39.4 s (ingolstadt1) on SUMO 1.9.
+Three runs per site and seed 1-3, interleaved:
+- bare `sumo` as RESCO runs it (`resco_benchmark/multi_signal.py`: the net and route
+  file over RESCO's begin and end, `--time-to-teleport -1`,
+  `--tripinfo-output.write-unfinished`, no step log, no warnings), with `--seed` in
+  place of RESCO's `--random` so a run can be repeated; RESCO's delay
+  (`utils/readXML.py`): the mean over every tripinfo record, unfinished vehicles
+  included, of timeLoss + departDelay. Its term for vehicles never inserted counts only
+  `<vehicle>` elements; both route files hold `<trip>`s, so it adds nothing, and a
+  trip still waiting for insertion at the end is left out (one on ingolstadt1 on SUMO
+  1.28: 1,715 of 1,716 records; tuner's delay, with `write-undeparted`, counts it);
+- bare `sumo` on tuner's scenario files for the site (`loop.sumo_args`, the same
+  options and tripinfo output tuner's runs use);
+- `evaluate(site, None, "fixed", {}, seed)`: tuner's run of the same program, every
+  measure computed, all runs in this process (where a run after others can differ from
+  a fresh one: `tuner.simulation.loop`; `tuner evaluate` per seed gives bare sumo's
+  delay exactly).
+Prints each site's medians and tuner's wall-time ratio to the second (target: at
+most 1.25); RESCO recorded 56.6 s (cologne1) and 39.4 s (ingolstadt1) on SUMO 1.9.
 
     python benchmarks/bench_resco_fixed.py
 """
@@ -22,15 +31,12 @@ import time
 import xml.etree.ElementTree as ET
 from pathlib import Path
 
-from tuner.simulation.network import sumo_binary, sumo_version
-from tuner.simulation.sumo_net import read_signal
-from tuner.site.intersection import SCENARIOS_DIR
+from tuner.simulation.evaluation import evaluate
+from tuner.simulation.loop import sumo_args
+from tuner.simulation.network import build_scenario, sumo_binary, sumo_version
+from tuner.site.network_site import load_site
 
-# name: (traffic light, begin s, end s), from RESCO's config/map_config.py
-SITES = {
-    "cologne1": ("GS_cluster_357187_359543", 25200, 28800),
-    "ingolstadt1": ("gneJ207", 57600, 61200),
-}
+SITES = ("cologne1", "ingolstadt1")
 SEEDS = (1, 2, 3)
 
 
@@ -41,34 +47,49 @@ def resco_delay_s(tripinfo: Path) -> tuple[float, int]:
     return total_s / len(trips), len(trips)
 
 
+def resco_args(site, seed: int, tripinfo: Path) -> list[str]:
+    return [
+        sumo_binary("sumo"),
+        "--net-file", str(site.net_file),
+        "--route-files", ",".join(str(p) for p in site.route_files),
+        "--begin", f"{site.begin_s:g}", "--end", f"{site.end_s:g}", "--seed", str(seed),
+        "--time-to-teleport", "-1",
+        "--tripinfo-output", str(tripinfo), "--tripinfo-output.write-unfinished",
+        "--no-step-log", "true", "--no-warnings", "true",
+    ]  # fmt: skip
+
+
+def _timed_sumo(args: list[str]) -> float:
+    start = time.perf_counter()
+    subprocess.run(args, check=True, timeout=600)
+    return time.perf_counter() - start
+
+
 def main() -> None:
-    print(f"bare sumo ({sumo_version()}), each network's own program, RESCO's options")
-    for name, (tls_id, begin_s, end_s) in SITES.items():
-        folder = SCENARIOS_DIR / "networks" / name
-        program = read_signal(folder / f"{name}.net.xml", tls_id).program
-        cycle = "/".join(f"{p.duration_s:g}" for p in program)
-        delays_s, walls_s = [], []
+    print(f"{sumo_version()}; each network's own program; seeds {SEEDS}, interleaved")
+    for name in SITES:
+        site = load_site(name)
+        files = build_scenario(site, None)
+        evaluate(site, None, "fixed", {}, seed=0)  # warm the file cache and imports
+        resco, bare, ours = [], [], []
         for seed in SEEDS:
             with tempfile.TemporaryDirectory() as tmp:
                 tripinfo = Path(tmp) / "tripinfo.xml"
-                args = [
-                    sumo_binary("sumo"),
-                    "--net-file", str(folder / f"{name}.net.xml"),
-                    "--route-files", str(folder / f"{name}.rou.xml"),
-                    "--begin", str(begin_s), "--end", str(end_s), "--seed", str(seed),
-                    "--time-to-teleport", "-1",
-                    "--tripinfo-output", str(tripinfo), "--tripinfo-output.write-unfinished",
-                    "--no-step-log", "true", "--no-warnings", "true",
-                ]  # fmt: skip
-                start = time.perf_counter()
-                subprocess.run(args, check=True, timeout=600)
-                walls_s.append(time.perf_counter() - start)
-                delay_s, vehicles = resco_delay_s(tripinfo)
-                delays_s.append(delay_s)
-            print(f"  {name} seed {seed}: delay {delay_s:.2f} s over {vehicles} vehicles, "
-                  f"wall {walls_s[-1]:.2f} s")  # fmt: skip
-        print(f"{name} (program {cycle} s): median delay {statistics.median(delays_s):.2f} s, "
-              f"median wall {statistics.median(walls_s):.2f} s")  # fmt: skip
+                wall_s = _timed_sumo(resco_args(site, seed, tripinfo))
+                resco.append((resco_delay_s(tripinfo)[0], wall_s))
+                wall_s = _timed_sumo(sumo_args(files, seed, Path(tmp) / "tuner-tripinfo.xml"))
+                bare.append(wall_s)
+            start = time.perf_counter()
+            result = evaluate(site, None, "fixed", {}, seed=seed)
+            ours.append((result.overall.delay_s, time.perf_counter() - start))
+            print(f"  {name} seed {seed}: RESCO's way {resco[-1][0]:.2f} s delay "
+                  f"({resco[-1][1]:.2f} s wall); tuner {ours[-1][0]:.2f} s delay "
+                  f"({ours[-1][1]:.2f} s wall, bare sumo on its files {bare[-1]:.2f} s)")
+        ours_s, bare_s = statistics.median(w for _, w in ours), statistics.median(bare)
+        print(f"{name}: delay, median of {len(SEEDS)}: RESCO's way "
+              f"{statistics.median(d for d, _ in resco):.2f} s, tuner "
+              f"{statistics.median(d for d, _ in ours):.2f} s; wall: tuner {ours_s:.2f} s, "
+              f"bare sumo {bare_s:.2f} s, ratio {ours_s / bare_s:.2f}")  # fmt: skip
 
 
 if __name__ == "__main__":

@@ -56,7 +56,7 @@ def test_the_measures_are_those_of_the_run(intersection, profile1, raw_runs):
         assert got.max_outs == sum(g.max_out for g in raw.greens if g.phase == phase)
         assert got == measures.street_measures(trips, raw.queue_m[street], raw.served[street],
                                                raw.greens, phase)  # fmt: skip
-    assert result.overall == measures.overall_measures(result.streets, raw.trips)
+    assert result.overall == measures.overall_measures(result.streets, raw.trips, raw.greens)
     assert result.overall.delay_s == pytest.approx(np.mean([t.delay_s for t in raw.trips]))
     assert result.cycles == measures.cycles(raw.greens, raw.end_s)
     assert result.time_series == measures.time_series(raw.trips, raw.queue_m,

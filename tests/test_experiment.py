@@ -155,7 +155,7 @@ def bad(path, old: str, new: str, needle: str) -> str:
         ("[robustness]", "[robustnes]", "robustnes: unknown field; did you mean robustness?"),
         ("[robustness]\nseeds", "[x]\nseeds", "x: unknown field; known: name, intersection"),
         ("intersection = ", "intersection = 'nowhere'\n#", "intersection: unknown intersection "
-         "'nowhere'; choose one of calibrated, hcm"),
+         "'nowhere'; choose one of calibrated, cologne1, hcm, ingolstadt1"),
         ("training_seeds = { count = 6 }", "", "training_seeds: missing field; add it"),
         ("count = 6", "count = 0", "training_seeds.count: must be >= 1, got 0"),
         ("count = 6", "count = 6.0", "training_seeds.count: must be a whole number >= 1, got 6.0"),

@@ -113,9 +113,20 @@ def test_overall_measures_weigh_delay_by_vehicle_and_average_the_queues():
     }
     trips = [Trip("major", 0.0, 6.0, 1), Trip("major", 1.0, 9.0, 1), Trip("major", 2.0, 12.0, 2),
              Trip("minor", 3.0, 33.0, 0)]  # fmt: skip
+    greens = [green(0, 0, 30, max_out=True), green(1, 33, 48, max_out=True), green(0, 51, 71),
+              green(1, 74, 89, max_out=True)]  # fmt: skip
     # delay (6 + 9 + 12 + 33) / 4 = 15 per vehicle, not the streets' mean 21
-    assert overall_measures(streets, trips) == StreetMeasures(
+    assert overall_measures(streets, trips, greens) == StreetMeasures(
         delay_s=15.0, stops=1.0, queue_m=15.0, max_queue_m=50.0, vehicles=4, served=3, max_outs=3
+    )
+
+
+def test_with_no_street_measured_the_overall_queues_and_served_are_not_measured():
+    trips = [Trip("", 0.0, 6.0, 1), Trip("", 1.0, 12.0, 2)]
+    greens = [green(0, 0, 30, max_out=True), green(2, 33, 48), green(3, 51, 60, max_out=True)]
+    assert overall_measures({}, trips, greens) == StreetMeasures(
+        delay_s=9.0, stops=1.5, queue_m=None, max_queue_m=None, vehicles=2, served=None,
+        max_outs=2,
     )
 
 

@@ -41,8 +41,9 @@ def _add_evaluate(subparsers) -> None:
         formatter_class=argparse.RawDescriptionHelpFormatter,
     )
     parser.add_argument(
-        "--profile", required=True,
-        help="a profile name from scenarios/profiles/ or a path to a profile .toml file",
+        "--profile",
+        help="a profile name from scenarios/profiles/ or a path to a profile .toml file "
+        "(required but on a SUMO-network site, whose demand is its route files)",
     )  # fmt: skip
     parser.add_argument(
         "--controller", required=True,
@@ -54,14 +55,14 @@ def _add_evaluate(subparsers) -> None:
         "controller's are listed below); none for a controller without parameters",
     )  # fmt: skip
     parser.add_argument("--seed", type=int, required=True, help="SUMO's random seed")
-    parser.add_argument("--arrivals", default="random", help="random (default) or platoon")
-    parser.add_argument("--major-scale", type=float, default=1.0, help="major volume factor")
-    parser.add_argument("--minor-scale", type=float, default=1.0, help="minor volume factor")
+    parser.add_argument("--arrivals", help="random (default) or platoon")
+    parser.add_argument("--major-scale", type=float, help="major volume factor (default 1)")
+    parser.add_argument("--minor-scale", type=float, help="minor volume factor (default 1)")
     parser.add_argument("--horizon", type=float, help="simulated seconds (default: the profile)")
     parser.add_argument(
         "--intersection", metavar="NAME|PATH",
         help="an intersection name from scenarios/intersections/ (calibrated, the default; "
-        "hcm) or a path to an intersection .toml file",
+        "hcm; cologne1, a SUMO-network site) or a path to an intersection .toml file",
     )  # fmt: skip
     parser.add_argument(
         "--queue-source", default="true",
@@ -80,18 +81,31 @@ def _evaluate(args) -> None:
     from tuner.simulation.estimators import QueueSource
     from tuner.simulation.evaluation import evaluate
     from tuner.site.demand import Demand
-    from tuner.site.intersection import INTERSECTION_FILE, load_intersection
+    from tuner.site.intersection import INTERSECTION_FILE
+    from tuner.site.network_site import NetworkSite, load_site
     from tuner.site.profile import load_profile
 
     try:
-        intersection = load_intersection(args.intersection or INTERSECTION_FILE)
+        intersection = load_site(args.intersection or INTERSECTION_FILE)
     except InputError as error:
         raise InputError(f"--intersection: {error}") from None
-    try:
-        profile = load_profile(args.profile)
-    except InputError as error:
-        raise InputError(f"--profile: {error}") from None
-    demand = Demand(profile, args.arrivals, args.major_scale, args.minor_scale, args.horizon)
+    demand = None
+    if isinstance(intersection, NetworkSite):
+        given = [f"--{name.replace('_', '-')}" for name in
+                 ("profile", "arrivals", "major_scale", "minor_scale", "horizon")
+                 if getattr(args, name) is not None]  # fmt: skip
+        if given:
+            raise InputError(f"{given[0]}: a SUMO-network site's demand is its route files; "
+                             "leave it out")  # fmt: skip
+    else:
+        if args.profile is None:
+            raise InputError("--profile: required; give a profile name or file")
+        try:
+            profile = load_profile(args.profile)
+        except InputError as error:
+            raise InputError(f"--profile: {error}") from None
+        scales = [1.0 if scale is None else scale for scale in (args.major_scale, args.minor_scale)]
+        demand = Demand(profile, args.arrivals or "random", *scales, args.horizon)
     source = QueueSource(args.queue_source, args.penetration)
     params = parse_params(args.params)
     result = evaluate(intersection, demand, args.controller, params, args.seed, source)

@@ -114,10 +114,11 @@ def make_policy(controller: str, params: Mapping[str, float], timing: Timing) ->
     """Build and validate the max-green policy of a controller by name."""
     if controller not in PARAMETERS:
         raise InputError(f"controller: unknown controller {controller!r}; choose typical or ql")
-    check_names(controller, params, [p.name for p in PARAMETERS[controller]])
-    if controller == "typical":
-        names = ("gmax1", "gmax2")
+    if controller == "typical":  # one max green per phase: gmax1, gmax2, ...
+        names = tuple(f"gmax{k + 1}" for k in range(len(timing.min_green_s)))
+        check_names(controller, params, names)
     else:
+        check_names(controller, params, [p.name for p in PARAMETERS[controller]])
         if params["beta"] <= 0:
             raise InputError(f"params.beta: must be > 0, got {params['beta']}")
         names = ("lb1", "lb2")

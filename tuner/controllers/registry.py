@@ -18,11 +18,12 @@ from dataclasses import dataclass
 
 from tuner.controllers import dynamic_max, fixed_time, max_pressure, sotl, sumo_programs
 from tuner.controllers.actuated import PARAMETERS, ActuatedController, make_policy
-from tuner.controllers.base import ParameterSpec, SignalController
-from tuner.controllers.sumo_programs import SumoProgram
+from tuner.controllers.base import ParameterSpec, SignalController, check_names
+from tuner.controllers.sumo_programs import NetworkProgram, SumoProgram
 from tuner.errors import InputError
 from tuner.site.demand import Demand
 from tuner.site.intersection import Intersection
+from tuner.site.network_site import NetworkSite
 
 BASELINE = "typical"
 
@@ -34,12 +35,12 @@ class Context:
     designed on and the intersection's stop-line saturation flow
     (`tuner.simulation.saturation.controller_context` fills it in)."""
 
-    intersection: Intersection
+    intersection: Intersection | NetworkSite
     demand: Demand | None = None
     saturation_flow_veh_h: float | None = None
 
 
-Built = SignalController | SumoProgram  # a SumoProgram is run by SUMO itself
+Built = SignalController | SumoProgram | NetworkProgram  # the programs SUMO runs itself
 
 
 @dataclass(frozen=True)
@@ -82,6 +83,14 @@ def _webster(params: Mapping[str, float], context: Context) -> Built:
         params, context.intersection.timing, demand=design,
         saturation_flow_veh_h=context.saturation_flow_veh_h,
     )  # fmt: skip
+
+
+def _fixed(params: Mapping[str, float], context: Context) -> Built:
+    """A tuned pair of greens; on a SUMO-network site, the network's own program."""
+    if isinstance(context.intersection, NetworkSite):
+        check_names("fixed", params, ())  # the program's durations are the network's
+        return NetworkProgram()
+    return fixed_time.build_fixed(params, context.intersection.timing)
 
 
 def _sumo_program(name: str) -> Callable[[Mapping[str, float], Context], Built]:
@@ -133,8 +142,8 @@ _CONTROLLERS = (
     ),
     Controller(
         "fixed", "Fixed time", fixed_time.PARAMETERS["fixed"],
-        "fixed time, one tuned pair of greens",
-        lambda params, context: fixed_time.build_fixed(params, context.intersection.timing),
+        "fixed time, one tuned pair of greens (a SUMO-network site: its own program)",
+        _fixed,
     ),
     Controller(
         "sumo-actuated", "SUMO actuated", sumo_programs.PARAMETERS["sumo-actuated"],

@@ -130,6 +130,14 @@ class SumoProgram:
         return phases
 
 
+@dataclass(frozen=True)
+class NetworkProgram:
+    """The network's own program at the subject signal of a SUMO-network site, run
+    by SUMO as the network file has it: the site's `fixed` reference."""
+
+    controller: str = "fixed"
+
+
 def make_program(controller: str, params: Mapping[str, float], timing: Timing) -> SumoProgram:
     """Build and validate one of SUMO's programs by controller name."""
     if controller not in PARAMETERS:

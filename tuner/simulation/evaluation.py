@@ -13,7 +13,7 @@ from collections.abc import Mapping
 from dataclasses import dataclass
 
 from tuner.controllers import registry
-from tuner.controllers.sumo_programs import SumoProgram
+from tuner.controllers.sumo_programs import NetworkProgram, SumoProgram
 from tuner.errors import InputError
 from tuner.simulation import loop, measures
 from tuner.simulation.estimators import TRUE_QUEUES, QueueSource
@@ -21,7 +21,12 @@ from tuner.simulation.network import build_scenario
 from tuner.simulation.saturation import controller_context
 from tuner.site.demand import Demand
 from tuner.site.intersection import Intersection
-from tuner.vocabulary import STREETS
+from tuner.site.network_site import NetworkSite
+
+# The controllers a SUMO-network site runs so far: they read only the stop-bar loops.
+SITE_CONTROLLERS = ("fixed", "typical")
+# A SUMO-network site's demand is its route files, as given.
+ROUTE_FILES = "route files"
 
 
 @dataclass(frozen=True)
@@ -60,9 +65,13 @@ class Evaluation:
     def summary(self) -> str:
         """A few readable lines for the terminal."""
         params = ", ".join(f"{k}={v:g}" for k, v in self.params.items())
+        demand = (
+            "demand from the route files" if self.arrivals == ROUTE_FILES
+            else f"{self.arrivals} arrivals, scales major x{self.major_scale:g} minor "
+            f"x{self.minor_scale:g}"
+        )  # fmt: skip
         lines = [
-            f"{self.controller} ({params}), seed {self.seed}, {self.arrivals} arrivals, "
-            f"scales major x{self.major_scale:g} minor x{self.minor_scale:g}"
+            f"{self.controller} ({params}), seed {self.seed}, {demand}"
             + (
                 ""
                 if self.queue_source.estimator == "true"
@@ -74,8 +83,9 @@ class Evaluation:
         ]
         for name, m in [("overall", self.overall), *self.streets.items()]:
             lines.append(
-                f"{name:8}{m.delay_s:12.2f}{m.stops:11.2f}{m.queue_m:9.1f}{m.max_queue_m:9.1f}"
-                f"{m.vehicles:9d}{m.served:8d}{m.max_outs:9d}"
+                f"{name:8}{m.delay_s:12.2f}{m.stops:11.2f}{_shown(m.queue_m, 9, '.1f')}"
+                f"{_shown(m.max_queue_m, 9, '.1f')}{m.vehicles:9d}{_shown(m.served, 8, 'd')}"
+                f"{m.max_outs:9d}"
             )
         complete = [c for c in self.cycles if c["complete"]]
         if complete:
@@ -84,9 +94,14 @@ class Evaluation:
         return "\n".join(lines)
 
 
+def _shown(value, width: int, spec: str) -> str:
+    """A measure right-aligned in `width`, a dash where it was not measured."""
+    return f"{'-':>{width}}" if value is None else f"{value:{width}{spec}}"
+
+
 def evaluate(
-    intersection: Intersection,
-    demand: Demand,
+    intersection: Intersection | NetworkSite,
+    demand: Demand | None,
     controller: str,
     params: Mapping[str, float],
     seed: int,
@@ -98,33 +113,41 @@ def evaluate(
     `queue_source` says where a queue-reading controller's queues come from: true
     counts (the paper's experiments) or CV-based estimates at rate p. SUMO's own
     programs are run by SUMO. The intersection's evaluation area says where the
-    delay and stops are measured (`measured_from_entry`).
+    delay and stops are measured (`measured_from_entry`). A SUMO-network site
+    (demand None: its route files) runs `SITE_CONTROLLERS` on true queues.
     """
     spec = registry.get(controller)
     if queue_source != TRUE_QUEUES and not spec.reads_queues:
         raise InputError(f"queue_source: {controller} reads no queues; use true queues")
+    if isinstance(intersection, NetworkSite) and controller not in SITE_CONTROLLERS:
+        raise InputError(f"controller: a SUMO-network site runs {' and '.join(SITE_CONTROLLERS)} "
+                         f"so far, not {controller}")  # fmt: skip
     built = spec.build(params, controller_context(intersection, demand, controller))
     files = build_scenario(intersection, demand)
     from_entry = measured_from_entry(intersection, demand)
-    if isinstance(built, SumoProgram):
-        raw = loop.run_sumo_program(files, built, seed, demand.end_s, from_entry)
+    end_s = intersection.duration_s if demand is None else demand.end_s
+    if isinstance(built, SumoProgram | NetworkProgram):
+        raw = loop.run_sumo_program(files, built, seed, end_s, from_entry)
     else:
         raw = loop.run(
-            files, intersection, built, seed, demand.end_s, from_entry=from_entry,
-            queue_source=queue_source, arrival_rate_veh_s=demand.rate_veh_s,
+            files, intersection, built, seed, end_s, from_entry=from_entry,
+            queue_source=queue_source,
+            arrival_rate_veh_s=None if demand is None else demand.rate_veh_s,
         )  # fmt: skip
-    return _evaluation(raw, demand, controller, params, seed, queue_source)
+    phases = tuple(phase.name for phase in files.signal.phases)
+    return _evaluation(raw, demand, controller, params, seed, queue_source, phases)
 
 
-def measured_from_entry(intersection: Intersection, demand: Demand) -> bool:
+def measured_from_entry(intersection: Intersection | NetworkSite, demand: Demand | None) -> bool:
     """Whether major vehicles are measured from their entry to the subject approach:
     with platoon arrivals in the `subject` evaluation area; in the `route` area
     they are measured over their whole route, through the upstream signal."""
-    return demand.arrivals == "platoon" and intersection.evaluation.area == "subject"
+    platoons = demand is not None and demand.arrivals == "platoon"
+    return platoons and intersection.evaluation.area == "subject"
 
 
-def _evaluation(raw, demand, controller, params, seed, queue_source) -> Evaluation:
-    """Every measure of a finished run."""
+def _evaluation(raw, demand, controller, params, seed, queue_source, phases) -> Evaluation:
+    """Every measure of a finished run (`phases` names the signal's phases)."""
     streets = {
         street: measures.street_measures(
             [t for t in raw.trips if t.street == street],
@@ -133,18 +156,18 @@ def _evaluation(raw, demand, controller, params, seed, queue_source) -> Evaluati
             raw.greens,
             phase,
         )
-        for phase, street in enumerate(STREETS)
+        for phase, street in enumerate(raw.queue_m)  # the streets measured
     }
     return Evaluation(
         controller=controller,
         params=dict(params),
         seed=seed,
-        arrivals=demand.arrivals,
-        major_scale=demand.major_scale,
-        minor_scale=demand.minor_scale,
+        arrivals=ROUTE_FILES if demand is None else demand.arrivals,
+        major_scale=1.0 if demand is None else demand.major_scale,
+        minor_scale=1.0 if demand is None else demand.minor_scale,
         queue_source=queue_source,
-        overall=measures.overall_measures(streets, raw.trips),
+        overall=measures.overall_measures(streets, raw.trips, raw.greens),
         streets=streets,
-        cycles=measures.cycles(raw.greens, raw.end_s),
+        cycles=measures.cycles(raw.greens, raw.end_s, phases),
         time_series=measures.time_series(raw.trips, raw.queue_m, raw.queue_sample_s, raw.end_s),
     )

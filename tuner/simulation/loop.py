@@ -5,7 +5,12 @@ lets SUMO run one of its own programs there (`sumo_programs`). Both record the
 same measures and green intervals.
 
 libsumo runs one simulation per process (two threads fail or, worse, return
-wrong numbers), so parallel work must use processes.
+wrong numbers), so parallel work must use processes. On RESCO's cologne1 (SUMO
+1.28) a run that follows several others in the same process, started or loaded,
+can differ from the same run in a fresh one (its own program, seed 2: 42.56 s in
+bare `sumo`, in a fresh process and in a forked child per run; 43.41 s in some
+runs after six others; `--thread-rngs 1` does not cure it): SUMO's results there
+depend on the process's history. The paper's site repeats.
 """
 
 from __future__ import annotations
@@ -20,8 +25,8 @@ from pathlib import Path
 import libsumo as traci
 import numpy as np
 
-from tuner.controllers.base import GREEN, RED, GreenRecord, SignalController
-from tuner.controllers.sumo_programs import SumoProgram
+from tuner.controllers.base import GREEN, RED, YELLOW, GreenRecord, SignalController
+from tuner.controllers.sumo_programs import NetworkProgram, ProgramPhase, SumoProgram
 from tuner.errors import InputError
 from tuner.simulation import measures
 from tuner.simulation.estimators import (
@@ -38,8 +43,6 @@ from tuner.simulation.network import (
     QUEUE_MAX_GAP_M,
     QUEUE_SPEED_M_S,
     SERVED_DETECTOR,
-    SUBJECT_TLS,
-    UPSTREAM_TLS,
     VEHICLE_TYPE,
     ScenarioFiles,
     program_additional,
@@ -231,8 +234,9 @@ class _Recorder:
     approach's queue once a second, and, `from_entry`, the time loss and stops
     each major vehicle brings into the subject approach."""
 
-    def __init__(self, approaches: list[_Approach], step_s: float, from_entry: bool):
-        self.approaches, self.from_entry = approaches, from_entry
+    def __init__(self, files: ScenarioFiles, approaches: list[_Approach], step_s: float,
+                 from_entry: bool):  # fmt: skip
+        self.streets, self.approaches, self.from_entry = files.streets, approaches, from_entry
         self.steps_per_sample = max(1, round(QUEUE_SAMPLE_S / step_s))
         self.queue_m: list[list[float]] = [[] for _ in approaches]
         self.entry_time_loss_s: dict[str, float] = {}
@@ -255,10 +259,10 @@ class _Recorder:
         """The run's fields for `RawRun` (but trips), and "entry" for `_read_trips`."""
         served = {
             street: traci.inductionloop.getIntervalVehicleNumber(SERVED_DETECTOR[street])
-            for street in STREETS
+            for street in self.streets
         }
         return {
-            "queue_m": {s: np.array(samples_m) for s, samples_m in zip(STREETS, self.queue_m)},
+            "queue_m": {s: np.array(m) for s, m in zip(self.streets, self.queue_m, strict=True)},
             "served": served,
             "greens": greens,
             "queue_sample_s": self.steps_per_sample * step_s,
@@ -288,23 +292,46 @@ def run(
     with tempfile.TemporaryDirectory(prefix="tuner-") as tmp:
         tripinfo = Path(tmp) / "tripinfo.xml"
         with _running(files, seed, tripinfo):
-            raw = _simulate(files.signal, controller, end_s, from_entry, seed, queue_source,
+            raw = _simulate(files, controller, end_s, from_entry, seed, queue_source,
                             arrival_rate_veh_s)  # fmt: skip
-        trips = _read_trips(tripinfo, end_s, *raw.pop("entry"))
+        trips = _read_trips(tripinfo, files.begin_s, end_s, *raw.pop("entry"))
     return RawRun(trips=trips, **raw)
 
 
-def _simulate(
-    subject, controller, end_s, from_entry, seed, queue_source, arrival_rate_veh_s
-) -> dict:
-    step_s = traci.simulation.getDeltaT()
-    traci.trafficlight.setProgram(UPSTREAM_TLS, "tuner")
+def _queue_veh(files: ScenarioFiles, approaches: list[_Approach], phase: int) -> float:
+    """A phase's true queue now: its street's approach (`_Approach.queue_veh`), or,
+    where no street is measured, the vehicles at or below the queue speed on all
+    its lanes (the queue its green serves)."""
+    if approaches:
+        return approaches[phase].queue_veh()
+    lanes = files.signal.phases[phase].lanes
+    return sum(
+        traci.vehicle.getSpeed(vid) <= QUEUE_SPEED_M_S
+        for lane in lanes for vid in traci.lane.getLastStepVehicleIDs(lane)
+    )  # fmt: skip
+
+
+def _start(files: ScenarioFiles) -> list[_Approach]:
+    """Set the upstream signal's program, if any; the approaches of the streets."""
+    if files.upstream_tls is not None:
+        traci.trafficlight.setProgram(files.upstream_tls, "tuner")
+    if not files.streets:
+        return []
     vehicle_length_m = traci.vehicletype.getLength(VEHICLE_TYPE)
-    approaches = [_Approach(street, vehicle_length_m) for street in STREETS]
+    return [_Approach(street, vehicle_length_m) for street in files.streets]
+
+
+def _simulate(
+    files, controller, end_s, from_entry, seed, queue_source, arrival_rate_veh_s
+) -> dict:
+    """Times are counted from the scenario's begin."""
+    step_s = traci.simulation.getDeltaT()
+    subject, tls_id = files.signal, files.signal.tls_id
+    approaches = _start(files)
     signal = controller.signal()
-    traci.trafficlight.setRedYellowGreenState(SUBJECT_TLS, _state_string(subject, signal))
+    traci.trafficlight.setRedYellowGreenState(tls_id, _state_string(subject, signal))
     n_steps = int(round(end_s / step_s))
-    recorder = _Recorder(approaches, step_s, from_entry)
+    recorder = _Recorder(files, approaches, step_s, from_entry)
 
     cv_queues = None
     if queue_source.estimator != "true":
@@ -312,9 +339,9 @@ def _simulate(
 
     def read_queue(phase: int) -> float:
         if cv_queues is None:
-            return approaches[phase].queue_veh()
+            return _queue_veh(files, approaches, phase)
         observation = cv_queues[phase].observe(time_s)
-        rate = arrival_rate_veh_s(STREETS[phase], time_s) if arrival_rate_veh_s else 0.0
+        rate = arrival_rate_veh_s(files.streets[phase], time_s) if arrival_rate_veh_s else 0.0
         return estimate_queue_veh(
             queue_source.estimator, observation, queue_source.penetration, rate
         )
@@ -330,7 +357,7 @@ def _simulate(
                     if new == RED and old != RED:
                         cv_queues[phase].start_red(time_s)
             signal = new_signal
-            traci.trafficlight.setRedYellowGreenState(SUBJECT_TLS, _state_string(subject, signal))
+            traci.trafficlight.setRedYellowGreenState(tls_id, _state_string(subject, signal))
         if cv_queues is not None:
             for phase, state in enumerate(signal):
                 if state == RED:
@@ -341,50 +368,75 @@ def _simulate(
 
 
 def run_sumo_program(
-    files: ScenarioFiles, program: SumoProgram, seed: int, end_s: float, from_entry: bool
-) -> RawRun:
+    files: ScenarioFiles, program: SumoProgram | NetworkProgram, seed: int, end_s: float,
+    from_entry: bool,
+) -> RawRun:  # fmt: skip
     """Simulate until `end_s` with SUMO running `program` at the subject signal
     (`from_entry` as for `run`).
 
-    The program is written to a file for this run only. Its greens are recorded
-    from the phase SUMO shows: start and end at SUMO's switch times, max green =
-    maxDur, a max-out when the green lasted its maxDur (within half a step), and
-    the queue at the end of red read at the last step before the green, as `run`
-    reads it for tuner's controller.
+    One of SUMO's programs is written to a file for this run only; the network's
+    own program runs as the network has it. Greens are recorded from the phase
+    SUMO shows: start and end at SUMO's switch times, max green = maxDur (the
+    planned green of the network's pretimed program, which never maxes out), a
+    max-out when the green lasted its maxDur (within half a step), and the queue
+    at the end of red read at the last step before the green, as `run` reads it
+    for tuner's controller.
     """
     with tempfile.TemporaryDirectory(prefix="tuner-") as tmp:
         tripinfo = Path(tmp) / "tripinfo.xml"
-        additional = Path(tmp) / "program.add.xml"
-        additional.write_text(program_additional(program, files.signal))
+        if isinstance(program, NetworkProgram):
+            additional, program_id, phases = None, None, _network_phases(files.signal)
+        else:
+            additional, program_id = Path(tmp) / "program.add.xml", program.controller
+            additional.write_text(program_additional(program, files.signal))
+            phases = program.phases()
         with _running(files, seed, tripinfo, additional):
-            raw = _simulate_program(program, end_s, from_entry)
-        trips = _read_trips(tripinfo, end_s, *raw.pop("entry"))
+            raw = _simulate_program(files, phases, program_id, end_s, from_entry)
+        trips = _read_trips(tripinfo, files.begin_s, end_s, *raw.pop("entry"))
     return RawRun(trips=trips, **raw)
 
 
-def _simulate_program(program: SumoProgram, end_s: float, from_entry: bool) -> dict:
+def _network_phases(signal: Signal) -> list[ProgramPhase]:
+    """The network's own program as `ProgramPhase`s: a green phase's green lasts its
+    planned duration; a change after it is its yellow (or its red, without a y)."""
+    greens = {signal.state(k, GREEN): k for k in range(len(signal.phases))}
+    last = next(greens[p.state] for p in reversed(signal.program) if p.state in greens)
+    phases = []
+    for p in signal.program:
+        if p.state in greens:
+            last = greens[p.state]
+            phases.append(ProgramPhase(last, GREEN, p.duration_s, None, p.duration_s))
+        else:
+            phases.append(ProgramPhase(last, YELLOW if YELLOW in p.state else RED, p.duration_s))
+    return phases
+
+
+def _simulate_program(
+    files: ScenarioFiles, phases: list[ProgramPhase], program_id: str | None, end_s: float,
+    from_entry: bool,
+) -> dict:  # fmt: skip
+    """SUMO runs `program_id` (None: the network's own, pretimed, program)."""
     step_s = traci.simulation.getDeltaT()
-    traci.trafficlight.setProgram(UPSTREAM_TLS, "tuner")
-    traci.trafficlight.setProgram(SUBJECT_TLS, program.controller)
-    phases = program.phases()
-    vehicle_length_m = traci.vehicletype.getLength(VEHICLE_TYPE)
-    approaches = [_Approach(street, vehicle_length_m) for street in STREETS]
+    tls_id = files.signal.tls_id
+    approaches = _start(files)
+    if program_id is not None:
+        traci.trafficlight.setProgram(tls_id, program_id)
     n_steps = int(round(end_s / step_s))
-    recorder = _Recorder(approaches, step_s, from_entry)
+    recorder = _Recorder(files, approaches, step_s, from_entry)
     greens: list[GreenRecord] = []
-    index = traci.trafficlight.getPhase(SUBJECT_TLS)
+    index = traci.trafficlight.getPhase(tls_id)
     start_s, queue_at_red_end_veh, queue_now_veh = 0.0, 0.0, 0.0
     for k in range(n_steps):
         time_s = k * step_s  # SUMO switches the signal at the start of the step
         upcoming = phases[(index + 1) % len(phases)]
         if upcoming.interval == GREEN:
-            queue_now_veh = approaches[upcoming.phase].queue_veh()
+            queue_now_veh = _queue_veh(files, approaches, upcoming.phase)
         traci.simulationStep()
-        new_index = traci.trafficlight.getPhase(SUBJECT_TLS)
+        new_index = traci.trafficlight.getPhase(tls_id)
         if new_index != index:
             green = phases[index]
             if green.interval == GREEN:
-                max_out = time_s - start_s >= green.max_s - step_s / 2
+                max_out = program_id is not None and time_s - start_s >= green.max_s - step_s / 2
                 greens.append(GreenRecord(green.phase, start_s, time_s, green.max_s, max_out,
                                           queue_at_red_end_veh))  # fmt: skip
             if phases[new_index].interval == GREEN:
@@ -398,8 +450,9 @@ def _simulate_program(program: SumoProgram, end_s: float, from_entry: bool) -> d
     return recorder.result(greens, step_s, end_s)
 
 
-def _read_trips(tripinfo: Path, end_s: float, from_entry: bool, entry_time_loss_s,
-                entry_waiting_count) -> list[measures.Trip]:  # fmt: skip
+def _read_trips(tripinfo: Path, begin_s: float, end_s: float, from_entry: bool,
+                entry_time_loss_s, entry_waiting_count) -> list[measures.Trip]:  # fmt: skip
+    """Each vehicle's trip, its times counted from `begin_s` (as `end_s` is)."""
     trips = []
     for element in ET.parse(tripinfo).getroot().iter("tripinfo"):
         vid = element.get("id")
@@ -412,7 +465,8 @@ def _read_trips(tripinfo: Path, end_s: float, from_entry: bool, entry_time_loss_
             measures.Trip(
                 street=street,
                 # an undeparted vehicle's departDelay is its wait so far, to the end
-                desired_arrival_s=(depart_s if depart_s >= 0 else end_s) - depart_delay_s,
+                desired_arrival_s=(depart_s - begin_s if depart_s >= 0 else end_s)
+                - depart_delay_s,
                 delay_s=measures.vehicle_delay_s(
                     float(element.get("timeLoss", 0.0)),
                     depart_delay_s,
@@ -451,11 +505,11 @@ def measure_saturation_flow(
     spans_s = []
     for seed in seeds:
         with _running(files, seed):
-            traci.trafficlight.setRedYellowGreenState(SUBJECT_TLS, red)
+            traci.trafficlight.setRedYellowGreenState(files.signal.tls_id, red)
             crossings: dict[str, float] = {}
             while traci.simulation.getTime() < demand.end_s:
                 if traci.simulation.getTime() >= red_s:
-                    traci.trafficlight.setRedYellowGreenState(SUBJECT_TLS, green)
+                    traci.trafficlight.setRedYellowGreenState(files.signal.tls_id, green)
                 traci.simulationStep()
                 for vid in traci.inductionloop.getLastStepVehicleIDs(SERVED_DETECTOR["minor"]):
                     crossings.setdefault(vid, traci.simulation.getTime())
@@ -493,7 +547,7 @@ def observe_fixed_time_queues(
             time_s = traci.simulation.getTime()
             red_now = time_s % cycle_s >= green_s
             if red_now and not in_red:
-                traci.trafficlight.setRedYellowGreenState(SUBJECT_TLS, all_red)
+                traci.trafficlight.setRedYellowGreenState(files.signal.tls_id, all_red)
                 for cv_queue in cv_queues.values():
                     cv_queue.start_red(time_s)
             elif not red_now and (in_red or k == 0):
@@ -502,7 +556,7 @@ def observe_fixed_time_queues(
                                  "true_veh": approach.queue_veh(),
                                  "observations": {p: q.observe(time_s)
                                                   for p, q in cv_queues.items()}})  # fmt: skip
-                traci.trafficlight.setRedYellowGreenState(SUBJECT_TLS, minor_green)
+                traci.trafficlight.setRedYellowGreenState(files.signal.tls_id, minor_green)
             in_red = red_now
             traci.simulationStep()
             if in_red:

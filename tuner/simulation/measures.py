@@ -97,14 +97,15 @@ def queue_length_m(
 
 @dataclass(frozen=True)
 class StreetMeasures:
-    """Averages over one street's vehicles and the run's duration."""
+    """Averages over one street's vehicles and the run's duration; the queues and
+    the served count are None where no street is measured (a SUMO-network site)."""
 
     delay_s: float
     stops: float
-    queue_m: float
-    max_queue_m: float
+    queue_m: float | None
+    max_queue_m: float | None
     vehicles: int
-    served: int
+    served: int | None
     max_outs: int
 
 
@@ -127,29 +128,35 @@ def street_measures(
     )
 
 
-def overall_measures(streets: dict[str, StreetMeasures], trips: list[Trip]) -> StreetMeasures:
+def overall_measures(
+    streets: dict[str, StreetMeasures], trips: list[Trip], greens: list[GreenRecord]
+) -> StreetMeasures:
     """Intersection totals: delay and stops per vehicle over all vehicles; queue
-    lengths are the mean over the approaches (VISSIM's node evaluation averages
-    its queue counters)."""
+    lengths are the mean over the streets' approaches (VISSIM's node evaluation
+    averages its queue counters), None with no street measured."""
+    measured = bool(streets)
     return StreetMeasures(
         delay_s=_mean([trip.delay_s for trip in trips]),
         stops=_mean([trip.stops for trip in trips]),
-        queue_m=_mean([s.queue_m for s in streets.values()]),
-        max_queue_m=max(s.max_queue_m for s in streets.values()),
-        vehicles=sum(s.vehicles for s in streets.values()),
-        served=sum(s.served for s in streets.values()),
-        max_outs=sum(s.max_outs for s in streets.values()),
+        queue_m=_mean([s.queue_m for s in streets.values()]) if measured else None,
+        max_queue_m=max(s.max_queue_m for s in streets.values()) if measured else None,
+        vehicles=len(trips),
+        served=sum(s.served for s in streets.values()) if measured else None,
+        max_outs=sum(1 for green in greens if green.max_out),
     )
 
 
-def cycles(greens: list[GreenRecord], end_s: float) -> list[dict]:
-    """One row per cycle: a cycle runs from one major green start to the next."""
+def cycles(
+    greens: list[GreenRecord], end_s: float, phases: tuple[str, ...] = STREETS
+) -> list[dict]:
+    """One row per cycle: a cycle runs from one start of phase 0's green (the major
+    street's) to the next; `phases` names the phases in the row's keys."""
     starts = [g.start_s for g in greens if g.phase == 0]
     rows = []
     for k, start_s in enumerate(starts):
         next_s = starts[k + 1] if k + 1 < len(starts) else end_s
         row = {"start_s": start_s, "length_s": next_s - start_s, "complete": k + 1 < len(starts)}
-        for phase, street in enumerate(STREETS):
+        for phase, street in enumerate(phases):
             green = next(
                 (g for g in greens if g.phase == phase and start_s <= g.start_s < next_s), None
             )
@@ -164,11 +171,12 @@ def cycles(greens: list[GreenRecord], end_s: float) -> list[dict]:
 def time_series(
     trips: list[Trip], queue_m: dict[str, np.ndarray], sample_s: float, end_s: float
 ) -> list[dict]:
-    """Per street and 5-minute bin: delay and stops of the vehicles whose desired
-    arrival falls in the bin, and the time-averaged queue over the bin."""
+    """Per street (those of `queue_m`) and 5-minute bin: delay and stops of the
+    vehicles whose desired arrival falls in the bin, and the time-averaged queue
+    over the bin."""
     rows = []
     edges = np.arange(0.0, end_s + TIME_SERIES_BIN_S, TIME_SERIES_BIN_S)
-    for street in STREETS:
+    for street in queue_m:
         street_trips = [t for t in trips if t.street == street]
         samples = queue_m[street]
         sample_times = (np.arange(len(samples)) + 1) * sample_s

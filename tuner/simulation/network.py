@@ -17,6 +17,7 @@ from __future__ import annotations
 
 import dataclasses
 import functools
+import hashlib
 import inspect
 import os
 import shutil
@@ -28,10 +29,12 @@ from pathlib import Path
 import sumo
 
 from tuner.controllers import sumo_programs
+from tuner.errors import InputError
 from tuner.paths import digest
 from tuner.simulation.sumo_net import read_signal
 from tuner.site.demand import Demand
 from tuner.site.intersection import Intersection
+from tuner.site.network_site import STOP_BAR_DETECTOR_M, NetworkSite
 from tuner.site.profile import Profile
 from tuner.site.signal import Signal
 from tuner.vocabulary import STREETS
@@ -77,10 +80,15 @@ def stop_bar_detector(lane: str) -> str:
 
 @dataclass(frozen=True)
 class ScenarioFiles:
-    """Paths of one scenario's SUMO files, and the subject signal they were written for."""
+    """Paths of one scenario's SUMO files; the subject signal they were written for;
+    the streets measured apart (the paper's; none on a SUMO-network site), the
+    fixed-time signal upstream (None: none) and the time the simulation begins."""
 
     directory: Path
     signal: Signal
+    streets: tuple[str, ...]
+    upstream_tls: str | None
+    begin_s: float
 
     @property
     def sumocfg(self) -> Path:
@@ -148,14 +156,7 @@ def _additional(intersection: Intersection, profile: Profile, signal: Signal) ->
     typical = profile.paper_optimum.get("typical", {})
     gmax1, gmax2 = typical.get("gmax1", ub_s), typical.get("gmax2", ub_s)
     u = intersection.upstream_signal
-    det_m = intersection.geometry.stop_bar_detector_m
-    lines = ["<additional>"]
-    for lane in dict.fromkeys(lane for phase in signal.phases for lane in phase.lanes):
-        lines.append(
-            f'  <inductionLoop id="{stop_bar_detector(lane)}" lane="{lane}" '
-            f'pos="{-det_m / 2:.2f}" length="{det_m}" period="86400" file="NUL" '
-            'friendlyPos="true"/>'
-        )
+    lines = ["<additional>", *_stop_bars(signal, intersection.geometry.stop_bar_detector_m)]
     for street in STREETS:
         lane = f"{APPROACH[street]}_0"
         lines.append(
@@ -184,6 +185,17 @@ def _additional(intersection: Intersection, profile: Profile, signal: Signal) ->
         "</additional>",
     ]
     return "\n".join(lines) + "\n"
+
+
+def _stop_bars(signal: Signal, length_m: float) -> list[str]:
+    """A stop-bar presence loop on every incoming lane of a green phase, ending at
+    the stop line."""
+    return [
+        f'  <inductionLoop id="{stop_bar_detector(lane)}" lane="{lane}" '
+        f'pos="{-length_m / 2:.2f}" length="{length_m}" period="86400" file="NUL" '
+        'friendlyPos="true"/>'
+        for lane in dict.fromkeys(lane for phase in signal.phases for lane in phase.lanes)
+    ]
 
 
 def _tl_logic(program: sumo_programs.SumoProgram, program_id: str, signal: Signal) -> list[str]:
@@ -331,18 +343,23 @@ def subject_signal(intersection: Intersection) -> Signal:
     return dataclasses.replace(signal, phases=phases)
 
 
-def build_scenario(intersection: Intersection, demand: Demand) -> ScenarioFiles:
-    """Write (once) every file SUMO needs for this intersection and demand."""
+def build_scenario(
+    intersection: Intersection | NetworkSite, demand: Demand | None
+) -> ScenarioFiles:
+    """Write (once) every file SUMO needs for this intersection and demand (a
+    SUMO-network site's demand is its route files: `build_site_scenario`)."""
+    if isinstance(intersection, NetworkSite):
+        return build_site_scenario(intersection)
     net = build_network(intersection)
     signal = subject_signal(intersection)
     settings = (intersection.geometry, intersection.timing, intersection.upstream_signal,
                 intersection.simulation)  # fmt: skip
     templates = _source(
         _additional, _tl_logic, sumo_programs, _routes, Demand.flows, _sumocfg, build_scenario,
-        stop_bar_detector, subject_signal, read_signal, Signal,
+        stop_bar_detector, subject_signal, read_signal, Signal, _stop_bars,
     )
     key = digest(*settings, demand, net.parent.name, templates)  # the net's key has SUMO's version
-    files = ScenarioFiles(cache_dir() / f"scenario-{key}", signal)
+    files = ScenarioFiles(cache_dir() / f"scenario-{key}", signal, STREETS, UPSTREAM_TLS, 0.0)
 
     def write(tmp: Path) -> None:
         shutil.copyfile(net, tmp / "network.net.xml")
@@ -353,3 +370,63 @@ def build_scenario(intersection: Intersection, demand: Demand) -> ScenarioFiles:
     _write_atomically(files.directory, write)
     return files
 
+
+
+def site_signal(site: NetworkSite) -> Signal:
+    """A SUMO-network site's signal, each green phase with the site's min green."""
+    signal = read_signal(site.net_file, site.tls_id)
+    names = ", ".join(p.name for p in signal.phases)
+    if len(site.timing.min_green_s) != len(signal.phases):
+        raise InputError(
+            f"timing.min_green_s: {len(site.timing.min_green_s)} values for the "
+            f"{len(signal.phases)} green phases of {site.tls_id!r} ({names}); give one per phase"
+        )
+    phases = tuple(dataclasses.replace(p, min_green_s=min_s)
+                   for p, min_s in zip(signal.phases, site.timing.min_green_s))  # fmt: skip
+    return dataclasses.replace(signal, phases=phases)
+
+
+def build_site_scenario(site: NetworkSite) -> ScenarioFiles:
+    """Write (once) a SUMO-network site's files: its network and route files as
+    given, a stop-bar loop on every incoming lane of a green phase, and a .sumocfg
+    for the site's period (teleporting off, as RESCO runs it)."""
+    signal = site_signal(site)
+    given = (site.net_file, *site.route_files)
+    contents = [hashlib.sha256(path.read_bytes()).hexdigest() for path in given]
+    settings = (site.tls_id, site.begin_s, site.end_s, site.timing, site.step_length_s)
+    templates = _source(_stop_bars, stop_bar_detector, site_signal, read_signal, Signal,
+                        build_site_scenario)  # fmt: skip
+    key = digest(contents, settings, sumo.__version__, templates)
+    files = ScenarioFiles(cache_dir() / f"site-{key}", signal, (), None, site.begin_s)
+    routes = [f"demand{k}.rou.xml" for k in range(len(site.route_files))]
+
+    def write(tmp: Path) -> None:
+        shutil.copyfile(site.net_file, tmp / files.net.name)
+        for source, name in zip(site.route_files, routes):
+            shutil.copyfile(source, tmp / name)
+        stop_bars = _stop_bars(signal, STOP_BAR_DETECTOR_M)
+        (tmp / files.additional.name).write_text("\n".join(["<additional>", *stop_bars,
+                                                            "</additional>"]) + "\n")
+        (tmp / files.sumocfg.name).write_text(f"""<configuration>
+  <input>
+    <net-file value="{files.net.name}"/>
+    <route-files value="{",".join(routes)}"/>
+    <additional-files value="{files.additional.name}"/>
+  </input>
+  <time>
+    <begin value="{site.begin_s:g}"/>
+    <end value="{site.end_s:g}"/>
+    <step-length value="{site.step_length_s}"/>
+  </time>
+  <processing>
+    <time-to-teleport value="-1"/>
+  </processing>
+  <report>
+    <no-step-log value="true"/>
+    <duration-log.disable value="true"/>
+  </report>
+</configuration>
+""")
+
+    _write_atomically(files.directory, write)
+    return files

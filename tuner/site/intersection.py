@@ -86,7 +86,7 @@ class Timing:
     queue_index: str = "latest"
 
     def validate(self, table: Table) -> None:
-        table.check(len(self.min_green_s) == 2, "min_green_s", "give [major, minor]")
+        table.check(len(self.min_green_s) > 0, "min_green_s", "give one per phase")
         for i, value in enumerate(self.min_green_s):
             table.check(value > 0, f"min_green_s[{i}]", f"must be > 0, got {value:g}")
         check_positive(self, table, ["yellow_s", "gap_s", "max_green_upper_bound_s"])
@@ -191,6 +191,8 @@ class Intersection:
             if f.name != "calibration":
                 empty = Table({}, table.file, f.name)  # an optional table left out
                 getattr(self, f.name).validate(table.table(f.name, empty))
+        timing = table.table("timing")
+        timing.check(len(self.timing.min_green_s) == 2, "min_green_s", "give [major, minor]")
 
     def record(self) -> dict:
         """The intersection as plain data (`dataclasses.asdict`), without the
@@ -233,9 +235,15 @@ def intersection_path(name_or_path: Path | str, relative_to: Path | None = None)
 
 
 def load_intersection(name_or_path: Path | str = INTERSECTION_FILE) -> Intersection:
-    """Read and validate an intersection file, by name or path."""
+    """Read and validate an intersection file of the paper's template, by name or path
+    (`tuner.site.network_site.load_site` reads either kind)."""
     path = intersection_path(name_or_path)
     table = read_toml(path, "intersection")
+    if "network" in table:
+        raise InputError(
+            f"{path}: a SUMO-network site; only `tuner evaluate` runs those so far: give an "
+            "intersection of the paper's template here"
+        )
     intersection = table.to(Intersection)
     intersection.validate(table)
     return intersection

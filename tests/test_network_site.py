@@ -1,0 +1,140 @@
+"""A SUMO-network site (RESCO's cologne1): its file, its scenario, and evaluations under
+the network's own program and typical actuated control on its four phases."""
+
+import json
+import subprocess
+import sys
+import xml.etree.ElementTree as ET
+
+import numpy as np
+import pytest
+
+from tuner.cli import main
+from tuner.controllers.actuated import make_policy
+from tuner.errors import InputError
+from tuner.simulation.evaluation import evaluate
+from tuner.simulation.loop import _network_phases, sumo_args
+from tuner.simulation.network import build_scenario, site_signal
+from tuner.site.intersection import INTERSECTIONS_DIR, load_intersection
+from tuner.site.network_site import NetworkSite, load_site
+
+COLOGNE1 = INTERSECTIONS_DIR / "cologne1.toml"
+TYPICAL = {"gmax1": 30, "gmax2": 10, "gmax3": 30, "gmax4": 10}
+
+
+@pytest.fixture(scope="module")
+def cologne1() -> NetworkSite:
+    return load_site("cologne1")
+
+
+def write(tmp_path, text: str):
+    path = tmp_path / "site.toml"
+    path.write_text(COLOGNE1.read_text().replace("../networks", str(INTERSECTIONS_DIR.parent /
+                                                                   "networks")) + text)
+    return path
+
+
+def test_the_site_file_names_the_net_the_light_the_routes_and_the_period(cologne1):
+    assert cologne1.net_file.name == "cologne1.net.xml" and cologne1.net_file.is_file()
+    assert [p.name for p in cologne1.route_files] == ["cologne1.rou.xml"]
+    assert (cologne1.tls_id, cologne1.begin_s, cologne1.end_s) == (
+        "GS_cluster_357187_359543", 25200.0, 28800.0)
+    assert cologne1.duration_s == 3600.0 and cologne1.step_length_s == 1.0
+    assert cologne1.timing.min_green_s == (5.0,) * 4 and cologne1.timing.yellow_s == 3.0
+    assert load_site() == load_intersection()  # the paper's template, as before
+
+
+def test_the_papers_loader_refuses_a_network_site_in_one_line():
+    with pytest.raises(InputError, match="a SUMO-network site; only `tuner evaluate`"):
+        load_intersection("cologne1")
+
+
+@pytest.mark.parametrize(
+    "old, new, message",
+    [
+        ('net_file = "', 'net_file = "absent-', "network.net_file: no file"),
+        ("end_s = 28800", "end_s = 25000", "network.end_s: must be after begin_s = 25200"),
+        ("route_files = [", "route_files = [] # [", "give at least one route file"),
+        ("tls_id = ", "tls = ", "network.tls: unknown field"),
+        ("yellow_s = 3.0", "yellow_s = 0", "timing.yellow_s: must be > 0"),
+    ],
+)
+def test_a_bad_site_file_names_the_field(tmp_path, old, new, message):
+    path = write(tmp_path, "")
+    path.write_text(path.read_text().replace(old, new, 1))
+    with pytest.raises(InputError, match=message):
+        load_site(path)
+
+
+def test_one_min_green_per_green_phase(cologne1):
+    import dataclasses
+
+    three = dataclasses.replace(cologne1, timing=dataclasses.replace(
+        cologne1.timing, min_green_s=(5.0, 5.0, 5.0)))  # fmt: skip
+    with pytest.raises(InputError, match=r"3 values for the 4 green phases of "
+                                         r"'GS_cluster_357187_359543' \(phase 0, phase 2"):
+        site_signal(three)
+    assert [p.min_green_s for p in site_signal(cologne1).phases] == [5.0] * 4
+
+
+def test_the_networks_program_maps_to_its_green_phases_yellows_and_all_reds(cologne1):
+    phases = _network_phases(site_signal(cologne1))
+    # 29/5/6/5/29/5/6/5 s: each green phase's green, then its change (y in each)
+    assert [(p.phase, p.interval, p.duration_s) for p in phases] == [
+        (0, "G", 29), (0, "y", 5), (1, "G", 6), (1, "y", 5),
+        (2, "G", 29), (2, "y", 5), (3, "G", 6), (3, "y", 5)]  # fmt: skip
+    assert phases[0].max_s == 29
+
+
+def test_typical_takes_one_max_green_per_phase(cologne1):
+    with pytest.raises(InputError, match="typical takes exactly gmax1, gmax2, gmax3, gmax4"):
+        make_policy("typical", {"gmax1": 30, "gmax2": 10}, cologne1.timing)
+    assert make_policy("typical", TYPICAL, cologne1.timing).max_greens_s == (30, 10, 30, 10)
+
+
+@pytest.mark.sumo
+def test_the_networks_own_program_scores_as_bare_sumo_runs_it(cologne1, tmp_path):
+    # in a fresh process (`tuner.simulation.loop`: a run after others may differ)
+    run = tmp_path / "run.json"
+    subprocess.run([sys.executable, "-m", "tuner.cli", "evaluate", "--intersection", "cologne1",
+                    "--controller", "fixed", "--seed", "1", "--json", str(run)],
+                   check=True, capture_output=True, timeout=120)  # fmt: skip
+    result = json.loads(run.read_text())
+    tripinfo = tmp_path / "tripinfo.xml"
+    subprocess.run(sumo_args(build_scenario(cologne1, None), 1, tripinfo), check=True,
+                   timeout=120)  # fmt: skip
+    trips = ET.parse(tripinfo).getroot().findall("tripinfo")
+    delays_s = [float(t.get("timeLoss")) + float(t.get("departDelay")) for t in trips]
+    overall = result["overall"]
+    assert overall["vehicles"] == len(trips) == 2015  # every trip of the route file
+    assert overall["delay_s"] == pytest.approx(float(np.mean(delays_s)), abs=1e-9)
+    assert overall["max_outs"] == 0  # a pretimed program never maxes out
+    assert overall["queue_m"] is None and "major" not in result
+    complete = [c for c in result["cycles"] if c["complete"]]
+    assert {c["length_s"] for c in complete} == {90.0}
+    for name, green_s in {"phase 0": 29.0, "phase 2": 6.0, "phase 4": 29.0, "phase 6": 6.0}.items():
+        assert {c[f"{name}_green_s"] for c in complete} == {green_s}  # the program's
+
+
+@pytest.mark.sumo
+def test_typical_control_runs_the_four_phases_with_their_max_greens(cologne1):
+    result = evaluate(cologne1, None, "typical", TYPICAL, seed=1)
+    assert result.overall.vehicles == 2015
+    cycles = [c for c in result.cycles if c["complete"]]
+    for name, gmax_s in zip(("phase 0", "phase 2", "phase 4", "phase 6"), TYPICAL.values()):
+        served = [c for c in cycles if c[f"{name}_green_s"] > 0]
+        assert served, name  # every phase gets greens
+        assert {c[f"{name}_max_green_s"] for c in served} == {gmax_s}
+        assert min(c[f"{name}_green_s"] for c in served) >= 5.0  # its min green
+    assert result.overall.max_outs > 0 and result.overall.delay_s > 0
+
+
+def test_the_command_line_refuses_a_profile_on_a_network_site(capsys):
+    assert main(["evaluate", "--intersection", "cologne1", "--controller", "fixed", "--seed",
+                 "1", "--profile", "profile1"]) == 2  # fmt: skip
+    assert "--profile: a SUMO-network site's demand is its route files" in capsys.readouterr().err
+
+
+def test_a_network_site_runs_only_the_controllers_that_read_stop_bars(cologne1):
+    with pytest.raises(InputError, match="runs fixed and typical so far, not sotl"):
+        evaluate(cologne1, None, "sotl", {"theta": 28, "omega": 26, "mu": 7}, seed=1)

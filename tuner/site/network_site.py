@@ -1,0 +1,81 @@
+"""A site given as a SUMO network: a `.net.xml`, the traffic light tuner controls, the
+route files that are its demand as given, and the simulated period.
+
+An intersection file with a [network] table is one (`load_site` reads either
+kind of intersection file). Paths are relative to the file. The
+[timing] table holds one min green per green phase of the light, in program order
+(`tuner.simulation.sumo_net` reads the phases), and the yellow, all-red, gap and
+upper bound shared by all phases.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from pathlib import Path
+
+from tuner.config import Table, read_toml
+from tuner.site.intersection import (
+    INTERSECTION_FILE,
+    Intersection,
+    Timing,
+    intersection_path,
+    load_intersection,
+)
+
+# The paper's stop-bar loop length (scenarios/intersections/*.toml geometry).
+STOP_BAR_DETECTOR_M = 5.0
+
+
+@dataclass(frozen=True)
+class NetworkSite:
+    """A SUMO network's signalised intersection and its demand as route files."""
+
+    net_file: Path
+    tls_id: str
+    route_files: tuple[Path, ...]
+    begin_s: float
+    end_s: float
+    timing: Timing
+    step_length_s: float = 1.0  # SUMO's default, as RESCO runs it
+
+    @property
+    def duration_s(self) -> float:
+        return self.end_s - self.begin_s
+
+
+def load_site(name_or_path: Path | str = INTERSECTION_FILE) -> Intersection | NetworkSite:
+    """Read and validate an intersection file, by name or path: the paper's template
+    (an `Intersection`) or, with a [network] table, a `NetworkSite`."""
+    path = intersection_path(name_or_path)
+    table = read_toml(path, "intersection")
+    if "network" in table:
+        return read_network_site(table, path.parent)
+    return load_intersection(path)
+
+
+def read_network_site(table: Table, folder: Path) -> NetworkSite:
+    """The site of an intersection file with a [network] table; `folder` is the file's."""
+    table.allow(("network", "timing", "simulation"), "table")
+    network = table.table("network")
+    network.allow(("net_file", "tls_id", "route_files", "begin_s", "end_s"))
+    net_file = _existing(network, "net_file", folder)
+    routes = network.strings("route_files")
+    network.check(len(routes) > 0, "route_files", "give at least one route file")
+    route_files = tuple(_existing(network, "route_files", folder, name) for name in routes)
+    begin_s = network.number("begin_s", ge=0)
+    end_s = network.number("end_s")
+    network.check(end_s > begin_s, "end_s", f"must be after begin_s = {begin_s:g}")
+    timing_table = table.table("timing")
+    timing = timing_table.to(Timing)
+    timing.validate(timing_table)
+    simulation = table.table("simulation", Table({}, table.file, "simulation"))
+    simulation.allow(("step_length_s",))
+    step_s = simulation.number("step_length_s", 1.0, gt=0)
+    return NetworkSite(net_file, network.string("tls_id"), route_files, begin_s, end_s, timing,
+                       step_s)  # fmt: skip
+
+
+def _existing(table: Table, key: str, folder: Path, name: str | None = None) -> Path:
+    path = (folder / (name if name is not None else table.string(key))).resolve()
+    table.check(path.is_file(), key, f"no file {path}", "give a path relative to this file")
+    return path
