@@ -34,15 +34,21 @@ def _add_evaluate(subparsers) -> None:
         "evaluate",
         help="simulate one controller on one demand and seed, and print its measures",
         description="Simulate one hour (or the profile's length) of the paper's intersection "
-        "under one controller and print delay, stops, queue and max-outs, overall and per street.",
+        "under one controller and print delay, stops, queue and max-outs, overall and per street; "
+        "or the period of a SUMO-network site (cologne1, ingolstadt1) with its route files, "
+        "overall.",
         epilog=_parameters_text(CONTROLLERS) + "\n\nexamples:\n  tuner evaluate --profile "
         "profile1 --controller ql --params beta=2.5,lb1=55,lb2=10 --seed 3 --arrivals platoon "
-        "--json run.json\n  tuner evaluate --profile profile1 --controller webster --seed 1",
+        "--json run.json\n  tuner evaluate --profile profile1 --controller webster --seed 1\n"
+        "  tuner evaluate --intersection cologne1 --controller fixed --seed 1   (its own "
+        "program)\n  tuner evaluate --intersection cologne1 --controller typical --params "
+        "gmax1=30,gmax2=10,gmax3=30,gmax4=10 --seed 1   (one max green per phase)",
         formatter_class=argparse.RawDescriptionHelpFormatter,
     )
     parser.add_argument(
-        "--profile", required=True,
-        help="a profile name from scenarios/profiles/ or a path to a profile .toml file",
+        "--profile",
+        help="a profile name from scenarios/profiles/ or a path to a profile .toml file "
+        "(required but on a SUMO-network site, whose demand is its route files)",
     )  # fmt: skip
     parser.add_argument(
         "--controller", required=True,
@@ -54,14 +60,14 @@ def _add_evaluate(subparsers) -> None:
         "controller's are listed below); none for a controller without parameters",
     )  # fmt: skip
     parser.add_argument("--seed", type=int, required=True, help="SUMO's random seed")
-    parser.add_argument("--arrivals", default="random", help="random (default) or platoon")
-    parser.add_argument("--major-scale", type=float, default=1.0, help="major volume factor")
-    parser.add_argument("--minor-scale", type=float, default=1.0, help="minor volume factor")
+    parser.add_argument("--arrivals", help="random (default) or platoon")
+    parser.add_argument("--major-scale", type=float, help="major volume factor (default 1)")
+    parser.add_argument("--minor-scale", type=float, help="minor volume factor (default 1)")
     parser.add_argument("--horizon", type=float, help="simulated seconds (default: the profile)")
     parser.add_argument(
         "--intersection", metavar="NAME|PATH",
         help="an intersection name from scenarios/intersections/ (calibrated, the default; "
-        "hcm) or a path to an intersection .toml file",
+        "hcm; cologne1, a SUMO-network site) or a path to an intersection .toml file",
     )  # fmt: skip
     parser.add_argument(
         "--queue-source", default="true",
@@ -80,18 +86,31 @@ def _evaluate(args) -> None:
     from tuner.simulation.estimators import QueueSource
     from tuner.simulation.evaluation import evaluate
     from tuner.site.demand import Demand
-    from tuner.site.intersection import INTERSECTION_FILE, load_intersection
+    from tuner.site.intersection import INTERSECTION_FILE
+    from tuner.site.network_site import NetworkSite, load_site
     from tuner.site.profile import load_profile
 
     try:
-        intersection = load_intersection(args.intersection or INTERSECTION_FILE)
+        intersection = load_site(args.intersection or INTERSECTION_FILE)
     except InputError as error:
         raise InputError(f"--intersection: {error}") from None
-    try:
-        profile = load_profile(args.profile)
-    except InputError as error:
-        raise InputError(f"--profile: {error}") from None
-    demand = Demand(profile, args.arrivals, args.major_scale, args.minor_scale, args.horizon)
+    demand = None
+    if isinstance(intersection, NetworkSite):
+        given = [f"--{name.replace('_', '-')}" for name in
+                 ("profile", "arrivals", "major_scale", "minor_scale", "horizon")
+                 if getattr(args, name) is not None]  # fmt: skip
+        if given:
+            raise InputError(f"{given[0]}: a SUMO-network site's demand is its route files; "
+                             "leave it out")  # fmt: skip
+    else:
+        if args.profile is None:
+            raise InputError("--profile: required; give a profile name or file")
+        try:
+            profile = load_profile(args.profile)
+        except InputError as error:
+            raise InputError(f"--profile: {error}") from None
+        scales = [1.0 if scale is None else scale for scale in (args.major_scale, args.minor_scale)]
+        demand = Demand(profile, args.arrivals or "random", *scales, args.horizon)
     source = QueueSource(args.queue_source, args.penetration)
     params = parse_params(args.params)
     result = evaluate(intersection, demand, args.controller, params, args.seed, source)
