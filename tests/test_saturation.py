@@ -7,10 +7,10 @@ from tuner.simulation.saturation import saturation_flow
 def test_the_calibrations_value_for_the_same_sumo_else_measured_once(
     intersection, monkeypatch, tmp_path
 ):
-    """The calibrated intersection records 2,502.9 veh/h measured by SUMO 1.28.0:
+    """The calibrated intersection records 2,491.3 veh/h measured by SUMO 1.28.0:
     used as is under that version; under another, measured once and cached."""
     monkeypatch.setenv("TUNER_CACHE_DIR", str(tmp_path))
-    assert intersection.calibration["saturation_flow_veh_h"] == 2502.9
+    assert intersection.calibration["saturation_flow_veh_h"] == 2491.3
     measured = []
 
     def measure(site, seeds):
@@ -21,7 +21,7 @@ def test_the_calibrations_value_for_the_same_sumo_else_measured_once(
     version = intersection.calibration["sumo"]
     monkeypatch.setattr(network, "sumo_version", lambda: version)
     assert saturation_flow(intersection) == {
-        "veh_h": 2502.9, "source": "calibration", "sumo": version}  # fmt: skip
+        "veh_h": 2491.3, "source": "calibration", "sumo": version}  # fmt: skip
     assert measured == []
     monkeypatch.setattr(network, "sumo_version", lambda: "Eclipse SUMO sumo 9.9.9")
     assert saturation_flow(intersection) == {
