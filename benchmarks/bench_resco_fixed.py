@@ -34,7 +34,7 @@ from pathlib import Path
 from tuner.simulation.evaluation import evaluate
 from tuner.simulation.loop import sumo_args
 from tuner.simulation.network import build_scenario, sumo_binary, sumo_version
-from tuner.site.network_site import load_site
+from tuner.simulation.sites import load_site
 
 SITES = ("cologne1", "ingolstadt1")
 SEEDS = (1, 2, 3)

@@ -15,8 +15,9 @@ from tuner.errors import InputError
 from tuner.simulation.evaluation import evaluate
 from tuner.simulation.loop import _network_phases, sumo_args
 from tuner.simulation.network import build_scenario, site_signal
+from tuner.simulation.sites import load_site
 from tuner.site.intersection import INTERSECTIONS_DIR, load_intersection
-from tuner.site.network_site import NetworkSite, load_site
+from tuner.site.network_site import NetworkSite
 
 COLOGNE1 = INTERSECTIONS_DIR / "cologne1.toml"
 TYPICAL = {"gmax1": 30, "gmax2": 10, "gmax3": 30, "gmax4": 10}

@@ -35,8 +35,8 @@ def _add_evaluate(subparsers) -> None:
         help="simulate one controller on one demand and seed, and print its measures",
         description="Simulate one hour (or the profile's length) of the paper's intersection "
         "under one controller and print delay, stops, queue and max-outs, overall and per street; "
-        "or the period of a SUMO-network site (cologne1, ingolstadt1) with its route files, "
-        "overall.",
+        "or the period of a SUMO-network site (cologne1, ingolstadt1; main-and-5th, a four-leg "
+        "junction built from its counts) with its route files, overall.",
         epilog=_parameters_text(CONTROLLERS) + "\n\nexamples:\n  tuner evaluate --profile "
         "profile1 --controller ql --params beta=2.5,lb1=55,lb2=10 --seed 3 --arrivals platoon "
         "--json run.json\n  tuner evaluate --profile profile1 --controller webster --seed 1\n"
@@ -48,7 +48,8 @@ def _add_evaluate(subparsers) -> None:
     parser.add_argument(
         "--profile",
         help="a profile name from scenarios/profiles/ or a path to a profile .toml file "
-        "(required but on a SUMO-network site, whose demand is its route files)",
+        "(required but on a SUMO-network site, whose demand is its route files or a four-leg "
+        "junction's counts)",
     )  # fmt: skip
     parser.add_argument(
         "--controller", required=True,
@@ -67,7 +68,8 @@ def _add_evaluate(subparsers) -> None:
     parser.add_argument(
         "--intersection", metavar="NAME|PATH",
         help="an intersection name from scenarios/intersections/ (calibrated, the default; "
-        "hcm; cologne1, a SUMO-network site) or a path to an intersection .toml file",
+        "hcm; cologne1, a SUMO-network site; main-and-5th, a four-leg junction) or a path to "
+        "an intersection .toml file",
     )  # fmt: skip
     parser.add_argument(
         "--queue-source", default="true",
@@ -85,9 +87,10 @@ def _evaluate(args) -> None:
     from tuner.controllers.base import parse_params
     from tuner.simulation.estimators import QueueSource
     from tuner.simulation.evaluation import evaluate
+    from tuner.simulation.sites import load_site
     from tuner.site.demand import Demand
     from tuner.site.intersection import INTERSECTION_FILE
-    from tuner.site.network_site import NetworkSite, load_site
+    from tuner.site.network_site import NetworkSite
     from tuner.site.profile import load_profile
 
     try:
@@ -100,8 +103,8 @@ def _evaluate(args) -> None:
                  ("profile", "arrivals", "major_scale", "minor_scale", "horizon")
                  if getattr(args, name) is not None]  # fmt: skip
         if given:
-            raise InputError(f"{given[0]}: a SUMO-network site's demand is its route files; "
-                             "leave it out")  # fmt: skip
+            raise InputError(f"{given[0]}: a SUMO-network site's demand is its route files (a "
+                             "four-leg junction's, its counts); leave it out")  # fmt: skip
     else:
         if args.profile is None:
             raise InputError("--profile: required; give a profile name or file")

@@ -1,4 +1,5 @@
-"""The only code that talks to SUMO: its files (`network`), a network's traffic
-light read with sumolib (`sumo_net`), one run (`loop`), the measures, the
-connected-vehicle queue estimators, the saturation flow and one evaluation of a
-registered controller."""
+"""The only code that talks to SUMO: its files (`network`, and a four-leg junction's
+net and flows: `four_leg_net`), a network's traffic light read with sumolib
+(`sumo_net`), any intersection file as the site a run simulates (`sites`), one run
+(`loop`), the measures, the connected-vehicle queue estimators, the saturation flow
+and one evaluation of a registered controller."""

@@ -12,7 +12,9 @@ program (static, id "0") is each phase's green (`green_s`, protected movements
 'G', permitted 'g'), then yellow on its green links, then all red; netconvert
 writes it into the net (`--tllogic-files`), so the net's own program is the site's
 fixed-time plan, with each green named as its phase. A static program keeps no
-min or max durations: the min greens are the site file's.
+min or max durations: the min greens are the site file's (`four_leg_site` pairs
+them with the net's green phases by name). The flows' vehicles are one vType,
+`VEHICLE_TYPE`, of the site's car-following model and vType attributes.
 
 Files are cached as `tuner.simulation.network` caches its own, keyed by what
 shapes them, SUMO's version and the source of the functions that write them.
@@ -26,11 +28,22 @@ from pathlib import Path
 
 import sumo
 
+from tuner.errors import InputError
 from tuner.paths import digest
-from tuner.simulation.network import _source, _write_atomically, cache_dir, sumo_binary
+from tuner.simulation.network import (
+    VEHICLE_TYPE,
+    _source,
+    _write_atomically,
+    cache_dir,
+    sumo_binary,
+)
+from tuner.simulation.sumo_net import read_signal
 from tuner.site.counts import Counts
 from tuner.site.four_leg import FourLeg
+from tuner.site.intersection import Timing
 from tuner.site.movements import exit_leg, movement, parts
+from tuner.site.network_site import NetworkSite
+from tuner.site.signal import Signal
 
 TLS_ID = "C"
 PROGRAM_ID = "0"
@@ -163,15 +176,18 @@ def _routes(site: FourLeg, group_scale: dict[str, float]) -> str:
     exponential headways (`period="exp(rate)"`), sorted by begin time as SUMO
     requires, each on the route from its approach to its exit."""
     flows = site.counts.flows(site.approach_scale(group_scale))
-    lines = ["<routes>"]
+    model = site.simulation.car_following_model
+    vehicle = "".join(f' {k}="{v:g}"' for k, v in site.simulation.vehicle.items())
+    lines = ["<routes>", f'  <vType id="{VEHICLE_TYPE}" carFollowModel="{model}"{vehicle}/>']
     for name in dict.fromkeys(flow[2] for flow in flows):
         edges = f"{approach_edge(parts(name)[0])} {exit_edge(exit_leg(name))}"
         lines.append(f'  <route id="{name}" edges="{edges}"/>')
     for begin_s, end_s, name, veh_h in flows:
         k = round(begin_s / site.counts.interval_s)
         lines.append(
-            f'  <flow id="{name}.{k}" route="{name}" begin="{begin_s:g}" end="{end_s:g}" '
-            f'period="exp({veh_h / 3600.0:.9f})" departLane="best" departSpeed="max"/>'
+            f'  <flow id="{name}.{k}" type="{VEHICLE_TYPE}" route="{name}" begin="{begin_s:g}" '
+            f'end="{end_s:g}" period="exp({veh_h / 3600.0:.9f})" departLane="best" '
+            'departSpeed="max"/>'
         )
     lines.append("</routes>")
     return "\n".join(lines) + "\n"
@@ -182,7 +198,8 @@ def build_four_leg(site: FourLeg, group_scale: dict[str, float] | None = None) -
     `group_scale` (1 for a group left out); written once each."""
     net = build_net(site)
     scale = site.approach_scale(group_scale or {})
-    key = digest(site.counts, scale, _source(_routes, Counts.flows, build_four_leg))
+    vehicles = (site.simulation.car_following_model, site.simulation.vehicle)
+    key = digest(site.counts, scale, vehicles, _source(_routes, Counts.flows, build_four_leg))
     directory = cache_dir() / f"four-leg-routes-{key}"
 
     def write(tmp: Path) -> None:
@@ -191,3 +208,35 @@ def build_four_leg(site: FourLeg, group_scale: dict[str, float] | None = None) -
     _write_atomically(directory, write)
     return FourLegFiles(net, TLS_ID, directory / ROUTE_FILE)
 
+
+def four_leg_site(site: FourLeg) -> NetworkSite:
+    """The junction as a SUMO-network site: its net, traffic light and flows
+    (`build_four_leg`), the period of its counts, its timings with each green
+    phase's min green (`min_greens_s`), its step length and its street groups
+    (each approach's edge)."""
+    files = build_four_leg(site)
+    timing = Timing(
+        min_green_s=min_greens_s(site, read_signal(files.net, files.tls_id)),
+        yellow_s=site.timing.yellow_s,
+        all_red_s=site.timing.all_red_s,
+        gap_s=site.timing.gap_s,
+        max_green_upper_bound_s=site.timing.max_green_upper_bound_s,
+    )
+    groups = {name: tuple(approach_edge(leg) for leg in legs)
+              for name, legs in site.groups.items()}  # fmt: skip
+    return NetworkSite(files.net, files.tls_id, (files.routes,), 0.0, site.counts.duration_s,
+                       timing, site.simulation.step_length_s, groups)  # fmt: skip
+
+
+def min_greens_s(site: FourLeg, signal: Signal) -> tuple[float, ...]:
+    """Each green phase's min green in the net's program order, from the site's
+    phase of the same name (netconvert drops minDur from a static program);
+    InputError unless the net shows the site's phases in the site's order."""
+    shown, planned = [p.name for p in signal.phases], [p.name for p in site.phases]
+    if shown != planned:
+        raise InputError(
+            f"{site.name}: the built net's signal {signal.tls_id!r} shows the green phases "
+            f"{', '.join(shown)}, not the [[phase]] plan {', '.join(planned)}, so their min "
+            f"greens cannot be paired; delete {cache_dir()} to rebuild it"
+        )
+    return tuple(p.min_green_s for p in site.phases)

@@ -7,8 +7,10 @@ limit. Then the signal's green phases in cycle order (`[[phase]]`: the movements
 each serves protected, and those it lets go permitted, yielding, like a left turn
 across oncoming traffic; its min green and its green in the site's fixed-time
 plan), the timings every phase shares (`[timing]`), the street groups the
-robustness stage scales (`[groups]`) and the turning-movement counts (`[counts]`,
-a CSV `tuner.site.counts` reads, by a path relative to this file).
+robustness stage scales (`[groups]`), the turning-movement counts (`[counts]`,
+a CSV `tuner.site.counts` reads, by a path relative to this file) and,
+optionally, SUMO's step and the vehicles' settings (`[simulation]`, as the
+paper's intersection files give them; SUMO's defaults without it).
 `tuner.simulation.four_leg_net` builds its SUMO network and flows.
 """
 
@@ -19,6 +21,7 @@ from pathlib import Path
 
 from tuner.config import Table, read_toml
 from tuner.site.counts import UNITS, Counts, read_counts
+from tuner.site.intersection import SimulationSettings
 from tuner.site.movements import LEGS, TURN_NAMES, TURNS, conflict, exit_leg, movement, parts
 
 
@@ -68,7 +71,7 @@ class Timing:
 @dataclass(frozen=True)
 class FourLeg:
     """The junction: its legs (in LEGS order), green phases, timings, street groups
-    (name -> approaches) and counts."""
+    (name -> approaches), counts and SUMO settings."""
 
     name: str
     legs: dict[str, Leg]
@@ -76,6 +79,7 @@ class FourLeg:
     timing: Timing
     groups: dict[str, tuple[str, ...]]
     counts: Counts
+    simulation: SimulationSettings
     description: str = field(default="", compare=False)
 
     @property
@@ -204,11 +208,23 @@ def _groups(table: Table, approaches: tuple[str, ...]) -> dict[str, tuple[str, .
     return groups
 
 
+def _simulation(table: Table) -> SimulationSettings:
+    """SUMO's step and the vehicles' car-following model and vType attributes."""
+    table.allow(("step_length_s", "car_following_model", "vehicle"))
+    settings = SimulationSettings(
+        step_length_s=table.number("step_length_s", 1.0),  # SUMO's defaults
+        car_following_model=table.string("car_following_model", "Krauss"),
+        vehicle=dict(table.table("vehicle").data) if "vehicle" in table else {},
+    )
+    settings.validate(table)
+    return settings
+
+
 def load_four_leg(path: Path | str) -> FourLeg:
     """Read and validate a four-leg junction file, its counts by the path it names."""
     path = Path(path)
     table = read_toml(path, "four-leg intersection")
-    table.allow(("description", *LEGS, "phase", "timing", "groups", "counts"))
+    table.allow(("description", *LEGS, "phase", "timing", "groups", "counts", "simulation"))
     legs = {name: _leg(table.table(name)) for name in LEGS if name in table}
     table.check(len(legs) >= 3, None, f"{len(legs)} legs", "describe three or four of "
                 f"[{'], ['.join(LEGS)}]")  # fmt: skip
@@ -226,6 +242,7 @@ def load_four_leg(path: Path | str) -> FourLeg:
         timing=_timing(table.table("timing"), phases),
         groups=_groups(table.table("groups"), tuple(n for n, leg in legs.items() if leg.lanes)),
         counts=_counts(table.table("counts"), path.parent, legs),
+        simulation=_simulation(table.table("simulation", Table({}, table.file, "simulation"))),
         description=table.string("description", ""),
     )
     served = {name for p in phases for name in p.movements}

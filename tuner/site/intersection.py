@@ -17,6 +17,7 @@ from pathlib import Path
 
 from tuner.config import Table, as_written, did_you_mean, read_toml
 from tuner.errors import InputError
+from tuner.site.movements import LEGS
 
 SCENARIOS_DIR = Path(__file__).resolve().parents[2] / "scenarios"
 INTERSECTIONS_DIR = SCENARIOS_DIR / "intersections"
@@ -214,6 +215,20 @@ def simulated_settings(intersection: Intersection) -> dict:
     return site
 
 
+# The kinds of intersection file (`site_kind`): the paper's template, a SUMO network's
+# signal ([network]: `tuner.site.network_site`), a four-leg junction (legs and
+# [[phase]] tables: `tuner.site.four_leg`).
+TEMPLATE, NETWORK, FOUR_LEG = "template", "network", "four-leg"
+
+
+def site_kind(table: Table) -> str:
+    """Which kind of intersection file `table` is (TEMPLATE, NETWORK or FOUR_LEG)."""
+    if "network" in table:
+        return NETWORK
+    if "phase" in table or any(leg in table for leg in LEGS):
+        return FOUR_LEG
+    return TEMPLATE
+
 
 def intersection_names() -> list[str]:
     return sorted(p.stem for p in INTERSECTIONS_DIR.glob("*.toml"))
@@ -236,12 +251,14 @@ def intersection_path(name_or_path: Path | str, relative_to: Path | None = None)
 
 def load_intersection(name_or_path: Path | str = INTERSECTION_FILE) -> Intersection:
     """Read and validate an intersection file of the paper's template, by name or path
-    (`tuner.site.network_site.load_site` reads either kind)."""
+    (`tuner.simulation.sites.load_site` reads every kind)."""
     path = intersection_path(name_or_path)
     table = read_toml(path, "intersection")
-    if "network" in table:
+    kind = site_kind(table)
+    if kind != TEMPLATE:
+        what = "a SUMO-network site" if kind == NETWORK else "a four-leg junction"
         raise InputError(
-            f"{path}: a SUMO-network site; only `tuner evaluate` runs those so far: give an "
+            f"{path}: {what}; only `tuner evaluate` runs those so far: give an "
             "intersection of the paper's template here"
         )
     intersection = table.to(Intersection)

@@ -1,8 +1,9 @@
 """A site given as a SUMO network: a `.net.xml`, the traffic light tuner controls, the
 route files that are its demand as given, and the simulated period.
 
-An intersection file with a [network] table is one (`load_site` reads either
-kind of intersection file). Paths are relative to the file. The
+An intersection file with a [network] table is one, and so is a four-leg junction
+once netconvert has built it (`tuner.simulation.sites.load_site` reads every kind
+of intersection file). Paths are relative to the file. The
 [timing] table holds one min green per green phase of the light, in program order
 (`tuner.simulation.sumo_net` reads the phases), and the yellow, all-red, gap and
 upper bound shared by all phases.
@@ -10,17 +11,11 @@ upper bound shared by all phases.
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from pathlib import Path
 
-from tuner.config import Table, read_toml
-from tuner.site.intersection import (
-    INTERSECTION_FILE,
-    Intersection,
-    Timing,
-    intersection_path,
-    load_intersection,
-)
+from tuner.config import Table
+from tuner.site.intersection import Timing
 
 # The paper's stop-bar loop length (scenarios/intersections/*.toml geometry).
 STOP_BAR_DETECTOR_M = 5.0
@@ -28,7 +23,8 @@ STOP_BAR_DETECTOR_M = 5.0
 
 @dataclass(frozen=True)
 class NetworkSite:
-    """A SUMO network's signalised intersection and its demand as route files."""
+    """A SUMO network's signalised intersection and its demand as route files;
+    `groups` names its street groups (name -> incoming edge ids), where known."""
 
     net_file: Path
     tls_id: str
@@ -37,20 +33,11 @@ class NetworkSite:
     end_s: float
     timing: Timing
     step_length_s: float = 1.0  # SUMO's default, as RESCO runs it
+    groups: dict[str, tuple[str, ...]] = field(default_factory=dict)
 
     @property
     def duration_s(self) -> float:
         return self.end_s - self.begin_s
-
-
-def load_site(name_or_path: Path | str = INTERSECTION_FILE) -> Intersection | NetworkSite:
-    """Read and validate an intersection file, by name or path: the paper's template
-    (an `Intersection`) or, with a [network] table, a `NetworkSite`."""
-    path = intersection_path(name_or_path)
-    table = read_toml(path, "intersection")
-    if "network" in table:
-        return read_network_site(table, path.parent)
-    return load_intersection(path)
 
 
 def read_network_site(table: Table, folder: Path) -> NetworkSite:
