@@ -3,9 +3,11 @@ sharing a study, or an interrupt in between."""
 
 from __future__ import annotations
 
+import contextlib
 import dataclasses
 import os
 import signal
+import sqlite3
 import subprocess
 import sys
 from pathlib import Path
@@ -22,7 +24,6 @@ from tests.test_search import (
     start_tuners,
     trials_of,
 )
-from tuner.errors import InputError
 from tuner.experiment import load_experiment
 from tuner.search.batches import BatchTrial, batch_seed
 from tuner.search.engine import TrialObjective, run_search
@@ -171,12 +172,18 @@ def test_tuner_tune_gives_the_same_trials_on_1_or_2_workers_and_2_processes(
 
 
 def _complete(path: Path, at_least: int):
+    """Whether the experiment's SQLite study holds `at_least` complete trials, read
+    read-only with sqlite3: opening it with Optuna at every poll takes locks that can
+    keep a loaded tuner from writing its trials."""
+    db = Path(load_experiment(path).storage_url.removeprefix("sqlite:///"))
+
     def check():
         try:
-            trials = trials_of(path)
-        except InputError:
+            with contextlib.closing(sqlite3.connect(f"file:{db}?mode=ro", uri=True)) as conn:
+                query = "SELECT count(*) FROM trials WHERE state = 'COMPLETE'"
+                return conn.execute(query).fetchone()[0] >= at_least
+        except sqlite3.OperationalError:  # not created yet, or locked for a moment
             return False
-        return sum(t.state.name == "COMPLETE" for t in trials) >= at_least
 
     return check
 

@@ -5,7 +5,7 @@ status 130, one line saying how to resume and no traceback, no process left
 behind (local workers, or runs on the Dask cluster), and the same command then
 finishes the job with nothing lost, doubled or changed.
 
-Short runs (5 or 10 simulated minutes) keep each test to seconds; a stage has
+Short runs (15 or 30 simulated minutes) keep each test to seconds; a stage has
 tens of runs left when it is interrupted after its first, so it is still running.
 """
 
@@ -57,7 +57,7 @@ def test_ctrl_c_in_the_robustness_stage_resumes_exactly(tmp_path, request, comma
     """40 runs (44 with `tuner run`'s paper baseline) on 2 local workers or the
     test's Dask cluster, interrupted once one is saved; rerun, the stage runs the
     others only and keeps the saved rows as they were."""
-    path = write_experiment(tmp_path, seeds=2, horizon_s=300.0, arrivals=("random", "platoon"))
+    path = write_experiment(tmp_path, seeds=2, horizon_s=900.0, arrivals=("random", "platoon"))
     experiment = load_experiment(path)
     db = results.results_path(experiment)
     mode = "paper" if command == "robustness" else "best"  # `tuner run` tunes first
@@ -102,7 +102,7 @@ def test_ctrl_c_while_the_workers_start(tmp_path, command):
     starting Python and importing tuner (before their first run) made them print
     'Fatal Python error' and tracebacks. (The stage ignores Ctrl-C itself for the
     milliseconds it takes to start them: the test waits for it to handle it again.)"""
-    path = write_experiment(tmp_path, tail="[estimation]\nseeds = 2\nhorizon_s = 600.0")
+    path = write_experiment(tmp_path, tail="[estimation]\nseeds = 2\nhorizon_s = 1800.0")
     params = ["--params", "paper"] if command == "robustness" else []
     with killed_at_exit(start_tuner(command, path, "--root", tmp_path, "--jobs", "2",
                                     *params)) as process:  # fmt: skip
@@ -136,7 +136,7 @@ ESTIMATION_CSVS = ("estimation_cycles.csv", "estimation_errors.csv", "table3_est
 def test_ctrl_c_in_the_estimator_experiment_resumes_with_the_missing_runs(tmp_path, monkeypatch):
     """Interrupted once some runs are saved, the experiment resumes with the others
     only, and its tables are byte for byte those of an uninterrupted run."""
-    path = write_experiment(tmp_path, tail="[estimation]\nseeds = 2\nhorizon_s = 600.0")
+    path = write_experiment(tmp_path, tail="[estimation]\nseeds = 2\nhorizon_s = 1800.0")
     experiment = load_experiment(path)
     out_dir, runs_dir = experiment.estimation_dir, experiment.estimation_dir / estimation.RUNS_DIR
     every = {(rho, seed) for rho in estimation.RHOS for seed in range(2)}
@@ -148,7 +148,7 @@ def test_ctrl_c_in_the_estimator_experiment_resumes_with_the_missing_runs(tmp_pa
     wait_for(lambda: not alive_in_session(p.pid), timeout=30, what="the workers to end")
     saved = {run: fingerprint(run) for run in runs_dir.glob("*.csv")}
     assert 1 <= len(saved) < len(every)
-    assert not estimation.is_current(out_dir, experiment.intersection, 2, 600.0)
+    assert not estimation.is_current(out_dir, experiment.intersection, 2, 1800.0)
 
     simulated = []
     observe = estimation.observe
@@ -158,19 +158,19 @@ def test_ctrl_c_in_the_estimator_experiment_resumes_with_the_missing_runs(tmp_pa
         return observe(intersection, rho, seed, *args)
 
     monkeypatch.setattr(estimation, "observe", counted)  # one job: runs in this process
-    estimation.run_estimation(experiment.intersection, out_dir, 2, 600.0, jobs=1)
+    estimation.run_estimation(experiment.intersection, out_dir, 2, 1800.0, jobs=1)
     assert len(simulated) == len(set(simulated)) == len(every) - len(saved)
     assert {estimation._run_path(runs_dir, *run) for run in simulated}.isdisjoint(saved)
     assert {run: fingerprint(run) for run in saved} == saved  # not written again
-    assert estimation.is_current(out_dir, experiment.intersection, 2, 600.0)
+    assert estimation.is_current(out_dir, experiment.intersection, 2, 1800.0)
     (rho, seed) = simulated[0]  # saved at full precision: as observed
     green_s = estimation.green_for_capacity_s(saturation_flow_veh_h(experiment.intersection))
-    fresh = observe(experiment.intersection, rho, seed, green_s, 600.0)
+    fresh = observe(experiment.intersection, rho, seed, green_s, 1800.0)
     pd.testing.assert_frame_equal(estimation._read_run(estimation._run_path(runs_dir, rho, seed)),
                                   fresh, check_exact=True)  # fmt: skip
 
     monkeypatch.setattr(estimation, "observe", observe)
     reference = tmp_path / "uninterrupted"
-    estimation.run_estimation(experiment.intersection, reference, 2, 600.0, jobs=2)
+    estimation.run_estimation(experiment.intersection, reference, 2, 1800.0, jobs=2)
     for name in ESTIMATION_CSVS:
         assert (out_dir / name).read_bytes() == (reference / name).read_bytes(), name
