@@ -7,6 +7,7 @@ from __future__ import annotations
 import json
 import math
 import statistics as stats
+from pathlib import Path
 
 import pandas as pd
 
@@ -262,7 +263,8 @@ def calibration(intersection, intersection_file, scores, paper: bool = True,
             "`scenarios/calibration/paper.toml`.",
         ])  # fmt: skip
     lines.append(
-        f"`{intersection_file.name}` holds the `{provenance.get('base')}` site with simulation "
+        f"`{intersection_file.name}` holds the `{Path(str(provenance.get('base'))).stem}` site "
+        "with simulation "
         f"settings fitted by `tuner calibrate {provenance.get('source')}` "
         f"({provenance.get('sumo')}): {settings}. The search ran "
         f"{provenance.get('trials')} trials ({provenance.get('pruned')} pruned), "
