@@ -12,6 +12,7 @@ import pytest
 from tuner.cli import main
 from tuner.controllers.actuated import make_policy
 from tuner.errors import InputError
+from tuner.simulation import fresh_process
 from tuner.simulation.evaluation import evaluate
 from tuner.simulation.loop import _network_phases, sumo_args
 from tuner.simulation.network import build_scenario, site_signal
@@ -94,7 +95,7 @@ def test_typical_takes_one_max_green_per_phase(cologne1):
 
 @pytest.mark.sumo
 def test_the_networks_own_program_scores_as_bare_sumo_runs_it(cologne1, tmp_path):
-    # in a fresh process (`tuner.simulation.loop`: a run after others may differ)
+    # by the command line
     run = tmp_path / "run.json"
     subprocess.run([sys.executable, "-m", "tuner.cli", "evaluate", "--intersection", "cologne1",
                     "--controller", "fixed", "--seed", "1", "--json", str(run)],
@@ -127,6 +128,35 @@ def test_typical_control_runs_the_four_phases_with_their_max_greens(cologne1):
         assert {c[f"{name}_max_green_s"] for c in served} == {gmax_s}
         assert min(c[f"{name}_green_s"] for c in served) >= 5.0  # its min green
     assert result.overall.max_outs > 0 and result.overall.delay_s > 0
+
+
+@pytest.mark.sumo
+def test_every_seed_scores_as_bare_sumo_runs_it_whatever_ran_before(cologne1, tmp_path):
+    # run in one process, seeds 2, 6 and 7 scored 43.41, 42.61 and 43.73 s instead of
+    # 42.56, 41.28 and 42.68 s (tuner.simulation.fresh_process)
+    files = build_scenario(cologne1, None)
+    for seed in range(1, 8):
+        tripinfo = tmp_path / f"tripinfo{seed}.xml"
+        subprocess.run(sumo_args(files, seed, tripinfo), check=True, timeout=120)
+        trips = ET.parse(tripinfo).getroot().findall("tripinfo")
+        bare_s = float(np.mean([float(t.get("timeLoss")) + float(t.get("departDelay"))
+                                for t in trips]))  # fmt: skip
+        delay_s = evaluate(cologne1, None, "fixed", {}, seed=seed).overall.delay_s
+        assert delay_s == pytest.approx(bare_s, abs=1e-9), seed
+
+
+@pytest.mark.sumo
+def test_tuners_controller_runs_in_a_fresh_process_too(cologne1, monkeypatch):
+    called = []
+
+    def call(function, *args):
+        called.append(function.__name__)
+        return function(*args)
+
+    monkeypatch.setattr(fresh_process, "call", call)
+    evaluate(cologne1, None, "typical", TYPICAL, seed=1)
+    evaluate(cologne1, None, "fixed", {}, seed=1)
+    assert called == ["_run", "_run_program"]
 
 
 def test_the_command_line_refuses_a_profile_on_a_network_site(capsys):

@@ -5,12 +5,9 @@ lets SUMO run one of its own programs there (`sumo_programs`). Both record the
 same measures and green intervals.
 
 libsumo runs one simulation per process (two threads fail or, worse, return
-wrong numbers), so parallel work must use processes. On RESCO's cologne1 (SUMO
-1.28) a run that follows several others in the same process, started or loaded,
-can differ from the same run in a fresh one (its own program, seed 2: 42.56 s in
-bare `sumo`, in a fresh process and in a forked child per run; 43.41 s in some
-runs after six others; `--thread-rngs 1` does not cure it): SUMO's results there
-depend on the process's history. The paper's site repeats.
+wrong numbers), so parallel work must use processes. A site whose SUMO results
+depend on what the process ran before (RESCO's cologne1) runs each simulation
+in a fresh process (`ScenarioFiles.fresh_process`, `tuner.simulation.fresh_process`).
 """
 
 from __future__ import annotations
@@ -28,7 +25,7 @@ import numpy as np
 from tuner.controllers.base import GREEN, RED, YELLOW, GreenRecord, SignalController
 from tuner.controllers.sumo_programs import NetworkProgram, ProgramPhase, SumoProgram
 from tuner.errors import InputError
-from tuner.simulation import measures
+from tuner.simulation import fresh_process, measures
 from tuner.simulation.estimators import (
     TRUE_QUEUES,
     CVObservation,
@@ -289,6 +286,11 @@ def run(
     controller's queues come from `queue_source`; estimator est1 is also given
     the true demand rate, `arrival_rate_veh_s(street, t)`.
     """
+    args = (files, controller, seed, end_s, from_entry, queue_source, arrival_rate_veh_s)
+    return fresh_process.call(_run, *args) if files.fresh_process else _run(*args)
+
+
+def _run(files, controller, seed, end_s, from_entry, queue_source, arrival_rate_veh_s) -> RawRun:
     with tempfile.TemporaryDirectory(prefix="tuner-") as tmp:
         tripinfo = Path(tmp) / "tripinfo.xml"
         with _running(files, seed, tripinfo):
@@ -382,6 +384,11 @@ def run_sumo_program(
     at the end of red read at the last step before the green, as `run` reads it
     for tuner's controller.
     """
+    args = (files, program, seed, end_s, from_entry)
+    return fresh_process.call(_run_program, *args) if files.fresh_process else _run_program(*args)
+
+
+def _run_program(files, program, seed, end_s, from_entry) -> RawRun:
     with tempfile.TemporaryDirectory(prefix="tuner-") as tmp:
         tripinfo = Path(tmp) / "tripinfo.xml"
         if isinstance(program, NetworkProgram):

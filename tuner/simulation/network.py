@@ -82,13 +82,16 @@ def stop_bar_detector(lane: str) -> str:
 class ScenarioFiles:
     """Paths of one scenario's SUMO files; the subject signal they were written for;
     the streets measured apart (the paper's; none on a SUMO-network site), the
-    fixed-time signal upstream (None: none) and the time the simulation begins."""
+    fixed-time signal upstream (None: none), the time the simulation begins and
+    whether each run needs a fresh process (`tuner.simulation.fresh_process`: a
+    SUMO-network site's, whose results depend on the process's history)."""
 
     directory: Path
     signal: Signal
     streets: tuple[str, ...]
     upstream_tls: str | None
     begin_s: float
+    fresh_process: bool = False
 
     @property
     def sumocfg(self) -> Path:
@@ -397,7 +400,8 @@ def build_site_scenario(site: NetworkSite) -> ScenarioFiles:
     templates = _source(_stop_bars, stop_bar_detector, site_signal, read_signal, Signal,
                         build_site_scenario)  # fmt: skip
     key = digest(contents, settings, sumo.__version__, templates)
-    files = ScenarioFiles(cache_dir() / f"site-{key}", signal, (), None, site.begin_s)
+    files = ScenarioFiles(cache_dir() / f"site-{key}", signal, (), None, site.begin_s,
+                          fresh_process=True)
     routes = [f"demand{k}.rou.xml" for k in range(len(site.route_files))]
 
     def write(tmp: Path) -> None:
