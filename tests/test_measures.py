@@ -24,7 +24,7 @@ def queue(vehicles, queued_total=None):
     table = dict(enumerate(vehicles))
     return queue_length_m(
         list(table), lambda v: table[v][0], lambda v: table[v][1],
-        LANE_M, CAR_M, QUEUE_SPEED, GAP_M, queued_total,
+        LANE_M, lambda v: CAR_M, QUEUE_SPEED, GAP_M, queued_total,
     )  # fmt: skip
 
 
@@ -57,7 +57,7 @@ def test_reading_stops_at_the_last_queued_vehicle():
     table = {0: (495, 0), 1: (488, 0), 2: (481, 0)}
     length = queue_length_m(
         [0, 1, 2], lambda v: seen.append(v) or table[v][0], lambda v: table[v][1],
-        LANE_M, CAR_M, QUEUE_SPEED, GAP_M, queued_total=2,
+        LANE_M, lambda v: CAR_M, QUEUE_SPEED, GAP_M, queued_total=2,
     )  # fmt: skip
     assert length == pytest.approx(17.0) and seen == [0, 1]
 

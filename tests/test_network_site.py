@@ -14,8 +14,8 @@ from tuner.controllers.actuated import make_policy
 from tuner.errors import InputError
 from tuner.simulation import fresh_process
 from tuner.simulation.evaluation import evaluate
-from tuner.simulation.loop import _network_phases, sumo_args
-from tuner.simulation.network import build_scenario, site_signal
+from tuner.simulation.loop import _network_phases, _PhaseLanes, sumo_args
+from tuner.simulation.network import build_scenario, queue_detector, site_signal
 from tuner.site.intersection import INTERSECTIONS_DIR, load_intersection
 from tuner.site.network_site import NetworkSite, load_site
 
@@ -110,7 +110,10 @@ def test_the_networks_own_program_scores_as_bare_sumo_runs_it(cologne1, tmp_path
     assert overall["vehicles"] == len(trips) == 2015  # every trip of the route file
     assert overall["delay_s"] == pytest.approx(float(np.mean(delays_s)), abs=1e-9)
     assert overall["max_outs"] == 0  # a pretimed program never maxes out
-    assert overall["queue_m"] is None and "major" not in result
+    assert overall["served"] is None and "major" not in result
+    queues = result["phases"]  # a phase's queue: its longest lane's
+    assert overall["queue_m"] == pytest.approx(np.mean([q["queue_m"] for q in queues.values()]))
+    assert overall["max_queue_m"] == max(q["max_queue_m"] for q in queues.values())
     complete = [c for c in result["cycles"] if c["complete"]]
     assert {c["length_s"] for c in complete} == {90.0}
     for name, green_s in {"phase 0": 29.0, "phase 2": 6.0, "phase 4": 29.0, "phase 6": 6.0}.items():
@@ -157,6 +160,52 @@ def test_tuners_controller_runs_in_a_fresh_process_too(cologne1, monkeypatch):
     evaluate(cologne1, None, "typical", TYPICAL, seed=1)
     evaluate(cologne1, None, "fixed", {}, seed=1)
     assert called == ["_run", "_run_program"]
+
+
+def test_every_incoming_lane_has_a_queue_detector_as_the_papers_approaches_do(cologne1):
+    files = build_scenario(cologne1, None)
+    areas = ET.parse(files.additional).getroot().findall("laneAreaDetector")
+    lanes = {lane for phase in files.signal.phases for lane in phase.lanes}
+    assert {a.get("lane") for a in areas} == lanes and len(areas) == len(lanes) == 8
+    for area in areas:
+        assert area.get("id") == queue_detector(area.get("lane"))
+        assert (area.get("speedThreshold"), area.get("jamThreshold")) == ("2.777778", "20")
+        assert (area.get("pos"), area.get("endPos")) == ("0", "-0.1")  # the whole lane
+
+
+class _FakeLane:
+    def __init__(self, queue_veh, queue_m, approaching_veh):
+        self.values = queue_veh, queue_m, approaching_veh
+
+    def queue_veh(self):
+        return self.values[0]
+
+    def queue_m(self):
+        return self.values[1]
+
+    def approaching_veh(self, within_m):
+        return self.values[2] if within_m >= 100 else 0
+
+
+def test_a_phases_queue_is_its_longest_lanes_and_its_approaching_vehicles_all_its_lanes():
+    left, through, right = _FakeLane(7, 42.0, 3), _FakeLane(4, 55.0, 5), _FakeLane(0, 0.0, 1)
+    phases = _PhaseLanes([[left, through, right], [through]])
+    assert (phases.queue_veh(0), phases.queue_m(0)) == (7, 55.0)  # each its longest lane's
+    assert (phases.queue_veh(1), phases.queue_m(1)) == (4, 55.0)
+    assert phases.approaching_veh(0, 150) == 9 and phases.approaching_veh(0, 50) == 0
+
+
+@pytest.mark.sumo
+def test_a_network_site_measures_each_phases_queue(cologne1):
+    result = evaluate(cologne1, None, "fixed", {}, seed=1)
+    queues = result.phases
+    assert list(queues) == ["phase 0", "phase 2", "phase 4", "phase 6"]
+    # phase 2's lanes (the lefts) are among phase 0's, so phase 0's longest is as long
+    assert queues["phase 0"].queue_m >= queues["phase 2"].queue_m > 0
+    assert queues["phase 0"].max_queue_m >= queues["phase 2"].max_queue_m
+    assert 0 < result.overall.queue_m < result.overall.max_queue_m < 500
+    overall = result.summary().splitlines()[2].split()  # overall, delay, stops, queue, ...
+    assert overall[0] == "overall" and float(overall[3]) == round(result.overall.queue_m, 1)
 
 
 def test_the_command_line_refuses_a_profile_on_a_network_site(capsys):

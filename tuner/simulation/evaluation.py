@@ -31,7 +31,8 @@ ROUTE_FILES = "route files"
 
 @dataclass(frozen=True)
 class Evaluation:
-    """The measures of one run, overall and per street, with cycles and time series."""
+    """The measures of one run, overall and per street (on a SUMO-network site: the
+    queue per green phase), with cycles and time series."""
 
     controller: str
     params: dict
@@ -44,6 +45,7 @@ class Evaluation:
     streets: dict[str, measures.StreetMeasures]
     cycles: list[dict]
     time_series: list[dict]
+    phases: dict[str, measures.QueueMeasures] = dataclasses.field(default_factory=dict)
 
     def to_dict(self) -> dict:
         out = {
@@ -58,6 +60,8 @@ class Evaluation:
         }
         for street, values in self.streets.items():
             out[street] = dataclasses.asdict(values)
+        if self.phases:
+            out["phases"] = {name: dataclasses.asdict(q) for name, q in self.phases.items()}
         out["cycles"] = self.cycles
         out["time_series"] = self.time_series
         return out
@@ -87,6 +91,8 @@ class Evaluation:
                 f"{_shown(m.max_queue_m, 9, '.1f')}{m.vehicles:9d}{_shown(m.served, 8, 'd')}"
                 f"{m.max_outs:9d}"
             )
+        for name, q in self.phases.items():  # a phase's longest lane
+            lines.append(f"{name:8}{'-':>12}{'-':>11}{q.queue_m:9.1f}{q.max_queue_m:9.1f}")
         complete = [c for c in self.cycles if c["complete"]]
         if complete:
             mean_s = sum(c["length_s"] for c in complete) / len(complete)
@@ -147,7 +153,17 @@ def measured_from_entry(intersection: Intersection | NetworkSite, demand: Demand
 
 
 def _evaluation(raw, demand, controller, params, seed, queue_source, phases) -> Evaluation:
-    """Every measure of a finished run (`phases` names the signal's phases)."""
+    """Every measure of a finished run (`phases` names the signal's phases; a
+    SUMO-network site, demand None, measures their queues, not streets)."""
+    if demand is None:
+        queues = {name: measures.queue_measures(raw.queue_m[name]) for name in phases}
+        return Evaluation(
+            controller=controller, params=dict(params), seed=seed, arrivals=ROUTE_FILES,
+            major_scale=1.0, minor_scale=1.0, queue_source=queue_source,
+            overall=measures.overall_measures({}, raw.trips, raw.greens, queues.values()),
+            streets={}, cycles=measures.cycles(raw.greens, raw.end_s, phases), time_series=[],
+            phases=queues,
+        )  # fmt: skip
     streets = {
         street: measures.street_measures(
             [t for t in raw.trips if t.street == street],
@@ -162,9 +178,9 @@ def _evaluation(raw, demand, controller, params, seed, queue_source, phases) -> 
         controller=controller,
         params=dict(params),
         seed=seed,
-        arrivals=ROUTE_FILES if demand is None else demand.arrivals,
-        major_scale=1.0 if demand is None else demand.major_scale,
-        minor_scale=1.0 if demand is None else demand.minor_scale,
+        arrivals=demand.arrivals,
+        major_scale=demand.major_scale,
+        minor_scale=demand.minor_scale,
         queue_source=queue_source,
         overall=measures.overall_measures(streets, raw.trips, raw.greens),
         streets=streets,

@@ -43,6 +43,7 @@ from tuner.simulation.network import (
     VEHICLE_TYPE,
     ScenarioFiles,
     program_additional,
+    queue_detector,
     stop_bar_detector,
     sumo_binary,
 )
@@ -100,15 +101,16 @@ def sumo_args(
     return args
 
 
-class _Approach:
-    """Cheap per-step sensing of one approach lane."""
+class _Lane:
+    """Cheap per-step sensing of one incoming lane of the subject signal by its
+    lane-area detector `detector` (vehicles at or below 10 km/h)."""
 
-    def __init__(self, street: str, vehicle_length_m: float):
-        self.lane = f"{APPROACH[street]}_0"
-        self.edge = APPROACH[street]
-        self.length_m = traci.lane.getLength(self.lane)
+    def __init__(self, lane: str, detector: str, vehicle_length_m: Callable[[str], float]):
+        self.lane = lane
+        self.edge = traci.lane.getEdgeID(lane)
+        self.length_m = traci.lane.getLength(lane)
         self.vehicle_length_m = vehicle_length_m
-        self.queue_detector = QUEUE_DETECTOR[street]
+        self.queue_detector = detector
 
     def queue_m(self) -> float:
         """Back of queue from the stop line (measures.queue_length_m)."""
@@ -122,7 +124,7 @@ class _Approach:
         )  # fmt: skip
 
     def queue_veh(self) -> float:
-        """Vehicles at or below 10 km/h on the lane, plus those waiting to enter it."""
+        """Vehicles at or below 10 km/h on the lane, plus those waiting to enter its edge."""
         return traci.lanearea.getJamLengthVehicle(self.queue_detector) + len(
             traci.edge.getPendingVehicles(self.edge)
         )
@@ -135,6 +137,26 @@ class _Approach:
                 break
             count += 1
         return count
+
+
+class _PhaseLanes:
+    """The incoming lanes of each green phase (a lane two phases serve is one
+    `_Lane`). A phase's queue, in vehicles or metres, is its longest lane's: the
+    lane that needs the most green decides how long the phase must be served, and
+    a sum would favour phases with many lanes. Its approaching vehicles are those
+    of all its lanes. The paper's phases have one lane each."""
+
+    def __init__(self, lanes: list[list[_Lane]]):
+        self.lanes = lanes
+
+    def queue_veh(self, phase: int) -> float:
+        return max(lane.queue_veh() for lane in self.lanes[phase])
+
+    def queue_m(self, phase: int) -> float:
+        return max(lane.queue_m() for lane in self.lanes[phase])
+
+    def approaching_veh(self, phase: int, within_m: float) -> int:
+        return sum(lane.approaching_veh(within_m) for lane in self.lanes[phase])
 
 
 class _StopBarGaps(Sequence[float]):
@@ -156,17 +178,17 @@ class _Observation:
     from SUMO only when asked; `read_queue` applies the run's queue source."""
 
     def __init__(
-        self, signal: Signal, approaches: list[_Approach], read_queue: Callable[[int], float]
+        self, signal: Signal, phases: _PhaseLanes, read_queue: Callable[[int], float]
     ):
         self.time_since_detection_s = _StopBarGaps(signal)
-        self.approaches = approaches
+        self.phases = phases
         self.read_queue = read_queue
 
     def queue_veh(self, phase: int) -> float:
         return self.read_queue(phase)
 
     def approaching_veh(self, phase: int, within_m: float) -> int:
-        return self.approaches[phase].approaching_veh(within_m)
+        return self.phases.approaching_veh(phase, within_m)
 
 
 class _ConnectedQueue:
@@ -179,7 +201,7 @@ class _ConnectedQueue:
     the caller has run the step's `update` yet.
     """
 
-    def __init__(self, approach: _Approach, seed: int, penetration: float):
+    def __init__(self, approach: _Lane, seed: int, penetration: float):
         self.approach = approach
         self.seed = seed
         self.penetration = penetration
@@ -228,22 +250,24 @@ def _state_string(signal: Signal, shown: tuple[str, ...]) -> str:
 
 class _Recorder:
     """What every run measures each step, whoever drives the signal: each
-    approach's queue once a second, and, `from_entry`, the time loss and stops
-    each major vehicle brings into the subject approach."""
+    phase's queue once a second (its street's approach on the paper's site, its
+    longest lane's on a SUMO-network site), and, `from_entry`, the time loss and
+    stops each major vehicle brings into the subject approach."""
 
-    def __init__(self, files: ScenarioFiles, approaches: list[_Approach], step_s: float,
+    def __init__(self, files: ScenarioFiles, phases: _PhaseLanes, step_s: float,
                  from_entry: bool):  # fmt: skip
-        self.streets, self.approaches, self.from_entry = files.streets, approaches, from_entry
+        self.streets, self.phases, self.from_entry = files.streets, phases, from_entry
+        self.names = files.streets or tuple(phase.name for phase in files.signal.phases)
         self.steps_per_sample = max(1, round(QUEUE_SAMPLE_S / step_s))
-        self.queue_m: list[list[float]] = [[] for _ in approaches]
+        self.queue_m: list[list[float]] = [[] for _ in self.names]
         self.entry_time_loss_s: dict[str, float] = {}
         self.entry_waiting_count: dict[str, int] = {}
 
     def after_step(self, k: int) -> None:
         """Record after step `k` (0-based)."""
         if (k + 1) % self.steps_per_sample == 0:
-            for approach, samples_m in zip(self.approaches, self.queue_m):
-                samples_m.append(approach.queue_m())
+            for phase, samples_m in enumerate(self.queue_m):
+                samples_m.append(self.phases.queue_m(phase))
         if self.from_entry:
             for vid in traci.inductionloop.getLastStepVehicleIDs(ENTRY_DETECTOR):
                 if vid not in self.entry_time_loss_s:
@@ -253,13 +277,14 @@ class _Recorder:
                     )
 
     def result(self, greens: list[GreenRecord], step_s: float, end_s: float) -> dict:
-        """The run's fields for `RawRun` (but trips), and "entry" for `_read_trips`."""
+        """The run's fields for `RawRun` (but trips; queues by street, or by phase
+        where no street is measured), and "entry" for `_read_trips`."""
         served = {
             street: traci.inductionloop.getIntervalVehicleNumber(SERVED_DETECTOR[street])
             for street in self.streets
         }
         return {
-            "queue_m": {s: np.array(m) for s, m in zip(self.streets, self.queue_m, strict=True)},
+            "queue_m": {n: np.array(m) for n, m in zip(self.names, self.queue_m, strict=True)},
             "served": served,
             "greens": greens,
             "queue_sample_s": self.steps_per_sample * step_s,
@@ -300,27 +325,20 @@ def _run(files, controller, seed, end_s, from_entry, queue_source, arrival_rate_
     return RawRun(trips=trips, **raw)
 
 
-def _queue_veh(files: ScenarioFiles, approaches: list[_Approach], phase: int) -> float:
-    """A phase's true queue now: its street's approach (`_Approach.queue_veh`), or,
-    where no street is measured, the vehicles at or below the queue speed on all
-    its lanes (the queue its green serves)."""
-    if approaches:
-        return approaches[phase].queue_veh()
-    lanes = files.signal.phases[phase].lanes
-    return sum(
-        traci.vehicle.getSpeed(vid) <= QUEUE_SPEED_M_S
-        for lane in lanes for vid in traci.lane.getLastStepVehicleIDs(lane)
-    )  # fmt: skip
-
-
-def _start(files: ScenarioFiles) -> list[_Approach]:
-    """Set the upstream signal's program, if any; the approaches of the streets."""
+def _start(files: ScenarioFiles) -> _PhaseLanes:
+    """Set the upstream signal's program, if any; the lanes of each phase: the
+    paper's street approaches with their queue detectors, or every incoming lane
+    of a SUMO-network site with its own (`queue_detector`)."""
     if files.upstream_tls is not None:
         traci.trafficlight.setProgram(files.upstream_tls, "tuner")
-    if not files.streets:
-        return []
-    vehicle_length_m = traci.vehicletype.getLength(VEHICLE_TYPE)
-    return [_Approach(street, vehicle_length_m) for street in files.streets]
+    if files.streets:
+        length_m = traci.vehicletype.getLength(VEHICLE_TYPE)
+        return _PhaseLanes([[_Lane(f"{APPROACH[street]}_0", QUEUE_DETECTOR[street],
+                                   lambda _: length_m)] for street in files.streets])  # fmt: skip
+    phases = files.signal.phases
+    lanes = dict.fromkeys(lane for phase in phases for lane in phase.lanes)
+    sensed = {lane: _Lane(lane, queue_detector(lane), traci.vehicle.getLength) for lane in lanes}
+    return _PhaseLanes([[sensed[lane] for lane in phase.lanes] for phase in phases])
 
 
 def _simulate(
@@ -329,26 +347,27 @@ def _simulate(
     """Times are counted from the scenario's begin."""
     step_s = traci.simulation.getDeltaT()
     subject, tls_id = files.signal, files.signal.tls_id
-    approaches = _start(files)
+    phases = _start(files)
     signal = controller.signal()
     traci.trafficlight.setRedYellowGreenState(tls_id, _state_string(subject, signal))
     n_steps = int(round(end_s / step_s))
-    recorder = _Recorder(files, approaches, step_s, from_entry)
+    recorder = _Recorder(files, phases, step_s, from_entry)
 
     cv_queues = None
-    if queue_source.estimator != "true":
-        cv_queues = [_ConnectedQueue(a, seed, queue_source.penetration) for a in approaches]
+    if queue_source.estimator != "true":  # the paper's approaches, one lane each
+        cv_queues = [_ConnectedQueue(lanes[0], seed, queue_source.penetration)
+                     for lanes in phases.lanes]  # fmt: skip
 
     def read_queue(phase: int) -> float:
         if cv_queues is None:
-            return _queue_veh(files, approaches, phase)
+            return phases.queue_veh(phase)
         observation = cv_queues[phase].observe(time_s)
         rate = arrival_rate_veh_s(files.streets[phase], time_s) if arrival_rate_veh_s else 0.0
         return estimate_queue_veh(
             queue_source.estimator, observation, queue_source.penetration, rate
         )
 
-    observation = _Observation(subject, approaches, read_queue)
+    observation = _Observation(subject, phases, read_queue)
     for k in range(n_steps):
         traci.simulationStep()
         time_s = (k + 1) * step_s
@@ -425,11 +444,11 @@ def _simulate_program(
     """SUMO runs `program_id` (None: the network's own, pretimed, program)."""
     step_s = traci.simulation.getDeltaT()
     tls_id = files.signal.tls_id
-    approaches = _start(files)
+    lanes = _start(files)
     if program_id is not None:
         traci.trafficlight.setProgram(tls_id, program_id)
     n_steps = int(round(end_s / step_s))
-    recorder = _Recorder(files, approaches, step_s, from_entry)
+    recorder = _Recorder(files, lanes, step_s, from_entry)
     greens: list[GreenRecord] = []
     index = traci.trafficlight.getPhase(tls_id)
     start_s, queue_at_red_end_veh, queue_now_veh = 0.0, 0.0, 0.0
@@ -437,7 +456,7 @@ def _simulate_program(
         time_s = k * step_s  # SUMO switches the signal at the start of the step
         upcoming = phases[(index + 1) % len(phases)]
         if upcoming.interval == GREEN:
-            queue_now_veh = _queue_veh(files, approaches, upcoming.phase)
+            queue_now_veh = lanes.queue_veh(upcoming.phase)
         traci.simulationStep()
         new_index = traci.trafficlight.getPhase(tls_id)
         if new_index != index:
@@ -546,7 +565,8 @@ def observe_fixed_time_queues(
     minor = STREETS.index("minor")
     minor_green, all_red = files.signal.state(minor, GREEN), files.signal.state(minor, RED)
     with _running(files, seed):
-        approach = _Approach("minor", traci.vehicletype.getLength(VEHICLE_TYPE))
+        length_m = traci.vehicletype.getLength(VEHICLE_TYPE)
+        approach = _Lane(f"{APPROACH['minor']}_0", QUEUE_DETECTOR["minor"], lambda _: length_m)
         cv_queues = {p: _ConnectedQueue(approach, seed, p) for p in penetrations}
         cycle_s = green_s + red_s
         in_red = False

@@ -60,8 +60,9 @@ def vehicle_stops(waiting_count: int, entry_waiting_count: int) -> int:
 
 def queue_length_m(
     vehicles_front_first: Iterable[str], position_m: Callable[[str], float],
-    speed_m_s: Callable[[str], float], lane_length_m: float, vehicle_length_m: float,
-    queue_speed_m_s: float, max_gap_m: float, queued_total: int | None = None,
+    speed_m_s: Callable[[str], float], lane_length_m: float,
+    vehicle_length_m: Callable[[str], float], queue_speed_m_s: float, max_gap_m: float,
+    queued_total: int | None = None,
 ) -> float:  # fmt: skip
     """Back of queue measured from the stop line (m), as VISSIM's queue counter.
 
@@ -75,9 +76,10 @@ def queue_length_m(
     above 10 km/h; here one 10 km/h threshold serves both, as the paper states.
 
     `vehicles_front_first` are the lane's vehicles from the stop line back;
-    `position_m` gives a vehicle's front position on the lane and `speed_m_s`
-    its speed, read only as needed. When `queued_total`, the number of queued
-    vehicles on the lane, is known, reading stops at the last of them.
+    `position_m` gives a vehicle's front position on the lane, `speed_m_s` its
+    speed and `vehicle_length_m` its length, read only as needed. When
+    `queued_total`, the number of queued vehicles on the lane, is known, reading
+    stops at the last of them.
     """
     back_m = None
     seen = 0
@@ -86,7 +88,7 @@ def queue_length_m(
         front_m = position_m(vehicle)
         if line_end_m - front_m > max_gap_m:
             break
-        line_end_m = front_m - vehicle_length_m
+        line_end_m = front_m - vehicle_length_m(vehicle)
         if speed_m_s(vehicle) <= queue_speed_m_s:
             back_m = line_end_m
             seen += 1
@@ -97,8 +99,9 @@ def queue_length_m(
 
 @dataclass(frozen=True)
 class StreetMeasures:
-    """Averages over one street's vehicles and the run's duration; the queues and
-    the served count are None where no street is measured (a SUMO-network site)."""
+    """Averages over one street's vehicles and the run's duration; overall, the
+    served count is None where no street is measured (a SUMO-network site), and so
+    are the queues where no queue is."""
 
     delay_s: float
     stops: float
@@ -111,6 +114,20 @@ class StreetMeasures:
 
 def _mean(values) -> float:
     return float(np.mean(values)) if len(values) else 0.0
+
+
+@dataclass(frozen=True)
+class QueueMeasures:
+    """One queue's mean and largest back of queue (m) over the run: a phase's on a
+    SUMO-network site (its longest lane's at each sample)."""
+
+    queue_m: float
+    max_queue_m: float
+
+
+def queue_measures(queue_m: np.ndarray) -> QueueMeasures:
+    """`queue_m` is the back of queue sampled once a second (simulation.QUEUE_SAMPLE_S)."""
+    return QueueMeasures(_mean(queue_m), float(queue_m.max()) if len(queue_m) else 0.0)
 
 
 def street_measures(
@@ -129,19 +146,21 @@ def street_measures(
 
 
 def overall_measures(
-    streets: dict[str, StreetMeasures], trips: list[Trip], greens: list[GreenRecord]
-) -> StreetMeasures:
+    streets: dict[str, StreetMeasures], trips: list[Trip], greens: list[GreenRecord],
+    phases: Iterable[QueueMeasures] = (),
+) -> StreetMeasures:  # fmt: skip
     """Intersection totals: delay and stops per vehicle over all vehicles; queue
     lengths are the mean over the streets' approaches (VISSIM's node evaluation
-    averages its queue counters), None with no street measured."""
-    measured = bool(streets)
+    averages its queue counters), or where no street is measured (a SUMO-network
+    site) over the `phases`' queues; served counts only with streets measured."""
+    queues = list(streets.values()) or list(phases)
     return StreetMeasures(
         delay_s=_mean([trip.delay_s for trip in trips]),
         stops=_mean([trip.stops for trip in trips]),
-        queue_m=_mean([s.queue_m for s in streets.values()]) if measured else None,
-        max_queue_m=max(s.max_queue_m for s in streets.values()) if measured else None,
+        queue_m=_mean([q.queue_m for q in queues]) if queues else None,
+        max_queue_m=max(q.max_queue_m for q in queues) if queues else None,
         vehicles=len(trips),
-        served=sum(s.served for s in streets.values()) if measured else None,
+        served=sum(s.served for s in streets.values()) if streets else None,
         max_outs=sum(1 for green in greens if green.max_out),
     )
 

@@ -78,6 +78,11 @@ def stop_bar_detector(lane: str) -> str:
     return f"stop_bar.{lane}"
 
 
+def queue_detector(lane: str) -> str:
+    """The id of the queue detector on an incoming lane of a SUMO-network site's signal."""
+    return f"queue.{lane}"
+
+
 @dataclass(frozen=True)
 class ScenarioFiles:
     """Paths of one scenario's SUMO files; the subject signal they were written for;
@@ -161,12 +166,7 @@ def _additional(intersection: Intersection, profile: Profile, signal: Signal) ->
     u = intersection.upstream_signal
     lines = ["<additional>", *_stop_bars(signal, intersection.geometry.stop_bar_detector_m)]
     for street in STREETS:
-        lane = f"{APPROACH[street]}_0"
-        lines.append(
-            f'  <laneAreaDetector id="{QUEUE_DETECTOR[street]}" lane="{lane}" pos="0" '
-            f'endPos="-0.1" speedThreshold="{QUEUE_SPEED_M_S:.6f}" timeThreshold="0" '
-            f'jamThreshold="{QUEUE_MAX_GAP_M:g}" period="86400" file="NUL" friendlyPos="true"/>'
-        )
+        lines.append(_queue_area(QUEUE_DETECTOR[street], f"{APPROACH[street]}_0"))
         lines.append(
             f'  <inductionLoop id="{SERVED_DETECTOR[street]}" lane="{EXIT[street]}_0" pos="1" '
             'period="86400" file="NUL" friendlyPos="true"/>'
@@ -199,6 +199,16 @@ def _stop_bars(signal: Signal, length_m: float) -> list[str]:
         'friendlyPos="true"/>'
         for lane in dict.fromkeys(lane for phase in signal.phases for lane in phase.lanes)
     ]
+
+
+def _queue_area(detector: str, lane: str) -> str:
+    """A lane-area detector over a whole lane counting the vehicles at or below
+    10 km/h, a gap of up to 20 m within one jam (VISSIM's)."""
+    return (
+        f'  <laneAreaDetector id="{detector}" lane="{lane}" pos="0" '
+        f'endPos="-0.1" speedThreshold="{QUEUE_SPEED_M_S:.6f}" timeThreshold="0" '
+        f'jamThreshold="{QUEUE_MAX_GAP_M:g}" period="86400" file="NUL" friendlyPos="true"/>'
+    )
 
 
 def _tl_logic(program: sumo_programs.SumoProgram, program_id: str, signal: Signal) -> list[str]:
@@ -359,7 +369,7 @@ def build_scenario(
                 intersection.simulation)  # fmt: skip
     templates = _source(
         _additional, _tl_logic, sumo_programs, _routes, Demand.flows, _sumocfg, build_scenario,
-        stop_bar_detector, subject_signal, read_signal, Signal, _stop_bars,
+        stop_bar_detector, subject_signal, read_signal, Signal, _stop_bars, _queue_area,
     )
     key = digest(*settings, demand, net.parent.name, templates)  # the net's key has SUMO's version
     files = ScenarioFiles(cache_dir() / f"scenario-{key}", signal, STREETS, UPSTREAM_TLS, 0.0)
@@ -391,14 +401,14 @@ def site_signal(site: NetworkSite) -> Signal:
 
 def build_site_scenario(site: NetworkSite) -> ScenarioFiles:
     """Write (once) a SUMO-network site's files: its network and route files as
-    given, a stop-bar loop on every incoming lane of a green phase, and a .sumocfg
-    for the site's period (teleporting off, as RESCO runs it)."""
+    given, a stop-bar loop and a queue detector on every incoming lane of a green
+    phase, and a .sumocfg for the site's period (teleporting off, as RESCO runs it)."""
     signal = site_signal(site)
     given = (site.net_file, *site.route_files)
     contents = [hashlib.sha256(path.read_bytes()).hexdigest() for path in given]
     settings = (site.tls_id, site.begin_s, site.end_s, site.timing, site.step_length_s)
     templates = _source(_stop_bars, stop_bar_detector, site_signal, read_signal, Signal,
-                        build_site_scenario)  # fmt: skip
+                        build_site_scenario, _queue_area, queue_detector)  # fmt: skip
     key = digest(contents, settings, sumo.__version__, templates)
     files = ScenarioFiles(cache_dir() / f"site-{key}", signal, (), None, site.begin_s,
                           fresh_process=True)
@@ -408,8 +418,10 @@ def build_site_scenario(site: NetworkSite) -> ScenarioFiles:
         shutil.copyfile(site.net_file, tmp / files.net.name)
         for source, name in zip(site.route_files, routes):
             shutil.copyfile(source, tmp / name)
-        stop_bars = _stop_bars(signal, STOP_BAR_DETECTOR_M)
-        (tmp / files.additional.name).write_text("\n".join(["<additional>", *stop_bars,
+        lanes = dict.fromkeys(lane for phase in signal.phases for lane in phase.lanes)
+        detectors = [*_stop_bars(signal, STOP_BAR_DETECTOR_M),
+                     *(_queue_area(queue_detector(lane), lane) for lane in lanes)]  # fmt: skip
+        (tmp / files.additional.name).write_text("\n".join(["<additional>", *detectors,
                                                             "</additional>"]) + "\n")
         (tmp / files.sumocfg.name).write_text(f"""<configuration>
   <input>
