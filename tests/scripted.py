@@ -28,6 +28,10 @@ class Scripted:
     def approaching_veh(self, phase: int, within_m: float) -> int:
         return sum(distance_m <= within_m for distance_m in self.distances_m[phase])
 
+    def approaching_red_veh(self, green: int, within_m: float) -> int:
+        others = (p for p in range(len(self.distances_m)) if p != green)
+        return sum(self.approaching_veh(p, within_m) for p in others)
+
 
 def detected(*times_s: Sequence[float], queues: Callable[[float], Sequence[float]] | None = None):
     """A script for `play`: phase k's stop-bar loop sees a vehicle at each time in

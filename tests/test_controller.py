@@ -238,6 +238,31 @@ def test_ql_third_phase_only_adds_to_the_denominator():
     assert policy.max_green_s(1, (10.0, 20.0, 10.0)) == pytest.approx(2.0 * 400 / 40)
 
 
+@pytest.mark.parametrize(
+    "phase, expected_s",
+    [
+        (0, 14.4),  # 2.5 * 12^2 / (12 + 3 + 8 + 2) = 360 / 25, above LB1 = 10
+        (1, 6.0),  # 2.5 * 9 / 25 = 0.9, below LB2 = 6 -> LB2
+        (2, 10.0),  # 2.5 * 64 / 25 = 6.4, below LB3 = 10 -> LB3
+        (3, 4.0),  # 2.5 * 4 / 25 = 0.4 -> LB4 = 4
+    ],
+)
+def test_ql_on_four_phases_puts_every_other_phases_queue_in_the_denominator(phase, expected_s):
+    policy = QueueLengthMaxGreen(2.5, (10.0, 6.0, 10.0, 4.0), upper_bound_s=120.0)
+    assert policy.max_green_s(phase, (12.0, 3.0, 8.0, 2.0)) == pytest.approx(expected_s)
+    # one long queue and three empty ones: all of beta * N, capped at UB = 120 s
+    assert policy.max_green_s(0, (60.0, 0.0, 0.0, 0.0)) == 120.0
+    assert policy.max_green_s(0, (40.0, 0.0, 0.0, 0.0)) == pytest.approx(100.0)
+
+
+def test_ql_takes_one_lower_bound_per_phase():
+    timing = Timing((5.0,) * 4, 3.0, 0.0, 3.0, 120.0)
+    with pytest.raises(InputError, match="ql takes exactly beta, lb1, lb2, lb3, lb4"):
+        make_policy("ql", {"beta": 2.5, "lb1": 20, "lb2": 6}, timing)
+    params = {"beta": 2.5, "lb1": 20, "lb2": 6, "lb3": 20, "lb4": 7}
+    assert make_policy("ql", params, timing) == QueueLengthMaxGreen(2.5, (20, 6, 20, 7), 120.0)
+
+
 def test_ql_max_green_uses_queue_at_end_of_red():
     policy = QueueLengthMaxGreen(beta=2.5, lower_bounds_s=(10.0, 5.0), upper_bound_s=300.0)
     controller = ActuatedController(TIMING, policy)

@@ -10,14 +10,17 @@ import numpy as np
 import pytest
 
 from tuner.cli import main
+from tuner.controllers import registry
 from tuner.controllers.actuated import make_policy
 from tuner.errors import InputError
-from tuner.simulation import fresh_process
+from tuner.simulation import fresh_process, loop
+from tuner.simulation.estimators import TRUE_QUEUES, QueueSource
 from tuner.simulation.evaluation import evaluate
 from tuner.simulation.loop import _network_phases, _PhaseLanes, sumo_args
 from tuner.simulation.network import build_scenario, queue_detector, site_signal
 from tuner.site.intersection import INTERSECTIONS_DIR, load_intersection
 from tuner.site.network_site import NetworkSite, load_site
+from tuner.vocabulary import GREEN, RED, YELLOW
 
 COLOGNE1 = INTERSECTIONS_DIR / "cologne1.toml"
 TYPICAL = {"gmax1": 30, "gmax2": 10, "gmax3": 30, "gmax4": 10}
@@ -187,12 +190,21 @@ class _FakeLane:
         return self.values[2] if within_m >= 100 else 0
 
 
-def test_a_phases_queue_is_its_longest_lanes_and_its_approaching_vehicles_all_its_lanes():
-    left, through, right = _FakeLane(7, 42.0, 3), _FakeLane(4, 55.0, 5), _FakeLane(0, 0.0, 1)
-    phases = _PhaseLanes([[left, through, right], [through]])
+def test_a_phases_queue_is_its_longest_lanes_and_its_approaching_vehicles_its_whole_lanes():
+    # phase 0 lets the left-through lane and the through-right lane go; phase 1, a
+    # protected left, the left-through lane's lefts only; phase 2 a third lane
+    left_through, through_right = _FakeLane(7, 42.0, 3), _FakeLane(4, 55.0, 5)
+    other = _FakeLane(2, 10.0, 6)
+    phases = _PhaseLanes([[left_through, through_right], [left_through], [other]],
+                         [[left_through, through_right], [], [other]])  # fmt: skip
     assert (phases.queue_veh(0), phases.queue_m(0)) == (7, 55.0)  # each its longest lane's
-    assert (phases.queue_veh(1), phases.queue_m(1)) == (4, 55.0)
-    assert phases.approaching_veh(0, 150) == 9 and phases.approaching_veh(0, 50) == 0
+    assert (phases.queue_veh(1), phases.queue_m(1)) == (7, 42.0)
+    assert phases.approaching_veh(0, 150) == 8 and phases.approaching_veh(0, 50) == 0
+    assert phases.approaching_veh(1, 150) == 0  # a through vehicle at its head is not going
+    # held at red: the lanes a green does not serve at all, each once
+    assert phases.approaching_red_veh(0, 150) == 6
+    assert phases.approaching_red_veh(1, 150) == 5 + 6
+    assert phases.approaching_red_veh(2, 150) == 3 + 5
 
 
 @pytest.mark.sumo
@@ -214,6 +226,54 @@ def test_the_command_line_refuses_a_profile_on_a_network_site(capsys):
     assert "--profile: a SUMO-network site's demand is its route files" in capsys.readouterr().err
 
 
-def test_a_network_site_runs_only_the_controllers_that_read_stop_bars(cologne1):
-    with pytest.raises(InputError, match="runs fixed and typical so far, not sotl"):
-        evaluate(cologne1, None, "sotl", {"theta": 28, "omega": 26, "mu": 7}, seed=1)
+def test_a_network_site_refuses_sumos_two_phase_programs_webster_and_cv_queues(cologne1):
+    with pytest.raises(InputError, match="so far, not sumo-actuated"):
+        evaluate(cologne1, None, "sumo-actuated", {}, seed=1)
+    with pytest.raises(InputError, match="^webster: a SUMO-network site's route files give no "
+                                         "flow per phase"):  # fmt: skip
+        evaluate(cologne1, None, "webster", {}, seed=1)
+    with pytest.raises(InputError, match="queue_source: the CV estimators read the paper's"):
+        evaluate(cologne1, None, "ql", N_PHASE["ql"], seed=1, queue_source=QueueSource("est2", 0.4))
+
+
+N_PHASE = {
+    "ql": {"beta": 2.5, "lb1": 20, "lb2": 6, "lb3": 20, "lb4": 6},
+    "max-pressure": {"interval_s": 5, "margin_veh": 1},
+    "sotl": {"theta": 100, "omega": 26, "mu": 7},
+    "dynamic-max": {"gmax1": 30, "gmax2": 10, "gmax3": 30, "gmax4": 10, "limit1": 60,
+                    "limit2": 20, "limit3": 60, "limit4": 20, "step": 2},
+}  # fmt: skip
+
+
+@pytest.mark.sumo
+@pytest.mark.parametrize("name", N_PHASE)
+def test_a_controller_runs_ten_minutes_on_four_phases_showing_only_their_states(
+    cologne1, monkeypatch, name
+):
+    files = build_scenario(cologne1, None)
+    signal = files.signal
+    states = {signal.state(k, interval): (k, interval)
+              for k in range(len(signal.phases)) for interval in (GREEN, YELLOW, RED)}  # fmt: skip
+    shown = []
+    set_state = loop.traci.trafficlight.setRedYellowGreenState
+
+    def record(tls_id, state):
+        shown.append((tls_id, state))
+        set_state(tls_id, state)
+
+    monkeypatch.setattr(loop.traci.trafficlight, "setRedYellowGreenState", record)
+    controller = registry.build(name, N_PHASE[name], registry.Context(cologne1))
+    raw = loop._run(files, controller, 1, 600.0, False, TRUE_QUEUES, None)  # in this process
+    assert {tls_id for tls_id, _ in shown} == {signal.tls_id}
+    assert {state for _, state in shown} <= set(states)  # one phase's G, y or all red
+    served = {g.phase for g in raw.greens}
+    # max pressure never finds a protected left's lane longer than the through phase's,
+    # which holds it too: it lets those lefts go permitted there
+    assert served == ({0, 2} if name == "max-pressure" else {0, 1, 2, 3})
+    for green in raw.greens[:-1]:
+        assert green.duration_s >= signal.phases[green.phase].min_green_s
+    assert max(g.queue_at_red_end_veh for g in raw.greens) > 0  # queues read per phase
+    if name == "ql":  # each max green from its phase's lower bound and the queues
+        bounds = [N_PHASE["ql"][f"lb{g.phase + 1}"] for g in raw.greens]
+        assert all(g.max_green_s >= lb for g, lb in zip(raw.greens, bounds, strict=True))
+        assert any(g.max_green_s > lb for g, lb in zip(raw.greens, bounds, strict=True))

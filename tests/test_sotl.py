@@ -131,7 +131,8 @@ def test_sumo_counts_the_vehicles_within_a_distance_of_the_stop_line(intersectio
 
     files = build_scenario(intersection, Demand(profile1, horizon_s=300.0))
     with loop._running(files, seed=1):
-        approach = loop._Approach("minor", libsumo.vehicletype.getLength(VEHICLE_TYPE))
+        length_m = libsumo.vehicletype.getLength(VEHICLE_TYPE)
+        approach = loop._Lane("minor_approach_0", "minor_queue", lambda _: length_m)
         while libsumo.simulation.getTime() < 240.0:
             libsumo.simulationStep()
         distances_m = [

@@ -94,9 +94,11 @@ class QueueLengthMaxGreen(MaxGreenPolicy):
 
     Gmax_i,k+1 = max(LB_i, min(UB, beta * N_i,k+1^2 / (N_i,k+1 + sum_j N_j))), N_j
     the other phases' queues as the controller picks them: N_j,k as printed, or
-    the latest count (`timing.queue_index`). A third phase only adds its queue to
-    the denominator. With no queue at all
-    the fraction is taken as 0, so the max green is LB_i.
+    the latest count (`timing.queue_index`). A third or fourth phase only adds its
+    queue to the denominator, as the paper says of more than two phases (section 2,
+    after Eqs. 1-2); a phase of several lanes counts its longest lane's queue
+    (`Observation.queue_veh`). With no queue at all the fraction is taken as 0, so
+    the max green is LB_i.
     """
 
     beta: float
@@ -114,14 +116,15 @@ def make_policy(controller: str, params: Mapping[str, float], timing: Timing) ->
     """Build and validate the max-green policy of a controller by name."""
     if controller not in PARAMETERS:
         raise InputError(f"controller: unknown controller {controller!r}; choose typical or ql")
+    phases = range(1, len(timing.min_green_s) + 1)
     if controller == "typical":  # one max green per phase: gmax1, gmax2, ...
-        names = tuple(f"gmax{k + 1}" for k in range(len(timing.min_green_s)))
+        names = tuple(f"gmax{k}" for k in phases)
         check_names(controller, params, names)
-    else:
-        check_names(controller, params, [p.name for p in PARAMETERS[controller]])
+    else:  # beta and one lower bound per phase: lb1, lb2, ...
+        names = tuple(f"lb{k}" for k in phases)
+        check_names(controller, params, ("beta", *names))
         if params["beta"] <= 0:
             raise InputError(f"params.beta: must be > 0, got {params['beta']}")
-        names = ("lb1", "lb2")
     for phase, name in enumerate(names):
         check_green_s(name, params[name], phase, timing)
     bounds = tuple(params[name] for name in names)

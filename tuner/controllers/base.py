@@ -48,10 +48,17 @@ class Observation(Protocol):
 
     def queue_veh(self, phase: int) -> float:
         """The phase's queue now, from the run's queue source (true counts, or a
-        connected-vehicle estimate, which is meant for the end of the phase's red)."""
+        connected-vehicle estimate, which is meant for the end of the phase's red);
+        a phase of several incoming lanes has its longest lane's queue (the lane
+        that needs the most green; a sum would favour phases with many lanes)."""
 
     def approaching_veh(self, phase: int, within_m: float) -> int:
-        """Vehicles on the phase's approach lane within `within_m` of the stop line."""
+        """Vehicles within `within_m` of the stop line on the phase's incoming
+        lanes whose every movement it lets go."""
+
+    def approaching_red_veh(self, green: int, within_m: float) -> int:
+        """Vehicles within `within_m` of the stop line on the incoming lanes phase
+        `green` does not serve (each lane once): those its green holds at red."""
 
 
 @dataclass(frozen=True)

@@ -75,8 +75,11 @@ class DynamicMaxGreen(MaxGreenPolicy):
 
 
 def validate(params: Mapping[str, float], timing: Timing) -> None:
-    """Check dynamic-max parameters against the timing; an InputError names the field."""
-    check_names("dynamic-max", params, [p.name for p in PARAMETERS["dynamic-max"]])
+    """Check dynamic-max parameters against the timing (a gmax and a limit per
+    phase: gmax1 ... gmaxN, limit1 ... limitN); an InputError names the field."""
+    phases = range(1, len(timing.min_green_s) + 1)
+    names = [*(f"gmax{k}" for k in phases), *(f"limit{k}" for k in phases), "step"]
+    check_names("dynamic-max", params, names)
     for phase in range(len(timing.min_green_s)):
         for name in (f"gmax{phase + 1}", f"limit{phase + 1}"):
             check_green_s(name, params[name], phase, timing)

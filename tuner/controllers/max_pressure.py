@@ -6,12 +6,15 @@ baselines of RESCO (Ault and Sharon, NeurIPS 2021) and LibSignal (Mei et al.
 2022). A phase's pressure is the queue upstream of its movements less the
 queue downstream; with free exits, as here, it is the phase's queue
 (`Observation.queue_veh`: vehicles at or below 10 km/h on the approach plus
-those waiting to enter it). A green lasts its min green; then, at the end of
-the min green and every `interval_s` after it, the controller compares the
-queues and switches to the phase with the largest one, but only when that
-queue exceeds the current phase's by more than `margin_veh` (ties go to the
-next phase in turn). A switch goes through yellow and all-red to the phase
-chosen; with no queue anywhere the green rests.
+those waiting to enter it; on a phase of several lanes, its longest lane's). A
+green lasts its min green; then, at the end of the min green and every
+`interval_s` after it, the controller compares the queues and switches to the
+phase with the largest one, but only when that queue exceeds the current
+phase's by more than `margin_veh` (ties go to the next phase in turn). A switch
+goes through yellow and all-red to the phase
+chosen; with no queue anywhere the green rests. A phase whose lanes are all
+another's (a protected left on a lane the through phase also lets go) never has
+the longer queue, so its vehicles go in that other phase (a permitted left).
 
 The rule has no max green; as a safeguard a green ends at the timing's upper
 bound UB (`max_green_upper_bound_s`, 300 s) from green start if another phase

@@ -74,6 +74,12 @@ def _actuated(name: str) -> Callable[[Mapping[str, float], Context], Built]:
 
 
 def _webster(params: Mapping[str, float], context: Context) -> Built:
+    if isinstance(context.intersection, NetworkSite):
+        raise InputError(
+            "webster: a SUMO-network site's route files give no flow per phase and interval "
+            "(SUMO routes the trips in the run) and no measured saturation flow per lane, so "
+            "no critical flow ratios to compute a plan from; use fixed, the network's program"
+        )
     if context.demand is None:
         raise InputError("webster: needs the demand profile its plan is computed from")
     if context.saturation_flow_veh_h is None:
@@ -91,6 +97,11 @@ def _fixed(params: Mapping[str, float], context: Context) -> Built:
         check_names("fixed", params, ())  # the program's durations are the network's
         return NetworkProgram()
     return fixed_time.build_fixed(params, context.intersection.timing)
+
+
+def _step_length_s(context: Context) -> float:
+    site = context.intersection
+    return site.step_length_s if isinstance(site, NetworkSite) else site.simulation.step_length_s
 
 
 def _sumo_program(name: str) -> Callable[[Mapping[str, float], Context], Built]:
@@ -123,8 +134,7 @@ _CONTROLLERS = (
         "serve the longest queue at each decision interval after the min green "
         "(Varaiya 2013)",
         lambda params, context: max_pressure.build(
-            params, context.intersection.timing,
-            step_length_s=context.intersection.simulation.step_length_s,
+            params, context.intersection.timing, step_length_s=_step_length_s(context),
         ),  # fmt: skip
         reads_queues=True,
     ),

@@ -5,7 +5,9 @@ Source: Gershenson, "Self-organizing traffic lights", Complex Systems 16
 realistic simulation" (2008); LibSignal's SOTL baseline. While a phase is
 green, a counter kappa integrates the vehicles approaching the red phases
 (on their approach lanes within `KAPPA_RANGE_M` of the stop line, moving or
-waiting), in vehicle-seconds. Past the min green the light switches when
+waiting; on N phases, on every incoming lane the green does not serve, so a
+lane two phases share counts only while neither is green), in vehicle-seconds.
+Past the min green the light switches when
 kappa > theta, unless a platoon is crossing: 0 < n <= mu vehicles approach
 the green within omega metres (more than mu is no platoon to keep whole; none
 leaves nothing to break). Kappa restarts from 0 at each switch, i.e. it counts
@@ -62,9 +64,7 @@ class SotlController(SignalController):
         self._max_green_s = self.timing.max_green_upper_bound_s
 
     def _time_green(self, time_s: float, observation: Observation) -> None:
-        approaching_red = sum(
-            observation.approaching_veh(p, KAPPA_RANGE_M) for p in self._others[self._phase]
-        )
+        approaching_red = observation.approaching_red_veh(self._phase, KAPPA_RANGE_M)
         self.kappa += approaching_red * (time_s - self._counted_to_s)
         self._counted_to_s = time_s
         elapsed_s = time_s - self._interval_start_s

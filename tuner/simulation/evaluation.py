@@ -23,8 +23,9 @@ from tuner.site.demand import Demand
 from tuner.site.intersection import Intersection
 from tuner.site.network_site import NetworkSite
 
-# The controllers a SUMO-network site runs so far: they read only the stop-bar loops.
-SITE_CONTROLLERS = ("fixed", "typical")
+# The controllers a SUMO-network site runs, on any number of phases (SUMO's own
+# programs are written for the paper's two so far; Webster refuses, saying why).
+SITE_CONTROLLERS = ("fixed", "typical", "ql", "dynamic-max", "max-pressure", "sotl", "webster")
 # A SUMO-network site's demand is its route files, as given.
 ROUTE_FILES = "route files"
 
@@ -125,9 +126,13 @@ def evaluate(
     spec = registry.get(controller)
     if queue_source != TRUE_QUEUES and not spec.reads_queues:
         raise InputError(f"queue_source: {controller} reads no queues; use true queues")
-    if isinstance(intersection, NetworkSite) and controller not in SITE_CONTROLLERS:
-        raise InputError(f"controller: a SUMO-network site runs {' and '.join(SITE_CONTROLLERS)} "
-                         f"so far, not {controller}")  # fmt: skip
+    if isinstance(intersection, NetworkSite):
+        if controller not in SITE_CONTROLLERS:
+            raise InputError(f"controller: a SUMO-network site runs {', '.join(SITE_CONTROLLERS)} "
+                             f"so far, not {controller}")  # fmt: skip
+        if queue_source != TRUE_QUEUES:
+            raise InputError("queue_source: the CV estimators read the paper's one-lane "
+                             "approaches; use true queues on a SUMO-network site")  # fmt: skip
     built = spec.build(params, controller_context(intersection, demand, controller))
     files = build_scenario(intersection, demand)
     from_entry = measured_from_entry(intersection, demand)

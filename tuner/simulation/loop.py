@@ -141,13 +141,20 @@ class _Lane:
 
 class _PhaseLanes:
     """The incoming lanes of each green phase (a lane two phases serve is one
-    `_Lane`). A phase's queue, in vehicles or metres, is its longest lane's: the
-    lane that needs the most green decides how long the phase must be served, and
-    a sum would favour phases with many lanes. Its approaching vehicles are those
-    of all its lanes. The paper's phases have one lane each."""
+    `_Lane`) and, of those, the ones whose every movement it lets go (`whole`; a
+    lane of left and through movements is not whole in a protected-left phase).
 
-    def __init__(self, lanes: list[list[_Lane]]):
-        self.lanes = lanes
+    A phase's queue, in vehicles or metres, is its longest lane's: the lane that
+    needs the most green decides how long the phase must be served, and a sum
+    would favour phases with many lanes. Its approaching vehicles are those on
+    its whole lanes (a through vehicle at the head of a shared lane is not going
+    in a left-turn phase); those its green holds at red are on the lanes it does
+    not serve at all. The paper's phases have one lane each."""
+
+    def __init__(self, lanes: list[list[_Lane]], whole: list[list[_Lane]]):
+        self.lanes, self.whole = lanes, whole
+        every = list({id(lane): lane for phase in lanes for lane in phase}.values())
+        self.red_lanes = [[lane for lane in every if lane not in served] for served in lanes]
 
     def queue_veh(self, phase: int) -> float:
         return max(lane.queue_veh() for lane in self.lanes[phase])
@@ -156,7 +163,10 @@ class _PhaseLanes:
         return max(lane.queue_m() for lane in self.lanes[phase])
 
     def approaching_veh(self, phase: int, within_m: float) -> int:
-        return sum(lane.approaching_veh(within_m) for lane in self.lanes[phase])
+        return sum(lane.approaching_veh(within_m) for lane in self.whole[phase])
+
+    def approaching_red_veh(self, green: int, within_m: float) -> int:
+        return sum(lane.approaching_veh(within_m) for lane in self.red_lanes[green])
 
 
 class _StopBarGaps(Sequence[float]):
@@ -189,6 +199,9 @@ class _Observation:
 
     def approaching_veh(self, phase: int, within_m: float) -> int:
         return self.phases.approaching_veh(phase, within_m)
+
+    def approaching_red_veh(self, green: int, within_m: float) -> int:
+        return self.phases.approaching_red_veh(green, within_m)
 
 
 class _ConnectedQueue:
@@ -331,14 +344,21 @@ def _start(files: ScenarioFiles) -> _PhaseLanes:
     of a SUMO-network site with its own (`queue_detector`)."""
     if files.upstream_tls is not None:
         traci.trafficlight.setProgram(files.upstream_tls, "tuner")
+    phases = files.signal.phases
     if files.streets:
         length_m = traci.vehicletype.getLength(VEHICLE_TYPE)
-        return _PhaseLanes([[_Lane(f"{APPROACH[street]}_0", QUEUE_DETECTOR[street],
-                                   lambda _: length_m)] for street in files.streets])  # fmt: skip
-    phases = files.signal.phases
-    lanes = dict.fromkeys(lane for phase in phases for lane in phase.lanes)
-    sensed = {lane: _Lane(lane, queue_detector(lane), traci.vehicle.getLength) for lane in lanes}
-    return _PhaseLanes([[sensed[lane] for lane in phase.lanes] for phase in phases])
+        lanes = [[_Lane(f"{APPROACH[street]}_0", QUEUE_DETECTOR[street], lambda _: length_m)]
+                 for street in files.streets]  # fmt: skip
+    else:
+        names = dict.fromkeys(lane for phase in phases for lane in phase.lanes)
+        sensed = {n: _Lane(n, queue_detector(n), traci.vehicle.getLength) for n in names}
+        lanes = [[sensed[name] for name in phase.lanes] for phase in phases]
+    links = traci.trafficlight.getControlledLinks(files.signal.tls_id)  # (in, out, via) each
+    whole = []
+    for phase, phase_lanes in zip(phases, lanes):
+        held = {link[0][0] for k, link in enumerate(links) if link and k not in phase.green_links}
+        whole.append([lane for lane in phase_lanes if lane.lane not in held])
+    return _PhaseLanes(lanes, whole)
 
 
 def _simulate(

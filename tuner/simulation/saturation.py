@@ -19,6 +19,7 @@ from tuner.paths import digest
 from tuner.simulation import network
 from tuner.site.demand import Demand
 from tuner.site.intersection import EvaluationSettings, Intersection
+from tuner.site.network_site import NetworkSite
 
 SEEDS = tuple(range(10))  # measure_saturation_flow's pooled seeds
 
@@ -57,5 +58,6 @@ def controller_context(
     """What building `controller` needs, the saturation flow included when its
     plan is computed from it (Webster's), measured once."""
     reads = registry.get(controller).reads_saturation_flow
+    reads = reads and not isinstance(intersection, NetworkSite)  # none there: webster says why
     veh_h = saturation_flow_veh_h(intersection) if reads else None
     return registry.Context(intersection, demand, veh_h)
