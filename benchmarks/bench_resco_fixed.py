@@ -15,9 +15,9 @@ Three runs per site and seed 1-3, interleaved:
 - bare `sumo` on tuner's scenario files for the site (`loop.sumo_args`, the same
   options and tripinfo output tuner's runs use);
 - `evaluate(site, None, "fixed", {}, seed)`: tuner's run of the same program, every
-  measure computed, all runs in this process (where a run after others can differ from
-  a fresh one: `tuner.simulation.loop`; `tuner evaluate` per seed gives bare sumo's
-  delay exactly).
+  measure computed, each in a fresh process forked from a clean server
+  (`tuner.simulation.fresh_process`: in one process a run after others could differ
+  from a fresh one), so it gives bare sumo's delay exactly.
 Prints each site's medians and tuner's wall-time ratio to the second (target: at
 most 1.25); RESCO recorded 56.6 s (cologne1) and 39.4 s (ingolstadt1) on SUMO 1.9.
 

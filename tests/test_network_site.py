@@ -197,8 +197,8 @@ def test_a_phases_queue_is_its_longest_lanes_and_its_approaching_vehicles_its_wh
     other = _FakeLane(2, 10.0, 6)
     phases = _PhaseLanes([[left_through, through_right], [left_through], [other]],
                          [[left_through, through_right], [], [other]])  # fmt: skip
-    assert (phases.queue_veh(0), phases.queue_m(0)) == (7, 55.0)  # each its longest lane's
-    assert (phases.queue_veh(1), phases.queue_m(1)) == (7, 42.0)
+    assert [phases.queue_veh(k) for k in range(3)] == [7, 7, 2]  # each its longest lane's
+    assert phases.queues_m() == [55.0, 42.0, 10.0]
     assert phases.approaching_veh(0, 150) == 8 and phases.approaching_veh(0, 50) == 0
     assert phases.approaching_veh(1, 150) == 0  # a through vehicle at its head is not going
     # held at red: the lanes a green does not serve at all, each once

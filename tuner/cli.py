@@ -36,13 +36,15 @@ def _add_evaluate(subparsers) -> None:
         description="Simulate one hour (or the profile's length) of the paper's intersection "
         "under one controller and print delay, stops, queue and max-outs, overall and per street; "
         "or the period of a SUMO-network site (cologne1, ingolstadt1) with its route files, "
-        "overall.",
+        "overall and the queue per green phase (its longest lane's).",
         epilog=_parameters_text(CONTROLLERS) + "\n\nexamples:\n  tuner evaluate --profile "
         "profile1 --controller ql --params beta=2.5,lb1=55,lb2=10 --seed 3 --arrivals platoon "
         "--json run.json\n  tuner evaluate --profile profile1 --controller webster --seed 1\n"
         "  tuner evaluate --intersection cologne1 --controller fixed --seed 1   (its own "
         "program)\n  tuner evaluate --intersection cologne1 --controller typical --params "
-        "gmax1=30,gmax2=10,gmax3=30,gmax4=10 --seed 1   (one max green per phase)",
+        "gmax1=30,gmax2=10,gmax3=30,gmax4=10 --seed 1   (one max green per phase)\n"
+        "  tuner evaluate --intersection cologne1 --controller ql --params "
+        "beta=2.5,lb1=20,lb2=6,lb3=20,lb4=6 --seed 1   (one lower bound per phase)",
         formatter_class=argparse.RawDescriptionHelpFormatter,
     )
     parser.add_argument(

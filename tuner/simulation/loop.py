@@ -153,14 +153,16 @@ class _PhaseLanes:
 
     def __init__(self, lanes: list[list[_Lane]], whole: list[list[_Lane]]):
         self.lanes, self.whole = lanes, whole
-        every = list({id(lane): lane for phase in lanes for lane in phase}.values())
-        self.red_lanes = [[lane for lane in every if lane not in served] for served in lanes]
+        self.every = list({id(lane): lane for phase in lanes for lane in phase}.values())
+        self.red_lanes = [[lane for lane in self.every if lane not in served] for served in lanes]
 
     def queue_veh(self, phase: int) -> float:
         return max(lane.queue_veh() for lane in self.lanes[phase])
 
-    def queue_m(self, phase: int) -> float:
-        return max(lane.queue_m() for lane in self.lanes[phase])
+    def queues_m(self) -> list[float]:
+        """Each phase's queue (m) now, each lane read once."""
+        lane_m = {id(lane): lane.queue_m() for lane in self.every}
+        return [max(lane_m[id(lane)] for lane in phase) for phase in self.lanes]
 
     def approaching_veh(self, phase: int, within_m: float) -> int:
         return sum(lane.approaching_veh(within_m) for lane in self.whole[phase])
@@ -279,8 +281,8 @@ class _Recorder:
     def after_step(self, k: int) -> None:
         """Record after step `k` (0-based)."""
         if (k + 1) % self.steps_per_sample == 0:
-            for phase, samples_m in enumerate(self.queue_m):
-                samples_m.append(self.phases.queue_m(phase))
+            for samples_m, queue_m in zip(self.queue_m, self.phases.queues_m()):
+                samples_m.append(queue_m)
         if self.from_entry:
             for vid in traci.inductionloop.getLastStepVehicleIDs(ENTRY_DETECTOR):
                 if vid not in self.entry_time_loss_s:
