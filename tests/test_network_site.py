@@ -10,14 +10,18 @@ import numpy as np
 import pytest
 
 from tuner.cli import main
+from tuner.controllers import registry
 from tuner.controllers.actuated import make_policy
 from tuner.errors import InputError
+from tuner.simulation import fresh_process, loop
+from tuner.simulation.estimators import TRUE_QUEUES, QueueSource
 from tuner.simulation.evaluation import evaluate
-from tuner.simulation.loop import _network_phases, sumo_args
-from tuner.simulation.network import build_scenario, site_signal
+from tuner.simulation.loop import _network_phases, _PhaseLanes, sumo_args
+from tuner.simulation.network import build_scenario, queue_detector, site_signal
 from tuner.simulation.sites import load_site
 from tuner.site.intersection import INTERSECTIONS_DIR, load_intersection
 from tuner.site.network_site import NetworkSite
+from tuner.vocabulary import GREEN, RED, YELLOW
 
 COLOGNE1 = INTERSECTIONS_DIR / "cologne1.toml"
 TYPICAL = {"gmax1": 30, "gmax2": 10, "gmax3": 30, "gmax4": 10}
@@ -95,7 +99,7 @@ def test_typical_takes_one_max_green_per_phase(cologne1):
 
 @pytest.mark.sumo
 def test_the_networks_own_program_scores_as_bare_sumo_runs_it(cologne1, tmp_path):
-    # in a fresh process (`tuner.simulation.loop`: a run after others may differ)
+    # by the command line
     run = tmp_path / "run.json"
     subprocess.run([sys.executable, "-m", "tuner.cli", "evaluate", "--intersection", "cologne1",
                     "--controller", "fixed", "--seed", "1", "--json", str(run)],
@@ -110,7 +114,10 @@ def test_the_networks_own_program_scores_as_bare_sumo_runs_it(cologne1, tmp_path
     assert overall["vehicles"] == len(trips) == 2015  # every trip of the route file
     assert overall["delay_s"] == pytest.approx(float(np.mean(delays_s)), abs=1e-9)
     assert overall["max_outs"] == 0  # a pretimed program never maxes out
-    assert overall["queue_m"] is None and "major" not in result
+    assert overall["served"] is None and "major" not in result
+    queues = result["phases"]  # a phase's queue: its longest lane's
+    assert overall["queue_m"] == pytest.approx(np.mean([q["queue_m"] for q in queues.values()]))
+    assert overall["max_queue_m"] == max(q["max_queue_m"] for q in queues.values())
     complete = [c for c in result["cycles"] if c["complete"]]
     assert {c["length_s"] for c in complete} == {90.0}
     for name, green_s in {"phase 0": 29.0, "phase 2": 6.0, "phase 4": 29.0, "phase 6": 6.0}.items():
@@ -130,12 +137,144 @@ def test_typical_control_runs_the_four_phases_with_their_max_greens(cologne1):
     assert result.overall.max_outs > 0 and result.overall.delay_s > 0
 
 
+@pytest.mark.sumo
+def test_every_seed_scores_as_bare_sumo_runs_it_whatever_ran_before(cologne1, tmp_path):
+    # run in one process, seeds 2, 6 and 7 scored 43.41, 42.61 and 43.73 s instead of
+    # 42.56, 41.28 and 42.68 s (tuner.simulation.fresh_process)
+    files = build_scenario(cologne1, None)
+    for seed in range(1, 8):
+        tripinfo = tmp_path / f"tripinfo{seed}.xml"
+        subprocess.run(sumo_args(files, seed, tripinfo), check=True, timeout=120)
+        trips = ET.parse(tripinfo).getroot().findall("tripinfo")
+        bare_s = float(np.mean([float(t.get("timeLoss")) + float(t.get("departDelay"))
+                                for t in trips]))  # fmt: skip
+        delay_s = evaluate(cologne1, None, "fixed", {}, seed=seed).overall.delay_s
+        assert delay_s == pytest.approx(bare_s, abs=1e-9), seed
+
+
+@pytest.mark.sumo
+def test_tuners_controller_runs_in_a_fresh_process_too(cologne1, monkeypatch):
+    called = []
+
+    def call(function, *args):
+        called.append(function.__name__)
+        return function(*args)
+
+    monkeypatch.setattr(fresh_process, "call", call)
+    evaluate(cologne1, None, "typical", TYPICAL, seed=1)
+    evaluate(cologne1, None, "fixed", {}, seed=1)
+    assert called == ["_run", "_run_program"]
+
+
+def test_every_incoming_lane_has_a_queue_detector_as_the_papers_approaches_do(cologne1):
+    files = build_scenario(cologne1, None)
+    areas = ET.parse(files.additional).getroot().findall("laneAreaDetector")
+    lanes = {lane for phase in files.signal.phases for lane in phase.lanes}
+    assert {a.get("lane") for a in areas} == lanes and len(areas) == len(lanes) == 8
+    for area in areas:
+        assert area.get("id") == queue_detector(area.get("lane"))
+        assert (area.get("speedThreshold"), area.get("jamThreshold")) == ("2.777778", "20")
+        assert (area.get("pos"), area.get("endPos")) == ("0", "-0.1")  # the whole lane
+
+
+class _FakeLane:
+    def __init__(self, queue_veh, queue_m, approaching_veh):
+        self.values = queue_veh, queue_m, approaching_veh
+
+    def queue_veh(self):
+        return self.values[0]
+
+    def queue_m(self):
+        return self.values[1]
+
+    def approaching_veh(self, within_m):
+        return self.values[2] if within_m >= 100 else 0
+
+
+def test_a_phases_queue_is_its_longest_lanes_and_its_approaching_vehicles_its_whole_lanes():
+    # phase 0 lets the left-through lane and the through-right lane go; phase 1, a
+    # protected left, the left-through lane's lefts only; phase 2 a third lane
+    left_through, through_right = _FakeLane(7, 42.0, 3), _FakeLane(4, 55.0, 5)
+    other = _FakeLane(2, 10.0, 6)
+    phases = _PhaseLanes([[left_through, through_right], [left_through], [other]],
+                         [[left_through, through_right], [], [other]])  # fmt: skip
+    assert [phases.queue_veh(k) for k in range(3)] == [7, 7, 2]  # each its longest lane's
+    assert phases.queues_m() == [55.0, 42.0, 10.0]
+    assert phases.approaching_veh(0, 150) == 8 and phases.approaching_veh(0, 50) == 0
+    assert phases.approaching_veh(1, 150) == 0  # a through vehicle at its head is not going
+    # held at red: the lanes a green does not serve at all, each once
+    assert phases.approaching_red_veh(0, 150) == 6
+    assert phases.approaching_red_veh(1, 150) == 5 + 6
+    assert phases.approaching_red_veh(2, 150) == 3 + 5
+
+
+@pytest.mark.sumo
+def test_a_network_site_measures_each_phases_queue(cologne1):
+    result = evaluate(cologne1, None, "fixed", {}, seed=1)
+    queues = result.phases
+    assert list(queues) == ["phase 0", "phase 2", "phase 4", "phase 6"]
+    # phase 2's lanes (the lefts) are among phase 0's, so phase 0's longest is as long
+    assert queues["phase 0"].queue_m >= queues["phase 2"].queue_m > 0
+    assert queues["phase 0"].max_queue_m >= queues["phase 2"].max_queue_m
+    assert 0 < result.overall.queue_m < result.overall.max_queue_m < 500
+    overall = result.summary().splitlines()[2].split()  # overall, delay, stops, queue, ...
+    assert overall[0] == "overall" and float(overall[3]) == round(result.overall.queue_m, 1)
+
+
 def test_the_command_line_refuses_a_profile_on_a_network_site(capsys):
     assert main(["evaluate", "--intersection", "cologne1", "--controller", "fixed", "--seed",
                  "1", "--profile", "profile1"]) == 2  # fmt: skip
     assert "--profile: a SUMO-network site's demand is its route files" in capsys.readouterr().err
 
 
-def test_a_network_site_runs_only_the_controllers_that_read_stop_bars(cologne1):
-    with pytest.raises(InputError, match="runs fixed and typical so far, not sotl"):
-        evaluate(cologne1, None, "sotl", {"theta": 28, "omega": 26, "mu": 7}, seed=1)
+def test_a_network_site_refuses_sumos_two_phase_programs_webster_and_cv_queues(cologne1):
+    with pytest.raises(InputError, match="so far, not sumo-actuated"):
+        evaluate(cologne1, None, "sumo-actuated", {}, seed=1)
+    with pytest.raises(InputError, match="^webster: a SUMO-network site's route files give no "
+                                         "flow per phase"):  # fmt: skip
+        evaluate(cologne1, None, "webster", {}, seed=1)
+    with pytest.raises(InputError, match="queue_source: the CV estimators read the paper's"):
+        evaluate(cologne1, None, "ql", N_PHASE["ql"], seed=1, queue_source=QueueSource("est2", 0.4))
+
+
+N_PHASE = {
+    "ql": {"beta": 2.5, "lb1": 20, "lb2": 6, "lb3": 20, "lb4": 6},
+    "max-pressure": {"interval_s": 5, "margin_veh": 1},
+    "sotl": {"theta": 100, "omega": 26, "mu": 7},
+    "dynamic-max": {"gmax1": 30, "gmax2": 10, "gmax3": 30, "gmax4": 10, "limit1": 60,
+                    "limit2": 20, "limit3": 60, "limit4": 20, "step": 2},
+}  # fmt: skip
+
+
+@pytest.mark.sumo
+@pytest.mark.parametrize("name", N_PHASE)
+def test_a_controller_runs_ten_minutes_on_four_phases_showing_only_their_states(
+    cologne1, monkeypatch, name
+):
+    files = build_scenario(cologne1, None)
+    signal = files.signal
+    states = {signal.state(k, interval): (k, interval)
+              for k in range(len(signal.phases)) for interval in (GREEN, YELLOW, RED)}  # fmt: skip
+    shown = []
+    set_state = loop.traci.trafficlight.setRedYellowGreenState
+
+    def record(tls_id, state):
+        shown.append((tls_id, state))
+        set_state(tls_id, state)
+
+    monkeypatch.setattr(loop.traci.trafficlight, "setRedYellowGreenState", record)
+    controller = registry.build(name, N_PHASE[name], registry.Context(cologne1))
+    raw = loop._run(files, controller, 1, 600.0, False, TRUE_QUEUES, None)  # in this process
+    assert {tls_id for tls_id, _ in shown} == {signal.tls_id}
+    assert {state for _, state in shown} <= set(states)  # one phase's G, y or all red
+    served = {g.phase for g in raw.greens}
+    # max pressure never finds a protected left's lane longer than the through phase's,
+    # which holds it too: it lets those lefts go permitted there
+    assert served == ({0, 2} if name == "max-pressure" else {0, 1, 2, 3})
+    for green in raw.greens[:-1]:
+        assert green.duration_s >= signal.phases[green.phase].min_green_s
+    assert max(g.queue_at_red_end_veh for g in raw.greens) > 0  # queues read per phase
+    if name == "ql":  # each max green from its phase's lower bound and the queues
+        bounds = [N_PHASE["ql"][f"lb{g.phase + 1}"] for g in raw.greens]
+        assert all(g.max_green_s >= lb for g, lb in zip(raw.greens, bounds, strict=True))
+        assert any(g.max_green_s > lb for g, lb in zip(raw.greens, bounds, strict=True))

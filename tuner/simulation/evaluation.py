@@ -23,15 +23,17 @@ from tuner.site.demand import Demand
 from tuner.site.intersection import Intersection
 from tuner.site.network_site import NetworkSite
 
-# The controllers a SUMO-network site runs so far: they read only the stop-bar loops.
-SITE_CONTROLLERS = ("fixed", "typical")
+# The controllers a SUMO-network site runs, on any number of phases (SUMO's own
+# programs are written for the paper's two so far; Webster refuses, saying why).
+SITE_CONTROLLERS = ("fixed", "typical", "ql", "dynamic-max", "max-pressure", "sotl", "webster")
 # A SUMO-network site's demand is its route files, as given.
 ROUTE_FILES = "route files"
 
 
 @dataclass(frozen=True)
 class Evaluation:
-    """The measures of one run, overall and per street, with cycles and time series."""
+    """The measures of one run, overall and per street (on a SUMO-network site: the
+    queue per green phase), with cycles and time series."""
 
     controller: str
     params: dict
@@ -44,6 +46,7 @@ class Evaluation:
     streets: dict[str, measures.StreetMeasures]
     cycles: list[dict]
     time_series: list[dict]
+    phases: dict[str, measures.QueueMeasures] = dataclasses.field(default_factory=dict)
 
     def to_dict(self) -> dict:
         out = {
@@ -58,6 +61,8 @@ class Evaluation:
         }
         for street, values in self.streets.items():
             out[street] = dataclasses.asdict(values)
+        if self.phases:
+            out["phases"] = {name: dataclasses.asdict(q) for name, q in self.phases.items()}
         out["cycles"] = self.cycles
         out["time_series"] = self.time_series
         return out
@@ -87,6 +92,8 @@ class Evaluation:
                 f"{_shown(m.max_queue_m, 9, '.1f')}{m.vehicles:9d}{_shown(m.served, 8, 'd')}"
                 f"{m.max_outs:9d}"
             )
+        for name, q in self.phases.items():  # a phase's longest lane
+            lines.append(f"{name:8}{'-':>12}{'-':>11}{q.queue_m:9.1f}{q.max_queue_m:9.1f}")
         complete = [c for c in self.cycles if c["complete"]]
         if complete:
             mean_s = sum(c["length_s"] for c in complete) / len(complete)
@@ -119,9 +126,13 @@ def evaluate(
     spec = registry.get(controller)
     if queue_source != TRUE_QUEUES and not spec.reads_queues:
         raise InputError(f"queue_source: {controller} reads no queues; use true queues")
-    if isinstance(intersection, NetworkSite) and controller not in SITE_CONTROLLERS:
-        raise InputError(f"controller: a SUMO-network site runs {' and '.join(SITE_CONTROLLERS)} "
-                         f"so far, not {controller}")  # fmt: skip
+    if isinstance(intersection, NetworkSite):
+        if controller not in SITE_CONTROLLERS:
+            raise InputError(f"controller: a SUMO-network site runs {', '.join(SITE_CONTROLLERS)} "
+                             f"so far, not {controller}")  # fmt: skip
+        if queue_source != TRUE_QUEUES:
+            raise InputError("queue_source: the CV estimators read the paper's one-lane "
+                             "approaches; use true queues on a SUMO-network site")  # fmt: skip
     built = spec.build(params, controller_context(intersection, demand, controller))
     files = build_scenario(intersection, demand)
     from_entry = measured_from_entry(intersection, demand)
@@ -147,7 +158,17 @@ def measured_from_entry(intersection: Intersection | NetworkSite, demand: Demand
 
 
 def _evaluation(raw, demand, controller, params, seed, queue_source, phases) -> Evaluation:
-    """Every measure of a finished run (`phases` names the signal's phases)."""
+    """Every measure of a finished run (`phases` names the signal's phases; a
+    SUMO-network site, demand None, measures their queues, not streets)."""
+    if demand is None:
+        queues = {name: measures.queue_measures(raw.queue_m[name]) for name in phases}
+        return Evaluation(
+            controller=controller, params=dict(params), seed=seed, arrivals=ROUTE_FILES,
+            major_scale=1.0, minor_scale=1.0, queue_source=queue_source,
+            overall=measures.overall_measures({}, raw.trips, raw.greens, queues.values()),
+            streets={}, cycles=measures.cycles(raw.greens, raw.end_s, phases), time_series=[],
+            phases=queues,
+        )  # fmt: skip
     streets = {
         street: measures.street_measures(
             [t for t in raw.trips if t.street == street],
@@ -162,9 +183,9 @@ def _evaluation(raw, demand, controller, params, seed, queue_source, phases) -> 
         controller=controller,
         params=dict(params),
         seed=seed,
-        arrivals=ROUTE_FILES if demand is None else demand.arrivals,
-        major_scale=1.0 if demand is None else demand.major_scale,
-        minor_scale=1.0 if demand is None else demand.minor_scale,
+        arrivals=demand.arrivals,
+        major_scale=demand.major_scale,
+        minor_scale=demand.minor_scale,
         queue_source=queue_source,
         overall=measures.overall_measures(streets, raw.trips, raw.greens),
         streets=streets,
