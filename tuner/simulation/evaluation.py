@@ -75,6 +75,7 @@ class Evaluation:
             else f"{self.arrivals} arrivals, scales major x{self.major_scale:g} minor "
             f"x{self.minor_scale:g}"
         )  # fmt: skip
+        w = max([8, *(len(name) + 1 for name in self.phases)])  # the row names' column
         lines = [
             f"{self.controller} ({params}), seed {self.seed}, {demand}"
             + (
@@ -83,17 +84,17 @@ class Evaluation:
                 else f", queues from {self.queue_source.estimator} at "
                 f"p = {self.queue_source.penetration:g}"
             ),
-            f"{'':8}{'delay s/veh':>12}{'stops/veh':>11}{'queue m':>9}{'max q m':>9}"
+            f"{'':{w}}{'delay s/veh':>12}{'stops/veh':>11}{'queue m':>9}{'max q m':>9}"
             f"{'vehicles':>9}{'served':>8}{'max-outs':>9}",
         ]
         for name, m in [("overall", self.overall), *self.streets.items()]:
             lines.append(
-                f"{name:8}{m.delay_s:12.2f}{m.stops:11.2f}{_shown(m.queue_m, 9, '.1f')}"
+                f"{name:{w}}{m.delay_s:12.2f}{m.stops:11.2f}{_shown(m.queue_m, 9, '.1f')}"
                 f"{_shown(m.max_queue_m, 9, '.1f')}{m.vehicles:9d}{_shown(m.served, 8, 'd')}"
                 f"{m.max_outs:9d}"
             )
         for name, q in self.phases.items():  # a phase's longest lane
-            lines.append(f"{name:8}{'-':>12}{'-':>11}{q.queue_m:9.1f}{q.max_queue_m:9.1f}")
+            lines.append(f"{name:{w}}{'-':>12}{'-':>11}{q.queue_m:9.1f}{q.max_queue_m:9.1f}")
         complete = [c for c in self.cycles if c["complete"]]
         if complete:
             mean_s = sum(c["length_s"] for c in complete) / len(complete)
