@@ -40,6 +40,10 @@ from tuner.simulation.saturation import saturation_flow_veh_h
 from tuner.stages import estimation, results
 from tuner.stages.robustness import is_complete, plan
 
+# Ctrl-C must reach the tuner started here even when this test process inherited
+# SIGINT ignored (a background job, nohup): an ignored signal stays ignored in children.
+pytestmark = pytest.mark.usefixtures("default_ctrl_c")
+
 
 def runs_left(client) -> int:
     """The tuner runs the Dask cluster still holds."""

@@ -66,7 +66,7 @@ def test_the_templates_source_is_read_once_per_process(tmp_path):
                          env=env, timeout=120)  # fmt: skip
     assert out.returncode == 0, out.stderr
     functions, most_reads = map(int, out.stdout.split())
-    assert functions == 14 and most_reads == 1  # 4 scenarios, each template read once
+    assert functions == 15 and most_reads == 1  # 4 scenarios, each template read once
 
 
 def test_the_cache_key_is_the_hash_of_the_settings_and_the_templates_source(
@@ -80,7 +80,7 @@ def test_the_cache_key_is_the_hash_of_the_settings_and_the_templates_source(
     templates = [inspect.getsource(f) for f in (
         network._additional, network._tl_logic, sumo_programs, network._routes, Demand.flows,
         network._sumocfg, build_scenario, network.stop_bar_detector, network.subject_signal,
-        network.read_signal, network.Signal, network._stop_bars)]  # fmt: skip
+        network.read_signal, network.Signal, network._stop_bars, network._queue_area)]  # fmt: skip
     settings = (intersection.geometry, intersection.timing, intersection.upstream_signal,
                 intersection.simulation)  # fmt: skip
     key = digest(*settings, demand, net.parent.name, templates)
