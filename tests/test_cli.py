@@ -1,6 +1,7 @@
 """The command line: one-line errors with exit status 2, and a JSON file."""
 
 import json
+import os
 
 import pytest
 
@@ -135,3 +136,22 @@ def test_a_worker_error_in_tuner_run_is_one_line_exit_1(monkeypatch, capsys):
     assert cli.main(["run", "studies/quick.toml"]) == 1
     err = capsys.readouterr().err
     assert err == "tuner: error: profile1-ql: a worker exited with status 1 (see above)\n"
+
+
+def test_the_pool_tracker_s_cleanup_warnings_are_filtered_in_its_processes(monkeypatch):
+    """After a Ctrl-C, loky's resource tracker warns of semaphores it then removes; the
+    filter reaches it (a process of its own) by the environment, once, beside others."""
+    import subprocess
+    import sys
+
+    from tuner.errors import POOL_TRACKER_WARNINGS, quiet_pool_tracker
+
+    monkeypatch.setenv("PYTHONWARNINGS", "default")
+    quiet_pool_tracker()
+    quiet_pool_tracker()
+    assert os.environ["PYTHONWARNINGS"] == f"default,{POOL_TRACKER_WARNINGS}"
+    code = ("import warnings; warnings.warn('resource_tracker: There appear to be 1 leaked "
+            "semlock objects'); warnings.warn('another warning')")  # fmt: skip
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
+                         timeout=60)  # fmt: skip
+    assert "leaked" not in out.stderr and "another warning" in out.stderr

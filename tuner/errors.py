@@ -3,6 +3,7 @@ and how pool workers leave Ctrl-C to the parent."""
 
 import contextlib
 import multiprocessing
+import os
 import signal
 import threading
 
@@ -47,3 +48,17 @@ def ignore_ctrl_c_in_worker() -> None:
     in_worker = multiprocessing.current_process().name != "MainProcess"
     if in_worker and threading.current_thread() is threading.main_thread():
         signal.signal(signal.SIGINT, signal.SIG_IGN)
+
+
+# loky's resource tracker, a process of its own, warns of "leaked semlock objects" when
+# a Ctrl-C stops a pool mid-task; it removes them itself, so the warning is only noise
+# after the one line a Ctrl-C prints. A filter reaches that process by the environment.
+POOL_TRACKER_WARNINGS = "ignore:resource_tracker:UserWarning"
+
+
+def quiet_pool_tracker() -> None:
+    """Keep loky's resource tracker (started later, with this environment) from warning
+    of what it cleans up; call before any pool starts."""
+    current = os.environ.get("PYTHONWARNINGS", "")
+    if POOL_TRACKER_WARNINGS not in current.split(","):
+        os.environ["PYTHONWARNINGS"] = ",".join(filter(None, [current, POOL_TRACKER_WARNINGS]))
