@@ -262,18 +262,19 @@ def _routes(intersection: Intersection, demand: Demand) -> str:
     return "\n".join(lines) + "\n"
 
 
-def _sumocfg(intersection: Intersection, demand: Demand) -> str:
-    step = intersection.simulation.step_length_s
+def _sumocfg(net: str, routes: str, additional: str, begin_s: float, end_s: float,
+             step_length_s: float) -> str:
+    """The configuration that `sumo-gui scenario.sumocfg` opens (file names relative)."""
     return f"""<configuration>
   <input>
-    <net-file value="network.net.xml"/>
-    <route-files value="demand.rou.xml"/>
-    <additional-files value="signals_detectors.add.xml"/>
+    <net-file value="{net}"/>
+    <route-files value="{routes}"/>
+    <additional-files value="{additional}"/>
   </input>
   <time>
-    <begin value="0"/>
-    <end value="{demand.end_s:g}"/>
-    <step-length value="{step}"/>
+    <begin value="{begin_s:g}"/>
+    <end value="{end_s:g}"/>
+    <step-length value="{step_length_s}"/>
   </time>
   <processing>
     <time-to-teleport value="-1"/>
@@ -378,7 +379,9 @@ def build_scenario(
         shutil.copyfile(net, tmp / "network.net.xml")
         (tmp / files.additional.name).write_text(_additional(intersection, demand.profile, signal))
         (tmp / "demand.rou.xml").write_text(_routes(intersection, demand))
-        (tmp / "scenario.sumocfg").write_text(_sumocfg(intersection, demand))
+        (tmp / "scenario.sumocfg").write_text(_sumocfg(
+            "network.net.xml", "demand.rou.xml", files.additional.name, 0.0, demand.end_s,
+            intersection.simulation.step_length_s))  # fmt: skip
 
     _write_atomically(files.directory, write)
     return files
@@ -408,7 +411,7 @@ def build_site_scenario(site: NetworkSite) -> ScenarioFiles:
     contents = [hashlib.sha256(path.read_bytes()).hexdigest() for path in given]
     settings = (site.tls_id, site.begin_s, site.end_s, site.timing, site.step_length_s)
     templates = _source(_stop_bars, stop_bar_detector, site_signal, read_signal, Signal,
-                        build_site_scenario, _queue_area, queue_detector)  # fmt: skip
+                        build_site_scenario, _queue_area, queue_detector, _sumocfg)  # fmt: skip
     key = digest(contents, settings, sumo.__version__, templates)
     files = ScenarioFiles(cache_dir() / f"site-{key}", signal, (), None, site.begin_s,
                           fresh_process=True)
@@ -423,26 +426,9 @@ def build_site_scenario(site: NetworkSite) -> ScenarioFiles:
                      *(_queue_area(queue_detector(lane), lane) for lane in lanes)]  # fmt: skip
         (tmp / files.additional.name).write_text("\n".join(["<additional>", *detectors,
                                                             "</additional>"]) + "\n")
-        (tmp / files.sumocfg.name).write_text(f"""<configuration>
-  <input>
-    <net-file value="{files.net.name}"/>
-    <route-files value="{",".join(routes)}"/>
-    <additional-files value="{files.additional.name}"/>
-  </input>
-  <time>
-    <begin value="{site.begin_s:g}"/>
-    <end value="{site.end_s:g}"/>
-    <step-length value="{site.step_length_s}"/>
-  </time>
-  <processing>
-    <time-to-teleport value="-1"/>
-  </processing>
-  <report>
-    <no-step-log value="true"/>
-    <duration-log.disable value="true"/>
-  </report>
-</configuration>
-""")
+        (tmp / files.sumocfg.name).write_text(_sumocfg(
+            files.net.name, ",".join(routes), files.additional.name, site.begin_s, site.end_s,
+            site.step_length_s))  # fmt: skip
 
     _write_atomically(files.directory, write)
     return files
