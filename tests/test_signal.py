@@ -5,13 +5,13 @@ import dataclasses
 import pytest
 
 from tuner.errors import InputError
-from tuner.site.signal import GreenPhase, ProgramPhase, Signal
+from tuner.site.signal import GreenPhase, ProgramStep, Signal
 
 # A four-link signal: phase "through" protects links 0 and 2 and lets link 1 (a left
 # turn) go permitted; phase "left" protects links 1 and 3.
 THROUGH = GreenPhase("through", (0, 2), (1,), ("n_0", "n_1", "s_0"), 10.0)
 LEFT = GreenPhase("left", (1, 3), (), ("n_1", "s_1"), 5.0)
-SIGNAL = Signal("J", 4, (THROUGH, LEFT), (ProgramPhase("GgGr", 30.0), ProgramPhase("yyyr", 3.0)))
+SIGNAL = Signal("J", 4, (THROUGH, LEFT), (ProgramStep("GgGr", 30.0), ProgramStep("yyyr", 3.0)))
 
 
 def test_a_green_shows_protected_links_g_upper_and_permitted_ones_g_lower():
@@ -47,8 +47,8 @@ def test_green_links_are_the_protected_and_permitted_ones_in_order():
         ({"phases": (dataclasses.replace(LEFT, protected_links=(1, 4)),)}, "outside its links 0-3"),
         ({"phases": (dataclasses.replace(LEFT, protected_links=(-1,)),)}, "outside its links 0-3"),
         ({"phases": (dataclasses.replace(LEFT, min_green_s=0.0),)}, "min green must be > 0"),
-        ({"program": (ProgramPhase("GGr", 30.0),)}, "needs 4 letters"),
-        ({"program": (ProgramPhase("GgGr", 0.0),)}, "duration > 0"),
+        ({"program": (ProgramStep("GGr", 30.0),)}, "needs 4 letters"),
+        ({"program": (ProgramStep("GgGr", 0.0),)}, "duration > 0"),
     ],
 )
 def test_invalid_data_is_refused_naming_the_signal(change, message):

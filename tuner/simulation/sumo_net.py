@@ -16,7 +16,7 @@ import sumolib
 
 from tuner.errors import InputError
 from tuner.paths import shown
-from tuner.site.signal import PERMITTED, GreenPhase, ProgramPhase, Signal
+from tuner.site.signal import PERMITTED, GreenPhase, ProgramStep, Signal
 from tuner.vocabulary import GREEN, RED
 
 # netconvert's default min duration of an actuated phase (--tls.min-dur).
@@ -55,7 +55,7 @@ def read_signal(
             "name the one to read"
         )
     program = [
-        ProgramPhase(p.state, float(p.duration), _given(p.minDur), _given(p.maxDur))
+        ProgramStep(p.state, float(p.duration), _given(p.minDur), _given(p.maxDur))
         for p in programs[program_id].getPhases()
     ]
     lanes: dict[int, list[str]] = {}

@@ -35,7 +35,7 @@ class GreenPhase:
 
 
 @dataclass(frozen=True)
-class ProgramPhase:
+class ProgramStep:
     """One phase of the signal's own program as SUMO states it; a min or max
     duration is None where the program gives none."""
 
@@ -53,7 +53,7 @@ class Signal:
     tls_id: str
     link_count: int
     phases: tuple[GreenPhase, ...]
-    program: tuple[ProgramPhase, ...] = ()
+    program: tuple[ProgramStep, ...] = ()
 
     def __post_init__(self) -> None:
         where = f"signal {self.tls_id!r}"
