@@ -155,3 +155,39 @@ def test_the_pool_tracker_s_cleanup_warnings_are_filtered_in_its_processes(monke
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
                          timeout=60)  # fmt: skip
     assert "leaked" not in out.stderr and "another warning" in out.stderr
+
+
+SWALLOWED_CTRL_C = """
+import sys, time
+from tuner.errors import deliver_swallowed_interrupts
+if sys.argv[1] == "hook":
+    deliver_swallowed_interrupts()
+    deliver_swallowed_interrupts()  # a second call adds nothing
+
+
+class Finalized:
+    def __del__(self):
+        raise KeyboardInterrupt  # as a Ctrl-C landing in a finalizer
+
+
+try:
+    Finalized()
+    deadline = time.monotonic() + 5
+    while time.monotonic() < deadline:
+        time.sleep(0.001)
+    print("running on")
+except KeyboardInterrupt:
+    print("interrupted")
+"""
+
+
+@pytest.mark.parametrize("mode, printed, ignored", [("hook", "interrupted", False),
+                                                    ("default", "running on", True)])
+def test_a_ctrl_c_swallowed_by_a_finalizer_still_stops_the_command(mode, printed, ignored):
+    import subprocess
+    import sys
+
+    out = subprocess.run([sys.executable, "-c", SWALLOWED_CTRL_C, mode], capture_output=True,
+                         text=True, timeout=60)  # fmt: skip
+    assert out.stdout.strip() == printed
+    assert ("Exception ignored" in out.stderr) is ignored

@@ -138,18 +138,17 @@ def test_typical_control_runs_the_four_phases_with_their_max_greens(cologne1):
 
 
 @pytest.mark.sumo
-def test_every_seed_scores_as_bare_sumo_runs_it_whatever_ran_before(cologne1, tmp_path):
-    # run in one process, seeds 2, 6 and 7 scored 43.41, 42.61 and 43.73 s instead of
-    # 42.56, 41.28 and 42.68 s (tuner.simulation.fresh_process)
-    files = build_scenario(cologne1, None)
-    for seed in range(1, 8):
-        tripinfo = tmp_path / f"tripinfo{seed}.xml"
-        subprocess.run(sumo_args(files, seed, tripinfo), check=True, timeout=120)
-        trips = ET.parse(tripinfo).getroot().findall("tripinfo")
-        bare_s = float(np.mean([float(t.get("timeLoss")) + float(t.get("departDelay"))
-                                for t in trips]))  # fmt: skip
-        delay_s = evaluate(cologne1, None, "fixed", {}, seed=seed).overall.delay_s
-        assert delay_s == pytest.approx(bare_s, abs=1e-9), seed
+def test_every_seed_scores_the_same_whatever_ran_before():
+    # run in one process, seeds 4, 6 and 7 scored 43.62, 42.61 and 43.73 s after the
+    # seeds before them and 43.47, 41.28 and 42.68 s fresh (tuner.simulation.fresh_process)
+    site = load_site("cologne1")  # not the fixture: nothing shared with other tests
+    order = [6, 4, 1, 2, 3, 5, 7, 6, 4, 7]
+    delays_s = [evaluate(site, None, "fixed", {}, seed=seed).overall.delay_s for seed in order]
+    by_seed = {}
+    for seed, delay_s in zip(order, delays_s):
+        by_seed.setdefault(seed, set()).add(delay_s)
+    assert all(len(values) == 1 for values in by_seed.values()), by_seed
+    assert len(set(delays_s)) == 7  # the seeds differ
 
 
 @pytest.mark.sumo

@@ -7,7 +7,7 @@ import json
 import sys
 from pathlib import Path
 
-from tuner.errors import InputError, WorkerError, quiet_pool_tracker
+from tuner.errors import InputError, WorkerError, deliver_swallowed_interrupts, quiet_pool_tracker
 
 EPILOG = """examples:
   tuner run studies/quick.toml          # tune, robustness, report (make run)
@@ -149,6 +149,7 @@ def build_parser() -> argparse.ArgumentParser:
 
 def main(argv: list[str] | None = None) -> int:
     quiet_pool_tracker()
+    deliver_swallowed_interrupts()
     parser = build_parser()
     args = parser.parse_args(argv)
     try:

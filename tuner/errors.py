@@ -1,10 +1,12 @@
 """The exception types that the command line turns into a one-line message,
-and how pool workers leave Ctrl-C to the parent."""
+how pool workers leave Ctrl-C to the parent, and how the parent never loses one."""
 
+import _thread
 import contextlib
 import multiprocessing
 import os
 import signal
+import sys
 import threading
 
 
@@ -62,3 +64,23 @@ def quiet_pool_tracker() -> None:
     current = os.environ.get("PYTHONWARNINGS", "")
     if POOL_TRACKER_WARNINGS not in current.split(","):
         os.environ["PYTHONWARNINGS"] = ",".join(filter(None, [current, POOL_TRACKER_WARNINGS]))
+
+
+def deliver_swallowed_interrupts() -> None:
+    """A Ctrl-C whose KeyboardInterrupt is raised inside a finalizer (a weakref
+    callback of SQLAlchemy's, a `__del__`) is swallowed there: Python prints
+    "Exception ignored in ..." and carries on, so the command went on running. Raise
+    it again in the main thread 10 ms later instead, without that message. Call
+    once per process, as the command line starts."""
+    if getattr(sys.unraisablehook, "delivers_interrupts", False):
+        return
+    default = sys.unraisablehook
+
+    def hook(unraisable) -> None:
+        if isinstance(unraisable.exc_value, KeyboardInterrupt):
+            threading.Timer(0.01, _thread.interrupt_main).start()
+        else:
+            default(unraisable)
+
+    hook.delivers_interrupts = True
+    sys.unraisablehook = hook

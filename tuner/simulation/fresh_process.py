@@ -6,9 +6,10 @@ insertion) the same seed gives a different delay once other runs have happened i
 the same process, started or loaded (the network's own program, seed 2: 42.56 s
 fresh and in bare `sumo`, 43.41 s after seed 1 and others), and two processes with
 the same history need not agree. `--thread-rngs 1`, `--device.rerouting.probability
-0` and `--device.rerouting.adaptation-interval 0` leave it; the same vehicles routed
-beforehand by duarouter repeat, so the routing of trips at insertion carries the
-process's state. The paper's site (flows on fixed routes) repeats.
+0`, `--device.rerouting.adaptation-interval 0` and routing the trips beforehand with
+duarouter leave it. Nor does a fresh process agree across machines: on the project's
+CI machine bare `sumo` scored seed 6 at 42.61 s where tuner there, and bare `sumo` and
+tuner here, give 41.28 s. The paper's site (flows on fixed routes) repeats.
 
 So each such run is forked from a server process that imported libsumo and never
 simulated: every run starts from the same process state, whatever ran before.
