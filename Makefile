@@ -5,7 +5,7 @@ BIN := $(VENV)/bin
 STAMP := $(VENV)/.installed
 
 .PHONY: run test postgres-server smoke calibrate paper peers bench bench-tuning bench-cluster \
-	bench-batches bench-resco mutation lint \
+	bench-batches bench-resco resco mutation lint \
 	clean distclean
 
 $(STAMP): pyproject.toml
@@ -49,6 +49,11 @@ bench-tuning: $(STAMP)  ## Optuna with pruning against the full grid
 
 bench-resco: $(STAMP)  ## bare sumo on RESCO's cologne1 and ingolstadt1 under their own programs
 	$(BIN)/python benchmarks/bench_resco_fixed.py
+
+resco: $(STAMP)  ## tune on RESCO's cologne1 and ingolstadt1, score on held-out seeds (about 40 min)
+	$(BIN)/tuner tune studies/cologne1.toml --jobs 2
+	$(BIN)/tuner tune studies/ingolstadt1.toml --jobs 2
+	$(BIN)/python benchmarks/resco_yardstick.py
 
 bench-batches: $(STAMP)  ## reproducible (batched) tuning against asynchronous workers
 	$(BIN)/python benchmarks/bench_batches.py

@@ -17,7 +17,8 @@ Three runs per site and seed 1-3, interleaved:
 - `evaluate(site, None, "fixed", {}, seed)`: tuner's run of the same program, every
   measure computed, each in a fresh process forked from a clean server
   (`tuner.simulation.fresh_process`: in one process a run after others could differ
-  from a fresh one), so it gives bare sumo's delay exactly.
+  from a fresh one); on this machine it gives bare sumo's delay exactly (on the CI
+  machine bare sumo's seed 6 differed: README, "Your own junction").
 Prints each site's medians and tuner's wall-time ratio to the second (target: at
 most 1.25); RESCO recorded 56.6 s (cologne1) and 39.4 s (ingolstadt1) on SUMO 1.9.
 

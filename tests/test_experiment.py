@@ -3,6 +3,7 @@ every command refuses a bad file the same way), and where outputs go (--root).""
 
 from __future__ import annotations
 
+import hashlib
 import re
 
 import pytest
@@ -348,3 +349,61 @@ def test_webster_above_saturation_is_refused_on_load_in_one_line(tmp_path, write
     code = main(["robustness", str(path), "--root", str(tmp_path)])
     assert_one_line_error(code, capsys.readouterr().err, "robustness.controllers: webster on jam: ",
                           "Y = ")  # fmt: skip
+
+
+# ---------------------------------------------------------------- a SUMO-network site
+
+NETWORK_SITE = 'intersection = "cologne1"\ntraining_seeds = { count = 6 }\n'
+
+
+def network_site_file(tmp_path, lines: str):
+    """An experiment on cologne1 with `lines`, each study tuned for 2 trials."""
+    path = tmp_path / "c1.toml"
+    path.write_text(NETWORK_SITE + lines.replace("[[study]]\n", "[[study]]\ntrials = 2\n"))
+    return path
+
+
+def test_a_network_site_experiment_tunes_one_parameter_per_green_phase(tmp_path):
+    path = network_site_file(tmp_path, '[[study]]\ncontroller = "typical"\n\n[[study]]\n'
+                             'controller = "ql"\nspace = { beta = [1, 20], lb1 = [5, 60, 1], '
+                             "lb2 = [5, 30, 1], lb3 = [5, 60, 1], lb4 = [5, 30, 1] }\n")
+    experiment = load_experiment(path)
+    assert experiment.intersection_file == INTERSECTIONS_DIR / "cologne1.toml"
+    assert experiment.robustness is None and experiment.estimation is None
+    assert experiment.profiles == ()
+    typical, ql = experiment.studies
+    assert (typical.name, ql.name) == ("cologne1-typical", "cologne1-ql")
+    assert typical.profile is None and typical.paper_params is None and not typical.arrivals
+    assert [(p.name, p.low, p.high) for p in typical.space] == [
+        (f"gmax{k}", 5, 120) for k in (1, 2, 3, 4)]  # fmt: skip
+    assert [(p.name, p.low, p.high) for p in ql.space][-2:] == [("lb3", 5, 60), ("lb4", 5, 30)]
+    site = tuning.ControllerSearch(experiment, typical).config()["intersection"]
+    route_file = INTERSECTIONS_DIR.parent / "networks" / "cologne1" / "cologne1.rou.xml"
+    assert site["route_files"] == [hashlib.sha256(route_file.read_bytes()).hexdigest()]
+    assert site["tls_id"] == "GS_cluster_357187_359543"  # the study's identity: the files' content
+
+
+@pytest.mark.parametrize("lines, fragments", [
+    ('[[study]]\nprofile = "profile1"\ncontroller = "typical"\n',
+     ("study[0].profile: a SUMO-network site's demand is its own", "leave it out")),
+    ('[[study]]\ncontroller = "typical"\narrivals = "platoon"\n', ("study[0].arrivals: ",)),
+    ('horizon_s = 900.0\n[[study]]\ncontroller = "typical"\n', ("horizon_s: ", "begin_s")),
+    ('[[study]]\ncontroller = "fixed"\n',
+     ("study[0].controller: fixed runs the network's own program here: nothing to tune",)),
+    ('[[study]]\ncontroller = "typical"\nspace = { gmax1 = [5, 60], gmax5 = [5, 60] }\n',
+     ("gmax5",)),
+    ('[[study]]\ncontroller = "typical"\n[robustness]\nseeds = { first = 10000, count = 2 }\n',
+     ("robustness: the robustness stage runs on the paper's template intersections only",)),
+])  # fmt: skip
+def test_a_network_site_experiment_refuses_what_it_cannot_run(tmp_path, capsys, lines, fragments):
+    path = network_site_file(tmp_path, lines)
+    code = main(["tune", str(path), "--root", str(tmp_path)])
+    assert_one_line_error(code, capsys.readouterr().err, *fragments)
+
+
+@pytest.mark.parametrize("command", ["robustness", "report", "run", "estimation"])
+def test_the_stages_after_tuning_refuse_a_network_site_in_one_line(tmp_path, capsys, command):
+    path = network_site_file(tmp_path, '[[study]]\ncontroller = "sotl"\n')
+    code = main([command, str(path), "--root", str(tmp_path)])
+    assert_one_line_error(code, capsys.readouterr().err, f"c1.toml: tuner {command} runs on the "
+                          "paper's template intersections only so far", "tuner evaluate")

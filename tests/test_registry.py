@@ -54,3 +54,37 @@ def test_an_unknown_controller_names_the_known_ones():
 def test_only_queue_reading_controllers_take_cv_estimates():
     assert {n for n, c in registry.CONTROLLERS.items() if c.reads_queues} == {
         "ql", "max-pressure"}  # fmt: skip
+
+
+def test_per_phase_parameters_become_one_per_green_phase():
+    from tuner.controllers.base import phase_parameters
+    from tuner.site.intersection import Timing
+
+    timing = Timing((5.0, 7.5, 4.0), 3.0, 0.0, 3.0, 90.5)
+    specs = phase_parameters(registry.get("dynamic-max").parameters, timing)
+    assert [s.name for s in specs] == ["gmax1", "gmax2", "gmax3", "limit1", "limit2", "limit3",
+                                       "step"]  # fmt: skip
+    ranges = {s.name: s.search_range for s in specs}
+    assert ranges["gmax2"] == ranges["limit2"] == (8, 90)  # its min green up to UB, whole s
+    assert ranges["gmax3"] == (4, 90) and ranges["step"] == (1, 5)  # step is shared
+    meanings = {s.name: s.meaning for s in specs}
+    assert meanings["gmax3"].startswith("max green of phase 3:") and "limit3" in meanings["gmax3"]
+    assert all(s.per_phase is None for s in specs)
+    ql = phase_parameters(registry.get("ql").parameters, timing)
+    assert [s.name for s in ql] == ["beta", "lb1", "lb2", "lb3"]
+    assert "LB_2 of phase 2" in ql[2].meaning
+
+
+def test_a_network_site_has_a_parameter_per_phase_the_paper_site_its_two(intersection):
+    from tuner.simulation.sites import load_site
+
+    cologne1 = load_site("cologne1")  # four green phases, min green 5 s, UB 120 s
+    typical = registry.get("typical")
+    assert typical.parameters_for(intersection) == typical.parameters  # as declared
+    assert [(s.name, s.search_range) for s in typical.parameters_for(cologne1)] == [
+        (f"gmax{k}", (5, 120)) for k in (1, 2, 3, 4)]  # fmt: skip
+    assert registry.get("fixed").parameters_for(cologne1) == ()  # the network's program
+    assert registry.get("sotl").parameters_for(cologne1) == registry.get("sotl").parameters
+    for corner in (0, 1):
+        params = {s.name: s.search_range[corner] for s in typical.parameters_for(cologne1)}
+        registry.build("typical", params, registry.Context(cologne1))

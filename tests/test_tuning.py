@@ -169,3 +169,43 @@ def test_a_study_resumed_on_another_site_is_refused(tmp_path, capsys, write_expe
     assert old in site.read_text()
     site.write_text(site.read_text().replace(old, new))
     check_error(capsys, ["tune", str(path)], "different settings", "intersection")
+
+
+# ---------------------------------------------------------------- a SUMO-network site
+
+
+@pytest.mark.sumo
+def test_a_network_site_study_tunes_each_phase_resumes_and_knows_its_files(tmp_path, capsys):
+    import shutil
+
+    from tuner.simulation.sites import load_site
+
+    networks = INTERSECTIONS_DIR.parent / "networks"
+    shutil.copytree(networks / "cologne1", tmp_path / "networks" / "cologne1")
+    site_file = tmp_path / "intersections" / "cologne1.toml"
+    site_file.parent.mkdir()
+    site_file.write_text((INTERSECTIONS_DIR / "cologne1.toml").read_text())
+    path = tmp_path / "c1.toml"
+    path.write_text(f'intersection = "{site_file}"\ntraining_seeds = {{ count = 2 }}\n'
+                    '[[study]]\ncontroller = "typical"\ntrials = 2\npruner = "none"\n')
+    assert main(["tune", str(path), "--jobs", "1"]) == 0
+    first = trials_of(path, "cologne1-typical")
+    assert all_complete(first, 2)
+    site = load_site(site_file)
+    for trial in first:
+        assert sorted(trial.params) == ["gmax1", "gmax2", "gmax3", "gmax4"]
+        assert all(5 <= value <= 120 for value in trial.params.values())
+        delays_s = [evaluate(site, None, "typical", trial.params, seed).overall.delay_s
+                    for seed in (0, 1)]  # fmt: skip
+        assert trial.value == pytest.approx(sum(delays_s) / 2, abs=1e-12)  # its own demand
+    assert main(["tune", str(path), "--jobs", "1", "--trials", "3"]) == 0
+    second = trials_of(path, "cologne1-typical")
+    assert all_complete(second, 3)
+    assert [(t.params, t.value) for t in second[:2]] == [(t.params, t.value) for t in first]
+    capsys.readouterr()
+
+    routes = tmp_path / "networks" / "cologne1" / "cologne1.rou.xml"
+    text = routes.read_text()
+    routes.write_text(text.replace(text[text.index("\t<trip "):text.index("\n", text.index(
+        "\t<trip ")) + 1], "", 1))  # one trip fewer: another demand  # fmt: skip
+    check_error(capsys, ["tune", str(path)], "different settings", "intersection")

@@ -4,6 +4,10 @@ and where their outputs go.
 An experiment names a set of studies (profile x controller), each with its
 search space, budget, sampler and pruner, plus the robustness stage's settings.
 Training seeds and robustness seeds are disjoint by construction and checked.
+On a SUMO-network site (cologne1, a four-leg junction: `tuner.simulation.sites`) the
+demand is the site's own and each per-phase parameter is one per green phase
+(`registry.Controller.parameters_for`); its studies tune, and the robustness stage
+and the report are the paper site's only so far.
 Read through `tuner.config` into frozen dataclasses; every check is made on
 loading, so a bad file fails every command the same way, naming its field.
 
@@ -28,13 +32,14 @@ from tuner.search.engine import search_budget, search_mode
 from tuner.search.samplers import SAMPLERS
 from tuner.simulation.estimators import ESTIMATORS
 from tuner.simulation.saturation import controller_context
+from tuner.simulation.sites import load_site
 from tuner.site.demand import ARRIVALS, Demand
 from tuner.site.intersection import (
     INTERSECTION_FILE,
     Intersection,
     intersection_path,
-    load_intersection,
 )
+from tuner.site.network_site import NetworkSite
 from tuner.site.profile import Profile, load_profile
 
 # The scenarios where QL control matters most (the paper's Figs. 7-10).
@@ -68,10 +73,11 @@ class Parameter:
 
 @dataclass(frozen=True)
 class Study:
-    """One Optuna study: tune one controller on one profile."""
+    """One Optuna study: tune one controller on one profile (on a SUMO-network site,
+    on its own demand: no profile)."""
 
     name: str
-    profile: Profile
+    profile: Profile | None
     controller: str
     space: tuple[Parameter, ...]
     trials: int
@@ -87,7 +93,7 @@ class Study:
 
     @property
     def paper_params(self) -> dict | None:
-        return self.profile.paper_optimum.get(self.controller)
+        return None if self.profile is None else self.profile.paper_optimum.get(self.controller)
 
 
 @dataclass(frozen=True)
@@ -122,17 +128,17 @@ class Experiment:
     name: str
     path: Path
     root: Path
-    intersection: Intersection
+    intersection: Intersection | NetworkSite
     intersection_file: Path
     horizon_s: float | None
     studies: tuple[Study, ...]
-    robustness: Robustness
+    robustness: Robustness | None  # None on a SUMO-network site (not yet there)
     estimation: Estimation | None = None
 
     @property
     def profiles(self) -> tuple[str, ...]:
         """The studies' profile names, each once, in file order."""
-        return tuple(dict.fromkeys(s.profile.name for s in self.studies))
+        return tuple(dict.fromkeys(s.profile.name for s in self.studies if s.profile))
 
     @property
     def storage_path(self) -> Path:
@@ -164,6 +170,16 @@ class Experiment:
         raise InputError(f"--only: no study named {name!r} in {self.path.name}; known: {known}")
 
 
+def require_template_site(experiment: Experiment, command: str) -> None:
+    """Refuse `command` (robustness, report, run, estimation) on a SUMO-network site's
+    experiment, which has no robustness stage yet."""
+    if isinstance(experiment.intersection, NetworkSite):
+        raise InputError(f"{experiment.path.name}: tuner {command} runs on the paper's template "
+                         f"intersections only so far, and {experiment.intersection_file.stem} is "
+                         "a SUMO-network site; tune it with tuner tune and score the winners "
+                         "on held-out seeds with tuner evaluate")  # fmt: skip
+
+
 def add_root_argument(parser, help: str = ROOT_HELP) -> None:
     """The `--root DIR` option of every command that reads or writes outputs."""
     parser.add_argument("--root", type=Path, metavar="DIR", help=help)
@@ -182,7 +198,7 @@ def _space(space: Table | None, controller: str, sampler: str, context,
     """The search space (the registry's default ranges where the file gives none,
     `where` naming the study in errors); its low and high bounds must each make a
     valid controller."""
-    specs = registry.get(controller).parameters
+    specs = registry.get(controller).parameters_for(context.intersection)
     parameters = []
     if space is None:
         for spec in specs:
@@ -220,12 +236,23 @@ def _space(space: Table | None, controller: str, sampler: str, context,
     return tuple(parameters)
 
 
-def _study(table: Table, training_seeds, intersection: Intersection) -> Study:
-    profile = table.located("profile", load_profile, table.string("profile"))
+def _study(table: Table, training_seeds, intersection: Intersection | NetworkSite,
+           site_name: str) -> Study:  # fmt: skip
     controller = table.string("controller", choices=registry.CONTROLLERS)
     table.check(registry.get(controller).tuned, "controller",
                 f"{controller} is computed, not tuned",
                 f"drop the study and list {controller} in robustness.controllers")  # fmt: skip
+    if isinstance(intersection, NetworkSite):
+        for key in ("profile", "arrivals"):
+            table.check(key not in table, key, "a SUMO-network site's demand is its own (its "
+                        "route files, a four-leg junction's counts)", "leave it out")  # fmt: skip
+        table.check(registry.get(controller).parameters_for(intersection) != (), "controller",
+                    f"{controller} runs the network's own program here: nothing to tune",
+                    f"drop the study; score it with tuner evaluate --controller {controller}")
+        profile, demand = None, None
+    else:
+        profile = table.located("profile", load_profile, table.string("profile"))
+        demand = Demand(profile)
     spaces = table.table("space", None)
     if spaces is not None and controller in spaces:
         space_table = spaces.table(controller)
@@ -234,14 +261,14 @@ def _study(table: Table, training_seeds, intersection: Intersection) -> Study:
     else:
         space_table = None  # the registry's default ranges
     sampler = table.string("sampler", "tpe", choices=SAMPLERS)
-    context = registry.Context(intersection, Demand(profile))
+    context = registry.Context(intersection, demand)
     space = _space(space_table, controller, sampler, context, table.where("controller"))
     trials, pruner, p_threshold = search_budget(
         table, len(training_seeds), "training seeds", "raise training_seeds.count"
     )
     parallel, batch_size = search_mode(table)
     study = Study(
-        name=table.string("name", f"{profile.name}-{controller}"),
+        name=table.string("name", f"{profile.name if profile else site_name}-{controller}"),
         profile=profile,
         controller=controller,
         space=space,
@@ -252,7 +279,7 @@ def _study(table: Table, training_seeds, intersection: Intersection) -> Study:
         p_threshold=p_threshold,
         parallel=parallel,
         batch_size=batch_size,
-        arrivals=table.string("arrivals", "random", choices=ARRIVALS),
+        arrivals="" if profile is None else table.string("arrivals", "random", choices=ARRIVALS),
         training_seeds=training_seeds,
         enqueue_paper=table.boolean("enqueue_paper", True),
     )
@@ -333,7 +360,10 @@ def load_experiment(path: Path | str, root: Path | str | None = None) -> Experim
     intersection_name = table.string("intersection", str(INTERSECTION_FILE))
     intersection_file = table.located("intersection", intersection_path, intersection_name,
                                       path.parent).resolve()  # fmt: skip
-    intersection = table.located("intersection", load_intersection, intersection_file)
+    intersection = table.located("intersection", load_site, intersection_file)
+    if isinstance(intersection, NetworkSite):
+        table.check("horizon_s" not in table, "horizon_s", "a SUMO-network site runs its own "
+                    "period ([network] begin_s to end_s)", "leave it out")  # fmt: skip
     training_seeds = table.seeds("training_seeds")
     defaults = table.table("defaults", Table({}, table.file, "defaults"))
     defaults.allow(STUDY_FIELDS)
@@ -341,7 +371,8 @@ def load_experiment(path: Path | str, root: Path | str | None = None) -> Experim
     for study in table.tables("study"):
         study.allow(STUDY_FIELDS)
         with_defaults = Table(study.data, study.file, study.name, defaults=defaults)
-        studies.append(_study(with_defaults, training_seeds, intersection))
+        studies.append(_study(with_defaults, training_seeds, intersection,
+                              intersection_file.stem))  # fmt: skip
     names = [s.name for s in studies]
     table.check(len(set(names)) == len(names), "study",
                 f"study names must be unique, got {', '.join(names)}",
@@ -354,7 +385,24 @@ def load_experiment(path: Path | str, root: Path | str | None = None) -> Experim
         intersection_file=intersection_file,
         horizon_s=table.number("horizon_s", None, gt=0),
         studies=tuple(studies),
-        robustness=_robustness(table.table("robustness"), training_seeds, studies,
-                               intersection),
-        estimation=_estimation(table.table("estimation", None)),
+        robustness=_site_robustness(table, training_seeds, studies, intersection),
+        estimation=_site_estimation(table, intersection),
     )
+
+
+def _site_robustness(table: Table, training_seeds, studies,
+                     intersection: Intersection | NetworkSite) -> Robustness | None:  # fmt: skip
+    if isinstance(intersection, NetworkSite):
+        table.check("robustness" not in table, "robustness", "the robustness stage runs on "
+                    "the paper's template intersections only so far", "leave [robustness] out "
+                    "and score the tuned parameters on held-out seeds with tuner evaluate")
+        return None
+    return _robustness(table.table("robustness"), training_seeds, studies, intersection)
+
+
+def _site_estimation(table: Table, intersection: Intersection | NetworkSite) -> Estimation | None:
+    if isinstance(intersection, NetworkSite):
+        table.check("estimation" not in table, "estimation", "the queue-estimator experiment "
+                    "needs the paper's one-lane approaches", "leave [estimation] out")
+        return None
+    return _estimation(table.table("estimation", None))

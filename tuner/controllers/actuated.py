@@ -44,7 +44,8 @@ from tuner.site.intersection import Timing
 PARAMETERS = {
     "typical": (
         ParameterSpec("gmax1", "s", True, (20, 120),
-                      "max green of the major street, the same every cycle"),
+                      "max green of the major street, the same every cycle",
+                      per_phase="max green of phase {k}, the same every cycle"),
         ParameterSpec("gmax2", "s", True, (5, 60),
                       "max green of the minor street, the same every cycle"),
     ),
@@ -55,7 +56,9 @@ PARAMETERS = {
                       "N_i its queue (veh) at the end of its red, N_j the other street's at the "
                       "end of its latest red"),
         ParameterSpec("lb1", "s", True, (10, 120),
-                      "lower bound LB_1 of the major street's max green (Eq. 1)"),
+                      "lower bound LB_1 of the major street's max green (Eq. 1)",
+                      per_phase="lower bound LB_{k} of phase {k}'s max green (Eq. 1, every "
+                                "phase's queue in the denominator)"),
         ParameterSpec("lb2", "s", True, (5, 60),
                       "lower bound LB_2 of the minor street's max green (Eq. 2)"),
     ),

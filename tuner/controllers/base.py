@@ -12,8 +12,9 @@ describes one tunable parameter, as the registry and the tuning spaces read it.
 from __future__ import annotations
 
 import abc
+import math
 from collections.abc import Mapping, Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from typing import Protocol
 
 from tuner.errors import InputError
@@ -33,11 +34,33 @@ class ParameterSpec:
     search_range: tuple[float, float]  # the default [low, high] to tune over
     meaning: str  # what it does, for help texts and the report's timing sheet
     default: float | None = None  # the value a program uses untuned (SUMO's default)
+    # On the major street's spec of a per-phase pair (gmax1 beside gmax2): its meaning
+    # for phase {k} of a signal with any number of green phases (`phase_parameters`).
+    per_phase: str | None = None
 
     @property
     def label(self) -> str:
         """Its name with its unit, e.g. "beta (s/veh)"."""
         return f"{self.name} ({self.unit})"
+
+
+def phase_parameters(specs: Sequence[ParameterSpec], timing: Timing) -> tuple[ParameterSpec, ...]:
+    """The parameters on a signal of len(timing.min_green_s) green phases: a per-phase
+    pair (gmax1, gmax2 on the paper's two streets) becomes one parameter per phase,
+    gmax1 ... gmaxN, each searched from its phase's min green to the upper bound UB;
+    the others stay as they are."""
+    stems = {spec.name[:-1] for spec in specs if spec.per_phase}
+    expanded: list[ParameterSpec] = []
+    for spec in specs:
+        stem = spec.name[:-1]
+        if spec.per_phase:
+            upper_s = math.floor(timing.max_green_upper_bound_s)
+            expanded += [replace(spec, name=f"{stem}{k}", meaning=spec.per_phase.format(k=k),
+                                 search_range=(math.ceil(min_green_s), upper_s), per_phase=None)
+                         for k, min_green_s in enumerate(timing.min_green_s, 1)]  # fmt: skip
+        elif stem not in stems:
+            expanded.append(spec)
+    return tuple(expanded)
 
 
 class Observation(Protocol):

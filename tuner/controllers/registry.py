@@ -18,7 +18,7 @@ from dataclasses import dataclass
 
 from tuner.controllers import dynamic_max, fixed_time, max_pressure, sotl, sumo_programs
 from tuner.controllers.actuated import PARAMETERS, ActuatedController, make_policy
-from tuner.controllers.base import ParameterSpec, SignalController, check_names
+from tuner.controllers.base import ParameterSpec, SignalController, check_names, phase_parameters
 from tuner.controllers.sumo_programs import NetworkProgram, SumoProgram
 from tuner.errors import InputError
 from tuner.site.demand import Demand
@@ -55,10 +55,19 @@ class Controller:
     tuned: bool = True  # False: computed from the demand (Webster)
     reads_saturation_flow: bool = False  # built from Context.saturation_flow_veh_h
     reads_queues: bool = False  # its decisions use the queue source (CV estimates apply)
+    network_program: bool = False  # on a SUMO-network site: the network's own, untuned
 
     @property
     def parameter_names(self) -> tuple[str, ...]:
         return tuple(p.name for p in self.parameters)
+
+    def parameters_for(self, site: Intersection | NetworkSite) -> tuple[ParameterSpec, ...]:
+        """Its parameters on `site`: the paper's two streets as declared; on a
+        SUMO-network site, one per green phase where they are per phase
+        (`controllers.base.phase_parameters`), none for the network's own program."""
+        if isinstance(site, Intersection):
+            return self.parameters
+        return () if self.network_program else phase_parameters(self.parameters, site.timing)
 
     def validate(self, params: Mapping[str, float], context: Context) -> None:
         """Raise InputError (naming the field) unless `params` build a controller."""
@@ -153,7 +162,7 @@ _CONTROLLERS = (
     Controller(
         "fixed", "Fixed time", fixed_time.PARAMETERS["fixed"],
         "fixed time, one tuned pair of greens (a SUMO-network site: its own program)",
-        _fixed,
+        _fixed, network_program=True,
     ),
     Controller(
         "sumo-actuated", "SUMO actuated", sumo_programs.PARAMETERS["sumo-actuated"],

@@ -292,8 +292,9 @@ def add_parser(subparsers) -> None:
 
 
 def _command(args) -> None:
-    from tuner.experiment import load_experiment
+    from tuner.experiment import load_experiment, require_template_site
 
     experiment = load_experiment(args.experiment, args.root)
+    require_template_site(experiment, "report")
     path = build_report(experiment, args.storage)
     print(f"report {experiment.name} -> {shown(path)}")

@@ -207,11 +207,11 @@ class Intersection:
         return record
 
 
-def simulated_settings(intersection: Intersection) -> dict:
-    """The intersection as plain data for a results identity: its `record()` but
-    the calibration record, which changes no simulation."""
+def simulated_settings(intersection) -> dict:
+    """The intersection (or a `NetworkSite`) as plain data for a results identity:
+    its `record()` but the calibration record, which changes no simulation."""
     site = intersection.record()
-    site.pop("calibration")
+    site.pop("calibration", None)
     return site
 
 

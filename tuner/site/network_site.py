@@ -11,6 +11,8 @@ upper bound shared by all phases.
 
 from __future__ import annotations
 
+import dataclasses
+import hashlib
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -39,6 +41,14 @@ class NetworkSite:
     def duration_s(self) -> float:
         return self.end_s - self.begin_s
 
+    def record(self) -> dict:
+        """The site as plain data for a results identity: its files by content
+        (sha256), so a study moved with its files stays the same study."""
+        record = dataclasses.asdict(self)
+        record["net_file"] = _sha256(self.net_file)
+        record["route_files"] = [_sha256(path) for path in self.route_files]
+        return record
+
 
 def read_network_site(table: Table, folder: Path) -> NetworkSite:
     """The site of an intersection file with a [network] table; `folder` is the file's."""
@@ -66,3 +76,7 @@ def _existing(table: Table, key: str, folder: Path, name: str | None = None) -> 
     path = (folder / (name if name is not None else table.string(key))).resolve()
     table.check(path.is_file(), key, f"no file {path}", "give a path relative to this file")
     return path
+
+
+def _sha256(path: Path) -> str:
+    return hashlib.sha256(path.read_bytes()).hexdigest()

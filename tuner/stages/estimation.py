@@ -286,9 +286,10 @@ def add_parser(subparsers) -> None:
 
 
 def _command(args) -> None:
-    from tuner.experiment import Estimation, load_experiment
+    from tuner.experiment import Estimation, load_experiment, require_template_site
 
     experiment = load_experiment(args.experiment, args.root)
+    require_template_site(experiment, "estimation")
     settings = experiment.estimation or Estimation()
     run_estimation(
         experiment.intersection,

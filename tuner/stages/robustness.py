@@ -467,10 +467,11 @@ def add_cluster_argument(parser) -> None:
 
 
 def _command(args) -> None:
-    from tuner.experiment import load_experiment
+    from tuner.experiment import load_experiment, require_template_site
 
     _check_params_mode(args.params)
     experiment = load_experiment(args.experiment, args.root)
+    require_template_site(experiment, "robustness")
     summary = run_robustness(experiment, args.params, args.seeds, args.jobs,
                              storage=args.storage, cluster=args.cluster)  # fmt: skip
     print(

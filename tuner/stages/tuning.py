@@ -53,7 +53,7 @@ class ControllerSearch(Search):
     def config(self) -> dict:
         study = self.study
         config = {
-            "profile": study.profile.name,
+            "profile": study.profile.name if study.profile else None,
             "controller": study.controller,
             "arrivals": study.arrivals,
             "training_seeds": list(study.training_seeds),
@@ -96,7 +96,8 @@ class Objective(TrialObjective):
         super().__init__(study.pruner, lock)
         self.experiment = experiment
         self.study = study
-        self.demand = Demand(study.profile, study.arrivals, 1.0, 1.0, experiment.horizon_s)
+        self.demand = (None if study.profile is None else  # a SUMO-network site's own
+                       Demand(study.profile, study.arrivals, 1.0, 1.0, experiment.horizon_s))
         self.measures: dict[int, object] = {}
 
     def suggest(self, trial: optuna.Trial) -> dict:
