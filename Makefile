@@ -50,10 +50,9 @@ bench-tuning: $(STAMP)  ## Optuna with pruning against the full grid
 bench-resco: $(STAMP)  ## bare sumo on RESCO's cologne1 and ingolstadt1 under their own programs
 	$(BIN)/python benchmarks/bench_resco_fixed.py
 
-resco: $(STAMP)  ## tune on RESCO's cologne1 and ingolstadt1, score on held-out seeds (about 40 min)
-	$(BIN)/tuner tune studies/cologne1.toml --jobs 2
-	$(BIN)/tuner tune studies/ingolstadt1.toml --jobs 2
-	$(BIN)/python benchmarks/resco_yardstick.py
+resco: $(STAMP)  ## RESCO's cologne1 and ingolstadt1: tune, held-out seeds, report (about 25 min)
+	$(BIN)/tuner run studies/cologne1.toml
+	$(BIN)/tuner run studies/ingolstadt1.toml
 
 bench-batches: $(STAMP)  ## reproducible (batched) tuning against asynchronous workers
 	$(BIN)/python benchmarks/bench_batches.py

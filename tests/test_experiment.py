@@ -356,6 +356,9 @@ def test_webster_above_saturation_is_refused_on_load_in_one_line(tmp_path, write
 NETWORK_SITE = 'intersection = "cologne1"\ntraining_seeds = { count = 6 }\n'
 
 
+HELD_OUT = '[robustness]\nseeds = { first = 10000, count = 2 }\n'
+
+
 def network_site_file(tmp_path, lines: str):
     """An experiment on cologne1 with `lines`, each study tuned for 2 trials."""
     path = tmp_path / "c1.toml"
@@ -366,14 +369,16 @@ def network_site_file(tmp_path, lines: str):
 def test_a_network_site_experiment_tunes_one_parameter_per_green_phase(tmp_path):
     path = network_site_file(tmp_path, '[[study]]\ncontroller = "typical"\n\n[[study]]\n'
                              'controller = "ql"\nspace = { beta = [1, 20], lb1 = [5, 60, 1], '
-                             "lb2 = [5, 30, 1], lb3 = [5, 60, 1], lb4 = [5, 30, 1] }\n")
+                             "lb2 = [5, 30, 1], lb3 = [5, 60, 1], lb4 = [5, 30, 1] }\n"
+                             + HELD_OUT)
     experiment = load_experiment(path)
     assert experiment.intersection_file == INTERSECTIONS_DIR / "cologne1.toml"
-    assert experiment.robustness is None and experiment.estimation is None
+    assert experiment.robustness.controllers == ("typical", "ql") and experiment.estimation is None
     assert experiment.profiles == ()
     typical, ql = experiment.studies
     assert (typical.name, ql.name) == ("cologne1-typical", "cologne1-ql")
-    assert typical.profile is None and typical.paper_params is None and not typical.arrivals
+    assert typical.profile is None and typical.paper_params is None
+    assert (typical.demand, typical.arrivals) == ("cologne1", "site")
     assert [(p.name, p.low, p.high) for p in typical.space] == [
         (f"gmax{k}", 5, 120) for k in (1, 2, 3, 4)]  # fmt: skip
     assert [(p.name, p.low, p.high) for p in ql.space][-2:] == [("lb3", 5, 60), ("lb4", 5, 30)]
@@ -392,8 +397,13 @@ def test_a_network_site_experiment_tunes_one_parameter_per_green_phase(tmp_path)
      ("study[0].controller: fixed runs the network's own program here: nothing to tune",)),
     ('[[study]]\ncontroller = "typical"\nspace = { gmax1 = [5, 60], gmax5 = [5, 60] }\n',
      ("gmax5",)),
-    ('[[study]]\ncontroller = "typical"\n[robustness]\nseeds = { first = 10000, count = 2 }\n',
-     ("robustness: the robustness stage runs on the paper's template intersections only",)),
+    ('[[study]]\ncontroller = "typical"\n[robustness]\nseeds = { first = 10000, count = 2 }\n'
+     "perturbation = 0.2\n", ("robustness.perturbation: unknown field",
+                               "held-out seeds at its own demand only")),
+    ('[[study]]\ncontroller = "typical"\n[robustness]\nseeds = { first = 10000, count = 2 }\n'
+     'controllers = ["typical", "sotl"]\n', ("robustness.controllers: sotl has no study",)),
+    ('[[study]]\ncontroller = "typical"\n[robustness]\nseeds = { first = 1, count = 2 }\n',
+     ("robustness.seeds: overlaps the training seeds",)),
 ])  # fmt: skip
 def test_a_network_site_experiment_refuses_what_it_cannot_run(tmp_path, capsys, lines, fragments):
     path = network_site_file(tmp_path, lines)
@@ -401,9 +411,24 @@ def test_a_network_site_experiment_refuses_what_it_cannot_run(tmp_path, capsys, 
     assert_one_line_error(code, capsys.readouterr().err, *fragments)
 
 
-@pytest.mark.parametrize("command", ["robustness", "report", "run", "estimation"])
-def test_the_stages_after_tuning_refuse_a_network_site_in_one_line(tmp_path, capsys, command):
-    path = network_site_file(tmp_path, '[[study]]\ncontroller = "sotl"\n')
-    code = main([command, str(path), "--root", str(tmp_path)])
-    assert_one_line_error(code, capsys.readouterr().err, f"c1.toml: tuner {command} runs on the "
-                          "paper's template intersections only so far", "tuner evaluate")
+def test_the_estimator_experiment_refuses_a_network_site_in_one_line(tmp_path, capsys):
+    path = network_site_file(tmp_path, '[[study]]\ncontroller = "sotl"\n' + HELD_OUT)
+    code = main(["estimation", str(path), "--root", str(tmp_path)])
+    assert_one_line_error(code, capsys.readouterr().err, "c1.toml: the queue-estimator experiment "
+                          "runs on the paper's one-lane approaches", "SUMO-network site")
+
+
+def test_a_network_site_stage_runs_its_held_out_seeds_at_its_own_demand(tmp_path):
+    path = network_site_file(tmp_path, '[[study]]\ncontroller = "typical"\n[robustness]\n'
+                             "seeds = { first = 500, count = 3 }\n"
+                             'controllers = ["typical", "fixed"]\n')  # fmt: skip
+    experiment = load_experiment(path)
+    rob = experiment.robustness
+    assert rob.seeds == (500, 501, 502) and rob.controllers == ("typical", "fixed")
+    assert rob.arrivals == ("site",) and rob.penetration_rates == ()
+    assert experiment.demands == ("cologne1",) and experiment.profile("cologne1") is None
+    frozen = {"cologne1": {"best": {"typical": {"gmax1": 30}, "fixed": {}}}}
+    runs = robustness.plan(experiment, frozen=frozen)
+    assert [(r.profile, r.scenario, r.arrivals, r.controller, r.seed) for r in runs] == [
+        ("cologne1", "own", "site", controller, seed) for seed in (500, 501, 502)
+        for controller in ("typical", "fixed")]  # fmt: skip

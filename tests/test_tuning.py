@@ -187,7 +187,8 @@ def test_a_network_site_study_tunes_each_phase_resumes_and_knows_its_files(tmp_p
     site_file.write_text((INTERSECTIONS_DIR / "cologne1.toml").read_text())
     path = tmp_path / "c1.toml"
     path.write_text(f'intersection = "{site_file}"\ntraining_seeds = {{ count = 2 }}\n'
-                    '[[study]]\ncontroller = "typical"\ntrials = 2\npruner = "none"\n')
+                    '[[study]]\ncontroller = "typical"\ntrials = 2\npruner = "none"\n'
+                    '[robustness]\nseeds = { first = 10000, count = 2 }\n')
     assert main(["tune", str(path), "--jobs", "1"]) == 0
     first = trials_of(path, "cologne1-typical")
     assert all_complete(first, 2)

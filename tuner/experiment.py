@@ -5,9 +5,10 @@ An experiment names a set of studies (profile x controller), each with its
 search space, budget, sampler and pruner, plus the robustness stage's settings.
 Training seeds and robustness seeds are disjoint by construction and checked.
 On a SUMO-network site (cologne1, a four-leg junction: `tuner.simulation.sites`) the
-demand is the site's own and each per-phase parameter is one per green phase
-(`registry.Controller.parameters_for`); its studies tune, and the robustness stage
-and the report are the paper site's only so far.
+demand is the site's own (a study's `demand` is the site's name, its arrivals
+`SITE_DEMAND`), each per-phase parameter is one per green phase
+(`registry.Controller.parameters_for`), and the robustness stage runs its held-out
+seeds at that demand only (no perturbation yet, no CV queue sources).
 Read through `tuner.config` into frozen dataclasses; every check is made on
 loading, so a bad file fails every command the same way, naming its field.
 
@@ -42,6 +43,8 @@ from tuner.site.intersection import (
 from tuner.site.network_site import NetworkSite
 from tuner.site.profile import Profile, load_profile
 
+# The arrivals of a SUMO-network site's runs: its own route files or counts, as given.
+SITE_DEMAND = "site"
 # The scenarios where QL control matters most (the paper's Figs. 7-10).
 SWEEP_SCENARIOS = ("1-1", "3-1")
 FIELDS = ("name", "intersection", "horizon_s", "training_seeds", "defaults", "study",
@@ -90,6 +93,7 @@ class Study:
     arrivals: str
     training_seeds: tuple[int, ...]
     enqueue_paper: bool
+    demand: str  # what it is tuned on: the profile's name, or a network site's own ("cologne1")
 
     @property
     def paper_params(self) -> dict | None:
@@ -132,13 +136,27 @@ class Experiment:
     intersection_file: Path
     horizon_s: float | None
     studies: tuple[Study, ...]
-    robustness: Robustness | None  # None on a SUMO-network site (not yet there)
+    robustness: Robustness
     estimation: Estimation | None = None
 
     @property
     def profiles(self) -> tuple[str, ...]:
         """The studies' profile names, each once, in file order."""
         return tuple(dict.fromkeys(s.profile.name for s in self.studies if s.profile))
+
+    @property
+    def demands(self) -> tuple[str, ...]:
+        """The studies' demands, each once, in file order: the profiles, or a network
+        site's own (its name)."""
+        return tuple(dict.fromkeys(s.demand for s in self.studies))
+
+    @property
+    def on_network_site(self) -> bool:
+        return isinstance(self.intersection, NetworkSite)
+
+    def profile(self, demand: str) -> Profile | None:
+        """The profile a demand name stands for (None: a network site's own)."""
+        return next((s.profile for s in self.studies if s.demand == demand), None)
 
     @property
     def storage_path(self) -> Path:
@@ -168,16 +186,6 @@ class Experiment:
                 return study
         known = ", ".join(s.name for s in self.studies)
         raise InputError(f"--only: no study named {name!r} in {self.path.name}; known: {known}")
-
-
-def require_template_site(experiment: Experiment, command: str) -> None:
-    """Refuse `command` (robustness, report, run, estimation) on a SUMO-network site's
-    experiment, which has no robustness stage yet."""
-    if isinstance(experiment.intersection, NetworkSite):
-        raise InputError(f"{experiment.path.name}: tuner {command} runs on the paper's template "
-                         f"intersections only so far, and {experiment.intersection_file.stem} is "
-                         "a SUMO-network site; tune it with tuner tune and score the winners "
-                         "on held-out seeds with tuner evaluate")  # fmt: skip
 
 
 def add_root_argument(parser, help: str = ROOT_HELP) -> None:
@@ -246,9 +254,9 @@ def _study(table: Table, training_seeds, intersection: Intersection | NetworkSit
         for key in ("profile", "arrivals"):
             table.check(key not in table, key, "a SUMO-network site's demand is its own (its "
                         "route files, a four-leg junction's counts)", "leave it out")  # fmt: skip
-        table.check(registry.get(controller).parameters_for(intersection) != (), "controller",
+        table.check(registry.get(controller).tuned_on(intersection), "controller",
                     f"{controller} runs the network's own program here: nothing to tune",
-                    f"drop the study; score it with tuner evaluate --controller {controller}")
+                    f"drop the study and list {controller} in robustness.controllers")
         profile, demand = None, None
     else:
         profile = table.located("profile", load_profile, table.string("profile"))
@@ -279,9 +287,11 @@ def _study(table: Table, training_seeds, intersection: Intersection | NetworkSit
         p_threshold=p_threshold,
         parallel=parallel,
         batch_size=batch_size,
-        arrivals="" if profile is None else table.string("arrivals", "random", choices=ARRIVALS),
+        arrivals=SITE_DEMAND if profile is None else table.string("arrivals", "random",
+                                                                  choices=ARRIVALS),
         training_seeds=training_seeds,
         enqueue_paper=table.boolean("enqueue_paper", True),
+        demand=site_name if profile is None else profile.name,
     )
     if study.paper_params:
         try:
@@ -324,17 +334,19 @@ def _stage_controllers(rob: Table, studies, intersection: Intersection) -> tuple
     listed = rob.strings("controllers", tuple(c for c in registry.CONTROLLERS if c in studied),
                          choices=registry.CONTROLLERS)  # fmt: skip
     for controller in listed:
-        tuned = registry.get(controller).tuned
+        tuned = registry.get(controller).tuned_on(intersection)
         rob.check(not tuned or controller in studied, "controllers",
                   f"{controller} has no study", f"add a [[study]] with controller = "
                   f'"{controller}" for each profile, or drop it here')  # fmt: skip
-        for profile in {s.profile.name: s.profile for s in studies}.values():
+        for demand in dict.fromkeys(s.demand for s in studies):
             if not tuned:
+                profile = next(s.profile for s in studies if s.demand == demand)
                 try:
-                    context = controller_context(intersection, Demand(profile), controller)
+                    context = controller_context(intersection, profile and Demand(profile),
+                                                 controller)  # fmt: skip
                     registry.get(controller).validate({}, context)
                 except InputError as error:
-                    raise rob.error("controllers", f"{controller} on {profile.name}: {error}"
+                    raise rob.error("controllers", f"{controller} on {demand}: {error}"
                                     ) from None  # fmt: skip
     return tuple(c for c in registry.CONTROLLERS if c in listed)
 
@@ -391,13 +403,18 @@ def load_experiment(path: Path | str, root: Path | str | None = None) -> Experim
 
 
 def _site_robustness(table: Table, training_seeds, studies,
-                     intersection: Intersection | NetworkSite) -> Robustness | None:  # fmt: skip
-    if isinstance(intersection, NetworkSite):
-        table.check("robustness" not in table, "robustness", "the robustness stage runs on "
-                    "the paper's template intersections only so far", "leave [robustness] out "
-                    "and score the tuned parameters on held-out seeds with tuner evaluate")
-        return None
-    return _robustness(table.table("robustness"), training_seeds, studies, intersection)
+                     intersection: Intersection | NetworkSite) -> Robustness:  # fmt: skip
+    if not isinstance(intersection, NetworkSite):
+        return _robustness(table.table("robustness"), training_seeds, studies, intersection)
+    rob = table.table("robustness")
+    rob.allow(("seeds", "controllers"), "field (a SUMO-network site's stage runs its held-out "
+              "seeds at its own demand only, so far)")  # fmt: skip
+    seeds = rob.seeds("seeds", 10_000)
+    overlap = set(seeds) & set(training_seeds)
+    rob.check(not overlap, "seeds", f"overlaps the training seeds ({min(overlap or [0])}...)",
+              "held-out seeds must be disjoint: raise robustness.seeds.first")  # fmt: skip
+    return Robustness(seeds=seeds, perturbation=0.0, arrivals=(SITE_DEMAND,),
+                      controllers=_stage_controllers(rob, studies, intersection))  # fmt: skip
 
 
 def _site_estimation(table: Table, intersection: Intersection | NetworkSite) -> Estimation | None:

@@ -20,7 +20,7 @@ import argparse
 import os
 from pathlib import Path
 
-from tuner.experiment import add_root_argument, load_experiment, require_template_site
+from tuner.experiment import add_root_argument, load_experiment
 from tuner.stages import robustness
 
 
@@ -33,7 +33,6 @@ def run_experiment(path: Path, jobs: int | None = None, root: Path | None = None
     from tuner.stages import estimation, tuning
 
     experiment = load_experiment(path, root)
-    require_template_site(experiment, "run")
     jobs = jobs or os.cpu_count() or 1
     settings = experiment.estimation
     stages = 4 if settings else 3

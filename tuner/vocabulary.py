@@ -33,9 +33,13 @@ def scenarios(profile_number: int, perturbation: float = 0.2) -> list[tuple[str,
     return [(f"{profile_number}-{k}", major, minor) for k, (major, minor) in enumerate(levels)]
 
 
+# The one scenario of a SUMO-network site so far: its own demand, as given.
+SITE_SCENARIO = "own"
+
+
 def is_base(scenario: str) -> bool:
-    """True for a base-demand label ("P-0")."""
-    return str(scenario).rsplit("-", 1)[-1] == "0"
+    """True for a base-demand label ("P-0", or a network site's own demand)."""
+    return scenario == SITE_SCENARIO or str(scenario).rsplit("-", 1)[-1] == "0"
 
 
 def profile_numbers(profiles: tuple[str, ...]) -> dict[str, int]:

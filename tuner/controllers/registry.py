@@ -69,6 +69,10 @@ class Controller:
             return self.parameters
         return () if self.network_program else phase_parameters(self.parameters, site.timing)
 
+    def tuned_on(self, site: Intersection | NetworkSite) -> bool:
+        """Whether a study tunes it on `site` (not Webster; not a network's own program)."""
+        return self.tuned and (isinstance(site, Intersection) or not self.network_program)
+
     def validate(self, params: Mapping[str, float], context: Context) -> None:
         """Raise InputError (naming the field) unless `params` build a controller."""
         self.build(params, context)

@@ -5,7 +5,7 @@ swapped in at the end, so a build that fails leaves the previous report as it
 was. For the paper's profiles the report is the paper reproduction (its claims,
 Tables 4-8, Figs. 7-10); for an engineer's own profiles it leads with the timing
 sheet and QL-B against the baseline; a mixed experiment gets both, each for its
-profiles.
+profiles. On a SUMO-network site it is `tuner.report.network_site`'s.
 """
 
 from __future__ import annotations
@@ -26,6 +26,7 @@ from tuner.report import (
     figures,
     intersection,
     league,
+    network_site,
     paper,
     plots,
     tables,
@@ -53,14 +54,20 @@ def build_report(experiment, storage: str | None = None) -> Path:
     InputError (exit 2) when no study is tuned yet or the robustness stage has
     not run; everything else that is missing is skipped and listed in the report.
     """
-    inputs = gather(experiment, storage)
+    if experiment.on_network_site:
+        inputs = None
+    else:
+        inputs = gather(experiment, storage)
     final = Path(experiment.report_dir)
     final.parent.mkdir(parents=True, exist_ok=True)
     work = final.parent / f".{final.name}.building"
     shutil.rmtree(work, ignore_errors=True)
     work.mkdir()
     try:
-        write(inputs, work)
+        if inputs is None:
+            network_site.write(experiment, storage, work)
+        else:
+            write(inputs, work)
     except BaseException:
         shutil.rmtree(work, ignore_errors=True)
         raise
@@ -292,9 +299,8 @@ def add_parser(subparsers) -> None:
 
 
 def _command(args) -> None:
-    from tuner.experiment import load_experiment, require_template_site
+    from tuner.experiment import load_experiment
 
     experiment = load_experiment(args.experiment, args.root)
-    require_template_site(experiment, "report")
     path = build_report(experiment, args.storage)
     print(f"report {experiment.name} -> {shown(path)}")

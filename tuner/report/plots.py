@@ -424,3 +424,39 @@ def league(points: pd.DataFrame, labels: dict[str, str], path: Path) -> Path:
         ax.grid(axis="x", alpha=0.3)
     fig.tight_layout()
     return _save(fig, path)
+
+
+def site_delays(delays: pd.DataFrame, ratios: dict[str, float], reference: dict[str, float],
+                simulators: tuple[str, str], path: Path) -> Path:  # fmt: skip
+    """A network site's controllers: mean delay with its CI (left, best at the top),
+    and each one's ratio to the network's own program beside the reference's
+    ratios (right; `simulators` names tuner's and the reference's).
+
+    `delays`: label, delay_s, delay_s_ci_low, delay_s_ci_high, sorted best first.
+    """
+    panels = 2 if reference else 1
+    rows = max(len(delays), len(reference))
+    fig = Figure(figsize=(5.2 * panels, 0.45 * rows + 1.6))
+    axes = fig.subplots(1, panels, squeeze=False)[0]
+    ax = axes[0]
+    y = np.arange(len(delays))[::-1]
+    err = [delays["delay_s"] - delays["delay_s_ci_low"],
+           delays["delay_s_ci_high"] - delays["delay_s"]]  # fmt: skip
+    ax.barh(y, delays["delay_s"], xerr=err, color="#1f77b4", capsize=3)
+    ax.set_yticks(y, delays["label"])
+    ax.set_xlabel("average delay (s/veh), held-out seeds")
+    ax.grid(axis="x", alpha=0.3)
+    if reference:
+        ax = axes[1]
+        labels = [*(f"{label} (tuner, {simulators[0]})" for label in ratios),
+                  *(f"{label} ({simulators[1]})" for label in reference)]  # fmt: skip
+        values = [*ratios.values(), *reference.values()]
+        colors = ["#1f77b4"] * len(ratios) + ["#ff7f0e"] * len(reference)
+        y = np.arange(len(values))[::-1]
+        ax.barh(y, values, color=colors)
+        ax.axvline(1.0, color=CYCLE_COLOR, lw=0.8, ls="--")
+        ax.set_yticks(y, labels)
+        ax.set_xlabel("delay / the network's own program's")
+        ax.grid(axis="x", alpha=0.3)
+    fig.tight_layout()
+    return _save(fig, path)

@@ -96,10 +96,9 @@ def execute(client, simulate: Callable, experiment, runs: list, on_result: Calla
     from `on_result` (or Ctrl-C) cancels the runs not yet done."""
     from distributed import KilledWorker, as_completed
 
-    profiles = {s.profile.name: s.profile for s in experiment.studies}
     task = plain_errors(simulate)
     batch = uuid.uuid4().hex[:8]  # keys of this call only: never an earlier stage's results
-    futures = [client.submit(task, experiment.intersection, profiles[run.profile],
+    futures = [client.submit(task, experiment.intersection, experiment.profile(run.profile),
                              experiment.horizon_s, run, key=f"tuner-run-{batch}-{i}", pure=False)
                for i, run in enumerate(runs)]  # fmt: skip
     try:

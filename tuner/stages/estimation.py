@@ -286,10 +286,14 @@ def add_parser(subparsers) -> None:
 
 
 def _command(args) -> None:
-    from tuner.experiment import Estimation, load_experiment, require_template_site
+    from tuner.experiment import Estimation, load_experiment
 
     experiment = load_experiment(args.experiment, args.root)
-    require_template_site(experiment, "estimation")
+    if experiment.on_network_site:
+        raise InputError(f"{experiment.path.name}: the queue-estimator experiment runs on the "
+                         "paper's one-lane approaches, and "
+                         f"{experiment.intersection_file.stem} is a SUMO-network site; run it "
+                         "with studies/quick.toml or another experiment on the paper's site")
     settings = experiment.estimation or Estimation()
     run_estimation(
         experiment.intersection,

@@ -255,13 +255,14 @@ def done(conn: sqlite3.Connection) -> set[tuple]:
 
 
 def save(conn: sqlite3.Connection, run: Run, details: dict, wall_s: float, cpu_s: float) -> None:
-    """One run: its three street rows and its details, in one transaction."""
+    """One run: its street rows (overall, major, minor; a network site's overall
+    alone, its phases being in the details) and its details, in one transaction."""
     params = json.dumps(run.params, sort_keys=True)
     rows = [
         (run.profile, run.scenario, run.major_scale, run.minor_scale, run.arrivals,
          run.controller, run.params_source, params, run.estimator, run.penetration, run.seed,
          street, *(details[street][m] for m in MEASURES))
-        for street in STREET_ROWS
+        for street in STREET_ROWS if street in details
     ]  # fmt: skip
     with conn:
         conn.executemany(

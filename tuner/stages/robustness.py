@@ -55,7 +55,7 @@ from tuner.site.intersection import simulated_settings
 from tuner.stages import cluster as dask_cluster
 from tuner.stages import results
 from tuner.stages.results import Run
-from tuner.vocabulary import is_base, profile_numbers, scenarios
+from tuner.vocabulary import SITE_SCENARIO, is_base, profile_numbers, scenarios
 
 PARAMS_SOURCES = ("best", "paper")
 
@@ -75,21 +75,22 @@ def _studies_by_profile(experiment) -> dict[str, dict]:
             f"{experiment.path.name}: robustness.controllers: the baseline {registry.BASELINE} "
             "is missing: the stage compares every controller with it; add its studies"
         )
-    by_profile: dict[str, dict] = {name: {} for name in experiment.profiles}
+    by_profile: dict[str, dict] = {name: {} for name in experiment.demands}
     for study in experiment.studies:
         if study.controller not in experiment.robustness.controllers:
             continue
-        slot = by_profile[study.profile.name]
+        slot = by_profile[study.demand]
         if study.controller in slot:
             raise InputError(
-                f"{experiment.path.name}.study: profile {study.profile.name} has two "
+                f"{experiment.path.name}.study: profile {study.demand} has two "
                 f"{study.controller} studies ({slot[study.controller].name}, {study.name}); "
                 "the robustness stage freezes one per controller: keep one"
             )
         slot[study.controller] = study
     for profile, slot in by_profile.items():
         for controller in experiment.robustness.controllers:
-            if registry.get(controller).tuned and controller not in slot:
+            tuned = registry.get(controller).tuned_on(experiment.intersection)
+            if tuned and controller not in slot:
                 raise InputError(
                     f"{experiment.path.name}.study: profile {profile} has no {controller} study; "
                     "the robustness stage compares every controller on every profile: add a "
@@ -118,7 +119,7 @@ def frozen_params(experiment, params: str = "best",
     """
     _check_params_mode(params)
     controllers = experiment.robustness.controllers
-    computed = {c: {} for c in controllers if not registry.get(c).tuned}
+    computed = {c: {} for c in controllers if not registry.get(c).tuned_on(experiment.intersection)}
     frozen: dict[str, dict[str, dict]] = {}
     for profile, slot in _studies_by_profile(experiment).items():
         paper = {c: dict(slot[c].paper_params) for c in slot if slot[c].paper_params}
@@ -190,11 +191,10 @@ def plan(experiment, params: str = "best", seeds: int | None = None, frozen=None
             )
         all_seeds = all_seeds[:seeds]
     frozen = frozen if frozen is not None else frozen_params(experiment, params)
-    numbers = profile_numbers(experiment.profiles)
     runs = []
-    for profile in experiment.profiles:
+    for profile in experiment.demands:
         sources = frozen[profile]
-        for label, major, minor in scenarios(numbers[profile], experiment.robustness.perturbation):
+        for label, major, minor in _scenarios(experiment, profile):
             wanted = [params] + (["paper"] if params == "best" and is_base(label) else [])
             for source in wanted:
                 if source not in sources:
@@ -217,12 +217,20 @@ def plan(experiment, params: str = "best", seeds: int | None = None, frozen=None
     return runs
 
 
+def _scenarios(experiment, demand: str) -> list[tuple[str, float, float]]:
+    """A demand's scenarios (label, major_scale, minor_scale): a profile's five, or
+    a network site's own demand alone."""
+    if experiment.on_network_site:
+        return [(SITE_SCENARIO, 1.0, 1.0)]
+    number = profile_numbers(experiment.profiles)[demand]
+    return scenarios(number, experiment.robustness.perturbation)
+
+
 def _config(experiment) -> dict:
     """Everything but the frozen parameters that changes the stage's results,
     for the identity hash."""
     profiles = {}
-    for study in experiment.studies:
-        p = study.profile
+    for p in filter(None, (study.profile for study in experiment.studies)):
         profiles[p.name] = {"interval_s": p.interval_s, "major_veh_h": list(p.major_veh_h),
                             "minor_veh_h": list(p.minor_veh_h)}  # fmt: skip
     rob = experiment.robustness
@@ -289,7 +297,7 @@ def run_robustness(
     conn = results.open_for_writing(path, experiment.name, config, frozen, initialised)
     start = time.perf_counter()
     try:
-        if not results.has_saturation_flow(conn):
+        if not experiment.on_network_site and not results.has_saturation_flow(conn):
             results.save_saturation_flow(conn, saturation_flow(experiment.intersection))
         done = results.done(conn)
         pending = [r for r in runs if r.key not in done]
@@ -356,8 +364,7 @@ def execute(experiment, runs: list[Run], jobs: int,
     cancels the runs not yet started."""
     from joblib import Parallel, delayed
 
-    profiles = {s.profile.name: s.profile for s in experiment.studies}
-    tasks = (delayed(_simulate)(experiment.intersection, profiles[run.profile],
+    tasks = (delayed(_simulate)(experiment.intersection, experiment.profile(run.profile),
                                 experiment.horizon_s, run) for run in runs)  # fmt: skip
     parallel = Parallel(n_jobs=min(jobs, len(runs)), backend="loky", batch_size=1,
                         return_as="generator_unordered")  # fmt: skip
@@ -381,7 +388,8 @@ def _simulate(intersection, profile, horizon_s, run: Run) -> tuple[Run, dict, fl
 
     ignore_ctrl_c_in_worker()
     start, cpu = time.perf_counter(), time.process_time()
-    demand = Demand(profile, run.arrivals, run.major_scale, run.minor_scale, horizon_s)
+    demand = (None if profile is None else  # a network site's own
+              Demand(profile, run.arrivals, run.major_scale, run.minor_scale, horizon_s))
     source = QueueSource(run.estimator, run.penetration)
     result = evaluate(intersection, demand, run.controller, run.params, run.seed, source)
     return run, result.to_dict(), time.perf_counter() - start, time.process_time() - cpu
@@ -396,7 +404,9 @@ def is_complete(experiment, params: str = "best", storage: str | None = None) ->
     _check_params_mode(params)
     path = results.results_path(experiment)
     meta = results.read_meta(path)
-    if not meta or meta.get("name") != experiment.name or "saturation_flow" not in meta:
+    if not meta or meta.get("name") != experiment.name:
+        return False
+    if not experiment.on_network_site and "saturation_flow" not in meta:
         return False
     recorded = json.loads(meta.get("frozen", "{}"))
     if not any(params in sources for sources in recorded.values()):
@@ -467,11 +477,10 @@ def add_cluster_argument(parser) -> None:
 
 
 def _command(args) -> None:
-    from tuner.experiment import load_experiment, require_template_site
+    from tuner.experiment import load_experiment
 
     _check_params_mode(args.params)
     experiment = load_experiment(args.experiment, args.root)
-    require_template_site(experiment, "robustness")
     summary = run_robustness(experiment, args.params, args.seeds, args.jobs,
                              storage=args.storage, cluster=args.cluster)  # fmt: skip
     print(
@@ -483,7 +492,30 @@ def _command(args) -> None:
         + (f" on {summary.jobs} jobs in {summary.wall_s:.1f} s" if summary.ran else "")
         + f") -> {shown(summary.path)}"
     )
-    _print_overview(experiment)
+    if experiment.on_network_site:
+        _print_league(experiment)
+    else:
+        _print_overview(experiment)
+
+
+def _print_league(experiment) -> None:
+    """Every controller's mean delay on the held-out seeds, and how much better than
+    the baseline's (paired by seed: the delay saved, its 95 % CI, Holm-adjusted p)."""
+    from tuner.stages import statistics
+
+    table = statistics.league_table(results.load_results(experiment), ("delay_s",),
+                                    registry.BASELINE)  # fmt: skip
+    table = table[table["street"] == "overall"].sort_values("mean")
+    print(f"{'controller':18}{'n':>4}{'delay s/veh':>13}{'better %':>14}"
+          f"{'95 % CI, s/veh saved':>28}{'p (Holm)':>10}")  # fmt: skip
+    for row in table.itertuples():
+        if row.controller == registry.BASELINE:
+            print(f"{registry.label(row.controller):18}{row.n:4d}{row.mean:13.2f}"
+                  f"{'the baseline':>14}")  # fmt: skip
+            continue
+        ci = f"[{row.diff_ci_low:.2f}, {row.diff_ci_high:.2f}]"
+        print(f"{registry.label(row.controller):18}{row.n:4d}{row.mean:13.2f}"
+              f"{row.improvement_pct:14.1f}{ci:>28}{row.p_holm:10.3f}")  # fmt: skip
 
 
 def _print_overview(experiment) -> None:

@@ -245,6 +245,7 @@ def add_parser(subparsers) -> None:
         "otherwise; rerunning the command resumes them up to their trial target.",
         epilog="examples:\n  tuner tune studies/smoke.toml\n"
         "  tuner tune studies/paper.toml --only profile1-ql --jobs 2\n"
+        "  tuner tune studies/cologne1.toml --jobs 2    # RESCO's real intersection\n"
         "  optuna studies --storage sqlite:///studies/smoke.db",
         formatter_class=argparse.RawDescriptionHelpFormatter,
     )

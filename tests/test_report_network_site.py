@@ -1,0 +1,76 @@
+"""tuner.report.network_site, and the stages before it on a SUMO-network site: tuned on
+cologne1's own demand, the robustness stage on its held-out seeds (resumed), the report
+with RESCO's figures beside."""
+
+from __future__ import annotations
+
+import json
+
+import numpy as np
+import pandas as pd
+import pytest
+
+from tuner.cli import main
+from tuner.experiment import load_experiment
+from tuner.report import network_site
+from tuner.simulation.evaluation import evaluate
+from tuner.stages import results
+
+
+@pytest.mark.sumo
+def test_tune_hold_out_and_report_on_cologne1(tmp_path, capsys):
+    path = tmp_path / "c1.toml"
+    path.write_text('intersection = "cologne1"\ntraining_seeds = { count = 2 }\n'
+                    '[[study]]\ncontroller = "typical"\ntrials = 1\npruner = "none"\n'
+                    "space = { gmax1 = [30, 31], gmax2 = [8, 9], gmax3 = [30, 31], "
+                    "gmax4 = [8, 9] }\n"
+                    "[robustness]\nseeds = { first = 10000, count = 2 }\n"
+                    'controllers = ["typical", "fixed"]\n')  # fmt: skip
+    root = ["--root", str(tmp_path)]
+    assert main(["tune", str(path), *root]) == 0
+    assert main(["robustness", str(path), *root, "--seeds", "1", "--jobs", "1"]) == 0
+    assert "2 runs (0 already done, 2 run now" in capsys.readouterr().out
+    assert main(["robustness", str(path), *root, "--jobs", "1"]) == 0
+    out = capsys.readouterr().out
+    assert "4 runs (2 already done, 2 run now" in out  # resumed: the first seed kept
+    assert "Fixed time" in out and "the baseline" in out
+    assert main(["report", str(path), *root]) == 0
+
+    experiment = load_experiment(path, tmp_path)
+    runs = results.load_results(experiment)
+    assert set(runs["street"]) == {"overall"} and set(runs["scenario"]) == {"own"}
+    fixed_s = [evaluate(experiment.intersection, None, "fixed", {}, seed).overall.delay_s
+               for seed in (10000, 10001)]  # fmt: skip
+    table = pd.read_csv(experiment.report_dir / "site_results.csv").set_index("controller")
+    assert table.loc["fixed", "delay_s"] == pytest.approx(np.mean(fixed_s), abs=1e-4)
+    assert table.loc["fixed", "ratio_to_program"] == 1.0
+    typical = table.loc["typical"]
+    delays = runs[runs["controller"] == "typical"].sort_values("seed")["delay_s"].to_numpy()
+    assert typical["delay_s"] == pytest.approx(delays.mean(), abs=1e-4)
+    assert typical["ratio_to_program"] == pytest.approx(delays.mean() / np.mean(fixed_s),
+                                                        abs=1e-4)  # fmt: skip
+    assert table.loc["fixed", "saved_s"] == pytest.approx(np.mean(delays - fixed_s), abs=1e-4)
+    assert (typical["trials"], typical["simulations"]) == (1, 2)
+    assert sorted(json.loads(typical["params"])) == ["gmax1", "gmax2", "gmax3", "gmax4"]
+
+    text = (experiment.report_dir / "report.md").read_text()
+    assert "# cologne1: tuned signal control on held-out seeds" in text
+    assert "4 green phases" in text and "held-out seeds 10000-10001" in text
+    assert "## The reference" in text and "on SUMO 1.9" in text
+    assert "| greedy | 27.80 | 0.491 |" in text  # RESCO's, as a ratio to its program
+    assert (experiment.report_dir / "site_delays.png").stat().st_size > 0
+
+
+def test_a_reference_file_is_read_and_checked(tmp_path):
+    assert network_site.read_reference(tmp_path / "mine.net.xml") is None  # none beside it
+    (tmp_path / "reference.toml").write_text(
+        'source = "field counts"\nsimulator = "VISSIM 2024"\nprogram = "as timed"\n'
+        '[delay_s]\n"as timed" = 40.0\nadaptive = 30.0\n')  # fmt: skip
+    reference = network_site.read_reference(tmp_path / "mine.net.xml")
+    assert reference.ratios == {"as timed": 1.0, "adaptive": 0.75}
+    (tmp_path / "reference.toml").write_text(
+        'source = "x"\nsimulator = "y"\nprogram = "fixed"\n[delay_s]\nother = 30.0\n')
+    from tuner.errors import InputError
+
+    with pytest.raises(InputError, match='reference.toml: program: unknown "fixed"; choose other'):
+        network_site.read_reference(tmp_path / "mine.net.xml")

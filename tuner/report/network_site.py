@@ -1,0 +1,191 @@
+"""The report of an experiment on a SUMO-network site (RESCO's cologne1, a four-leg
+junction): every controller of the robustness stage on the held-out seeds at the
+site's own demand, against the baseline (paired by seed) and against the network's
+own program, with what tuning each cost, beside the site's reference figures.
+
+The reference is `reference.toml` beside the site's net file, when there is one
+(scenarios/networks/cologne1/reference.toml holds RESCO's recorded delays): delays
+recorded elsewhere, perhaps on another simulator, so the report compares ratios to
+each one's own program, and says which simulator each comes from.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from pathlib import Path
+
+import pandas as pd
+
+from tuner.config import read_toml
+from tuner.controllers import registry
+from tuner.errors import InputError
+from tuner.report import plots
+from tuner.report.csvfile import write_csv
+from tuner.report.markdown import Figure, ci, image, num, p_value, seed_range, table
+from tuner.search.trials import best_trial, simulations_used
+from tuner.simulation.network import sumo_version
+from tuner.stages import results, statistics
+from tuner.stages.tuning import load_study
+
+PROGRAM = "fixed"  # the network's own program
+REFERENCE_FILE = "reference.toml"
+MEASURES = ("delay_s", "stops", "queue_m")
+
+
+@dataclass(frozen=True)
+class Reference:
+    """Delays recorded elsewhere for the same network: `delays_s` by controller
+    label, `program` the label of the network's own program among them."""
+
+    source: str
+    simulator: str
+    program: str
+    delays_s: dict[str, float]
+
+    @property
+    def ratios(self) -> dict[str, float]:
+        """Each delay over the program's."""
+        return {label: d / self.delays_s[self.program] for label, d in self.delays_s.items()}
+
+
+def read_reference(net_file: Path) -> Reference | None:
+    """The reference beside `net_file`, or None."""
+    path = net_file.parent / REFERENCE_FILE
+    if not path.is_file():
+        return None
+    table = read_toml(path, "reference")
+    table.allow(("source", "simulator", "program", "delay_s"))
+    delays = table.table("delay_s")
+    delays_s = {label: delays.number(label, gt=0) for label in delays.data}
+    program = table.string("program", choices=delays_s)
+    return Reference(table.string("source"), table.string("simulator"), program, delays_s)
+
+
+def site_table(experiment, storage: str | None = None) -> pd.DataFrame:
+    """One row per controller of the stage, best mean delay first: its parameters,
+    n held-out seeds, each measure's mean and 95 % CI, delay saved against the
+    baseline (s/veh, its CI, Holm-adjusted Wilcoxon p over the table), the ratio
+    of its delay to the network's program's, and its study's tuning cost."""
+    runs = results.load_results(experiment)
+    runs = runs[runs["street"] == "overall"]
+    league = statistics.league_table(runs, MEASURES, registry.BASELINE)
+    rows = []
+    for controller in experiment.robustness.controllers:
+        mine = league[league["controller"] == controller].set_index("measure")
+        if mine.empty:
+            continue
+        delay = mine.loc["delay_s"]
+        row = {"controller": controller, "label": registry.label(controller),
+               "params": runs.loc[runs["controller"] == controller, "params"].iloc[0],
+               "n": int(delay["n"])}  # fmt: skip
+        for measure in MEASURES:
+            m = mine.loc[measure]
+            row |= {measure: m["mean"], f"{measure}_ci_low": m["ci_low"],
+                    f"{measure}_ci_high": m["ci_high"]}  # fmt: skip
+        row |= {"saved_s": delay["diff_mean"], "saved_ci_low": delay["diff_ci_low"],
+                "saved_ci_high": delay["diff_ci_high"], "p_holm": delay["p_holm"]}  # fmt: skip
+        row |= _tuning_cost(experiment, controller, storage)
+        rows.append(row)
+    df = pd.DataFrame(rows)
+    program = df.loc[df["controller"] == PROGRAM, "delay_s"]
+    df["ratio_to_program"] = df["delay_s"] / program.iloc[0] if len(program) else float("nan")
+    return df.sort_values("delay_s", kind="stable").reset_index(drop=True)
+
+
+def _tuning_cost(experiment, controller: str, storage: str | None) -> dict:
+    """trials, simulations and wall_s (first start to last end) of its study;
+    NaN for an untuned controller."""
+    study = next((s for s in experiment.studies if s.controller == controller), None)
+    if study is None:
+        return {"trials": None, "simulations": None, "wall_s": float("nan"),
+                "train_delay_s": float("nan")}  # fmt: skip
+    optuna_study = load_study(experiment, study, storage)
+    trials = optuna_study.get_trials(deepcopy=False)
+    starts = [t.datetime_start for t in trials if t.datetime_start]
+    ends = [t.datetime_complete for t in trials if t.datetime_complete]
+    best = best_trial(optuna_study)
+    return {"trials": len(trials), "simulations": simulations_used(optuna_study),
+            "wall_s": (max(ends) - min(starts)).total_seconds() if ends else float("nan"),
+            "train_delay_s": best.value if best else float("nan")}  # fmt: skip
+
+
+def write(experiment, storage: str | None, out: Path) -> None:
+    """report.md, site_results.csv and site_delays.png in `out`."""
+    site = experiment.intersection
+    df = site_table(experiment, storage)
+    if df.empty:
+        raise InputError(f"no robustness results for {experiment.name}: run `tuner robustness "
+                         f"{experiment.path.name}`")  # fmt: skip
+    reference = read_reference(site.net_file)
+    write_csv(df, out / "site_results.csv")
+    name = experiment.intersection_file.stem
+    figure = Figure("site_delays.png", f"{name}: each controller's mean delay on the held-out "
+                    "seeds with its 95 % CI (left), and its ratio to the network's own program "
+                    "beside the reference's ratios (right).")  # fmt: skip
+    ratios = dict(zip(df["label"], df["ratio_to_program"], strict=True))
+    plots.site_delays(df[["label", "delay_s", "delay_s_ci_low", "delay_s_ci_high"]], ratios,
+                      reference.ratios if reference else {},
+                      (f"SUMO {_sumo()}", reference.simulator if reference else ""),
+                      out / figure.file)  # fmt: skip
+    (out / "report.md").write_text("\n".join(_markdown(experiment, df, reference, figure)) + "\n")
+
+
+def _markdown(experiment, df: pd.DataFrame, reference: Reference | None,
+              figure: Figure) -> list[str]:  # fmt: skip
+    site = experiment.intersection
+    name = experiment.intersection_file.stem
+    seeds = list(experiment.robustness.seeds)
+    training = list(experiment.studies[0].training_seeds) if experiment.studies else []
+    lines = [f"# {name}: tuned signal control on held-out seeds", "",
+             f"Traffic light `{site.tls_id}` of `{site.net_file.name}`, "
+             f"{len(site.timing.min_green_s)} green phases, {site.begin_s:g}-{site.end_s:g} s "
+             f"at the site's own demand, SUMO {_sumo()}. Each tuned controller is its "
+             f"study's best trial on training {seed_range(training)}; every controller runs on "
+             f"held-out {seed_range(seeds)}, paired by seed. Delay is tripinfo timeLoss + "
+             "departDelay over every vehicle, unfinished and never-inserted ones included "
+             "(RESCO's definition).", "",
+             "## Held-out results", ""]  # fmt: skip
+    headers = ["controller", "parameters", "delay (s/veh) [95 % CI]", "stops/veh", "queue (m)",
+               "of the program's delay", f"saved against {registry.label(registry.BASELINE)} "
+               "(s/veh) [95 % CI]", "p (Holm)", "tuning: trials, simulations, wall (min)",
+               "training delay (s/veh)"]  # fmt: skip
+    rows = []
+    for r in df.to_dict("records"):
+        baseline = r["controller"] == registry.BASELINE
+        cost = ("untuned" if r["trials"] is None or pd.isna(r["trials"]) else
+                f"{int(r['trials'])}, {int(r['simulations'])}, {num(r['wall_s'] / 60, 1)}")
+        rows.append([r["label"], _params(r["params"]),
+                     f"{num(r['delay_s'])} {ci(r['delay_s_ci_low'], r['delay_s_ci_high'])}",
+                     num(r["stops"]), num(r["queue_m"], 1), num(r["ratio_to_program"], 3),
+                     "the baseline" if baseline else
+                     f"{num(r['saved_s'], 2, signed=True)} "
+                     f"{ci(r['saved_ci_low'], r['saved_ci_high'])}",
+                     "" if baseline else p_value(r["p_holm"]), cost,
+                     num(r["train_delay_s"])])  # fmt: skip
+    lines += [table(headers, rows, "llrrrrrrrr"), *image(figure), ""]
+    lines += ["p: exact Wilcoxon signed-rank test of the paired differences, Holm-adjusted over "
+              "every test of the table's three measures (delay, stops, queue).", ""]
+    if reference is not None:
+        program = df.loc[df["controller"] == PROGRAM, "delay_s"]
+        here = f"{num(program.iloc[0])} s/veh here" if len(program) else "not run here"
+        lines += ["## The reference", "",
+                  f"{reference.source}, on {reference.simulator}. The network's own program "
+                  f"scores {num(reference.delays_s[reference.program])} s/veh there and {here} "
+                  f"(SUMO {_sumo()}): the simulators differ, so compare ratios to each "
+                  "one's own program, and loosely.", ""]  # fmt: skip
+        ref_rows = [[label, num(delay), num(reference.ratios[label], 3)]
+                    for label, delay in reference.delays_s.items()]  # fmt: skip
+        lines += [table(["controller", "delay (s/veh)", "of the program's delay"], ref_rows), ""]
+    return lines
+
+
+def _sumo() -> str:
+    """This SUMO's version number ("1.28.0")."""
+    return sumo_version().split()[-1]
+
+
+def _params(params_json: str) -> str:
+    import json
+
+    params = json.loads(params_json)
+    return ", ".join(f"{k} {v:g}" for k, v in params.items()) or "none"
