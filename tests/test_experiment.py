@@ -432,3 +432,29 @@ def test_a_network_site_stage_runs_its_held_out_seeds_at_its_own_demand(tmp_path
     assert [(r.profile, r.scenario, r.arrivals, r.controller, r.seed) for r in runs] == [
         ("cologne1", "own", "site", controller, seed) for seed in (500, 501, 502)
         for controller in ("typical", "fixed")]  # fmt: skip
+
+
+def test_tied_phases_are_searched_once(tmp_path):
+    path = network_site_file(tmp_path, '[[study]]\ncontroller = "typical"\n'
+                             'tie = { gmax3 = "gmax1", gmax4 = "gmax2" }\n'
+                             "space = { gmax1 = [10, 60], gmax2 = [5, 20] }\n" + HELD_OUT)
+    study = load_experiment(path).studies[0]
+    assert [(p.name, p.low, p.high) for p in study.space] == [("gmax1", 10, 60), ("gmax2", 5, 20)]
+    assert study.with_ties({"gmax1": 40, "gmax2": 9}) == {"gmax1": 40, "gmax2": 9, "gmax3": 40,
+                                                          "gmax4": 9}  # fmt: skip
+    config = tuning.ControllerSearch(load_experiment(path), study).config()
+    assert config["ties"] == {"gmax3": "gmax1", "gmax4": "gmax2"}
+
+
+@pytest.mark.parametrize("tie, space, fragments", [
+    ('{ gmax5 = "gmax1" }', "", ("study[0].tie.gmax5: unknown parameter",)),
+    ('{ gmax3 = "gmax9" }', "", ("study[0].tie.gmax3: unknown",)),
+    ('{ gmax3 = "gmax1", gmax1 = "gmax2" }', "", ("study[0].tie.gmax3: gmax1 is not searched",)),
+    ('{ gmax3 = "gmax1" }', "space = { gmax1 = [10, 60], gmax2 = [5, 20], gmax3 = [5, 9], "
+     "gmax4 = [5, 20] }\n", ("gmax3: gmax3 is tied to gmax1", "untie it")),
+])  # fmt: skip
+def test_a_bad_tie_is_refused_in_one_line(tmp_path, capsys, tie, space, fragments):
+    path = network_site_file(tmp_path, f'[[study]]\ncontroller = "typical"\ntie = {tie}\n{space}'
+                             + HELD_OUT)
+    code = main(["tune", str(path), "--root", str(tmp_path)])
+    assert_one_line_error(code, capsys.readouterr().err, *fragments)

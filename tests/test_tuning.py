@@ -175,7 +175,7 @@ def test_a_study_resumed_on_another_site_is_refused(tmp_path, capsys, write_expe
 
 
 @pytest.mark.sumo
-def test_a_network_site_study_tunes_each_phase_resumes_and_knows_its_files(tmp_path, capsys):
+def test_a_network_site_study_tunes_its_phases_ties_them_resumes_and_knows_its_files(tmp_path, capsys):
     import shutil
 
     from tuner.simulation.sites import load_site
@@ -188,21 +188,25 @@ def test_a_network_site_study_tunes_each_phase_resumes_and_knows_its_files(tmp_p
     path = tmp_path / "c1.toml"
     path.write_text(f'intersection = "{site_file}"\ntraining_seeds = {{ count = 2 }}\n'
                     '[[study]]\ncontroller = "typical"\ntrials = 2\npruner = "none"\n'
+                    'tie = { gmax3 = "gmax1", gmax4 = "gmax2" }\n'  # the opposite phases
                     '[robustness]\nseeds = { first = 10000, count = 2 }\n')
     assert main(["tune", str(path), "--jobs", "1"]) == 0
     first = trials_of(path, "cologne1-typical")
     assert all_complete(first, 2)
     site = load_site(site_file)
     for trial in first:
-        assert sorted(trial.params) == ["gmax1", "gmax2", "gmax3", "gmax4"]
+        assert sorted(trial.params) == ["gmax1", "gmax2"]  # searched; gmax3, gmax4 tied
         assert all(5 <= value <= 120 for value in trial.params.values())
-        delays_s = [evaluate(site, None, "typical", trial.params, seed).overall.delay_s
+        params = trial.params | {"gmax3": trial.params["gmax1"], "gmax4": trial.params["gmax2"]}
+        delays_s = [evaluate(site, None, "typical", params, seed).overall.delay_s
                     for seed in (0, 1)]  # fmt: skip
         assert trial.value == pytest.approx(sum(delays_s) / 2, abs=1e-12)  # its own demand
     assert main(["tune", str(path), "--jobs", "1", "--trials", "3"]) == 0
     second = trials_of(path, "cologne1-typical")
     assert all_complete(second, 3)
     assert [(t.params, t.value) for t in second[:2]] == [(t.params, t.value) for t in first]
+    best = tuning.best_params(load_experiment(path), "cologne1-typical")
+    assert best["gmax3"] == best["gmax1"] and best["gmax4"] == best["gmax2"]
     capsys.readouterr()
 
     routes = tmp_path / "networks" / "cologne1" / "cologne1.rou.xml"

@@ -51,7 +51,7 @@ FIELDS = ("name", "intersection", "horizon_s", "training_seeds", "defaults", "st
           "robustness", "estimation")  # fmt: skip
 STUDY_FIELDS = ("name", "profile", "controller", "space", "trials", "sampler", "sampler_seed",
                 "pruner", "p_threshold", "parallel", "batch_size", "arrivals",
-                "enqueue_paper")  # fmt: skip
+                "enqueue_paper", "tie")  # fmt: skip
 ROBUSTNESS_FIELDS = ("seeds", "perturbation", "arrivals", "penetration_rates", "sweep_scenarios",
                      "estimator", "controllers")  # fmt: skip
 ROOT_HELP = ("the directory for outputs: ROOT/studies/<name>.db, ROOT/results/<name>/ and "
@@ -94,6 +94,13 @@ class Study:
     training_seeds: tuple[int, ...]
     enqueue_paper: bool
     demand: str  # what it is tuned on: the profile's name, or a network site's own ("cologne1")
+    # Tied parameters (`tie = { gmax3 = "gmax1" }`): each first one takes the second's
+    # value, so it is not searched.
+    ties: tuple[tuple[str, str], ...] = ()
+
+    def with_ties(self, sampled: dict) -> dict:
+        """A trial's parameters with the tied ones filled in."""
+        return sampled | {tied: sampled[source] for tied, source in self.ties}
 
     @property
     def paper_params(self) -> dict | None:
@@ -201,12 +208,30 @@ def output_root(root: Path | str | None) -> Path:
     return root.resolve()
 
 
-def _space(space: Table | None, controller: str, sampler: str, context,
-           where: str) -> tuple[Parameter, ...]:  # fmt: skip
+def _ties(table: Table, controller: str, names: list[str]) -> tuple[tuple[str, str], ...]:
+    """`tie = { gmax3 = "gmax1", ... }`: each key a parameter taking the value of the
+    one it names, which is searched (not itself tied)."""
+    ties = table.table("tie", None)
+    if ties is None:
+        return ()
+    ties.allow(names, "parameter")
+    pairs = []
+    for tied in ties.data:
+        source = ties.string(tied, choices=names)
+        ties.check(source != tied and source not in ties.data, tied,
+                   f"{source} is not searched (tied itself)", "tie it to a searched one")
+        pairs.append((tied, source))
+    return tuple(pairs)
+
+
+def _space(space: Table | None, controller: str, sampler: str, context, where: str,
+           ties: tuple[tuple[str, str], ...] = ()) -> tuple[Parameter, ...]:  # fmt: skip
     """The search space (the registry's default ranges where the file gives none,
-    `where` naming the study in errors); its low and high bounds must each make a
-    valid controller."""
-    specs = registry.get(controller).parameters_for(context.intersection)
+    `where` naming the study in errors), the tied parameters left out; its low and
+    high bounds must each make a valid controller."""
+    tied = dict(ties)
+    all_specs = registry.get(controller).parameters_for(context.intersection)
+    specs = [spec for spec in all_specs if spec.name not in tied]
     parameters = []
     if space is None:
         for spec in specs:
@@ -218,6 +243,9 @@ def _space(space: Table | None, controller: str, sampler: str, context,
             parameters.append(Parameter(spec.name, low, high, 1.0 if sampler == "grid" else None,
                                         spec.integer))  # fmt: skip
     else:
+        for name in tied:
+            space.check(name not in space, name, f"{name} is tied to {tied[name]}",
+                        "give its range to that one, or untie it")  # fmt: skip
         space.allow([spec.name for spec in specs], "parameter")
         for spec in specs:
             name = spec.name
@@ -235,6 +263,7 @@ def _space(space: Table | None, controller: str, sampler: str, context,
     # say), so a box whose corners are valid controllers holds no invalid point.
     for corner in itertools.product(*[(p.low, p.high) for p in parameters]):
         params = {p.name: value for p, value in zip(parameters, corner)}
+        params |= {name: params[source] for name, source in ties}
         try:
             registry.get(controller).validate(params, context)
         except InputError as error:
@@ -270,7 +299,9 @@ def _study(table: Table, training_seeds, intersection: Intersection | NetworkSit
         space_table = None  # the registry's default ranges
     sampler = table.string("sampler", "tpe", choices=SAMPLERS)
     context = registry.Context(intersection, demand)
-    space = _space(space_table, controller, sampler, context, table.where("controller"))
+    names = [spec.name for spec in registry.get(controller).parameters_for(intersection)]
+    ties = _ties(table, controller, names)
+    space = _space(space_table, controller, sampler, context, table.where("controller"), ties)
     trials, pruner, p_threshold = search_budget(
         table, len(training_seeds), "training seeds", "raise training_seeds.count"
     )
@@ -292,6 +323,7 @@ def _study(table: Table, training_seeds, intersection: Intersection | NetworkSit
         training_seeds=training_seeds,
         enqueue_paper=table.boolean("enqueue_paper", True),
         demand=site_name if profile is None else profile.name,
+        ties=ties,
     )
     if study.paper_params:
         try:

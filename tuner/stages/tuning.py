@@ -59,6 +59,7 @@ class ControllerSearch(Search):
             "training_seeds": list(study.training_seeds),
             "horizon_s": self.experiment.horizon_s,
             "space": {p.name: [p.low, p.high, p.step] for p in study.space},
+            **({"ties": dict(study.ties)} if study.ties else {}),
             # the site simulated: a study resumed on another one is refused
             "intersection": simulated_settings(self.experiment.intersection),
         }
@@ -101,7 +102,7 @@ class Objective(TrialObjective):
         self.measures: dict[int, object] = {}
 
     def suggest(self, trial: optuna.Trial) -> dict:
-        return suggest(trial, self.study)
+        return self.study.with_ties(suggest(trial, self.study))
 
     def instances(self) -> list[int]:
         return list(self.study.training_seeds)
@@ -193,7 +194,7 @@ def best_params(experiment: Experiment, study: Study | str, storage: str | None 
             f"study {study.name!r} has no complete trial yet: run `tuner tune "
             f"{experiment.path.name}`"
         )
-    return dict(trial.params)
+    return study.with_ties(dict(trial.params))
 
 
 def is_complete(
