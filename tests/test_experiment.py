@@ -398,8 +398,8 @@ def test_a_network_site_experiment_tunes_one_parameter_per_green_phase(tmp_path)
     ('[[study]]\ncontroller = "typical"\nspace = { gmax1 = [5, 60], gmax5 = [5, 60] }\n',
      ("gmax5",)),
     ('[[study]]\ncontroller = "typical"\n[robustness]\nseeds = { first = 10000, count = 2 }\n'
-     "perturbation = 0.2\n", ("robustness.perturbation: unknown field",
-                               "held-out seeds at its own demand only")),
+     'arrivals = ["random"]\n', ("robustness.arrivals: unknown field",
+                                 "runs its own demand, scaled per street group")),
     ('[[study]]\ncontroller = "typical"\n[robustness]\nseeds = { first = 10000, count = 2 }\n'
      'controllers = ["typical", "sotl"]\n', ("robustness.controllers: sotl has no study",)),
     ('[[study]]\ncontroller = "typical"\n[robustness]\nseeds = { first = 1, count = 2 }\n',
@@ -432,6 +432,27 @@ def test_a_network_site_stage_runs_its_held_out_seeds_at_its_own_demand(tmp_path
     assert [(r.profile, r.scenario, r.arrivals, r.controller, r.seed) for r in runs] == [
         ("cologne1", "own", "site", controller, seed) for seed in (500, 501, 502)
         for controller in ("typical", "fixed")]  # fmt: skip
+
+    path.write_text(path.read_text().replace("[robustness]\n",
+                                             "[robustness]\nperturbation = 0.25\n"))
+    runs = robustness.plan(load_experiment(path), frozen=frozen, seeds=1)
+    assert [(r.scenario, r.major_scale, r.minor_scale) for r in runs[::2]] == [
+        ("own", 1.0, 1.0), ("own-1", 1.25, 1.25), ("own-2", 1.25, 0.75), ("own-3", 0.75, 1.25),
+        ("own-4", 0.75, 0.75)]  # major: the first group, north-south  # fmt: skip
+
+
+def test_a_perturbation_needs_two_street_groups(tmp_path, capsys):
+    site = tmp_path / "site.toml"
+    text = (INTERSECTIONS_DIR / "ingolstadt1.toml").read_text()
+    networks = str(INTERSECTIONS_DIR.parent / "networks")
+    site.write_text(text[:text.index("[groups]")].replace("../networks", networks))
+    path = network_site_file(tmp_path, '[[study]]\ncontroller = "typical"\n[robustness]\n'
+                             "perturbation = 0.2\n")
+    path.write_text(path.read_text().replace('"cologne1"', f'"{site}"'))
+    code = main(["tune", str(path), "--root", str(tmp_path)])
+    assert_one_line_error(code, capsys.readouterr().err, "robustness.perturbation: the +-0.2 "
+                          "design scales two street groups, and the site names 0 (none)",
+                          "[groups]")
 
 
 def test_tied_phases_are_searched_once(tmp_path):

@@ -25,27 +25,29 @@ def test_tune_hold_out_and_report_on_cologne1(tmp_path, capsys):
                     "space = { gmax1 = [30, 31], gmax2 = [8, 9], gmax3 = [30, 31], "
                     "gmax4 = [8, 9] }\n"
                     "[robustness]\nseeds = { first = 10000, count = 2 }\n"
-                    'controllers = ["typical", "fixed"]\n')  # fmt: skip
+                    'controllers = ["typical", "fixed"]\nperturbation = 0.2\n')  # fmt: skip
     root = ["--root", str(tmp_path)]
     assert main(["tune", str(path), *root]) == 0
     assert main(["robustness", str(path), *root, "--seeds", "1", "--jobs", "1"]) == 0
-    assert "2 runs (0 already done, 2 run now" in capsys.readouterr().out
-    assert main(["robustness", str(path), *root, "--jobs", "1"]) == 0
+    assert "10 runs (0 already done, 10 run now" in capsys.readouterr().out  # 5 scenarios
+    assert main(["robustness", str(path), *root, "--jobs", "2"]) == 0
     out = capsys.readouterr().out
-    assert "4 runs (2 already done, 2 run now" in out  # resumed: the first seed kept
+    assert "20 runs (10 already done, 10 run now" in out  # resumed: the first seed kept
     assert "Fixed time" in out and "the baseline" in out
     assert main(["report", str(path), *root]) == 0
 
     experiment = load_experiment(path, tmp_path)
     runs = results.load_results(experiment)
-    assert set(runs["street"]) == {"overall"} and set(runs["scenario"]) == {"own"}
+    assert set(runs["street"]) == {"overall"}
+    assert set(runs["scenario"]) == {"own", "own-1", "own-2", "own-3", "own-4"}
     fixed_s = [evaluate(experiment.intersection, None, "fixed", {}, seed).overall.delay_s
                for seed in (10000, 10001)]  # fmt: skip
     table = pd.read_csv(experiment.report_dir / "site_results.csv").set_index("controller")
     assert table.loc["fixed", "delay_s"] == pytest.approx(np.mean(fixed_s), abs=1e-4)
     assert table.loc["fixed", "ratio_to_program"] == 1.0
     typical = table.loc["typical"]
-    delays = runs[runs["controller"] == "typical"].sort_values("seed")["delay_s"].to_numpy()
+    own = runs[runs["scenario"] == "own"]
+    delays = own[own["controller"] == "typical"].sort_values("seed")["delay_s"].to_numpy()
     assert typical["delay_s"] == pytest.approx(delays.mean(), abs=1e-4)
     assert typical["ratio_to_program"] == pytest.approx(delays.mean() / np.mean(fixed_s),
                                                         abs=1e-4)  # fmt: skip
@@ -59,6 +61,17 @@ def test_tune_hold_out_and_report_on_cologne1(tmp_path, capsys):
     assert "## The reference" in text and "on SUMO 1.9" in text
     assert "| greedy | 27.80 | 0.491 |" in text  # RESCO's, as a ratio to its program
     assert (experiment.report_dir / "site_delays.png").stat().st_size > 0
+
+    perturbed = pd.read_csv(experiment.report_dir / "site_perturbed.csv")
+    assert len(perturbed) == 4 * 2  # scenarios x controllers
+    cell = perturbed[(perturbed["scenario"] == "own-2") & (perturbed["controller"] == "fixed")]
+    own2 = runs[runs["scenario"] == "own-2"].pivot(index="seed", columns="controller",
+                                                   values="delay_s")  # fmt: skip
+    assert cell["mean"].iloc[0] == pytest.approx(own2["fixed"].mean(), abs=1e-4)
+    assert cell["diff_mean"].iloc[0] == pytest.approx((own2["typical"] - own2["fixed"]).mean(),
+                                                      abs=1e-4)  # fmt: skip
+    assert "## Under +-20 % demand per street group" in text
+    assert "| controller | north-south +20 %, east-west +20 % | north-south +20 %, " in text
 
 
 def test_a_reference_file_is_read_and_checked(tmp_path):

@@ -175,7 +175,7 @@ def test_a_study_resumed_on_another_site_is_refused(tmp_path, capsys, write_expe
 
 
 @pytest.mark.sumo
-def test_a_network_site_study_tunes_its_phases_ties_them_resumes_and_knows_its_files(tmp_path, capsys):
+def test_a_network_site_study_ties_phases_resumes_and_knows_its_files(tmp_path, capsys):
     import shutil
 
     from tuner.simulation.sites import load_site

@@ -8,7 +8,8 @@ On a SUMO-network site (cologne1, a four-leg junction: `tuner.simulation.sites`)
 demand is the site's own (a study's `demand` is the site's name, its arrivals
 `SITE_DEMAND`), each per-phase parameter is one per green phase
 (`registry.Controller.parameters_for`), and the robustness stage runs its held-out
-seeds at that demand only (no perturbation yet, no CV queue sources).
+seeds at that demand, and with `perturbation` each of its two street groups scaled
+as the paper's streets are (`tuner.simulation.site_demand`); no CV queue sources.
 Read through `tuner.config` into frozen dataclasses; every check is made on
 loading, so a bad file fails every command the same way, naming its field.
 
@@ -439,13 +440,19 @@ def _site_robustness(table: Table, training_seeds, studies,
     if not isinstance(intersection, NetworkSite):
         return _robustness(table.table("robustness"), training_seeds, studies, intersection)
     rob = table.table("robustness")
-    rob.allow(("seeds", "controllers"), "field (a SUMO-network site's stage runs its held-out "
-              "seeds at its own demand only, so far)")  # fmt: skip
+    rob.allow(("seeds", "controllers", "perturbation"), "field (a SUMO-network site's stage "
+              "runs its own demand, scaled per street group, on held-out seeds)")  # fmt: skip
+    perturbation = rob.number("perturbation", 0.0, ge=0, lt=1)
+    groups = list(intersection.groups)
+    rob.check(perturbation == 0 or len(groups) == 2, "perturbation",
+              f"the +-{perturbation:g} design scales two street groups, and the site names "
+              f"{len(groups)} ({', '.join(groups) or 'none'})",
+              "give two in its intersection file's [groups] table")  # fmt: skip
     seeds = rob.seeds("seeds", 10_000)
     overlap = set(seeds) & set(training_seeds)
     rob.check(not overlap, "seeds", f"overlaps the training seeds ({min(overlap or [0])}...)",
               "held-out seeds must be disjoint: raise robustness.seeds.first")  # fmt: skip
-    return Robustness(seeds=seeds, perturbation=0.0, arrivals=(SITE_DEMAND,),
+    return Robustness(seeds=seeds, perturbation=perturbation, arrivals=(SITE_DEMAND,),
                       controllers=_stage_controllers(rob, studies, intersection))  # fmt: skip
 
 

@@ -26,6 +26,7 @@ from tuner.search.trials import best_trial, simulations_used
 from tuner.simulation.network import sumo_version
 from tuner.stages import results, statistics
 from tuner.stages.tuning import load_study
+from tuner.vocabulary import SITE_SCENARIO
 
 PROGRAM = "fixed"  # the network's own program
 REFERENCE_FILE = "reference.toml"
@@ -67,7 +68,7 @@ def site_table(experiment, storage: str | None = None) -> pd.DataFrame:
     baseline (s/veh, its CI, Holm-adjusted Wilcoxon p over the table), the ratio
     of its delay to the network's program's, and its study's tuning cost."""
     runs = results.load_results(experiment)
-    runs = runs[runs["street"] == "overall"]
+    runs = runs[(runs["street"] == "overall") & (runs["scenario"] == SITE_SCENARIO)]
     league = statistics.league_table(runs, MEASURES, registry.BASELINE)
     rows = []
     for controller in experiment.robustness.controllers:
@@ -90,6 +91,21 @@ def site_table(experiment, storage: str | None = None) -> pd.DataFrame:
     program = df.loc[df["controller"] == PROGRAM, "delay_s"]
     df["ratio_to_program"] = df["delay_s"] / program.iloc[0] if len(program) else float("nan")
     return df.sort_values("delay_s", kind="stable").reset_index(drop=True)
+
+
+def perturbed_table(experiment) -> pd.DataFrame:
+    """Under the +-perturbation of the two street groups: per scenario and
+    controller, the mean delay, the delay saved against the baseline (s/veh, 95 %
+    CI, % of the baseline's) and its Holm-adjusted p over this table. Empty without
+    a perturbation."""
+    runs = results.load_results(experiment)
+    runs = runs[(runs["street"] == "overall") & (runs["scenario"] != SITE_SCENARIO)]
+    if runs.empty:
+        return pd.DataFrame()
+    league = statistics.league_table(runs, ("delay_s",), registry.BASELINE)
+    league["label"] = [registry.label(c) for c in league["controller"]]
+    return league[["scenario", "major_scale", "minor_scale", "controller", "label", "n", "mean",
+                   "diff_mean", "diff_ci_low", "diff_ci_high", "improvement_pct", "p_holm"]]
 
 
 def _tuning_cost(experiment, controller: str, storage: str | None) -> dict:
@@ -118,6 +134,9 @@ def write(experiment, storage: str | None, out: Path) -> None:
                          f"{experiment.path.name}`")  # fmt: skip
     reference = read_reference(site.net_file)
     write_csv(df, out / "site_results.csv")
+    perturbed = perturbed_table(experiment)
+    if not perturbed.empty:
+        write_csv(perturbed, out / "site_perturbed.csv")
     name = experiment.intersection_file.stem
     figure = Figure("site_delays.png", f"{name}: each controller's mean delay on the held-out "
                     "seeds with its 95 % CI (left), and its ratio to the network's own program "
@@ -127,7 +146,40 @@ def write(experiment, storage: str | None, out: Path) -> None:
                       reference.ratios if reference else {},
                       (f"SUMO {_sumo()}", reference.simulator if reference else ""),
                       out / figure.file)  # fmt: skip
-    (out / "report.md").write_text("\n".join(_markdown(experiment, df, reference, figure)) + "\n")
+    lines = _markdown(experiment, df, reference, figure) + _perturbed_markdown(experiment,
+                                                                               perturbed)
+    (out / "report.md").write_text("\n".join(lines) + "\n")
+
+
+def _perturbed_markdown(experiment, perturbed: pd.DataFrame) -> list[str]:
+    if perturbed.empty:
+        return []
+    major, minor = experiment.intersection.groups
+    scenarios = perturbed.drop_duplicates("scenario")
+    headers = ["controller"] + [
+        f"{major} {(r.major_scale - 1) * 100:+.0f} %, {minor} {(r.minor_scale - 1) * 100:+.0f} %"
+        for r in scenarios.itertuples()]  # fmt: skip
+    rows = []
+    for label, mine in perturbed.groupby("label", sort=False):
+        cells = []
+        for scenario in scenarios["scenario"]:
+            r = mine[mine["scenario"] == scenario].iloc[0]
+            mark = "" if r["controller"] == registry.BASELINE else (
+                f" ({num(r['improvement_pct'], 1, signed=True)} %"
+                + ("*" if r["p_holm"] < statistics.ALPHA else "") + ")")
+            cells.append(num(r["mean"]) + mark)
+        rows.append([label, *cells])
+    n = int(perturbed["n"].max())
+    p = experiment.robustness.perturbation
+    percent = p * 100
+    return [f"## Under +-{percent:.0f} % demand per street group", "",
+            f"Each street group's vehicles resampled with the run's seed (scaled by {1 + p:g}, a "
+            f"group's vehicle gains a copy with probability {p:g}; by {1 - p:g}, it is dropped "
+            f"with probability {p:g}: `tuner.simulation.site_demand`), {n} held-out seeds per "
+            "cell. Mean delay (s/veh), "
+            f"and in brackets how much less than {registry.label(registry.BASELINE)}'s, * where "
+            "significant (Holm-adjusted exact Wilcoxon, 5 %).", "",
+            table(headers, rows), ""]
 
 
 def _markdown(experiment, df: pd.DataFrame, reference: Reference | None,

@@ -6,7 +6,8 @@ once netconvert has built it (`tuner.simulation.sites.load_site` reads every kin
 of intersection file). Paths are relative to the file. The
 [timing] table holds one min green per green phase of the light, in program order
 (`tuner.simulation.sumo_net` reads the phases), and the yellow, all-red, gap and
-upper bound shared by all phases.
+upper bound shared by all phases; the optional [groups] table names the street groups
+the robustness stage scales (group = [incoming edge ids of the light]).
 """
 
 from __future__ import annotations
@@ -42,9 +43,11 @@ class NetworkSite:
         return self.end_s - self.begin_s
 
     def record(self) -> dict:
-        """The site as plain data for a results identity: its files by content
-        (sha256), so a study moved with its files stays the same study."""
+        """The site as simulated at its own demand, as plain data for a results
+        identity: its files by content (sha256), so a study moved with its files stays
+        the same study; its groups left out (the robustness stage records them)."""
         record = dataclasses.asdict(self)
+        del record["groups"]
         record["net_file"] = _sha256(self.net_file)
         record["route_files"] = [_sha256(path) for path in self.route_files]
         return record
@@ -52,7 +55,7 @@ class NetworkSite:
 
 def read_network_site(table: Table, folder: Path) -> NetworkSite:
     """The site of an intersection file with a [network] table; `folder` is the file's."""
-    table.allow(("network", "timing", "simulation"), "table")
+    table.allow(("network", "timing", "simulation", "groups"), "table")
     network = table.table("network")
     network.allow(("net_file", "tls_id", "route_files", "begin_s", "end_s"))
     net_file = _existing(network, "net_file", folder)
@@ -69,7 +72,25 @@ def read_network_site(table: Table, folder: Path) -> NetworkSite:
     simulation.allow(("step_length_s",))
     step_s = simulation.number("step_length_s", 1.0, gt=0)
     return NetworkSite(net_file, network.string("tls_id"), route_files, begin_s, end_s, timing,
-                       step_s)  # fmt: skip
+                       step_s, _groups(table))  # fmt: skip
+
+
+def _groups(table: Table) -> dict[str, tuple[str, ...]]:
+    """[groups]: street group -> the signal's incoming edges it holds (checked against
+    the net when a scaled demand is built: `tuner.simulation.site_demand`)."""
+    if "groups" not in table:
+        return {}
+    groups_table = table.table("groups")
+    groups, seen = {}, {}
+    for name in groups_table.data:
+        edges = groups_table.strings(name)
+        groups_table.check(len(edges) > 0, name, "give at least one incoming edge id")
+        for edge in edges:
+            groups_table.check(edge not in seen, name, f"edge {edge!r} is also in group "
+                               f"{seen.get(edge)}", "put each edge in one group")  # fmt: skip
+            seen[edge] = name
+        groups[name] = edges
+    return groups
 
 
 def _existing(table: Table, key: str, folder: Path, name: str | None = None) -> Path:

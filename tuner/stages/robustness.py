@@ -218,10 +218,16 @@ def plan(experiment, params: str = "best", seeds: int | None = None, frozen=None
 
 
 def _scenarios(experiment, demand: str) -> list[tuple[str, float, float]]:
-    """A demand's scenarios (label, major_scale, minor_scale): a profile's five, or
-    a network site's own demand alone."""
+    """A demand's scenarios (label, major_scale, minor_scale): a profile's five; a
+    network site's own demand ("own"), and with a perturbation its two street groups
+    scaled as the paper's streets are ("own-1" ... "own-4"; major: the first group)."""
     if experiment.on_network_site:
-        return [(SITE_SCENARIO, 1.0, 1.0)]
+        perturbation = experiment.robustness.perturbation
+        if not perturbation:
+            return [(SITE_SCENARIO, 1.0, 1.0)]
+        levels = scenarios(0, perturbation)
+        return [(SITE_SCENARIO if k == 0 else f"{SITE_SCENARIO}-{k}", major, minor)
+                for k, (_, major, minor) in enumerate(levels)]  # fmt: skip
     number = profile_numbers(experiment.profiles)[demand]
     return scenarios(number, experiment.robustness.perturbation)
 
@@ -242,6 +248,7 @@ def _config(experiment) -> dict:
         "profiles": profiles,
         "intersection": simulated_settings(experiment.intersection),
         "sweep": sweep_config(experiment),
+        **({"groups": experiment.intersection.groups} if experiment.on_network_site else {}),
     }
 
 
@@ -384,12 +391,18 @@ def _simulate(intersection, profile, horizon_s, run: Run) -> tuple[Run, dict, fl
     CPU seconds (CPU time does not grow when other programs share the cores)."""
     from tuner.simulation.estimators import QueueSource
     from tuner.simulation.evaluation import evaluate
+    from tuner.simulation.site_demand import scaled_site
     from tuner.site.demand import Demand
 
     ignore_ctrl_c_in_worker()
     start, cpu = time.perf_counter(), time.process_time()
-    demand = (None if profile is None else  # a network site's own
-              Demand(profile, run.arrivals, run.major_scale, run.minor_scale, horizon_s))
+    demand = None  # a network site's own, its groups scaled with the run's seed
+    if profile is not None:
+        demand = Demand(profile, run.arrivals, run.major_scale, run.minor_scale, horizon_s)
+    elif (run.major_scale, run.minor_scale) != (1.0, 1.0):
+        major, minor = intersection.groups
+        scale = {major: run.major_scale, minor: run.minor_scale}
+        intersection = scaled_site(intersection, scale, run.seed)
     source = QueueSource(run.estimator, run.penetration)
     result = evaluate(intersection, demand, run.controller, run.params, run.seed, source)
     return run, result.to_dict(), time.perf_counter() - start, time.process_time() - cpu
