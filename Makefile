@@ -5,7 +5,7 @@ BIN := $(VENV)/bin
 STAMP := $(VENV)/.installed
 
 .PHONY: run test postgres-server smoke calibrate paper peers bench bench-tuning bench-cluster \
-	bench-batches bench-resco resco mutation lint \
+	bench-batches bench-resco resco main-and-5th mutation lint \
 	clean distclean
 
 $(STAMP): pyproject.toml
@@ -53,6 +53,9 @@ bench-resco: $(STAMP)  ## bare sumo on RESCO's cologne1 and ingolstadt1 under th
 resco: $(STAMP)  ## RESCO's cologne1 and ingolstadt1: tune, held-out seeds, report (about 25 min)
 	$(BIN)/tuner run studies/cologne1.toml
 	$(BIN)/tuner run studies/ingolstadt1.toml
+
+main-and-5th: $(STAMP)  ## the four-leg example from counts: tune, held-out seeds, report
+	$(BIN)/tuner run studies/main-and-5th.toml
 
 bench-batches: $(STAMP)  ## reproducible (batched) tuning against asynchronous workers
 	$(BIN)/python benchmarks/bench_batches.py

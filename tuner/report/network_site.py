@@ -146,12 +146,13 @@ def write(experiment, storage: str | None, out: Path) -> None:
                       reference.ratios if reference else {},
                       (f"SUMO {_sumo()}", reference.simulator if reference else ""),
                       out / figure.file)  # fmt: skip
-    lines = _markdown(experiment, df, reference, figure) + _perturbed_markdown(experiment,
-                                                                               perturbed)
+    lines = _markdown(experiment, df, reference, figure)
+    lines += _perturbed_markdown(experiment, perturbed, list(df["controller"]))
     (out / "report.md").write_text("\n".join(lines) + "\n")
 
 
-def _perturbed_markdown(experiment, perturbed: pd.DataFrame) -> list[str]:
+def _perturbed_markdown(experiment, perturbed: pd.DataFrame, order: list[str]) -> list[str]:
+    """The perturbation's table, its controllers in `order` (the main table's)."""
     if perturbed.empty:
         return []
     major, minor = experiment.intersection.groups
@@ -160,7 +161,8 @@ def _perturbed_markdown(experiment, perturbed: pd.DataFrame) -> list[str]:
         f"{major} {(r.major_scale - 1) * 100:+.0f} %, {minor} {(r.minor_scale - 1) * 100:+.0f} %"
         for r in scenarios.itertuples()]  # fmt: skip
     rows = []
-    for label, mine in perturbed.groupby("label", sort=False):
+    for controller in order:
+        mine = perturbed[perturbed["controller"] == controller]
         cells = []
         for scenario in scenarios["scenario"]:
             r = mine[mine["scenario"] == scenario].iloc[0]
@@ -168,7 +170,7 @@ def _perturbed_markdown(experiment, perturbed: pd.DataFrame) -> list[str]:
                 f" ({num(r['improvement_pct'], 1, signed=True)} %"
                 + ("*" if r["p_holm"] < statistics.ALPHA else "") + ")")
             cells.append(num(r["mean"]) + mark)
-        rows.append([label, *cells])
+        rows.append([registry.label(controller), *cells])
     n = int(perturbed["n"].max())
     p = experiment.robustness.perturbation
     percent = p * 100
