@@ -226,9 +226,11 @@ def test_the_command_line_refuses_a_profile_on_a_network_site(capsys):
     assert "--profile: a SUMO-network site's demand is its route files" in capsys.readouterr().err
 
 
-def test_a_network_site_refuses_sumos_two_phase_programs_webster_and_cv_queues(cologne1):
-    with pytest.raises(InputError, match="so far, not sumo-actuated"):
-        evaluate(cologne1, None, "sumo-actuated", {}, seed=1)
+def test_a_network_site_refuses_two_max_greens_for_four_phases_webster_and_cv_queues(cologne1):
+    two = {"gmax1": 30, "gmax2": 8, "max_gap_s": 3.0, "detector_gap_s": 2.0, "passing_time_s": 2.0}
+    with pytest.raises(InputError, match="params: sumo-actuated takes exactly gmax1, gmax2, gmax3, "
+                                         "gmax4, max_gap_s"):  # fmt: skip
+        evaluate(cologne1, None, "sumo-actuated", two, seed=1)
     with pytest.raises(InputError, match="^webster: a SUMO-network site's route files give no "
                                          "flow per phase"):  # fmt: skip
         evaluate(cologne1, None, "webster", {}, seed=1)
@@ -277,3 +279,23 @@ def test_a_controller_runs_ten_minutes_on_four_phases_showing_only_their_states(
         bounds = [N_PHASE["ql"][f"lb{g.phase + 1}"] for g in raw.greens]
         assert all(g.max_green_s >= lb for g, lb in zip(raw.greens, bounds, strict=True))
         assert any(g.max_green_s > lb for g, lb in zip(raw.greens, bounds, strict=True))
+
+
+@pytest.mark.sumo
+@pytest.mark.parametrize("controller, extra", [
+    ("sumo-actuated", {"max_gap_s": 3.0, "detector_gap_s": 2.0, "passing_time_s": 2.0}),
+    ("sumo-delay-based", {"detector_range_m": 100.0, "min_time_loss_s": 1.0}),
+])  # fmt: skip
+def test_sumos_own_programs_run_the_networks_four_phases(cologne1, controller, extra):
+    max_greens_s = {"gmax1": 30, "gmax2": 8, "gmax3": 25, "gmax4": 9}
+    result = evaluate(cologne1, None, controller, max_greens_s | extra, seed=1)
+    assert result.overall.vehicles == 2015
+    cycles = [c for c in result.cycles if c["complete"]]
+    assert len(cycles) > 20
+    for name, gmax_s in zip(("phase 0", "phase 2", "phase 4", "phase 6"), max_greens_s.values()):
+        greens = [(c[f"{name}_green_s"], c[f"{name}_max_out"]) for c in cycles]
+        assert {c[f"{name}_max_green_s"] for c in cycles} == {gmax_s}  # its maxDur
+        assert all(5.0 <= green_s <= gmax_s for green_s, _ in greens)  # minDur to maxDur
+        assert all(max_out == (green_s == gmax_s) for green_s, max_out in greens)
+    assert result.overall.max_outs >= sum(c[f"{n}_max_out"] for c in cycles
+                                          for n in ("phase 0", "phase 2", "phase 4", "phase 6"))

@@ -7,6 +7,11 @@ cycle major green, yellow, all-red, minor green, yellow, all-red (an all-red of
 all-red; gmax1 and gmax2 are the greens' maxDur. SUMO 1.28's rules, read in its
 sources and checked in runs:
 
+On a SUMO-network site the cycle is the light's green phases in program order, each
+followed by its yellow and all-red, with gmax1 ... gmaxN; SUMO places its detectors
+on the lanes of each phase itself (its `actuated` one loop per lane, its
+`delay_based` one lane-area detector per lane).
+
 `sumo-actuated`, type "actuated": SUMO's own point loop on each approach,
 `detector_gap_s` of travel at the speed limit upstream of the stop line but no
 farther than (minDur / `passing_time_s` + 0.5) x 7.5 m, extends a green past
@@ -60,7 +65,8 @@ from tuner.site.intersection import Timing
 
 _MAX_GREENS = (
     ParameterSpec("gmax1", "s", True, (20, 120),
-                  "maxDur of the major street's green: its max green, counted from its start"),
+                  "maxDur of the major street's green: its max green, counted from its start",
+                  per_phase="maxDur of phase {k}'s green: its max green, counted from its start"),
     ParameterSpec("gmax2", "s", True, (5, 60),
                   "maxDur of the minor street's green: its max green, counted from its start"),
 )
@@ -95,8 +101,9 @@ _MAY_BE_ZERO = ("detector_gap_s", "min_time_loss_s")
 
 @dataclass(frozen=True)
 class ProgramPhase:
-    """One phase of a SUMO program: `phase` (0 major, 1 minor) shows `interval`
-    (a green, its yellow, or the all-red after it) and the other phase red."""
+    """One phase of a SUMO program: green phase `phase` (0 major, 1 minor on the
+    paper's site) shows `interval` (a green, its yellow, or the all-red after it)
+    and every other link red."""
 
     phase: int
     interval: str
@@ -114,8 +121,9 @@ class SumoProgram:
     timing: Timing
 
     @property
-    def max_greens_s(self) -> tuple[float, float]:
-        return (self.params["gmax1"], self.params["gmax2"])
+    def max_greens_s(self) -> tuple[float, ...]:
+        """gmax1 ... gmaxN: one per green phase."""
+        return tuple(self.params[f"gmax{k}"] for k in range(1, len(self.timing.min_green_s) + 1))
 
     def phases(self) -> list[ProgramPhase]:
         """The cycle: each phase's green (minDur = its min green, maxDur = its
@@ -144,15 +152,17 @@ def make_program(controller: str, params: Mapping[str, float], timing: Timing) -
         raise InputError(
             f"controller: unknown SUMO program {controller!r}; choose {' or '.join(PARAMETERS)}"
         )
-    expected = [p.name for p in PARAMETERS[controller]]
+    max_greens = [f"gmax{k}" for k in range(1, len(timing.min_green_s) + 1)]
+    others = [p.name for p in PARAMETERS[controller][len(_MAX_GREENS):]]
+    expected = max_greens + others
     check_names(controller, params, expected)
     values = {name: float(params[name]) for name in expected}
     for name, value in values.items():
         if not math.isfinite(value):
             raise InputError(f"params.{name}: must be a finite number, got {value}")
-    for phase, name in enumerate(("gmax1", "gmax2")):
+    for phase, name in enumerate(max_greens):
         check_green_s(name, values[name], phase, timing)
-    for name in expected[len(_MAX_GREENS):]:
+    for name in others:
         if values[name] < 0 or (values[name] == 0 and name not in _MAY_BE_ZERO):
             bound = ">= 0" if name in _MAY_BE_ZERO else "> 0"
             raise InputError(f"params.{name}: must be {bound}, got {values[name]:g}")

@@ -25,7 +25,6 @@ from tuner.site.network_site import NetworkSite
 
 # The controllers a SUMO-network site runs, on any number of phases (SUMO's own
 # programs are written for the paper's two so far; Webster refuses, saying why).
-SITE_CONTROLLERS = ("fixed", "typical", "ql", "dynamic-max", "max-pressure", "sotl", "webster")
 # A SUMO-network site's demand is its route files, as given.
 ROUTE_FILES = "route files"
 
@@ -122,15 +121,12 @@ def evaluate(
     counts (the paper's experiments) or CV-based estimates at rate p. SUMO's own
     programs are run by SUMO. The intersection's evaluation area says where the
     delay and stops are measured (`measured_from_entry`). A SUMO-network site
-    (demand None: its route files) runs `SITE_CONTROLLERS` on true queues.
+    (demand None: its route files) runs on true queues.
     """
     spec = registry.get(controller)
     if queue_source != TRUE_QUEUES and not spec.reads_queues:
         raise InputError(f"queue_source: {controller} reads no queues; use true queues")
     if isinstance(intersection, NetworkSite):
-        if controller not in SITE_CONTROLLERS:
-            raise InputError(f"controller: a SUMO-network site runs {', '.join(SITE_CONTROLLERS)} "
-                             f"so far, not {controller}")  # fmt: skip
         if queue_source != TRUE_QUEUES:
             raise InputError("queue_source: the CV estimators read the paper's one-lane "
                              "approaches; use true queues on a SUMO-network site")  # fmt: skip

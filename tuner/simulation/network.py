@@ -212,9 +212,10 @@ def _queue_area(detector: str, lane: str) -> str:
 
 
 def _tl_logic(program: sumo_programs.SumoProgram, program_id: str, signal: Signal) -> list[str]:
-    """One of SUMO's programs for the subject signal, as tlLogic lines."""
+    """One of SUMO's programs for the subject signal (the paper's "C" or a network
+    site's light), as tlLogic lines."""
     lines = [
-        f'  <tlLogic id="{SUBJECT_TLS}" type="{_SUMO_TYPES[program.controller]}" '
+        f'  <tlLogic id="{signal.tls_id}" type="{_SUMO_TYPES[program.controller]}" '
         f'programID="{program_id}" offset="0">'
     ]
     for name, value in program.params.items():
