@@ -5,6 +5,7 @@ with RESCO's figures beside."""
 from __future__ import annotations
 
 import json
+import subprocess
 
 import numpy as np
 import pandas as pd
@@ -14,6 +15,7 @@ from tuner.cli import main
 from tuner.experiment import load_experiment
 from tuner.report import network_site
 from tuner.simulation.evaluation import evaluate
+from tuner.simulation.network import sumo_binary
 from tuner.stages import results
 
 
@@ -61,6 +63,16 @@ def test_tune_hold_out_and_report_on_cologne1(tmp_path, capsys):
     assert "## The reference" in text and "on SUMO 1.9" in text
     assert "| greedy | 27.80 | 0.491 |" in text  # RESCO's, as a ratio to its program
     assert (experiment.report_dir / "site_delays.png").stat().st_size > 0
+
+    program = experiment.report_dir / "program-typical.add.xml"  # for sumo-gui
+    assert 'type="actuated" programID="tuner-typical"' in program.read_text()
+    assert "## The tuned programs for sumo-gui" in text and "`program-typical.add.xml`" in text
+    site = experiment.intersection
+    sumo = subprocess.run([sumo_binary("sumo"), "-n", str(site.net_file), "-r",
+                           str(site.route_files[0]), "-a", str(program), "--begin", "25200",
+                           "--end", "25500", "--no-step-log", "--no-warnings"],
+                          capture_output=True, text=True, timeout=120)  # fmt: skip
+    assert sumo.returncode == 0, sumo.stderr  # SUMO runs it as written
 
     perturbed = pd.read_csv(experiment.report_dir / "site_perturbed.csv")
     assert len(perturbed) == 4 * 2  # scenarios x controllers

@@ -18,12 +18,14 @@ import pandas as pd
 
 from tuner.config import read_toml
 from tuner.controllers import registry
+from tuner.controllers.sumo_programs import PARAMETERS as SUMO_PROGRAMS
+from tuner.controllers.sumo_programs import make_program
 from tuner.errors import InputError
 from tuner.report import plots
 from tuner.report.csvfile import write_csv
 from tuner.report.markdown import Figure, ci, image, num, p_value, seed_range, table
 from tuner.search.trials import best_trial, simulations_used
-from tuner.simulation.network import sumo_version
+from tuner.simulation.network import program_additional, site_signal, sumo_version
 from tuner.stages import results, statistics
 from tuner.stages.tuning import load_study
 from tuner.vocabulary import SITE_SCENARIO
@@ -148,6 +150,7 @@ def write(experiment, storage: str | None, out: Path) -> None:
                       out / figure.file)  # fmt: skip
     lines = _markdown(experiment, df, reference, figure)
     lines += _perturbed_markdown(experiment, perturbed, list(df["controller"]))
+    lines += _programs_markdown(write_programs(experiment, df, out))
     (out / "report.md").write_text("\n".join(lines) + "\n")
 
 
@@ -231,6 +234,49 @@ def _markdown(experiment, df: pd.DataFrame, reference: Reference | None,
                     for label, delay in reference.delays_s.items()]  # fmt: skip
         lines += [table(["controller", "delay (s/veh)", "of the program's delay"], ref_rows), ""]
     return lines
+
+
+def write_programs(experiment, df: pd.DataFrame, out: Path) -> list[str]:
+    """For sumo-gui: an additional file per frozen controller that SUMO can run itself,
+    `program-<controller>.add.xml`, the light's tlLogic with a programID of its own (the
+    last program loaded is the one SUMO runs). SUMO's own programs as they ran;
+    typical actuated control as SUMO's `actuated` type with its max greens as maxDur
+    and its gap as max-gap (the differences: sumo_programs' docstring). Their names."""
+    import json
+
+    site = experiment.intersection
+    signal = site_signal(site)
+    written = []
+    for r in df.to_dict("records"):
+        params = json.loads(r["params"])
+        if r["controller"] in SUMO_PROGRAMS:
+            program = make_program(r["controller"], params, site.timing)
+        elif r["controller"] == registry.BASELINE:
+            defaults = {p.name: p.default for p in SUMO_PROGRAMS["sumo-actuated"]
+                        if p.default is not None} | {"max_gap_s": site.timing.gap_s}
+            program = make_program("sumo-actuated", params | defaults, site.timing)
+        else:
+            continue
+        name = f"program-{r['controller']}.add.xml"
+        text = program_additional(program, signal).replace(
+            f'programID="{program.controller}"', f'programID="tuner-{r["controller"]}"')
+        (out / name).write_text(text)
+        written.append(name)
+    return written
+
+
+def _programs_markdown(files: list[str]) -> list[str]:
+    if not files:
+        return []
+    return ["## The tuned programs for sumo-gui", "",
+            "Each file holds the light's program as SUMO runs it itself; open the network "
+            "with it (`sumo-gui -n NET -r ROUTES -a FILE`). "
+            + ", ".join(f"`{name}`" for name in files) + ". Typical actuated control is "
+            "written as SUMO's `actuated` type, its max greens as maxDur and its gap as "
+            "max-gap, and behaves differently from tuner's: SUMO counts the max green from "
+            "the start of the green, not from the conflicting call, does not rest in green, "
+            "and places its own loops upstream of the stop line "
+            "(`tuner/controllers/sumo_programs.py`).", ""]  # fmt: skip
 
 
 def _sumo() -> str:
