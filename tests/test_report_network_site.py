@@ -64,6 +64,15 @@ def test_tune_hold_out_and_report_on_cologne1(tmp_path, capsys):
     assert "| greedy | 27.80 | 0.491 |" in text  # RESCO's, as a ratio to its program
     assert (experiment.report_dir / "site_delays.png").stat().st_size > 0
 
+    sheet = pd.read_csv(experiment.report_dir / "site_phases.csv")
+    fixed = sheet[sheet["controller"] == "fixed"].set_index("phase")
+    assert list(fixed.index) == ["phase 0", "phase 2", "phase 4", "phase 6"]
+    assert (fixed["cycle_s"] == 90.0).all() and (fixed["served_share"] == 1.0).all()
+    assert list(fixed["green_s"]) == [29.0, 6.0, 29.0, 6.0]  # the network's own program
+    assert (fixed["max_out_share"] == 0.0).all()  # a pretimed green never maxes out
+    typical = sheet[sheet["controller"] == "typical"]
+    assert (typical["green_s"] <= 31.0).all() and (typical["green_s"] >= 5.0).all()
+    assert "## Per-phase timing at the site's own demand" in text
     program = experiment.report_dir / "program-typical.add.xml"  # for sumo-gui
     assert 'type="actuated" programID="tuner-typical"' in program.read_text()
     assert "## The tuned programs for sumo-gui" in text and "`program-typical.add.xml`" in text

@@ -21,9 +21,20 @@ from tuner.controllers import registry
 from tuner.controllers.sumo_programs import PARAMETERS as SUMO_PROGRAMS
 from tuner.controllers.sumo_programs import make_program
 from tuner.errors import InputError
+from tuner.experiment import SITE_DEMAND
 from tuner.report import plots
 from tuner.report.csvfile import write_csv
-from tuner.report.markdown import Figure, ci, image, num, p_value, seed_range, table
+from tuner.report.markdown import (
+    DASH,
+    Figure,
+    ci,
+    image,
+    missing,
+    num,
+    p_value,
+    seed_range,
+    table,
+)
 from tuner.search.trials import best_trial, simulations_used
 from tuner.simulation.network import program_additional, site_signal, sumo_version
 from tuner.stages import results, statistics
@@ -110,6 +121,31 @@ def perturbed_table(experiment) -> pd.DataFrame:
                    "diff_mean", "diff_ci_low", "diff_ci_high", "improvement_pct", "p_holm"]]
 
 
+def phase_sheet(experiment, controllers: list[str]) -> pd.DataFrame:
+    """The timing each controller ran at the site's own demand, per green phase, over
+    the held-out seeds' complete cycles: the cycle's mean length, the share of cycles
+    that served the phase, its mean green when served, the share of those greens that
+    maxed out, and the phase's mean queue (its longest lane's, m)."""
+    rows = []
+    for controller in controllers:
+        runs = [results.load_run(experiment, experiment.demands[0], SITE_SCENARIO, SITE_DEMAND,
+                                 controller, seed) for seed in experiment.robustness.seeds]
+        cycles = pd.DataFrame([c for run in runs for c in run["cycles"] if c["complete"]])
+        for phase in runs[0]["phases"]:
+            greens = cycles[f"{phase}_green_s"] if len(cycles) else pd.Series(dtype=float)
+            served = cycles[greens > 0] if len(cycles) else cycles
+            rows.append({
+                "controller": controller, "label": registry.label(controller), "phase": phase,
+                "cycles": len(cycles),
+                "cycle_s": cycles["length_s"].mean() if len(cycles) else float("nan"),
+                "served_share": len(served) / len(cycles) if len(cycles) else float("nan"),
+                "green_s": served[f"{phase}_green_s"].mean() if len(served) else float("nan"),
+                "max_out_share": served[f"{phase}_max_out"].mean() if len(served) else float("nan"),
+                "queue_m": sum(run["phases"][phase]["queue_m"] for run in runs) / len(runs),
+            })  # fmt: skip
+    return pd.DataFrame(rows)
+
+
 def _tuning_cost(experiment, controller: str, storage: str | None) -> dict:
     """trials, simulations and wall_s (first start to last end) of its study;
     NaN for an untuned controller."""
@@ -150,6 +186,9 @@ def write(experiment, storage: str | None, out: Path) -> None:
                       out / figure.file)  # fmt: skip
     lines = _markdown(experiment, df, reference, figure)
     lines += _perturbed_markdown(experiment, perturbed, list(df["controller"]))
+    sheet = phase_sheet(experiment, list(df["controller"]))
+    write_csv(sheet, out / "site_phases.csv")
+    lines += _sheet_markdown(sheet)
     lines += _programs_markdown(write_programs(experiment, df, out))
     (out / "report.md").write_text("\n".join(lines) + "\n")
 
@@ -263,6 +302,26 @@ def write_programs(experiment, df: pd.DataFrame, out: Path) -> list[str]:
         (out / name).write_text(text)
         written.append(name)
     return written
+
+
+def _sheet_markdown(sheet: pd.DataFrame) -> list[str]:
+    rows = []
+    for r in sheet.to_dict("records"):
+        rows.append([r["label"], r["phase"], num(r["cycle_s"], 1), _percent(r["served_share"]),
+                     num(r["green_s"], 1), _percent(r["max_out_share"]),
+                     num(r["queue_m"], 1)])  # fmt: skip
+    return ["## Per-phase timing at the site's own demand", "",
+            "Over the held-out seeds' complete cycles: each controller's mean cycle, how often "
+            "it served each green phase, the phase's mean green when served and the share of "
+            "those greens that reached their max green, and the phase's mean queue (its "
+            "longest lane's). `site_phases.csv` holds it.", "",
+            table(["controller", "phase", "cycle (s)", "served", "green (s)", "maxed out",
+                   "queue (m)"], rows), ""]  # fmt: skip
+
+
+def _percent(share: float) -> str:
+    """A share as a whole percentage, a dash where there is none."""
+    return DASH if missing(share) else f"{share * 100:.0f} %"
 
 
 def _programs_markdown(files: list[str]) -> list[str]:
