@@ -209,7 +209,7 @@ def output_root(root: Path | str | None) -> Path:
     return root.resolve()
 
 
-def _ties(table: Table, controller: str, names: list[str]) -> tuple[tuple[str, str], ...]:
+def _ties(table: Table, names: list[str]) -> tuple[tuple[str, str], ...]:
     """`tie = { gmax3 = "gmax1", ... }`: each key a parameter taking the value of the
     one it names, which is searched (not itself tied)."""
     ties = table.table("tie", None)
@@ -301,7 +301,7 @@ def _study(table: Table, training_seeds, intersection: Intersection | NetworkSit
     sampler = table.string("sampler", "tpe", choices=SAMPLERS)
     context = registry.Context(intersection, demand)
     names = [spec.name for spec in registry.get(controller).parameters_for(intersection)]
-    ties = _ties(table, controller, names)
+    ties = _ties(table, names)
     space = _space(space_table, controller, sampler, context, table.where("controller"), ties)
     trials, pruner, p_threshold = search_budget(
         table, len(training_seeds), "training seeds", "raise training_seeds.count"

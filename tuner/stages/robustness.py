@@ -22,6 +22,12 @@ its paired baseline (the CV draw has a stream of its own, so the demanded
 vehicles are the same). Main-stage runs have queue source ``estimator="true"``,
 ``penetration=1.0``.
 
+On a SUMO-network site (`Experiment.on_network_site`) the demand is the site's own:
+one base scenario ("own"), and with a perturbation its two street groups scaled in
+the same 2 x 2 design ("own-1" ... "own-4", the first group as the major street), the
+route files resampled with each run's seed (`tuner.simulation.site_demand`); no
+penetration sweep and no saturation flow there.
+
 The stage also stores the intersection's stop-line saturation flow, once per
 results database: the value `tuner calibrate` recorded when it was measured by
 this SUMO version, else measured (`tuner.simulation.saturation`).
