@@ -219,6 +219,27 @@ def mid_trial(path: Path, done: int, running: int = 1, storage: str | None = Non
     return check
 
 
+def stopped_mid_trial(proc: subprocess.Popen, path: Path, done: int) -> int:
+    """The tuner's one worker, stopped (SIGSTOP) while `done` trials have finished and
+    another is running: a trial cannot then finish between the look and what the test
+    does next (a kill), as it could while the worker ran on. Its pid."""
+
+    def stopped() -> int | None:
+        pids = worker_pids(proc.pid)
+        if len(pids) != 1:
+            return None  # a worker starting or gone
+        (pid,) = pids
+        os.kill(pid, signal.SIGSTOP)
+        if mid_trial(path, done)():
+            return pid
+        os.kill(pid, signal.SIGCONT)  # between two trials: look again
+        return None
+
+    what = f"{done} finished trials and another running"
+    wait_while_running(proc, mid_trial(path, done), what)
+    return wait_while_running(proc, stopped, f"{what}, its worker stopped")
+
+
 def test_unwritable_storage_via_real_cli(write_experiment):
     path = write_experiment()
     out = run_tuner("tune", path, "--storage", "sqlite:////nonexistent/dir/x.db")
@@ -229,9 +250,7 @@ def test_unwritable_storage_via_real_cli(write_experiment):
 def test_killed_worker_is_retried_in_the_same_run(write_experiment):
     path = write_experiment(trials=5, horizon_s=LONG_TRIAL_HORIZON_S, defaults=ASYNC)
     with killed_at_exit(start_tuner("tune", path)) as proc:
-        wait_while_running(proc, mid_trial(path, 2), "two finished trials and a third running")
-        (pid,) = worker_pids(proc.pid)
-        os.kill(pid, signal.SIGKILL)
+        os.kill(stopped_mid_trial(proc, path, 2), signal.SIGKILL)
         _, err = proc.communicate(timeout=TIMEOUT_S)
     assert proc.returncode == 0, err
     assert "killed" in err and "Traceback" not in err
@@ -245,7 +264,7 @@ def test_killed_run_resumes_with_every_trial_accounted_for(write_experiment):
     path = write_experiment(trials=5, horizon_s=LONG_TRIAL_HORIZON_S, defaults=ASYNC)
     quiet = {"stdout": subprocess.DEVNULL, "stderr": subprocess.DEVNULL}
     with killed_at_exit(start_tuner("tune", path, **quiet)) as proc:
-        wait_while_running(proc, mid_trial(path, 2), "two finished trials and a third running")
+        stopped_mid_trial(proc, path, 2)
         before = {t.number: t.value for t in trials_of(path) if t.value is not None}
         os.killpg(proc.pid, signal.SIGKILL)  # the tuner and its worker, mid-trial
     wait_for(lambda: not alive_in_session(proc.pid), what="the killed worker to be gone")
