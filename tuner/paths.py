@@ -32,6 +32,11 @@ def digest(*parts) -> str:
     return hashlib.sha256(text.encode()).hexdigest()[:16]
 
 
+def file_sha256(path: Path) -> str:
+    """The SHA-256 of a file's bytes, in hex: a file known by its content."""
+    return hashlib.sha256(Path(path).read_bytes()).hexdigest()
+
+
 def _plain(value):
     if dataclasses.is_dataclass(value):
         return dataclasses.asdict(value)

@@ -17,7 +17,6 @@ from __future__ import annotations
 
 import dataclasses
 import functools
-import hashlib
 import inspect
 import os
 import shutil
@@ -30,7 +29,7 @@ import sumo
 
 from tuner.controllers import sumo_programs
 from tuner.errors import InputError
-from tuner.paths import digest
+from tuner.paths import digest, file_sha256
 from tuner.simulation.sumo_net import read_signal
 from tuner.site.demand import Demand
 from tuner.site.intersection import Intersection
@@ -409,7 +408,7 @@ def build_site_scenario(site: NetworkSite) -> ScenarioFiles:
     phase, and a .sumocfg for the site's period (teleporting off, as RESCO runs it)."""
     signal = site_signal(site)
     given = (site.net_file, *site.route_files)
-    contents = [hashlib.sha256(path.read_bytes()).hexdigest() for path in given]
+    contents = [file_sha256(path) for path in given]
     settings = (site.tls_id, site.begin_s, site.end_s, site.timing, site.step_length_s)
     templates = _source(_stop_bars, stop_bar_detector, site_signal, read_signal, Signal,
                         build_site_scenario, _queue_area, queue_detector, _sumocfg)  # fmt: skip

@@ -19,7 +19,6 @@ from __future__ import annotations
 
 import dataclasses
 import functools
-import hashlib
 import math
 import xml.etree.ElementTree as ET
 from collections.abc import Mapping
@@ -29,7 +28,7 @@ import numpy as np
 import sumolib
 
 from tuner.errors import InputError
-from tuner.paths import digest
+from tuner.paths import digest, file_sha256
 from tuner.simulation.network import _source, _write_atomically, cache_dir
 from tuner.site.network_site import NetworkSite
 
@@ -49,10 +48,9 @@ def scaled_site(site: NetworkSite, group_scale: Mapping[str, float], seed: int) 
     scale = {group: float(group_scale.get(group, 1.0)) for group in site.groups}
     if all(value == 1.0 for value in scale.values()):
         return site
-    contents = [hashlib.sha256(path.read_bytes()).hexdigest() for path in site.route_files]
-    net_sha = hashlib.sha256(site.net_file.read_bytes()).hexdigest()
+    contents = [file_sha256(path) for path in (site.net_file, *site.route_files)]
     templates = _source(scale_routes, _group_of, scaled_site)
-    key = digest(contents, net_sha, site.tls_id, site.groups, scale, seed, templates)
+    key = digest(contents, site.tls_id, site.groups, scale, seed, templates)
     folder = cache_dir() / f"demand-{key}"
     names = [f"scaled{k}.rou.xml" for k in range(len(site.route_files))]
 

@@ -13,11 +13,11 @@ the robustness stage scales (group = [incoming edge ids of the light]).
 from __future__ import annotations
 
 import dataclasses
-import hashlib
 from dataclasses import dataclass, field
 from pathlib import Path
 
 from tuner.config import Table
+from tuner.paths import file_sha256
 from tuner.site.intersection import Timing
 
 # The paper's stop-bar loop length (scenarios/intersections/*.toml geometry).
@@ -48,8 +48,8 @@ class NetworkSite:
         the same study; its groups left out (the robustness stage records them)."""
         record = dataclasses.asdict(self)
         del record["groups"]
-        record["net_file"] = _sha256(self.net_file)
-        record["route_files"] = [_sha256(path) for path in self.route_files]
+        record["net_file"] = file_sha256(self.net_file)
+        record["route_files"] = [file_sha256(path) for path in self.route_files]
         return record
 
 
@@ -97,7 +97,3 @@ def _existing(table: Table, key: str, folder: Path, name: str | None = None) -> 
     path = (folder / (name if name is not None else table.string(key))).resolve()
     table.check(path.is_file(), key, f"no file {path}", "give a path relative to this file")
     return path
-
-
-def _sha256(path: Path) -> str:
-    return hashlib.sha256(path.read_bytes()).hexdigest()
