@@ -11,6 +11,7 @@ each one's own program, and says which simulator each comes from.
 
 from __future__ import annotations
 
+import json
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -75,12 +76,12 @@ def read_reference(net_file: Path) -> Reference | None:
     return Reference(table.string("source"), table.string("simulator"), program, delays_s)
 
 
-def site_table(experiment, storage: str | None = None) -> pd.DataFrame:
+def site_table(experiment, runs: pd.DataFrame, storage: str | None = None) -> pd.DataFrame:
     """One row per controller of the stage, best mean delay first: its parameters,
     n held-out seeds, each measure's mean and 95 % CI, delay saved against the
     baseline (s/veh, its CI, Holm-adjusted Wilcoxon p over the table), the ratio
-    of its delay to the network's program's, and its study's tuning cost."""
-    runs = results.load_results(experiment)
+    of its delay to the network's program's, and its study's tuning cost; `runs`
+    are the stage's results (`results.load_results`)."""
     runs = runs[(runs["street"] == "overall") & (runs["scenario"] == SITE_SCENARIO)]
     league = statistics.league_table(runs, MEASURES, registry.BASELINE)
     rows = []
@@ -106,12 +107,11 @@ def site_table(experiment, storage: str | None = None) -> pd.DataFrame:
     return df.sort_values("delay_s", kind="stable").reset_index(drop=True)
 
 
-def perturbed_table(experiment) -> pd.DataFrame:
+def perturbed_table(runs: pd.DataFrame) -> pd.DataFrame:
     """Under the +-perturbation of the two street groups: per scenario and
     controller, the mean delay, the delay saved against the baseline (s/veh, 95 %
-    CI, % of the baseline's) and its Holm-adjusted p over this table. Empty without
-    a perturbation."""
-    runs = results.load_results(experiment)
+    CI, % of the baseline's) and its Holm-adjusted p over this table, from the
+    stage's `runs`. Empty without a perturbation."""
     runs = runs[(runs["street"] == "overall") & (runs["scenario"] != SITE_SCENARIO)]
     if runs.empty:
         return pd.DataFrame()
@@ -166,13 +166,15 @@ def _tuning_cost(experiment, controller: str, storage: str | None) -> dict:
 def write(experiment, storage: str | None, out: Path) -> None:
     """report.md, site_results.csv and site_delays.png in `out`."""
     site = experiment.intersection
-    df = site_table(experiment, storage)
+    runs = results.load_results(experiment)
+    df = site_table(experiment, runs, storage)
     if df.empty:
         raise InputError(f"no robustness results for {experiment.name}: run `tuner robustness "
                          f"{experiment.path.name}`")  # fmt: skip
     reference = read_reference(site.net_file)
     write_csv(df, out / "site_results.csv")
-    perturbed = perturbed_table(experiment)
+    perturbed = perturbed_table(runs)
+    sumo = sumo_version().split()[-1]  # "1.28.0"
     if not perturbed.empty:
         write_csv(perturbed, out / "site_perturbed.csv")
     name = experiment.intersection_file.stem
@@ -182,9 +184,9 @@ def write(experiment, storage: str | None, out: Path) -> None:
     ratios = dict(zip(df["label"], df["ratio_to_program"], strict=True))
     plots.site_delays(df[["label", "delay_s", "delay_s_ci_low", "delay_s_ci_high"]], ratios,
                       reference.ratios if reference else {},
-                      (f"SUMO {_sumo()}", reference.simulator if reference else ""),
+                      (f"SUMO {sumo}", reference.simulator if reference else ""),
                       out / figure.file)  # fmt: skip
-    lines = _markdown(experiment, df, reference, figure)
+    lines = _markdown(experiment, df, reference, figure, sumo)
     lines += _perturbed_markdown(experiment, perturbed, list(df["controller"]))
     sheet = phase_sheet(experiment, list(df["controller"]))
     write_csv(sheet, out / "site_phases.csv")
@@ -226,8 +228,8 @@ def _perturbed_markdown(experiment, perturbed: pd.DataFrame, order: list[str]) -
             table(headers, rows), ""]
 
 
-def _markdown(experiment, df: pd.DataFrame, reference: Reference | None,
-              figure: Figure) -> list[str]:  # fmt: skip
+def _markdown(experiment, df: pd.DataFrame, reference: Reference | None, figure: Figure,
+              sumo: str) -> list[str]:  # fmt: skip
     site = experiment.intersection
     name = experiment.intersection_file.stem
     seeds = list(experiment.robustness.seeds)
@@ -235,7 +237,7 @@ def _markdown(experiment, df: pd.DataFrame, reference: Reference | None,
     lines = [f"# {name}: tuned signal control on held-out seeds", "",
              f"Traffic light `{site.tls_id}` of `{site.net_file.name}`, "
              f"{len(site.timing.min_green_s)} green phases, {site.begin_s:g}-{site.end_s:g} s "
-             f"at the site's own demand, SUMO {_sumo()}. Each tuned controller is its "
+             f"at the site's own demand, SUMO {sumo}. Each tuned controller is its "
              f"study's best trial on training {seed_range(training)}; every controller runs on "
              f"held-out {seed_range(seeds)}, paired by seed. Delay is tripinfo timeLoss + "
              "departDelay over every vehicle, unfinished and never-inserted ones included "
@@ -267,7 +269,7 @@ def _markdown(experiment, df: pd.DataFrame, reference: Reference | None,
         lines += ["## The reference", "",
                   f"{reference.source}, on {reference.simulator}. The network's own program "
                   f"scores {num(reference.delays_s[reference.program])} s/veh there and {here} "
-                  f"(SUMO {_sumo()}): the simulators differ, so compare ratios to each "
+                  f"(SUMO {sumo}): the simulators differ, so compare ratios to each "
                   "one's own program, and loosely.", ""]  # fmt: skip
         ref_rows = [[label, num(delay), num(reference.ratios[label], 3)]
                     for label, delay in reference.delays_s.items()]  # fmt: skip
@@ -281,8 +283,6 @@ def write_programs(experiment, df: pd.DataFrame, out: Path) -> list[str]:
     last program loaded is the one SUMO runs). SUMO's own programs as they ran;
     typical actuated control as SUMO's `actuated` type with its max greens as maxDur
     and its gap as max-gap (the differences: sumo_programs' docstring). Their names."""
-    import json
-
     site = experiment.intersection
     signal = site_signal(site)
     written = []
@@ -297,9 +297,7 @@ def write_programs(experiment, df: pd.DataFrame, out: Path) -> list[str]:
         else:
             continue
         name = f"program-{r['controller']}.add.xml"
-        text = program_additional(program, signal).replace(
-            f'programID="{program.controller}"', f'programID="tuner-{r["controller"]}"')
-        (out / name).write_text(text)
+        (out / name).write_text(program_additional(program, signal, f"tuner-{r['controller']}"))
         written.append(name)
     return written
 
@@ -338,13 +336,6 @@ def _programs_markdown(files: list[str]) -> list[str]:
             "(`tuner/controllers/sumo_programs.py`).", ""]  # fmt: skip
 
 
-def _sumo() -> str:
-    """This SUMO's version number ("1.28.0")."""
-    return sumo_version().split()[-1]
-
-
 def _params(params_json: str) -> str:
-    import json
-
     params = json.loads(params_json)
     return ", ".join(f"{k} {v:g}" for k, v in params.items()) or "none"

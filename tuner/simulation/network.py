@@ -227,11 +227,13 @@ def _tl_logic(program: sumo_programs.SumoProgram, program_id: str, signal: Signa
     return [*lines, "  </tlLogic>"]
 
 
-def program_additional(program: sumo_programs.SumoProgram, signal: Signal) -> str:
+def program_additional(program: sumo_programs.SumoProgram, signal: Signal,
+                       program_id: str | None = None) -> str:  # fmt: skip
     """An additional file with one of SUMO's programs for the subject signal, its
-    programID the controller's name; loaded after the scenario's own file, it is
-    the program SUMO runs there."""
-    lines = ["<additional>", *_tl_logic(program, program.controller, signal), "</additional>"]
+    programID `program_id` (default: the controller's name); loaded after the
+    scenario's own file, it is the program SUMO runs there."""
+    program_id = program.controller if program_id is None else program_id
+    lines = ["<additional>", *_tl_logic(program, program_id, signal), "</additional>"]
     return "\n".join(lines) + "\n"
 
 
