@@ -5,11 +5,16 @@ import pytest
 
 from tuner.controllers.base import GreenRecord
 from tuner.simulation.measures import (
+    ApproachMeasures,
+    QueueMeasures,
     StreetMeasures,
     Trip,
+    approach_measures,
     cycles,
+    movement_measures,
     overall_measures,
     queue_length_m,
+    queue_measures,
     street_measures,
     time_series,
     vehicle_delay_s,
@@ -68,6 +73,38 @@ def test_the_boundaries_of_the_line_and_of_queued_belong_to_the_queue():
     assert queue([(480, QUEUE_SPEED)]) == pytest.approx(25.0)
     # the same gap from the first car's rear (495 - 5 = 490 to 470): 30 m
     assert queue([(495, 0), (470, QUEUE_SPEED)]) == pytest.approx(35.0)
+
+
+def test_each_vehicle_is_measured_by_its_own_length():
+    # a 12 m bus standing first (front 495, rear 483) and a car 3 m behind it (front 480,
+    # rear 475): 25 m; with the car's 5 m for both, the line would end 7 m nearer
+    lengths = {"bus": 12.0, "car": 5.0}
+    position = {"bus": 495.0, "car": 480.0}
+    length = queue_length_m(["bus", "car"], position.get, lambda v: 0.0, LANE_M, lengths.get,
+                            QUEUE_SPEED, GAP_M)  # fmt: skip
+    assert length == pytest.approx(25.0)
+
+
+def test_a_queue_s_mean_and_largest_over_its_samples():
+    assert queue_measures(np.array([0.0, 6.0, 12.0, 2.0])) == QueueMeasures(5.0, 12.0)
+    assert queue_measures(np.array([])) == QueueMeasures(0.0, 0.0)
+
+
+def test_approach_and_movement_measures_by_the_vehicles_that_came_in_on_each():
+    trips = [Trip("north", 0.0, 10.0, 1, "left"), Trip("north", 1.0, 20.0, 2, "through"),
+             Trip("north", 2.0, 30.0, 0, "through"), Trip("east", 3.0, 4.0, 1, "right"),
+             Trip("", 4.0, 99.0, 9)]  # fmt: skip  # the last never reached the signal
+    queues = {"north": np.array([0.0, 10.0]), "south": np.array([3.0, 3.0])}
+    approaches = approach_measures(trips, queues)
+    assert list(approaches) == ["east", "north", "south"]
+    assert approaches["north"] == ApproachMeasures(20.0, 1.0, 3, 5.0, 10.0)
+    assert approaches["east"] == ApproachMeasures(4.0, 1.0, 1, None, None)  # no lane sensed
+    assert approaches["south"] == ApproachMeasures(0.0, 0.0, 0, 3.0, 3.0)  # nobody came
+    movements = movement_measures(trips)
+    assert list(movements) == ["east", "north"]
+    assert movements["north"] == {"left": ApproachMeasures(10.0, 1.0, 1),
+                                  "through": ApproachMeasures(25.0, 1.0, 2)}  # fmt: skip
+    assert movements["east"] == {"right": ApproachMeasures(4.0, 1.0, 1)}
 
 
 def test_vehicle_delay_and_stops():

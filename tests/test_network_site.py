@@ -177,8 +177,8 @@ def test_every_incoming_lane_has_a_queue_detector_as_the_papers_approaches_do(co
 
 
 class _FakeLane:
-    def __init__(self, queue_veh, queue_m, approaching_veh):
-        self.values = queue_veh, queue_m, approaching_veh
+    def __init__(self, queue_veh, queue_m, approaching_veh, edge):
+        self.values, self.edge = (queue_veh, queue_m, approaching_veh), edge
 
     def queue_veh(self):
         return self.values[0]
@@ -192,13 +192,14 @@ class _FakeLane:
 
 def test_a_phases_queue_is_its_longest_lanes_and_its_approaching_vehicles_its_whole_lanes():
     # phase 0 lets the left-through lane and the through-right lane go; phase 1, a
-    # protected left, the left-through lane's lefts only; phase 2 a third lane
-    left_through, through_right = _FakeLane(7, 42.0, 3), _FakeLane(4, 55.0, 5)
-    other = _FakeLane(2, 10.0, 6)
+    # protected left, the left-through lane's lefts only; phase 2 a third lane, on
+    # another approach
+    left_through, through_right = _FakeLane(7, 42.0, 3, "north"), _FakeLane(4, 55.0, 5, "north")
+    other = _FakeLane(2, 10.0, 6, "east")
     phases = _PhaseLanes([[left_through, through_right], [left_through], [other]],
                          [[left_through, through_right], [], [other]])  # fmt: skip
     assert [phases.queue_veh(k) for k in range(3)] == [7, 7, 2]  # each its longest lane's
-    assert phases.queues_m() == [55.0, 42.0, 10.0]
+    assert phases.queues_m() == ([55.0, 42.0, 10.0], {"north": 55.0, "east": 10.0})
     assert phases.approaching_veh(0, 150) == 8 and phases.approaching_veh(0, 50) == 0
     assert phases.approaching_veh(1, 150) == 0  # a through vehicle at its head is not going
     # held at red: the lanes a green does not serve at all, each once

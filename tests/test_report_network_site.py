@@ -73,6 +73,21 @@ def test_tune_hold_out_and_report_on_cologne1(tmp_path, capsys):
     typical = sheet[sheet["controller"] == "typical"]
     assert (typical["green_s"] <= 31.0).all() and (typical["green_s"] >= 5.0).all()
     assert "## Per-phase timing at the site's own demand" in text
+
+    by_approach = pd.read_csv(experiment.report_dir / "site_approaches.csv",
+                              keep_default_na=False)  # fmt: skip
+    fixed = by_approach[by_approach["controller"] == "fixed"]
+    whole = fixed[fixed["movement"] == "all"].set_index("approach")
+    assert len(whole) == 4 and set(whole["group"]) == {"north-south", "east-west"}
+    assert whole["vehicles"].sum() == 2015 - 4  # four of RESCO's trips never reach the light
+    for approach, r in whole.iterrows():
+        turns = fixed[(fixed["approach"] == approach) & (fixed["movement"] != "all")]
+        assert set(turns["movement"]) <= {"left", "through", "right", "u-turn"}
+        assert turns["vehicles"].sum() == pytest.approx(r["vehicles"])
+    run = results.load_run(experiment, experiment.demands[0], "own", "site", "fixed", 10000)
+    weighted_s = sum(a["delay_s"] * a["vehicles"] for a in run["approaches"].values())
+    assert weighted_s / 2011 == pytest.approx(run["overall"]["delay_s"], rel=0.02)
+    assert "## Per approach and movement at the site's own demand" in text
     program = experiment.report_dir / "program-typical.add.xml"  # for sumo-gui
     assert 'type="actuated" programID="tuner-typical"' in program.read_text()
     assert "## The tuned programs for sumo-gui" in text and "`program-typical.add.xml`" in text

@@ -37,6 +37,7 @@ from tuner.report.markdown import (
     table,
 )
 from tuner.search.trials import best_trial, simulations_used
+from tuner.simulation.approaches import approach_names
 from tuner.simulation.network import program_additional, site_signal, sumo_version
 from tuner.stages import results, statistics
 from tuner.stages.tuning import load_study
@@ -121,15 +122,23 @@ def perturbed_table(runs: pd.DataFrame) -> pd.DataFrame:
                    "diff_mean", "diff_ci_low", "diff_ci_high", "improvement_pct", "p_holm"]]
 
 
-def phase_sheet(experiment, controllers: list[str]) -> pd.DataFrame:
+def own_demand_runs(experiment, controllers: list[str]) -> dict[str, list[dict]]:
+    """Each controller's run details (`Evaluation.to_dict`) on the held-out seeds at
+    the site's own demand."""
+    return {controller: [results.load_run(experiment, experiment.demands[0], SITE_SCENARIO,
+                                          SITE_DEMAND, controller, seed)
+                         for seed in experiment.robustness.seeds]
+            for controller in controllers}  # fmt: skip
+
+
+def phase_sheet(details: dict[str, list[dict]]) -> pd.DataFrame:
     """The timing each controller ran at the site's own demand, per green phase, over
     the held-out seeds' complete cycles: the cycle's mean length, the share of cycles
     that served the phase, its mean green when served, the share of those greens that
-    maxed out, and the phase's mean queue (its longest lane's, m)."""
+    maxed out, and the phase's mean queue (its longest lane's, m); `details` as
+    `own_demand_runs` gives them."""
     rows = []
-    for controller in controllers:
-        runs = [results.load_run(experiment, experiment.demands[0], SITE_SCENARIO, SITE_DEMAND,
-                                 controller, seed) for seed in experiment.robustness.seeds]
+    for controller, runs in details.items():
         cycles = pd.DataFrame([c for run in runs for c in run["cycles"] if c["complete"]])
         for phase in runs[0]["phases"]:
             greens = cycles[f"{phase}_green_s"] if len(cycles) else pd.Series(dtype=float)
@@ -144,6 +153,42 @@ def phase_sheet(experiment, controllers: list[str]) -> pd.DataFrame:
                 "queue_m": sum(run["phases"][phase]["queue_m"] for run in runs) / len(runs),
             })  # fmt: skip
     return pd.DataFrame(rows)
+
+
+def approach_table(details: dict[str, list[dict]], names: dict[str, str],
+                   groups: dict[str, tuple[str, ...]]) -> pd.DataFrame:  # fmt: skip
+    """Per controller, approach (an incoming edge) and movement ("all": the whole
+    approach), over the held-out seeds at the site's own demand: the mean over seeds
+    of the vehicles per run and of their mean delay and stops, and the approach's
+    mean queue (its longest lane's, m); with each approach's street name and street
+    group. A seed in which no vehicle made a movement leaves that movement's delay out
+    of the mean. `details` as `own_demand_runs` gives them; empty for runs saved
+    before tuner measured approaches."""
+    if not all("approaches" in run for runs in details.values() for run in runs):
+        return pd.DataFrame()
+    group_of = {edge: group for group, edges in groups.items() for edge in edges}
+    rows = []
+    for controller, runs in details.items():
+        for approach in runs[0]["approaches"]:
+            turns = dict.fromkeys(t for run in runs for t in run["movements"].get(approach, {}))
+            for movement in ["all", *turns]:
+                cells = [run["approaches"][approach] if movement == "all"
+                         else run["movements"].get(approach, {}).get(movement) for run in runs]
+                seen = [c for c in cells if c and c["vehicles"]]
+                rows.append({
+                    "controller": controller, "label": registry.label(controller),
+                    "approach": approach, "name": names.get(approach, ""),
+                    "group": group_of.get(approach, ""), "movement": movement or "ends here",
+                    "vehicles": sum(c["vehicles"] for c in cells if c) / len(runs),
+                    "delay_s": _mean_of(seen, "delay_s"), "stops": _mean_of(seen, "stops"),
+                    "queue_m": _mean_of(cells, "queue_m") if movement == "all" else float("nan"),
+                })  # fmt: skip
+    return pd.DataFrame(rows)
+
+
+def _mean_of(cells: list[dict], measure: str) -> float:
+    values = [c[measure] for c in cells if c and c[measure] is not None]
+    return sum(values) / len(values) if values else float("nan")
 
 
 def _tuning_cost(experiment, controller: str, storage: str | None) -> dict:
@@ -188,9 +233,14 @@ def write(experiment, storage: str | None, out: Path) -> None:
                       out / figure.file)  # fmt: skip
     lines = _markdown(experiment, df, reference, figure, sumo)
     lines += _perturbed_markdown(experiment, perturbed, list(df["controller"]))
-    sheet = phase_sheet(experiment, list(df["controller"]))
+    details = own_demand_runs(experiment, list(df["controller"]))
+    sheet = phase_sheet(details)
     write_csv(sheet, out / "site_phases.csv")
     lines += _sheet_markdown(sheet)
+    by_approach = approach_table(details, approach_names(site), site.groups)
+    if not by_approach.empty:
+        write_csv(by_approach, out / "site_approaches.csv")
+        lines += _approach_markdown(by_approach)
     lines += _programs_markdown(write_programs(experiment, df, out))
     (out / "report.md").write_text("\n".join(lines) + "\n")
 
@@ -315,6 +365,31 @@ def _sheet_markdown(sheet: pd.DataFrame) -> list[str]:
             "longest lane's). `site_phases.csv` holds it.", "",
             table(["controller", "phase", "cycle (s)", "served", "green (s)", "maxed out",
                    "queue (m)"], rows), ""]  # fmt: skip
+
+
+def _approach_markdown(by_approach: pd.DataFrame) -> list[str]:
+    """Delay per approach and movement, a column per controller (the main table's order)."""
+    controllers = list(dict.fromkeys(by_approach["controller"]))
+    first = by_approach[by_approach["controller"] == controllers[0]]
+    rows = []
+    for r in first.to_dict("records"):
+        mine = by_approach[(by_approach["approach"] == r["approach"])
+                           & (by_approach["movement"] == r["movement"])]  # fmt: skip
+        delays = mine.set_index("controller")["delay_s"]
+        whole = r["movement"] == "all"
+        where = (f"`{r['approach']}`" + (f" ({r['name']})" if r["name"] else "")
+                 + (f", {r['group']}" if r["group"] else "")) if whole else ""  # fmt: skip
+        rows.append([where, r["movement"], num(r["vehicles"], 1),
+                     *(num(delays.get(c, float("nan"))) for c in controllers)])
+    labels = [registry.label(c) for c in controllers]
+    return ["## Per approach and movement at the site's own demand", "",
+            "Mean delay (s/veh) of the vehicles that came in on each approach (an incoming "
+            "edge of the light, with its street name and street group), in all and per "
+            "movement, over the held-out seeds; vehicles per run beside. A vehicle's approach "
+            "and movement are read from its route (`tuner.simulation.approaches`). "
+            "`site_approaches.csv` holds the stops and each approach's queue too.", "",
+            table(["approach", "movement", "vehicles", *labels], rows,
+                  "ll" + "r" * (1 + len(labels))), ""]  # fmt: skip
 
 
 def _percent(share: float) -> str:

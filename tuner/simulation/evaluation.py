@@ -32,7 +32,8 @@ ROUTE_FILES = "route files"
 @dataclass(frozen=True)
 class Evaluation:
     """The measures of one run, overall and per street (on a SUMO-network site: the
-    queue per green phase), with cycles and time series."""
+    queue per green phase, and delay, stops and queue per approach and movement),
+    with cycles and time series."""
 
     controller: str
     params: dict
@@ -46,6 +47,9 @@ class Evaluation:
     cycles: list[dict]
     time_series: list[dict]
     phases: dict[str, measures.QueueMeasures] = dataclasses.field(default_factory=dict)
+    approaches: dict[str, measures.ApproachMeasures] = dataclasses.field(default_factory=dict)
+    movements: dict[str, dict[str, measures.ApproachMeasures]] = dataclasses.field(
+        default_factory=dict)
 
     def to_dict(self) -> dict:
         out = {
@@ -62,6 +66,10 @@ class Evaluation:
             out[street] = dataclasses.asdict(values)
         if self.phases:
             out["phases"] = {name: dataclasses.asdict(q) for name, q in self.phases.items()}
+        if self.approaches:
+            out["approaches"] = {a: dataclasses.asdict(m) for a, m in self.approaches.items()}
+            out["movements"] = {a: {turn: dataclasses.asdict(m) for turn, m in by_turn.items()}
+                                for a, by_turn in self.movements.items()}  # fmt: skip
         out["cycles"] = self.cycles
         out["time_series"] = self.time_series
         return out
@@ -74,7 +82,8 @@ class Evaluation:
             else f"{self.arrivals} arrivals, scales major x{self.major_scale:g} minor "
             f"x{self.minor_scale:g}"
         )  # fmt: skip
-        w = max([8, *(len(name) + 1 for name in self.phases)])  # the row names' column
+        w = max([8, *(len(name) + 1 for name in self.phases),  # the row names' column
+                 *(len(name) + 3 for name in self.approaches), 14])
         lines = [
             f"{self.controller} ({params}), seed {self.seed}, {demand}"
             + (
@@ -94,6 +103,15 @@ class Evaluation:
             )
         for name, q in self.phases.items():  # a phase's longest lane
             lines.append(f"{name:{w}}{'-':>12}{'-':>11}{q.queue_m:9.1f}{q.max_queue_m:9.1f}")
+        if self.approaches:
+            lines.append("approach, movement")
+        for approach, m in self.approaches.items():  # an incoming edge's longest lane
+            lines.append(f"{'  ' + approach:{w}}{m.delay_s:12.2f}{m.stops:11.2f}"
+                         f"{_shown(m.queue_m, 9, '.1f')}{_shown(m.max_queue_m, 9, '.1f')}"
+                         f"{m.vehicles:9d}")  # fmt: skip
+            for turn, t in self.movements.get(approach, {}).items():
+                lines.append(f"{'    ' + (turn or 'ends here'):{w}}{t.delay_s:12.2f}"
+                             f"{t.stops:11.2f}{'':18}{t.vehicles:9d}")  # fmt: skip
         complete = [c for c in self.cycles if c["complete"]]
         if complete:
             mean_s = sum(c["length_s"] for c in complete) / len(complete)
@@ -164,7 +182,8 @@ def _evaluation(raw, demand, controller, params, seed, queue_source, phases) -> 
             major_scale=1.0, minor_scale=1.0, queue_source=queue_source,
             overall=measures.overall_measures({}, raw.trips, raw.greens, queues.values()),
             streets={}, cycles=measures.cycles(raw.greens, raw.end_s, phases), time_series=[],
-            phases=queues,
+            phases=queues, approaches=measures.approach_measures(raw.trips, raw.approach_queue_m),
+            movements=measures.movement_measures(raw.trips),
         )  # fmt: skip
     streets = {
         street: measures.street_measures(

@@ -25,7 +25,7 @@ import numpy as np
 from tuner.controllers.base import GREEN, RED, YELLOW, GreenRecord, SignalController
 from tuner.controllers.sumo_programs import NetworkProgram, ProgramPhase, SumoProgram
 from tuner.errors import InputError
-from tuner.simulation import fresh_process, measures
+from tuner.simulation import approaches, fresh_process, measures
 from tuner.simulation.estimators import (
     TRUE_QUEUES,
     CVObservation,
@@ -59,7 +59,8 @@ QUEUE_SAMPLE_S = 1.0
 
 @dataclass
 class RawRun:
-    """What one simulation recorded, before any averaging."""
+    """What one simulation recorded, before any averaging: queues by street (the
+    paper's site) or by phase, and on a SUMO-network site by approach too."""
 
     trips: list[measures.Trip]
     queue_m: dict[str, np.ndarray]
@@ -67,6 +68,7 @@ class RawRun:
     greens: list[GreenRecord]
     queue_sample_s: float
     end_s: float
+    approach_queue_m: dict[str, np.ndarray]
 
 
 @contextlib.contextmanager
@@ -159,10 +161,14 @@ class _PhaseLanes:
     def queue_veh(self, phase: int) -> float:
         return max(lane.queue_veh() for lane in self.lanes[phase])
 
-    def queues_m(self) -> list[float]:
-        """Each phase's queue (m) now, each lane read once."""
+    def queues_m(self) -> tuple[list[float], dict[str, float]]:
+        """Each phase's queue (m) now, and each approach's (an incoming edge's longest
+        lane's), each lane read once."""
         lane_m = {id(lane): lane.queue_m() for lane in self.every}
-        return [max(lane_m[id(lane)] for lane in phase) for phase in self.lanes]
+        approach_m: dict[str, float] = {}
+        for lane in self.every:
+            approach_m[lane.edge] = max(approach_m.get(lane.edge, 0.0), lane_m[id(lane)])
+        return [max(lane_m[id(lane)] for lane in phase) for phase in self.lanes], approach_m
 
     def approaching_veh(self, phase: int, within_m: float) -> int:
         return sum(lane.approaching_veh(within_m) for lane in self.whole[phase])
@@ -275,14 +281,19 @@ class _Recorder:
         self.names = files.streets or tuple(phase.name for phase in files.signal.phases)
         self.steps_per_sample = max(1, round(QUEUE_SAMPLE_S / step_s))
         self.queue_m: list[list[float]] = [[] for _ in self.names]
+        self.approach_queue_m: dict[str, list[float]] = {}  # a SUMO-network site's
         self.entry_time_loss_s: dict[str, float] = {}
         self.entry_waiting_count: dict[str, int] = {}
 
     def after_step(self, k: int) -> None:
         """Record after step `k` (0-based)."""
         if (k + 1) % self.steps_per_sample == 0:
-            for samples_m, queue_m in zip(self.queue_m, self.phases.queues_m()):
+            phases_m, approaches_m = self.phases.queues_m()
+            for samples_m, queue_m in zip(self.queue_m, phases_m):
                 samples_m.append(queue_m)
+            if not self.streets:
+                for approach, queue_m in approaches_m.items():
+                    self.approach_queue_m.setdefault(approach, []).append(queue_m)
         if self.from_entry:
             for vid in traci.inductionloop.getLastStepVehicleIDs(ENTRY_DETECTOR):
                 if vid not in self.entry_time_loss_s:
@@ -300,6 +311,7 @@ class _Recorder:
         }
         return {
             "queue_m": {n: np.array(m) for n, m in zip(self.names, self.queue_m, strict=True)},
+            "approach_queue_m": {n: np.array(m) for n, m in self.approach_queue_m.items()},
             "served": served,
             "greens": greens,
             "queue_sample_s": self.steps_per_sample * step_s,
@@ -336,7 +348,7 @@ def _run(files, controller, seed, end_s, from_entry, queue_source, arrival_rate_
         with _running(files, seed, tripinfo):
             raw = _simulate(files, controller, end_s, from_entry, seed, queue_source,
                             arrival_rate_veh_s)  # fmt: skip
-        trips = _read_trips(tripinfo, files.begin_s, end_s, *raw.pop("entry"))
+        trips = _read_trips(tripinfo, files, end_s, *raw.pop("entry"))
     return RawRun(trips=trips, **raw)
 
 
@@ -440,7 +452,7 @@ def _run_program(files, program, seed, end_s, from_entry) -> RawRun:
             phases = program.phases()
         with _running(files, seed, tripinfo, additional):
             raw = _simulate_program(files, phases, program_id, end_s, from_entry)
-        trips = _read_trips(tripinfo, files.begin_s, end_s, *raw.pop("entry"))
+        trips = _read_trips(tripinfo, files, end_s, *raw.pop("entry"))
     return RawRun(trips=trips, **raw)
 
 
@@ -498,13 +510,18 @@ def _simulate_program(
     return recorder.result(greens, step_s, end_s)
 
 
-def _read_trips(tripinfo: Path, begin_s: float, end_s: float, from_entry: bool,
+def _read_trips(tripinfo: Path, files: ScenarioFiles, end_s: float, from_entry: bool,
                 entry_time_loss_s, entry_waiting_count) -> list[measures.Trip]:  # fmt: skip
-    """Each vehicle's trip, its times counted from `begin_s` (as `end_s` is)."""
+    """Each vehicle's trip, its times counted from the scenario's begin (as `end_s` is):
+    its street (the paper's site) or its approach and movement (a SUMO-network site)."""
+    begin_s, movement = files.begin_s, ""
     trips = []
     for element in ET.parse(tripinfo).getroot().iter("tripinfo"):
         vid = element.get("id")
-        street = vid.split(".", 1)[0]
+        if files.streets:
+            street = vid.split(".", 1)[0]
+        else:
+            street, movement = approaches.movement_of(files.movements, vid)
         if from_entry and street == "major" and vid not in entry_time_loss_s:
             continue  # still upstream of the subject approach
         depart_delay_s = float(element.get("departDelay"))
@@ -523,6 +540,7 @@ def _read_trips(tripinfo: Path, begin_s: float, end_s: float, from_entry: bool,
                 stops=measures.vehicle_stops(
                     int(element.get("waitingCount", 0)), entry_waiting_count.get(vid, 0)
                 ),
+                movement=movement,
             )
         )
     return trips

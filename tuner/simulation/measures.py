@@ -24,12 +24,15 @@ TIME_SERIES_BIN_S = 300.0
 
 @dataclass(frozen=True)
 class Trip:
-    """One vehicle's record in the evaluation area."""
+    """One vehicle's record in the evaluation area: its street on the paper's site,
+    on a SUMO-network site its approach (the incoming edge) and its movement there
+    (`tuner.simulation.approaches`)."""
 
     street: str
     desired_arrival_s: float
     delay_s: float
     stops: int
+    movement: str = ""
 
 
 def vehicle_delay_s(time_loss_s: float, depart_delay_s: float, entry_time_loss_s: float) -> float:
@@ -128,6 +131,52 @@ class QueueMeasures:
 def queue_measures(queue_m: np.ndarray) -> QueueMeasures:
     """`queue_m` is the back of queue sampled once a second (simulation.QUEUE_SAMPLE_S)."""
     return QueueMeasures(_mean(queue_m), float(queue_m.max()) if len(queue_m) else 0.0)
+
+
+@dataclass(frozen=True)
+class ApproachMeasures:
+    """One approach's, or one of its movements', vehicles on a SUMO-network site: mean
+    delay and stops over them, their number, and the approach's queue (its longest
+    lane's back of queue, mean and largest, m; None for a movement)."""
+
+    delay_s: float
+    stops: float
+    vehicles: int
+    queue_m: float | None = None
+    max_queue_m: float | None = None
+
+
+def approach_measures(
+    trips: list[Trip], queue_m: dict[str, np.ndarray]
+) -> dict[str, ApproachMeasures]:
+    """Each approach's measures, by name: those of `queue_m` (approach -> its queue
+    sampled once a second) and any other that vehicles came in on."""
+    names = sorted({*queue_m, *(trip.street for trip in trips if trip.street)})
+    out = {}
+    for name in names:
+        mine = [trip for trip in trips if trip.street == name]
+        q = queue_measures(queue_m[name]) if name in queue_m else None
+        out[name] = ApproachMeasures(
+            _mean([t.delay_s for t in mine]), _mean([t.stops for t in mine]), len(mine),
+            q.queue_m if q else None, q.max_queue_m if q else None)  # fmt: skip
+    return out
+
+
+def movement_measures(trips: list[Trip]) -> dict[str, dict[str, ApproachMeasures]]:
+    """Approach -> movement -> its vehicles' measures (no queue: a lane may serve
+    several movements); vehicles that never reach the signal left out."""
+    groups: dict[str, dict[str, list[Trip]]] = {}
+    for trip in trips:
+        if trip.street:
+            groups.setdefault(trip.street, {}).setdefault(trip.movement, []).append(trip)
+    return {
+        approach: {
+            movement: ApproachMeasures(_mean([t.delay_s for t in mine]),
+                                       _mean([t.stops for t in mine]), len(mine))
+            for movement, mine in sorted(by_movement.items())
+        }
+        for approach, by_movement in sorted(groups.items())
+    }  # fmt: skip
 
 
 def street_measures(

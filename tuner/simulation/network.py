@@ -22,6 +22,7 @@ import os
 import shutil
 import subprocess
 import tempfile
+from collections.abc import Mapping
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -30,6 +31,7 @@ import sumo
 from tuner.controllers import sumo_programs
 from tuner.errors import InputError
 from tuner.paths import digest, file_sha256
+from tuner.simulation import approaches
 from tuner.simulation.sumo_net import read_signal
 from tuner.site.demand import Demand
 from tuner.site.intersection import Intersection
@@ -88,7 +90,8 @@ class ScenarioFiles:
     the streets measured apart (the paper's; none on a SUMO-network site), the
     fixed-time signal upstream (None: none), the time the simulation begins and
     whether each run needs a fresh process (`tuner.simulation.fresh_process`: a
-    SUMO-network site's, whose results depend on the process's history)."""
+    SUMO-network site's, whose results depend on the process's history); on a
+    SUMO-network site, each vehicle's approach and movement (`approaches.movements`)."""
 
     directory: Path
     signal: Signal
@@ -96,6 +99,8 @@ class ScenarioFiles:
     upstream_tls: str | None
     begin_s: float
     fresh_process: bool = False
+    movements: Mapping[str, tuple[str, str]] = dataclasses.field(default_factory=dict,
+                                                                 compare=False)
 
     @property
     def sumocfg(self) -> Path:
@@ -416,7 +421,7 @@ def build_site_scenario(site: NetworkSite) -> ScenarioFiles:
                         build_site_scenario, _queue_area, queue_detector, _sumocfg)  # fmt: skip
     key = digest(contents, settings, sumo.__version__, templates)
     files = ScenarioFiles(cache_dir() / f"site-{key}", signal, (), None, site.begin_s,
-                          fresh_process=True)
+                          fresh_process=True, movements=approaches.movements(site))
     routes = [f"demand{k}.rou.xml" for k in range(len(site.route_files))]
 
     def write(tmp: Path) -> None:

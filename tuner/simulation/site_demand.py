@@ -1,9 +1,9 @@
 """A SUMO-network site's demand scaled per street group, for the robustness stage's
 +-20 % design: its route files resampled with an explicit seed.
 
-A vehicle belongs to the group of the first incoming edge of the signal on its way:
-its route's edges, or for a `<trip>` the shortest path from its `from` to its `to`
-edge (sumolib, by length); one that never reaches the signal is left as it is.
+A vehicle belongs to the group of its approach, the first incoming edge of the
+signal on its way (`tuner.simulation.approaches`); one that never reaches the
+signal is left as it is.
 A group scaled by s keeps each of its vehicles floor(s) times and once more with
 probability s - floor(s) (so 0.8 drops one in five at random, 1.2 adds a copy of one
 in five); a copy departs within `COPY_SHIFT_S` of its original, drawn uniformly (and
@@ -25,10 +25,10 @@ from collections.abc import Mapping
 from pathlib import Path
 
 import numpy as np
-import sumolib
 
 from tuner.errors import InputError
 from tuner.paths import digest, file_sha256
+from tuner.simulation.approaches import read_net, route_edges
 from tuner.simulation.network import _source, _write_atomically, cache_dir
 from tuner.site.network_site import NetworkSite
 
@@ -55,7 +55,7 @@ def scaled_site(site: NetworkSite, group_scale: Mapping[str, float], seed: int) 
     names = [f"scaled{k}.rou.xml" for k in range(len(site.route_files))]
 
     def write(tmp: Path) -> None:
-        net = _net(site.net_file)
+        net = read_net(site.net_file)
         edge_group = _edge_groups(net, site)
         rng = np.random.default_rng([seed, 20])  # a stream of its own: 20, "resampled demand"
         for source, name in zip(site.route_files, names):
@@ -67,11 +67,6 @@ def scaled_site(site: NetworkSite, group_scale: Mapping[str, float], seed: int) 
 
     _write_atomically(folder, write)
     return dataclasses.replace(site, route_files=tuple(folder / name for name in names))
-
-
-@functools.lru_cache(maxsize=4)
-def _net(net_file: Path):
-    return sumolib.net.readNet(str(net_file))
 
 
 def _edge_groups(net, site: NetworkSite) -> dict[str, str]:
@@ -90,22 +85,8 @@ def _edge_groups(net, site: NetworkSite) -> dict[str, str]:
 
 def _group_of(element: ET.Element, root: ET.Element, net, edge_group: dict[str, str]):
     """The group of a vehicle, trip or flow: its first incoming edge's; None if none."""
-    edges = _edges(element, root, net)
+    edges = route_edges(element, root, net)
     return next((edge_group[e] for e in edges if e in edge_group), None)
-
-
-def _edges(element: ET.Element, root: ET.Element, net) -> list[str]:
-    route = element.find("route")
-    if route is not None:
-        return route.get("edges", "").split()
-    if element.get("route"):
-        named = root.find(f"route[@id='{element.get('route')}']")
-        return named.get("edges", "").split() if named is not None else []
-    origin, goal = element.get("from"), element.get("to")
-    if origin is None or goal is None:
-        return [origin] if origin else []
-    path, _ = net.getShortestPath(net.getEdge(origin), net.getEdge(goal))
-    return [edge.getID() for edge in path or []]
 
 
 def scale_routes(root: ET.Element, group_of, scale: Mapping[str, float],
