@@ -66,3 +66,25 @@ def test_a_four_leg_sites_flows_come_in_and_turn_as_their_counts_say():
         assert (approach, turn) == (f"{leg}_approach", TURN_OF_DIR[letter])
     assert approaches.approach_names(site).keys() == {f"{leg}_approach" for leg in
                                                       ("north", "east", "south", "west")}
+
+
+@pytest.mark.sumo
+def test_lane_volumes_share_each_counted_movement_over_the_lanes_that_make_it():
+    site = load_site("main-and-5th")  # east in 7:00-7:15: 31 left, 172 through, 24 right
+    first = approaches.lane_volumes_veh_h(site, 900.0)[0]
+    # lanes from the curb: 0 through-right, 1 through, 2 left (the site's "l", "s", "sr")
+    assert first[("east_approach_2", "left")] == pytest.approx(31 * 4)
+    assert first[("east_approach_1", "through")] == pytest.approx(172 * 4 / 2)
+    assert first[("east_approach_0", "through")] == pytest.approx(172 * 4 / 2)
+    assert first[("east_approach_0", "right")] == pytest.approx(24 * 4)
+
+
+@pytest.mark.sumo
+def test_lane_volumes_count_every_vehicle_that_reaches_the_light_once():
+    site = load_site("cologne1")
+    volumes = approaches.lane_volumes_veh_h(site, 900.0)
+    assert len(volumes) == 4
+    assert sum(sum(v.values()) for v in volumes) / 4 == pytest.approx(2015 - 4)
+    links = approaches.link_movements(site)
+    assert set(links) == set(range(20))
+    assert {key for v in volumes for key in v} <= set(links.values())

@@ -46,6 +46,51 @@ def test_webster_cycle_and_split_worked_example():
     assert fixed_time.webster_greens_s((0.0, 0.0), 1800.0, TIMING, "interval 2") == (10.0, 5.0)
 
 
+def test_a_sites_critical_lane_volume_serves_each_movement_where_it_has_right_of_way():
+    # phase 0: north through protected on lanes n0 (through-right) and n1 (left-through),
+    #   the lefts of n1 permitted; phase 1: n1's lefts protected; phase 2: east, e0,
+    #   its right on e0 served protected in phases 0 and 2 both (an overlap)
+    veh_h = {("n0", "through"): 300.0, ("n0", "right"): 100.0, ("n1", "through"): 300.0,
+             ("n1", "left"): 150.0, ("e0", "through"): 350.0, ("e0", "right"): 80.0,
+             ("w0", "through"): 999.0}  # fmt: skip  # the last is on no phase's lane
+    protected = (frozenset({("n0", "through"), ("n0", "right"), ("n1", "through"),
+                            ("e0", "right")}),
+                 frozenset({("n1", "left")}),
+                 frozenset({("e0", "through"), ("e0", "right")}))  # fmt: skip
+    permitted = (frozenset({("n1", "left")}), frozenset(), frozenset())
+    # phase 0: n0 300 + 100 = 400, n1 300 (its left is served in phase 1), e0 80 / 2 = 40
+    # phase 1: n1's left 150; phase 2: e0 350 + 80 / 2 = 390
+    assert fixed_time.critical_volumes_veh_h(veh_h, protected, permitted) == (400.0, 150.0,
+                                                                              390.0)  # fmt: skip
+    # a left no phase protects is served where it is permitted
+    alone = fixed_time.critical_volumes_veh_h(
+        veh_h, (protected[0], frozenset(), protected[2]), permitted)
+    assert alone == (450.0, 0.0, 390.0)
+
+
+def test_a_sites_webster_plan_per_interval_on_three_phases():
+    # lost time 3 x (2 + 1) = 9 s; s = 1,800: interval 0 q = (540, 180, 360), y = (0.3,
+    #   0.1, 0.2), Y = 0.6, C0 = (1.5 * 9 + 5) / 0.4 = 46.25 s, C0 - L = 37.25 s,
+    #   g = (18.625, 6.208, 12.417) s, the second raised to its 10 s min green
+    timing = TIMING.__class__(**{**TIMING.__dict__, "min_green_s": (10.0, 10.0, 5.0)})
+    lanes = (frozenset({("a", "through")}), frozenset({("b", "left")}),
+             frozenset({("c", "through")}))  # fmt: skip
+    demand = fixed_time.LaneDemand(
+        ({("a", "through"): 540.0, ("b", "left"): 180.0, ("c", "through"): 360.0}, {}),
+        lanes, (frozenset(),) * 3, 900.0)
+    plans = fixed_time.site_webster_plans_s(demand, 1800.0, timing)
+    assert plans[0] == pytest.approx((18.625, 10.0, 37.25 * 2 / 6))
+    assert plans[1] == (10.0, 10.0, 5.0)  # no demand: the min greens
+    controller = fixed_time.build_site_webster({}, timing, demand=demand,
+                                               saturation_flow_veh_h=1800.0)  # fmt: skip
+    assert controller.plans_s == plans and controller.interval_s == 900.0
+    with pytest.raises(InputError, match="^params: webster takes exactly no parameters; got x"):
+        fixed_time.build_site_webster({"x": 1}, timing, demand=demand, saturation_flow_veh_h=1800)
+    busy = fixed_time.LaneDemand(({("a", "through"): 1800.0},), lanes, (frozenset(),) * 3, 900)
+    with pytest.raises(InputError, match=r"webster: demand interval 0 \(0-900 s\) has Y = sum"):
+        fixed_time.site_webster_plans_s(busy, 1800.0, timing)
+
+
 def test_webster_plans_follow_the_profile_and_its_scales():
     plans = fixed_time.webster_plans_s(Demand(PROFILE), 1800.0, TIMING)
     assert plans == [pytest.approx((58 / 3, 29 / 3)), pytest.approx((29 * 5 / 6, 5.0))]
@@ -218,3 +263,21 @@ def test_a_cycle_takes_the_plan_of_the_interval_demand_says_it_starts_in():
     # green 20, lost 3, green 8, lost 3: the second cycle starts at 34 s with plan 2
     assert [(g.start_s, g.max_green_s) for g in controller.greens[:3]] == [
         (0.0, 20.0), (23.0, 8.0), (34.0, 22.0)]
+
+
+@pytest.mark.sumo
+def test_webster_on_a_network_site_plans_on_its_own_demand_and_runs_its_plans():
+    from tuner.simulation.saturation import controller_context
+    from tuner.simulation.site_demand import scaled_site
+    from tuner.simulation.sites import load_site
+
+    site = load_site("cologne1")
+    context = controller_context(site, None, "webster")
+    assert context.saturation_flow_veh_h == 1800.0 and len(context.lane_demand.veh_h) == 4
+    scaled = scaled_site(site, {"north-south": 1.2}, seed=3)  # the robustness stage's
+    assert controller_context(scaled, None, "webster").lane_demand == context.lane_demand
+    plans = fixed_time.site_webster_plans_s(context.lane_demand, 1800.0, site.timing)
+    result = evaluate(site, None, "webster", {}, seed=1)
+    first_cycle = [c for c in result.cycles if c["complete"]][0]
+    greens_s = [first_cycle[f"{phase}_green_s"] for phase in result.phases]
+    assert greens_s == pytest.approx(plans[0], abs=1.0)  # in whole 1 s steps

@@ -227,14 +227,11 @@ def test_the_command_line_refuses_a_profile_on_a_network_site(capsys):
     assert "--profile: a SUMO-network site's demand is its route files" in capsys.readouterr().err
 
 
-def test_a_network_site_refuses_two_max_greens_for_four_phases_webster_and_cv_queues(cologne1):
+def test_a_network_site_refuses_two_max_greens_for_four_phases_and_cv_queues(cologne1):
     two = {"gmax1": 30, "gmax2": 8, "max_gap_s": 3.0, "detector_gap_s": 2.0, "passing_time_s": 2.0}
     with pytest.raises(InputError, match="params: sumo-actuated takes exactly gmax1, gmax2, gmax3, "
                                          "gmax4, max_gap_s"):  # fmt: skip
         evaluate(cologne1, None, "sumo-actuated", two, seed=1)
-    with pytest.raises(InputError, match="^webster: a SUMO-network site's route files give no "
-                                         "flow per phase"):  # fmt: skip
-        evaluate(cologne1, None, "webster", {}, seed=1)
     with pytest.raises(InputError, match="queue_source: the CV estimators read the paper's"):
         evaluate(cologne1, None, "ql", N_PHASE["ql"], seed=1, queue_source=QueueSource("est2", 0.4))
 

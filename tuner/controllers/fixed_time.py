@@ -20,12 +20,19 @@ loss is taken as equal to the part of the yellow that vehicles still use (HCM's
 much); with no demand at all both greens are their min greens. An interval's
 plan starts with the first cycle that starts in it (cycles start with phase 0's
 green), so plans change only at cycle boundaries.
+
+On a SUMO-network site (any number of phases, several lanes each) q_i is the
+phase's critical lane volume and s a lane's saturation flow: each movement's demand
+on each incoming lane per interval comes from the route files (`LaneDemand`), is
+served in the phases that protect it (else in those that permit it), and a phase's
+q_i is the largest over its lanes of what it serves there (`critical_volumes_veh_h`).
 """
 
 from __future__ import annotations
 
 import math
 from collections.abc import Mapping, Sequence
+from dataclasses import dataclass
 from typing import TYPE_CHECKING
 
 from tuner.controllers.base import (
@@ -99,6 +106,62 @@ def webster_greens_s(
     return tuple(
         max(min_s, y / total * (cycle_s - lost_s)) for y, min_s in zip(ratios, timing.min_green_s)
     )
+
+
+@dataclass(frozen=True)
+class LaneDemand:
+    """A SUMO-network site's demand for Webster: per interval of `interval_s`, each
+    movement's volume on each incoming lane, (lane, movement) -> veh/h; and per green
+    phase the (lane, movement)s it serves protected and those it serves permitted."""
+
+    veh_h: tuple[Mapping[tuple[str, str], float], ...]
+    protected: tuple[frozenset[tuple[str, str]], ...]
+    permitted: tuple[frozenset[tuple[str, str]], ...]
+    interval_s: float
+
+
+def critical_volumes_veh_h(
+    veh_h: Mapping[tuple[str, str], float], protected: Sequence[frozenset],
+    permitted: Sequence[frozenset],
+) -> tuple[float, ...]:  # fmt: skip
+    """Each phase's critical lane volume (veh/h): the largest, over its lanes, of what it
+    must serve there. A lane's movement is served by the phases that give it right of
+    way, its volume shared equally among them; one no phase protects, by those that let
+    it go permitted (a left with a protected phase needs its green there: a permitted
+    left finds few gaps in busy oncoming traffic)."""
+    load = [dict[str, float]() for _ in protected]
+    for key, volume in veh_h.items():
+        phases = ([i for i, served in enumerate(protected) if key in served]
+                  or [i for i, served in enumerate(permitted) if key in served])  # fmt: skip
+        for i in phases:
+            load[i][key[0]] = load[i].get(key[0], 0.0) + volume / len(phases)
+    return tuple(max(lanes.values(), default=0.0) for lanes in load)
+
+
+def site_webster_plans_s(
+    demand: LaneDemand, saturation_flow_veh_h: float, timing: Timing
+) -> list[tuple[float, ...]]:
+    """Webster's greens for each interval of a SUMO-network site's `demand`, at a
+    lane's saturation flow."""
+    if not saturation_flow_veh_h > 0:
+        raise InputError(f"saturation_flow_veh_h: must be > 0, got {saturation_flow_veh_h:g}")
+    plans = []
+    for k, veh_h in enumerate(demand.veh_h):
+        begin_s = k * demand.interval_s
+        where = f"demand interval {k} ({begin_s:g}-{begin_s + demand.interval_s:g} s)"
+        volumes = critical_volumes_veh_h(veh_h, demand.protected, demand.permitted)
+        plans.append(webster_greens_s(volumes, saturation_flow_veh_h, timing, where))
+    return plans
+
+
+def build_site_webster(
+    params: Mapping[str, float], timing: Timing, *, demand: LaneDemand,
+    saturation_flow_veh_h: float,
+) -> FixedTimeController:  # fmt: skip
+    """A fresh Webster controller for a SUMO-network site's lane demand, checked."""
+    check_names("webster", params, ())
+    plans = site_webster_plans_s(demand, saturation_flow_veh_h, timing)
+    return FixedTimeController(timing, plans, demand.interval_s)
 
 
 def validate_fixed(params: Mapping[str, float], timing: Timing) -> None:

@@ -31,13 +31,15 @@ BASELINE = "typical"
 @dataclass(frozen=True)
 class Context:
     """What building a controller may need besides its parameters: the
-    intersection, and for a computed plan (Webster) the demand profile it is
-    designed on and the intersection's stop-line saturation flow
-    (`tuner.simulation.saturation.controller_context` fills it in)."""
+    intersection, and for a computed plan (Webster) the demand it is designed on (the
+    profile; on a SUMO-network site each lane's, from its route files) and the
+    stop-line saturation flow (`tuner.simulation.saturation.controller_context`
+    fills them in)."""
 
     intersection: Intersection | NetworkSite
     demand: Demand | None = None
     saturation_flow_veh_h: float | None = None
+    lane_demand: fixed_time.LaneDemand | None = None
 
 
 Built = SignalController | SumoProgram | NetworkProgram  # the programs SUMO runs itself
@@ -87,16 +89,16 @@ def _actuated(name: str) -> Callable[[Mapping[str, float], Context], Built]:
 
 
 def _webster(params: Mapping[str, float], context: Context) -> Built:
-    if isinstance(context.intersection, NetworkSite):
-        raise InputError(
-            "webster: a SUMO-network site's route files give no flow per phase and interval "
-            "(SUMO routes the trips in the run) and no measured saturation flow per lane, so "
-            "no critical flow ratios to compute a plan from; use fixed, the network's program"
-        )
-    if context.demand is None:
-        raise InputError("webster: needs the demand profile its plan is computed from")
+    site = isinstance(context.intersection, NetworkSite)
+    if (context.lane_demand if site else context.demand) is None:
+        raise InputError("webster: needs the site's demand per lane" if site else
+                         "webster: needs the demand profile its plan is computed from")
     if context.saturation_flow_veh_h is None:
         raise InputError("webster: needs the intersection's saturation flow")
+    if site:
+        return fixed_time.build_site_webster(
+            params, context.intersection.timing, demand=context.lane_demand,
+            saturation_flow_veh_h=context.saturation_flow_veh_h)  # fmt: skip
     design = Demand(context.demand.profile)  # the profile's own volumes, as designed
     return fixed_time.build_webster(
         params, context.intersection.timing, demand=design,
@@ -159,8 +161,8 @@ _CONTROLLERS = (
     ),
     Controller(
         "webster", "Webster", fixed_time.PARAMETERS["webster"],
-        "fixed time, Webster's cycle and greens for each 15-minute interval of the profile "
-        "(Webster 1958)",
+        "fixed time, Webster's cycle and greens for each 15-minute interval of the profile, "
+        "or of a SUMO-network site's route files (Webster 1958)",
         _webster, tuned=False, reads_saturation_flow=True,
     ),
     Controller(

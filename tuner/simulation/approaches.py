@@ -9,11 +9,18 @@ way, as netconvert classifies it (`dir`: s through, l and L left, r and R right,
 t u-turn). A vehicle of a `<flow>` is its flow's (SUMO names it `<flow id>.<n>`).
 The street groups of the robustness stage use the same rule
 (`tuner.simulation.site_demand`).
+
+`lane_volumes_veh_h` turns the same routes into demand per incoming lane and
+interval, for Webster's plan: a vehicle counts in the interval it departs in (at
+one junction it reaches the stop line within a minute or so), a flow by its rate
+over the interval, and a movement's vehicles are shared equally by the approach's
+lanes that make it.
 """
 
 from __future__ import annotations
 
 import functools
+import math
 import xml.etree.ElementTree as ET
 from pathlib import Path
 
@@ -41,6 +48,98 @@ def movement_of(table: dict[str, tuple[str, str]], vehicle: str) -> tuple[str, s
     if found is None and "." in vehicle:
         found = table.get(vehicle.rsplit(".", 1)[0])
     return found or (ELSEWHERE, "")
+
+
+def lane_volumes_veh_h(site: NetworkSite, interval_s: float) -> list[dict[tuple[str, str], float]]:
+    """Per interval of `interval_s` from the site's begin (the last one may be short):
+    the demand (veh/h) of each movement on each incoming lane that makes it, (lane,
+    movement) -> veh/h, by the module docstring's rule; a movement no lane makes (a
+    lane's connections say which it makes) is left out."""
+    net, table = read_net(site.net_file), movements(site)
+    n = max(1, math.ceil(site.duration_s / interval_s - 1e-9))
+    vehicles = [dict[tuple[str, str], float]() for _ in range(n)]
+    for path in site.route_files:
+        root = ET.parse(path).getroot()
+        for element in root:
+            if element.tag not in _VEHICLES:
+                continue
+            where = movement_of(table, element.get("id", ""))
+            if where[0] == ELSEWHERE:
+                continue
+            for k, count in _counts(element, site.begin_s, site.end_s, interval_s, n):
+                vehicles[k][where] = vehicles[k].get(where, 0.0) + count
+    lanes = _lanes_making(net, {where for counts in vehicles for where in counts})
+    volumes = []
+    for k, counts in enumerate(vehicles):
+        length_s = min(interval_s, site.duration_s - k * interval_s)
+        veh_h: dict[tuple[str, str], float] = {}
+        for (approach, turn), count in counts.items():
+            for lane in lanes[(approach, turn)]:
+                share = count / len(lanes[(approach, turn)]) * 3600.0 / length_s
+                veh_h[(lane, turn)] = veh_h.get((lane, turn), 0.0) + share
+        volumes.append(veh_h)
+    return volumes
+
+
+def link_movements(site: NetworkSite) -> dict[int, tuple[str, str]]:
+    """Each link of the signal -> (its incoming lane, its movement)."""
+    net = read_net(site.net_file)
+    out = {}
+    for in_lane, out_lane, index in net.getTLS(site.tls_id).getConnections():
+        turn = next((TURNS.get(c.getDirection(), "") for c in in_lane.getOutgoing()
+                     if c.getToLane() == out_lane), "")  # fmt: skip
+        out[index] = (in_lane.getID(), turn)
+    return out
+
+
+def _counts(element: ET.Element, begin_s: float, end_s: float, interval_s: float,
+            n: int) -> list[tuple[int, float]]:  # fmt: skip
+    """(interval, vehicles) that a vehicle, trip or flow adds; nothing outside the period."""
+    if element.tag != "flow":
+        try:
+            depart_s = float(element.get("depart", "nan")) - begin_s
+        except ValueError:
+            return []  # "triggered" and the like
+        k = int(depart_s // interval_s) if 0 <= depart_s < end_s - begin_s else -1
+        return [(k, 1.0)] if 0 <= k < n else []
+    start_s = max(float(element.get("begin", begin_s)), begin_s) - begin_s
+    stop_s = min(float(element.get("end", end_s)), end_s) - begin_s
+    rate_veh_s = _flow_rate_veh_s(element, stop_s - start_s)
+    out = []
+    for k in range(n):
+        overlap_s = min(stop_s, (k + 1) * interval_s) - max(start_s, k * interval_s)
+        if overlap_s > 0:
+            out.append((k, rate_veh_s * overlap_s))
+    return out
+
+
+def _flow_rate_veh_s(flow: ET.Element, length_s: float) -> float:
+    """A flow's mean rate (veh/s) in SUMO's terms (vehsPerHour, perHour, period,
+    exp(rate), probability per second, number over its begin-end)."""
+    for name in ("vehsPerHour", "perHour"):
+        if flow.get(name) is not None:
+            return float(flow.get(name)) / 3600.0
+    period = flow.get("period")
+    if period is not None:
+        if period.startswith("exp("):
+            return float(period[4:-1])
+        return 1.0 / float(period)
+    if flow.get("probability") is not None:
+        return float(flow.get("probability"))
+    if flow.get("number") is not None and length_s > 0:
+        return float(flow.get("number")) / length_s
+    return 0.0
+
+
+def _lanes_making(net, wheres: set[tuple[str, str]]) -> dict[tuple[str, str], list[str]]:
+    """(approach, movement) -> the approach's lanes with a connection of that movement."""
+    lanes = {}
+    for approach, turn in wheres:
+        lanes[(approach, turn)] = [
+            lane.getID() for lane in net.getEdge(approach).getLanes()
+            if any(TURNS.get(c.getDirection(), "") == turn for c in lane.getOutgoing())
+        ]  # fmt: skip
+    return lanes
 
 
 def approach_names(site: NetworkSite) -> dict[str, str]:

@@ -15,6 +15,7 @@ import os
 import tempfile
 
 from tuner.controllers import registry
+from tuner.controllers.fixed_time import LaneDemand
 from tuner.paths import digest
 from tuner.simulation import network
 from tuner.site.demand import Demand
@@ -22,6 +23,11 @@ from tuner.site.intersection import EvaluationSettings, Intersection
 from tuner.site.network_site import NetworkSite
 
 SEEDS = tuple(range(10))  # measure_saturation_flow's pooled seeds
+# A SUMO-network site's saturation flow per lane for Webster's plan, not measured: a
+# common design value, HCM's base 1,900 veh/h/ln less typical adjustments (its lanes'
+# widths, turns and grades vary, and the net does not say how its vehicles discharge).
+LANE_SATURATION_FLOW_VEH_H = 1800.0
+SITE_INTERVAL_S = 900.0  # Webster replans every 15 minutes, as on the paper's profiles
 
 
 def saturation_flow(intersection: Intersection) -> dict:
@@ -53,11 +59,23 @@ def saturation_flow_veh_h(intersection: Intersection) -> float:
 
 
 def controller_context(
-    intersection: Intersection, demand: Demand | None, controller: str
+    intersection: Intersection | NetworkSite, demand: Demand | None, controller: str
 ) -> registry.Context:
     """What building `controller` needs, the saturation flow included when its
-    plan is computed from it (Webster's), measured once."""
-    reads = registry.get(controller).reads_saturation_flow
-    reads = reads and not isinstance(intersection, NetworkSite)  # none there: webster says why
-    veh_h = saturation_flow_veh_h(intersection) if reads else None
-    return registry.Context(intersection, demand, veh_h)
+    plan is computed from it (Webster's): the paper's intersection's measured once;
+    on a SUMO-network site `LANE_SATURATION_FLOW_VEH_H` and the demand per lane of
+    its design route files (`NetworkSite.design_routes`), in 15-minute intervals."""
+    if not registry.get(controller).reads_saturation_flow:
+        return registry.Context(intersection, demand)
+    if not isinstance(intersection, NetworkSite):
+        return registry.Context(intersection, demand, saturation_flow_veh_h(intersection))
+    from tuner.simulation.approaches import lane_volumes_veh_h, link_movements
+
+    design = dataclasses.replace(intersection, route_files=intersection.design_routes)
+    links = link_movements(intersection)
+    phases = network.site_signal(intersection).phases
+    lane_demand = LaneDemand(
+        tuple(lane_volumes_veh_h(design, SITE_INTERVAL_S)),
+        tuple(frozenset(links[k] for k in p.protected_links) for p in phases),
+        tuple(frozenset(links[k] for k in p.permitted_links) for p in phases), SITE_INTERVAL_S)
+    return registry.Context(intersection, demand, LANE_SATURATION_FLOW_VEH_H, lane_demand)

@@ -66,7 +66,8 @@ def scaled_site(site: NetworkSite, group_scale: Mapping[str, float], seed: int) 
             tree.write(tmp / name, encoding="unicode", xml_declaration=True)
 
     _write_atomically(folder, write)
-    return dataclasses.replace(site, route_files=tuple(folder / name for name in names))
+    return dataclasses.replace(site, route_files=tuple(folder / name for name in names),
+                               design_route_files=site.design_routes)
 
 
 def _edge_groups(net, site: NetworkSite) -> dict[str, str]:

@@ -37,17 +37,24 @@ class NetworkSite:
     timing: Timing
     step_length_s: float = 1.0  # SUMO's default, as RESCO runs it
     groups: dict[str, tuple[str, ...]] = field(default_factory=dict)
+    design_route_files: tuple[Path, ...] = ()  # see design_routes
 
     @property
     def duration_s(self) -> float:
         return self.end_s - self.begin_s
+
+    @property
+    def design_routes(self) -> tuple[Path, ...]:
+        """The route files a computed plan (Webster's) is designed on: the site's own,
+        also when the robustness stage runs it on resampled ones."""
+        return self.design_route_files or self.route_files
 
     def record(self) -> dict:
         """The site as simulated at its own demand, as plain data for a results
         identity: its files by content (sha256), so a study moved with its files stays
         the same study; its groups left out (the robustness stage records them)."""
         record = dataclasses.asdict(self)
-        del record["groups"]
+        del record["groups"], record["design_route_files"]
         record["net_file"] = file_sha256(self.net_file)
         record["route_files"] = [file_sha256(path) for path in self.route_files]
         return record
