@@ -91,6 +91,16 @@ def test_the_networks_program_maps_to_its_green_phases_yellows_and_all_reds(colo
     assert phases[0].max_s == 29
 
 
+def test_a_change_in_turn_is_shown_as_the_networks_own_program_shows_it(cologne1):
+    # its lefts go from permitted to protected without stopping: g through the yellow
+    signal = site_signal(cologne1)
+    own = [step.state for step in signal.program if "y" in step.state]
+    shown = [signal.state(k, "y", upcoming=(k + 1) % 4) for k in range(4)]
+    assert shown == own == ["rrrrryyyggrrrrryyygg", "rrrrrrrryyrrrrrrrryy",
+                            "yyyggrrrrryyyggrrrrr", "rrryyrrrrrrrryyrrrrr"]  # fmt: skip
+    assert signal.state(0, "y") == "rrrrryyyyyrrrrryyyyy"  # with no phase to follow
+
+
 def test_typical_takes_one_max_green_per_phase(cologne1):
     with pytest.raises(InputError, match="typical takes exactly gmax1, gmax2, gmax3, gmax4"):
         make_policy("typical", {"gmax1": 30, "gmax2": 10}, cologne1.timing)
@@ -252,8 +262,10 @@ def test_a_controller_runs_ten_minutes_on_four_phases_showing_only_their_states(
 ):
     files = build_scenario(cologne1, None)
     signal = files.signal
-    states = {signal.state(k, interval): (k, interval)
-              for k in range(len(signal.phases)) for interval in (GREEN, YELLOW, RED)}  # fmt: skip
+    n = len(signal.phases)
+    states = {signal.state(k, interval, upcoming)  # a change keeps the links both show
+              for k in range(n) for interval in (GREEN, YELLOW, RED)
+              for upcoming in (None, *(j for j in range(n) if j != k))}  # fmt: skip
     shown = []
     set_state = loop.traci.trafficlight.setRedYellowGreenState
 
@@ -265,7 +277,7 @@ def test_a_controller_runs_ten_minutes_on_four_phases_showing_only_their_states(
     controller = registry.build(name, N_PHASE[name], registry.Context(cologne1))
     raw = loop._run(files, controller, 1, 600.0, False, TRUE_QUEUES, None)  # in this process
     assert {tls_id for tls_id, _ in shown} == {signal.tls_id}
-    assert {state for _, state in shown} <= set(states)  # one phase's G, y or all red
+    assert {state for _, state in shown} <= states  # one phase's G, its change, all red
     served = {g.phase for g in raw.greens}
     # max pressure never finds a protected left's lane longer than the through phase's,
     # which holds it too: it lets those lefts go permitted there

@@ -24,6 +24,16 @@ def test_a_yellow_is_on_the_phases_green_links_only():
     assert SIGNAL.state(1, "y") == "ryry"
 
 
+def test_a_link_green_in_the_next_phase_too_keeps_its_letter_through_the_change():
+    # through -> left: link 1, permitted in through and protected in left, stays g
+    assert SIGNAL.state(0, "y", upcoming=1) == "ygyr"
+    assert SIGNAL.state(0, "r", upcoming=1) == "rgrr"
+    # left -> through: link 1, protected in left, stays G; link 3 stops
+    assert SIGNAL.state(1, "y", upcoming=0) == "rGry"
+    assert SIGNAL.state(1, "r", upcoming=0) == "rGrr"
+    assert SIGNAL.state(1, "G", upcoming=0) == "rGrG"  # a green is its own phase's
+
+
 def test_a_red_is_red_on_every_link():
     assert SIGNAL.state(0, "r") == SIGNAL.state(1, "r") == "rrrr"
 

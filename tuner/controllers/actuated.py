@@ -8,7 +8,8 @@ The actuated phase machine (paper section 2 and 3):
 - the max-green timer starts when a conflicting call arrives (at green start if
   one is already waiting) and ends the green at max green (a max-out, also when
   the green gaps out on that same step);
-- then yellow, then all-red, then the next phase with a call.
+- then yellow, then all-red, then the next phase with a call, chosen as the green
+  ends (NTCIP 1202's phase next), so that a link green in both stays green between.
 A call on a red phase is any detection since its red began (locking memory).
 
 The max green in force for each green is set by a `MaxGreenPolicy` at green

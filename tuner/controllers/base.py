@@ -125,6 +125,7 @@ class SignalController(abc.ABC):
             for phase in range(self.n_phases)
         ]
         self._phase = 0
+        self._upcoming: int | None = None
         self._red_since_s = [start_s] * self.n_phases
         self._start_green(start_s, None)
 
@@ -132,15 +133,28 @@ class SignalController(abc.ABC):
         """Each phase's signal now."""
         return self._signal
 
+    @property
+    def phase(self) -> int:
+        """The phase whose green, yellow or all-red is running."""
+        return self._phase
+
+    @property
+    def upcoming_phase(self) -> int | None:
+        """In the yellow and all-red, the phase they lead to (chosen when the green
+        ended); None in a green."""
+        return self._upcoming
+
     def step(self, time_s: float, observation: Observation) -> tuple[str, ...]:
         """Advance to `time_s` and return the signal to show from now on."""
         if self._interval == GREEN:
             self._time_green(time_s, observation)
+            if self._interval == YELLOW:  # the green just ended: what comes next
+                self._upcoming = self._next_phase(time_s, observation)
         elif self._interval == YELLOW and time_s - self._interval_start_s >= self.timing.yellow_s:
             self._set_interval(RED, time_s)
             self._red_since_s[self._phase] = time_s
         if self._interval == RED and time_s - self._interval_start_s >= self.timing.all_red_s:
-            self._phase = self._next_phase(time_s, observation)
+            self._phase, self._upcoming = self._upcoming, None
             self._start_green(time_s, observation)
         return self._signal
 
@@ -154,7 +168,9 @@ class SignalController(abc.ABC):
         """One step of the current green: call `_end_green` to end it now."""
 
     def _next_phase(self, time_s: float, observation: Observation) -> int:
-        """The phase to serve after the all-red: the next one in turn."""
+        """The phase to serve after the yellow and all-red, chosen as the green ends
+        (as NTCIP 1202 sets a phase's next at the end of its green): the next one in
+        turn."""
         return self._others[self._phase][0]
 
     @abc.abstractmethod

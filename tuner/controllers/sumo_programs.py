@@ -103,13 +103,15 @@ _MAY_BE_ZERO = ("detector_gap_s", "min_time_loss_s")
 class ProgramPhase:
     """One phase of a SUMO program: green phase `phase` (0 major, 1 minor on the
     paper's site) shows `interval` (a green, its yellow, or the all-red after it)
-    and every other link red."""
+    and every other link red; a yellow or all-red leads to green phase `upcoming`
+    (`Signal.state`: links green in both stay green)."""
 
     phase: int
     interval: str
     duration_s: float
     min_s: float | None = None
     max_s: float | None = None
+    upcoming: int | None = None
 
 
 @dataclass(frozen=True)
@@ -131,10 +133,11 @@ class SumoProgram:
         t = self.timing
         phases = []
         for phase, (min_s, max_s) in enumerate(zip(t.min_green_s, self.max_greens_s)):
+            upcoming = (phase + 1) % len(t.min_green_s)  # SUMO serves them in turn
             phases.append(ProgramPhase(phase, GREEN, min_s, min_s, max_s))
-            phases.append(ProgramPhase(phase, YELLOW, t.yellow_s))
+            phases.append(ProgramPhase(phase, YELLOW, t.yellow_s, upcoming=upcoming))
             if t.all_red_s > 0:
-                phases.append(ProgramPhase(phase, RED, t.all_red_s))
+                phases.append(ProgramPhase(phase, RED, t.all_red_s, upcoming=upcoming))
         return phases
 
 

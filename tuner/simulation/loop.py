@@ -262,11 +262,11 @@ class _ConnectedQueue:
         return CVObservation(last, joined_s - self._red_start_s if last else 0.0, cvs, red_s)
 
 
-def _state_string(signal: Signal, shown: tuple[str, ...]) -> str:
-    """SUMO's state for what a controller shows (each phase's interval, at most
-    one not red)."""
-    phase = next((k for k, interval in enumerate(shown) if interval != RED), 0)
-    return signal.state(phase, shown[phase])
+def _state_string(signal: Signal, controller: SignalController) -> str:
+    """SUMO's state for what a controller shows: its phase's interval, and in a
+    change interval the phase it leads to."""
+    return signal.state(controller.phase, controller.signal()[controller.phase],
+                        controller.upcoming_phase)
 
 
 class _Recorder:
@@ -383,7 +383,7 @@ def _simulate(
     subject, tls_id = files.signal, files.signal.tls_id
     phases = _start(files)
     signal = controller.signal()
-    traci.trafficlight.setRedYellowGreenState(tls_id, _state_string(subject, signal))
+    traci.trafficlight.setRedYellowGreenState(tls_id, _state_string(subject, controller))
     n_steps = int(round(end_s / step_s))
     recorder = _Recorder(files, phases, step_s, from_entry)
 
@@ -412,7 +412,7 @@ def _simulate(
                     if new == RED and old != RED:
                         cv_queues[phase].start_red(time_s)
             signal = new_signal
-            traci.trafficlight.setRedYellowGreenState(tls_id, _state_string(subject, signal))
+            traci.trafficlight.setRedYellowGreenState(tls_id, _state_string(subject, controller))
         if cv_queues is not None:
             for phase, state in enumerate(signal):
                 if state == RED:

@@ -226,7 +226,7 @@ def _tl_logic(program: sumo_programs.SumoProgram, program_id: str, signal: Signa
         if name in _SUMO_KEYS:
             lines.append(f'    <param key="{_SUMO_KEYS[name]}" value="{value!r}"/>')
     for p in program.phases():
-        state = signal.state(p.phase, p.interval)
+        state = signal.state(p.phase, p.interval, p.upcoming)
         limits = "" if p.min_s is None else f' minDur="{p.min_s!r}" maxDur="{p.max_s!r}"'
         lines.append(f'    <phase duration="{p.duration_s!r}"{limits} state="{state}"/>')
     return [*lines, "  </tlLogic>"]

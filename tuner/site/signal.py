@@ -5,7 +5,9 @@ state. A green phase shows some links protected green ('G': they have right of w
 and some permitted green ('g': they yield, as a left turn across oncoming traffic
 does). tuner shows one green phase at a time, then yellow on that phase's green
 links, then all red, so any two green phases are shown apart and no conflict table
-is needed. `program` is the signal's own fixed-time program, the `fixed` reference.
+is needed; a link green in both a phase and the next one stays green through the
+change between them. `program` is the signal's own fixed-time program, the `fixed`
+reference.
 """
 
 from __future__ import annotations
@@ -80,18 +82,21 @@ class Signal:
                     f"{self.link_count} letters and a duration > 0 s"
                 )
 
-    def state(self, phase: int, interval: str) -> str:
+    def state(self, phase: int, interval: str, upcoming: int | None = None) -> str:
         """SUMO's state string for an interval of a phase: its links G or g in the
-        green, y in the yellow, and every other link (and every link in the red) r."""
-        letters = [RED] * self.link_count
-        if interval == GREEN:
-            for link in self.phases[phase].protected_links:
-                letters[link] = GREEN
-            for link in self.phases[phase].permitted_links:
-                letters[link] = PERMITTED
-        elif interval == YELLOW:
-            for link in self.phases[phase].green_links:
-                letters[link] = YELLOW
-        elif interval != RED:
+        green, y in the yellow, and every other link (and every link in the all-red)
+        r; in the yellow and all-red before the `upcoming` phase, a link it also shows
+        green keeps its letter (a through movement green in both, a left going from
+        permitted to protected: it does not stop)."""
+        if interval not in (GREEN, YELLOW, RED):
             raise ValueError(f"interval {interval!r} is none of {GREEN}, {YELLOW}, {RED}")
+        own = self.phases[phase]
+        kept = set() if interval == GREEN or upcoming is None else set(
+            self.phases[upcoming].green_links)  # fmt: skip
+        letters = [RED] * self.link_count
+        for link in own.green_links:
+            if interval == GREEN or link in kept:
+                letters[link] = GREEN if link in own.protected_links else PERMITTED
+            elif interval == YELLOW:
+                letters[link] = YELLOW
         return "".join(letters)
