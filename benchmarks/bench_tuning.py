@@ -9,7 +9,8 @@ chosen parameters are then simulated on held-out seeds (the same seeds for
 both, so the comparison is paired) and the table reports the simulations each
 used, the held-out delay of each choice, and a 95 % confidence interval of the
 paired difference. Target: within 1 % of the grid's held-out delay with at most
-25 % of its simulations.
+25 % of its simulations; with `--stop converged` (issue 19), at most 10 %, at the
+grid's optimum or statistically tied with it.
 
 The full run is about 1,300 one-hour simulations (15-25 minutes on 2 cores);
 `--horizon 600` checks the machinery in about a minute.
@@ -64,7 +65,7 @@ def _simulate(jobs: int, runs: list[tuple[int, int, int]], horizon_s) -> list[fl
     return parallel(delayed(_delay)(a, b, seed, horizon_s) for a, b, seed in runs)
 
 
-MODEL_FILES = ("controller", "evaluation", "measures", "network", "scenario", "simulation")
+MODEL_PACKAGES = ("controllers", "simulation", "site")  # what a simulated delay runs
 
 
 def _model_digest() -> str:
@@ -73,8 +74,8 @@ def _model_digest() -> str:
 
     package = Path(tuner.__file__).parent
     digest = hashlib.sha256()
-    for name in MODEL_FILES:
-        digest.update((package / f"{name}.py").read_bytes())
+    for path in sorted(p for name in MODEL_PACKAGES for p in (package / name).glob("*.py")):
+        digest.update(path.read_bytes())
     digest.update(INTERSECTION_FILE.read_bytes())
     digest.update(repr(load_profile(PROFILE)).encode())
     return digest.hexdigest()[:16]
@@ -118,6 +119,7 @@ def _experiment_file(directory: Path, args) -> Path:
         f'profile = "{PROFILE}"\n'
         f'controller = "{CONTROLLER}"\n'
         f"trials = {args.trials}\n"
+        f'stop = "{args.stop}"\n'
         'sampler = "tpe"\n'
         f"sampler_seed = {args.sampler_seed}\n"
         'pruner = "wilcoxon"\n'
@@ -134,7 +136,10 @@ def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--horizon", type=float, help="simulated seconds (default: the hour)")
     parser.add_argument("--seeds", type=int, default=10, help="training seeds (default 10)")
-    parser.add_argument("--trials", type=int, default=25, help="sampler's trials (default 25)")
+    parser.add_argument("--trials", type=int, default=25,
+                        help="sampler's trials, or their cap with --stop converged (default 25)")
+    parser.add_argument("--stop", choices=("trials", "converged"), default="trials",
+                        help="run every trial, or stop when converged (tuner.search.stopping)")
     parser.add_argument("--holdout", type=int, default=50, help="held-out seeds (default 50)")
     parser.add_argument("--holdout-first", type=int, default=20_000, help="first held-out seed")
     parser.add_argument("--jobs", type=int, default=2, help="processes (default 2)")
@@ -148,7 +153,9 @@ def main(argv: list[str] | None = None) -> int:
     holdout = list(range(args.holdout_first, args.holdout_first + args.holdout))
     horizon = f"{args.horizon:g} s" if args.horizon else "one hour"
     print(f"{PROFILE}, {CONTROLLER}, {horizon}, {len(seeds)} training seeds, "
-          f"{len(holdout)} held-out seeds, {args.jobs} processes", flush=True)  # fmt: skip
+          f"{len(holdout)} held-out seeds, {args.jobs} processes, stop = {args.stop} "
+          f"({args.trials} trials{' at most' if args.stop == 'converged' else ''})",
+          flush=True)  # fmt: skip
 
     # The grid: every point on every training seed.
     points = _grid_points()
@@ -204,7 +211,8 @@ def main(argv: list[str] | None = None) -> int:
     paper_rank = sorted(points, key=lambda p: grid_mean[p]).index(paper_choice) + 1
     rows = [
         ("", "grid search", "TPE + Wilcoxon", "paper's Table 4"),
-        ("trials", f"{len(points)}", f"{outcome.complete} ({outcome.pruned} pruned)", "-"),
+        ("trials", f"{len(points)}", f"{outcome.complete} ({outcome.pruned} pruned"
+         + (", converged" if outcome.converged else "") + ")", "-"),
         ("simulations", f"{len(runs)}", f"{tpe_sims} ({100 * share:.1f} % of the grid's)", "-"),
         ("wall time (2 processes)", f"{grid_wall:.0f} s", f"{tpe_wall:.0f} s", "-"),
         ("chosen gmax1, gmax2", f"{grid_choice[0]}, {grid_choice[1]}",
@@ -231,10 +239,13 @@ def main(argv: list[str] | None = None) -> int:
     print(f"paired difference paper - grid: {paper_diff:+.3f} s/veh ({pct(paper_diff)}), "
           f"95 % CI [{pct(paper_diff - paper_half)}, {pct(paper_diff + paper_half)}]")  # fmt: skip
     within = mean_diff <= 0.01 * grid_avg
+    budget = 0.10 if args.stop == "converged" else 0.25
+    tied = tpe_choice == grid_choice or mean_diff - half <= 0 <= mean_diff + half
     print(
         f"target: within 1 % of the grid's held-out delay: {'yes' if within else 'NO'} "
-        f"({pct(mean_diff)}; CI upper end {pct(mean_diff + half)}); "
-        f"<= 25 % of its simulations: {'yes' if share <= 0.25 else 'NO'} ({100 * share:.1f} %)"
+        f"({pct(mean_diff)}; CI upper end {pct(mean_diff + half)}); the grid's optimum or "
+        f"tied with it: {'yes' if tied else 'NO'}; <= {100 * budget:.0f} % of its "
+        f"simulations: {'yes' if share <= budget else 'NO'} ({100 * share:.1f} %)"
     )
     print(f"held-out evaluation: {len(held)} simulations in {held_wall:.0f} s")  # fmt: skip
     return 0

@@ -322,6 +322,9 @@ def test_a_peer_without_a_space_takes_the_registrys_default_ranges(write_experim
          "params.step: 8 s is above limit2 = 6 s"),
         ('controller = "max-pressure"\nspace = { interval_s = [0, 10], margin_veh = [0, 4] }',
          "params.interval_s"),
+        ('controller = "typical"\nstop = "converged"\nparallel = "async"',
+         'study[0].stop: converged needs parallel = "batches"; drop parallel = "async"'),
+        ('controller = "typical"\nstop = "never"', 'study[0].stop: unknown "never"'),
     ],
 )  # fmt: skip
 def test_bad_controllers_and_spaces_name_the_field(write_experiment, study, message):

@@ -73,6 +73,7 @@ class ToySettings:
     p_threshold: float = 0.1
     parallel: str = "async"  # these tests are of the asynchronous workers (batches: test_batches)
     batch_size: int = 4
+    stop: str = "trials"
 
 
 class ToyObjective(TrialObjective):

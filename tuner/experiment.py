@@ -51,7 +51,7 @@ SWEEP_SCENARIOS = ("1-1", "3-1")
 FIELDS = ("name", "intersection", "horizon_s", "training_seeds", "defaults", "study",
           "robustness", "estimation")  # fmt: skip
 STUDY_FIELDS = ("name", "profile", "controller", "space", "trials", "sampler", "sampler_seed",
-                "pruner", "p_threshold", "parallel", "batch_size", "arrivals",
+                "pruner", "p_threshold", "parallel", "batch_size", "stop", "arrivals",
                 "enqueue_paper", "tie")  # fmt: skip
 ROBUSTNESS_FIELDS = ("seeds", "perturbation", "arrivals", "penetration_rates", "sweep_scenarios",
                      "estimator", "controllers")  # fmt: skip
@@ -98,6 +98,7 @@ class Study:
     # Tied parameters (`tie = { gmax3 = "gmax1" }`): each first one takes the second's
     # value, so it is not searched.
     ties: tuple[tuple[str, str], ...] = ()
+    stop: str = "trials"  # or "converged" (`tuner.search.stopping`), `trials` the cap
 
     def with_ties(self, sampled: dict) -> dict:
         """A trial's parameters with the tied ones filled in."""
@@ -306,7 +307,7 @@ def _study(table: Table, training_seeds, intersection: Intersection | NetworkSit
     trials, pruner, p_threshold = search_budget(
         table, len(training_seeds), "training seeds", "raise training_seeds.count"
     )
-    parallel, batch_size = search_mode(table)
+    parallel, batch_size, stop = search_mode(table)
     study = Study(
         name=table.string("name", f"{profile.name if profile else site_name}-{controller}"),
         profile=profile,
@@ -325,6 +326,7 @@ def _study(table: Table, training_seeds, intersection: Intersection | NetworkSit
         enqueue_paper=table.boolean("enqueue_paper", True),
         demand=site_name if profile is None else profile.name,
         ties=ties,
+        stop=stop,
     )
     if study.paper_params:
         try:

@@ -136,7 +136,7 @@ def _claim(optuna_study, lock, search, target, size, token, slots) -> tuple[list
     grace_s = heartbeat_settings()[1]
     with lock:
         open_trials = _open_trials(optuna_study)
-        if not open_trials and len(finished(optuna_study.get_trials(deepcopy=False))) < target:
+        if not open_trials and not stopped(search.study, optuna_study, target):
             open_trials = _new_batch(search, optuna_study, target, size)
         now_s = time.time()
         free = [t for t in open_trials if _claimable(t, now_s, grace_s)]
@@ -144,6 +144,16 @@ def _claim(optuna_study, lock, search, target, size, token, slots) -> tuple[list
         for t in mine:
             optuna_study._storage.set_trial_user_attr(t._trial_id, CLAIM, [token, now_s])
     return mine, len(open_trials) - len(free)
+
+
+def stopped(study, optuna_study, target: int) -> bool:
+    """Whether the study has `target` finished trials or (`stop = "converged"`) has
+    converged, judged from the finished trials alone."""
+    if len(finished(optuna_study.get_trials(deepcopy=False))) >= target:
+        return True
+    from tuner.search.stopping import converged  # imports optuna
+
+    return study.stop == "converged" and converged(optuna_study)
 
 
 def _set_claims(optuna_study, trials, claim) -> None:

@@ -54,6 +54,7 @@ if TYPE_CHECKING:  # imported lazily: optuna costs half a second at start-up
 # "batches": the same trials whatever the workers (`tuner.search.batches`);
 # "async": each worker samples as soon as it is free (more throughput, no reruns).
 PARALLEL = ("batches", "async")
+STOPS = ("trials", "converged")  # all the trials, or until converged (the trials a cap)
 BATCH_SIZE = 4
 # With n paired seeds the exact Wilcoxon p-value cannot fall below 2**-n, so at
 # p = 0.1 nothing is pruned before 4 seeds; below 6 seeds pruning barely bites.
@@ -75,11 +76,16 @@ def search_budget(table: Table, steps: int, what: str, more: str) -> tuple[int, 
     return trials, pruner, table.number("p_threshold", 0.1, gt=0, lt=1)
 
 
-def search_mode(table: Table) -> tuple[str, int]:
-    """(parallel, batch_size) of a search, read from its file."""
+def search_mode(table: Table) -> tuple[str, int, str]:
+    """(parallel, batch_size, stop) of a search, read from its file: `stop` is
+    "trials" (run all of them) or "converged" (`tuner.search.stopping`, the trials
+    a cap), which batches need, so that every process stops at the same trial."""
     parallel = table.string("parallel", "batches", choices=PARALLEL)
     batch_size = table.integer("batch_size", BATCH_SIZE, ge=1)
-    return parallel, batch_size
+    stop = table.string("stop", "trials", choices=STOPS)
+    table.check(stop == "trials" or parallel == "batches", "stop",
+                "converged needs parallel = \"batches\"", "drop parallel = \"async\"")
+    return parallel, batch_size, stop
 
 
 class Settings(Protocol):
@@ -94,14 +100,16 @@ class Settings(Protocol):
     p_threshold: float
     parallel: str
     batch_size: int
+    stop: str
 
 
 def mode_config(study: Settings) -> dict:
-    """How a study's trials are sampled in parallel, for its identity: batches of
-    another size sample other trials."""
-    if study.parallel == "batches":
-        return {"parallel": "batches", "batch_size": study.batch_size}
-    return {}  # asynchronous, as every study was before batches
+    """How a study's trials are sampled in parallel and when it stops, for its
+    identity: batches of another size sample other trials."""
+    if study.parallel != "batches":
+        return {}  # asynchronous, as every study was before batches
+    stop = {"stop": study.stop} if study.stop != "trials" else {}
+    return {"parallel": "batches", "batch_size": study.batch_size, **stop}
 
 
 def target_trials(study: Settings, trials: int | None = None) -> int:
@@ -383,11 +391,14 @@ class Outcome:
     best_params: dict | None
     paper_value: float | None
     unit: str
+    converged: bool = False  # stopped before its target (`stop = "converged"`)
 
     def line(self) -> str:
+        stopped = ", converged" if self.converged else ""
         parts = [
-            f"{self.name}: {self.complete}/{self.target} trials ({self.pruned} pruned, "
-            f"{self.failed} failed), {self.simulations} simulations, {self.wall_s:.0f} s"
+            f"{self.name}: {self.complete}/{self.target} trials{stopped} ({self.pruned} "
+            f"pruned, {self.failed} failed), {self.simulations} simulations, "
+            f"{self.wall_s:.0f} s"
         ]
         if self.best_params is not None:
             params = ", ".join(f"{k}={v:g}" for k, v in self.best_params.items())
@@ -465,4 +476,5 @@ def run_search(search: Search, url: str, jobs: int = 1, trials: int | None = Non
         best_params=dict(best.params) if best else None,
         paper_value=paper.value if paper_done else None,
         unit=search.unit,
+        converged=snap.complete < target and batches.stopped(study, optuna_study, target),
     )

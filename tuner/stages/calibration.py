@@ -56,8 +56,8 @@ TAU_DEFAULT_S = 1.0  # SUMO's default tau
 OBJECTIVES = {"rms": "weighted RMS relative error over the targets",
               "mean_abs": "weighted mean absolute relative error over the targets"}  # fmt: skip
 FIELDS = ("name", "description", "base", "targets", "validation", "output", "objective", "trials",
-          "sampler_seed", "pruner", "p_threshold", "parallel", "batch_size", "training_seeds",
-          "heldout_seeds", "horizon_s", "space", "start")  # fmt: skip
+          "sampler_seed", "pruner", "p_threshold", "parallel", "batch_size", "stop",
+          "training_seeds", "heldout_seeds", "horizon_s", "space", "start")  # fmt: skip
 
 
 @dataclass(frozen=True)
@@ -97,6 +97,7 @@ class Calibration:
     start: tuple[tuple[str, float], ...]
     storage_path: Path  # the default storage's SQLite file
     sampler: str = "tpe"
+    stop: str = "trials"  # or "converged" (`tuner.search.stopping`), `trials` the cap
 
     @property
     def storage_url(self) -> str:
@@ -198,7 +199,7 @@ def load_calibration(path: Path | str, root: Path | str | None = None) -> Calibr
     table.check(not set(training_seeds) & set(heldout_seeds), "heldout_seeds",
                 "overlaps the training seeds", "raise heldout_seeds.first")  # fmt: skip
     steps = len(groups(targets)) * len(training_seeds)
-    parallel, batch_size = search_mode(table)
+    parallel, batch_size, stop = search_mode(table)
     trials, pruner, p_threshold = search_budget(
         table, steps, "simulations per trial", "add training seeds"
     )
@@ -225,6 +226,7 @@ def load_calibration(path: Path | str, root: Path | str | None = None) -> Calibr
         dimensions=dims,
         start=_start(table.table("start", None), dims),
         storage_path=storage.resolve(),
+        stop=stop,
     )
 
 

@@ -23,6 +23,7 @@ from typing import TYPE_CHECKING
 from tuner.errors import InputError
 from tuner.experiment import Experiment, Study, add_root_argument, load_experiment
 from tuner.paths import shown_url
+from tuner.search import batches
 from tuner.search.engine import (
     Outcome,
     Search,
@@ -32,7 +33,7 @@ from tuner.search.engine import (
 )
 from tuner.search.samplers import make_pruner, make_sampler
 from tuner.search.storage import open_storage
-from tuner.search.trials import best_trial, finished, same_params, state
+from tuner.search.trials import best_trial, same_params, state
 from tuner.site.intersection import simulated_settings
 
 if TYPE_CHECKING:  # imported lazily: optuna costs half a second at start-up
@@ -203,14 +204,14 @@ def is_complete(
     storage: str | None = None,
     trials: int | None = None,
 ) -> bool:
-    """Whether the study has its target number of finished trials (False if missing)."""
+    """Whether the study has its target number of finished trials, or has converged
+    (`stop = "converged"`); False if missing."""
     study = _study_of(experiment, study)
     try:
         optuna_study = load_study(experiment, study, storage)
     except InputError:
         return False
-    done = len(finished(optuna_study.get_trials(deepcopy=False)))
-    return done >= target_trials(study, trials)
+    return batches.stopped(study, optuna_study, target_trials(study, trials))
 
 
 def tune(

@@ -1,0 +1,79 @@
+"""When a study stops (`stop = "converged"`, its `trials` the cap).
+
+The rule: a study has converged when the best full trial (run on every training
+seed, not pruned) beats the best full trial that had finished `patience` trials
+earlier by less than one standard error of their paired difference over the
+training seeds (when it is that same trial: by 0, less than the standard error of
+its own mean). Both ran on the same seeds (common random numbers), so the seed-
+to-seed spread of that difference is the noise an improvement must exceed to be
+told from chance; once the last `patience` trials have found nothing beyond it,
+more trials are unlikely to find a difference worth the simulations. It is the
+comparison Optuna's `Terminator` makes, what is left to gain against the
+objective's error, with training seeds in place of cross-validation folds and the
+observed recent improvement in place of a Gaussian-process regret bound; written
+here because `optuna.terminator` is deprecated since Optuna 4.9 (to be removed in
+6.0) and its regret bound needs torch. Only finished trials are read, so with
+batches of trials every process stops at the same trial.
+"""
+
+from __future__ import annotations
+
+import math
+import statistics
+
+import optuna
+
+PATIENCE = 8  # finished trials without an improvement beyond the error: two batches of four
+
+
+def converged(optuna_study: optuna.Study, patience: int = PATIENCE) -> bool:
+    """Whether the study has converged (module docstring)."""
+    trials = optuna_study.get_trials(deepcopy=False)
+    return recent_improvement(trials, patience) < paired_error(trials, patience)
+
+
+def _pair(trials: list, patience: int):
+    """(best full trial now, best full trial `patience` finished trials ago), or None."""
+    done = sorted((t for t in trials if t.state.is_finished() and t.value is not None),
+                  key=lambda t: t.number)  # fmt: skip
+    full = [t for t in done if t.state == optuna.trial.TrialState.COMPLETE
+            and not t.user_attrs.get("pruned")]  # fmt: skip
+    if len(done) <= patience or not full:
+        return None
+    cut = done[-patience - 1].number
+    before = [t for t in full if t.number <= cut]
+    if not before:
+        return None
+    return min(full, key=lambda t: t.value), min(before, key=lambda t: t.value)
+
+
+def _differences(now, before) -> list[float]:
+    """Per training seed (pruning step), `before` less `now`: what `now` saves."""
+    steps = sorted(set(now.intermediate_values) & set(before.intermediate_values))
+    return [before.intermediate_values[k] - now.intermediate_values[k] for k in steps]
+
+
+def recent_improvement(trials: list, patience: int) -> float:
+    """How much the best full trial improved on the best of `patience` finished
+    trials ago, as the mean paired difference over the training seeds (inf until
+    there is a full trial before the window)."""
+    pair = _pair(trials, patience)
+    if pair is None:
+        return math.inf
+    differences = _differences(*pair)
+    return statistics.fmean(differences) if differences else math.inf
+
+
+def paired_error(trials: list, patience: int) -> float:
+    """The standard error of that paired difference over the training seeds; with
+    no new best in the window (the same trial, improvement 0), the standard error
+    of the best's own mean over its seeds."""
+    pair = _pair(trials, patience)
+    if pair is None:
+        return 0.0
+    now, before = pair
+    if now.number == before.number:
+        values = list(now.intermediate_values.values())
+    else:
+        values = _differences(now, before)
+    return statistics.stdev(values) / math.sqrt(len(values)) if len(values) > 1 else 0.0
