@@ -365,7 +365,14 @@ def _start(files: ScenarioFiles) -> _PhaseLanes:
                  for street in files.streets]  # fmt: skip
     else:
         names = dict.fromkeys(lane for phase in phases for lane in phase.lanes)
-        sensed = {n: _Lane(n, queue_detector(n), traci.vehicle.getLength) for n in names}
+        lengths_m: dict[str, float] = {}  # a vehicle's length never changes: read it once
+
+        def length_m(vehicle: str) -> float:
+            if vehicle not in lengths_m:
+                lengths_m[vehicle] = traci.vehicle.getLength(vehicle)
+            return lengths_m[vehicle]
+
+        sensed = {n: _Lane(n, queue_detector(n), length_m) for n in names}
         lanes = [[sensed[name] for name in phase.lanes] for phase in phases]
     links = traci.trafficlight.getControlledLinks(files.signal.tls_id)  # (in, out, via) each
     whole = []
