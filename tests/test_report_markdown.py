@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import math
+from types import SimpleNamespace
 
 import numpy as np
 import pandas as pd
@@ -36,3 +37,15 @@ def test_csv_cells_have_one_format(tmp_path):
     assert cell(np.bool_(True), "pruned") == "true" and cell(None, "x") == ""
     path = write_csv(pd.DataFrame({"n": [3], "delay_s": [1.5]}), tmp_path / "t.csv")
     assert path.read_bytes() == b"n,delay_s\n3,1.5000\n"
+
+
+def test_adaptive_replication_states_the_seeds_of_each_row():
+    results = pd.DataFrame([{"scenario": s, "arrivals": "random", "street": street, "seed": seed}
+                            for s, n in (("1-0", 5), ("1-1", 10)) for seed in range(n)
+                            for street in ("overall", "major")])  # fmt: skip
+    adaptive = SimpleNamespace(robustness=SimpleNamespace(until="decided", seeds=range(30)))
+    line = md.seeds_used(adaptive, results)
+    assert line.startswith("\n- Seeds per row: added 5 at a time") and "up to 30" in line
+    assert line.endswith("1-0 random 5, 1-1 random 10.")
+    fixed = SimpleNamespace(robustness=SimpleNamespace(until="all", seeds=range(30)))
+    assert md.seeds_used(fixed, results) == ""

@@ -124,6 +124,9 @@ class Robustness:
     # The controllers the stage runs (registry order), typical actuated control, the
     # baseline, among them; a tuned one needs a study for every profile.
     controllers: tuple[str, ...] = ()
+    # "all": every seed; "decided": seeds added until each comparison is decided, up to
+    # all of them (`tuner.stages.replication`).
+    until: str = "all"
 
 
 @dataclass(frozen=True)
@@ -336,14 +339,31 @@ def _study(table: Table, training_seeds, intersection: Intersection | NetworkSit
     return study
 
 
-def _robustness(rob: Table, training_seeds: tuple[int, ...], studies,
-                intersection: Intersection) -> Robustness:  # fmt: skip
-    rob.allow(ROBUSTNESS_FIELDS)
-    seeds = rob.seeds("seeds", 10_000)
+def _held_out(rob: Table, training_seeds: tuple[int, ...]) -> tuple[tuple[int, ...], str]:
+    """The stage's seeds and how many it runs: `{ first, count }` (all of them) or
+    `{ first, max, until = "decided" }` (`tuner.stages.replication`: up to max)."""
+    if "until" in rob.table("seeds").data:
+        table = rob.table("seeds")
+        table.allow(("first", "max", "until"))
+        until = table.string("until", choices=("decided",))
+        count = table.integer("max", ge=2)  # a paired interval needs two seeds
+        first = table.integer("first", 10_000, ge=0)
+        seeds = tuple(range(first, first + count))
+    else:
+        seeds, until = rob.seeds("seeds", 10_000), "all"
     overlap = set(seeds) & set(training_seeds)
     rob.check(not overlap, "seeds", f"overlaps the training seeds ({min(overlap or [0])}...)",
               "held-out seeds must be disjoint: raise robustness.seeds.first")  # fmt: skip
+    return seeds, until
+
+
+def _robustness(rob: Table, training_seeds: tuple[int, ...], studies,
+                intersection: Intersection) -> Robustness:  # fmt: skip
+    rob.allow(ROBUSTNESS_FIELDS)
+    seeds, until = _held_out(rob, training_seeds)
     rates = rob.numbers("penetration_rates", (), gt=0, le=1)
+    rob.check(until == "all" or not rates, "seeds.until", "decided does not drive the "
+              "penetration sweep", "leave until out, or drop penetration_rates")  # fmt: skip
     rob.check(len(set(rates)) == len(rates), "penetration_rates", "a rate is given twice",
               "give each once")  # fmt: skip
     scenarios = rob.strings("sweep_scenarios", SWEEP_SCENARIOS)
@@ -353,6 +373,7 @@ def _robustness(rob: Table, training_seeds: tuple[int, ...], studies,
                   "write one like '1-1' (profile number, then demand level 0-4)")  # fmt: skip
     return Robustness(
         seeds=seeds,
+        until=until,
         perturbation=rob.number("perturbation", 0.2, gt=0, lt=1),
         arrivals=rob.strings("arrivals", ARRIVALS, choices=ARRIVALS),
         penetration_rates=tuple(sorted(rates)),
@@ -450,12 +471,10 @@ def _site_robustness(table: Table, training_seeds, studies,
               f"the +-{perturbation:g} design scales two street groups, and the site names "
               f"{len(groups)} ({', '.join(groups) or 'none'})",
               "give two in its intersection file's [groups] table")  # fmt: skip
-    seeds = rob.seeds("seeds", 10_000)
-    overlap = set(seeds) & set(training_seeds)
-    rob.check(not overlap, "seeds", f"overlaps the training seeds ({min(overlap or [0])}...)",
-              "held-out seeds must be disjoint: raise robustness.seeds.first")  # fmt: skip
+    seeds, until = _held_out(rob, training_seeds)
     return Robustness(seeds=seeds, perturbation=perturbation, arrivals=(SITE_DEMAND,),
-                      controllers=_stage_controllers(rob, studies, intersection))  # fmt: skip
+                      controllers=_stage_controllers(rob, studies, intersection),
+                      until=until)  # fmt: skip
 
 
 def _site_estimation(table: Table, intersection: Intersection | NetworkSite) -> Estimation | None:

@@ -30,6 +30,7 @@ def header(inputs, csv_files: list[str]) -> str:
     horizon = (f"{experiment.horizon_s / 60:g} minutes of each profile" if experiment.horizon_s
                else "each profile in full")  # fmt: skip
     files = ", ".join(f"`{name}`" for name in csv_files)
+    used = md.seeds_used(experiment, results)  # with adaptive replication
     intro = (
         f"Tuned actuated signal timing for {', '.join(inputs.own_profiles)} at "
         f"`{experiment.intersection_file.name}`, simulated in SUMO: typical actuated control "
@@ -44,7 +45,7 @@ def header(inputs, csv_files: list[str]) -> str:
 
 {intro}
 
-- Experiment `{shown(experiment.path)}`; simulated horizon: {horizon}.
+- Experiment `{shown(experiment.path)}`; simulated horizon: {horizon}.{used}
 - Both controllers run on the same seeds, so every comparison is paired by seed. % improvement =
   (Typ - QL-B) / Typ x 100 (positive: QL-B better); "95 % CI" is the t-interval of the mean
   paired difference Typ - QL-B; p is the two-sided Wilcoxon signed-rank test of the same

@@ -8,6 +8,8 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 
+from tuner.stages import replication
+
 DASH = "–"
 ALIGN_MARKS = {"l": ":--", "r": "--:", "c": ":-:"}
 
@@ -94,6 +96,21 @@ def seed_range(seeds: list[int]) -> str:
     if seeds == list(range(seeds[0], seeds[-1] + 1)):
         return f"seeds {seeds[0]}-{seeds[-1]}"
     return "seeds " + ", ".join(str(s) for s in seeds)
+
+
+def seeds_used(experiment, results) -> str:
+    """With adaptive replication (`seeds.until = "decided"`), a list item (after a
+    newline) giving how many held-out seeds each scenario and arrival type used; ""
+    otherwise."""
+    if experiment.robustness.until != "decided":
+        return ""
+    overall = results[results["street"] == "overall"]
+    counts = overall.groupby(["scenario", "arrivals"])["seed"].nunique()
+    cells = ", ".join(f"{scenario} {arrivals} {n}" for (scenario, arrivals), n in counts.items())
+    return (f"\n- Seeds per row: added {replication.SEED_BATCH} at a time until the row's "
+            "comparisons were decided (a 95 % CI excluding 0, or narrower than "
+            f"{replication.DECIDED_FRACTION * 100:g} % of typical control's mean delay), up to "
+            f"{len(experiment.robustness.seeds)} (`tuner.stages.replication`): {cells}.")
 
 
 def tuned_minus(differences, names: dict, reference: str) -> str:

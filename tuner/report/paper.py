@@ -27,6 +27,7 @@ def header(inputs, csv_files: list[str]) -> str:
                    else "the paper's Table 4 parameters (`--params paper`)")  # fmt: skip
     plural = "y" if len(inputs.studies) == 1 else "ies"
     files = ", ".join(f"`{name}`" for name in csv_files)
+    used = md.seeds_used(experiment, results)  # with adaptive replication
     return f"""# Report: {experiment.name}
 
 Comert, Cetin and Begashaw, *A Simple Traffic Signal Control Using Queue Length Information*,
@@ -37,7 +38,7 @@ out: confidence intervals and paired tests.
   {len(inputs.studies)} tuned stud{plural}; simulated horizon: {horizon}.
 - Robustness stage: {len(seeds)} held-out seed{"s" if len(seeds) != 1 else ""}
   ({md.seed_range(seeds)}), the same for both controllers, so every comparison is paired (the
-  paper: 30 seeds, no intervals). The perturbed scenarios use {source_text}.
+  paper: 30 seeds, no intervals). The perturbed scenarios use {source_text}.{used}
 - Conventions: % improvement = (Typ - QL-B) / Typ x 100, as the paper computes it. "95 % CI" is
   the t-interval of the mean paired difference Typ - QL-B (positive: QL-B better); p is the
   two-sided Wilcoxon signed-rank test of the same differences (exact, zero differences

@@ -59,7 +59,7 @@ from tuner.paths import shown
 from tuner.simulation.saturation import saturation_flow
 from tuner.site.intersection import simulated_settings
 from tuner.stages import cluster as dask_cluster
-from tuner.stages import results
+from tuner.stages import replication, results
 from tuner.stages.results import Run
 from tuner.vocabulary import SITE_SCENARIO, is_base, profile_numbers, scenarios
 
@@ -223,6 +223,31 @@ def plan(experiment, params: str = "best", seeds: int | None = None, frozen=None
     return runs
 
 
+def needed(experiment, params: str, frozen, done: set[tuple]) -> list[Run]:
+    """With `seeds.until = "decided"` (`tuner.stages.replication`): the runs the
+    stage needs so far, batch of seeds by batch, each batch only for the cells
+    still undecided on the batches before; stops at the first batch not yet done."""
+    every = plan(experiment, params, None, frozen)
+    cells = {_cell(run) for run in every}
+    runs, seen = [], set()
+    for batch in replication.steps(experiment.robustness.seeds):
+        step = [r for r in every if r.seed in batch and _cell(r) in cells]
+        runs += step
+        seen |= set(batch)
+        if any(r.key not in done for r in step):
+            return runs
+        overall = results.load_results(experiment)
+        cells = replication.undecided(overall[overall["street"] == "overall"], cells, seen,
+                                      registry.BASELINE)  # fmt: skip
+        if not cells:
+            break
+    return runs
+
+
+def _cell(run: Run) -> tuple:
+    return tuple(getattr(run, key) for key in replication.CELL)
+
+
 def _scenarios(experiment, demand: str) -> list[tuple[str, float, float]]:
     """A demand's scenarios (label, major_scale, minor_scale): a profile's five; a
     network site's own demand ("own"), and with a perturbation its two street groups
@@ -248,6 +273,7 @@ def _config(experiment) -> dict:
     rob = experiment.robustness
     return {
         "seeds": list(rob.seeds),
+        **({"until": rob.until} if rob.until != "all" else {}),
         "perturbation": rob.perturbation,
         "arrivals": list(rob.arrivals),
         "horizon_s": experiment.horizon_s,
@@ -299,6 +325,10 @@ def run_robustness(
     _check_params_mode(params)
     if jobs is not None and jobs < 1:
         raise InputError(f"--jobs: must be >= 1, got {jobs}")
+    adaptive = experiment.robustness.until == "decided"
+    if adaptive and seeds is not None:
+        raise InputError("--seeds: robustness.seeds.until = \"decided\" picks the seeds "
+                         "itself; leave --seeds out")  # fmt: skip
     frozen = frozen_params(experiment, params, storage)
     runs = plan(experiment, params, seeds, frozen)
     config = _config(experiment)
@@ -313,6 +343,8 @@ def run_robustness(
         if not experiment.on_network_site and not results.has_saturation_flow(conn):
             results.save_saturation_flow(conn, saturation_flow(experiment.intersection))
         done = results.done(conn)
+        if adaptive:
+            runs = needed(experiment, params, frozen, done)
         pending = [r for r in runs if r.key not in done]
         if client is None:
             n_jobs = max(1, min(jobs or os.cpu_count() or 1, len(pending)))
@@ -320,15 +352,20 @@ def run_robustness(
         else:
             n_jobs = dask_cluster.workers(client)
             simulate = functools.partial(dask_cluster.execute, client, _simulate)
-        simulated = 0
-        if pending:
-            simulated = _run_pending(conn, experiment, len(runs), pending, simulate, callback,
-                                     progress)  # fmt: skip
+        simulated, already = 0, len(runs) - len(pending)
+        while pending:
+            simulated += _run_pending(conn, experiment, len(runs), pending, simulate, callback,
+                                      progress)  # fmt: skip
+            if not adaptive:
+                break
+            done = results.done(conn)
+            runs = needed(experiment, params, frozen, done)
+            pending = [r for r in runs if r.key not in done]
     finally:
         conn.close()
         if client is not None:
             client.close()
-    return StageSummary(path, len(runs), len(runs) - len(pending), len(pending), simulated,
+    return StageSummary(path, len(runs), already, len(runs) - already, simulated,
                         time.perf_counter() - start, n_jobs,
                         sum(r.is_sweep for r in runs))  # fmt: skip
 
@@ -441,6 +478,8 @@ def is_complete(experiment, params: str = "best", storage: str | None = None) ->
         done = results.done(conn)
     finally:
         conn.close()
+    if experiment.robustness.until == "decided":
+        return all(r.key in done for r in needed(experiment, params, frozen, done))
     return all(r.key in done for r in plan(experiment, params, None, frozen))
 
 
