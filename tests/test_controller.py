@@ -196,6 +196,7 @@ def test_an_uncalled_phase_is_skipped_for_the_next_called_one():
 def test_the_next_phase_is_chosen_when_the_green_ends_and_shown_through_the_change():
     timing = Timing((10.0, 5.0, 5.0), 2.0, 1.0, 3.0, 300.0)
     controller = ActuatedController(timing, FixedMaxGreen((20.0, 15.0, 15.0)))
+    assert (controller.phase, controller.upcoming_phase) == (0, None)  # a green
     # phase 2 is called at 1; phase 1 only at 11, in phase 0's yellow (10-12): too
     # late, the green chose phase 2 when it ended (NTCIP 1202's phase next)
     shown = play(controller, 14, detected([], [11], [1]))

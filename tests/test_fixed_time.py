@@ -86,9 +86,20 @@ def test_a_sites_webster_plan_per_interval_on_three_phases():
     assert controller.plans_s == plans and controller.interval_s == 900.0
     with pytest.raises(InputError, match="^params: webster takes exactly no parameters; got x"):
         fixed_time.build_site_webster({"x": 1}, timing, demand=demand, saturation_flow_veh_h=1800)
-    busy = fixed_time.LaneDemand(({("a", "through"): 1800.0},), lanes, (frozenset(),) * 3, 900)
-    with pytest.raises(InputError, match=r"webster: demand interval 0 \(0-900 s\) has Y = sum"):
+    busy = fixed_time.LaneDemand(({}, {("a", "through"): 1800.0}), lanes, (frozenset(),) * 3,
+                                 900)  # fmt: skip
+    with pytest.raises(InputError, match=r"^webster: demand interval 1 \(900-1800 s\) has Y = "):
         fixed_time.site_webster_plans_s(busy, 1800.0, timing)
+    with pytest.raises(InputError, match="^saturation_flow_veh_h: must be > 0, got 0$"):
+        fixed_time.site_webster_plans_s(demand, 0.0, timing)
+    with pytest.raises(InputError, match="at a saturation flow of 0.5 veh/h"):  # positive: taken
+        fixed_time.site_webster_plans_s(demand, 0.5, timing)
+    assert fixed_time.site_webster_plans_s(demand, 1.5e6, timing)[0] == (10.0, 10.0, 5.0)
+    # a left that only a permitted phase serves counts there
+    permitted = fixed_time.LaneDemand(({("b", "left"): 180.0},), (frozenset(),) * 3,
+                                      (frozenset({("b", "left")}), frozenset(), frozenset()),
+                                      900)  # fmt: skip
+    assert fixed_time.site_webster_plans_s(permitted, 1800.0, timing)[0][0] > 10.0
 
 
 def test_webster_plans_follow_the_profile_and_its_scales():

@@ -87,6 +87,15 @@ def test_the_program_cycles_green_yellow_all_red_for_each_street():
     assert [p.interval for p in phases] == ["G", "y", "G", "y"]
 
 
+def test_each_change_leads_to_the_next_phase_in_turn():
+    three = Timing((10.0, 5.0, 5.0), 2.0, 1.0, 3.0, 300.0)
+    params = ACTUATED | {"gmax3": 8.0}
+    phases = make_program("sumo-actuated", params, three).phases()
+    assert [(p.phase, p.interval, p.upcoming) for p in phases] == [
+        (0, "G", None), (0, "y", 1), (0, "r", 1), (1, "G", None), (1, "y", 2), (1, "r", 2),
+        (2, "G", None), (2, "y", 0), (2, "r", 0)]  # fmt: skip
+
+
 def test_the_program_file_uses_the_keys_sumo_reads():
     program = make_program("sumo-delay-based", DELAY_BASED, TIMING)
     logic = ET.fromstring(program_additional(program, PAPER_SIGNAL)).find("tlLogic")
