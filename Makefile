@@ -51,11 +51,11 @@ bench-tuning: $(STAMP)  ## Optuna with pruning against the full grid, all trials
 bench-resco: $(STAMP)  ## bare sumo on RESCO's cologne1 and ingolstadt1 under their own programs
 	$(BIN)/python benchmarks/bench_resco_fixed.py
 
-resco: $(STAMP)  ## RESCO's cologne1 and ingolstadt1: tune, held-out seeds, report (about 35 min)
+resco: $(STAMP)  ## RESCO's cologne1 and ingolstadt1: tune, held-out seeds, report (about 45 min)
 	$(BIN)/tuner run studies/cologne1.toml
 	$(BIN)/tuner run studies/ingolstadt1.toml
 
-main-and-5th: $(STAMP)  ## the four-leg example from counts: tune, held-out seeds, report (about 17 min)
+main-and-5th: $(STAMP)  ## the four-leg example from counts: tune, held-out seeds, report (about 11 min)
 	$(BIN)/tuner run studies/main-and-5th.toml
 
 bench-batches: $(STAMP)  ## reproducible (batched) tuning against asynchronous workers
