@@ -145,7 +145,7 @@ def _lanes_making(net, wheres: set[tuple[str, str]]) -> dict[tuple[str, str], li
 def approach_names(site: NetworkSite) -> dict[str, str]:
     """Each incoming edge of the signal -> its street name in the net ("" if none)."""
     net = read_net(site.net_file)
-    return {edge.getID(): edge.getName() or "" for edge in _incoming(net, site.tls_id)}
+    return {edge.getID(): edge.getName() or "" for edge in incoming_edges(net, site.tls_id)}
 
 
 @functools.lru_cache(maxsize=4)
@@ -168,7 +168,8 @@ def route_edges(element: ET.Element, root: ET.Element, net) -> list[str]:
     return list(_shortest_path(net, origin, goal))
 
 
-def _incoming(net, tls_id: str) -> list:
+def incoming_edges(net, tls_id: str) -> list:
+    """The light's incoming edges (sumolib edges), in link order."""
     return list({c[0].getEdge(): None for c in net.getTLS(tls_id).getConnections()})
 
 
@@ -176,7 +177,7 @@ def _incoming(net, tls_id: str) -> list:
 def _movements(net_file: Path, route_files: tuple[Path, ...], tls_id: str,
                contents: tuple[str, ...]) -> dict[str, tuple[str, str]]:  # fmt: skip
     net = read_net(net_file)
-    incoming = {edge.getID() for edge in _incoming(net, tls_id)}
+    incoming = {edge.getID() for edge in incoming_edges(net, tls_id)}
     table = {}
     for path in route_files:
         root = ET.parse(path).getroot()

@@ -28,7 +28,7 @@ import numpy as np
 
 from tuner.errors import InputError
 from tuner.paths import digest, file_sha256
-from tuner.simulation.approaches import read_net, route_edges
+from tuner.simulation.approaches import incoming_edges, read_net, route_edges
 from tuner.simulation.network import _source, _write_atomically, cache_dir
 from tuner.site.network_site import NetworkSite
 
@@ -72,7 +72,7 @@ def scaled_site(site: NetworkSite, group_scale: Mapping[str, float], seed: int) 
 
 def _edge_groups(net, site: NetworkSite) -> dict[str, str]:
     """Incoming edge id -> its group; InputError for an edge not entering the signal."""
-    incoming = {c[0].getEdge().getID() for c in net.getTLS(site.tls_id).getConnections()}
+    incoming = {edge.getID() for edge in incoming_edges(net, site.tls_id)}
     edge_group = {}
     for group, edges in site.groups.items():
         for edge in edges:
