@@ -158,8 +158,11 @@ def test_the_pool_tracker_s_cleanup_warnings_are_filtered_in_its_processes(monke
 
 
 SWALLOWED_CTRL_C = """
-import sys, time
+import signal, sys, time
 from tuner.errors import deliver_swallowed_interrupts
+# Ctrl-C handled as an interactive shell leaves it, even when the tests run as a
+# background job (SIGINT ignored, where interrupt_main does nothing)
+signal.signal(signal.SIGINT, signal.default_int_handler)
 if sys.argv[1] == "hook":
     deliver_swallowed_interrupts()
     deliver_swallowed_interrupts()  # a second call adds nothing
