@@ -229,16 +229,17 @@ def needed(experiment, params: str, frozen, done: set[tuple]) -> list[Run]:
     still undecided on the batches before; stops at the first batch not yet done."""
     every = plan(experiment, params, None, frozen)
     cells = {_cell(run) for run in every}
-    runs, seen = [], set()
+    runs, seen, overall = [], set(), None
     for batch in replication.steps(experiment.robustness.seeds):
         step = [r for r in every if r.seed in batch and _cell(r) in cells]
         runs += step
         seen |= set(batch)
         if any(r.key not in done for r in step):
             return runs
-        overall = results.load_results(experiment)
-        cells = replication.undecided(overall[overall["street"] == "overall"], cells, seen,
-                                      registry.BASELINE)  # fmt: skip
+        if overall is None:  # read once: each step judges only the seeds before it
+            rows = results.load_results(experiment)
+            overall = rows[rows["street"] == "overall"]
+        cells = replication.undecided(overall, cells, seen, registry.BASELINE)
         if not cells:
             break
     return runs
