@@ -113,6 +113,13 @@ def _counts(element: ET.Element, begin_s: float, end_s: float, interval_s: float
     return out
 
 
+def poisson_rate_veh_s(period: str) -> float | None:
+    """The rate of a flow's Poisson `period="exp(rate)"` (veh/s), None for a fixed period."""
+    if period.startswith("exp(") and period.endswith(")"):
+        return float(period[4:-1])
+    return None
+
+
 def _flow_rate_veh_s(flow: ET.Element, length_s: float) -> float:
     """A flow's mean rate (veh/s) in SUMO's terms (vehsPerHour, perHour, period,
     exp(rate), probability per second, number over its begin-end)."""
@@ -121,9 +128,8 @@ def _flow_rate_veh_s(flow: ET.Element, length_s: float) -> float:
             return float(flow.get(name)) / 3600.0
     period = flow.get("period")
     if period is not None:
-        if period.startswith("exp("):
-            return float(period[4:-1])
-        return 1.0 / float(period)
+        rate = poisson_rate_veh_s(period)
+        return 1.0 / float(period) if rate is None else rate
     if flow.get("probability") is not None:
         return float(flow.get("probability"))
     if flow.get("number") is not None and length_s > 0:

@@ -28,7 +28,12 @@ import numpy as np
 
 from tuner.errors import InputError
 from tuner.paths import digest, file_sha256
-from tuner.simulation.approaches import incoming_edges, read_net, route_edges
+from tuner.simulation.approaches import (
+    incoming_edges,
+    poisson_rate_veh_s,
+    read_net,
+    route_edges,
+)
 from tuner.simulation.network import _source, _write_atomically, cache_dir
 from tuner.site.network_site import NetworkSite
 
@@ -129,8 +134,9 @@ def _scaled_flow(flow: ET.Element, factor: float) -> ET.Element:
             value = min(value, 1.0) if name == "probability" else value
             flow.set(name, str(round(value)) if name == "number" else f"{value:.6g}")
     period = flow.get("period")
-    if period is not None and period.startswith("exp(") and period.endswith(")"):
-        flow.set("period", f"exp({float(period[4:-1]) * factor:.9g})")  # a Poisson rate
+    rate = None if period is None else poisson_rate_veh_s(period)
+    if rate is not None:
+        flow.set("period", f"exp({rate * factor:.9g})")
     elif period is not None:
         flow.set("period", f"{float(period) / factor:.6g}")
     return flow
