@@ -2,7 +2,7 @@
 and ingolstadt1 (scenarios/intersections/, from scenarios/networks/) under each
 network's own program.
 
-Three runs per site and seed 1-3, interleaved:
+Eleven runs per site, seeds 1-11, interleaved:
 - bare `sumo` as RESCO runs it (`resco_benchmark/multi_signal.py`: the net and route
   file over RESCO's begin and end, `--time-to-teleport -1`,
   `--tripinfo-output.write-unfinished`, no step log, no warnings), with `--seed` in
@@ -38,7 +38,7 @@ from tuner.simulation.network import build_scenario, sumo_binary, sumo_version
 from tuner.simulation.sites import load_site
 
 SITES = ("cologne1", "ingolstadt1")
-SEEDS = (1, 2, 3)
+SEEDS = tuple(range(1, 12))  # 11 interleaved runs of each, as bench_evaluation
 
 
 def resco_delay_s(tripinfo: Path) -> tuple[float, int]:
@@ -67,7 +67,8 @@ def _timed_sumo(args: list[str]) -> float:
 
 
 def main() -> None:
-    print(f"{sumo_version()}; each network's own program; seeds {SEEDS}, interleaved")
+    seeds = f"seeds {SEEDS[0]}-{SEEDS[-1]}"
+    print(f"{sumo_version()}; each network's own program; {seeds}, interleaved")
     for name in SITES:
         site = load_site(name)
         files = build_scenario(site, None)

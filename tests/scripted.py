@@ -1,6 +1,7 @@
 """A scripted `tuner.controllers.base.Observation`, a driver and the timing the
 controller tests share, for controller tests without SUMO."""
 
+import math
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 
@@ -69,3 +70,49 @@ def intervals(shown: dict, phase: int) -> list[tuple]:
         else:
             out.append([state, t, t + step_s])
     return [tuple(x) for x in out]
+
+
+def random_world(seed: int, n_phases: int, seconds: float):
+    """A script for `play` of busy random traffic: each phase's loop sees vehicles at
+    Poisson times (about one every 4 to 12 s; every other one on the half-second grid,
+    where a decision a step early or late shows), its queue and the distances of its
+    approaching vehicles change every second."""
+    import numpy as np
+
+    rng = np.random.default_rng(seed)
+    times_s = []
+    for _ in range(n_phases):
+        times = np.cumsum(rng.exponential(rng.uniform(4, 12), int(seconds)))
+        times[::2] = np.round(times[::2] * 2) / 2
+        times_s.append(np.sort(times))
+    queues = rng.integers(0, 15, size=(int(seconds) + 2, n_phases)).astype(float)
+    distances_m = rng.uniform(0, 300, size=(int(seconds) + 2, n_phases, 4))
+
+    def script(t: float) -> Scripted:
+        gaps_s = []
+        for times in times_s:
+            k = np.searchsorted(times, t, side="right")
+            gaps_s.append(t - times[k - 1] if k else NEVER_S)
+        second = int(t)
+        distances = tuple(map(tuple, distances_m[second]))
+        return Scripted(tuple(gaps_s), tuple(queues[second]), distances)
+
+    return script
+
+
+def play_skipping(controller, seconds: float, script: Callable[[float], Scripted],
+                  step_s: float = 1.0):  # fmt: skip
+    """As `play`, but stepping the controller only at the steps `next_decision_s` asks
+    for, as the simulation loop does (the signal held in between); the steps it asked."""
+    shown = {0.0: controller.signal()}
+    asked, decision_step = [], 1
+    for k in range(1, round(seconds / step_s) + 1):
+        if k < decision_step:
+            shown[k * step_s] = shown[(k - 1) * step_s]
+            continue
+        observation = script(k * step_s)
+        shown[k * step_s] = controller.step(k * step_s, observation)
+        asked.append(k)
+        decision_s = controller.next_decision_s(k * step_s, observation)
+        decision_step = max(k + 1, math.floor(decision_s / step_s + 1e-9))
+    return shown, asked

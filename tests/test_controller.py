@@ -5,7 +5,15 @@ import re
 
 import pytest
 
-from tests.scripted import TIMING, Scripted, detected, intervals, play
+from tests.scripted import (
+    TIMING,
+    Scripted,
+    detected,
+    intervals,
+    play,
+    play_skipping,
+    random_world,
+)
 from tuner.controllers.actuated import (
     ActuatedController,
     FixedMaxGreen,
@@ -14,6 +22,10 @@ from tuner.controllers.actuated import (
     make_policy,
 )
 from tuner.controllers.base import GREEN, RED, YELLOW, parse_params
+from tuner.controllers.dynamic_max import DynamicMaxGreen
+from tuner.controllers.fixed_time import FixedTimeController
+from tuner.controllers.max_pressure import MaxPressureController
+from tuner.controllers.sotl import SotlController
 from tuner.errors import InputError
 from tuner.site.intersection import Timing
 
@@ -399,3 +411,54 @@ def test_eq2_as_printed_counts_a_phase_not_served_yet_as_no_queue():
     controller.finish(40.0)
     assert [(g.phase, g.start_s, g.max_green_s) for g in controller.greens] == [
         (0, 0.0, 10.0), (2, 13.0, 30.0)]
+
+
+def _every_controller(timing):
+    """One of each controller family on `timing`, fresh each call."""
+    n = len(timing.min_green_s)
+    return {
+        "typical": lambda: ActuatedController(timing, FixedMaxGreen((40.0, 15.0, 30.0, 12.0)[:n])),
+        "ql": lambda: ActuatedController(
+            timing, QueueLengthMaxGreen(3.0, (20.0, 8.0, 15.0, 6.0)[:n], 300.0)),
+        "dynamic-max": lambda: ActuatedController(
+            timing, DynamicMaxGreen((20.0, 6.0, 15.0, 6.0)[:n], (60.0, 30.0, 45.0, 20.0)[:n], 2.0)),
+        "max-pressure": lambda: MaxPressureController(timing, 5.0, 1.0),
+        "fixed": lambda: FixedTimeController(timing, [(30.0, 12.0, 20.0, 9.0)[:n],
+                                                      (25.0, 20.0, 15.0, 10.0)[:n]], 600.0),
+        "sotl": lambda: SotlController(timing, 40.0, 30.0, 3.0),
+    }
+
+
+FOUR_PHASES = Timing(min_green_s=(10.0, 5.0, 8.0, 5.0), yellow_s=3.0, all_red_s=2.0, gap_s=3.0,
+                     max_green_upper_bound_s=300.0)
+
+
+@pytest.mark.parametrize("timing", [TIMING, FOUR_PHASES], ids=["two phases", "four phases"])
+@pytest.mark.parametrize("step_s", [1.0, 0.5])
+@pytest.mark.parametrize("name", list(_every_controller(TIMING)))
+def test_stepping_only_at_next_decision_changes_nothing(name, step_s, timing):
+    # the simulation loop skips the steps before a controller's next_decision_s: in busy
+    # random traffic that must give the very signals and greens of stepping every step
+    make = _every_controller(timing)[name]
+    script = random_world(7, len(timing.min_green_s), 1800.0)
+    every, skipping = make(), make()
+    shown = play(every, 1800.0, script, step_s)
+    shown_skipping, asked = play_skipping(skipping, 1800.0, script, step_s)
+    assert shown_skipping == shown
+    assert skipping.greens == every.greens and len(every.greens) > 40
+    if name != "sotl":  # SOTL's kappa counts every step
+        assert len(asked) < 0.9 * len(shown)
+
+
+def test_an_actuated_green_with_a_call_is_left_alone_until_min_green_gap_or_max():
+    controller = ActuatedController(TIMING, FixedMaxGreen((40.0, 15.0)))
+    # a minor call at 2 s, the major loop busy until 20 s, then quiet
+    controller.step(2.0, Scripted((0.0, 0.0)))
+    assert controller.next_decision_s(2.0, Scripted((0.0, 0.0))) == 10.0  # min green
+    assert controller.next_decision_s(12.0, Scripted((0.0, 5.0))) == 15.0  # gap clock at 0
+    assert controller.next_decision_s(12.0, Scripted((2.5, 5.0))) == 12.5  # 0.5 s left
+    assert controller.next_decision_s(41.0, Scripted((0.0, 5.0))) == 42.0  # max-out, 2 + 40
+    # no call yet: any step may bring one, so every step counts
+    fresh = ActuatedController(TIMING, FixedMaxGreen((40.0, 15.0)))
+    fresh.step(1.0, Scripted())
+    assert fresh.next_decision_s(1.0, Scripted()) == 1.0

@@ -209,7 +209,11 @@ def test_a_phases_queue_is_its_longest_lanes_and_its_approaching_vehicles_its_wh
     phases = _PhaseLanes([[left_through, through_right], [left_through], [other]],
                          [[left_through, through_right], [], [other]])  # fmt: skip
     assert [phases.queue_veh(k) for k in range(3)] == [7, 7, 2]  # each its longest lane's
-    assert phases.queues_m() == ([55.0, 42.0, 10.0], {"north": 55.0, "east": 10.0})
+    samples_m = np.array([phases.lanes_queue_m(), [0.0, 0.0, 3.0]])  # now, and a quiet sample
+    phases_m, approaches_m = phases.longest(samples_m)
+    assert [list(m) for m in phases_m] == [[55.0, 0.0], [42.0, 0.0], [10.0, 3.0]]
+    assert {edge: list(m) for edge, m in approaches_m.items()} == {
+        "north": [55.0, 0.0], "east": [10.0, 3.0]}
     assert phases.approaching_veh(0, 150) == 8 and phases.approaching_veh(0, 50) == 0
     assert phases.approaching_veh(1, 150) == 0  # a through vehicle at its head is not going
     # held at red: the lanes a green does not serve at all, each once

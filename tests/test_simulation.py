@@ -27,14 +27,18 @@ CLEARANCE_S = 2 * (2.0 + 1.0)  # yellow + all-red after each of the two greens
 @pytest.fixture
 def after_each_step(monkeypatch):
     """Register `probe(time_s)` to be called after every SUMO step of this test's runs
-    (libsumo's simulationStep, which the simulation calls, wrapped)."""
+    (libsumo's simulationStep, which the simulation calls, wrapped; a call that runs
+    SUMO up to a later time is run one step at a time, the same steps)."""
     probes = []
     step = libsumo.simulationStep
 
-    def step_and_probe(*args):
-        step(*args)
-        for probe in probes:
-            probe(libsumo.simulation.getTime())
+    def step_and_probe(until_s=0.0):
+        while True:
+            step()
+            for probe in probes:
+                probe(libsumo.simulation.getTime())
+            if libsumo.simulation.getTime() >= until_s - 1e-9:
+                return
 
     monkeypatch.setattr(libsumo, "simulationStep", step_and_probe)
     return probes.append
@@ -253,3 +257,38 @@ def test_the_queue_is_sampled_once_a_second(name, profile1):
     assert raw.queue_sample_s == 1.0
     assert all(len(samples) == 300 for samples in raw.queue_m.values())
     assert raw.queue_m["minor"].max() > 0  # the minor street queues at its red
+
+
+@pytest.mark.parametrize(
+    ("controller", "params", "arrivals", "queue_source"),
+    [
+        ("typical", TYPICAL, "random", None),
+        ("ql", QL, "platoon", None),
+        ("ql", QL, "random", ("est2", 0.4)),
+        ("max-pressure", {"interval_s": 4, "margin_veh": 1}, "random", None),
+        ("fixed", {"green1_s": 35, "green2_s": 15}, "platoon", None),
+    ],
+)
+def test_seeing_the_controller_only_at_its_next_decision_changes_no_green_and_no_measure(
+    intersection, profile1, monkeypatch, controller, params, arrivals, queue_source
+):
+    from tuner.controllers.base import SignalController
+    from tuner.simulation.estimators import TRUE_QUEUES, QueueSource
+
+    source = TRUE_QUEUES if queue_source is None else QueueSource(*queue_source)
+    demand = Demand(profile1, arrivals, horizon_s=900.0)
+    steps = []
+    step = SignalController.step
+
+    def counted(self, time_s, observation):
+        steps.append(time_s)
+        return step(self, time_s, observation)
+
+    monkeypatch.setattr(SignalController, "step", counted)
+    skipping = evaluate(intersection, demand, controller, params, seed=5, queue_source=source)
+    asked = len(steps)
+    monkeypatch.setattr(SignalController, "next_decision_s", lambda self, time_s, _: time_s)
+    every = evaluate(intersection, demand, controller, params, seed=5, queue_source=source)
+    assert len(steps) - asked == 1800  # every half-second step of 900 s
+    assert asked < 0.9 * 1800  # the loop did skip
+    assert json.dumps(skipping.to_dict()) == json.dumps(every.to_dict())

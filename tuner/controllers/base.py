@@ -1,8 +1,10 @@
 """What a signal controller is, in plain Python: it knows nothing about SUMO.
 
-Every simulation step a controller is given the time and an `Observation` (each
+At a simulation step a controller is given the time and an `Observation` (each
 phase's stop-bar detector reading, a phase's queue, the vehicles approaching a
-phase) and returns each phase's signal ('G', 'y' or 'r') for the next step.
+phase) and returns each phase's signal ('G', 'y' or 'r') for the next step; it
+also says until when nothing it reads can change its decision
+(`next_decision_s`), so the simulation may run that far without asking it.
 Every `SignalController` shows one green at a time, each followed by yellow and
 all-red, and records each green it showed as a `GreenRecord`, so cycles, greens
 and max-outs are measured the same way whatever the rule. `ParameterSpec`
@@ -107,12 +109,13 @@ class GreenRecord:
 
 class SignalController(abc.ABC):
     """One green at a time, each followed by yellow and all-red; call `step`
-    once per simulation step and `finish` at the end.
+    at every simulation step up to `next_decision_s` and `finish` at the end.
 
     A subclass decides when a green ends (`_time_green`, which calls
     `_end_green`), which phase comes next (`_next_phase`) and sets up each green
-    (`_green_started`, which sets `_max_green_s`). It sets its own state before
-    calling `SignalController.__init__`, which starts phase 0's green.
+    (`_green_started`, which sets `_max_green_s`); where its rule allows, it says
+    how long a green can go unwatched (`_green_decision_s`). It sets its own
+    state before calling `SignalController.__init__`, which starts phase 0's green.
     """
 
     def __init__(self, timing: Timing, start_s: float = 0.0):
@@ -158,6 +161,17 @@ class SignalController(abc.ABC):
             self._start_green(time_s, observation)
         return self._signal
 
+    def next_decision_s(self, time_s: float, observation: Observation) -> float:
+        """The time up to which, after a `step` at `time_s`, every `step` would change
+        nothing and return the same signal, whatever the vehicles do meanwhile: the
+        simulation need not call `step` before the last step at or before it
+        (`time_s` itself: at the next step). Yellow and all-red end on time."""
+        if self._interval == YELLOW:
+            return self._interval_start_s + self.timing.yellow_s
+        if self._interval == RED:
+            return self._interval_start_s + self.timing.all_red_s
+        return self._green_decision_s(time_s, observation)
+
     def finish(self, time_s: float) -> None:
         """Close the green that is running when the simulation ends."""
         if self._interval == GREEN:
@@ -166,6 +180,11 @@ class SignalController(abc.ABC):
     @abc.abstractmethod
     def _time_green(self, time_s: float, observation: Observation) -> None:
         """One step of the current green: call `_end_green` to end it now."""
+
+    def _green_decision_s(self, time_s: float, observation: Observation) -> float:
+        """`next_decision_s` in a green; by default the next step (a rule that counts
+        or watches every step, such as SOTL's kappa)."""
+        return time_s
 
     def _next_phase(self, time_s: float, observation: Observation) -> int:
         """The phase to serve after the yellow and all-red, chosen as the green ends

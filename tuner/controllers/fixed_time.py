@@ -80,6 +80,9 @@ class FixedTimeController(SignalController):
         if time_s - self._interval_start_s >= self._max_green_s:
             self._end_green(time_s, max_out=False)
 
+    def _green_decision_s(self, time_s: float, observation: Observation) -> float:
+        return self._interval_start_s + self._max_green_s
+
 
 def lost_time_s(timing: Timing) -> float:
     """L: each phase's yellow plus all-red (module docstring)."""

@@ -70,6 +70,14 @@ class MaxPressureController(SignalController):
             self._chosen = phase
             self._end_green(time_s, max_out=False)
 
+    def _green_decision_s(self, time_s: float, observation: Observation) -> float:
+        """The next comparison of queues, or the upper bound; past it, every step."""
+        next_decision_s = self.timing.min_green_s[self._phase] + self._decisions * self.interval_s
+        elapsed_s = time_s - self._interval_start_s
+        if elapsed_s >= self._max_green_s:
+            return time_s
+        return self._interval_start_s + min(next_decision_s, self._max_green_s)
+
     def _next_phase(self, time_s: float, observation: Observation) -> int:
         return self._chosen
 

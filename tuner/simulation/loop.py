@@ -4,6 +4,13 @@
 lets SUMO run one of its own programs there (`sumo_programs`). Both record the
 same measures and green intervals.
 
+Python touches SUMO only when something can change: `run` advances SUMO in one
+call to the controller's next possible decision (`SignalController.next_decision_s`)
+or the next queue sample, whichever comes first, and every step only where a rule
+needs it (the CVs' queue joining times, vehicles entering from the upstream signal).
+The greens and measures are those of stepping every step, bit for bit (tests;
+`benchmarks/decision_digests.py`).
+
 libsumo runs one simulation per process (two threads fail or, worse, return
 wrong numbers), so parallel work must use processes. A site whose SUMO results
 depend on what the process ran before (RESCO's cologne1) runs each simulation
@@ -13,6 +20,7 @@ in a fresh process (`ScenarioFiles.fresh_process`, `tuner.simulation.fresh_proce
 from __future__ import annotations
 
 import contextlib
+import math
 import tempfile
 import xml.etree.ElementTree as ET
 from collections.abc import Callable, Iterator, Sequence
@@ -161,14 +169,20 @@ class _PhaseLanes:
     def queue_veh(self, phase: int) -> float:
         return max(lane.queue_veh() for lane in self.lanes[phase])
 
-    def queues_m(self) -> tuple[list[float], dict[str, float]]:
-        """Each phase's queue (m) now, and each approach's (an incoming edge's longest
-        lane's), each lane read once."""
-        lane_m = {id(lane): lane.queue_m() for lane in self.every}
-        approach_m: dict[str, float] = {}
-        for lane in self.every:
-            approach_m[lane.edge] = max(approach_m.get(lane.edge, 0.0), lane_m[id(lane)])
-        return [max(lane_m[id(lane)] for lane in phase) for phase in self.lanes], approach_m
+    def lanes_queue_m(self) -> list[float]:
+        """Each lane's queue (m) now, in the order of `every`."""
+        return [lane.queue_m() for lane in self.every]
+
+    def longest(self, lanes_queue_m: np.ndarray) -> tuple[np.ndarray, dict[str, np.ndarray]]:
+        """From samples of `lanes_queue_m` (a row each), each phase's queue and each
+        approach's (an incoming edge's longest lane's), a value per sample."""
+        column = {id(lane): k for k, lane in enumerate(self.every)}
+        edges: dict[str, list[int]] = {}
+        for k, lane in enumerate(self.every):
+            edges.setdefault(lane.edge, []).append(k)
+        phases_m = [lanes_queue_m[:, [column[id(lane)] for lane in phase]].max(axis=1)
+                    for phase in self.lanes]  # fmt: skip
+        return phases_m, {edge: lanes_queue_m[:, ks].max(axis=1) for edge, ks in edges.items()}
 
     def approaching_veh(self, phase: int, within_m: float) -> int:
         return sum(lane.approaching_veh(within_m) for lane in self.whole[phase])
@@ -280,20 +294,22 @@ class _Recorder:
         self.streets, self.phases, self.from_entry = files.streets, phases, from_entry
         self.names = files.streets or tuple(phase.name for phase in files.signal.phases)
         self.steps_per_sample = max(1, round(QUEUE_SAMPLE_S / step_s))
-        self.queue_m: list[list[float]] = [[] for _ in self.names]
-        self.approach_queue_m: dict[str, list[float]] = {}  # a SUMO-network site's
+        self.lanes_queue_m: list[list[float]] = []  # a row of `phases.every` a sample
         self.entry_time_loss_s: dict[str, float] = {}
         self.entry_waiting_count: dict[str, int] = {}
 
-    def after_step(self, k: int) -> None:
-        """Record after step `k` (0-based)."""
-        if (k + 1) % self.steps_per_sample == 0:
-            phases_m, approaches_m = self.phases.queues_m()
-            for samples_m, queue_m in zip(self.queue_m, phases_m):
-                samples_m.append(queue_m)
-            if not self.streets:
-                for approach, queue_m in approaches_m.items():
-                    self.approach_queue_m.setdefault(approach, []).append(queue_m)
+    def next_step(self, done: int) -> int:
+        """The next step to record after `done` steps: the next queue sample, or, while
+        entering major vehicles are read from the entry detector, the next step."""
+        if self.from_entry:
+            return done + 1
+        return (done // self.steps_per_sample + 1) * self.steps_per_sample
+
+    def after_step(self, done: int) -> None:
+        """Record after `done` steps (the steps between since the last call recorded
+        nothing: `next_step`)."""
+        if done % self.steps_per_sample == 0:
+            self.lanes_queue_m.append(self.phases.lanes_queue_m())
         if self.from_entry:
             for vid in traci.inductionloop.getLastStepVehicleIDs(ENTRY_DETECTOR):
                 if vid not in self.entry_time_loss_s:
@@ -309,9 +325,12 @@ class _Recorder:
             street: traci.inductionloop.getIntervalVehicleNumber(SERVED_DETECTOR[street])
             for street in self.streets
         }
+        samples_m = np.array(self.lanes_queue_m, dtype=float).reshape(
+            len(self.lanes_queue_m), len(self.phases.every))
+        phases_m, approaches_m = self.phases.longest(samples_m)
         return {
-            "queue_m": {n: np.array(m) for n, m in zip(self.names, self.queue_m, strict=True)},
-            "approach_queue_m": {n: np.array(m) for n, m in self.approach_queue_m.items()},
+            "queue_m": dict(zip(self.names, phases_m, strict=True)),
+            "approach_queue_m": {} if self.streets else approaches_m,
             "served": served,
             "greens": greens,
             "queue_sample_s": self.steps_per_sample * step_s,
@@ -409,22 +428,33 @@ def _simulate(
         )
 
     observation = _Observation(subject, phases, read_queue)
-    for k in range(n_steps):
-        traci.simulationStep()
-        time_s = (k + 1) * step_s
-        new_signal = controller.step(time_s, observation)
-        if new_signal != signal:
-            if cv_queues is not None:
-                for phase, (old, new) in enumerate(zip(signal, new_signal)):
-                    if new == RED and old != RED:
-                        cv_queues[phase].start_red(time_s)
-            signal = new_signal
-            traci.trafficlight.setRedYellowGreenState(tls_id, _state_string(subject, controller))
+    begin_s = traci.simulation.getTime()
+    done, decision_step = 0, 1  # steps run; the next step the controller must see
+    while done < n_steps:
+        # every step while CVs are watched joining the queue, else at the controller's
+        # next possible decision or the recorder's next sample, whichever comes first
+        wake = done + 1 if cv_queues is not None else min(decision_step, recorder.next_step(done))
+        done = min(wake, n_steps)
+        traci.simulationStep(begin_s + done * step_s)  # runs SUMO's steps up to it
+        time_s = done * step_s
+        if done >= decision_step:
+            new_signal = controller.step(time_s, observation)
+            if new_signal != signal:
+                if cv_queues is not None:
+                    for phase, (old, new) in enumerate(zip(signal, new_signal)):
+                        if new == RED and old != RED:
+                            cv_queues[phase].start_red(time_s)
+                signal = new_signal
+                traci.trafficlight.setRedYellowGreenState(
+                    tls_id, _state_string(subject, controller))
+            decision_s = controller.next_decision_s(time_s, observation)
+            # the last step at or before it (a hair's tolerance: waking early is harmless)
+            decision_step = max(done + 1, math.floor(decision_s / step_s + 1e-9))
         if cv_queues is not None:
             for phase, state in enumerate(signal):
                 if state == RED:
                     cv_queues[phase].update(time_s)
-        recorder.after_step(k)
+        recorder.after_step(done)
     controller.finish(end_s)
     return recorder.result(controller.greens, step_s, end_s)
 
@@ -509,7 +539,7 @@ def _simulate_program(
             if phases[new_index].interval == GREEN:
                 start_s, queue_at_red_end_veh = time_s, queue_now_veh
             index = new_index
-        recorder.after_step(k)
+        recorder.after_step(k + 1)
     green = phases[index]
     if green.interval == GREEN:  # still running at the end
         greens.append(GreenRecord(green.phase, start_s, end_s, green.max_s, False,
