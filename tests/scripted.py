@@ -22,6 +22,10 @@ class Scripted:
     time_since_detection_s: Sequence[float] = (NEVER_S, NEVER_S)
     queues_veh: Sequence[float] = (0.0, 0.0)
     distances_m: Sequence[Sequence[float]] = ((), ())
+    detection_in_s: Sequence[float] | None = None  # the time to each loop's next detection
+
+    def earliest_detection_s(self, phase: int) -> float:
+        return 0.0 if self.detection_in_s is None else self.detection_in_s[phase]
 
     def queue_veh(self, phase: int) -> float:
         return self.queues_veh[phase]
@@ -76,7 +80,8 @@ def random_world(seed: int, n_phases: int, seconds: float):
     """A script for `play` of busy random traffic: each phase's loop sees vehicles at
     Poisson times (about one every 4 to 12 s; every other one on the half-second grid,
     where a decision a step early or late shows), its queue and the distances of its
-    approaching vehicles change every second."""
+    approaching vehicles change every second; each loop's next detection is known
+    exactly (the tightest bound a simulation could give)."""
     import numpy as np
 
     rng = np.random.default_rng(seed)
@@ -89,13 +94,14 @@ def random_world(seed: int, n_phases: int, seconds: float):
     distances_m = rng.uniform(0, 300, size=(int(seconds) + 2, n_phases, 4))
 
     def script(t: float) -> Scripted:
-        gaps_s = []
+        gaps_s, next_s = [], []
         for times in times_s:
             k = np.searchsorted(times, t, side="right")
             gaps_s.append(t - times[k - 1] if k else NEVER_S)
+            next_s.append(times[k] - t if k < len(times) else NEVER_S)
         second = int(t)
         distances = tuple(map(tuple, distances_m[second]))
-        return Scripted(tuple(gaps_s), tuple(queues[second]), distances)
+        return Scripted(tuple(gaps_s), tuple(queues[second]), distances, tuple(next_s))
 
     return script
 

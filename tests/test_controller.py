@@ -458,7 +458,9 @@ def test_an_actuated_green_with_a_call_is_left_alone_until_min_green_gap_or_max(
     assert controller.next_decision_s(12.0, Scripted((0.0, 5.0))) == 15.0  # gap clock at 0
     assert controller.next_decision_s(12.0, Scripted((2.5, 5.0))) == 12.5  # 0.5 s left
     assert controller.next_decision_s(41.0, Scripted((0.0, 5.0))) == 42.0  # max-out, 2 + 40
-    # no call yet: any step may bring one, so every step counts
+    # no call yet: the green rests until a vehicle can reach the minor loop (7.5 s away
+    # at the earliest), or, with no such bound, any step may bring one
     fresh = ActuatedController(TIMING, FixedMaxGreen((40.0, 15.0)))
     fresh.step(1.0, Scripted())
+    assert fresh.next_decision_s(1.0, Scripted(detection_in_s=(0.0, 7.5))) == 8.5
     assert fresh.next_decision_s(1.0, Scripted()) == 1.0

@@ -160,11 +160,13 @@ class ActuatedController(SignalController):
                 self._end_green(time_s, max_out)
 
     def _green_decision_s(self, time_s: float, observation: Observation) -> float:
-        """Before a conflicting call every step counts (the max timer starts at the
-        call); after it, nothing happens before the min green ends, the max green
-        runs out or the gap clock, which grows at most as fast as time, reaches the gap."""
+        """Before a conflicting call the green rests until a vehicle can reach another
+        phase's stop bar (the max timer starts at the call); after it, nothing happens
+        before the min green ends, the max green runs out or the gap clock, which
+        grows at most as fast as time, reaches the gap."""
         if self._max_timer_start_s is None:
-            return time_s
+            others = self._others[self._phase]
+            return time_s + min(observation.earliest_detection_s(p) for p in others)
         gap_out_s = time_s + self.timing.gap_s - observation.time_since_detection_s[self._phase]
         max_out_s = self._max_timer_start_s + self._max_green_s
         min_end_s = self._interval_start_s + self.timing.min_green_s[self._phase]

@@ -85,6 +85,10 @@ class Observation(Protocol):
         """Vehicles within `within_m` of the stop line on the incoming lanes phase
         `green` does not serve (each lane once): those its green holds at red."""
 
+    def earliest_detection_s(self, phase: int) -> float:
+        """A lower bound on the time (s from now) before any vehicle can reach one of
+        the phase's stop-bar detectors (0 where the simulation cannot bound it)."""
+
 
 @dataclass(frozen=True)
 class GreenRecord:

@@ -149,6 +149,29 @@ class _Lane:
         return count
 
 
+class _StopBarReach:
+    """How soon a vehicle can reach a lane's stop-bar detector (s), on a scenario whose
+    vehicles enter a lane only at its start (`ScenarioFiles.enters_at_lane_start`) and
+    on a lane that is its edge's only one (no lane changes into it): no vehicle passes
+    the lane's front one or drives faster than the fastest vehicle type's max speed,
+    and one entering an empty lane has its front at most the longest type's length in."""
+
+    def __init__(self, lane: str):
+        types = traci.vehicletype.getIDList()
+        self.top_speed_m_s = max(map(traci.vehicletype.getMaxSpeed, types))
+        self.lane = lane
+        self.detector_m = traci.inductionloop.getPosition(stop_bar_detector(lane))
+        longest_m = max(map(traci.vehicletype.getLength, types))
+        self.empty_s = max(0.0, self.detector_m - longest_m) / self.top_speed_m_s
+
+    def earliest_s(self) -> float:
+        vehicles = traci.lane.getLastStepVehicleIDs(self.lane)  # the front one last
+        if not vehicles:
+            return self.empty_s
+        ahead_m = self.detector_m - traci.vehicle.getLanePosition(vehicles[-1])
+        return max(0.0, ahead_m) / self.top_speed_m_s
+
+
 class _PhaseLanes:
     """The incoming lanes of each green phase (a lane two phases serve is one
     `_Lane`) and, of those, the ones whose every movement it lets go (`whole`; a
@@ -161,10 +184,18 @@ class _PhaseLanes:
     in a left-turn phase); those its green holds at red are on the lanes it does
     not serve at all. The paper's phases have one lane each."""
 
-    def __init__(self, lanes: list[list[_Lane]], whole: list[list[_Lane]]):
-        self.lanes, self.whole = lanes, whole
+    def __init__(self, lanes: list[list[_Lane]], whole: list[list[_Lane]],
+                 reach: list[list[_StopBarReach]] | None = None):  # fmt: skip
+        self.lanes, self.whole, self.reach = lanes, whole, reach
         self.every = list({id(lane): lane for phase in lanes for lane in phase}.values())
         self.red_lanes = [[lane for lane in self.every if lane not in served] for served in lanes]
+
+    def earliest_detection_s(self, phase: int) -> float:
+        """`Observation.earliest_detection_s`: 0 unless every lane of the phase has a
+        `_StopBarReach`."""
+        if self.reach is None or not self.reach[phase]:
+            return 0.0
+        return min(reach.earliest_s() for reach in self.reach[phase])
 
     def queue_veh(self, phase: int) -> float:
         return max(lane.queue_veh() for lane in self.lanes[phase])
@@ -224,6 +255,9 @@ class _Observation:
 
     def approaching_red_veh(self, green: int, within_m: float) -> int:
         return self.phases.approaching_red_veh(green, within_m)
+
+    def earliest_detection_s(self, phase: int) -> float:
+        return self.phases.earliest_detection_s(phase)
 
 
 class _ConnectedQueue:
@@ -398,7 +432,13 @@ def _start(files: ScenarioFiles) -> _PhaseLanes:
     for phase, phase_lanes in zip(phases, lanes):
         held = {link[0][0] for k, link in enumerate(links) if link and k not in phase.green_links}
         whole.append([lane for lane in phase_lanes if lane.lane not in held])
-    return _PhaseLanes(lanes, whole)
+    reach = None
+    if files.enters_at_lane_start:
+        reach = [[_StopBarReach(name) for name in phase.lanes] for phase in phases]
+        if any(traci.edge.getLaneNumber(traci.lane.getEdgeID(r.lane)) > 1
+               for phase in reach for r in phase):  # fmt: skip
+            reach = None  # a vehicle may change into the lane ahead of its front one
+    return _PhaseLanes(lanes, whole, reach)
 
 
 def _simulate(

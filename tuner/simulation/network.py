@@ -99,6 +99,9 @@ class ScenarioFiles:
     upstream_tls: str | None
     begin_s: float
     fresh_process: bool = False
+    # every vehicle enters an incoming lane at its start, never inserted part-way along
+    # it (tuner's own flows); a route file may insert one anywhere
+    enters_at_lane_start: bool = False
     movements: Mapping[str, tuple[str, str]] = dataclasses.field(default_factory=dict,
                                                                  compare=False)
 
@@ -380,7 +383,8 @@ def build_scenario(
         stop_bar_detector, subject_signal, read_signal, Signal, _stop_bars, _queue_area,
     )
     key = digest(*settings, demand, net.parent.name, templates)  # the net's key has SUMO's version
-    files = ScenarioFiles(cache_dir() / f"scenario-{key}", signal, STREETS, UPSTREAM_TLS, 0.0)
+    files = ScenarioFiles(cache_dir() / f"scenario-{key}", signal, STREETS, UPSTREAM_TLS, 0.0,
+                          enters_at_lane_start=True)
 
     def write(tmp: Path) -> None:
         shutil.copyfile(net, tmp / "network.net.xml")
