@@ -31,7 +31,17 @@ def improvement_and_error(study):
 
 
 def test_too_few_trials_never_converge():
-    assert not converged(study_of(BEFORE, WORSE, WORSE), PATIENCE)  # 3, not patience + 1
+    assert not converged(study_of(BEFORE, WORSE, WORSE), PATIENCE, 0)  # 3, not patience + 1
+
+
+def test_no_study_converges_before_its_minimum_of_finished_trials():
+    # nothing beats the first trial, but a run of (random, pruned) trials this short says
+    # nothing: Optuna's Terminator waits for 20 too
+    study = study_of(BEFORE, *[WORSE] * 18)
+    assert not converged(study, PATIENCE)  # 19 finished
+    study.add_trial(optuna.trial.create_trial(value=15.0, intermediate_values={0: 15.0},
+                                              user_attrs={"pruned": True}))  # fmt: skip
+    assert converged(study, PATIENCE)  # 20
 
 
 def test_no_new_best_in_the_window_converges_against_the_bests_own_error():
@@ -40,7 +50,7 @@ def test_no_new_best_in_the_window_converges_against_the_bests_own_error():
     # the same best trial: nothing gained; its mean's standard error: sd of 10, 12, 11,
     # 13 (1.291) over 2
     assert improvement == 0.0 and error == pytest.approx(1.2909944 / 2)
-    assert converged(study, PATIENCE)
+    assert converged(study, PATIENCE, 0)
 
 
 def test_a_new_best_beyond_its_paired_error_keeps_the_study_going():
@@ -49,7 +59,7 @@ def test_a_new_best_beyond_its_paired_error_keeps_the_study_going():
     study = study_of(BEFORE, WORSE, WORSE, better)
     improvement, error = improvement_and_error(study)
     assert improvement == pytest.approx(0.5) and error == pytest.approx(0.2549510)
-    assert not converged(study, PATIENCE)
+    assert not converged(study, PATIENCE, 0)
 
 
 def test_a_new_best_within_its_paired_error_converges():
@@ -58,12 +68,12 @@ def test_a_new_best_within_its_paired_error_converges():
     study = study_of(BEFORE, WORSE, WORSE, barely)
     improvement, error = improvement_and_error(study)
     assert improvement == pytest.approx(0.1) and error == pytest.approx(0.2886751)
-    assert converged(study, PATIENCE)
+    assert converged(study, PATIENCE, 0)
 
 
 def test_the_window_is_the_last_patience_finished_trials():
     better = ([9.5, 11.0, 11.2, 12.3], False)  # beyond its error against BEFORE
     # the better trial is the window's first: compared with BEFORE, not converged
-    assert not converged(study_of(BEFORE, better, WORSE, WORSE), PATIENCE)
+    assert not converged(study_of(BEFORE, better, WORSE, WORSE), PATIENCE, 0)
     # one trial more and the better trial is before the window: nothing new since
-    assert converged(study_of(BEFORE, better, WORSE, WORSE, WORSE), PATIENCE)
+    assert converged(study_of(BEFORE, better, WORSE, WORSE, WORSE), PATIENCE, 0)

@@ -7,7 +7,10 @@ training seeds (when it is that same trial: by 0, less than the standard error o
 its own mean). Both ran on the same seeds (common random numbers), so the seed-
 to-seed spread of that difference is the noise an improvement must exceed to be
 told from chance; once the last `patience` trials have found nothing beyond it,
-more trials are unlikely to find a difference worth the simulations. It is the
+more trials are unlikely to find a difference worth the simulations. No study
+stops before `MIN_TRIALS` finished trials, Optuna's `Terminator` default: TPE's
+first 10 trials are random, and a run of pruned random trials says nothing about
+convergence (a three-parameter QL study otherwise stopped at 12). It is the
 comparison Optuna's `Terminator` makes, what is left to gain against the
 objective's error, with training seeds in place of cross-validation folds and the
 observed recent improvement in place of a Gaussian-process regret bound; written
@@ -24,11 +27,15 @@ import statistics
 import optuna
 
 PATIENCE = 8  # finished trials without an improvement beyond the error: two batches of four
+MIN_TRIALS = 20  # optuna.terminator.Terminator's min_n_trials
 
 
-def converged(optuna_study: optuna.Study, patience: int = PATIENCE) -> bool:
+def converged(optuna_study: optuna.Study, patience: int = PATIENCE,
+              min_trials: int = MIN_TRIALS) -> bool:  # fmt: skip
     """Whether the study has converged (module docstring)."""
     trials = optuna_study.get_trials(deepcopy=False)
+    if sum(t.state == optuna.trial.TrialState.COMPLETE for t in trials) < min_trials:
+        return False
     return recent_improvement(trials, patience) < paired_error(trials, patience)
 
 
