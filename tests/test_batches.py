@@ -221,15 +221,15 @@ def test_an_interrupted_tuner_tune_ends_with_the_trials_of_an_uninterrupted_one(
 
 def test_a_converged_study_stops_at_the_same_trial_whatever_the_workers(tmp_path):
     # the enqueued first trial, x = 3, is the toy's optimum: no later trial beats it,
-    # so the study has converged at the first batch's end past its minimum of 20 trials
+    # so the study has converged at the first batch's end with 24 trials after it (27)
     settings = dataclasses.replace(NoisySearch().study, trials=40, stop="converged")
     runs = {}
     for jobs in (1, 2):
         url = f"sqlite:///{tmp_path / f'jobs{jobs}.db'}"
         outcome = run_search(NoisySearch(study=settings), url, jobs=jobs)
-        assert outcome.converged and "21/40 trials, converged" in outcome.line()
+        assert outcome.converged and "27/40 trials, converged" in outcome.line()
         runs[jobs] = fingerprint(url)
-    assert runs[1] == runs[2] and len(runs[1]) == 21
+    assert runs[1] == runs[2] and len(runs[1]) == 27
     again = run_search(NoisySearch(study=settings), url, jobs=2)  # resumed: nothing to add
     assert fingerprint(url) == runs[2] and again.converged
     whole = run_search(NoisySearch(study=dataclasses.replace(settings, stop="trials")),

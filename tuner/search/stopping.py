@@ -26,7 +26,11 @@ import statistics
 
 import optuna
 
-PATIENCE = 8  # finished trials without an improvement beyond the error: two batches of four
+# Finished trials without an improvement beyond the error: six batches of four. At 8,
+# make paper's profile1 studies stopped at 24 and 28 trials with optima 2.1 % and 4.6 %
+# worse on held-out seeds than those of 120 trials; at 24 the QL study finds its
+# 120-trial optimum (benchmarks/bench_converged.py, README "Stopping when converged").
+PATIENCE = 24
 MIN_TRIALS = 20  # optuna.terminator.Terminator's min_n_trials
 
 
