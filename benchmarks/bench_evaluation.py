@@ -5,7 +5,7 @@ the same network and demand with SUMO's own actuated program (the paper's
 timings, Table 4 max greens) and the same tripinfo output; tuner drives the
 signal from Python, senses every step and computes every measure. Prints the
 median of 11 interleaved runs of each and their ratio, in wall time and in
-CPU time (steadier when other programs share the cores); target: at most 1.25.
+CPU time (steadier when other programs share the cores); target: at most 1.10.
 
     python benchmarks/bench_evaluation.py [--intersection NAME_OR_PATH]
 
@@ -58,7 +58,7 @@ def main() -> None:
     for label, a, b in (("wall", ours, bare), ("CPU", ours_cpu, bare_cpu)):
         ours_s, bare_s = statistics.median(a), statistics.median(b)
         print(f"  {label:4} tuner evaluate {ours_s:.3f} s, bare sumo {bare_s:.3f} s, "
-              f"ratio {ours_s / bare_s:.2f} (target <= 1.25)")  # fmt: skip
+              f"ratio {ours_s / bare_s:.2f} (target <= 1.10)")  # fmt: skip
 
 
 def _children_cpu_s() -> float:
