@@ -61,8 +61,7 @@ class MaxPressureController(SignalController):
             if queue_veh > 0:
                 self._end_green(time_s, max_out=True)
             return
-        next_decision_s = self.timing.min_green_s[self._phase] + self._decisions * self.interval_s
-        if elapsed_s < next_decision_s:
+        if elapsed_s < self._next_comparison_s():
             return
         self._decisions += 1
         phase, queue_veh = self._longest_other(observation)
@@ -70,13 +69,16 @@ class MaxPressureController(SignalController):
             self._chosen = phase
             self._end_green(time_s, max_out=False)
 
+    def _next_comparison_s(self) -> float:
+        """When, from green start, the queues are next compared: at the end of the min
+        green and every `interval_s` after it."""
+        return self.timing.min_green_s[self._phase] + self._decisions * self.interval_s
+
     def _green_decision_s(self, time_s: float, observation: Observation) -> float:
         """The next comparison of queues, or the upper bound; past it, every step."""
-        next_decision_s = self.timing.min_green_s[self._phase] + self._decisions * self.interval_s
-        elapsed_s = time_s - self._interval_start_s
-        if elapsed_s >= self._max_green_s:
+        if time_s - self._interval_start_s >= self._max_green_s:
             return time_s
-        return self._interval_start_s + min(next_decision_s, self._max_green_s)
+        return self._interval_start_s + min(self._next_comparison_s(), self._max_green_s)
 
     def _next_phase(self, time_s: float, observation: Observation) -> int:
         return self._chosen

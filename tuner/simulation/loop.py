@@ -156,13 +156,10 @@ class _StopBarReach:
     the lane's front one or drives faster than the fastest vehicle type's max speed,
     and one entering an empty lane has its front at most the longest type's length in."""
 
-    def __init__(self, lane: str):
-        types = traci.vehicletype.getIDList()
-        self.top_speed_m_s = max(map(traci.vehicletype.getMaxSpeed, types))
-        self.lane = lane
+    def __init__(self, lane: str, top_speed_m_s: float, longest_m: float):
+        self.lane, self.top_speed_m_s = lane, top_speed_m_s
         self.detector_m = traci.inductionloop.getPosition(stop_bar_detector(lane))
-        longest_m = max(map(traci.vehicletype.getLength, types))
-        self.empty_s = max(0.0, self.detector_m - longest_m) / self.top_speed_m_s
+        self.empty_s = max(0.0, self.detector_m - longest_m) / top_speed_m_s
 
     def earliest_s(self) -> float:
         vehicles = traci.lane.getLastStepVehicleIDs(self.lane)  # the front one last
@@ -433,11 +430,14 @@ def _start(files: ScenarioFiles) -> _PhaseLanes:
         held = {link[0][0] for k, link in enumerate(links) if link and k not in phase.green_links}
         whole.append([lane for lane in phase_lanes if lane.lane not in held])
     reach = None
-    if files.enters_at_lane_start:
-        reach = [[_StopBarReach(name) for name in phase.lanes] for phase in phases]
-        if any(traci.edge.getLaneNumber(traci.lane.getEdgeID(r.lane)) > 1
-               for phase in reach for r in phase):  # fmt: skip
-            reach = None  # a vehicle may change into the lane ahead of its front one
+    single_lanes = all(traci.edge.getLaneNumber(traci.lane.getEdgeID(name)) == 1
+                       for phase in phases for name in phase.lanes)  # fmt: skip
+    if files.enters_at_lane_start and single_lanes:  # else a vehicle may change lanes into it
+        types = traci.vehicletype.getIDList()
+        top_speed_m_s = max(map(traci.vehicletype.getMaxSpeed, types))
+        longest_m = max(map(traci.vehicletype.getLength, types))
+        reach = [[_StopBarReach(name, top_speed_m_s, longest_m) for name in phase.lanes]
+                 for phase in phases]  # fmt: skip
     return _PhaseLanes(lanes, whole, reach)
 
 
