@@ -5,6 +5,8 @@ import math
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 
+import numpy as np
+
 from tuner.site.intersection import Timing
 
 NEVER_S = 1e9  # time since detection of a detector that has seen nothing
@@ -82,8 +84,6 @@ def random_world(seed: int, n_phases: int, seconds: float):
     where a decision a step early or late shows), its queue and the distances of its
     approaching vehicles change every second; each loop's next detection is known
     exactly (the tightest bound a simulation could give)."""
-    import numpy as np
-
     rng = np.random.default_rng(seed)
     times_s = []
     for _ in range(n_phases):

@@ -26,6 +26,8 @@ import statistics
 
 import optuna
 
+from tuner.search.trials import finished
+
 # Finished trials without an improvement beyond the error: six batches of four. At 8,
 # make paper's profile1 studies stopped at 24 and 28 trials with optima 2.1 % and 4.6 %
 # worse on held-out seeds than those of 120 trials; at 24 the QL study finds its
@@ -38,7 +40,7 @@ def converged(optuna_study: optuna.Study, patience: int = PATIENCE,
               min_trials: int = MIN_TRIALS) -> bool:  # fmt: skip
     """Whether the study has converged (module docstring)."""
     trials = optuna_study.get_trials(deepcopy=False)
-    if sum(t.state == optuna.trial.TrialState.COMPLETE for t in trials) < min_trials:
+    if len(finished(trials)) < min_trials:
         return False
     return recent_improvement(trials, patience) < paired_error(trials, patience)
 
