@@ -56,12 +56,29 @@ class InterruptedObjective(NoisyObjective):
 
     STOP_AT = 5
 
-    def __call__(self, trial):
+    def __call__(self, trial, earlier=None):
         marker = Path(os.environ["TOY_MARKER"])
         if trial.number == self.STOP_AT and not marker.exists():
             marker.write_text("interrupted")
             raise KeyboardInterrupt
-        return super().__call__(trial)
+        return super().__call__(trial, earlier)
+
+
+class FewPointsObjective(NoisyObjective):
+    """NoisyObjective on the integers 0 .. 5: the sampler comes back to points it ran."""
+
+    def suggest(self, trial):
+        return {"x": trial.suggest_int("x", 0, 5)}
+
+
+class RecallingObjective(FewPointsObjective):
+    """FewPointsObjective recalling the steps an earlier trial at its point ran."""
+
+    def recall(self, earlier, instance):
+        if instance not in earlier.intermediate_values:  # the toy's steps are its instances
+            return None
+        self.values[instance] = earlier.intermediate_values[instance]
+        return self.values[instance]
 
 
 @dataclasses.dataclass(frozen=True)
@@ -77,7 +94,10 @@ class NoisySearch(ToySearch):
 def fingerprint(url: str, name: str = "toy") -> list[tuple]:
     """What must not depend on the workers: numbers, parameters, states, values,
     pruning, steps and batches."""
-    trials = optuna.load_study(study_name=name, storage=url).trials
+    return fingerprint_of(optuna.load_study(study_name=name, storage=url).trials)
+
+
+def fingerprint_of(trials: list) -> list[tuple]:
     return [(t.number, t.params, t.state.name, t.value, t.user_attrs.get("pruned"),
              t.intermediate_values, t.user_attrs.get("batch")) for t in trials]  # fmt: skip
 
@@ -118,6 +138,27 @@ def test_an_interrupted_search_resumes_with_the_very_trials_it_would_have_run(tm
     assert left[InterruptedObjective.STOP_AT].state.name == "RUNNING"  # kept, not failed
     run_search(search, broken, jobs=2)
     assert fingerprint(broken) == fingerprint(whole)
+
+
+def test_a_trial_at_a_point_an_earlier_batch_ran_recalls_its_steps_and_changes_nothing(
+        tmp_path):  # fmt: skip
+    trials = {}
+    for objective in (FewPointsObjective, RecallingObjective):
+        url = f"sqlite:///{tmp_path / f'{objective.__name__}.db'}"
+        run_search(NoisySearch(objective_class=objective), url, jobs=2)
+        trials[objective] = optuna.load_study(study_name="toy", storage=url).trials
+    assert fingerprint_of(trials[RecallingObjective]) == fingerprint_of(trials[FewPointsObjective])
+    recalled = 0
+    for t in trials[RecallingObjective]:
+        earlier = [e for e in trials[RecallingObjective]
+                   if e.params == t.params and e.user_attrs["batch"] < t.user_attrs["batch"]]
+        ran = max((len(e.intermediate_values) for e in earlier), default=0)
+        assert t.user_attrs.get("recalled", 0) == min(ran, len(t.intermediate_values))
+        assert t.user_attrs["simulations"] == len(t.intermediate_values) - min(
+            ran, len(t.intermediate_values))
+        recalled += t.user_attrs.get("recalled", 0)
+    assert recalled >= STEPS, "14 trials on 6 points must come back to some"
+    assert all("recalled" not in t.user_attrs for t in trials[FewPointsObjective])
 
 
 def test_a_batch_trial_is_pruned_only_against_its_frozen_reference():

@@ -119,6 +119,39 @@ class ToySearch(Search):
         return {"x": 3.0}
 
 
+class FewPointsToy(ToyObjective):
+    """ToyObjective on x in {2, 3, 4}, recalling what an earlier trial at its point ran."""
+
+    def suggest(self, trial):
+        return {"x": trial.suggest_int("x", 2, 4)}
+
+    def recall(self, earlier, instance):
+        self.values[instance] = earlier.intermediate_values[instance]  # steps are instances
+        return self.values[instance]
+
+
+@dataclasses.dataclass(frozen=True)
+class FewPointsSearch(ToySearch):
+    def objective(self, lock=None) -> FewPointsToy:
+        return FewPointsToy(self.study.pruner, lock)
+
+
+def test_an_asynchronous_trial_at_a_point_already_run_recalls_it(tmp_path):
+    url = f"sqlite:///{tmp_path / 'toy.db'}"
+    outcome = run_search(FewPointsSearch(study=ToySettings(trials=8)), url, jobs=1)
+    trials = optuna.load_study(study_name="toy", storage=url).trials
+    repeats = 0
+    for t in trials:
+        assert t.value == pytest.approx((t.params["x"] - 3) ** 2 + 1)
+        if any(e.params == t.params for e in trials[: t.number]):  # one worker: all finished
+            repeats += 1
+            assert t.user_attrs["simulations"] == 0 and t.user_attrs["recalled"] == 3
+        else:
+            assert t.user_attrs["simulations"] == 3 and "recalled" not in t.user_attrs
+    assert repeats >= 5  # 8 trials on 3 points
+    assert outcome.simulations == 3 * (8 - repeats)
+
+
 def test_a_search_is_created_topped_up_and_a_changed_one_refused(tmp_path):
     url = f"sqlite:///{tmp_path / 'toy.db'}"
     first = run_search(ToySearch(), url, jobs=2)

@@ -137,6 +137,38 @@ def test_grid_study_prunes_and_enqueues_the_paper_trial(tmp_path, capsys, write_
 
 
 @pytest.mark.sumo
+def test_a_trial_at_parameters_already_simulated_recalls_their_seeds(write_experiment):
+    # 6 TPE trials on 4 points, a batch each: the sampler comes back to some
+    path = write_experiment(typical_space="{ gmax1 = [70, 75, 5], gmax2 = [10, 15, 5] }",
+                            defaults="batch_size = 1")  # fmt: skip
+    assert main(["tune", str(path)]) == 0
+    experiment = load_experiment(path)
+    study = experiment.studies[0]
+    trials = tuning.load_study(experiment, study).get_trials()
+    assert all_complete(trials, 6)
+    first = {}  # the first trial at each point, which simulated its seeds
+    for t in trials:
+        point = tuple(t.params.values())
+        seeds = t.user_attrs["seeds"]
+        if point not in first:
+            first[point] = t
+            assert t.user_attrs["simulations"] == len(seeds) and "recalled" not in t.user_attrs
+            continue
+        ran = first[point].user_attrs
+        shared = len(set(seeds) & set(ran["seeds"]))
+        assert shared and t.user_attrs["recalled"] == shared
+        assert t.user_attrs["simulations"] == len(seeds) - shared
+        for name in ("delay_s", "stops", "queue_m"):
+            assert t.user_attrs[name][:shared] == ran[name][:shared]
+    assert len(first) <= 4 and sum(bool(t.user_attrs.get("recalled")) for t in trials) >= 2
+    # what is recalled is what simulating gives (common seeds)
+    t = next(t for t in trials if t.user_attrs.get("recalled"))
+    demand = Demand(study.profile, "random", 1.0, 1.0, experiment.horizon_s)
+    again = evaluate(experiment.intersection, demand, "typical", t.params, t.user_attrs["seeds"][0])
+    assert again.overall.delay_s == t.user_attrs["delay_s"][0]
+
+
+@pytest.mark.sumo
 def test_resume_tops_up_and_a_changed_study_is_refused(capsys, write_experiment):
     path = write_experiment(trials=3)
     assert main(["tune", str(path)]) == 0

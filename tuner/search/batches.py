@@ -16,7 +16,10 @@ speed:
   steps are written back when it finishes. A trial whose claimant stopped
   (Ctrl-C releases its claims; a killed process's claim lapses after the
   heartbeat grace period) stays RUNNING with its parameters and is claimed
-  again, so an interrupted study resumes with the very trials it would have run.
+  again, so an interrupted study resumes with the very trials it would have run;
+- a trial sampled at the parameters of an earlier batch's trial recalls that
+  trial's instances instead of simulating them again (`REPEATS`): the same
+  values, no simulations.
 
 The price is stragglers: a batch's last trial holds up the next batch's
 sampling while the other workers wait.
@@ -35,7 +38,7 @@ import numpy as np
 
 from tuner.search.samplers import make_pruner, make_sampler
 from tuner.search.storage import heartbeat_settings
-from tuner.search.trials import finished, snapshot, state
+from tuner.search.trials import finished, repeat_of, snapshot, state
 
 if TYPE_CHECKING:  # imported lazily: optuna costs half a second at start-up
     import optuna
@@ -43,6 +46,7 @@ if TYPE_CHECKING:  # imported lazily: optuna costs half a second at start-up
 BATCH = "batch"  # user attr: the batch a trial belongs to
 CLAIM = "claim"  # user attr: [claimant token, unix time of its last renewal]
 REFERENCE = "pruning_reference"  # user attr: the trial a batch trial is pruned against
+REPEATS = "repeats"  # user attr: an earlier batch's trial at the same parameters, recalled
 
 
 def batch_seed(sampler_seed: int, batch: int) -> int:
@@ -79,12 +83,12 @@ class BatchTrial:
         return self._pruner.prune(study, self)
 
 
-def evaluate(search, number: int, params: dict, reference) -> tuple:
-    """Run one trial of `search` (a `tuner.search.engine.Search`) in a worker:
-    (number, value, user attrs, steps)."""
+def evaluate(search, number: int, params: dict, reference, earlier=None) -> tuple:
+    """Run one trial of `search` (a `tuner.search.engine.Search`) in a worker, recalling
+    the instances `earlier` ran at the same parameters: (number, value, user attrs, steps)."""
     pruner = make_pruner(search.study) if search.study.pruner != "none" else None
     trial = BatchTrial(number, params, pruner, reference)
-    value = search.objective()(trial)
+    value = search.objective()(trial, earlier)
     return number, value, dict(trial.user_attrs), trial.intermediate_values
 
 
@@ -126,6 +130,8 @@ def _new_batch(search, optuna_study: optuna.Study, target: int, size: int) -> li
         objective.suggest(trial)
         trial.set_user_attr(BATCH, batch)
         trial.set_user_attr(REFERENCE, None if reference is None else reference.number)
+        repeated = repeat_of(every, trial.params)  # earlier batches only: all finished
+        trial.set_user_attr(REPEATS, None if repeated is None else repeated.number)
     return _open_trials(optuna_study)
 
 
@@ -215,11 +221,13 @@ def run_batches(search, optuna_study, lock, start_pool, target: int, size: int,
                     mine, elsewhere = _claim(optuna_study, lock, search, target, size, token,
                                              jobs - len(running))  # fmt: skip
                     frozen = {n: optuna_study.trials[n] for t in mine
-                              if (n := t.user_attrs.get(REFERENCE)) is not None}  # fmt: skip
+                              for key in (REFERENCE, REPEATS)
+                              if (n := t.user_attrs.get(key)) is not None}  # fmt: skip
                     for t in mine:
                         reference = frozen.get(t.user_attrs.get(REFERENCE))
+                        earlier = frozen.get(t.user_attrs.get(REPEATS))
                         running[pool.submit(evaluate, search, t.number, dict(t.params),
-                                            reference)] = t  # fmt: skip
+                                            reference, earlier)] = t  # fmt: skip
                 if not running:
                     if elsewhere:  # the batch's last trials run in another process
                         progress.update(snapshot(optuna_study))

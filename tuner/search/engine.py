@@ -44,7 +44,15 @@ from tuner.search.claim import fail_dead, parent_lock, workers_lock
 from tuner.search.progress import Progress
 from tuner.search.samplers import PRUNERS, make_pruner, make_sampler
 from tuner.search.storage import heartbeat_settings, open_storage
-from tuner.search.trials import best_trial, claimed, finished, paper_trial, snapshot, state
+from tuner.search.trials import (
+    best_trial,
+    claimed,
+    finished,
+    paper_trial,
+    repeat_of,
+    snapshot,
+    state,
+)
 
 if TYPE_CHECKING:  # imported lazily: optuna costs half a second at start-up
     import optuna
@@ -180,21 +188,38 @@ class TrialObjective(abc.ABC):
     def value(self, trial: optuna.Trial, done: list) -> float:
         """The trial's value from the instances run so far; sets its user attrs."""
 
-    def __call__(self, trial: optuna.Trial) -> float:
+    def recall(self, earlier: optuna.trial.FrozenTrial, instance) -> float | None:
+        """Instead of `run`: the value `earlier`, a finished trial at the same
+        parameters, reported for `instance` (kept for `value` as `run` keeps its
+        own), or None if it did not run it; by default nothing is recalled."""
+        return None
+
+    def __call__(self, trial: optuna.Trial, earlier=None) -> float:
+        """Run the trial instance by instance; an instance that `earlier` (by default
+        the study's `repeat_of` the trial's parameters) ran is recalled, not run."""
+        import optuna
+
         try:
             params = self.suggest(trial)
         finally:
             self.release()  # sampled: the next worker may ask now
         started = time.perf_counter()
         # A retried trial starts with its failed original's attrs: reset the counters.
-        for key, value in (("interrupted", False), ("simulations", 0)):
+        for key, value in (("interrupted", False), ("simulations", 0), ("recalled", 0)):
             if key in trial.user_attrs:
                 trial.set_user_attr(key, value)
+        if earlier is None and isinstance(trial, optuna.Trial):
+            earlier = repeat_of(trial.study.get_trials(deepcopy=False), trial.params)
         instances = self.instances()
-        done, simulations, pruned = [], 0, False
+        done, simulations, recalled, pruned = [], 0, 0, False
         try:
             for index, instance in enumerate(instances):
-                reported, used = self.run(params, instance)
+                reported = None if earlier is None else self.recall(earlier, instance)
+                if reported is None:
+                    reported, used = self.run(params, instance)
+                else:
+                    used, recalled = 0, recalled + 1
+                    trial.set_user_attr("recalled", recalled)
                 done.append(instance)
                 simulations += used
                 trial.set_user_attr("simulations", simulations)

@@ -67,6 +67,15 @@ def paper_trial(optuna_study: optuna.Study, params: dict | None = None):
     return (finished(marked) or marked or [None])[-1]
 
 
+def repeat_of(trials, params: dict):
+    """Of `trials`, the COMPLETE one at exactly `params` that ran the most instances
+    (its pruning steps), or None: a trial sampled at a point already run can reuse
+    its instances, as every instance's value is a function of the point and the
+    instance alone (a seeded simulation)."""
+    same = [t for t in finished(trials) if t.params == params]
+    return max(same, key=lambda t: (len(t.intermediate_values), -t.number)) if same else None
+
+
 def same_params(values: dict | None, params: dict) -> bool:
     return bool(values) and all(
         name in values and abs(float(values[name]) - float(v)) < 1e-9 for name, v in params.items()

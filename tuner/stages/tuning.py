@@ -7,7 +7,8 @@ parameter set seed by seed on the training seeds; each seed's overall average
 delay is one pruning step. The paper's Table 4 optimum is enqueued once.
 
 Per trial `user_attrs`: `seeds`, `delay_s`, `stops`, `queue_m` (lists, one
-entry per simulated seed), `simulations` (kept current while the trial runs),
+entry per seed), `simulations` (kept current while the trial runs), `recalled`
+(seeds taken from an earlier trial at the same parameters, not simulated again),
 `wall_s`, `pruned`, and `paper` on the trial enqueued with the paper's Table 4
 optimum.
 """
@@ -15,6 +16,7 @@ optimum.
 from __future__ import annotations
 
 import argparse
+import collections
 import dataclasses
 import sys
 from pathlib import Path
@@ -89,6 +91,10 @@ def suggest(trial: optuna.Trial, study: Study) -> dict:
     return params
 
 
+_MEASURES = ("delay_s", "stops", "queue_m")  # kept per seed in a trial's user attrs
+_Recalled = collections.namedtuple("_Recalled", _MEASURES)  # one seed's, from an earlier trial
+
+
 class Objective(TrialObjective):
     """Mean overall delay over the training seeds, evaluated and reported seed by seed."""
 
@@ -117,10 +123,18 @@ class Objective(TrialObjective):
         self.measures[seed] = result.overall
         return result.overall.delay_s, 1
 
+    def recall(self, earlier: optuna.trial.FrozenTrial, seed: int) -> float | None:
+        attrs = earlier.user_attrs
+        if seed not in attrs.get("seeds", ()):
+            return None
+        k = attrs["seeds"].index(seed)
+        self.measures[seed] = _Recalled(*(attrs[name][k] for name in _MEASURES))
+        return self.measures[seed].delay_s
+
     def value(self, trial: optuna.Trial, done: list[int]) -> float:
         overall = [self.measures[seed] for seed in done]
         trial.set_user_attr("seeds", done)
-        for name in ("delay_s", "stops", "queue_m"):
+        for name in _MEASURES:
             trial.set_user_attr(name, [getattr(m, name) for m in overall])
         return sum(m.delay_s for m in overall) / len(overall)
 
