@@ -273,6 +273,9 @@ def test_a_converged_study_stops_at_the_same_trial_whatever_the_workers(tmp_path
     assert runs[1] == runs[2] and len(runs[1]) == 27
     again = run_search(NoisySearch(study=settings), url, jobs=2)  # resumed: nothing to add
     assert fingerprint(url) == runs[2] and again.converged
-    whole = run_search(NoisySearch(study=dataclasses.replace(settings, stop="trials")),
-                       f"sqlite:///{tmp_path / 'whole.db'}")  # fmt: skip
+    whole_url = f"sqlite:///{tmp_path / 'whole.db'}"
+    whole = run_search(NoisySearch(study=dataclasses.replace(settings, stop="trials")), whole_url)
     assert whole.complete == 40 and not whole.converged
+    # the converged study is the whole one's first trials (bench_converged replays the rule
+    # on them)
+    assert fingerprint(whole_url)[:27] == runs[1]
