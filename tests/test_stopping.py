@@ -5,7 +5,7 @@ from __future__ import annotations
 import optuna
 import pytest
 
-from tuner.search.stopping import converged, paired_error, recent_improvement
+from tuner.search.stopping import converged, minimum_trials, paired_error, recent_improvement
 
 PATIENCE = 3
 
@@ -42,6 +42,16 @@ def test_no_study_converges_before_its_minimum_of_finished_trials():
     study.add_trial(optuna.trial.create_trial(value=15.0, intermediate_values={0: 15.0},
                                               user_attrs={"pruned": True}))  # fmt: skip
     assert converged(study, PATIENCE)  # 20
+
+
+def test_a_study_spends_at_least_half_its_cap_before_it_may_stop():
+    assert [minimum_trials(cap) for cap in (10, 40, 41, 60, 120)] == [20, 20, 21, 30, 60]
+    study = study_of(BEFORE, *[WORSE] * 58)  # converged by any patience short of 58
+    assert converged(study, PATIENCE)
+    assert not converged(study, PATIENCE, minimum_trials(120))  # 59 finished
+    study.add_trial(optuna.trial.create_trial(value=15.0, intermediate_values={0: 15.0},
+                                              user_attrs={"pruned": True}))  # fmt: skip
+    assert converged(study, PATIENCE, minimum_trials(120))  # 60
 
 
 def test_no_new_best_in_the_window_converges_against_the_bests_own_error():

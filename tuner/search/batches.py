@@ -157,9 +157,10 @@ def stopped(study, optuna_study, target: int) -> bool:
     converged, judged from the finished trials alone."""
     if len(finished(optuna_study.get_trials(deepcopy=False))) >= target:
         return True
-    from tuner.search.stopping import converged  # imports optuna
+    from tuner.search.stopping import converged, minimum_trials  # imports optuna
 
-    return study.stop == "converged" and converged(optuna_study)
+    return study.stop == "converged" and converged(optuna_study,
+                                                   min_trials=minimum_trials(target))
 
 
 def _set_claims(optuna_study, trials, claim) -> None:

@@ -8,15 +8,18 @@ its own mean). Both ran on the same seeds (common random numbers), so the seed-
 to-seed spread of that difference is the noise an improvement must exceed to be
 told from chance; once the last `patience` trials have found nothing beyond it,
 more trials are unlikely to find a difference worth the simulations. No study
-stops before `MIN_TRIALS` finished trials, Optuna's `Terminator` default: TPE's
-first 10 trials are random, and a run of pruned random trials says nothing about
-convergence (a three-parameter QL study otherwise stopped at 12). It is the
-comparison Optuna's `Terminator` makes, what is left to gain against the
-objective's error, with training seeds in place of cross-validation folds and the
-observed recent improvement in place of a Gaussian-process regret bound; written
-here because `optuna.terminator` is deprecated since Optuna 4.9 (to be removed in
-6.0) and its regret bound needs torch. Only finished trials are read, so with
-batches of trials every process stops at the same trial.
+stops before half its cap (`minimum_trials`), and never before `MIN_TRIALS`
+finished trials, Optuna's `Terminator` default: TPE's first 10 trials are random,
+and TPE finds a better basin after long runs without a gain often enough that an
+earlier stop costs quality (benchmarks/bench_converged.py: on `make paper`'s six
+studies, stops allowed from 20 trials with patience 24 chose points 2-6 % worse on
+held-out seeds than the 120-trial optima in 3 of 6). It is the comparison Optuna's
+`Terminator` makes, what is left to gain against the objective's error, with
+training seeds in place of cross-validation folds and the observed recent
+improvement in place of a Gaussian-process regret bound; written here because
+`optuna.terminator` is deprecated since Optuna 4.9 (to be removed in 6.0) and its
+regret bound needs torch. Only finished trials are read, so with batches of trials
+every process stops at the same trial.
 """
 
 from __future__ import annotations
@@ -28,12 +31,18 @@ import optuna
 
 from tuner.search.trials import finished
 
-# Finished trials without an improvement beyond the error: six batches of four. At 8,
-# make paper's profile1 studies stopped at 24 and 28 trials with optima 2.1 % and 4.6 %
-# worse on held-out seeds than those of 120 trials; at 24 the QL study finds its
-# 120-trial optimum (benchmarks/bench_converged.py, README "Stopping when converged").
-PATIENCE = 24
+# Finished trials without an improvement beyond the error: eight batches of four, and
+# no stop before half the cap. On make paper's six studies (bench_converged.py, sampler
+# seeds 0 and 1) that is the shortest rule whose choices were tied with the 120-trial
+# optima on held-out seeds in every study (README "Stopping when converged").
+PATIENCE = 32
 MIN_TRIALS = 20  # optuna.terminator.Terminator's min_n_trials
+
+
+def minimum_trials(cap: int) -> int:
+    """Finished trials before a study capped at `cap` may stop: half the cap, and at
+    least `MIN_TRIALS`."""
+    return max(MIN_TRIALS, math.ceil(cap / 2))
 
 
 def converged(optuna_study: optuna.Study, patience: int = PATIENCE,
