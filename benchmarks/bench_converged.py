@@ -93,13 +93,13 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--study", action="append", help="a study name (default: every one)")
     parser.add_argument("--patience", action="append", type=int,
                         help=f"finished trials (default: {stopping.PATIENCE}, the shipped one, "
-                             "and 16, 24, 40)")  # fmt: skip
+                             "and 16, 32, 40)")  # fmt: skip
     parser.add_argument("--holdout", type=int, default=30, help="held-out seeds (default 30)")
     parser.add_argument("--jobs", type=int, default=2)
     parser.add_argument("--root", type=Path, help="keep the full studies here (default: a "
                                                   "temporary directory)")  # fmt: skip
     args = parser.parse_args(argv)
-    patiences = sorted(set(args.patience or [16, 24, stopping.PATIENCE, 40]))
+    patiences = sorted(set(args.patience or [16, stopping.PATIENCE, 32, 40]))
     text = Path(args.experiment).read_text()
     with tempfile.TemporaryDirectory() as tmp:
         root = args.root or Path(tmp)

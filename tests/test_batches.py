@@ -264,16 +264,16 @@ def test_an_interrupted_tuner_tune_ends_with_the_trials_of_an_uninterrupted_one(
 def test_a_converged_study_stops_at_the_same_trial_whatever_the_workers(tmp_path):
     # the enqueued first trial, x = 3, is the toy's optimum: no later trial beats it,
     # so the study has converged at the first batch's end with PATIENCE trials after it
-    # (33 of a cap of 40, past its minimum of 20)
-    assert PATIENCE == 32 and minimum_trials(40) == 20
+    # (27 of a cap of 40, past its minimum of 20)
+    assert PATIENCE == 24 and minimum_trials(40) == 20
     settings = dataclasses.replace(NoisySearch().study, trials=40, stop="converged")
     runs = {}
     for jobs in (1, 2):
         url = f"sqlite:///{tmp_path / f'jobs{jobs}.db'}"
         outcome = run_search(NoisySearch(study=settings), url, jobs=jobs)
-        assert outcome.converged and "33/40 trials, converged" in outcome.line()
+        assert outcome.converged and "27/40 trials, converged" in outcome.line()
         runs[jobs] = fingerprint(url)
-    assert runs[1] == runs[2] and len(runs[1]) == 33
+    assert runs[1] == runs[2] and len(runs[1]) == 27
     again = run_search(NoisySearch(study=settings), url, jobs=2)  # resumed: nothing to add
     assert fingerprint(url) == runs[2] and again.converged
     whole_url = f"sqlite:///{tmp_path / 'whole.db'}"
@@ -281,4 +281,4 @@ def test_a_converged_study_stops_at_the_same_trial_whatever_the_workers(tmp_path
     assert whole.complete == 40 and not whole.converged
     # the converged study is the whole one's first trials (bench_converged replays the rule
     # on them)
-    assert fingerprint(whole_url)[:33] == runs[1]
+    assert fingerprint(whole_url)[:27] == runs[1]

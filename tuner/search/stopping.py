@@ -31,11 +31,13 @@ import optuna
 
 from tuner.search.trials import finished
 
-# Finished trials without an improvement beyond the error: eight batches of four, and
-# no stop before half the cap. On make paper's six studies (bench_converged.py, sampler
-# seeds 0 and 1) that is the shortest rule whose choices were tied with the 120-trial
-# optima on held-out seeds in every study (README "Stopping when converged").
-PATIENCE = 32
+# Finished trials without an improvement beyond the error: six batches of four, and no
+# stop before half the cap. On make paper's six studies, tuned with sampler seeds 0 and 1
+# (benchmarks/bench_converged.py), the choices were tied with the 120-trial optima on
+# held-out seeds in 10 of 12 (1.0 % and 1.7 % worse in the others) for 65 % of the
+# simulations; patience 32 also tied in 10 of 12 for 74 %, 40 in 11 for 80 %; from 20
+# trials on, patience 24 tied in 3 of 6 (README "Stopping when converged").
+PATIENCE = 24
 MIN_TRIALS = 20  # optuna.terminator.Terminator's min_n_trials
 
 
