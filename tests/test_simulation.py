@@ -292,3 +292,26 @@ def test_seeing_the_controller_only_at_its_next_decision_changes_no_green_and_no
     assert len(steps) - asked == 1800  # every half-second step of 900 s
     assert asked < 0.9 * 1800  # the loop did skip
     assert json.dumps(skipping.to_dict()) == json.dumps(every.to_dict())
+
+
+@pytest.mark.parametrize(
+    ("controller", "params"),
+    [("typical", TYPICAL), ("sumo-actuated", {**TYPICAL, "max_gap_s": 3.0,
+                                              "detector_gap_s": 2.0, "passing_time_s": 2.0})],
+)
+def test_a_run_pauses_the_cycle_collector_and_restores_it(
+    intersection, profile1, after_each_step, controller, params
+):
+    import gc
+
+    enabled_at_steps = []
+    after_each_step(lambda _: enabled_at_steps.append(gc.isenabled()))
+    evaluate(intersection, Demand(profile1, horizon_s=60.0), controller, params, seed=1)
+    assert enabled_at_steps and not any(enabled_at_steps)
+    assert gc.isenabled()
+    gc.disable()
+    try:
+        evaluate(intersection, Demand(profile1, horizon_s=60.0), controller, params, seed=1)
+        assert not gc.isenabled()  # left as it was found
+    finally:
+        gc.enable()

@@ -20,6 +20,7 @@ in a fresh process (`ScenarioFiles.fresh_process`, `tuner.simulation.fresh_proce
 from __future__ import annotations
 
 import contextlib
+import gc
 import math
 import tempfile
 import xml.etree.ElementTree as ET
@@ -77,6 +78,25 @@ class RawRun:
     queue_sample_s: float
     end_s: float
     approach_queue_m: dict[str, np.ndarray]
+
+
+@contextlib.contextmanager
+def _cycle_collection_paused() -> Iterator[None]:
+    """Pause Python's cycle collector for the block, a run and its tripinfo read.
+
+    A run makes thousands of short-lived objects, freed as they go, and a few hundred
+    in cycles (sumolib's network objects); the former trigger collections that scan
+    the whole process: in a tuning worker (about 100,000 objects) a full one took
+    39 ms, a tenth of a run, once in ten runs. The collector runs again after the
+    block, on whatever it left.
+    """
+    enabled = gc.isenabled()
+    gc.disable()
+    try:
+        yield
+    finally:
+        if enabled:
+            gc.enable()
 
 
 @contextlib.contextmanager
@@ -393,7 +413,7 @@ def run(
 
 
 def _run(files, controller, seed, end_s, from_entry, queue_source, arrival_rate_veh_s) -> RawRun:
-    with tempfile.TemporaryDirectory(prefix="tuner-") as tmp:
+    with _cycle_collection_paused(), tempfile.TemporaryDirectory(prefix="tuner-") as tmp:
         tripinfo = Path(tmp) / "tripinfo.xml"
         with _running(files, seed, tripinfo):
             raw = _simulate(files, controller, end_s, from_entry, seed, queue_source,
@@ -519,7 +539,7 @@ def run_sumo_program(
 
 
 def _run_program(files, program, seed, end_s, from_entry) -> RawRun:
-    with tempfile.TemporaryDirectory(prefix="tuner-") as tmp:
+    with _cycle_collection_paused(), tempfile.TemporaryDirectory(prefix="tuner-") as tmp:
         tripinfo = Path(tmp) / "tripinfo.xml"
         if isinstance(program, NetworkProgram):
             additional, program_id, phases = None, None, _network_phases(files.signal)
