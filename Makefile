@@ -45,8 +45,8 @@ bench: $(STAMP)  ## evaluation speed against bare sumo; robustness-stage scaling
 	$(BIN)/python benchmarks/bench_robustness.py
 
 bench-tuning: $(STAMP)  ## Optuna with pruning against the full grid, all trials and until converged
-	$(BIN)/python benchmarks/bench_tuning.py
-	$(BIN)/python benchmarks/bench_tuning.py --stop converged --trials 60
+	$(BIN)/python benchmarks/bench_tuning.py --replay 8
+	$(BIN)/python benchmarks/bench_tuning.py --stop converged --trials 60 --replay 8
 
 bench-resco: $(STAMP)  ## bare sumo on RESCO's cologne1 and ingolstadt1 under their own programs
 	$(BIN)/python benchmarks/bench_resco_fixed.py

@@ -14,11 +14,22 @@ grid's optimum or statistically tied with it.
 
 The full run is about 1,300 one-hour simulations (15-25 minutes on 2 cores);
 `--horizon 600` checks the machinery in about a minute.
+
+One sampler seed is one draw of the search. `--replay N` replays it for sampler
+seeds 0 .. N-1 on the grid's own per-seed delays, in seconds and without a
+simulation: tuner's batches (sampling, Wilcoxon pruning against the earlier
+batches' best, recall, the stopping rule) run in this process with each seed's
+delay looked up instead of simulated, so a replay picks the trials the real
+search would; the replay of the real run's seed is checked against it. Each
+replay's choice is scored on the held-out seeds with the others.
 """
 
 from __future__ import annotations
 
 import argparse
+import collections
+import contextlib
+import dataclasses
 import hashlib
 import json
 import math
@@ -32,7 +43,8 @@ from joblib import Parallel, delayed
 from scipy import stats
 
 from tuner.experiment import load_experiment
-from tuner.search.trials import simulations_used
+from tuner.search import batches
+from tuner.search.trials import best_trial, finished, simulations_used
 from tuner.simulation.evaluation import evaluate
 from tuner.simulation.network import cache_dir
 from tuner.site.demand import Demand
@@ -107,6 +119,50 @@ def _grid_values(jobs: int, runs: list[tuple[int, int, int]], horizon_s) -> tupl
     return [cached["values"][",".join(map(str, r))] for r in runs], cached["wall_s"]
 
 
+_Seed = collections.namedtuple("_Seed", ("delay_s", "stops", "queue_m"))
+
+
+class _GridObjective(tuning.Objective):
+    """The tuning objective with each seed's delay looked up in the grid, not simulated."""
+
+    def __init__(self, experiment, study, delays: dict):
+        super().__init__(experiment, study)
+        self.delays = delays
+
+    def run(self, params: dict, seed: int) -> tuple[float, int]:
+        delay_s = self.delays[(int(params["gmax1"]), int(params["gmax2"]), seed)]
+        self.measures[seed] = _Seed(delay_s, 0.0, 0.0)
+        return delay_s, 1
+
+
+@dataclasses.dataclass(frozen=True)
+class _GridSearch(tuning.ControllerSearch):
+    delays: dict
+
+    def objective(self, lock=None) -> _GridObjective:
+        return _GridObjective(self.experiment, self.study, self.delays)
+
+
+def _replay(experiment, delays: dict, sampler_seed: int) -> tuple[int, int, tuple[int, int]]:
+    """The study searched with `sampler_seed` on the grid's delays, its batches run one
+    trial at a time here (`tuner.search.batches`' own steps): (trials, simulations,
+    choice)."""
+    import optuna
+
+    study = dataclasses.replace(experiment.studies[0], sampler_seed=sampler_seed)
+    search = _GridSearch(experiment, study, delays)
+    optuna_study = optuna.create_study(direction="minimize")
+    while not batches.stopped(study, optuna_study, study.trials):
+        for trial in batches._new_batch(search, optuna_study, study.trials, study.batch_size):
+            frozen = [None if (n := trial.user_attrs[key]) is None else optuna_study.trials[n]
+                      for key in (batches.REFERENCE, batches.REPEATS)]  # fmt: skip
+            result = batches.evaluate(search, trial.number, dict(trial.params), *frozen)
+            batches._save(optuna_study, contextlib.nullcontext(), trial, *result[1:])
+    best = best_trial(optuna_study).params
+    choice = (int(best["gmax1"]), int(best["gmax2"]))
+    return len(finished(optuna_study.trials)), simulations_used(optuna_study), choice
+
+
 def _experiment_file(directory: Path, args) -> Path:
     horizon = f"horizon_s = {args.horizon}\n" if args.horizon else ""
     path = directory / "bench_tuning.toml"
@@ -144,6 +200,8 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--holdout-first", type=int, default=20_000, help="first held-out seed")
     parser.add_argument("--jobs", type=int, default=2, help="processes (default 2)")
     parser.add_argument("--sampler-seed", type=int, default=0)
+    parser.add_argument("--replay", type=int, default=0, metavar="N",
+                        help="also replay the search for sampler seeds 0 .. N-1 on the grid")
     parser.add_argument(
         "--enqueue-paper", action="store_true",
         help="also enqueue the paper's (75, 15) as the sampler's first trial (off: a pure test)",
@@ -178,14 +236,23 @@ def main(argv: list[str] | None = None) -> int:
         optuna_study = tuning.load_study(experiment, study)
         tpe_sims = simulations_used(optuna_study)
         chosen = tuning.best_params(experiment, study)
+        delays = dict(zip(runs, values))
+        replays = {seed: _replay(experiment, delays, seed)
+                   for seed in sorted({args.sampler_seed, *range(args.replay)})}  # fmt: skip
     tpe_choice = (int(chosen["gmax1"]), int(chosen["gmax2"]))
-    rank = sorted(points, key=lambda p: grid_mean[p]).index(tpe_choice) + 1
+    ranked = sorted(points, key=lambda p: grid_mean[p])
+    rank = ranked.index(tpe_choice) + 1
+    real = (outcome.complete, tpe_sims, tpe_choice)
+    if replays[args.sampler_seed] != real:
+        print(f"REPLAY DIFFERS from the run it replays: {replays[args.sampler_seed]} "
+              f"against {real} (trials, simulations, choice)", flush=True)  # fmt: skip
 
     # Held-out seeds, paired: the same seeds for every choice (and the paper's).
     paper = load_profile(PROFILE).paper_optimum[CONTROLLER]
     paper_choice = (int(paper["gmax1"]), int(paper["gmax2"]))
     started = time.monotonic()
-    choices = list(dict.fromkeys([grid_choice, tpe_choice, paper_choice]))
+    replayed = [choice for _, _, choice in replays.values()]
+    choices = list(dict.fromkeys([grid_choice, tpe_choice, paper_choice, *replayed]))
     held = _simulate(args.jobs, [(a, b, s) for a, b in choices for s in holdout], args.horizon)
     per_choice = {c: held[i * len(holdout) : (i + 1) * len(holdout)] for i, c in enumerate(choices)}
     held_wall = time.monotonic() - started
@@ -248,7 +315,22 @@ def main(argv: list[str] | None = None) -> int:
         f"simulations: {'yes' if share <= budget else 'NO'} ({100 * share:.1f} %)"
     )
     print(f"held-out evaluation: {len(held)} simulations in {held_wall:.0f} s")  # fmt: skip
-    return 0
+    if args.replay:
+        print(f"\nreplayed on the grid's delays, sampler seeds 0-{max(replays)} "
+              f"(held-out: minus grid's, {len(holdout)} seeds, 95 % CI):")  # fmt: skip
+        shares, tied_count = [], 0
+        for seed, (trials, sims, choice) in sorted(replays.items()):
+            shares.append(sims / len(runs))
+            diff, half = paired(choice)
+            tied_count += choice == grid_choice or diff - half <= 0 <= diff + half
+            print(f"  seed {seed}: {trials} trials, {sims} simulations "
+                  f"({100 * shares[-1]:.1f} %), {choice[0]}, {choice[1]} (rank "
+                  f"{ranked.index(choice) + 1}), held-out {pct(diff)} "
+                  f"[{pct(diff - half)}, {pct(diff + half)}]")  # fmt: skip
+        print(f"  median {100 * statistics.median(shares):.1f} % of the grid's simulations "
+              f"(range {100 * min(shares):.1f}-{100 * max(shares):.1f} %; within "
+              f"{100 * budget:.0f} %: {sum(x <= budget for x in shares)} of {len(shares)}); "
+              f"the grid's optimum or tied with it: {tied_count} of {len(replays)}")  # fmt: skip
 
 
 if __name__ == "__main__":
