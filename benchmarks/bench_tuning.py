@@ -17,8 +17,8 @@ The full run is about 1,300 one-hour simulations (15-25 minutes on 2 cores);
 
 One sampler seed is one draw of the search. `--replay N` replays it for sampler
 seeds 0 .. N-1 on the grid's own per-seed delays, in seconds and without a
-simulation: tuner's batches (sampling, Wilcoxon pruning against the earlier
-batches' best, recall, the stopping rule) run in this process with each seed's
+simulation: tuner's batch loop (sampling, Wilcoxon pruning against the earlier
+batches' best, recall, the stopping rule) runs in this process with each seed's
 delay looked up instead of simulated, so a replay picks the trials the real
 search would; the replay of the real run's seed is checked against it. Each
 replay's choice is scored on the held-out seeds with the others.
@@ -28,6 +28,7 @@ from __future__ import annotations
 
 import argparse
 import collections
+import concurrent.futures
 import contextlib
 import dataclasses
 import hashlib
@@ -37,6 +38,7 @@ import statistics
 import sys
 import tempfile
 import time
+import types
 from pathlib import Path
 
 from joblib import Parallel, delayed
@@ -143,21 +145,27 @@ class _GridSearch(tuning.ControllerSearch):
         return _GridObjective(self.experiment, self.study, self.delays)
 
 
+class _InProcess(concurrent.futures.Executor):
+    """A pool that runs each call when it is submitted, in this process."""
+
+    def submit(self, fn, /, *args, **kwargs) -> concurrent.futures.Future:
+        future = concurrent.futures.Future()
+        future.set_result(fn(*args, **kwargs))
+        return future
+
+
 def _replay(experiment, delays: dict, sampler_seed: int) -> tuple[int, int, tuple[int, int]]:
-    """The study searched with `sampler_seed` on the grid's delays, its batches run one
-    trial at a time here (`tuner.search.batches`' own steps): (trials, simulations,
-    choice)."""
+    """The study searched with `sampler_seed` on the grid's delays by tuner's own batch
+    loop (`tuner.search.batches.run_batches`), one trial at a time in this process:
+    (trials, simulations, choice)."""
     import optuna
 
     study = dataclasses.replace(experiment.studies[0], sampler_seed=sampler_seed)
-    search = _GridSearch(experiment, study, delays)
     optuna_study = optuna.create_study(direction="minimize")
-    while not batches.stopped(study, optuna_study, study.trials):
-        for trial in batches._new_batch(search, optuna_study, study.trials, study.batch_size):
-            frozen = [None if (n := trial.user_attrs[key]) is None else optuna_study.trials[n]
-                      for key in (batches.REFERENCE, batches.REPEATS)]  # fmt: skip
-            result = batches.evaluate(search, trial.number, dict(trial.params), *frozen)
-            batches._save(optuna_study, contextlib.nullcontext(), trial, *result[1:])
+    silent = types.SimpleNamespace(update=lambda snapshot: None, note=print)
+    batches.run_batches(_GridSearch(experiment, study, delays), optuna_study,
+                        contextlib.nullcontext(), lambda jobs: _InProcess(), study.trials,
+                        study.batch_size, 1, silent, 0.0)  # fmt: skip
     best = best_trial(optuna_study).params
     choice = (int(best["gmax1"]), int(best["gmax2"]))
     return len(finished(optuna_study.trials)), simulations_used(optuna_study), choice
