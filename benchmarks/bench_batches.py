@@ -52,12 +52,16 @@ def main(argv: list[str] | None = None) -> int:
     walls = interleaved(args.repeats, {mode: (lambda m=mode: tuning_s(m)) for mode in MODES})
     load = (*load_before, *os.getloadavg())
     batches, free = (statistics.median(walls[mode]) for mode in MODES)
-    print(f"load average (1, 5, 15 min) before {load[0]:.1f} {load[1]:.1f} {load[2]:.1f}, "
-          f"after {load[3]:.1f} {load[4]:.1f} {load[5]:.1f}; {os.cpu_count()} cores; "
-          f"medians of {args.repeats}")  # fmt: skip
-    print(f"tuning, {TRIALS} trials on 2 workers: batches of 4 {batches:.1f} s "
-          f"({60 * TRIALS / batches:.1f} trials/min), async {free:.1f} s "
-          f"({60 * TRIALS / free:.1f} trials/min): efficiency of batches {free / batches:.2f}")
+    print(
+        f"load average (1, 5, 15 min) before {load[0]:.1f} {load[1]:.1f} {load[2]:.1f}, "
+        f"after {load[3]:.1f} {load[4]:.1f} {load[5]:.1f}; {os.cpu_count()} cores; "
+        f"medians of {args.repeats}"
+    )
+    print(
+        f"tuning, {TRIALS} trials on 2 workers: batches of 4 {batches:.1f} s "
+        f"({60 * TRIALS / batches:.1f} trials/min), async {free:.1f} s "
+        f"({60 * TRIALS / free:.1f} trials/min): efficiency of batches {free / batches:.2f}"
+    )
     return 0
 
 

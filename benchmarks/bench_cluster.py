@@ -51,8 +51,10 @@ seeds = {{ first = 10000, count = 1 }}
 def _timed(commands: list[list[str]], cwd: Path) -> float:
     """Wall seconds until every command, started at once, has finished."""
     start = time.perf_counter()
-    processes = [subprocess.Popen(c, cwd=cwd, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE,
-                                  text=True) for c in commands]  # fmt: skip
+    processes = [
+        subprocess.Popen(c, cwd=cwd, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
+        for c in commands
+    ]
     for p in processes:
         _, err = p.communicate()
         if p.returncode:
@@ -70,8 +72,9 @@ def _experiment(text: str) -> tuple[tempfile.TemporaryDirectory, Path]:
 def robustness_s(extra: list[str]) -> float:
     tmp, root = _experiment(SUBSET)
     with tmp:
-        return _timed([[*TUNER, "robustness", "studies/bench.toml", "--params", "paper", *extra]],
-                      root)  # fmt: skip
+        return _timed(
+            [[*TUNER, "robustness", "studies/bench.toml", "--params", "paper", *extra]], root
+        )
 
 
 def tuning_s(server, storage: str) -> float:
@@ -101,33 +104,52 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--repeats", type=int, default=3, help="runs of each setting (3)")
     args = parser.parse_args(argv)
     load_before = os.getloadavg()
-    with pg_server.running() as server, LocalCluster(
-        n_workers=2, processes=True, threads_per_worker=1, dashboard_address=":0",
-        silence_logs=logging.ERROR,
-    ) as cluster:  # fmt: skip
+    with (
+        pg_server.running() as server,
+        LocalCluster(
+            n_workers=2,
+            processes=True,
+            threads_per_worker=1,
+            dashboard_address=":0",
+            silence_logs=logging.ERROR,
+        ) as cluster,
+    ):
         address = cluster.scheduler_address
         robustness_s(["--seeds", "1", "--cluster", address])  # warm: scenario files, imports
-        stage = interleaved(args.repeats, {
-            "local pool (--jobs 2)": lambda: robustness_s(["--jobs", "2"]),
-            "Dask LocalCluster (2 x 1 thread)": lambda: robustness_s(["--cluster", address]),
-        })  # fmt: skip
-        tuning = interleaved(args.repeats, {
-            "SQLite, 1 process x 2 workers": lambda: tuning_s(server, "sqlite"),
-            "PostgreSQL, 2 processes x 1 worker": lambda: tuning_s(server, "postgresql"),
-        })  # fmt: skip
+        stage = interleaved(
+            args.repeats,
+            {
+                "local pool (--jobs 2)": lambda: robustness_s(["--jobs", "2"]),
+                "Dask LocalCluster (2 x 1 thread)": lambda: robustness_s(["--cluster", address]),
+            },
+        )
+        tuning = interleaved(
+            args.repeats,
+            {
+                "SQLite, 1 process x 2 workers": lambda: tuning_s(server, "sqlite"),
+                "PostgreSQL, 2 processes x 1 worker": lambda: tuning_s(server, "postgresql"),
+            },
+        )
     load = (*load_before, *os.getloadavg())
-    print(f"load average (1, 5, 15 min) before {load[0]:.1f} {load[1]:.1f} {load[2]:.1f}, "
-          f"after {load[3]:.1f} {load[4]:.1f} {load[5]:.1f}; {os.cpu_count()} cores; "
-          f"medians of {args.repeats}")  # fmt: skip
-    (pool, dask), (sqlite, postgres) = ([statistics.median(v) for v in w.values()]
-                                        for w in (stage, tuning))  # fmt: skip
-    print(f"robustness, 40 one-hour runs: local pool {pool:.1f} s, Dask {dask:.1f} s: "
-          f"Dask's efficiency against the pool {pool / dask:.2f} "
-          f"({2 * pool / 40:.2f} core-s a run on the pool)")  # fmt: skip
-    print(f"tuning, {TRIALS} trials: SQLite {sqlite:.1f} s "
-          f"({60 * TRIALS / sqlite:.1f} trials/min), PostgreSQL {postgres:.1f} s "
-          f"({60 * TRIALS / postgres:.1f} trials/min): "
-          f"ratio {sqlite / postgres:.2f}")  # fmt: skip
+    print(
+        f"load average (1, 5, 15 min) before {load[0]:.1f} {load[1]:.1f} {load[2]:.1f}, "
+        f"after {load[3]:.1f} {load[4]:.1f} {load[5]:.1f}; {os.cpu_count()} cores; "
+        f"medians of {args.repeats}"
+    )
+    (pool, dask), (sqlite, postgres) = (
+        [statistics.median(v) for v in w.values()] for w in (stage, tuning)
+    )
+    print(
+        f"robustness, 40 one-hour runs: local pool {pool:.1f} s, Dask {dask:.1f} s: "
+        f"Dask's efficiency against the pool {pool / dask:.2f} "
+        f"({2 * pool / 40:.2f} core-s a run on the pool)"
+    )
+    print(
+        f"tuning, {TRIALS} trials: SQLite {sqlite:.1f} s "
+        f"({60 * TRIALS / sqlite:.1f} trials/min), PostgreSQL {postgres:.1f} s "
+        f"({60 * TRIALS / postgres:.1f} trials/min): "
+        f"ratio {sqlite / postgres:.2f}"
+    )
     return 0
 
 

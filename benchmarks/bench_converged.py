@@ -60,8 +60,11 @@ def _as_study(trials: list) -> SimpleNamespace:
 def _run(trials: list) -> dict:
     """The trials, simulations and choice of a study that ran `trials`."""
     simulations = sum(int(t.user_attrs.get("simulations", 0)) for t in trials)
-    return {"trials": len(trials), "simulations": simulations,
-            "params": best_trial(_as_study(trials)).params}  # fmt: skip
+    return {
+        "trials": len(trials),
+        "simulations": simulations,
+        "params": best_trial(_as_study(trials)).params,
+    }
 
 
 def _stop(trials: list, batch_size: int, patience: int) -> dict:
@@ -69,14 +72,21 @@ def _stop(trials: list, batch_size: int, patience: int) -> dict:
     batch end at which the rule holds (`tuner.search.batches.stopped`), else the cap."""
     minimum = stopping.minimum_trials(len(trials))
     ends = range(batch_size, len(trials), batch_size)
-    stop = next((end for end in ends if stopping.converged(
-        _as_study(trials[:end]), patience=patience, min_trials=minimum)), len(trials))
+    stop = next(
+        (
+            end
+            for end in ends
+            if stopping.converged(_as_study(trials[:end]), patience=patience, min_trials=minimum)
+        ),
+        len(trials),
+    )
     return _run(trials[:stop])
 
 
 def _shown(params: dict) -> str:
-    return ", ".join(f"{k} {v:.3g}" if isinstance(v, float) else f"{k} {v}"
-                     for k, v in params.items())  # fmt: skip
+    return ", ".join(
+        f"{k} {v:.3g}" if isinstance(v, float) else f"{k} {v}" for k, v in params.items()
+    )
 
 
 def _paired(ours: list[float], theirs: list[float]) -> tuple[float, float]:
@@ -91,13 +101,17 @@ def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--experiment", default="studies/paper.toml")
     parser.add_argument("--study", action="append", help="a study name (default: every one)")
-    parser.add_argument("--patience", action="append", type=int,
-                        help=f"finished trials (default: {stopping.PATIENCE}, the shipped one, "
-                             "and 16, 32, 40)")  # fmt: skip
+    parser.add_argument(
+        "--patience",
+        action="append",
+        type=int,
+        help=f"finished trials (default: {stopping.PATIENCE}, the shipped one, and 16, 32, 40)",
+    )
     parser.add_argument("--holdout", type=int, default=30, help="held-out seeds (default 30)")
     parser.add_argument("--jobs", type=int, default=2)
-    parser.add_argument("--root", type=Path, help="keep the full studies here (default: a "
-                                                  "temporary directory)")  # fmt: skip
+    parser.add_argument(
+        "--root", type=Path, help="keep the full studies here (default: a temporary directory)"
+    )
     args = parser.parse_args(argv)
     patiences = sorted(set(args.patience or [16, stopping.PATIENCE, 32, 40]))
     text = Path(args.experiment).read_text()
@@ -109,43 +123,60 @@ def main(argv: list[str] | None = None) -> int:
         experiment = load_experiment(path, root=root)
         names = args.study or [s.name for s in experiment.studies]
         seeds = list(range(HOLDOUT_FIRST, HOLDOUT_FIRST + args.holdout))
-        print(f"{args.experiment}: the converged rule replayed on every trial's run; "
-              f"{args.holdout} held-out seeds from {HOLDOUT_FIRST}, {args.jobs} processes",
-              flush=True)  # fmt: skip
+        print(
+            f"{args.experiment}: the converged rule replayed on every trial's run; "
+            f"{args.holdout} held-out seeds from {HOLDOUT_FIRST}, {args.jobs} processes",
+            flush=True,
+        )
         results = {p: [] for p in patiences}
         for name in names:
             tuning.tune(experiment, only=name, jobs=args.jobs)
-            trials = sorted(tuning.load_study(experiment, name).get_trials(deepcopy=False),
-                            key=lambda t: t.number)  # fmt: skip
+            trials = sorted(
+                tuning.load_study(experiment, name).get_trials(deepcopy=False),
+                key=lambda t: t.number,
+            )
             full = _run(trials)
             stops = {p: _stop(trials, experiment.study(name).batch_size, p) for p in patiences}
-            choices = list({str(r["params"]): r["params"]
-                            for r in (full, *stops.values())}.values())  # fmt: skip
+            choices = list(
+                {str(r["params"]): r["params"] for r in (full, *stops.values())}.values()
+            )
             held = Parallel(n_jobs=args.jobs, backend="loky")(
                 delayed(_delay)(str(path), name, params, seed)
-                for params in choices for seed in seeds)  # fmt: skip
-            delay = {str(p): held[k * len(seeds) : (k + 1) * len(seeds)]
-                     for k, p in enumerate(choices)}  # fmt: skip
+                for params in choices
+                for seed in seeds
+            )
+            delay = {
+                str(p): held[k * len(seeds) : (k + 1) * len(seeds)] for k, p in enumerate(choices)
+            }
             reference = delay[str(full["params"])]
-            print(f"\n{name}: every trial ({full['trials']}): {full['simulations']} simulations, "
-                  f"{_shown(full['params'])}, held-out {statistics.fmean(reference):.3f} s/veh")
-            print("| patience | trials | simulations | chosen | held-out - every trial (s/veh) "
-                  "| 95 % CI | |")
+            print(
+                f"\n{name}: every trial ({full['trials']}): {full['simulations']} simulations, "
+                f"{_shown(full['params'])}, held-out {statistics.fmean(reference):.3f} s/veh"
+            )
+            print(
+                "| patience | trials | simulations | chosen | held-out - every trial (s/veh) "
+                "| 95 % CI | |"
+            )
             print("|--:|--:|--:|:--|--:|:--|:--|")
             for p, stop in stops.items():
                 mean, half = _paired(delay[str(stop["params"])], reference)
                 tied = mean - half <= 0 <= mean + half
                 results[p].append((stop["simulations"], full["simulations"], tied))
-                print(f"| {p} | {stop['trials']} | {stop['simulations']} | "
-                      f"{_shown(stop['params'])} | {mean:+.3f} "
-                      f"({100 * mean / statistics.fmean(reference):+.2f} %) | "
-                      f"[{mean - half:+.3f}, {mean + half:+.3f}] | "
-                      f"{'tied' if tied else 'NOT tied'} |", flush=True)  # fmt: skip
+                print(
+                    f"| {p} | {stop['trials']} | {stop['simulations']} | "
+                    f"{_shown(stop['params'])} | {mean:+.3f} "
+                    f"({100 * mean / statistics.fmean(reference):+.2f} %) | "
+                    f"[{mean - half:+.3f}, {mean + half:+.3f}] | "
+                    f"{'tied' if tied else 'NOT tied'} |",
+                    flush=True,
+                )
     print(f"\nover {len(names)} studies:")
     for p, rows in results.items():
         used, every = sum(r[0] for r in rows), sum(r[1] for r in rows)
-        print(f"  patience {p}: {used} simulations ({100 * used / every:.0f} % of every trial's "
-              f"{every}), tied in {sum(r[2] for r in rows)} of {len(rows)}")
+        print(
+            f"  patience {p}: {used} simulations ({100 * used / every:.0f} % of every trial's "
+            f"{every}), tied in {sum(r[2] for r in rows)} of {len(rows)}"
+        )
     return 0
 
 

@@ -57,8 +57,10 @@ def main() -> None:
     )
     for label, a, b in (("wall", ours, bare), ("CPU", ours_cpu, bare_cpu)):
         ours_s, bare_s = statistics.median(a), statistics.median(b)
-        print(f"  {label:4} tuner evaluate {ours_s:.3f} s, bare sumo {bare_s:.3f} s, "
-              f"ratio {ours_s / bare_s:.2f} (target <= 1.10)")  # fmt: skip
+        print(
+            f"  {label:4} tuner evaluate {ours_s:.3f} s, bare sumo {bare_s:.3f} s, "
+            f"ratio {ours_s / bare_s:.2f} (target <= 1.10)"
+        )
 
 
 def _children_cpu_s() -> float:

@@ -51,13 +51,26 @@ def resco_delay_s(tripinfo: Path) -> tuple[float, int]:
 def resco_args(site, seed: int, tripinfo: Path) -> list[str]:
     return [
         sumo_binary("sumo"),
-        "--net-file", str(site.net_file),
-        "--route-files", ",".join(str(p) for p in site.route_files),
-        "--begin", f"{site.begin_s:g}", "--end", f"{site.end_s:g}", "--seed", str(seed),
-        "--time-to-teleport", "-1",
-        "--tripinfo-output", str(tripinfo), "--tripinfo-output.write-unfinished",
-        "--no-step-log", "true", "--no-warnings", "true",
-    ]  # fmt: skip
+        "--net-file",
+        str(site.net_file),
+        "--route-files",
+        ",".join(str(p) for p in site.route_files),
+        "--begin",
+        f"{site.begin_s:g}",
+        "--end",
+        f"{site.end_s:g}",
+        "--seed",
+        str(seed),
+        "--time-to-teleport",
+        "-1",
+        "--tripinfo-output",
+        str(tripinfo),
+        "--tripinfo-output.write-unfinished",
+        "--no-step-log",
+        "true",
+        "--no-warnings",
+        "true",
+    ]
 
 
 def _timed_sumo(args: list[str]) -> float:
@@ -84,14 +97,18 @@ def main() -> None:
             start = time.perf_counter()
             result = evaluate(site, None, "fixed", {}, seed=seed)
             ours.append((result.overall.delay_s, time.perf_counter() - start))
-            print(f"  {name} seed {seed}: RESCO's way {resco[-1][0]:.2f} s delay "
-                  f"({resco[-1][1]:.2f} s wall); tuner {ours[-1][0]:.2f} s delay "
-                  f"({ours[-1][1]:.2f} s wall, bare sumo on its files {bare[-1]:.2f} s)")
+            print(
+                f"  {name} seed {seed}: RESCO's way {resco[-1][0]:.2f} s delay "
+                f"({resco[-1][1]:.2f} s wall); tuner {ours[-1][0]:.2f} s delay "
+                f"({ours[-1][1]:.2f} s wall, bare sumo on its files {bare[-1]:.2f} s)"
+            )
         ours_s, bare_s = statistics.median(w for _, w in ours), statistics.median(bare)
-        print(f"{name}: delay, median of {len(SEEDS)}: RESCO's way "
-              f"{statistics.median(d for d, _ in resco):.2f} s, tuner "
-              f"{statistics.median(d for d, _ in ours):.2f} s; wall: tuner {ours_s:.2f} s, "
-              f"bare sumo {bare_s:.2f} s, ratio {ours_s / bare_s:.2f}")  # fmt: skip
+        print(
+            f"{name}: delay, median of {len(SEEDS)}: RESCO's way "
+            f"{statistics.median(d for d, _ in resco):.2f} s, tuner "
+            f"{statistics.median(d for d, _ in ours):.2f} s; wall: tuner {ours_s:.2f} s, "
+            f"bare sumo {bare_s:.2f} s, ratio {ours_s / bare_s:.2f}"
+        )
 
 
 if __name__ == "__main__":

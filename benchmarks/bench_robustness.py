@@ -44,10 +44,21 @@ def stage_wall_s(jobs: int) -> float:
         (Path(tmp) / "studies" / "bench.toml").write_text(SUBSET)
         start = time.perf_counter()
         subprocess.run(
-            [sys.executable, "-m", "tuner.cli", "robustness", "studies/bench.toml",
-             "--params", "paper", "--jobs", str(jobs)],
-            cwd=tmp, check=True, capture_output=True,
-        )  # fmt: skip
+            [
+                sys.executable,
+                "-m",
+                "tuner.cli",
+                "robustness",
+                "studies/bench.toml",
+                "--params",
+                "paper",
+                "--jobs",
+                str(jobs),
+            ],
+            cwd=tmp,
+            check=True,
+            capture_output=True,
+        )
         return time.perf_counter() - start
 
 
@@ -60,12 +71,18 @@ def main() -> None:
     n_subset = 5 * 2 * 2 * 2
     paper = load_experiment(ROOT / "studies" / "paper.toml")
     n_paper = len(plan(paper, "paper"))
-    print(f"robustness subset: {n_subset} one-hour runs (profile 1, 5 demand levels, "
-          "2 arrival types, 2 controllers, 2 seeds), median of 2")  # fmt: skip
-    print(f"  --jobs 1: {one:.1f} s   --jobs 2: {two:.1f} s   speed-up {one / two:.2f}, "
-          f"parallel efficiency {one / two / 2:.2f}")  # fmt: skip
-    print(f"  paper.toml (--params paper): {n_paper} runs, about "
-          f"{n_paper * two / n_subset / 60:.0f} min with --jobs 2")  # fmt: skip
+    print(
+        f"robustness subset: {n_subset} one-hour runs (profile 1, 5 demand levels, "
+        "2 arrival types, 2 controllers, 2 seeds), median of 2"
+    )
+    print(
+        f"  --jobs 1: {one:.1f} s   --jobs 2: {two:.1f} s   speed-up {one / two:.2f}, "
+        f"parallel efficiency {one / two / 2:.2f}"
+    )
+    print(
+        f"  paper.toml (--params paper): {n_paper} runs, about "
+        f"{n_paper * two / n_subset / 60:.0f} min with --jobs 2"
+    )
 
 
 if __name__ == "__main__":

@@ -116,8 +116,12 @@ def _grid_values(jobs: int, runs: list[tuple[int, int, int]], horizon_s) -> tupl
         cached["wall_s"] += time.monotonic() - started
         path.parent.mkdir(parents=True, exist_ok=True)
         path.write_text(json.dumps(cached))
-        print(f"grid: {len(runs) - len(todo) + i + len(part)}/{len(runs)} simulations, "
-              f"{cached['wall_s']:.0f} s", file=sys.stderr, flush=True)  # fmt: skip
+        print(
+            f"grid: {len(runs) - len(todo) + i + len(part)}/{len(runs)} simulations, "
+            f"{cached['wall_s']:.0f} s",
+            file=sys.stderr,
+            flush=True,
+        )
     return [cached["values"][",".join(map(str, r))] for r in runs], cached["wall_s"]
 
 
@@ -163,9 +167,17 @@ def _replay(experiment, delays: dict, sampler_seed: int) -> tuple[int, int, tupl
     study = dataclasses.replace(experiment.studies[0], sampler_seed=sampler_seed)
     optuna_study = optuna.create_study(direction="minimize")
     silent = types.SimpleNamespace(update=lambda snapshot: None, note=print)
-    batches.run_batches(_GridSearch(experiment, study, delays), optuna_study,
-                        contextlib.nullcontext(), lambda jobs: _InProcess(), study.trials,
-                        study.batch_size, 1, silent, 0.0)  # fmt: skip
+    batches.run_batches(
+        _GridSearch(experiment, study, delays),
+        optuna_study,
+        contextlib.nullcontext(),
+        lambda jobs: _InProcess(),
+        study.trials,
+        study.batch_size,
+        1,
+        silent,
+        0.0,
+    )
     best = best_trial(optuna_study).params
     choice = (int(best["gmax1"]), int(best["gmax2"]))
     return len(finished(optuna_study.trials)), simulations_used(optuna_study), choice
@@ -200,28 +212,44 @@ def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--horizon", type=float, help="simulated seconds (default: the hour)")
     parser.add_argument("--seeds", type=int, default=10, help="training seeds (default 10)")
-    parser.add_argument("--trials", type=int, default=25,
-                        help="sampler's trials, or their cap with --stop converged (default 25)")
-    parser.add_argument("--stop", choices=("trials", "converged"), default="trials",
-                        help="run every trial, or stop when converged (tuner.search.stopping)")
+    parser.add_argument(
+        "--trials",
+        type=int,
+        default=25,
+        help="sampler's trials, or their cap with --stop converged (default 25)",
+    )
+    parser.add_argument(
+        "--stop",
+        choices=("trials", "converged"),
+        default="trials",
+        help="run every trial, or stop when converged (tuner.search.stopping)",
+    )
     parser.add_argument("--holdout", type=int, default=50, help="held-out seeds (default 50)")
     parser.add_argument("--holdout-first", type=int, default=20_000, help="first held-out seed")
     parser.add_argument("--jobs", type=int, default=2, help="processes (default 2)")
     parser.add_argument("--sampler-seed", type=int, default=0)
-    parser.add_argument("--replay", type=int, default=0, metavar="N",
-                        help="also replay the search for sampler seeds 0 .. N-1 on the grid")
     parser.add_argument(
-        "--enqueue-paper", action="store_true",
+        "--replay",
+        type=int,
+        default=0,
+        metavar="N",
+        help="also replay the search for sampler seeds 0 .. N-1 on the grid",
+    )
+    parser.add_argument(
+        "--enqueue-paper",
+        action="store_true",
         help="also enqueue the paper's (75, 15) as the sampler's first trial (off: a pure test)",
-    )  # fmt: skip
+    )
     args = parser.parse_args(argv)
     seeds = list(range(args.seeds))
     holdout = list(range(args.holdout_first, args.holdout_first + args.holdout))
     horizon = f"{args.horizon:g} s" if args.horizon else "one hour"
-    print(f"{PROFILE}, {CONTROLLER}, {horizon}, {len(seeds)} training seeds, "
-          f"{len(holdout)} held-out seeds, {args.jobs} processes, stop = {args.stop} "
-          f"({args.trials} trials{' at most' if args.stop == 'converged' else ''})",
-          flush=True)  # fmt: skip
+    print(
+        f"{PROFILE}, {CONTROLLER}, {horizon}, {len(seeds)} training seeds, "
+        f"{len(holdout)} held-out seeds, {args.jobs} processes, stop = {args.stop} "
+        f"({args.trials} trials{' at most' if args.stop == 'converged' else ''})",
+        flush=True,
+    )
 
     # The grid: every point on every training seed.
     points = _grid_points()
@@ -245,15 +273,20 @@ def main(argv: list[str] | None = None) -> int:
         tpe_sims = simulations_used(optuna_study)
         chosen = tuning.best_params(experiment, study)
         delays = dict(zip(runs, values))
-        replays = {seed: _replay(experiment, delays, seed)
-                   for seed in sorted({args.sampler_seed, *range(args.replay)})}  # fmt: skip
+        replays = {
+            seed: _replay(experiment, delays, seed)
+            for seed in sorted({args.sampler_seed, *range(args.replay)})
+        }
     tpe_choice = (int(chosen["gmax1"]), int(chosen["gmax2"]))
     ranked = sorted(points, key=lambda p: grid_mean[p])
     rank = ranked.index(tpe_choice) + 1
     real = (outcome.complete, tpe_sims, tpe_choice)
     if replays[args.sampler_seed] != real:
-        print(f"REPLAY DIFFERS from the run it replays: {replays[args.sampler_seed]} "
-              f"against {real} (trials, simulations, choice)", flush=True)  # fmt: skip
+        print(
+            f"REPLAY DIFFERS from the run it replays: {replays[args.sampler_seed]} "
+            f"against {real} (trials, simulations, choice)",
+            flush=True,
+        )
 
     # Held-out seeds, paired: the same seeds for every choice (and the paper's).
     paper = load_profile(PROFILE).paper_optimum[CONTROLLER]
@@ -286,21 +319,41 @@ def main(argv: list[str] | None = None) -> int:
     paper_rank = sorted(points, key=lambda p: grid_mean[p]).index(paper_choice) + 1
     rows = [
         ("", "grid search", "TPE + Wilcoxon", "paper's Table 4"),
-        ("trials", f"{len(points)}", f"{outcome.complete} ({outcome.pruned} pruned"
-         + (", converged" if outcome.converged else "") + ")", "-"),
+        (
+            "trials",
+            f"{len(points)}",
+            f"{outcome.complete} ({outcome.pruned} pruned"
+            + (", converged" if outcome.converged else "")
+            + ")",
+            "-",
+        ),
         ("simulations", f"{len(runs)}", f"{tpe_sims} ({100 * share:.1f} % of the grid's)", "-"),
         ("wall time (2 processes)", f"{grid_wall:.0f} s", f"{tpe_wall:.0f} s", "-"),
-        ("chosen gmax1, gmax2", f"{grid_choice[0]}, {grid_choice[1]}",
-         f"{tpe_choice[0]}, {tpe_choice[1]} (rank {rank} of {len(points)})",
-         f"{paper_choice[0]}, {paper_choice[1]} (rank {paper_rank})"),
-        ("training delay s/veh", f"{grid_mean[grid_choice]:.2f}", f"{grid_mean[tpe_choice]:.2f}",
-         f"{grid_mean[paper_choice]:.2f}"),
-        (f"held-out delay s/veh ({len(holdout)} seeds)", held_avg(grid_choice),
-         held_avg(tpe_choice), held_avg(paper_choice)),
-        ("minus grid's, 95 % CI", "-",
-         f"{mean_diff:+.2f} [{mean_diff - half:+.2f}, {mean_diff + half:+.2f}]",
-         f"{paper_diff:+.2f} [{paper_diff - paper_half:+.2f}, {paper_diff + paper_half:+.2f}]"),
-    ]  # fmt: skip
+        (
+            "chosen gmax1, gmax2",
+            f"{grid_choice[0]}, {grid_choice[1]}",
+            f"{tpe_choice[0]}, {tpe_choice[1]} (rank {rank} of {len(points)})",
+            f"{paper_choice[0]}, {paper_choice[1]} (rank {paper_rank})",
+        ),
+        (
+            "training delay s/veh",
+            f"{grid_mean[grid_choice]:.2f}",
+            f"{grid_mean[tpe_choice]:.2f}",
+            f"{grid_mean[paper_choice]:.2f}",
+        ),
+        (
+            f"held-out delay s/veh ({len(holdout)} seeds)",
+            held_avg(grid_choice),
+            held_avg(tpe_choice),
+            held_avg(paper_choice),
+        ),
+        (
+            "minus grid's, 95 % CI",
+            "-",
+            f"{mean_diff:+.2f} [{mean_diff - half:+.2f}, {mean_diff + half:+.2f}]",
+            f"{paper_diff:+.2f} [{paper_diff - paper_half:+.2f}, {paper_diff + paper_half:+.2f}]",
+        ),
+    ]
     width = [max(len(r[i]) for r in rows) for i in range(len(rows[0]))]
     print()
     print(f"| {' | '.join(h.ljust(w) for h, w in zip(rows[0], width))} |")
@@ -308,11 +361,15 @@ def main(argv: list[str] | None = None) -> int:
     for row in rows[1:]:
         print(f"| {' | '.join(c.ljust(w) for c, w in zip(row, width))} |")
     print()
-    print(f"paired difference TPE - grid: {mean_diff:+.3f} s/veh ({pct(mean_diff)}), "
-          f"95 % CI [{mean_diff - half:+.3f}, {mean_diff + half:+.3f}] s/veh "
-          f"([{pct(mean_diff - half)}, {pct(mean_diff + half)}])")  # fmt: skip
-    print(f"paired difference paper - grid: {paper_diff:+.3f} s/veh ({pct(paper_diff)}), "
-          f"95 % CI [{pct(paper_diff - paper_half)}, {pct(paper_diff + paper_half)}]")  # fmt: skip
+    print(
+        f"paired difference TPE - grid: {mean_diff:+.3f} s/veh ({pct(mean_diff)}), "
+        f"95 % CI [{mean_diff - half:+.3f}, {mean_diff + half:+.3f}] s/veh "
+        f"([{pct(mean_diff - half)}, {pct(mean_diff + half)}])"
+    )
+    print(
+        f"paired difference paper - grid: {paper_diff:+.3f} s/veh ({pct(paper_diff)}), "
+        f"95 % CI [{pct(paper_diff - paper_half)}, {pct(paper_diff + paper_half)}]"
+    )
     within = mean_diff <= 0.01 * grid_avg
     budget = 0.10 if args.stop == "converged" else 0.25
     tied = tpe_choice == grid_choice or mean_diff - half <= 0 <= mean_diff + half
@@ -322,23 +379,29 @@ def main(argv: list[str] | None = None) -> int:
         f"tied with it: {'yes' if tied else 'NO'}; <= {100 * budget:.0f} % of its "
         f"simulations: {'yes' if share <= budget else 'NO'} ({100 * share:.1f} %)"
     )
-    print(f"held-out evaluation: {len(held)} simulations in {held_wall:.0f} s")  # fmt: skip
+    print(f"held-out evaluation: {len(held)} simulations in {held_wall:.0f} s")
     if args.replay:
-        print(f"\nreplayed on the grid's delays, sampler seeds 0-{max(replays)} "
-              f"(held-out: minus grid's, {len(holdout)} seeds, 95 % CI):")  # fmt: skip
+        print(
+            f"\nreplayed on the grid's delays, sampler seeds 0-{max(replays)} "
+            f"(held-out: minus grid's, {len(holdout)} seeds, 95 % CI):"
+        )
         shares, tied_count = [], 0
         for seed, (trials, sims, choice) in sorted(replays.items()):
             shares.append(sims / len(runs))
             diff, half = paired(choice)
             tied_count += choice == grid_choice or diff - half <= 0 <= diff + half
-            print(f"  seed {seed}: {trials} trials, {sims} simulations "
-                  f"({100 * shares[-1]:.1f} %), {choice[0]}, {choice[1]} (rank "
-                  f"{ranked.index(choice) + 1}), held-out {pct(diff)} "
-                  f"[{pct(diff - half)}, {pct(diff + half)}]")  # fmt: skip
-        print(f"  median {100 * statistics.median(shares):.1f} % of the grid's simulations "
-              f"(range {100 * min(shares):.1f}-{100 * max(shares):.1f} %; within "
-              f"{100 * budget:.0f} %: {sum(x <= budget for x in shares)} of {len(shares)}); "
-              f"the grid's optimum or tied with it: {tied_count} of {len(replays)}")  # fmt: skip
+            print(
+                f"  seed {seed}: {trials} trials, {sims} simulations "
+                f"({100 * shares[-1]:.1f} %), {choice[0]}, {choice[1]} (rank "
+                f"{ranked.index(choice) + 1}), held-out {pct(diff)} "
+                f"[{pct(diff - half)}, {pct(diff + half)}]"
+            )
+        print(
+            f"  median {100 * statistics.median(shares):.1f} % of the grid's simulations "
+            f"(range {100 * min(shares):.1f}-{100 * max(shares):.1f} %; within "
+            f"{100 * budget:.0f} %: {sum(x <= budget for x in shares)} of {len(shares)}); "
+            f"the grid's optimum or tied with it: {tied_count} of {len(replays)}"
+        )
 
 
 if __name__ == "__main__":

@@ -14,8 +14,18 @@ from pathlib import Path
 
 # mutmut 3.8's exit codes (mutmut.stats.status_by_exit_code); any other is "suspicious"
 STATUS = {
-    1: "killed", 3: "killed", 0: "survived", 5: "no tests", 33: "no tests", None: "not checked",
-    34: "skipped", 36: "timeout", -24: "timeout", 24: "timeout", 152: "timeout", 255: "timeout",
+    1: "killed",
+    3: "killed",
+    0: "survived",
+    5: "no tests",
+    33: "no tests",
+    None: "not checked",
+    34: "skipped",
+    36: "timeout",
+    -24: "timeout",
+    24: "timeout",
+    152: "timeout",
+    255: "timeout",
 }
 
 

@@ -93,8 +93,13 @@ def dask_cluster():
     for the session; `.scheduler_address` is what `--cluster` takes."""
     from distributed import LocalCluster
 
-    with LocalCluster(n_workers=2, processes=True, threads_per_worker=1,
-                      dashboard_address=":0", silence_logs=logging.ERROR) as cluster:  # fmt: skip
+    with LocalCluster(
+        n_workers=2,
+        processes=True,
+        threads_per_worker=1,
+        dashboard_address=":0",
+        silence_logs=logging.ERROR,
+    ) as cluster:
         yield cluster
 
 
@@ -116,16 +121,34 @@ def write_experiment(tmp_path):
     are the training seeds, `robustness` holds the lines of that table, `extra`
     lines added at the top."""
 
-    def write(*, studies: str | None = None, seeds: int = 6, trials: int = 6,
-              horizon_s: float = 600.0, typical_space: str = TYPICAL_SPACE, name: str = "exp",
-              robustness: str = "seeds = { first = 10000, count = 2 }",
-              extra: str = "", defaults: str = "") -> Path:  # fmt: skip
+    def write(
+        *,
+        studies: str | None = None,
+        seeds: int = 6,
+        trials: int = 6,
+        horizon_s: float = 600.0,
+        typical_space: str = TYPICAL_SPACE,
+        name: str = "exp",
+        robustness: str = "seeds = { first = 10000, count = 2 }",
+        extra: str = "",
+        defaults: str = "",
+    ) -> Path:
         if studies is None:
             studies = '[[study]]\nprofile = "profile1"\ncontroller = "typical"\n'
         return stage_files.write_experiment(
-            tmp_path, name, folder="", studies=studies, intersection=INTERSECTIONS_DIR / "hcm.toml",
-            horizon_s=horizon_s, training_seeds=seeds, trials=trials, pruner=None,
-            typical_space=typical_space, robustness=robustness, extra=extra, defaults=defaults,
-        )  # fmt: skip
+            tmp_path,
+            name,
+            folder="",
+            studies=studies,
+            intersection=INTERSECTIONS_DIR / "hcm.toml",
+            horizon_s=horizon_s,
+            training_seeds=seeds,
+            trials=trials,
+            pruner=None,
+            typical_space=typical_space,
+            robustness=robustness,
+            extra=extra,
+            defaults=defaults,
+        )
 
     return write

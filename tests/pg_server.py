@@ -64,8 +64,9 @@ def bin_dir() -> Path:
     if found:  # the real folder, with createdb beside it (not a symlink's folder)
         return Path(found).resolve().parent
     # Debian keeps server binaries off PATH, one folder per major version.
-    versions = sorted(glob.glob("/usr/lib/postgresql/*/bin/initdb"),
-                      key=lambda p: int(Path(p).parts[-3]))  # fmt: skip
+    versions = sorted(
+        glob.glob("/usr/lib/postgresql/*/bin/initdb"), key=lambda p: int(Path(p).parts[-3])
+    )
     if versions:
         return Path(versions[-1]).parent
     raise ServerError(
@@ -96,8 +97,9 @@ def _as_server_user() -> dict:
 
 def _run(args: list, drop: dict, what: str, timeout_s: float = 120, **kwargs) -> None:
     try:
-        done = subprocess.run(args, capture_output=True, text=True, timeout=timeout_s, **drop,
-                              **kwargs)  # fmt: skip
+        done = subprocess.run(
+            args, capture_output=True, text=True, timeout=timeout_s, **drop, **kwargs
+        )
     except subprocess.TimeoutExpired:
         raise ServerError(f"{what} did not finish within {timeout_s:g} s") from None
     if done.returncode != 0:
@@ -119,17 +121,47 @@ def start(folder: Path | None = None, attempts: int = 3) -> Server:
         pw.write(PASSWORD)
     if drop:
         os.chown(pw.name, drop["user"], drop["group"])
-    _run([binaries / "initdb", "-D", data, "-U", "postgres", "--pwfile", pw.name,
-          "--auth-local=trust", "--auth-host=scram-sha-256", "-E", "UTF8", "--locale=C",
-          "--no-sync"], drop, "initdb")  # fmt: skip
+    _run(
+        [
+            binaries / "initdb",
+            "-D",
+            data,
+            "-U",
+            "postgres",
+            "--pwfile",
+            pw.name,
+            "--auth-local=trust",
+            "--auth-host=scram-sha-256",
+            "-E",
+            "UTF8",
+            "--locale=C",
+            "--no-sync",
+        ],
+        drop,
+        "initdb",
+    )
     os.unlink(pw.name)
     options = " ".join(f"-c {k}={v}" for k, v in SETTINGS.items())
     for attempt in range(attempts):  # another program may take the free port first
         port = free_port()
         try:
-            _run([binaries / "pg_ctl", "-D", data, "-l", folder / "server.log", "-w", "-t", "30",
-                  "-o", f"-p {port} -k {folder} -c listen_addresses=127.0.0.1 {options}",
-                  "start"], drop, "pg_ctl start")  # fmt: skip
+            _run(
+                [
+                    binaries / "pg_ctl",
+                    "-D",
+                    data,
+                    "-l",
+                    folder / "server.log",
+                    "-w",
+                    "-t",
+                    "30",
+                    "-o",
+                    f"-p {port} -k {folder} -c listen_addresses=127.0.0.1 {options}",
+                    "start",
+                ],
+                drop,
+                "pg_ctl start",
+            )
             break
         except ServerError as error:
             log = (folder / "server.log").read_text(errors="replace")
@@ -147,8 +179,11 @@ def start(folder: Path | None = None, attempts: int = 3) -> Server:
 def stop(server: Server) -> None:
     """Stop the server (fast shutdown) and delete its folder."""
     with contextlib.suppress(ServerError):
-        _run([bin_dir() / "pg_ctl", "-D", server.folder / "data", "-m", "immediate", "-w",
-              "stop"], _as_server_user(), "pg_ctl stop")  # fmt: skip
+        _run(
+            [bin_dir() / "pg_ctl", "-D", server.folder / "data", "-m", "immediate", "-w", "stop"],
+            _as_server_user(),
+            "pg_ctl stop",
+        )
     shutil.rmtree(server.folder, ignore_errors=True)
 
 
@@ -164,6 +199,18 @@ def running():
 
 def create_database(server: Server, name: str) -> str:
     """A fresh database on the server (one per test keeps tests independent); its URL."""
-    _run([bin_dir() / "createdb", "-h", server.folder, "-p", str(server.port), "-U", "postgres",
-          name], _as_server_user(), "createdb")  # fmt: skip
+    _run(
+        [
+            bin_dir() / "createdb",
+            "-h",
+            server.folder,
+            "-p",
+            str(server.port),
+            "-U",
+            "postgres",
+            name,
+        ],
+        _as_server_user(),
+        "createdb",
+    )
     return server.url(name)

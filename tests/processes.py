@@ -20,16 +20,16 @@ TIMEOUT_S = 600  # a subprocess that runs longer than this has hung
 
 def run_tuner(*args, timeout: float = TIMEOUT_S, **kwargs) -> subprocess.CompletedProcess:
     """`tuner ARGS` to its end, output captured as text."""
-    return subprocess.run([*TUNER, *map(str, args)], capture_output=True, text=True,
-                          timeout=timeout, **kwargs)  # fmt: skip
+    return subprocess.run(
+        [*TUNER, *map(str, args)], capture_output=True, text=True, timeout=timeout, **kwargs
+    )
 
 
 def start_tuner(*args, **kwargs) -> subprocess.Popen:
     """`tuner ARGS` in a session of its own, as a terminal starts a command: Ctrl-C
     (`interrupt`) reaches it and every process it starts, and nothing else."""
     kwargs = {"stdout": subprocess.PIPE, "stderr": subprocess.PIPE, **kwargs}
-    return subprocess.Popen([*TUNER, *map(str, args)], text=True, start_new_session=True,
-                            **kwargs)  # fmt: skip
+    return subprocess.Popen([*TUNER, *map(str, args)], text=True, start_new_session=True, **kwargs)
 
 
 @contextlib.contextmanager
@@ -54,8 +54,9 @@ def _kill(process: subprocess.Popen) -> None:
             process.kill()
 
 
-def wait_while_running(process: subprocess.Popen, predicate: Callable, what: str,
-                       timeout: float = 180.0):
+def wait_while_running(
+    process: subprocess.Popen, predicate: Callable, what: str, timeout: float = 180.0
+):
     """`wait_for(predicate)` while `process` runs; AssertionError with its stderr
     when it ends first. A predicate reading /proc may find the process gone."""
 
@@ -104,7 +105,7 @@ def alive_in_session(session: int) -> list[str]:
             cmdline = (entry / "cmdline").read_bytes()
         except (FileNotFoundError, ProcessLookupError):
             continue
-        state, _, _, sid = stat[stat.rindex(")") + 2:].split()[:4]
+        state, _, _, sid = stat[stat.rindex(")") + 2 :].split()[:4]
         if int(sid) == session and state not in "ZX":
             command = cmdline.replace(b"\0", b" ").decode(errors="replace")
             alive.append(f"{entry.name} {command[:200]}")
@@ -120,8 +121,11 @@ def ignores_ctrl_c(pid: int) -> bool:
 
 def worker_pids(parent: int) -> list[int]:
     """The parent's multiprocessing workers (not its resource tracker)."""
-    children = [pid for task in Path(f"/proc/{parent}/task").iterdir()  # any thread's children
-                for pid in (task / "children").read_text().split()]  # fmt: skip
+    children = [
+        pid
+        for task in Path(f"/proc/{parent}/task").iterdir()  # any thread's children
+        for pid in (task / "children").read_text().split()
+    ]
     pids = []
     for pid in children:
         try:

@@ -42,17 +42,33 @@ def write_own_profile(tmp_path) -> str:
 # --------------------------------------------------------------------------- fake inputs
 
 
-def write_experiment(tmp_path, profiles=("profile1", "profile2", "profile3"), name="fake",
-                     horizon_s=None, seeds=3, sweep="", estimation=False,
-                     perturbation=0.2, pruner="wilcoxon"):  # fmt: skip
+def write_experiment(
+    tmp_path,
+    profiles=("profile1", "profile2", "profile3"),
+    name="fake",
+    horizon_s=None,
+    seeds=3,
+    sweep="",
+    estimation=False,
+    perturbation=0.2,
+    pruner="wilcoxon",
+):
     """An experiment file in tmp_path/studies/ (stage_files.write_experiment), so
     storage, results and report directories all land under tmp_path."""
     return stage_files.write_experiment(
-        tmp_path, name, profiles=profiles, intersection=None, horizon_s=horizon_s, trials=12,
-        pruner=pruner, seeds=seeds, arrivals=("random", "platoon"), sweep=sweep,
+        tmp_path,
+        name,
+        profiles=profiles,
+        intersection=None,
+        horizon_s=horizon_s,
+        trials=12,
+        pruner=pruner,
+        seeds=seeds,
+        arrivals=("random", "platoon"),
+        sweep=sweep,
         perturbation=perturbation,
         tail="[estimation]" if estimation else "",
-    )  # fmt: skip
+    )
 
 
 def _fake_delay(controller: str, params: dict, profile_index: int) -> float:
@@ -80,23 +96,37 @@ def write_studies(experiment, trials: int = 14) -> None:
     optuna.logging.set_verbosity(optuna.logging.WARNING)
     rng = np.random.default_rng(7)
     for index, study in enumerate(experiment.studies):
-        optuna_study = optuna.create_study(storage=experiment.storage_url, study_name=study.name,
-                                           direction="minimize")  # fmt: skip
-        dists = {p.name: FloatDistribution(p.low, p.high) if not p.integer
-                 else IntDistribution(int(p.low), int(p.high)) for p in study.space}  # fmt: skip
+        optuna_study = optuna.create_study(
+            storage=experiment.storage_url, study_name=study.name, direction="minimize"
+        )
+        dists = {
+            p.name: FloatDistribution(p.low, p.high)
+            if not p.integer
+            else IntDistribution(int(p.low), int(p.high))
+            for p in study.space
+        }
         for number in range(trials):
             if number == 0 and study.paper_params:
                 params, paper = dict(study.paper_params), True
             else:
-                params = {p.name: (float(rng.uniform(p.low, min(p.high, p.low + 80))) if not
-                                   p.integer else int(rng.integers(p.low, min(p.high, p.low + 80))))
-                          for p in study.space}  # fmt: skip
+                params = {
+                    p.name: (
+                        float(rng.uniform(p.low, min(p.high, p.low + 80)))
+                        if not p.integer
+                        else int(rng.integers(p.low, min(p.high, p.low + 80)))
+                    )
+                    for p in study.space
+                }
                 paper = False
             value = _fake_delay(study.controller, params, index // 2)
             pruned = study.pruner == "wilcoxon" and number % 4 == 3
             sims = 3 if pruned else len(study.training_seeds)
-            attrs = {"pruned": pruned, "simulations": sims, "paper": paper,
-                     "delay_s": [value] * sims}  # fmt: skip
+            attrs = {
+                "pruned": pruned,
+                "simulations": sims,
+                "paper": paper,
+                "delay_s": [value] * sims,
+            }
             optuna_study.add_trial(
                 optuna.trial.create_trial(
                     params=params, distributions=dists, value=value, user_attrs=attrs
@@ -114,12 +144,17 @@ def fake_results(experiment, seeds=None) -> pd.DataFrame:
     numbers = profile_numbers(experiment.profiles)
     for p_index, profile in enumerate(experiment.profiles):
         number = numbers[profile]
-        best = {s.controller: tuning.best_params(experiment, s) for s in experiment.studies
-                if s.profile.name == profile}  # fmt: skip
-        paper = {s.controller: s.paper_params for s in experiment.studies
-                 if s.profile.name == profile}  # fmt: skip
+        best = {
+            s.controller: tuning.best_params(experiment, s)
+            for s in experiment.studies
+            if s.profile.name == profile
+        }
+        paper = {
+            s.controller: s.paper_params for s in experiment.studies if s.profile.name == profile
+        }
         for k, (scenario, major_scale, minor_scale) in enumerate(
-                scenarios(number, experiment.robustness.perturbation)):  # fmt: skip
+            scenarios(number, experiment.robustness.perturbation)
+        ):
             sources = ["best", "paper"] if k == 0 and all(paper.values()) else ["best"]
             for source in sources:
                 for arrivals in ("random", "platoon"):
@@ -131,24 +166,42 @@ def fake_results(experiment, seeds=None) -> pd.DataFrame:
                             gain = 0.9 if controller == "ql" else 1.0
                             if source == "paper":
                                 gain += 0.03
-                            for street, factor in (("overall", 1.0), ("major", 0.8),
-                                                   ("minor", 1.5)):  # fmt: skip
+                            for street, factor in (
+                                ("overall", 1.0),
+                                ("major", 0.8),
+                                ("minor", 1.5),
+                            ):
                                 delay = (level + noise) * gain * factor + (
                                     2.0 if arrivals == "platoon" else 0.0
                                 )
-                                rows.append({
-                                    "profile": profile, "scenario": scenario,
-                                    "major_scale": major_scale, "minor_scale": minor_scale,
-                                    "arrivals": arrivals, "controller": controller,
-                                    "params_source": source,
-                                    "params": json.dumps(params, sort_keys=True), "seed": seed,
-                                    "street": street, "delay_s": delay,
-                                    "stops": delay / 20, "queue_m": delay * 0.8,
-                                    "max_queue_m": delay * 3,
-                                    "vehicles": 900, "served": 880,
-                                    "max_outs": int((minor_scale * 20 if street == "minor"
-                                                     else major_scale * 8) * gain),
-                                })  # fmt: skip
+                                rows.append(
+                                    {
+                                        "profile": profile,
+                                        "scenario": scenario,
+                                        "major_scale": major_scale,
+                                        "minor_scale": minor_scale,
+                                        "arrivals": arrivals,
+                                        "controller": controller,
+                                        "params_source": source,
+                                        "params": json.dumps(params, sort_keys=True),
+                                        "seed": seed,
+                                        "street": street,
+                                        "delay_s": delay,
+                                        "stops": delay / 20,
+                                        "queue_m": delay * 0.8,
+                                        "max_queue_m": delay * 3,
+                                        "vehicles": 900,
+                                        "served": 880,
+                                        "max_outs": int(
+                                            (
+                                                minor_scale * 20
+                                                if street == "minor"
+                                                else major_scale * 8
+                                            )
+                                            * gain
+                                        ),
+                                    }
+                                )
     return pd.DataFrame(rows)
 
 
@@ -163,26 +216,46 @@ def fake_run(experiment, profile, scenario, arrivals, controller, seed, params_s
         major = float(min(major_max, max(10, rng.normal(30, 8) * surge)))
         minor = float(min(minor_max + 2, max(5, rng.normal(10, 3) * surge)))
         length = major + minor + 6
-        cycles.append({"start_s": t, "length_s": length, "complete": k < 59,
-                       "major_green_s": major, "minor_green_s": minor,
-                       "major_max_green_s": major_max, "minor_max_green_s": minor_max,
-                       "major_max_out": major >= major_max, "minor_max_out": minor >= minor_max,
-                       "major_queue_veh": 5.0, "minor_queue_veh": 3.0})  # fmt: skip
+        cycles.append(
+            {
+                "start_s": t,
+                "length_s": length,
+                "complete": k < 59,
+                "major_green_s": major,
+                "minor_green_s": minor,
+                "major_max_green_s": major_max,
+                "minor_max_green_s": minor_max,
+                "major_max_out": major >= major_max,
+                "minor_max_out": minor >= minor_max,
+                "major_queue_veh": 5.0,
+                "minor_queue_veh": 3.0,
+            }
+        )
         t += length
     series = []
     for street in ("major", "minor"):
         for b in range(12):
             height = 1.0 if controller == "typical" else 0.6
             peak = 1 + 2 * math.exp(-(((b - 5) / 2.5) ** 2)) * height
-            series.append({"street": street, "begin_s": 300.0 * b,
-                           "delay_s": 10 * peak + rng.normal(0, 0.5),
-                           "stops": 0.5 * peak, "queue_m": 20 * peak * (2 if street == "minor"
-                                                                       else 1),
-                           "vehicles": 80})  # fmt: skip
+            series.append(
+                {
+                    "street": street,
+                    "begin_s": 300.0 * b,
+                    "delay_s": 10 * peak + rng.normal(0, 0.5),
+                    "stops": 0.5 * peak,
+                    "queue_m": 20 * peak * (2 if street == "minor" else 1),
+                    "vehicles": 80,
+                }
+            )
     levels = scenarios(1, experiment.robustness.perturbation) if experiment else scenarios(1)
     _, major_scale, minor_scale = levels[int(scenario[-1])]
-    return {"controller": controller, "major_scale": major_scale, "minor_scale": minor_scale,
-            "cycles": cycles, "time_series": series}
+    return {
+        "controller": controller,
+        "major_scale": major_scale,
+        "minor_scale": minor_scale,
+        "cycles": cycles,
+        "time_series": series,
+    }
 
 
 def fake_sweep(results: pd.DataFrame, rates) -> pd.DataFrame:
@@ -190,8 +263,11 @@ def fake_sweep(results: pd.DataFrame, rates) -> pd.DataFrame:
     tuner.stages.results.load_sweep: the true-queue run's measures, 10 % worse at p -> 0."""
     from tuner.stages import results as results_db
 
-    ql = results[results["scenario"].isin(["1-1", "3-1"]) & (results["controller"] == "ql")
-                 & (results["params_source"] == "best")]  # fmt: skip
+    ql = results[
+        results["scenario"].isin(["1-1", "3-1"])
+        & (results["controller"] == "ql")
+        & (results["params_source"] == "best")
+    ]
     frames = []
     for p in rates:
         frame = ql.assign(estimator="est2", penetration=float(p))
@@ -217,15 +293,26 @@ def write_estimation(root: Path, with_errors: bool = True) -> Path:
                 row[f"{name}_rmse_pct"] = 100 * rmse / true
             rows.append(row)
     errors = pd.DataFrame(rows)
-    errors[errors["penetration"] == 0.5].to_csv(folder / "table3_estimators.csv", index=False,
-                                                float_format="%.4f")  # fmt: skip
+    errors[errors["penetration"] == 0.5].to_csv(
+        folder / "table3_estimators.csv", index=False, float_format="%.4f"
+    )
     if with_errors:
         errors.to_csv(folder / "estimation_errors.csv", index=False, float_format="%.4f")
     cycles = pd.DataFrame(
-        [{"rho": rho, "seed": 0, "cycle": c, "penetration": p, "true_veh": 6.0 + c % 4,
-          **{name: 6.0 + c % 4 + j - 1 for j, name in enumerate(("est1", "est2", "est3"))}}
-         for rho in (0.5, 0.985) for c in range(10) for p in (0.1, 0.5, 1.0)]
-    )  # fmt: skip
+        [
+            {
+                "rho": rho,
+                "seed": 0,
+                "cycle": c,
+                "penetration": p,
+                "true_veh": 6.0 + c % 4,
+                **{name: 6.0 + c % 4 + j - 1 for j, name in enumerate(("est1", "est2", "est3"))},
+            }
+            for rho in (0.5, 0.985)
+            for c in range(10)
+            for p in (0.1, 0.5, 1.0)
+        ]
+    )
     cycles.to_csv(folder / "estimation_cycles.csv", index=False, float_format="%.4f")
     return folder
 
@@ -246,16 +333,38 @@ def fake(tmp_path, monkeypatch):
     from tuner.report import plots
     from tuner.stages import results as results_db
 
-    def make(profiles=("profile1", "profile2", "profile3"), name="fake", horizon_s=None,
-             figures=False, sweep="", estimation=False, perturbation=0.2,
-             pruner="wilcoxon"):  # fmt: skip
+    def make(
+        profiles=("profile1", "profile2", "profile3"),
+        name="fake",
+        horizon_s=None,
+        figures=False,
+        sweep="",
+        estimation=False,
+        perturbation=0.2,
+        pruner="wilcoxon",
+    ):
         if not figures:  # drawing is slow; tests that look at figures ask for them
-            for name_ in ("green_times", "time_series", "convergence", "landscape",
-                          "improvements", "penetration_sweep", "estimation"):  # fmt: skip
+            for name_ in (
+                "green_times",
+                "time_series",
+                "convergence",
+                "landscape",
+                "improvements",
+                "penetration_sweep",
+                "estimation",
+            ):
                 monkeypatch.setattr(plots, name_, _placeholder)
         files = [write_own_profile(tmp_path) if p == "own" else p for p in profiles]
-        path = write_experiment(tmp_path, files, name, horizon_s, sweep=sweep,
-                                estimation=estimation, perturbation=perturbation, pruner=pruner)
+        path = write_experiment(
+            tmp_path,
+            files,
+            name,
+            horizon_s,
+            sweep=sweep,
+            estimation=estimation,
+            perturbation=perturbation,
+            pruner=pruner,
+        )
         experiment = load_experiment(path)
         db = path.with_suffix(".db")
         if (profiles, pruner) in _STUDIES_CACHE:  # writing trials one by one to SQLite is slow

@@ -55,8 +55,12 @@ def detected(*times_s: Sequence[float], queues: Callable[[float], Sequence[float
     return script
 
 
-def play(controller, seconds: float, script: Callable[[float], Scripted] = lambda t: Scripted(),
-         step_s: float = 1.0):  # fmt: skip
+def play(
+    controller,
+    seconds: float,
+    script: Callable[[float], Scripted] = lambda t: Scripted(),
+    step_s: float = 1.0,
+):
     """Step every `step_s` seconds with `script(t)`; the signal shown from each step on."""
     shown = {0.0: controller.signal()}
     for k in range(1, round(seconds / step_s) + 1):
@@ -106,8 +110,9 @@ def random_world(seed: int, n_phases: int, seconds: float):
     return script
 
 
-def play_skipping(controller, seconds: float, script: Callable[[float], Scripted],
-                  step_s: float = 1.0):  # fmt: skip
+def play_skipping(
+    controller, seconds: float, script: Callable[[float], Scripted], step_s: float = 1.0
+):
     """As `play`, but stepping the controller only at the steps `next_decision_s` asks
     for, as the simulation loop does (the signal held in between); the steps it asked."""
     shown = {0.0: controller.signal()}

@@ -17,11 +17,29 @@ TYPICAL_SPACE = "{ gmax1 = [20, 120, 1], gmax2 = [5, 60, 1] }"
 QL_SPACE = "{ beta = [0.5, 8.0], lb1 = [10, 120, 1], lb2 = [5, 60, 1] }"
 
 
-def write_experiment(root: Path, name="rob", *, folder="studies", profiles=("profile1",),
-                     studies=None, intersection="calibrated", horizon_s=600.0,
-                     training_seeds=6, trials=2, pruner="none", typical_space=TYPICAL_SPACE,
-                     seeds=2, first=10_000, arrivals=("random",), perturbation=0.2, sweep="",
-                     robustness=None, extra="", tail="", defaults="") -> Path:  # fmt: skip
+def write_experiment(
+    root: Path,
+    name="rob",
+    *,
+    folder="studies",
+    profiles=("profile1",),
+    studies=None,
+    intersection="calibrated",
+    horizon_s=600.0,
+    training_seeds=6,
+    trials=2,
+    pruner="none",
+    typical_space=TYPICAL_SPACE,
+    seeds=2,
+    first=10_000,
+    arrivals=("random",),
+    perturbation=0.2,
+    sweep="",
+    robustness=None,
+    extra="",
+    tail="",
+    defaults="",
+) -> Path:
     """ROOT/FOLDER/NAME.toml. `studies`: [[study]] tables in place of a typical and a
     QL-B study per profile; `robustness`: the lines of that table in place of seeds,
     perturbation and arrivals; `sweep`: more lines of it, e.g. 'penetration_rates =
@@ -34,17 +52,22 @@ def write_experiment(root: Path, name="rob", *, folder="studies", profiles=("pro
             for c in ("typical", "ql")
         )
     if robustness is None:
-        robustness = "\n".join([f"seeds = {{ first = {first}, count = {seeds} }}",
-                                f"perturbation = {perturbation}",
-                                f"arrivals = {json.dumps(list(arrivals))}"])  # fmt: skip
+        robustness = "\n".join(
+            [
+                f"seeds = {{ first = {first}, count = {seeds} }}",
+                f"perturbation = {perturbation}",
+                f"arrivals = {json.dumps(list(arrivals))}",
+            ]
+        )
     top = [f'name = "{name}"']
     top += [f'intersection = "{intersection}"'] if intersection else []
     top += [f"horizon_s = {horizon_s}"] if horizon_s else []
     top += [f"training_seeds = {{ count = {training_seeds} }}", extra]
     lines = [f"trials = {trials}"] + ([f'pruner = "{pruner}"'] if pruner else [])
     lines += [f"space.typical = {typical_space}", f"space.ql = {QL_SPACE}", defaults]
-    text = "\n".join([*top, "[defaults]", *lines, "", studies, "[robustness]", robustness,
-                      sweep, tail, ""])  # fmt: skip
+    text = "\n".join(
+        [*top, "[defaults]", *lines, "", studies, "[robustness]", robustness, sweep, tail, ""]
+    )
     path = root / folder / f"{name}.toml"
     path.parent.mkdir(parents=True, exist_ok=True)
     path.write_text(text)
@@ -91,8 +114,9 @@ def stored_rows(path: Path) -> dict[str, set]:
     """Every row of the `runs` and `run_details` tables, as tuples."""
     conn = sqlite3.connect(path)
     try:
-        return {table: set(conn.execute(f"SELECT * FROM {table}"))
-                for table in ("runs", "run_details")}  # fmt: skip
+        return {
+            table: set(conn.execute(f"SELECT * FROM {table}")) for table in ("runs", "run_details")
+        }
     finally:
         conn.close()
 

@@ -13,8 +13,7 @@ from tuner.simulation import approaches
 from tuner.simulation.network import sumo_binary
 from tuner.simulation.sites import load_site
 
-TURN_OF_DIR = {"s": "through", "l": "left", "L": "left", "r": "right", "R": "right",
-               "t": "u-turn"}  # fmt: skip
+TURN_OF_DIR = {"s": "through", "l": "left", "L": "left", "r": "right", "R": "right", "t": "u-turn"}
 
 
 def test_a_flows_vehicle_is_its_flows_and_an_unknown_vehicle_reaches_no_approach():
@@ -30,16 +29,36 @@ def test_a_flows_vehicle_is_its_flows_and_an_unknown_vehicle_reaches_no_approach
 def test_every_vehicle_comes_in_and_turns_as_the_route_sumo_drives_it(name, tmp_path):
     site = load_site(name)
     routes = tmp_path / "routes.xml"
-    subprocess.run([sumo_binary("sumo"), "-n", str(site.net_file),
-                    "-r", ",".join(map(str, site.route_files)), "-b", f"{site.begin_s:g}",
-                    "-e", f"{site.end_s:g}", "--seed", "1", "--no-step-log", "--no-warnings",
-                    "--vehroute-output", str(routes), "--vehroute-output.write-unfinished"],
-                   check=True, capture_output=True, timeout=300)  # fmt: skip
+    subprocess.run(
+        [
+            sumo_binary("sumo"),
+            "-n",
+            str(site.net_file),
+            "-r",
+            ",".join(map(str, site.route_files)),
+            "-b",
+            f"{site.begin_s:g}",
+            "-e",
+            f"{site.end_s:g}",
+            "--seed",
+            "1",
+            "--no-step-log",
+            "--no-warnings",
+            "--vehroute-output",
+            str(routes),
+            "--vehroute-output.write-unfinished",
+        ],
+        check=True,
+        capture_output=True,
+        timeout=300,
+    )
     net = sumolib.net.readNet(str(site.net_file))
     incoming = {c[0].getEdge().getID() for c in net.getTLS(site.tls_id).getConnections()}
-    turn = {(c.attrib["from"], c.attrib["to"]): TURN_OF_DIR.get(c.attrib.get("dir"), "")
-            for c in ET.parse(site.net_file).getroot().iter("connection")
-            if not c.attrib["from"].startswith(":")}  # fmt: skip
+    turn = {
+        (c.attrib["from"], c.attrib["to"]): TURN_OF_DIR.get(c.attrib.get("dir"), "")
+        for c in ET.parse(site.net_file).getroot().iter("connection")
+        if not c.attrib["from"].startswith(":")
+    }
     table = approaches.movements(site)
     driven = 0
     for vehicle in ET.parse(routes).getroot().iter("vehicle"):
@@ -48,8 +67,10 @@ def test_every_vehicle_comes_in_and_turns_as_the_route_sumo_drives_it(name, tmp_
         if k is None:
             expected = (approaches.ELSEWHERE, "")
         else:
-            expected = (edges[k], turn.get((edges[k], edges[k + 1]), "") if k + 1 < len(edges)
-                        else "")  # fmt: skip
+            expected = (
+                edges[k],
+                turn.get((edges[k], edges[k + 1]), "") if k + 1 < len(edges) else "",
+            )
         assert approaches.movement_of(table, vehicle.get("id")) == expected, vehicle.get("id")
         driven += 1
     assert driven > 1500
@@ -64,8 +85,9 @@ def test_a_four_leg_sites_flows_come_in_and_turn_as_their_counts_say():
     for flow, (approach, turn) in table.items():
         leg, letter, _ = flow.split(".")
         assert (approach, turn) == (f"{leg}_approach", TURN_OF_DIR[letter])
-    assert approaches.approach_names(site).keys() == {f"{leg}_approach" for leg in
-                                                      ("north", "east", "south", "west")}
+    assert approaches.approach_names(site).keys() == {
+        f"{leg}_approach" for leg in ("north", "east", "south", "west")
+    }
 
 
 @pytest.mark.sumo

@@ -84,8 +84,9 @@ class RecallingObjective(FewPointsObjective):
 
 @dataclasses.dataclass(frozen=True)
 class NoisySearch(ToySearch):
-    study: ToySettings = ToySettings(trials=14, sampler="tpe", pruner="wilcoxon",
-                                     parallel="batches", batch_size=3)  # fmt: skip
+    study: ToySettings = ToySettings(
+        trials=14, sampler="tpe", pruner="wilcoxon", parallel="batches", batch_size=3
+    )
     objective_class: type = NoisyObjective
 
     def objective(self, lock=None) -> TrialObjective:
@@ -99,8 +100,18 @@ def fingerprint(url: str, name: str = "toy") -> list[tuple]:
 
 
 def fingerprint_of(trials: list) -> list[tuple]:
-    return [(t.number, t.params, t.state.name, t.value, t.user_attrs.get("pruned"),
-             t.intermediate_values, t.user_attrs.get("batch")) for t in trials]  # fmt: skip
+    return [
+        (
+            t.number,
+            t.params,
+            t.state.name,
+            t.value,
+            t.user_attrs.get("pruned"),
+            t.intermediate_values,
+            t.user_attrs.get("batch"),
+        )
+        for t in trials
+    ]
 
 
 def test_the_trials_do_not_depend_on_the_number_of_workers(tmp_path):
@@ -126,8 +137,9 @@ def test_another_batch_size_or_seed_samples_other_trials_and_is_refused_on_resum
     assert batch_seed(0, 1) != batch_seed(0, 2) and batch_seed(0, 1) != batch_seed(1, 1)
 
 
-def test_an_interrupted_search_resumes_with_the_very_trials_it_would_have_run(tmp_path,
-                                                                              monkeypatch):
+def test_an_interrupted_search_resumes_with_the_very_trials_it_would_have_run(
+    tmp_path, monkeypatch
+):
     whole = f"sqlite:///{tmp_path / 'whole.db'}"
     run_search(NoisySearch(), whole, jobs=2)
     monkeypatch.setenv("TOY_MARKER", str(tmp_path / "marker"))
@@ -141,8 +153,7 @@ def test_an_interrupted_search_resumes_with_the_very_trials_it_would_have_run(tm
     assert fingerprint(broken) == fingerprint(whole)
 
 
-def test_a_trial_at_a_point_an_earlier_batch_ran_recalls_its_steps_and_changes_nothing(
-        tmp_path):  # fmt: skip
+def test_a_trial_at_a_point_an_earlier_batch_ran_recalls_its_steps_and_changes_nothing(tmp_path):
     trials = {}
     for objective in (FewPointsObjective, RecallingObjective):
         url = f"sqlite:///{tmp_path / f'{objective.__name__}.db'}"
@@ -151,12 +162,16 @@ def test_a_trial_at_a_point_an_earlier_batch_ran_recalls_its_steps_and_changes_n
     assert fingerprint_of(trials[RecallingObjective]) == fingerprint_of(trials[FewPointsObjective])
     recalled = 0
     for t in trials[RecallingObjective]:
-        earlier = [e for e in trials[RecallingObjective]
-                   if e.params == t.params and e.user_attrs["batch"] < t.user_attrs["batch"]]
+        earlier = [
+            e
+            for e in trials[RecallingObjective]
+            if e.params == t.params and e.user_attrs["batch"] < t.user_attrs["batch"]
+        ]
         ran = max((len(e.intermediate_values) for e in earlier), default=0)
         assert t.user_attrs.get("recalled", 0) == min(ran, len(t.intermediate_values))
         assert t.user_attrs["simulations"] == len(t.intermediate_values) - min(
-            ran, len(t.intermediate_values))
+            ran, len(t.intermediate_values)
+        )
         recalled += t.user_attrs.get("recalled", 0)
     assert recalled >= STEPS, "14 trials on 6 points must come back to some"
     assert all("recalled" not in t.user_attrs for t in trials[FewPointsObjective])
@@ -164,9 +179,11 @@ def test_a_trial_at_a_point_an_earlier_batch_ran_recalls_its_steps_and_changes_n
 
 def test_a_batch_trial_is_pruned_only_against_its_frozen_reference():
     reference = optuna.trial.create_trial(
-        params={"x": 3.0}, distributions={"x": optuna.distributions.FloatDistribution(0, 10)},
-        value=0.0, intermediate_values=dict.fromkeys(range(STEPS), 0.0),
-    )  # fmt: skip
+        params={"x": 3.0},
+        distributions={"x": optuna.distributions.FloatDistribution(0, 10)},
+        value=0.0,
+        intermediate_values=dict.fromkeys(range(STEPS), 0.0),
+    )
     pruner = optuna.pruners.WilcoxonPruner(p_threshold=0.1)
     worse = BatchTrial(7, {"x": 6.0}, pruner, reference)
     for step in range(STEPS):
@@ -183,11 +200,20 @@ def test_a_batch_trial_is_pruned_only_against_its_frozen_reference():
 def test_processes_sharing_a_postgresql_study_sample_the_same_trials(tmp_path, postgres_url):
     local = f"sqlite:///{tmp_path / 'local.db'}"
     run_search(NoisySearch(), local, jobs=1)
-    code = ("from tests.test_batches import NoisySearch; "
-            "from tuner.search.engine import run_search; "
-            f"run_search(NoisySearch(), {postgres_url!r}, jobs=1)")  # fmt: skip
-    processes = [subprocess.Popen([sys.executable, "-c", code], cwd=Path(__file__).parents[1],
-                                  stderr=subprocess.PIPE, text=True) for _ in range(2)]  # fmt: skip
+    code = (
+        "from tests.test_batches import NoisySearch; "
+        "from tuner.search.engine import run_search; "
+        f"run_search(NoisySearch(), {postgres_url!r}, jobs=1)"
+    )
+    processes = [
+        subprocess.Popen(
+            [sys.executable, "-c", code],
+            cwd=Path(__file__).parents[1],
+            stderr=subprocess.PIPE,
+            text=True,
+        )
+        for _ in range(2)
+    ]
     errors = [p.communicate(timeout=180)[1] for p in processes]
     assert [p.returncode for p in processes] == [0, 0], errors
     assert fingerprint(postgres_url) == fingerprint(local)
@@ -203,8 +229,12 @@ def test_tuner_tune_gives_the_same_trials_on_1_or_2_workers_and_2_processes(
     seen = {}
     for jobs in ("1", "2"):
         storage = f"sqlite:///{tmp_path / f'jobs{jobs}.db'}"
-        result = subprocess.run([*TUNER, "tune", str(path), "--jobs", jobs, "--storage", storage],
-                                capture_output=True, text=True, timeout=300)  # fmt: skip
+        result = subprocess.run(
+            [*TUNER, "tune", str(path), "--jobs", jobs, "--storage", storage],
+            capture_output=True,
+            text=True,
+            timeout=300,
+        )
         assert result.returncode == 0, result.stderr
         seen[jobs] = fingerprint(storage, "profile1-typical")
     finish(start_tuners(path, postgres_url))
@@ -238,8 +268,13 @@ def test_an_interrupted_tuner_tune_ends_with_the_trials_of_an_uninterrupted_one(
     path = write_experiment(trials=5, horizon_s=LONG_HORIZON_S)
     whole = f"sqlite:///{tmp_path / 'whole.db'}"
     assert run_tuner("tune", path, "--storage", whole).returncode == 0
-    proc = subprocess.Popen([*TUNER, "tune", str(path)], stdout=subprocess.PIPE,
-                            stderr=subprocess.PIPE, text=True, start_new_session=True)  # fmt: skip
+    proc = subprocess.Popen(
+        [*TUNER, "tune", str(path)],
+        stdout=subprocess.PIPE,
+        stderr=subprocess.PIPE,
+        text=True,
+        start_new_session=True,
+    )
     try:
         wait_for(_complete(path, 1), what="a finished trial")
         if interrupt == "ctrl-c":
@@ -258,7 +293,8 @@ def test_an_interrupted_tuner_tune_ends_with_the_trials_of_an_uninterrupted_one(
     else:
         assert proc.returncode == 0 and "killed" in err, err
     assert fingerprint(load_experiment(path).storage_url, "profile1-typical") == fingerprint(
-        whole, "profile1-typical")
+        whole, "profile1-typical"
+    )
 
 
 def test_a_converged_study_stops_at_the_same_trial_whatever_the_workers(tmp_path):

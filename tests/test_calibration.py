@@ -27,8 +27,15 @@ SATURATION_ROW = "sat,,,,,,,,saturation_flow_veh_h,2400,0.5"
 VALIDATION_ROW = '1-1 QL,profile1,1.2,1.2,random,ql,"beta=2.5,lb1=55,lb2=10",minor,delay_s,30.0,'
 
 
-def write_calibration(tmp_path: Path, *, rows=(DELAY_ROW, SATURATION_ROW), space=None,
-                      extra: str = "", trials: int = 2, swap=("", "")) -> Path:  # fmt: skip
+def write_calibration(
+    tmp_path: Path,
+    *,
+    rows=(DELAY_ROW, SATURATION_ROW),
+    space=None,
+    extra: str = "",
+    trials: int = 2,
+    swap=("", ""),
+) -> Path:
     """A calibration file in tmp_path; `swap` (old, new) edits its text."""
     (tmp_path / "targets.csv").write_text("\n".join([HEADER, *rows]) + "\n")
     (tmp_path / "validation.csv").write_text("\n".join([HEADER, VALIDATION_ROW]) + "\n")
@@ -87,11 +94,18 @@ def test_a_calibration_under_a_root_writes_nothing_beside_its_file(tmp_path):
     out = run_tuner("calibrate", path, "--root", root, cwd=tmp_path)
     assert out.returncode == 0, out.stderr
     written = sorted(str(p.relative_to(root)) for p in root.rglob("*") if p.is_file())
-    assert written == ["scenarios/calibration/cal.db", "scenarios/intersections/mini.journal.jsonl",
-                       "scenarios/intersections/mini.scores.csv",
-                       "scenarios/intersections/mini.toml"]  # fmt: skip
-    assert sorted(p.name for p in tmp_path.iterdir()) == ["cal.toml", "out", "targets.csv",
-                                                          "validation.csv"]  # fmt: skip
+    assert written == [
+        "scenarios/calibration/cal.db",
+        "scenarios/intersections/mini.journal.jsonl",
+        "scenarios/intersections/mini.scores.csv",
+        "scenarios/intersections/mini.toml",
+    ]
+    assert sorted(p.name for p in tmp_path.iterdir()) == [
+        "cal.toml",
+        "out",
+        "targets.csv",
+        "validation.csv",
+    ]
     calibrated = load_intersection(root / "scenarios" / "intersections" / "mini.toml")
     assert calibrated.calibration["trials"] == 1
 
@@ -129,27 +143,37 @@ def test_a_study_s_identity_holds_its_base_s_settings_not_the_base_s_record(tmp_
         ({"space": "tau = [1.0, 1.3]\nspeed = [1, 2]"}, r"space\.speed: unknown vType attribute"),
         ({"space": "tau = [1.3, 1.0]"}, r"space\.tau: low 1\.3 must be below high 1"),
         ({"space": "tau = [-1.0, 1.3]"}, r"space\.tau: a vType attribute is >= 0"),
-        ({"space": "step_length_s = [0.5, 1.0]\ntau = [0.6, 1.2]"},
-         r"space\.tau: 0\.6 s can fall below the step length 1 s"),
+        (
+            {"space": "step_length_s = [0.5, 1.0]\ntau = [0.6, 1.2]"},
+            r"space\.tau: 0\.6 s can fall below the step length 1 s",
+        ),
         ({"space": "step_length_s = []"}, r"space\.step_length_s: give the step lengths"),
         ({"rows": [DELAY_ROW.replace("delay_s", "delay")]}, r"targets\.csv:2: measure: unknown"),
         ({"rows": []}, r"targets\.csv: no targets"),
         ({"extra": "colour = 1"}, r"cal\.toml: colour: unknown field"),
         ({"extra": "trails = 1"}, r"cal\.toml: trails: unknown field; did you mean trials\?"),
         ({"extra": 'objective = "max"'}, r'cal\.toml: objective: unknown "max"; choose rms'),
-        ({"extra": 'start = { tau = 5.0 }'}, r"cal\.toml: start\.tau: 5\.0 is outside"),
-        ({"extra": 'start = { sigma = 0.1 }'}, r"cal\.toml: start\.sigma: unknown setting"),
-        ({"swap": ("horizon_s = 300", "horizon_s = true")},
-         r"cal\.toml: horizon_s: must be a number > 0, got true"),
-        ({"swap": ("first = 100", "first = 0")},
-         r"cal\.toml: heldout_seeds: overlaps the training"),
-        ({"swap": ('targets = "targets.csv"', 'targets = "gone.csv"')},
-         r"cal\.toml: targets: .*gone\.csv does not exist"),
-        ({"swap": ('output = "mini.toml"', 'output = "mini"')},
-         r'cal\.toml: output: "mini" is not a \.toml file; give .*relative to this file'),
+        ({"extra": "start = { tau = 5.0 }"}, r"cal\.toml: start\.tau: 5\.0 is outside"),
+        ({"extra": "start = { sigma = 0.1 }"}, r"cal\.toml: start\.sigma: unknown setting"),
+        (
+            {"swap": ("horizon_s = 300", "horizon_s = true")},
+            r"cal\.toml: horizon_s: must be a number > 0, got true",
+        ),
+        (
+            {"swap": ("first = 100", "first = 0")},
+            r"cal\.toml: heldout_seeds: overlaps the training",
+        ),
+        (
+            {"swap": ('targets = "targets.csv"', 'targets = "gone.csv"')},
+            r"cal\.toml: targets: .*gone\.csv does not exist",
+        ),
+        (
+            {"swap": ('output = "mini.toml"', 'output = "mini"')},
+            r'cal\.toml: output: "mini" is not a \.toml file; give .*relative to this file',
+        ),
         ({"swap": ("= 2\n", "= 2\n[")}, r"cal\.toml: line \d+, column \d+: not valid TOML"),
     ],
-)  # fmt: skip
+)
 def test_bad_calibration_input_names_the_field(tmp_path, change, message):
     with pytest.raises(InputError, match=message):
         cal.load_calibration(write_calibration(tmp_path, **change))
@@ -171,7 +195,7 @@ def test_intersection_file_rejects_tau_below_the_step(tmp_path):
 
 @pytest.mark.sumo
 def test_smoke_calibration_writes_a_usable_intersection_and_resumes(tmp_path):
-    path = write_calibration(tmp_path, extra='start = { step_length_s = 0.5, tau = 1.0 }')
+    path = write_calibration(tmp_path, extra="start = { step_length_s = 0.5, tau = 1.0 }")
     out = run_tuner("calibrate", path, "--jobs", "2", cwd=tmp_path)
     assert out.returncode == 0, out.stderr
     calibrated = load_intersection(tmp_path / "mini.toml")
@@ -188,9 +212,10 @@ def test_smoke_calibration_writes_a_usable_intersection_and_resumes(tmp_path):
     with open(tmp_path / "mini.scores.csv") as handle:
         scores = list(csv.DictReader(handle))
     assert [(r["role"], r["measure"]) for r in scores] == [
-        ("calibration", "delay_s"), ("calibration", "saturation_flow_veh_h"),
+        ("calibration", "delay_s"),
+        ("calibration", "saturation_flow_veh_h"),
         ("validation", "delay_s"),
-    ]  # fmt: skip
+    ]
     assert all(r["seeds"] == "2" for r in scores)
     journal = tmp_path / "mini.journal.jsonl"
     runs = len(journal.read_text().splitlines())
@@ -213,9 +238,11 @@ def write_calibrated(tmp_path: Path, heldout_seeds=(100, 101)) -> Path:
     """A calibration file whose output, mini.toml, is written (the hcm site, as if calibrated)."""
     path = write_calibration(tmp_path, rows=(DELAY_ROW,))
     (tmp_path / "validation.csv").write_text("\n".join([HEADER, PLATOON_ROW]) + "\n")
-    (tmp_path / "mini.toml").write_text((INTERSECTIONS_DIR / "hcm.toml").read_text()
-                                        + f"\n[calibration]\nheldout_seeds = {list(heldout_seeds)}"
-                                        '\nscores = "mini.scores.csv"\n')  # fmt: skip
+    (tmp_path / "mini.toml").write_text(
+        (INTERSECTIONS_DIR / "hcm.toml").read_text()
+        + f"\n[calibration]\nheldout_seeds = {list(heldout_seeds)}"
+        '\nscores = "mini.scores.csv"\n'
+    )
     return path
 
 
@@ -224,14 +251,18 @@ def test_scoring_in_an_area_needs_the_written_intersection_and_its_seeds(tmp_pat
     with pytest.raises(InputError, match=r"mini\.toml: not written yet; run `tuner calibrate "):
         calibration_scores.score_area(cal.load_calibration(path), "route")
     path = write_calibrated(tmp_path, heldout_seeds=(100, 109))
-    with pytest.raises(InputError, match=r"mini\.toml: records held-out seeds \[100, 109\], "
-                                         r"cal\.toml gives \[100, 101\]"):  # fmt: skip
+    with pytest.raises(
+        InputError,
+        match=r"mini\.toml: records held-out seeds \[100, 109\], "
+        r"cal\.toml gives \[100, 101\]",
+    ):
         calibration_scores.score_area(cal.load_calibration(path), "route")
     with pytest.raises(InputError, match="^--score-area: unknown 'all'; choose subject, route$"):
         calibration_scores.score_area(cal.load_calibration(path), "all")
     assert cli.main(["calibrate", str(path), "--score-area", "route", "--trials", "3"]) == 2
-    assert capsys.readouterr().err == ("tuner: error: --trials: --score-area runs no search; "
-                                       "leave it out\n")  # fmt: skip
+    assert capsys.readouterr().err == (
+        "tuner: error: --trials: --score-area runs no search; leave it out\n"
+    )
 
 
 @pytest.mark.sumo
@@ -244,8 +275,10 @@ def test_scores_in_each_area_differ_only_where_platoons_pass_the_upstream_signal
         subject = list(csv.DictReader(handle))
     with open(tmp_path / "mini.route.scores.csv") as handle:
         route = list(csv.DictReader(handle))
-    assert [(r["role"], r["arrivals"]) for r in route] == [("calibration", "random"),
-                                                           ("validation", "platoon")]
+    assert [(r["role"], r["arrivals"]) for r in route] == [
+        ("calibration", "random"),
+        ("validation", "platoon"),
+    ]
     assert {r["area"] for r in subject} == {"subject"} and {r["area"] for r in route} == {"route"}
     assert route[0] | {"area": "subject"} == subject[0]  # random arrivals: the same in both
     assert float(route[1]["simulated"]) > float(subject[1]["simulated"])

@@ -32,23 +32,46 @@ def test_targets_load_with_defaults_and_share_one_simulation(tmp_path):
     assert list(ct.groups((delay, stops, saturation)).values()) == [[0, 1], [2]]
     (minor,) = load(tmp_path, '1-1 QL,profile1,,,,ql,"beta=2.5,lb1=55,lb2=10",minor,delay_s,30,')
     assert (minor.major_scale, minor.arrivals, minor.weight, minor.street) == (
-        1.0, "random", 1.0, "minor")  # fmt: skip
+        1.0,
+        "random",
+        1.0,
+        "minor",
+    )
 
 
 def test_period_targets_read_the_time_series():
     bins = [
-        {"street": "major", "begin_s": 0.0, "delay_s": 10.0, "stops": 1.0, "queue_m": 4.0,
-         "vehicles": 30},
-        {"street": "major", "begin_s": 300.0, "delay_s": 20.0, "stops": 2.0, "queue_m": 8.0,
-         "vehicles": 10},
-        {"street": "minor", "begin_s": 0.0, "delay_s": 40.0, "stops": 3.0, "queue_m": 2.0,
-         "vehicles": 10},
-    ]  # fmt: skip
+        {
+            "street": "major",
+            "begin_s": 0.0,
+            "delay_s": 10.0,
+            "stops": 1.0,
+            "queue_m": 4.0,
+            "vehicles": 30,
+        },
+        {
+            "street": "major",
+            "begin_s": 300.0,
+            "delay_s": 20.0,
+            "stops": 2.0,
+            "queue_m": 8.0,
+            "vehicles": 10,
+        },
+        {
+            "street": "minor",
+            "begin_s": 0.0,
+            "delay_s": 40.0,
+            "stops": 3.0,
+            "queue_m": 2.0,
+            "vehicles": 10,
+        },
+    ]
     result = SimpleNamespace(time_series=bins)
 
     def target(street, measure, end_s=600.0):
-        return ct.Target("t", None, 1, 1, "random", "typical", (), street, measure, 1.0, 1.0,
-                         0.0, end_s)  # fmt: skip
+        return ct.Target(
+            "t", None, 1, 1, "random", "typical", (), street, measure, 1.0, 1.0, 0.0, end_s
+        )
 
     assert ct._value(result, target("major", "delay_s")) == pytest.approx(12.5)  # (300+200)/40
     assert ct._value(result, target("overall", "delay_s", 300.0)) == pytest.approx(17.5)
@@ -81,19 +104,23 @@ def test_objective_is_the_weighted_rms_relative_error():
     [
         ([DELAY_ROW.replace("delay_s", "delay")], r'targets\.csv:2: measure: unknown "delay"'),
         ([DELAY_ROW.replace("overall", "east")], r'targets\.csv:2: street: unknown "east"'),
-        ([DELAY_ROW.replace("profile1", "nowhere")],
-         r"targets\.csv:2: profile: unknown profile 'nowhere'"),
+        (
+            [DELAY_ROW.replace("profile1", "nowhere")],
+            r"targets\.csv:2: profile: unknown profile 'nowhere'",
+        ),
         ([DELAY_ROW.replace("39.94", "-3")], r"targets\.csv:2: value: observed values must be > 0"),
         ([DELAY_ROW.replace("39.94", "lots")], r"targets\.csv:2: value: must be a number, got"),
         ([DELAY_ROW.replace("39.94", "nan")], r"targets\.csv:2: value: must be a number"),
         ([DELAY_ROW.replace("1.2,1.2", "-1,1.2")], r"targets\.csv:2: major_scale: must be >= 0"),
-        ([DELAY_ROW.replace("gmax2=15", "gmax2=2")],
-         r"targets\.csv:2: params\.gmax2: 2 s is below the min green"),
+        (
+            [DELAY_ROW.replace("gmax2=15", "gmax2=2")],
+            r"targets\.csv:2: params\.gmax2: 2 s is below the min green",
+        ),
         ([DELAY_ROW[:-1] + "0"], r"targets\.csv: weight: every weight is 0"),
         ([DELAY_ROW + ",3"], r"targets\.csv:2: 12 values under a header of 11 columns"),
         ([], r"targets\.csv: no targets"),
     ],
-)  # fmt: skip
+)
 def test_bad_rows_name_the_line_and_column(tmp_path, rows, message):
     with pytest.raises(InputError, match=message):
         load(tmp_path, *rows)
@@ -106,6 +133,9 @@ def test_errors_give_the_file_line_after_comments(tmp_path):
 
 
 def test_an_unknown_column_is_refused_with_a_suggestion(tmp_path):
-    with pytest.raises(InputError, match=r"targets\.csv:1: wieght: unknown column; did you mean "
-                                         r"weight\?"):  # fmt: skip
+    with pytest.raises(
+        InputError,
+        match=r"targets\.csv:1: wieght: unknown column; did you mean "
+        r"weight\?",
+    ):
         load(tmp_path, DELAY_ROW, header=HEADER.replace("weight", "wieght"))

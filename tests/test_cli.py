@@ -14,21 +14,62 @@ EVALUATE = ["evaluate", "--seed", "1"]
 @pytest.mark.parametrize(
     "args, field",
     [
-        (["--profile", "nope", "--controller", "typical", "--params", "gmax1=75,gmax2=15"],
-         "profile"),
+        (
+            ["--profile", "nope", "--controller", "typical", "--params", "gmax1=75,gmax2=15"],
+            "profile",
+        ),
         (["--profile", "profile1", "--controller", "greedy", "--params", "gmax1=75"], "controller"),
         (["--profile", "profile1", "--controller", "typical", "--params", "gmax1:75"], "--params"),
-        (["--profile", "profile1", "--controller", "ql", "--params", "beta=2,lb1=301,lb2=10"],
-         "params.lb1"),
-        (["--profile", "profile1", "--controller", "typical", "--params", "gmax1=75,gmax2=15",
-          "--major-scale", "-0.2"], "major_scale"),
-        (["--profile", "profile1", "--controller", "ql", "--params", "beta=2,lb1=50,lb2=10",
-          "--queue-source", "est2", "--penetration", "1.5"], "penetration"),
-        (["--profile", "profile1", "--controller", "ql", "--params", "beta=2,lb1=50,lb2=10",
-          "--queue-source", "est9", "--penetration", "0.5"], "unknown estimator"),
+        (
+            ["--profile", "profile1", "--controller", "ql", "--params", "beta=2,lb1=301,lb2=10"],
+            "params.lb1",
+        ),
+        (
+            [
+                "--profile",
+                "profile1",
+                "--controller",
+                "typical",
+                "--params",
+                "gmax1=75,gmax2=15",
+                "--major-scale",
+                "-0.2",
+            ],
+            "major_scale",
+        ),
+        (
+            [
+                "--profile",
+                "profile1",
+                "--controller",
+                "ql",
+                "--params",
+                "beta=2,lb1=50,lb2=10",
+                "--queue-source",
+                "est2",
+                "--penetration",
+                "1.5",
+            ],
+            "penetration",
+        ),
+        (
+            [
+                "--profile",
+                "profile1",
+                "--controller",
+                "ql",
+                "--params",
+                "beta=2,lb1=50,lb2=10",
+                "--queue-source",
+                "est9",
+                "--penetration",
+                "0.5",
+            ],
+            "unknown estimator",
+        ),
         (["--profile", "profile1", "--controller", "sotl"], "sotl takes exactly theta, omega, mu"),
     ],
-)  # fmt: skip
+)
 def test_bad_input_is_one_line_exit_2(args, field):
     result = run_tuner(*EVALUATE, *args)
     assert_one_line_error(result.returncode, result.stderr, field)
@@ -37,15 +78,24 @@ def test_bad_input_is_one_line_exit_2(args, field):
 def test_bad_profile_file_is_one_line(tmp_path):
     path = tmp_path / "bad.toml"
     path.write_text("interval_s = 900\nmajor_veh_h = [800, 900]\nminor_veh_h = [300, -1]\n")
-    result = run_tuner(*EVALUATE, "--profile", path, "--controller", "typical",
-                       "--params", "gmax1=75,gmax2=15")  # fmt: skip
+    result = run_tuner(
+        *EVALUATE, "--profile", path, "--controller", "typical", "--params", "gmax1=75,gmax2=15"
+    )
     assert_one_line_error(result.returncode, result.stderr, "minor_veh_h[1]")
 
 
 @pytest.mark.sumo
 def test_evaluate_writes_json_twice_identically(tmp_path):
-    args = ["--profile", "profile1", "--controller", "ql", "--params", "beta=2.5,lb1=55,lb2=10",
-            "--horizon", "600"]  # fmt: skip
+    args = [
+        "--profile",
+        "profile1",
+        "--controller",
+        "ql",
+        "--params",
+        "beta=2.5,lb1=55,lb2=10",
+        "--horizon",
+        "600",
+    ]
     texts = []
     for name in ("a.json", "b.json"):
         result = run_tuner(*EVALUATE, *args, "--json", tmp_path / name)
@@ -57,15 +107,21 @@ def test_evaluate_writes_json_twice_identically(tmp_path):
     for street in ("overall", "major", "minor"):
         assert {"delay_s", "stops", "queue_m", "vehicles"} <= set(data[street])
     assert "max_outs" in data["major"] and "max_outs" in data["minor"]
-    assert {"major_green_s", "minor_green_s", "major_max_green_s", "minor_max_green_s",
-            "length_s"} <= set(data["cycles"][0])  # fmt: skip
+    assert {
+        "major_green_s",
+        "minor_green_s",
+        "major_max_green_s",
+        "minor_max_green_s",
+        "length_s",
+    } <= set(data["cycles"][0])
 
 
 @pytest.mark.sumo
 @pytest.mark.parametrize("params", [[], ["--params", ""]])
 def test_a_controller_without_parameters_needs_no_params(params):
-    result = run_tuner(*EVALUATE, "--profile", "profile1", "--controller", "webster", *params,
-                       "--horizon", "600")  # fmt: skip
+    result = run_tuner(
+        *EVALUATE, "--profile", "profile1", "--controller", "webster", *params, "--horizon", "600"
+    )
     assert result.returncode == 0, result.stderr
     assert result.stdout.startswith("webster (), seed 1") and "delay s/veh" in result.stdout
 
@@ -75,9 +131,13 @@ def test_evaluate_help_lists_every_controller_parameter_with_its_unit(monkeypatc
     from tuner.controllers import registry
     from tuner.controllers.base import ParameterSpec
 
-    added = registry.Controller("greedy", "Greedy", (
-        ParameterSpec("reach_m", "m", True, (10, 100), "how far it looks"),), "a test's",
-        lambda params, context: None)  # fmt: skip
+    added = registry.Controller(
+        "greedy",
+        "Greedy",
+        (ParameterSpec("reach_m", "m", True, (10, 100), "how far it looks"),),
+        "a test's",
+        lambda params, context: None,
+    )
     monkeypatch.setitem(registry.CONTROLLERS, "greedy", added)
     subparsers = next(a for a in build_parser()._actions if a.dest == "command")
     text = " ".join(subparsers.choices["evaluate"].format_help().split())
@@ -150,10 +210,11 @@ def test_the_pool_tracker_s_cleanup_warnings_are_filtered_in_its_processes(monke
     quiet_pool_tracker()
     quiet_pool_tracker()
     assert os.environ["PYTHONWARNINGS"] == f"default,{POOL_TRACKER_WARNINGS}"
-    code = ("import warnings; warnings.warn('resource_tracker: There appear to be 1 leaked "
-            "semlock objects'); warnings.warn('another warning')")  # fmt: skip
-    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
-                         timeout=60)  # fmt: skip
+    code = (
+        "import warnings; warnings.warn('resource_tracker: There appear to be 1 leaked "
+        "semlock objects'); warnings.warn('another warning')"
+    )
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=60)
     assert "leaked" not in out.stderr and "another warning" in out.stderr
 
 
@@ -184,13 +245,15 @@ except KeyboardInterrupt:
 """
 
 
-@pytest.mark.parametrize("mode, printed, ignored", [("hook", "interrupted", False),
-                                                    ("default", "running on", True)])
+@pytest.mark.parametrize(
+    "mode, printed, ignored", [("hook", "interrupted", False), ("default", "running on", True)]
+)
 def test_a_ctrl_c_swallowed_by_a_finalizer_still_stops_the_command(mode, printed, ignored):
     import subprocess
     import sys
 
-    out = subprocess.run([sys.executable, "-c", SWALLOWED_CTRL_C, mode], capture_output=True,
-                         text=True, timeout=60)  # fmt: skip
+    out = subprocess.run(
+        [sys.executable, "-c", SWALLOWED_CTRL_C, mode], capture_output=True, text=True, timeout=60
+    )
     assert out.stdout.strip() == printed
     assert ("Exception ignored" in out.stderr) is ignored

@@ -26,21 +26,24 @@ def stage(tmp_path, name: str, horizon_s: float = 300.0):
     """A stage of 40 runs (5 demand levels, 2 arrival types, 2 seeds, 2 controllers)
     in a root of its own."""
     root = tmp_path / name
-    return load_experiment(write_experiment(root, arrivals=("random", "platoon"),
-                                            horizon_s=horizon_s))  # fmt: skip
+    return load_experiment(
+        write_experiment(root, arrivals=("random", "platoon"), horizon_s=horizon_s)
+    )
 
 
 def table(experiment):
     frame = results.load_results(experiment)
-    return frame.sort_values(["scenario", "arrivals", "seed", "controller", "street"],
-                             ignore_index=True)  # fmt: skip
+    return frame.sort_values(
+        ["scenario", "arrivals", "seed", "controller", "street"], ignore_index=True
+    )
 
 
 def test_the_cluster_gives_the_local_results(tmp_path, dask_cluster):
     local, remote = stage(tmp_path, "local"), stage(tmp_path, "remote")
     run_robustness(local, "paper", jobs=2, progress=False)
-    summary = run_robustness(remote, "paper", cluster=dask_cluster.scheduler_address,
-                             progress=False)  # fmt: skip
+    summary = run_robustness(
+        remote, "paper", cluster=dask_cluster.scheduler_address, progress=False
+    )
     assert (summary.ran, summary.jobs) == (len(plan(remote, "paper")), 2)
     assert_exactly_once(remote)
     assert table(remote).equals(table(local))
@@ -57,8 +60,13 @@ def test_a_killed_worker_loses_and_doubles_nothing(tmp_path, dask_cluster, dask_
             os.kill(dask_client.run(os.getpid, workers=[busy])[busy], signal.SIGKILL)
             killed.append(busy)
 
-    run_robustness(experiment, "paper", cluster=dask_cluster.scheduler_address,
-                   callback=kill_a_busy_worker, progress=False)  # fmt: skip
+    run_robustness(
+        experiment,
+        "paper",
+        cluster=dask_cluster.scheduler_address,
+        callback=kill_a_busy_worker,
+        progress=False,
+    )
     assert sorted(saved) == sorted({r.key for r in plan(experiment, "paper")})
     assert_exactly_once(experiment)
 
@@ -85,10 +93,12 @@ def unknown_vehicle(intersection, profile) -> None:
 
 def test_libsumo_errors_arrive_readable(dask_cluster, intersection, profile1):
     with cluster.connect(dask_cluster.scheduler_address) as client:
-        future = client.submit(cluster.plain_errors(unknown_vehicle), intersection, profile1,
-                               pure=False)  # fmt: skip
-        with pytest.raises(cluster.TaskError,
-                           match="^TraCIException: Vehicle 'no-such-vehicle' is not known"):
+        future = client.submit(
+            cluster.plain_errors(unknown_vehicle), intersection, profile1, pure=False
+        )
+        with pytest.raises(
+            cluster.TaskError, match="^TraCIException: Vehicle 'no-such-vehicle' is not known"
+        ):
             future.result()
 
 
@@ -96,10 +106,25 @@ def test_workers_with_two_threads_are_refused(tmp_path, capsys):
     from distributed import LocalCluster
 
     experiment = stage(tmp_path, "crowded")
-    with LocalCluster(n_workers=1, processes=True, threads_per_worker=2,
-                      dashboard_address=":0", silence_logs=logging.ERROR) as crowded:  # fmt: skip
-        code = cli.main(["robustness", str(experiment.path), "--params", "paper", "--root",
-                         str(experiment.root), "--cluster", crowded.scheduler_address])  # fmt: skip
+    with LocalCluster(
+        n_workers=1,
+        processes=True,
+        threads_per_worker=2,
+        dashboard_address=":0",
+        silence_logs=logging.ERROR,
+    ) as crowded:
+        code = cli.main(
+            [
+                "robustness",
+                str(experiment.path),
+                "--params",
+                "paper",
+                "--root",
+                str(experiment.root),
+                "--cluster",
+                crowded.scheduler_address,
+            ]
+        )
     assert_one_line_error(code, capsys.readouterr().err, "runs 2 threads", "--nthreads 1")
     assert not experiment.results_dir.exists()
 
@@ -108,7 +133,17 @@ def test_no_scheduler_there(tmp_path, capsys, monkeypatch):
     monkeypatch.setattr(cluster, "CONNECT_TIMEOUT_S", 1)
     experiment = stage(tmp_path, "alone")
     address = f"tcp://127.0.0.1:{pg_server.free_port()}"  # nothing listens there
-    code = cli.main(["robustness", str(experiment.path), "--params", "paper", "--root",
-                     str(experiment.root), "--cluster", address])  # fmt: skip
+    code = cli.main(
+        [
+            "robustness",
+            str(experiment.path),
+            "--params",
+            "paper",
+            "--root",
+            str(experiment.root),
+            "--cluster",
+            address,
+        ]
+    )
     assert_one_line_error(code, capsys.readouterr().err, f"no Dask scheduler at {address}")
     assert not experiment.results_dir.exists()

@@ -61,9 +61,11 @@ def test_strings_booleans_and_choices():
     assert table().string("s", "grid") == "grid"
     assert fails(table(s=3).string, "s") == "f.toml: t.s: must be a string, got 3"
     assert fails(table(s="tpee").string, "s", choices=("tpe", "grid")) == (
-        'f.toml: t.s: unknown "tpee"; did you mean tpe?')  # fmt: skip
+        'f.toml: t.s: unknown "tpee"; did you mean tpe?'
+    )
     assert fails(table(s="cma").string, "s", choices=("tpe", "grid")) == (
-        'f.toml: t.s: unknown "cma"; choose tpe, grid')  # fmt: skip
+        'f.toml: t.s: unknown "cma"; choose tpe, grid'
+    )
     assert table(b=False).boolean("b", True) is False and table().boolean("b", True) is True
     assert fails(table(b="yes").boolean, "b") == 'f.toml: t.b: must be true or false, got "yes"'
 
@@ -75,17 +77,21 @@ def test_lists_of_numbers_and_of_strings():
     assert fails(table(v=[1, -1]).numbers, "v", ge=0) == "f.toml: t.v[1]: must be >= 0, got -1"
     assert table(v=["a", "b"]).strings("v", choices=("a", "b")) == ("a", "b")
     assert fails(table(v=["a", "c"]).strings, "v", choices=("a", "b")) == (
-        'f.toml: t.v[1]: unknown "c"; choose a, b')  # fmt: skip
+        'f.toml: t.v[1]: unknown "c"; choose a, b'
+    )
     assert fails(table(v=["a", "a"]).strings, "v") == (
-        'f.toml: t.v: ["a", "a"] names one twice; give each once')  # fmt: skip
+        'f.toml: t.v: ["a", "a"] names one twice; give each once'
+    )
 
 
 def test_unknown_keys_get_a_suggestion_or_the_known_ones():
     table(trials=1).allow(("trials", "pruner"))
     assert fails(table(trails=1).allow, ("trials", "pruner")) == (
-        "f.toml: t.trails: unknown field; did you mean trials?")  # fmt: skip
+        "f.toml: t.trails: unknown field; did you mean trials?"
+    )
     assert fails(table(colour=1).allow, ("trials", "pruner")) == (
-        "f.toml: t.colour: unknown field; known: trials, pruner")  # fmt: skip
+        "f.toml: t.colour: unknown field; known: trials, pruner"
+    )
 
 
 def test_tables_and_arrays_of_tables():
@@ -105,7 +111,8 @@ def test_seeds_tables():
     assert fails(table(s={"count": 0}).seeds, "s") == "f.toml: t.s.count: must be >= 1, got 0"
     assert fails(table(s={"first": 1}).seeds, "s") == "f.toml: t.s.count: missing field; add it"
     assert "t.s.cuont: unknown field; did you mean count?" in fails(
-        table(s={"cuont": 2}).seeds, "s")  # fmt: skip
+        table(s={"cuont": 2}).seeds, "s"
+    )
 
 
 def test_fields_absent_from_a_table_come_from_its_defaults():
@@ -116,7 +123,8 @@ def test_fields_absent_from_a_table_come_from_its_defaults():
     assert fails(study.integer, "trials", ge=1) == "f.toml: defaults.trials: must be >= 1, got 0"
     assert study.table("space").where("x") == "f.toml: defaults.space.x"
     assert fails(study.string, "pruner", choices=("none",)) == (
-        'f.toml: study[2].pruner: unknown "median"; choose none')  # fmt: skip
+        'f.toml: study[2].pruner: unknown "median"; choose none'
+    )
     assert study.where("sampler") == "f.toml: study[2].sampler"
 
 
@@ -124,11 +132,14 @@ def test_intervals():
     assert table(r=[1, 3]).interval("r") == (1.0, 3.0, None)
     assert table(r=[0, 10, 2.5]).interval("r", step=True) == (0.0, 10.0, 2.5)
     assert fails(table(r=[0, 10, 2]).interval, "r") == (
-        "f.toml: t.r: got [0, 10, 2]; write [low, high]")  # fmt: skip
+        "f.toml: t.r: got [0, 10, 2]; write [low, high]"
+    )
     assert fails(table(r=[3, 1]).interval, "r") == (
-        "f.toml: t.r: low 3 must be below high 1 (inverted range); write [low, high]")  # fmt: skip
+        "f.toml: t.r: low 3 must be below high 1 (inverted range); write [low, high]"
+    )
     assert fails(table(r=[0, 10, 3]).interval, "r", step=True) == (
-        "f.toml: t.r: step 3 must be > 0 and divide high - low")  # fmt: skip
+        "f.toml: t.r: step 3 must be > 0 and divide high - low"
+    )
     assert fails(table(r=[0, True]).interval, "r") == "f.toml: t.r: must be a number, got true"
 
 
@@ -152,9 +163,11 @@ def test_a_dataclass_from_a_table():
     assert full.extra == {"k": 1} and full.levels == ()
     assert fails(table(name="x", levels=[1]).to, Outer) == "f.toml: t.inner: missing field; add it"
     assert fails(table(name="x", levels=[1], inner={"rate": True}).to, Outer) == (
-        "f.toml: t.inner.rate: must be a number, got true")  # fmt: skip
+        "f.toml: t.inner.rate: must be a number, got true"
+    )
     assert fails(table(name="x", levels=[1], inner={}, colour=1).to, Outer) == (
-        "f.toml: t.colour: unknown field; known: name, levels, inner, extra")  # fmt: skip
+        "f.toml: t.colour: unknown field; known: name, levels, inner, extra"
+    )
 
 
 def test_read_toml_names_the_file_and_the_line(tmp_path):
@@ -163,10 +176,12 @@ def test_read_toml_names_the_file_and_the_line(tmp_path):
     read = read_toml(path, "test")
     assert read.data == {"x": 1, "t": {"y": "two"}} and read.file == "a.toml"
     path.write_text("x = 1\ny = \n")
-    assert fails(read_toml, path, "test") == ("a.toml: line 2, column 5: not valid TOML "
-                                              "(Invalid value); fix the syntax there")
+    assert fails(read_toml, path, "test") == (
+        "a.toml: line 2, column 5: not valid TOML (Invalid value); fix the syntax there"
+    )
     assert fails(read_toml, tmp_path / "b.toml", "test") == (
-        f"{tmp_path / 'b.toml'}: no such test file; check the path")  # fmt: skip
+        f"{tmp_path / 'b.toml'}: no such test file; check the path"
+    )
 
 
 def test_csv_rows_are_text_tables_located_by_line(tmp_path):
@@ -179,16 +194,20 @@ def test_csv_rows_are_text_tables_located_by_line(tmp_path):
     assert second.number("value") == 2.0 and second.integer("weight") == 0
     assert "weight" not in first and "weight" in second
     assert fails(Table({"v": "x"}, "rows.csv:4", text=True).number, "v") == (
-        "rows.csv:4: v: must be a number, got 'x'")  # fmt: skip
+        "rows.csv:4: v: must be a number, got 'x'"
+    )
     path.write_text("name,valeu\nfirst,1\n")
     assert fails(read_csv, path, ("name", "value"), "rows") == (
-        "rows.csv:1: valeu: unknown column; did you mean value?")  # fmt: skip
+        "rows.csv:1: valeu: unknown column; did you mean value?"
+    )
     path.write_text("name,value\nfirst,1,2\n")
     assert fails(read_csv, path, ("name", "value"), "rows") == (
-        "rows.csv:2: 3 values under a header of 2 columns; quote a value that holds a comma")
+        "rows.csv:2: 3 values under a header of 2 columns; quote a value that holds a comma"
+    )
     path.write_text("# nothing\nname,value\n")
     assert fails(read_csv, path, ("name", "value"), "rows") == (
-        "rows.csv: no rows; give a header line and at least one row")  # fmt: skip
+        "rows.csv: no rows; give a header line and at least one row"
+    )
 
 
 def test_located_prefixes_a_loaders_error():
@@ -202,4 +221,9 @@ def test_located_prefixes_a_loaders_error():
 
 def test_values_are_shown_as_written():
     assert [as_written(v) for v in (True, False, "a", [1, "b"], 2.5)] == [
-        "true", "false", '"a"', '[1, "b"]', "2.5"]  # fmt: skip
+        "true",
+        "false",
+        '"a"',
+        '[1, "b"]',
+        "2.5",
+    ]

@@ -87,8 +87,11 @@ def test_gap_out_at_min_green_then_yellow_all_red_and_minor_green():
 def test_green_extends_within_gap_and_gaps_out_after():
     controller = ActuatedController(TIMING, FixedMaxGreen((60.0, 15.0)))
     # major vehicles every 2 s until t=30 (gap 2 < 3 s keeps extending), minor waiting
-    shown = drive(controller, 60, lambda phase, t: (phase == 0 and t <= 30 and t % 2 == 0)
-                  or (phase == 1 and t == 1))  # fmt: skip
+    shown = drive(
+        controller,
+        60,
+        lambda phase, t: (phase == 0 and t <= 30 and t % 2 == 0) or (phase == 1 and t == 1),
+    )
     major = intervals(shown, 0)
     assert major[0] == (GREEN, 0, 33)  # last detection at 30, gap of 3 s reached at 33
     assert controller.greens[0].max_out is False
@@ -184,12 +187,22 @@ def test_half_second_steps_keep_every_interval_exact():
         (1, 53.5, 58.5, False),  # min green 5 s, the call from 30.5 served
     ]
     # yellow 2 s and all-red 1 s after each green; the last interval runs past the end
-    assert intervals(shown, 0)[:-1] == [(GREEN, 0, 10), (YELLOW, 10, 12), (RED, 12, 26),
-                                        (GREEN, 26, 50.5), (YELLOW, 50.5, 52.5),
-                                        (RED, 52.5, 61.5)]  # fmt: skip
-    assert intervals(shown, 1)[:-1] == [(RED, 0, 13), (GREEN, 13, 23), (YELLOW, 23, 25),
-                                        (RED, 25, 53.5), (GREEN, 53.5, 58.5),
-                                        (YELLOW, 58.5, 60.5)]  # fmt: skip
+    assert intervals(shown, 0)[:-1] == [
+        (GREEN, 0, 10),
+        (YELLOW, 10, 12),
+        (RED, 12, 26),
+        (GREEN, 26, 50.5),
+        (YELLOW, 50.5, 52.5),
+        (RED, 52.5, 61.5),
+    ]
+    assert intervals(shown, 1)[:-1] == [
+        (RED, 0, 13),
+        (GREEN, 13, 23),
+        (YELLOW, 23, 25),
+        (RED, 25, 53.5),
+        (GREEN, 53.5, 58.5),
+        (YELLOW, 58.5, 60.5),
+    ]
 
 
 def test_an_uncalled_phase_is_skipped_for_the_next_called_one():
@@ -335,24 +348,36 @@ def test_ql_queue_is_the_one_at_the_end_of_the_red_as_it_grows():
     play(controller, 40, detected([14], [1, 22], queues=growing_queues))
     controller.finish(40.0)
     assert [(g.phase, g.start_s, g.end_s) for g in controller.greens] == [
-        (0, 0, 10), (1, 13, 18), (0, 21, 31), (1, 34, 40)]  # fmt: skip
+        (0, 0, 10),
+        (1, 13, 18),
+        (0, 21, 31),
+        (1, 34, 40),
+    ]
     # each green's own queue is counted when its red ends: minor not green 0-13
     # (13 veh), major 10-21 (11 veh), minor 18-34 (16 veh; 2 when its red began at 20)
     assert [g.queue_at_red_end_veh for g in controller.greens] == [0, 13, 11, 16]
     assert policy.queues_veh == [(0, (0, 0)), (1, (0, 13)), (0, (11, 13)), (1, (11, 16))]
     # Eqs. 1-2: max(LB_i, min(UB, 2.5 N_i^2 / (N_i + N_j)))
-    assert [g.max_green_s for g in controller.greens] == pytest.approx([
-        10.0,  # no queue yet: LB1
-        2.5 * 13**2 / (13 + 0),  # 32.5 s
-        max(10.0, 2.5 * 11**2 / (11 + 13)),  # 12.6 s
-        2.5 * 16**2 / (16 + 11),  # 23.7 s
-    ])  # fmt: skip
-@pytest.mark.parametrize("queue_index, minor_max_greens_s", [
-    ("latest", [30.0, 22.5, 11.25]),
-    ("paper", [30.0, 30.0, 22.5]),
-])  # fmt: skip
-def test_eq2_queue_index_picks_the_major_queue_of_this_cycle_or_the_last(queue_index,
-                                                                        minor_max_greens_s):
+    assert [g.max_green_s for g in controller.greens] == pytest.approx(
+        [
+            10.0,  # no queue yet: LB1
+            2.5 * 13**2 / (13 + 0),  # 32.5 s
+            max(10.0, 2.5 * 11**2 / (11 + 13)),  # 12.6 s
+            2.5 * 16**2 / (16 + 11),  # 23.7 s
+        ]
+    )
+
+
+@pytest.mark.parametrize(
+    "queue_index, minor_max_greens_s",
+    [
+        ("latest", [30.0, 22.5, 11.25]),
+        ("paper", [30.0, 30.0, 22.5]),
+    ],
+)
+def test_eq2_queue_index_picks_the_major_queue_of_this_cycle_or_the_last(
+    queue_index, minor_max_greens_s
+):
     """Both detectors always busy (every green maxes out), minor queue 12, major queue 4
     until t = 60 and 20 after. beta 2.5, LB (10, 5). Major greens start at 0 (no reading:
     N1 = 0), 47 (N1 = 4) and 86 or 93 (N1 = 20); each minor green follows its cycle's
@@ -363,8 +388,10 @@ def test_eq2_queue_index_picks_the_major_queue_of_this_cycle_or_the_last(queue_i
     timing = dataclasses.replace(TIMING, queue_index=queue_index)
     controller = ActuatedController(timing, QueueLengthMaxGreen(2.5, (10.0, 5.0), 300.0))
     play(controller, 200, lambda t: Scripted((0.0, 0.0), (4.0 if t < 60 else 20.0, 12.0)))
-    greens = {phase: [g.max_green_s for g in controller.greens if g.phase == phase][:3]
-              for phase in (0, 1)}  # fmt: skip
+    greens = {
+        phase: [g.max_green_s for g in controller.greens if g.phase == phase][:3]
+        for phase in (0, 1)
+    }
     assert greens[0] == pytest.approx([10.0, 10.0, 31.25])
     assert greens[1] == pytest.approx(minor_max_greens_s)
 
@@ -395,8 +422,10 @@ def test_parse_params():
     for bad in ("gmax1", "gmax1=x", "gmax1=75;gmax2=15"):
         with pytest.raises(InputError, match="--params"):
             parse_params(bad)
-    expected = ("--params: cannot read 'gmax1'; write name=value pairs separated by commas, "
-                "e.g. gmax1=75,gmax2=15")  # fmt: skip
+    expected = (
+        "--params: cannot read 'gmax1'; write name=value pairs separated by commas, "
+        "e.g. gmax1=75,gmax2=15"
+    )
     with pytest.raises(InputError, match=f"^{re.escape(expected)}$"):
         parse_params("gmax1, gmax2=15")
 
@@ -410,7 +439,9 @@ def test_eq2_as_printed_counts_a_phase_not_served_yet_as_no_queue():
     play(controller, 40, detected([], [], [1], queues=lambda t: (0.0, 0.0, 12.0)))
     controller.finish(40.0)
     assert [(g.phase, g.start_s, g.max_green_s) for g in controller.greens] == [
-        (0, 0.0, 10.0), (2, 13.0, 30.0)]
+        (0, 0.0, 10.0),
+        (2, 13.0, 30.0),
+    ]
 
 
 def _every_controller(timing):
@@ -419,18 +450,26 @@ def _every_controller(timing):
     return {
         "typical": lambda: ActuatedController(timing, FixedMaxGreen((40.0, 15.0, 30.0, 12.0)[:n])),
         "ql": lambda: ActuatedController(
-            timing, QueueLengthMaxGreen(3.0, (20.0, 8.0, 15.0, 6.0)[:n], 300.0)),
+            timing, QueueLengthMaxGreen(3.0, (20.0, 8.0, 15.0, 6.0)[:n], 300.0)
+        ),
         "dynamic-max": lambda: ActuatedController(
-            timing, DynamicMaxGreen((20.0, 6.0, 15.0, 6.0)[:n], (60.0, 30.0, 45.0, 20.0)[:n], 2.0)),
+            timing, DynamicMaxGreen((20.0, 6.0, 15.0, 6.0)[:n], (60.0, 30.0, 45.0, 20.0)[:n], 2.0)
+        ),
         "max-pressure": lambda: MaxPressureController(timing, 5.0, 1.0),
-        "fixed": lambda: FixedTimeController(timing, [(30.0, 12.0, 20.0, 9.0)[:n],
-                                                      (25.0, 20.0, 15.0, 10.0)[:n]], 600.0),
+        "fixed": lambda: FixedTimeController(
+            timing, [(30.0, 12.0, 20.0, 9.0)[:n], (25.0, 20.0, 15.0, 10.0)[:n]], 600.0
+        ),
         "sotl": lambda: SotlController(timing, 40.0, 30.0, 3.0),
     }
 
 
-FOUR_PHASES = Timing(min_green_s=(10.0, 5.0, 8.0, 5.0), yellow_s=3.0, all_red_s=2.0, gap_s=3.0,
-                     max_green_upper_bound_s=300.0)
+FOUR_PHASES = Timing(
+    min_green_s=(10.0, 5.0, 8.0, 5.0),
+    yellow_s=3.0,
+    all_red_s=2.0,
+    gap_s=3.0,
+    max_green_upper_bound_s=300.0,
+)
 
 
 @pytest.mark.parametrize("timing", [TIMING, FOUR_PHASES], ids=["two phases", "four phases"])

@@ -8,10 +8,7 @@ from tuner.site.movements import conflict, exit_leg
 
 HEADER = "start,approach,left,through,right\n"
 TWO_INTERVALS = HEADER + (
-    "07:00,north,10,50,5\n"
-    "07:00,east,20,100,0\n"
-    "07:15,north,12,60,6\n"
-    "07:15,east,22,110,1\n"
+    "07:00,north,10,50,5\n07:00,east,20,100,0\n07:15,north,12,60,6\n07:15,east,22,110,1\n"
 )
 SITE = ("north.l", "north.s", "north.r", "east.l", "east.s", "east.r")
 
@@ -33,8 +30,10 @@ def test_counts_per_interval_become_veh_h_per_movement(tmp_path):
 
 
 def test_hourly_counts_seconds_and_u_turns_in_any_row_order(tmp_path):
-    text = ("# counted by a vendor\napproach,start,u_turn,left,through,right\n"
-            "south,600,2,100,800,50\nsouth,0,0,90,700,40\n")  # fmt: skip
+    text = (
+        "# counted by a vendor\napproach,start,u_turn,left,through,right\n"
+        "south,600,2,100,800,50\nsouth,0,0,90,700,40\n"
+    )
     counts = read_counts(write(tmp_path, text), "veh/h", interval_s=600)
     assert counts.first_start_s == 0 and counts.intervals == 2
     assert counts.veh_h["south.s"] == (700, 800)
@@ -62,33 +61,60 @@ def test_a_site_movement_check_keeps_zero_counts_of_movements_it_lacks(tmp_path)
 @pytest.mark.parametrize(
     "text, site, message",
     [
-        (HEADER + "07:00,north,10,-5,5\n", None,
-         r"^counts.csv:2: through: must be >= 0, got -5$"),
-        ("start,approach,left,right\n07:00,north,1,2\n", None,
-         r"^counts.csv: no column 'through'; the header needs start, approach, left"),
-        (HEADER + "07:00,north,1,2,3\n07:20,north,1,2,3\n", None,
-         r"^counts.csv:3: start: 07:20 does not follow .*every 900 s from 07:00.*expected 07:15$"),
+        (HEADER + "07:00,north,10,-5,5\n", None, r"^counts.csv:2: through: must be >= 0, got -5$"),
+        (
+            "start,approach,left,right\n07:00,north,1,2\n",
+            None,
+            r"^counts.csv: no column 'through'; the header needs start, approach, left",
+        ),
+        (
+            HEADER + "07:00,north,1,2,3\n07:20,north,1,2,3\n",
+            None,
+            r"^counts.csv:3: start: 07:20 does not follow .*every 900 s from 07:00"
+            r".*expected 07:15$",
+        ),
         (HEADER + "07:00,north,1,2,3\n07:30,north,1,2,3\n", None, "expected 07:15$"),
-        (HEADER + "07:00,nort,1,2,3\n", None,
-         r"^counts.csv:2: approach: unknown 'nort'; did you mean north\?$"),
-        (HEADER + "07:00,west,1,2,3\n", SITE,
-         r"^counts.csv:2: approach: the site has no west approach; it has north, east$"),
-        (HEADER + "07:00,north,1,2,3\n07:00,east,1,2,3\n", SITE[:5],
-         r"^counts.csv:3: right: 3 vehicles, but no lane of east allows right"),
+        (
+            HEADER + "07:00,nort,1,2,3\n",
+            None,
+            r"^counts.csv:2: approach: unknown 'nort'; did you mean north\?$",
+        ),
+        (
+            HEADER + "07:00,west,1,2,3\n",
+            SITE,
+            r"^counts.csv:2: approach: the site has no west approach; it has north, east$",
+        ),
+        (
+            HEADER + "07:00,north,1,2,3\n07:00,east,1,2,3\n",
+            SITE[:5],
+            r"^counts.csv:3: right: 3 vehicles, but no lane of east allows right",
+        ),
         (HEADER + "07:00,north,1,2,3\n", SITE, r"^counts.csv: no row for east at 07:00;"),
-        (HEADER + "07:00,north,1,2,3\n07:00,east,1,2,3\n07:15,north,1,2,3\n", None,
-         r"^counts.csv: no row for east at 07:15;"),
-        (HEADER + "07:00,north,1,2,3\n07:00,North,1,2,3\n", None,
-         r"^counts.csv:3: approach: a second row for north at 07:00"),
-        (HEADER + "7h15,north,1,2,3\n", None,
-         r"^counts.csv:2: start: must be HH:MM, HH:MM:SS or seconds >= 0, got '7h15'$"),
+        (
+            HEADER + "07:00,north,1,2,3\n07:00,east,1,2,3\n07:15,north,1,2,3\n",
+            None,
+            r"^counts.csv: no row for east at 07:15;",
+        ),
+        (
+            HEADER + "07:00,north,1,2,3\n07:00,North,1,2,3\n",
+            None,
+            r"^counts.csv:3: approach: a second row for north at 07:00",
+        ),
+        (
+            HEADER + "7h15,north,1,2,3\n",
+            None,
+            r"^counts.csv:2: start: must be HH:MM, HH:MM:SS or seconds >= 0, got '7h15'$",
+        ),
         (HEADER + "07:61,north,1,2,3\n", None, r"^counts.csv:2: start: '07:61' is no time"),
         (HEADER + "07:00,north,1,,3\n", None, r"^counts.csv:2: through: missing field"),
         ("start,approach,left,thru,right\n", None, r"^counts.csv: no counts"),
-        ("start,approach,left,thru,right\n07:00,north,1,2,3\n", None,
-         r"^counts.csv:1: thru: unknown column; did you mean through\?$"),
+        (
+            "start,approach,left,thru,right\n07:00,north,1,2,3\n",
+            None,
+            r"^counts.csv:1: thru: unknown column; did you mean through\?$",
+        ),
     ],
-)  # fmt: skip
+)
 def test_bad_counts_name_the_file_row_and_column(tmp_path, text, site, message):
     with pytest.raises(InputError, match=message):
         read_counts(write(tmp_path, text), "veh/interval", movements=site)

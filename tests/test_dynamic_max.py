@@ -106,12 +106,18 @@ def test_runs_in_sumo_and_serves_both_streets(intersection, profile1):
     assert all(run.streets[street].served > 50 for street in ("major", "minor"))
     # every green ran under the running max the rule gives after the greens before it
     greens = [
-        GreenRecord(phase, c["start_s"], c["start_s"] + c[f"{street}_green_s"],
-                    c[f"{street}_max_green_s"], c[f"{street}_max_out"], 0.0)
+        GreenRecord(
+            phase,
+            c["start_s"],
+            c["start_s"] + c[f"{street}_green_s"],
+            c[f"{street}_max_green_s"],
+            c[f"{street}_max_out"],
+            0.0,
+        )
         for c in run.cycles
         for phase, street in enumerate(STREETS)
         if c[f"{street}_max_green_s"] is not None
-    ]  # fmt: skip
+    ]
     replay = DynamicMaxGreen((20, 6), (40, 16), step_s=5)
     for green in greens:
         assert green.max_green_s == replay.max_green_s(green.phase, (0.0, 0.0))

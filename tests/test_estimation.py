@@ -27,9 +27,16 @@ def test_green_for_capacity_hand_worked():
 
 def test_errors_hand_worked():
     frame = pd.DataFrame(
-        {"rho": 0.5, "penetration": 0.5, "true_veh": [4.0, 6.0],
-         "est1": [5.0, 5.0], "est2": [4.0, 6.0], "est3": [2.0, 6.0], "est_overflow": [3.0, 4.0]}
-    )  # fmt: skip
+        {
+            "rho": 0.5,
+            "penetration": 0.5,
+            "true_veh": [4.0, 6.0],
+            "est1": [5.0, 5.0],
+            "est2": [4.0, 6.0],
+            "est3": [2.0, 6.0],
+            "est_overflow": [3.0, 4.0],
+        }
+    )
     row = errors(frame).iloc[0]
     assert row["true_mean_veh"] == 5.0
     assert row["est1_rmse_veh"] == pytest.approx(1.0)  # sqrt((1 + 1) / 2)
@@ -45,15 +52,37 @@ def test_errors_hand_worked():
 
 def test_overflow_summary_keeps_rho_above_0_8_by_p():
     frame = pd.DataFrame(
-        [{"rho": rho, "penetration": p, "true_veh": 10.0, "est1": 9.0, "est2": 8.0, "est3": 11.0,
-          "est_overflow": 10.0} for rho in (0.7, 0.8, 0.88, 0.985) for p in (0.5, 0.1)]
-    )  # fmt: skip
+        [
+            {
+                "rho": rho,
+                "penetration": p,
+                "true_veh": 10.0,
+                "est1": 9.0,
+                "est2": 8.0,
+                "est3": 11.0,
+                "est_overflow": 10.0,
+            }
+            for rho in (0.7, 0.8, 0.88, 0.985)
+            for p in (0.5, 0.1)
+        ]
+    )
     summary = overflow_errors(errors(frame))
     assert list(summary[["penetration", "rho"]].itertuples(index=False, name=None)) == [
-        (0.1, 0.88), (0.1, 0.985), (0.5, 0.88), (0.5, 0.985)]  # fmt: skip
-    assert list(summary.columns) == ["penetration", "rho", "cycles", "true_mean_veh",
-                                     "est1_den_pct", "est2_den_pct", "est3_den_pct",
-                                     "est_overflow_den_pct"]  # fmt: skip
+        (0.1, 0.88),
+        (0.1, 0.985),
+        (0.5, 0.88),
+        (0.5, 0.985),
+    ]
+    assert list(summary.columns) == [
+        "penetration",
+        "rho",
+        "cycles",
+        "true_mean_veh",
+        "est1_den_pct",
+        "est2_den_pct",
+        "est3_den_pct",
+        "est_overflow_den_pct",
+    ]
     first = summary.iloc[0]
     assert (first["est1_den_pct"], first["est2_den_pct"]) == pytest.approx((10.0, 20.0))
     assert (first["est3_den_pct"], first["est_overflow_den_pct"]) == pytest.approx((-10.0, 0.0))
@@ -64,8 +93,7 @@ def test_changing_p_changes_nothing_else(intersection, profile1):
     demand = Demand(profile1, horizon_s=900.0)
     params = {"beta": 2.5, "lb1": 55, "lb2": 10}
     runs = [
-        evaluate(intersection, demand, "ql", params, 5, QueueSource("est2", p))
-        for p in (0.2, 0.9)
+        evaluate(intersection, demand, "ql", params, 5, QueueSource("est2", p)) for p in (0.2, 0.9)
     ]
 
     def demanded(run):
@@ -80,8 +108,9 @@ def test_changing_p_changes_nothing_else(intersection, profile1):
 
 @pytest.mark.sumo
 def test_fixed_time_observations(intersection):
-    frame = observe(intersection, rho=0.8, seed=2, green_s=53.0, horizon_s=900.0,
-                    penetrations=(0.1, 0.5, 1.0))  # fmt: skip
+    frame = observe(
+        intersection, rho=0.8, seed=2, green_s=53.0, horizon_s=900.0, penetrations=(0.1, 0.5, 1.0)
+    )
     assert frame["cycle"].nunique() >= 8
     full = frame[frame["penetration"] == 1.0]
     # every queued vehicle is a CV: the last CV is the back of the queue
@@ -144,8 +173,16 @@ def test_the_stage_runs_on_the_given_intersection_and_records_it(tmp_path, monke
     def one_cycle(intersection, rho, seed, green_s, horizon_s):
         given.append(intersection)
         estimates = {name: 4.0 for name in estimation.ESTIMATES}
-        return pd.DataFrame({"rho": rho, "seed": seed, "cycle": [0], "penetration": 0.5,
-                             "true_veh": 4.0, **estimates})  # fmt: skip
+        return pd.DataFrame(
+            {
+                "rho": rho,
+                "seed": seed,
+                "cycle": [0],
+                "penetration": 0.5,
+                "true_veh": 4.0,
+                **estimates,
+            }
+        )
 
     monkeypatch.setattr(loop, "measure_saturation_flow", saturation_flow)
     monkeypatch.setenv("TUNER_CACHE_DIR", str(tmp_path / "cache"))
@@ -183,7 +220,8 @@ def test_the_experiment_gives_the_same_tables_on_one_worker_or_two(tmp_path, int
 
     written = {}
     for jobs in (1, 2):
-        paths = estimation.run_estimation(intersection, tmp_path / f"jobs{jobs}", seeds=2,
-                                          horizon_s=600.0, jobs=jobs)  # fmt: skip
+        paths = estimation.run_estimation(
+            intersection, tmp_path / f"jobs{jobs}", seeds=2, horizon_s=600.0, jobs=jobs
+        )
         written[jobs] = {name: path.read_bytes() for name, path in paths.items()}
     assert written[1] and written[1] == written[2]

@@ -210,26 +210,50 @@ def test_observation_validation_names_the_field(kwargs, field):
 @pytest.mark.parametrize(
     ("args", "expected"),
     [
-        ((-1, 0.0, 0, 45.0), "last_cv_position_veh must be an int >= 0, got -1: pass the last "
-         "CV's queue position counted from the stop line, or 0 if no CV is queued"),
-        ((3, 10.0, 1.5, 45.0),
-         "cvs_in_queue must be an int >= 0, got 1.5: pass the number of CVs in the queue"),
-        ((3, 0.0, 1, "60"),
-         "red_s must be a finite number > 0, got '60': pass the red duration in seconds"),
-        ((3, 0.0, 1, True),
-         "red_s must be a finite number > 0, got True: pass the red duration in seconds"),
-        ((3, -1.0, 1, 45.0), "last_cv_join_time_s must be a finite number >= 0, got -1.0: pass "
-         "the seconds after the start of red at which the last CV queued"),
-        ((3, 50.0, 1, 45.0), "last_cv_join_time_s must be <= red_s (45.0), got 50.0: the last "
-         "CV must join the queue during the red"),
-        ((0, 0.0, 1, 45.0), "cvs_in_queue must be 0 when last_cv_position_veh is 0, got 1: set "
-         "last_cv_position_veh to the last CV's queue position"),
-        ((3, 10.0, 4, 45.0), "cvs_in_queue must be <= last_cv_position_veh (3), got 4: no CV "
-         "can be queued behind the last CV"),
-        ((1, 10.0, 0, 45.0), "cvs_in_queue must be >= 1 when last_cv_position_veh >= 1 (got "
-         "l=1, m=0): the last CV is itself in the queue"),
+        (
+            (-1, 0.0, 0, 45.0),
+            "last_cv_position_veh must be an int >= 0, got -1: pass the last "
+            "CV's queue position counted from the stop line, or 0 if no CV is queued",
+        ),
+        (
+            (3, 10.0, 1.5, 45.0),
+            "cvs_in_queue must be an int >= 0, got 1.5: pass the number of CVs in the queue",
+        ),
+        (
+            (3, 0.0, 1, "60"),
+            "red_s must be a finite number > 0, got '60': pass the red duration in seconds",
+        ),
+        (
+            (3, 0.0, 1, True),
+            "red_s must be a finite number > 0, got True: pass the red duration in seconds",
+        ),
+        (
+            (3, -1.0, 1, 45.0),
+            "last_cv_join_time_s must be a finite number >= 0, got -1.0: pass "
+            "the seconds after the start of red at which the last CV queued",
+        ),
+        (
+            (3, 50.0, 1, 45.0),
+            "last_cv_join_time_s must be <= red_s (45.0), got 50.0: the last "
+            "CV must join the queue during the red",
+        ),
+        (
+            (0, 0.0, 1, 45.0),
+            "cvs_in_queue must be 0 when last_cv_position_veh is 0, got 1: set "
+            "last_cv_position_veh to the last CV's queue position",
+        ),
+        (
+            (3, 10.0, 4, 45.0),
+            "cvs_in_queue must be <= last_cv_position_veh (3), got 4: no CV "
+            "can be queued behind the last CV",
+        ),
+        (
+            (1, 10.0, 0, 45.0),
+            "cvs_in_queue must be >= 1 when last_cv_position_veh >= 1 (got "
+            "l=1, m=0): the last CV is itself in the queue",
+        ),
     ],
-)  # fmt: skip
+)
 def test_observation_errors_say_what_to_pass(args, expected):
     with pytest.raises(ValueError, match=f"^{re.escape(expected)}$"):
         obs(*args)
@@ -303,12 +327,18 @@ def test_akcelik_validation(args, field):
 @pytest.mark.parametrize(
     ("args", "expected"),
     [
-        ((-0.1, 24, 1), "degree_of_saturation must be a finite number >= 0, got -0.1: "
-                        "pass rho_hat = lambda_hat * C / X"),
-        ((1.2, math.inf, 1), "capacity_veh_per_cycle must be a finite number > 0, got inf: "
-                             "pass X, the capacity in vehicles per cycle (the paper uses 24)"),
+        (
+            (-0.1, 24, 1),
+            "degree_of_saturation must be a finite number >= 0, got -0.1: "
+            "pass rho_hat = lambda_hat * C / X",
+        ),
+        (
+            (1.2, math.inf, 1),
+            "capacity_veh_per_cycle must be a finite number > 0, got inf: "
+            "pass X, the capacity in vehicles per cycle (the paper uses 24)",
+        ),
     ],
-)  # fmt: skip
+)
 def test_akcelik_errors_say_what_to_pass(args, expected):
     with pytest.raises(ValueError, match=f"^{re.escape(expected)}$"):
         akcelik_overflow_queue_veh(*args)
@@ -367,12 +397,18 @@ def test_est_overflow_validation(args, message):
 @pytest.mark.parametrize(
     ("args", "expected"),
     [
-        ((EMPTY, 0.5, 0.2, -0.15), "overflow_queue_veh must be a finite number >= 0, got -0.15: "
-                                   "pass E(Q_i), e.g. akcelik_overflow_queue_veh"),
-        ((EMPTY, 0.5, -0.2, 1.0), "arrival_rate_veh_s must be a finite number >= 0, got -0.2: "
-                                  "pass the arrival rate in veh/s"),
+        (
+            (EMPTY, 0.5, 0.2, -0.15),
+            "overflow_queue_veh must be a finite number >= 0, got -0.15: "
+            "pass E(Q_i), e.g. akcelik_overflow_queue_veh",
+        ),
+        (
+            (EMPTY, 0.5, -0.2, 1.0),
+            "arrival_rate_veh_s must be a finite number >= 0, got -0.2: "
+            "pass the arrival rate in veh/s",
+        ),
     ],
-)  # fmt: skip
+)
 def test_est_overflow_errors_say_what_to_pass(args, expected):
     with pytest.raises(ValueError, match=f"^{re.escape(expected)}$"):
         est_overflow(*args)
@@ -409,8 +445,10 @@ def test_queue_source_is_true_counts_or_an_estimator_at_a_penetration():
     assert QueueSource("est2", 0.5).penetration == 0.5
     with pytest.raises(InputError, match="^unknown estimator 'bogus': choose one of est1, est2"):
         QueueSource("bogus")
-    expected = ("penetration: true queues need no CVs; choose an estimator (est1, est2, est3) "
-                "to control from CVs at p < 1")  # fmt: skip
+    expected = (
+        "penetration: true queues need no CVs; choose an estimator (est1, est2, est3) "
+        "to control from CVs at p < 1"
+    )
     with pytest.raises(InputError, match=f"^{re.escape(expected)}$"):
         QueueSource("true", 0.5)
     with pytest.raises(InputError, match=re.escape("penetration must be in (0, 1], got 0")):

@@ -54,13 +54,15 @@ def test_the_measures_are_those_of_the_run(intersection, profile1, raw_runs):
         assert got.max_queue_m == raw.queue_m[street].max()
         assert got.served == raw.served[street]
         assert got.max_outs == sum(g.max_out for g in raw.greens if g.phase == phase)
-        assert got == measures.street_measures(trips, raw.queue_m[street], raw.served[street],
-                                               raw.greens, phase)  # fmt: skip
+        assert got == measures.street_measures(
+            trips, raw.queue_m[street], raw.served[street], raw.greens, phase
+        )
     assert result.overall == measures.overall_measures(result.streets, raw.trips, raw.greens)
     assert result.overall.delay_s == pytest.approx(np.mean([t.delay_s for t in raw.trips]))
     assert result.cycles == measures.cycles(raw.greens, raw.end_s)
-    assert result.time_series == measures.time_series(raw.trips, raw.queue_m,
-                                                      raw.queue_sample_s, raw.end_s)  # fmt: skip
+    assert result.time_series == measures.time_series(
+        raw.trips, raw.queue_m, raw.queue_sample_s, raw.end_s
+    )
     # What was run is recorded, and the record is plain JSON.
     assert (result.controller, result.params, result.seed) == ("ql", QL, 7)
     assert (result.arrivals, result.major_scale, result.minor_scale) == ("random", 1.2, 0.8)
@@ -87,7 +89,7 @@ def test_the_same_inputs_give_the_same_run(intersection, profile1):
         ("ql", {**QL, "beta": 0.0}, "params.beta: must be > 0, got 0.0"),
         ("typical", {**TYPICAL, "gmax2": 1}, "params.gmax2: 1 s is below the min green"),
     ],
-)  # fmt: skip
+)
 def test_bad_controller_or_parameters_are_refused_before_simulating(
     intersection, profile1, monkeypatch, controller, params, message
 ):
@@ -104,8 +106,10 @@ def test_bad_controller_or_parameters_are_refused_before_simulating(
 def test_the_route_area_adds_what_platoons_lose_upstream_and_nothing_else(intersection, profile1):
     route = dataclasses.replace(intersection, evaluation=EvaluationSettings("route"))
     random = Demand(profile1, "random", 1.2, 1.2, horizon_s=600.0)
-    assert (evaluate(route, random, "typical", TYPICAL, 5).to_dict()
-            == evaluate(intersection, random, "typical", TYPICAL, 5).to_dict())  # fmt: skip
+    assert (
+        evaluate(route, random, "typical", TYPICAL, 5).to_dict()
+        == evaluate(intersection, random, "typical", TYPICAL, 5).to_dict()
+    )
     platoon = Demand(profile1, "platoon", 1.2, 1.2, horizon_s=600.0)
     whole = evaluate(route, platoon, "typical", TYPICAL, 5)
     subject = evaluate(intersection, platoon, "typical", TYPICAL, 5)
@@ -119,5 +123,8 @@ def test_the_route_area_adds_what_platoons_lose_upstream_and_nothing_else(inters
     assert whole.overall.delay_s > subject.overall.delay_s
     # the queues, served vehicles and the signal are the subject intersection's in both
     assert (major.queue_m, major.max_queue_m, major.served) == (
-        major_subject.queue_m, major_subject.max_queue_m, major_subject.served)
+        major_subject.queue_m,
+        major_subject.max_queue_m,
+        major_subject.served,
+    )
     assert whole.cycles == subject.cycles

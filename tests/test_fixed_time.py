@@ -23,10 +23,18 @@ def test_fixed_plan_timing_whatever_the_traffic():
         controller = fixed_time.build_fixed({"green1_s": 20, "green2_s": 8}, TIMING)
         shown = play(controller, 68, script)
         # green 20, yellow 2, all-red 1, minor green 8, yellow 2, all-red 1: a 34 s cycle
-        assert intervals(shown, 0)[:4] == [(GREEN, 0, 20), (YELLOW, 20, 22), (RED, 22, 34),
-                                           (GREEN, 34, 54)]  # fmt: skip
-        assert intervals(shown, 1)[:4] == [(RED, 0, 23), (GREEN, 23, 31), (YELLOW, 31, 33),
-                                           (RED, 33, 57)]  # fmt: skip
+        assert intervals(shown, 0)[:4] == [
+            (GREEN, 0, 20),
+            (YELLOW, 20, 22),
+            (RED, 22, 34),
+            (GREEN, 34, 54),
+        ]
+        assert intervals(shown, 1)[:4] == [
+            (RED, 0, 23),
+            (GREEN, 23, 31),
+            (YELLOW, 31, 33),
+            (RED, 33, 57),
+        ]
         assert all(green.max_out is False for green in controller.greens)
         assert [g.max_green_s for g in controller.greens] == [20, 8, 20, 8]
 
@@ -50,21 +58,28 @@ def test_a_sites_critical_lane_volume_serves_each_movement_where_it_has_right_of
     # phase 0: north through protected on lanes n0 (through-right) and n1 (left-through),
     #   the lefts of n1 permitted; phase 1: n1's lefts protected; phase 2: east, e0,
     #   its right on e0 served protected in phases 0 and 2 both (an overlap)
-    veh_h = {("n0", "through"): 300.0, ("n0", "right"): 100.0, ("n1", "through"): 300.0,
-             ("n1", "left"): 150.0, ("e0", "through"): 350.0, ("e0", "right"): 80.0,
-             ("w0", "through"): 999.0}  # fmt: skip  # the last is on no phase's lane
-    protected = (frozenset({("n0", "through"), ("n0", "right"), ("n1", "through"),
-                            ("e0", "right")}),
-                 frozenset({("n1", "left")}),
-                 frozenset({("e0", "through"), ("e0", "right")}))  # fmt: skip
+    veh_h = {
+        ("n0", "through"): 300.0,
+        ("n0", "right"): 100.0,
+        ("n1", "through"): 300.0,
+        ("n1", "left"): 150.0,
+        ("e0", "through"): 350.0,
+        ("e0", "right"): 80.0,
+        ("w0", "through"): 999.0,
+    }  # the last is on no phase's lane
+    protected = (
+        frozenset({("n0", "through"), ("n0", "right"), ("n1", "through"), ("e0", "right")}),
+        frozenset({("n1", "left")}),
+        frozenset({("e0", "through"), ("e0", "right")}),
+    )
     permitted = (frozenset({("n1", "left")}), frozenset(), frozenset())
     # phase 0: n0 300 + 100 = 400, n1 300 (its left is served in phase 1), e0 80 / 2 = 40
     # phase 1: n1's left 150; phase 2: e0 350 + 80 / 2 = 390
-    assert fixed_time.critical_volumes_veh_h(veh_h, protected, permitted) == (400.0, 150.0,
-                                                                              390.0)  # fmt: skip
+    assert fixed_time.critical_volumes_veh_h(veh_h, protected, permitted) == (400.0, 150.0, 390.0)
     # a left no phase protects is served where it is permitted
     alone = fixed_time.critical_volumes_veh_h(
-        veh_h, (protected[0], frozenset(), protected[2]), permitted)
+        veh_h, (protected[0], frozenset(), protected[2]), permitted
+    )
     assert alone == (450.0, 0.0, 390.0)
 
 
@@ -73,21 +88,27 @@ def test_a_sites_webster_plan_per_interval_on_three_phases():
     #   0.1, 0.2), Y = 0.6, C0 = (1.5 * 9 + 5) / 0.4 = 46.25 s, C0 - L = 37.25 s,
     #   g = (18.625, 6.208, 12.417) s, the second raised to its 10 s min green
     timing = TIMING.__class__(**{**TIMING.__dict__, "min_green_s": (10.0, 10.0, 5.0)})
-    lanes = (frozenset({("a", "through")}), frozenset({("b", "left")}),
-             frozenset({("c", "through")}))  # fmt: skip
+    lanes = (
+        frozenset({("a", "through")}),
+        frozenset({("b", "left")}),
+        frozenset({("c", "through")}),
+    )
     demand = fixed_time.LaneDemand(
         ({("a", "through"): 540.0, ("b", "left"): 180.0, ("c", "through"): 360.0}, {}),
-        lanes, (frozenset(),) * 3, 900.0)
+        lanes,
+        (frozenset(),) * 3,
+        900.0,
+    )
     plans = fixed_time.site_webster_plans_s(demand, 1800.0, timing)
     assert plans[0] == pytest.approx((18.625, 10.0, 37.25 * 2 / 6))
     assert plans[1] == (10.0, 10.0, 5.0)  # no demand: the min greens
-    controller = fixed_time.build_site_webster({}, timing, demand=demand,
-                                               saturation_flow_veh_h=1800.0)  # fmt: skip
+    controller = fixed_time.build_site_webster(
+        {}, timing, demand=demand, saturation_flow_veh_h=1800.0
+    )
     assert controller.plans_s == plans and controller.interval_s == 900.0
     with pytest.raises(InputError, match="^params: webster takes exactly no parameters; got x"):
         fixed_time.build_site_webster({"x": 1}, timing, demand=demand, saturation_flow_veh_h=1800)
-    busy = fixed_time.LaneDemand(({}, {("a", "through"): 1800.0}), lanes, (frozenset(),) * 3,
-                                 900)  # fmt: skip
+    busy = fixed_time.LaneDemand(({}, {("a", "through"): 1800.0}), lanes, (frozenset(),) * 3, 900)
     with pytest.raises(InputError, match=r"^webster: demand interval 1 \(900-1800 s\) has Y = "):
         fixed_time.site_webster_plans_s(busy, 1800.0, timing)
     with pytest.raises(InputError, match="^saturation_flow_veh_h: must be > 0, got 0$"):
@@ -96,9 +117,12 @@ def test_a_sites_webster_plan_per_interval_on_three_phases():
         fixed_time.site_webster_plans_s(demand, 0.5, timing)
     assert fixed_time.site_webster_plans_s(demand, 1.5e6, timing)[0] == (10.0, 10.0, 5.0)
     # a left that only a permitted phase serves counts there
-    permitted = fixed_time.LaneDemand(({("b", "left"): 180.0},), (frozenset(),) * 3,
-                                      (frozenset({("b", "left")}), frozenset(), frozenset()),
-                                      900)  # fmt: skip
+    permitted = fixed_time.LaneDemand(
+        ({("b", "left"): 180.0},),
+        (frozenset(),) * 3,
+        (frozenset({("b", "left")}), frozenset(), frozenset()),
+        900,
+    )
     assert fixed_time.site_webster_plans_s(permitted, 1800.0, timing)[0][0] > 10.0
 
 
@@ -117,8 +141,13 @@ def test_plans_change_at_the_first_cycle_start_in_an_interval():
     # cycles start at 0 and 34 (plan 0); the interval changes at 50, mid-cycle, and
     # plan 1 starts with the next cycle, at 68: major 68-98, minor 101-111
     assert [(g.start_s, g.end_s) for g in controller.greens] == [
-        (0, 20), (23, 31), (34, 54), (57, 65), (68, 98), (101, 111)
-    ]  # fmt: skip
+        (0, 20),
+        (23, 31),
+        (34, 54),
+        (57, 65),
+        (68, 98),
+        (101, 111),
+    ]
 
 
 def test_webster_oversaturated_interval_is_an_error_naming_it():
@@ -133,9 +162,11 @@ def test_webster_oversaturated_interval_is_an_error_naming_it():
 
 def test_webster_error_names_a_later_interval_and_the_fix():
     # major x1.9: interval 0 y = (0.76, 0.2), Y = 0.96; interval 1 y = (0.95, 0.1), Y = 1.05
-    expected = ("webster: demand interval 1 (900-1800 s) has Y = sum q/s = 1.050 >= 1 at a "
-                "saturation flow of 1800 veh/h: oversaturated, Webster's cycle is undefined; "
-                "lower the demand")  # fmt: skip
+    expected = (
+        "webster: demand interval 1 (900-1800 s) has Y = sum q/s = 1.050 >= 1 at a "
+        "saturation flow of 1800 veh/h: oversaturated, Webster's cycle is undefined; "
+        "lower the demand"
+    )
     with pytest.raises(InputError, match=f"^{re.escape(expected)}$"):
         fixed_time.build_webster(
             {}, TIMING, demand=Demand(PROFILE, major_scale=1.9), saturation_flow_veh_h=1800.0
@@ -215,8 +246,11 @@ def test_runs_in_sumo_and_serves_both_streets(intersection, profile1, name):
 def webster_delay_s(cycle_s: float, green_ratio: float, x: float, q_veh_s: float) -> float:
     """Webster's (1958) average delay per vehicle of one approach."""
     c, lam = cycle_s, green_ratio
-    return (c * (1 - lam) ** 2 / (2 * (1 - lam * x)) + x**2 / (2 * q_veh_s * (1 - x))
-            - 0.65 * (c / q_veh_s**2) ** (1 / 3) * x ** (2 + 5 * lam))  # fmt: skip
+    return (
+        c * (1 - lam) ** 2 / (2 * (1 - lam * x))
+        + x**2 / (2 * q_veh_s * (1 - x))
+        - 0.65 * (c / q_veh_s**2) ** (1 / 3) * x ** (2 + 5 * lam)
+    )
 
 
 @pytest.mark.sumo
@@ -248,7 +282,8 @@ def test_webster_delay_formula_anchors_the_simulated_delay(intersection, major_v
     vehicle = intersection.simulation.vehicle
     speed_m_s = intersection.geometry.speed_limit_m_s * vehicle.get("speedFactor", 1.0)
     stop_loss_s = speed_m_s / (2 * vehicle.get("accel", 2.6)) + speed_m_s / (
-        2 * vehicle.get("decel", 4.5))  # fmt: skip
+        2 * vehicle.get("decel", 4.5)
+    )
     runs = [evaluate(intersection, demand, "webster", {}, seed) for seed in range(8)]
     for phase, (street, q_veh_h) in enumerate(zip(STREETS, (major_veh_h, minor_veh_h))):
         x = q_veh_h * cycle_s / (greens_s[phase] * saturation_veh_h)
@@ -273,7 +308,10 @@ def test_a_cycle_takes_the_plan_of_the_interval_demand_says_it_starts_in():
     play(controller, 60)
     # green 20, lost 3, green 8, lost 3: the second cycle starts at 34 s with plan 2
     assert [(g.start_s, g.max_green_s) for g in controller.greens[:3]] == [
-        (0.0, 20.0), (23.0, 8.0), (34.0, 22.0)]
+        (0.0, 20.0),
+        (23.0, 8.0),
+        (34.0, 22.0),
+    ]
 
 
 @pytest.mark.sumo

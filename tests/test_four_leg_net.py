@@ -48,8 +48,10 @@ def test_links_turn_lefts_to_the_median_side_and_the_rest_from_the_curb(site):
     found = links(site)
     assert Link("north.l", 1, 1) in found  # 5th's left lane into Main's inner exit lane
     assert Link("east.l", 2, 0) in found  # Main's left lane into 5th's one exit lane
-    assert [k for k in found if k.movement == "east.s"] == [Link("east.s", 1, 1),
-                                                            Link("east.s", 0, 0)]  # fmt: skip
+    assert [k for k in found if k.movement == "east.s"] == [
+        Link("east.s", 1, 1),
+        Link("east.s", 0, 0),
+    ]
     assert len(found) == 14  # two through lanes each on Main
 
 
@@ -66,7 +68,8 @@ def test_the_program_is_each_green_then_its_yellow_then_all_red(site):
 def test_the_net_turns_its_lanes_and_runs_the_phase_plan(tmp_path, site, kind):
     if kind != "four legs":
         u_turn = T_SITE.replace('lanes = ["l", "s"]', 'lanes = ["ul", "s"]').replace(
-            'permitted = ["east.l"]', 'permitted = ["east.l", "east.u"]')  # fmt: skip
+            'permitted = ["east.l"]', 'permitted = ["east.l", "east.u"]'
+        )
         site = load_four_leg(write(tmp_path, u_turn))
         assert "east.u" in site.movements
     net = read_net(build_net(site))
@@ -89,10 +92,12 @@ def test_the_net_turns_its_lanes_and_runs_the_phase_plan(tmp_path, site, kind):
     clearance = 2 if site.timing.all_red_s > 0 else 1
     assert len(phases) == (1 + clearance) * len(site.phases)
     for k, plan in enumerate(site.phases):
-        green, yellow, *all_red = phases[(1 + clearance) * k:(1 + clearance) * (k + 1)]
+        green, yellow, *all_red = phases[(1 + clearance) * k : (1 + clearance) * (k + 1)]
         assert green.name == plan.name and float(green.duration) == plan.green_s
-        expected = ["G" if m in plan.protected else "g" if m in plan.permitted else "r"
-                    for _, m in sorted(by_link.items())]  # fmt: skip
+        expected = [
+            "G" if m in plan.protected else "g" if m in plan.permitted else "r"
+            for _, m in sorted(by_link.items())
+        ]
         assert list(green.state) == expected
         assert yellow.state == "".join("r" if c == "r" else "y" for c in expected)
         assert float(yellow.duration) == site.timing.yellow_s
@@ -148,11 +153,27 @@ def test_sumo_runs_ten_minutes_of_the_example_without_a_teleport(tmp_path, site)
     files = build_four_leg(site)
     stats, trips = tmp_path / "stats.xml", tmp_path / "trips.xml"
     subprocess.run(
-        [sumo_binary("sumo"), "-n", str(files.net), "-r", str(files.routes), "--end", "600",
-         "--seed", "1", "--no-step-log", "--statistic-output", str(stats),
-         "--tripinfo-output", str(trips), "--tripinfo-output.write-unfinished"],
-        check=True, capture_output=True, timeout=120,
-    )  # fmt: skip
+        [
+            sumo_binary("sumo"),
+            "-n",
+            str(files.net),
+            "-r",
+            str(files.routes),
+            "--end",
+            "600",
+            "--seed",
+            "1",
+            "--no-step-log",
+            "--statistic-output",
+            str(stats),
+            "--tripinfo-output",
+            str(trips),
+            "--tripinfo-output.write-unfinished",
+        ],
+        check=True,
+        capture_output=True,
+        timeout=120,
+    )
     (vehicles,) = sumolib.xml.parse(str(stats), "vehicles")
     (teleports,) = sumolib.xml.parse(str(stats), "teleports")
     assert int(teleports.total) == 0

@@ -74,8 +74,9 @@ def test_ctrl_c_in_the_robustness_stage_resumes_exactly(tmp_path, request, comma
         wait_while_running(process, lambda: saved_runs(db) >= 1, "a saved run")
         code, _, err = interrupt(process)
     assert_interrupted(code, err)
-    wait_for(lambda: not alive_in_session(process.pid), timeout=30,
-             what="the stage's processes to end")  # fmt: skip
+    wait_for(
+        lambda: not alive_in_session(process.pid), timeout=30, what="the stage's processes to end"
+    )
     if cluster:
         client = request.getfixturevalue("dask_client")
         wait_for(lambda: not runs_left(client), timeout=30, what="the cluster to drop the runs")
@@ -108,32 +109,42 @@ def test_ctrl_c_while_the_workers_start(tmp_path, command):
     milliseconds it takes to start them: the test waits for it to handle it again.)"""
     path = write_experiment(tmp_path, tail="[estimation]\nseeds = 2\nhorizon_s = 1800.0")
     params = ["--params", "paper"] if command == "robustness" else []
-    with killed_at_exit(start_tuner(command, path, "--root", tmp_path, "--jobs", "2",
-                                    *params)) as process:  # fmt: skip
+    with killed_at_exit(
+        start_tuner(command, path, "--root", tmp_path, "--jobs", "2", *params)
+    ) as process:
         workers = wait_while_running(
-            process, lambda: not ignores_ctrl_c(process.pid) and pool_workers(process.pid),
-            "the pool's workers, and the stage handling Ctrl-C")  # fmt: skip
+            process,
+            lambda: not ignores_ctrl_c(process.pid) and pool_workers(process.pid),
+            "the pool's workers, and the stage handling Ctrl-C",
+        )
         assert [pid for pid in workers if not ignores_ctrl_c(pid)] == [], "not ignoring Ctrl-C"
         code, _, err = interrupt(process)
     assert_interrupted(code, err)
-    wait_for(lambda: not alive_in_session(process.pid), timeout=30,
-             what="the stage's processes to end")  # fmt: skip
+    wait_for(
+        lambda: not alive_in_session(process.pid), timeout=30, what="the stage's processes to end"
+    )
 
 
 def test_workers_started_in_the_block_ignore_ctrl_c_from_birth(default_ctrl_c):
     code = "import signal; print(signal.getsignal(signal.SIGINT) is signal.SIG_IGN)"
     with workers_ignore_ctrl_c():
-        child = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
-                               timeout=60)  # fmt: skip
+        child = subprocess.run(
+            [sys.executable, "-c", code], capture_output=True, text=True, timeout=60
+        )
     assert child.stdout == "True\n", child.stderr
     assert signal.getsignal(signal.SIGINT) is signal.default_int_handler  # this one handles it
-    started_after = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
-                                   timeout=60)  # fmt: skip
+    started_after = subprocess.run(
+        [sys.executable, "-c", code], capture_output=True, text=True, timeout=60
+    )
     assert started_after.stdout == "False\n", started_after.stderr
 
 
-ESTIMATION_CSVS = ("estimation_cycles.csv", "estimation_errors.csv", "table3_estimators.csv",
-                   "estimation_overflow.csv")  # fmt: skip
+ESTIMATION_CSVS = (
+    "estimation_cycles.csv",
+    "estimation_errors.csv",
+    "table3_estimators.csv",
+    "estimation_overflow.csv",
+)
 
 
 @pytest.mark.sumo
@@ -170,8 +181,9 @@ def test_ctrl_c_in_the_estimator_experiment_resumes_with_the_missing_runs(tmp_pa
     (rho, seed) = simulated[0]  # saved at full precision: as observed
     green_s = estimation.green_for_capacity_s(saturation_flow_veh_h(experiment.intersection))
     fresh = observe(experiment.intersection, rho, seed, green_s, 1800.0)
-    pd.testing.assert_frame_equal(estimation._read_run(estimation._run_path(runs_dir, rho, seed)),
-                                  fresh, check_exact=True)  # fmt: skip
+    pd.testing.assert_frame_equal(
+        estimation._read_run(estimation._run_path(runs_dir, rho, seed)), fresh, check_exact=True
+    )
 
     monkeypatch.setattr(estimation, "observe", observe)
     reference = tmp_path / "uninterrupted"

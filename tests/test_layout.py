@@ -58,19 +58,25 @@ def test_every_module_is_in_a_layer():
 
 
 def test_no_module_imports_a_higher_layer():
-    upward = [f"{name} -> {dep}" for name in MODULES if name != "tuner"
-              for dep in sorted(imports(name)) if layer(dep) > layer(name)]  # fmt: skip
+    upward = [
+        f"{name} -> {dep}"
+        for name in MODULES
+        if name != "tuner"
+        for dep in sorted(imports(name))
+        if layer(dep) > layer(name)
+    ]
     assert upward == []
 
 
 def test_no_import_cycle():
-    graph = {name: imports(name) - {p for p in MODULES if name.startswith(p + ".")}
-             for name in MODULES}  # fmt: skip
+    graph = {
+        name: imports(name) - {p for p in MODULES if name.startswith(p + ".")} for name in MODULES
+    }
     cycles, done = [], set()
 
     def visit(name: str, path: list[str]) -> None:
         if name in path:
-            cycles.append(" -> ".join(path[path.index(name):] + [name]))
+            cycles.append(" -> ".join(path[path.index(name) :] + [name]))
             return
         if name in done:
             return

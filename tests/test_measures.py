@@ -28,9 +28,15 @@ def queue(vehicles, queued_total=None):
     """vehicles: [(front position m, speed m/s)] from the stop line back."""
     table = dict(enumerate(vehicles))
     return queue_length_m(
-        list(table), lambda v: table[v][0], lambda v: table[v][1],
-        LANE_M, lambda v: CAR_M, QUEUE_SPEED, GAP_M, queued_total,
-    )  # fmt: skip
+        list(table),
+        lambda v: table[v][0],
+        lambda v: table[v][1],
+        LANE_M,
+        lambda v: CAR_M,
+        QUEUE_SPEED,
+        GAP_M,
+        queued_total,
+    )
 
 
 def test_standing_queue_from_the_stop_line():
@@ -61,9 +67,15 @@ def test_reading_stops_at_the_last_queued_vehicle():
     seen = []
     table = {0: (495, 0), 1: (488, 0), 2: (481, 0)}
     length = queue_length_m(
-        [0, 1, 2], lambda v: seen.append(v) or table[v][0], lambda v: table[v][1],
-        LANE_M, lambda v: CAR_M, QUEUE_SPEED, GAP_M, queued_total=2,
-    )  # fmt: skip
+        [0, 1, 2],
+        lambda v: seen.append(v) or table[v][0],
+        lambda v: table[v][1],
+        LANE_M,
+        lambda v: CAR_M,
+        QUEUE_SPEED,
+        GAP_M,
+        queued_total=2,
+    )
     assert length == pytest.approx(17.0) and seen == [0, 1]
 
 
@@ -80,8 +92,9 @@ def test_each_vehicle_is_measured_by_its_own_length():
     # rear 475): 25 m; with the car's 5 m for both, the line would end 7 m nearer
     lengths = {"bus": 12.0, "car": 5.0}
     position = {"bus": 495.0, "car": 480.0}
-    length = queue_length_m(["bus", "car"], position.get, lambda v: 0.0, LANE_M, lengths.get,
-                            QUEUE_SPEED, GAP_M)  # fmt: skip
+    length = queue_length_m(
+        ["bus", "car"], position.get, lambda v: 0.0, LANE_M, lengths.get, QUEUE_SPEED, GAP_M
+    )
     assert length == pytest.approx(25.0)
 
 
@@ -91,9 +104,13 @@ def test_a_queue_s_mean_and_largest_over_its_samples():
 
 
 def test_approach_and_movement_measures_by_the_vehicles_that_came_in_on_each():
-    trips = [Trip("north", 0.0, 10.0, 1, "left"), Trip("north", 1.0, 20.0, 2, "through"),
-             Trip("north", 2.0, 30.0, 0, "through"), Trip("east", 3.0, 4.0, 1, "right"),
-             Trip("", 4.0, 99.0, 9)]  # fmt: skip  # the last never reached the signal
+    trips = [
+        Trip("north", 0.0, 10.0, 1, "left"),
+        Trip("north", 1.0, 20.0, 2, "through"),
+        Trip("north", 2.0, 30.0, 0, "through"),
+        Trip("east", 3.0, 4.0, 1, "right"),
+        Trip("", 4.0, 99.0, 9),
+    ]  # the last never reached the signal
     queues = {"north": np.array([0.0, 10.0]), "south": np.array([3.0, 3.0])}
     approaches = approach_measures(trips, queues)
     assert list(approaches) == ["east", "north", "south"]
@@ -102,8 +119,10 @@ def test_approach_and_movement_measures_by_the_vehicles_that_came_in_on_each():
     assert approaches["south"] == ApproachMeasures(0.0, 0.0, 0, 3.0, 3.0)  # nobody came
     movements = movement_measures(trips)
     assert list(movements) == ["east", "north"]
-    assert movements["north"] == {"left": ApproachMeasures(10.0, 1.0, 1),
-                                  "through": ApproachMeasures(25.0, 1.0, 2)}  # fmt: skip
+    assert movements["north"] == {
+        "left": ApproachMeasures(10.0, 1.0, 1),
+        "through": ApproachMeasures(25.0, 1.0, 2),
+    }
     assert movements["east"] == {"right": ApproachMeasures(4.0, 1.0, 1)}
 
 
@@ -119,8 +138,13 @@ def green(phase, start, end, max_green=20.0, max_out=False):
 
 
 def test_cycles_and_max_outs():
-    greens = [green(0, 0, 30), green(1, 33, 48, 15, True), green(0, 51, 71),
-              green(1, 74, 79), green(0, 82, 100)]  # fmt: skip
+    greens = [
+        green(0, 0, 30),
+        green(1, 33, 48, 15, True),
+        green(0, 51, 71),
+        green(1, 74, 79),
+        green(0, 82, 100),
+    ]
     rows = cycles(greens, end_s=100.0)
     assert [(r["start_s"], r["length_s"]) for r in rows] == [(0, 51.0), (51, 31.0), (82, 18.0)]
     assert [r["complete"] for r in rows] == [True, True, False]
@@ -137,8 +161,9 @@ def test_street_measures_count_trips_and_served_and_an_empty_street_is_zero():
     trips = [Trip("major", 0.0, 4.0, 1), Trip("major", 5.0, 8.0, 3), Trip("major", 9.0, 0.0, 2)]
     greens = [green(0, 0, 30, max_out=True), green(1, 33, 48, max_out=True), green(0, 51, 71)]
     m = street_measures(trips, np.array([0.0, 6.0, 12.0]), 2, greens, phase=0)
-    assert m == StreetMeasures(delay_s=4.0, stops=2.0, queue_m=6.0, max_queue_m=12.0,
-                               vehicles=3, served=2, max_outs=1)  # fmt: skip
+    assert m == StreetMeasures(
+        delay_s=4.0, stops=2.0, queue_m=6.0, max_queue_m=12.0, vehicles=3, served=2, max_outs=1
+    )
     empty = street_measures([], np.array([]), 0, [], phase=1)
     assert empty == StreetMeasures(0.0, 0.0, 0.0, 0.0, 0, 0, 0)
 
@@ -148,10 +173,18 @@ def test_overall_measures_weigh_delay_by_vehicle_and_average_the_queues():
         "major": StreetMeasures(9.0, 1.0, 20.0, 50.0, vehicles=3, served=2, max_outs=1),
         "minor": StreetMeasures(33.0, 1.0, 10.0, 30.0, vehicles=1, served=1, max_outs=2),
     }
-    trips = [Trip("major", 0.0, 6.0, 1), Trip("major", 1.0, 9.0, 1), Trip("major", 2.0, 12.0, 2),
-             Trip("minor", 3.0, 33.0, 0)]  # fmt: skip
-    greens = [green(0, 0, 30, max_out=True), green(1, 33, 48, max_out=True), green(0, 51, 71),
-              green(1, 74, 89, max_out=True)]  # fmt: skip
+    trips = [
+        Trip("major", 0.0, 6.0, 1),
+        Trip("major", 1.0, 9.0, 1),
+        Trip("major", 2.0, 12.0, 2),
+        Trip("minor", 3.0, 33.0, 0),
+    ]
+    greens = [
+        green(0, 0, 30, max_out=True),
+        green(1, 33, 48, max_out=True),
+        green(0, 51, 71),
+        green(1, 74, 89, max_out=True),
+    ]
     # delay (6 + 9 + 12 + 33) / 4 = 15 per vehicle, not the streets' mean 21
     assert overall_measures(streets, trips, greens) == StreetMeasures(
         delay_s=15.0, stops=1.0, queue_m=15.0, max_queue_m=50.0, vehicles=4, served=3, max_outs=3
@@ -162,18 +195,28 @@ def test_with_no_street_measured_the_overall_queues_and_served_are_not_measured(
     trips = [Trip("", 0.0, 6.0, 1), Trip("", 1.0, 12.0, 2)]
     greens = [green(0, 0, 30, max_out=True), green(2, 33, 48), green(3, 51, 60, max_out=True)]
     assert overall_measures({}, trips, greens) == StreetMeasures(
-        delay_s=9.0, stops=1.5, queue_m=None, max_queue_m=None, vehicles=2, served=None,
+        delay_s=9.0,
+        stops=1.5,
+        queue_m=None,
+        max_queue_m=None,
+        vehicles=2,
+        served=None,
         max_outs=2,
     )
 
 
 def test_time_series_bins_by_desired_arrival():
-    trips = [Trip("major", 10.0, 4.0, 1), Trip("major", 299.0, 8.0, 0),
-             Trip("major", 300.0, 30.0, 2)]  # fmt: skip
+    trips = [
+        Trip("major", 10.0, 4.0, 1),
+        Trip("major", 299.0, 8.0, 0),
+        Trip("major", 300.0, 30.0, 2),
+    ]
     queue_m = {"major": np.array([1.0] * 300 + [3.0] * 300), "minor": np.zeros(600)}
     rows = [r for r in time_series(trips, queue_m, 1.0, 600.0) if r["street"] == "major"]
     assert [(r["begin_s"], r["vehicles"], r["delay_s"], r["stops"]) for r in rows] == [
-        (0.0, 2, 6.0, 0.5), (300.0, 1, 30.0, 2.0)]  # fmt: skip
+        (0.0, 2, 6.0, 0.5),
+        (300.0, 1, 30.0, 2.0),
+    ]
     assert [r["queue_m"] for r in rows] == [1.0, 3.0]
 
 

@@ -62,8 +62,9 @@ print(len(calls), max(calls.values()))
 
 def test_the_templates_source_is_read_once_per_process(tmp_path):
     env = {**os.environ, "TUNER_CACHE_DIR": str(tmp_path)}
-    out = subprocess.run([sys.executable, "-c", READ_COUNT], capture_output=True, text=True,
-                         env=env, timeout=120)  # fmt: skip
+    out = subprocess.run(
+        [sys.executable, "-c", READ_COUNT], capture_output=True, text=True, env=env, timeout=120
+    )
     assert out.returncode == 0, out.stderr
     functions, most_reads = map(int, out.stdout.split())
     assert functions == 15 and most_reads == 1  # 4 scenarios, each template read once
@@ -77,15 +78,35 @@ def test_the_cache_key_is_the_hash_of_the_settings_and_the_templates_source(
     demand = Demand(profile1, "platoon", 1.2, 0.8, 600.0)
     files = build_scenario(intersection, demand)
     net = network.build_network(intersection)
-    templates = [inspect.getsource(f) for f in (
-        network._additional, network._tl_logic, sumo_programs, network._routes, Demand.flows,
-        network._sumocfg, build_scenario, network.stop_bar_detector, network.subject_signal,
-        network.read_signal, network.Signal, network._stop_bars, network._queue_area)]  # fmt: skip
-    settings = (intersection.geometry, intersection.timing, intersection.upstream_signal,
-                intersection.simulation)  # fmt: skip
+    templates = [
+        inspect.getsource(f)
+        for f in (
+            network._additional,
+            network._tl_logic,
+            sumo_programs,
+            network._routes,
+            Demand.flows,
+            network._sumocfg,
+            build_scenario,
+            network.stop_bar_detector,
+            network.subject_signal,
+            network.read_signal,
+            network.Signal,
+            network._stop_bars,
+            network._queue_area,
+        )
+    ]
+    settings = (
+        intersection.geometry,
+        intersection.timing,
+        intersection.upstream_signal,
+        intersection.simulation,
+    )
     key = digest(*settings, demand, net.parent.name, templates)
     assert files.directory.name == f"scenario-{key}"
-    sources = [inspect.getsource(network._nodes_and_edges),
-               inspect.getsource(network.build_network)]  # fmt: skip
+    sources = [
+        inspect.getsource(network._nodes_and_edges),
+        inspect.getsource(network.build_network),
+    ]
     geometry = dataclasses.asdict(intersection.geometry)
     assert net.parent.name == f"net-{digest(geometry, network.sumo.__version__, sources)}"

@@ -34,8 +34,10 @@ def cologne1() -> NetworkSite:
 
 def write(tmp_path, text: str):
     path = tmp_path / "site.toml"
-    path.write_text(COLOGNE1.read_text().replace("../networks", str(INTERSECTIONS_DIR.parent /
-                                                                   "networks")) + text)
+    path.write_text(
+        COLOGNE1.read_text().replace("../networks", str(INTERSECTIONS_DIR.parent / "networks"))
+        + text
+    )
     return path
 
 
@@ -43,7 +45,10 @@ def test_the_site_file_names_the_net_the_light_the_routes_and_the_period(cologne
     assert cologne1.net_file.name == "cologne1.net.xml" and cologne1.net_file.is_file()
     assert [p.name for p in cologne1.route_files] == ["cologne1.rou.xml"]
     assert (cologne1.tls_id, cologne1.begin_s, cologne1.end_s) == (
-        "GS_cluster_357187_359543", 25200.0, 28800.0)
+        "GS_cluster_357187_359543",
+        25200.0,
+        28800.0,
+    )
     assert cologne1.duration_s == 3600.0 and cologne1.step_length_s == 1.0
     assert cologne1.timing.min_green_s == (5.0,) * 4 and cologne1.timing.yellow_s == 3.0
     assert load_site() == load_intersection()  # the paper's template, as before
@@ -74,10 +79,14 @@ def test_a_bad_site_file_names_the_field(tmp_path, old, new, message):
 def test_one_min_green_per_green_phase(cologne1):
     import dataclasses
 
-    three = dataclasses.replace(cologne1, timing=dataclasses.replace(
-        cologne1.timing, min_green_s=(5.0, 5.0, 5.0)))  # fmt: skip
-    with pytest.raises(InputError, match=r"3 values for the 4 green phases of "
-                                         r"'GS_cluster_357187_359543' \(phase 0, phase 2"):
+    three = dataclasses.replace(
+        cologne1, timing=dataclasses.replace(cologne1.timing, min_green_s=(5.0, 5.0, 5.0))
+    )
+    with pytest.raises(
+        InputError,
+        match=r"3 values for the 4 green phases of "
+        r"'GS_cluster_357187_359543' \(phase 0, phase 2",
+    ):
         site_signal(three)
     assert [p.min_green_s for p in site_signal(cologne1).phases] == [5.0] * 4
 
@@ -86,8 +95,15 @@ def test_the_networks_program_maps_to_its_green_phases_yellows_and_all_reds(colo
     phases = _network_phases(site_signal(cologne1))
     # 29/5/6/5/29/5/6/5 s: each green phase's green, then its change (y in each)
     assert [(p.phase, p.interval, p.duration_s) for p in phases] == [
-        (0, "G", 29), (0, "y", 5), (1, "G", 6), (1, "y", 5),
-        (2, "G", 29), (2, "y", 5), (3, "G", 6), (3, "y", 5)]  # fmt: skip
+        (0, "G", 29),
+        (0, "y", 5),
+        (1, "G", 6),
+        (1, "y", 5),
+        (2, "G", 29),
+        (2, "y", 5),
+        (3, "G", 6),
+        (3, "y", 5),
+    ]
     assert phases[0].max_s == 29
 
 
@@ -96,8 +112,16 @@ def test_a_change_in_turn_is_shown_as_the_networks_own_program_shows_it(cologne1
     signal = site_signal(cologne1)
     own = [step.state for step in signal.program if "y" in step.state]
     shown = [signal.state(k, "y", upcoming=(k + 1) % 4) for k in range(4)]
-    assert shown == own == ["rrrrryyyggrrrrryyygg", "rrrrrrrryyrrrrrrrryy",
-                            "yyyggrrrrryyyggrrrrr", "rrryyrrrrrrrryyrrrrr"]  # fmt: skip
+    assert (
+        shown
+        == own
+        == [
+            "rrrrryyyggrrrrryyygg",
+            "rrrrrrrryyrrrrrrrryy",
+            "yyyggrrrrryyyggrrrrr",
+            "rrryyrrrrrrrryyrrrrr",
+        ]
+    )
     assert signal.state(0, "y") == "rrrrryyyyyrrrrryyyyy"  # with no phase to follow
 
 
@@ -111,13 +135,28 @@ def test_typical_takes_one_max_green_per_phase(cologne1):
 def test_the_networks_own_program_scores_as_bare_sumo_runs_it(cologne1, tmp_path):
     # by the command line
     run = tmp_path / "run.json"
-    subprocess.run([sys.executable, "-m", "tuner.cli", "evaluate", "--intersection", "cologne1",
-                    "--controller", "fixed", "--seed", "1", "--json", str(run)],
-                   check=True, capture_output=True, timeout=120)  # fmt: skip
+    subprocess.run(
+        [
+            sys.executable,
+            "-m",
+            "tuner.cli",
+            "evaluate",
+            "--intersection",
+            "cologne1",
+            "--controller",
+            "fixed",
+            "--seed",
+            "1",
+            "--json",
+            str(run),
+        ],
+        check=True,
+        capture_output=True,
+        timeout=120,
+    )
     result = json.loads(run.read_text())
     tripinfo = tmp_path / "tripinfo.xml"
-    subprocess.run(sumo_args(build_scenario(cologne1, None), 1, tripinfo), check=True,
-                   timeout=120)  # fmt: skip
+    subprocess.run(sumo_args(build_scenario(cologne1, None), 1, tripinfo), check=True, timeout=120)
     trips = ET.parse(tripinfo).getroot().findall("tripinfo")
     delays_s = [float(t.get("timeLoss")) + float(t.get("departDelay")) for t in trips]
     overall = result["overall"]
@@ -206,14 +245,18 @@ def test_a_phases_queue_is_its_longest_lanes_and_its_approaching_vehicles_its_wh
     # another approach
     left_through, through_right = _FakeLane(7, 42.0, 3, "north"), _FakeLane(4, 55.0, 5, "north")
     other = _FakeLane(2, 10.0, 6, "east")
-    phases = _PhaseLanes([[left_through, through_right], [left_through], [other]],
-                         [[left_through, through_right], [], [other]])  # fmt: skip
+    phases = _PhaseLanes(
+        [[left_through, through_right], [left_through], [other]],
+        [[left_through, through_right], [], [other]],
+    )
     assert [phases.queue_veh(k) for k in range(3)] == [7, 7, 2]  # each its longest lane's
     samples_m = np.array([phases.lanes_queue_m(), [0.0, 0.0, 3.0]])  # now, and a quiet sample
     phases_m, approaches_m = phases.longest(samples_m)
     assert [list(m) for m in phases_m] == [[55.0, 0.0], [42.0, 0.0], [10.0, 3.0]]
     assert {edge: list(m) for edge, m in approaches_m.items()} == {
-        "north": [55.0, 0.0], "east": [10.0, 3.0]}
+        "north": [55.0, 0.0],
+        "east": [10.0, 3.0],
+    }
     assert phases.approaching_veh(0, 150) == 8 and phases.approaching_veh(0, 50) == 0
     assert phases.approaching_veh(1, 150) == 0  # a through vehicle at its head is not going
     # held at red: the lanes a green does not serve at all, each once
@@ -236,15 +279,31 @@ def test_a_network_site_measures_each_phases_queue(cologne1):
 
 
 def test_the_command_line_refuses_a_profile_on_a_network_site(capsys):
-    assert main(["evaluate", "--intersection", "cologne1", "--controller", "fixed", "--seed",
-                 "1", "--profile", "profile1"]) == 2  # fmt: skip
+    assert (
+        main(
+            [
+                "evaluate",
+                "--intersection",
+                "cologne1",
+                "--controller",
+                "fixed",
+                "--seed",
+                "1",
+                "--profile",
+                "profile1",
+            ]
+        )
+        == 2
+    )
     assert "--profile: a SUMO-network site's demand is its route files" in capsys.readouterr().err
 
 
 def test_a_network_site_refuses_two_max_greens_for_four_phases_and_cv_queues(cologne1):
     two = {"gmax1": 30, "gmax2": 8, "max_gap_s": 3.0, "detector_gap_s": 2.0, "passing_time_s": 2.0}
-    with pytest.raises(InputError, match="params: sumo-actuated takes exactly gmax1, gmax2, gmax3, "
-                                         "gmax4, max_gap_s"):  # fmt: skip
+    with pytest.raises(
+        InputError,
+        match="params: sumo-actuated takes exactly gmax1, gmax2, gmax3, gmax4, max_gap_s",
+    ):
         evaluate(cologne1, None, "sumo-actuated", two, seed=1)
     with pytest.raises(InputError, match="queue_source: the CV estimators read the paper's"):
         evaluate(cologne1, None, "ql", N_PHASE["ql"], seed=1, queue_source=QueueSource("est2", 0.4))
@@ -254,9 +313,18 @@ N_PHASE = {
     "ql": {"beta": 2.5, "lb1": 20, "lb2": 6, "lb3": 20, "lb4": 6},
     "max-pressure": {"interval_s": 5, "margin_veh": 1},
     "sotl": {"theta": 100, "omega": 26, "mu": 7},
-    "dynamic-max": {"gmax1": 30, "gmax2": 10, "gmax3": 30, "gmax4": 10, "limit1": 60,
-                    "limit2": 20, "limit3": 60, "limit4": 20, "step": 2},
-}  # fmt: skip
+    "dynamic-max": {
+        "gmax1": 30,
+        "gmax2": 10,
+        "gmax3": 30,
+        "gmax4": 10,
+        "limit1": 60,
+        "limit2": 20,
+        "limit3": 60,
+        "limit4": 20,
+        "step": 2,
+    },
+}
 
 
 @pytest.mark.sumo
@@ -267,9 +335,12 @@ def test_a_controller_runs_ten_minutes_on_four_phases_showing_only_their_states(
     files = build_scenario(cologne1, None)
     signal = files.signal
     n = len(signal.phases)
-    states = {signal.state(k, interval, upcoming)  # a change keeps the links both show
-              for k in range(n) for interval in (GREEN, YELLOW, RED)
-              for upcoming in (None, *(j for j in range(n) if j != k))}  # fmt: skip
+    states = {
+        signal.state(k, interval, upcoming)  # a change keeps the links both show
+        for k in range(n)
+        for interval in (GREEN, YELLOW, RED)
+        for upcoming in (None, *(j for j in range(n) if j != k))
+    }
     shown = []
     set_state = loop.traci.trafficlight.setRedYellowGreenState
 
@@ -296,10 +367,13 @@ def test_a_controller_runs_ten_minutes_on_four_phases_showing_only_their_states(
 
 
 @pytest.mark.sumo
-@pytest.mark.parametrize("controller, extra", [
-    ("sumo-actuated", {"max_gap_s": 3.0, "detector_gap_s": 2.0, "passing_time_s": 2.0}),
-    ("sumo-delay-based", {"detector_range_m": 100.0, "min_time_loss_s": 1.0}),
-])  # fmt: skip
+@pytest.mark.parametrize(
+    "controller, extra",
+    [
+        ("sumo-actuated", {"max_gap_s": 3.0, "detector_gap_s": 2.0, "passing_time_s": 2.0}),
+        ("sumo-delay-based", {"detector_range_m": 100.0, "min_time_loss_s": 1.0}),
+    ],
+)
 def test_sumos_own_programs_run_the_networks_four_phases(cologne1, controller, extra):
     max_greens_s = {"gmax1": 30, "gmax2": 8, "gmax3": 25, "gmax4": 9}
     result = evaluate(cologne1, None, controller, max_greens_s | extra, seed=1)
@@ -311,5 +385,6 @@ def test_sumos_own_programs_run_the_networks_four_phases(cologne1, controller, e
         assert {c[f"{name}_max_green_s"] for c in cycles} == {gmax_s}  # its maxDur
         assert all(5.0 <= green_s <= gmax_s for green_s, _ in greens)  # minDur to maxDur
         assert all(max_out == (green_s == gmax_s) for green_s, max_out in greens)
-    assert result.overall.max_outs >= sum(c[f"{n}_max_out"] for c in cycles
-                                          for n in ("phase 0", "phase 2", "phase 4", "phase 6"))
+    assert result.overall.max_outs >= sum(
+        c[f"{n}_max_out"] for c in cycles for n in ("phase 0", "phase 2", "phase 4", "phase 6")
+    )

@@ -45,10 +45,16 @@ def test_paper_table3_is_self_consistent():
             assert abs(100 * rmse / true - pct) < 1, (rho, rmse, pct)
     assert pv.table3_row(0.985) == {
         "true_mean_veh": 18.01,
-        "est1_mean_veh": 18.81, "est1_rmse_veh": 3.45, "est1_rmse_pct": 19,
-        "est2_mean_veh": 19.15, "est2_rmse_veh": 3.37, "est2_rmse_pct": 19,
-        "est3_mean_veh": 19.26, "est3_rmse_veh": 3.45, "est3_rmse_pct": 19,
-    }  # fmt: skip
+        "est1_mean_veh": 18.81,
+        "est1_rmse_veh": 3.45,
+        "est1_rmse_pct": 19,
+        "est2_mean_veh": 19.15,
+        "est2_rmse_veh": 3.37,
+        "est2_rmse_pct": 19,
+        "est3_mean_veh": 19.26,
+        "est3_rmse_veh": 3.45,
+        "est3_rmse_pct": 19,
+    }
     assert pv.table3_row(0.5)["est2_rmse_veh"] == 0.72 and pv.table3_row(0.55) is None
 
 

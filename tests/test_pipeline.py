@@ -23,13 +23,18 @@ def run(experiment, root, cwd):
 
 
 def tree(folder) -> dict:
-    return {str(p.relative_to(folder)): p.read_bytes() for p in sorted(folder.rglob("*"))
-            if p.is_file()}  # fmt: skip
+    return {
+        str(p.relative_to(folder)): p.read_bytes() for p in sorted(folder.rglob("*")) if p.is_file()
+    }
 
 
 def test_run_writes_under_its_root_only_and_a_rerun_changes_nothing(tmp_path, write_experiment):
     experiment = write_experiment(
-        studies=STUDIES, seeds=2, trials=2, horizon_s=300.0, name="tiny",
+        studies=STUDIES,
+        seeds=2,
+        trials=2,
+        horizon_s=300.0,
+        name="tiny",
         robustness='seeds = { first = 10000, count = 1 }\narrivals = ["random"]',
         extra="[estimation]\nseeds = 1\nhorizon_s = 300.0",
     )
@@ -52,15 +57,18 @@ def test_run_writes_under_its_root_only_and_a_rerun_changes_nothing(tmp_path, wr
     before = tree(root)
 
     second = run(experiment, root, cwd)
-    for line in ("[1/4] tuning: every study is complete", "[2/4] robustness: every run is stored",
-                 "[3/4] queue-estimator experiment: its tables are current", "[4/4] report"):
+    for line in (
+        "[1/4] tuning: every study is complete",
+        "[2/4] robustness: every run is stored",
+        "[3/4] queue-estimator experiment: its tables are current",
+        "[4/4] report",
+    ):
         assert line in second, second
     after = tree(root)
     assert sorted(after) == sorted(before)
     unchanged = [name for name in before if not name.startswith("reports/tiny/")]
     assert {n: after[n] for n in unchanged} == {n: before[n] for n in unchanged}
-    tables = [name for name in before if name.startswith("reports/tiny/") and
-              name.endswith(".csv")]  # fmt: skip
+    tables = [name for name in before if name.startswith("reports/tiny/") and name.endswith(".csv")]
     assert tables and {n: after[n] for n in tables} == {n: before[n] for n in tables}
 
 
@@ -78,10 +86,14 @@ def test_run_on_many_machines_waits_for_a_trial_running_elsewhere(
 
     monkeypatch.setenv("TUNER_HEARTBEAT_S", "1")
     path = write_experiment(
-        studies=STUDIES, seeds=2, trials=2, horizon_s=300.0, name="many",
+        studies=STUDIES,
+        seeds=2,
+        trials=2,
+        horizon_s=300.0,
+        name="many",
         robustness='seeds = { first = 10000, count = 1 }\narrivals = ["random"]',
         defaults='parallel = "async"',  # the other machine's worker samples as Optuna's do
-    )  # fmt: skip
+    )
     experiment = load_experiment(path, tmp_path)
     typical = experiment.study("profile1-typical")
     tuning.tune(experiment, only=typical.name, trials=1, storage=postgres_url)  # the paper's
@@ -92,12 +104,24 @@ def test_run_on_many_machines_waits_for_a_trial_running_elsewhere(
         go.wait(timeout=300)
         return tuning.Objective(experiment, typical)(trial)
 
-    remote = threading.Thread(target=elsewhere.optimize, args=(worker_elsewhere,),
-                              kwargs={"n_trials": 1})  # fmt: skip
+    remote = threading.Thread(
+        target=elsewhere.optimize, args=(worker_elsewhere,), kwargs={"n_trials": 1}
+    )
     remote.start()
     with open(tmp_path / "stderr.txt", "w") as stderr:
-        run = start_tuner("run", path, "--root", tmp_path, "--jobs", "1", "--storage", postgres_url,
-                          "--cluster", dask_cluster.scheduler_address, stderr=stderr)  # fmt: skip
+        run = start_tuner(
+            "run",
+            path,
+            "--root",
+            tmp_path,
+            "--jobs",
+            "1",
+            "--storage",
+            postgres_url,
+            "--cluster",
+            dask_cluster.scheduler_address,
+            stderr=stderr,
+        )
         try:
             with killed_at_exit(run):  # and so the lines end, should it hang
                 lines = []

@@ -36,15 +36,24 @@ def visible(fig) -> list:
 
 def cycles(controller: str, n: int = 12) -> pd.DataFrame:
     k = np.arange(n)
-    return pd.DataFrame({"cycle": k + 1, "length_s": 60.0 + k, "major_green_s": 35.0 + k % 5,
-                         "minor_green_s": 15.0 + k % 3, "major_max_green_s": 40.0,
-                         "minor_max_green_s": 17.0 if controller == "ql" else 15.0,
-                         "major_max_out": k % 4 == 0, "minor_max_out": k % 3 == 0})
+    return pd.DataFrame(
+        {
+            "cycle": k + 1,
+            "length_s": 60.0 + k,
+            "major_green_s": 35.0 + k % 5,
+            "minor_green_s": 15.0 + k % 3,
+            "major_max_green_s": 40.0,
+            "minor_max_green_s": 17.0 if controller == "ql" else 15.0,
+            "major_max_out": k % 4 == 0,
+            "minor_max_out": k % 3 == 0,
+        }
+    )
 
 
 def test_green_times_one_panel_per_controller(tmp_path, saved):
-    path = plots.green_times({"typical": cycles("typical"), "ql": cycles("ql")}, "greens",
-                             tmp_path / "greens.png")  # fmt: skip
+    path = plots.green_times(
+        {"typical": cycles("typical"), "ql": cycles("ql")}, "greens", tmp_path / "greens.png"
+    )
     assert written(path)
     axes = visible(saved[0])
     assert [ax.get_title(loc="left") for ax in axes] == ["Typical actuated", "QL-based"]
@@ -55,9 +64,20 @@ def test_green_times_one_panel_per_controller(tmp_path, saved):
 
 
 def test_time_series_has_each_measure_and_street(tmp_path, saved):
-    rows = [{"controller": c, "street": s, "begin_s": 300.0 * b, "bin_s": 300.0,
-             "delay_s": 10.0 + b, "queue_m": 20.0 + b, "stops": 0.5}
-            for c in ("typical", "ql") for s in ("major", "minor") for b in range(12)]
+    rows = [
+        {
+            "controller": c,
+            "street": s,
+            "begin_s": 300.0 * b,
+            "bin_s": 300.0,
+            "delay_s": 10.0 + b,
+            "queue_m": 20.0 + b,
+            "stops": 0.5,
+        }
+        for c in ("typical", "ql")
+        for s in ("major", "minor")
+        for b in range(12)
+    ]
     path = plots.time_series(pd.DataFrame(rows), "series", tmp_path / "series.png")
     assert written(path)
     axes = visible(saved[0])
@@ -91,25 +111,40 @@ def test_landscape_panels_are_the_parameter_pairs(tmp_path, saved):
     params = ["beta", "lb1", "lb2"]
     df = trials(params)
     best = df.iloc[1][params].to_dict()
-    path = plots.landscape(df, params, best, {"beta": 2.5, "lb1": 55, "lb2": 10}, "ql",
-                           tmp_path / "ql.png")  # fmt: skip
+    path = plots.landscape(
+        df, params, best, {"beta": 2.5, "lb1": 55, "lb2": 10}, "ql", tmp_path / "ql.png"
+    )
     assert written(path)
     panels = [ax for ax in visible(saved[0]) if ax.get_label() != "<colorbar>"]
     assert [(ax.get_xlabel()[:3], ax.get_ylabel()[:3]) for ax in panels] == [
-        ("LB1", "LB2"), ("bet", "LB1"), ("bet", "LB2")]
+        ("LB1", "LB2"),
+        ("bet", "LB1"),
+        ("bet", "LB2"),
+    ]
     labels = [t.get_text() for t in saved[0].legends[0].get_texts()]
     assert "tuned optimum" in labels and "paper's Table 4" in labels
-    plots.landscape(trials(["gmax1", "gmax2"]), ["gmax1", "gmax2"], None, None, "typ",
-                    tmp_path / "typ.png")  # fmt: skip
+    plots.landscape(
+        trials(["gmax1", "gmax2"]), ["gmax1", "gmax2"], None, None, "typ", tmp_path / "typ.png"
+    )
     assert len([ax for ax in visible(saved[1]) if ax.get_label() != "<colorbar>"]) == 1
 
 
 def test_improvements_one_panel_per_arrival_type(tmp_path, saved):
-    points = pd.DataFrame([{"arrivals": a, "measure": m, "scenario": f"1-{k}",
-                            "paper_pct": 5.0 * k, "ours_pct": 4.0 * k, "highlight": k == 1}
-                           for a in ("random", "platoon")
-                           for m in ("AvgDelay (s)", "NStops", "AvgQueue (m)")
-                           for k in (1, 2, 3)])  # fmt: skip
+    points = pd.DataFrame(
+        [
+            {
+                "arrivals": a,
+                "measure": m,
+                "scenario": f"1-{k}",
+                "paper_pct": 5.0 * k,
+                "ours_pct": 4.0 * k,
+                "highlight": k == 1,
+            }
+            for a in ("random", "platoon")
+            for m in ("AvgDelay (s)", "NStops", "AvgQueue (m)")
+            for k in (1, 2, 3)
+        ]
+    )
     path = plots.improvements(points, tmp_path / "imp.png", "scenario 1-1")
     assert written(path)
     axes = visible(saved[0])
@@ -124,18 +159,38 @@ def test_estimation_panels_per_rho_and_estimator(tmp_path, saved):
     for rho in (0.5, 0.8):
         for cycle in range(20):
             for p in (0.5, 1.0):
-                rows.append({"rho": rho, "seed": 0, "cycle": cycle, "penetration": p,
-                             "true_veh": 5.0, "est1": 5.5, "est2": 5.1, "est3": 4.8})
+                rows.append(
+                    {
+                        "rho": rho,
+                        "seed": 0,
+                        "cycle": cycle,
+                        "penetration": p,
+                        "true_veh": 5.0,
+                        "est1": 5.5,
+                        "est2": 5.1,
+                        "est3": 4.8,
+                    }
+                )
         for p in (0.5, 1.0):
-            errors.append({"rho": rho, "penetration": p, "est1_rmse_pct": 20 * (1 - p) + 5,
-                           "est2_rmse_pct": 10.0, "est3_rmse_pct": 12.0})
+            errors.append(
+                {
+                    "rho": rho,
+                    "penetration": p,
+                    "est1_rmse_pct": 20 * (1 - p) + 5,
+                    "est2_rmse_pct": 10.0,
+                    "est3_rmse_pct": 12.0,
+                }
+            )
     path = plots.estimation(pd.DataFrame(rows), pd.DataFrame(errors), tmp_path / "est.png")
     assert written(path)
     axes = visible(saved[0])
-    assert [ax.get_title() for ax in axes] == ["rho = 0.5, p = 0.5", "rho = 0.8, p = 0.5",
-                                               "est1: error against penetration",
-                                               "est2: error against penetration",
-                                               "est3: error against penetration"]  # fmt: skip
+    assert [ax.get_title() for ax in axes] == [
+        "rho = 0.5, p = 0.5",
+        "rho = 0.8, p = 0.5",
+        "est1: error against penetration",
+        "est2: error against penetration",
+        "est3: error against penetration",
+    ]
     assert len(axes[0].get_lines()) == 4  # the true queue and three estimators
 
 
@@ -144,12 +199,26 @@ def test_penetration_sweep_lines_and_true_queue_levels(tmp_path, saved):
     for line, base in (("1-1, random arrivals", 40.0), ("3-1, platoon arrivals", 3.0)):
         for p in (0.1, 0.2, 0.3, 0.5, 0.75, 1.0):
             imp = base * (0.5 + 0.5 * p)
-            rows.append({"line": line, "penetration": p, "improvement_pct": imp,
-                         "improvement_ci_low": imp - 4, "improvement_ci_high": imp + 4,
-                         "reference": False})  # fmt: skip
-        rows.append({"line": line, "penetration": 1.0, "improvement_pct": base,
-                     "improvement_ci_low": base - 3, "improvement_ci_high": base + 3,
-                     "reference": True})  # fmt: skip
+            rows.append(
+                {
+                    "line": line,
+                    "penetration": p,
+                    "improvement_pct": imp,
+                    "improvement_ci_low": imp - 4,
+                    "improvement_ci_high": imp + 4,
+                    "reference": False,
+                }
+            )
+        rows.append(
+            {
+                "line": line,
+                "penetration": 1.0,
+                "improvement_pct": base,
+                "improvement_ci_low": base - 3,
+                "improvement_ci_high": base + 3,
+                "reference": True,
+            }
+        )
     path = plots.penetration_sweep(pd.DataFrame(rows), tmp_path / "sweep.png")
     assert written(path)
     (ax,) = visible(saved[0])

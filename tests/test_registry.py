@@ -14,8 +14,15 @@ from tuner.site.demand import Demand
 def test_names_labels_and_the_baseline():
     names = list(registry.CONTROLLERS)
     assert names[:2] == ["typical", "ql"] and registry.BASELINE == "typical"
-    assert {"dynamic-max", "max-pressure", "sotl", "webster", "fixed", "sumo-actuated",
-            "sumo-delay-based"} <= set(names)  # fmt: skip
+    assert {
+        "dynamic-max",
+        "max-pressure",
+        "sotl",
+        "webster",
+        "fixed",
+        "sumo-actuated",
+        "sumo-delay-based",
+    } <= set(names)
     labels = [registry.label(name) for name in names]
     assert len(set(labels)) == len(labels) and registry.label("ql") == "QL-B"
     assert registry.label("unregistered") == "unregistered"
@@ -35,6 +42,7 @@ def test_every_corner_of_the_default_ranges_builds(name, corner, intersection, p
 def test_webster_is_computed_from_the_design_demand(intersection, profile1):
     spec = registry.get("webster")
     assert not spec.tuned and spec.parameters == ()
+
     def build(demand):
         return registry.build("webster", {}, controller_context(intersection, demand, "webster"))
 
@@ -52,8 +60,7 @@ def test_an_unknown_controller_names_the_known_ones():
 
 
 def test_only_queue_reading_controllers_take_cv_estimates():
-    assert {n for n, c in registry.CONTROLLERS.items() if c.reads_queues} == {
-        "ql", "max-pressure"}  # fmt: skip
+    assert {n for n, c in registry.CONTROLLERS.items() if c.reads_queues} == {"ql", "max-pressure"}
 
 
 def test_per_phase_parameters_become_one_per_green_phase():
@@ -62,8 +69,15 @@ def test_per_phase_parameters_become_one_per_green_phase():
 
     timing = Timing((5.0, 7.5, 4.0), 3.0, 0.0, 3.0, 90.5)
     specs = phase_parameters(registry.get("dynamic-max").parameters, timing)
-    assert [s.name for s in specs] == ["gmax1", "gmax2", "gmax3", "limit1", "limit2", "limit3",
-                                       "step"]  # fmt: skip
+    assert [s.name for s in specs] == [
+        "gmax1",
+        "gmax2",
+        "gmax3",
+        "limit1",
+        "limit2",
+        "limit3",
+        "step",
+    ]
     ranges = {s.name: s.search_range for s in specs}
     assert ranges["gmax2"] == ranges["limit2"] == (8, 90)  # its min green up to UB, whole s
     assert ranges["gmax3"] == (4, 90) and ranges["step"] == (1, 5)  # step is shared
@@ -82,7 +96,8 @@ def test_a_network_site_has_a_parameter_per_phase_the_paper_site_its_two(interse
     typical = registry.get("typical")
     assert typical.parameters_for(intersection) == typical.parameters  # as declared
     assert [(s.name, s.search_range) for s in typical.parameters_for(cologne1)] == [
-        (f"gmax{k}", (5, 120)) for k in (1, 2, 3, 4)]  # fmt: skip
+        (f"gmax{k}", (5, 120)) for k in (1, 2, 3, 4)
+    ]
     assert registry.get("fixed").parameters_for(cologne1) == ()  # the network's program
     assert registry.get("sotl").parameters_for(cologne1) == registry.get("sotl").parameters
     for corner in (0, 1):

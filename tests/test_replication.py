@@ -28,14 +28,27 @@ def test_seeds_come_in_batches_of_five():
 
 
 def test_a_cell_stays_open_until_every_controller_is_decided():
-    rows = pd.DataFrame([
-        {"profile": "p", "scenario": s, "arrivals": "random", "params_source": "paper",
-         "controller": c, "seed": seed, "delay_s": 20.0 + bump}
-        for s, gap in (("1-0", 2.0), ("1-1", 0.0))  # 1-0: QL-B 2 s better on every seed
-        for seed, wobble in zip(range(5), (0.5, -0.5, 0.4, -0.4, 0.0))
-        for c, bump in (("typical", 0.0), ("ql", -gap + wobble))])  # fmt: skip
-    cells = {("p", "1-0", "random", "paper"), ("p", "1-1", "random", "paper"),
-             ("p", "1-2", "random", "paper")}  # fmt: skip
+    rows = pd.DataFrame(
+        [
+            {
+                "profile": "p",
+                "scenario": s,
+                "arrivals": "random",
+                "params_source": "paper",
+                "controller": c,
+                "seed": seed,
+                "delay_s": 20.0 + bump,
+            }
+            for s, gap in (("1-0", 2.0), ("1-1", 0.0))  # 1-0: QL-B 2 s better on every seed
+            for seed, wobble in zip(range(5), (0.5, -0.5, 0.4, -0.4, 0.0))
+            for c, bump in (("typical", 0.0), ("ql", -gap + wobble))
+        ]
+    )
+    cells = {
+        ("p", "1-0", "random", "paper"),
+        ("p", "1-1", "random", "paper"),
+        ("p", "1-2", "random", "paper"),
+    }
     open_cells = replication.undecided(rows, cells, set(range(5)), "typical")
     # 1-1: within +-0.555 of 0, wider than 2 % of 20 s; 1-2: no runs yet
     assert open_cells == {("p", "1-1", "random", "paper"), ("p", "1-2", "random", "paper")}
@@ -43,9 +56,17 @@ def test_a_cell_stays_open_until_every_controller_is_decided():
 
 @pytest.mark.sumo
 def test_the_stage_adds_seeds_only_where_undecided_and_resumes_to_the_same(tmp_path, capsys):
-    path = write_experiment(tmp_path, horizon_s=600.0, robustness="\n".join([
-        'seeds = { first = 10000, max = 15, until = "decided" }', "perturbation = 0.2",
-        'arrivals = ["random"]']))  # fmt: skip
+    path = write_experiment(
+        tmp_path,
+        horizon_s=600.0,
+        robustness="\n".join(
+            [
+                'seeds = { first = 10000, max = 15, until = "decided" }',
+                "perturbation = 0.2",
+                'arrivals = ["random"]',
+            ]
+        ),
+    )
     code, err = robustness_cli(capsys, path, "--params", "paper", "--jobs", "2")
     assert code == 0, err
     experiment = load_experiment(path)

@@ -35,7 +35,9 @@ def test_a_failed_build_leaves_the_previous_report_intact(fake, monkeypatch):
         patch.setattr(paper, "table8", broken)  # after every CSV and figure is written
         build_report(experiment)
     assert {p.name: p.read_bytes() for p in sorted(out.iterdir())} == {
-        **before, "stale.csv": b"from an older build\n"}
+        **before,
+        "stale.csv": b"from an older build\n",
+    }
     assert sorted(p.name for p in out.parent.iterdir()) == ["fake"]  # no temporary left
     build_report(experiment)
     assert not (out / "stale.csv").exists()  # the new build replaced the whole directory
@@ -62,15 +64,41 @@ def test_own_profile_report_leads_with_the_timing_sheet(fake):
     path = build_report(experiment)
     out, text = path.parent, path.read_text()
     headings = [line for line in text.splitlines() if line.startswith("#")]
-    assert headings[:5] == ["# Signal timing report: mine", "## Summary", "## Recommended timing",
-                            "### main-and-5th", "## QL-B against typical actuated control"]
-    for absent in ("Table 3", "Table 4", "Table 5", "Table 6", "Table 8", "Paper's claim",
-                   "Paper Typ", "paper's Fig", "Queue lengths from connected vehicles",
-                   "inconsistencies", "| Paper |"):  # fmt: skip
+    assert headings[:5] == [
+        "# Signal timing report: mine",
+        "## Summary",
+        "## Recommended timing",
+        "### main-and-5th",
+        "## QL-B against typical actuated control",
+    ]
+    for absent in (
+        "Table 3",
+        "Table 4",
+        "Table 5",
+        "Table 6",
+        "Table 8",
+        "Paper's claim",
+        "Paper Typ",
+        "paper's Fig",
+        "Queue lengths from connected vehicles",
+        "inconsistencies",
+        "| Paper |",
+    ):
         assert absent not in text, absent
     sheet = read(out / "timing_sheet.csv")
-    assert set(sheet["parameter"]) == {"gmax1", "gmax2", "beta", "lb1", "lb2", "ub", "gmin1",
-                                       "gmin2", "yellow", "all_red", "gap"}  # fmt: skip
+    assert set(sheet["parameter"]) == {
+        "gmax1",
+        "gmax2",
+        "beta",
+        "lb1",
+        "lb2",
+        "ub",
+        "gmin1",
+        "gmin2",
+        "yellow",
+        "all_red",
+        "gap",
+    }
     assert "| Typical actuated (fixed max greens) | `gmax1` |" in text
     assert "| Both controllers (the intersection's timing) | `yellow` | 2 s | yellow |" in text
     controllers = read(out / "controllers.csv")
@@ -78,12 +106,19 @@ def test_own_profile_report_leads_with_the_timing_sheet(fake):
     assert "- main-and-5th, your demand (random arrivals): QL-B changes delay by -10.0 %" in text
     tuning = read(out / "tuning.csv")
     assert list(tuning["source"]) == ["reference", "tuned", "tuned"]  # typical has a reference
-    assert sorted(p.name for p in out.glob("*.csv")) == ["controllers.csv", "timing_sheet.csv",
-                                                          "tuning.csv"]  # fmt: skip
+    assert sorted(p.name for p in out.glob("*.csv")) == [
+        "controllers.csv",
+        "timing_sheet.csv",
+        "tuning.csv",
+    ]
     figures = sorted(p.name for p in out.glob("*.png"))
-    assert figures == ["greens_main-and-5th.png", "landscape_main-and-5th-ql.png",
-                       "landscape_main-and-5th-typical.png", "series_main-and-5th.png",
-                       "tuning_convergence.png"]  # fmt: skip
+    assert figures == [
+        "greens_main-and-5th.png",
+        "landscape_main-and-5th-ql.png",
+        "landscape_main-and-5th-typical.png",
+        "series_main-and-5th.png",
+        "tuning_convergence.png",
+    ]
     for name in figures:
         assert f"![{name}]({name})" in text
 
@@ -111,6 +146,7 @@ def test_engineer_sections_say_when_results_are_missing():
 
 def test_no_studies_says_run_tune_first(tmp_path, monkeypatch, capsys):
     from report_fakes import write_experiment
+
     monkeypatch.chdir(tmp_path)
     path = write_experiment(tmp_path)
     assert main(["report", str(path)]) == 2

@@ -22,8 +22,9 @@ def test_cv_section_with_estimation_and_sweep(fake, tmp_path):
     # (a) Table 3 beside the paper's, every column of the paper's table.
     t3 = read(out / "table3_estimators.csv")
     assert list(t3["rho"]) == [0.5, 0.6, 0.7, 0.8, 0.88, 0.985]
-    for column in ["true_mean_veh"] + [f"est{i}_{part}" for i in (1, 2, 3)
-                                       for part in ("mean_veh", "rmse_veh", "rmse_pct")]:
+    for column in ["true_mean_veh"] + [
+        f"est{i}_{part}" for i in (1, 2, 3) for part in ("mean_veh", "rmse_veh", "rmse_pct")
+    ]:
         assert column in t3.columns and f"paper_{column}" in t3.columns
     paper = t3.set_index("rho")
     for rho, (true, means, rmses, pcts) in pv.TABLE3_ESTIMATORS.items():
@@ -33,8 +34,18 @@ def test_cv_section_with_estimation_and_sweep(fake, tmp_path):
         assert [row[f"paper_est{i}_rmse_veh"] for i in (1, 2, 3)] == list(rmses)
         assert [row[f"paper_est{i}_rmse_pct"] for i in (1, 2, 3)] == list(pcts)
     assert paper.loc[0.5, "true_mean_veh"] == 6.0 and paper.loc[0.5, "cycles"] == 195
-    for head in ("True QL", "Est. 1", "Est. 2", "Est. 3", "RMSE 1", "RMSE 2", "RMSE 3",
-                 "%RMSE 1", "%RMSE 2", "%RMSE 3"):  # fmt: skip
+    for head in (
+        "True QL",
+        "Est. 1",
+        "Est. 2",
+        "Est. 3",
+        "RMSE 1",
+        "RMSE 2",
+        "RMSE 3",
+        "%RMSE 1",
+        "%RMSE 2",
+        "%RMSE 3",
+    ):
         assert f"| {head} |" in section
     assert "| 0.985 | 195 | 21.00 (18.01) |" in section
     errors = read(out / "estimation_errors_vs_p.csv")
@@ -46,8 +57,16 @@ def test_cv_section_with_estimation_and_sweep(fake, tmp_path):
     block = sweep[(sweep["scenario"] == "1-1") & (sweep["arrivals"] == "random")]
     assert list(block["estimator"]) == ["est2"] * 3 + ["true"]
     assert list(block["penetration"]) == [0.1, 0.5, 1.0, 1.0]
-    for column in ("delay_imp_pct", "delay_imp_ci_low", "delay_imp_ci_high", "delay_p",
-                   "delay_loss", "delay_loss_ci_low", "stops_imp_pct", "queue_imp_pct"):
+    for column in (
+        "delay_imp_pct",
+        "delay_imp_ci_low",
+        "delay_imp_ci_high",
+        "delay_p",
+        "delay_loss",
+        "delay_loss_ci_low",
+        "stops_imp_pct",
+        "queue_imp_pct",
+    ):
         assert column in sweep.columns
     # The fake QL-B is 10 % better than typical with true queues, and 9 % worse than that
     # at p = 0.1: 0.9 x 1.09 = 0.981 of typical, a 1.9 % improvement.
@@ -91,8 +110,9 @@ def test_cv_section_sweep_set_but_not_run(fake, tmp_path, monkeypatch):
     from tuner.stages import results as results_db
 
     experiment = fake(sweep=SWEEP, estimation=True)
-    monkeypatch.setattr(results_db, "load_sweep",
-                        lambda e: pd.DataFrame(columns=list(results_db.SWEEP_COLUMNS)))
+    monkeypatch.setattr(
+        results_db, "load_sweep", lambda e: pd.DataFrame(columns=list(results_db.SWEEP_COLUMNS))
+    )
     write_estimation(tmp_path, with_errors=False)
     path = build_report(experiment)
     section = path.read_text().split("## Queue lengths from connected vehicles")[1]
@@ -118,8 +138,9 @@ def test_no_estimation_section_no_estimator_experiment(fake, tmp_path):
 
 
 def test_own_profile_with_a_sweep_gets_the_sweep_only(fake):
-    experiment = fake(profiles=("own",), sweep='penetration_rates = [0.5, 1.0]\n'
-                      'sweep_scenarios = ["1-1"]')  # fmt: skip
+    experiment = fake(
+        profiles=("own",), sweep='penetration_rates = [0.5, 1.0]\nsweep_scenarios = ["1-1"]'
+    )
     text = build_report(experiment).read_text()
     section = text.split("## Queue lengths from connected vehicles")[1].split("\n## ")[0]
     assert "| 1-1 | random | est2 | 0.5 | 3 |" in section

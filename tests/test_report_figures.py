@@ -29,8 +29,10 @@ def test_every_linked_image_exists_and_has_a_caption(fake):
 
 
 def test_mean_time_series_pools_vehicles_and_averages_queues():
-    runs = {c: [fake_run(None, "profile1", "1-1", "platoon", c, s) for s in (1, 2)]
-            for c in ("typical", "ql")}  # fmt: skip
+    runs = {
+        c: [fake_run(None, "profile1", "1-1", "platoon", c, s) for s in (1, 2)]
+        for c in ("typical", "ql")
+    }
     series = figures.mean_time_series(runs, 300.0)
     assert len(series) == 2 * 2 * 12 and (series["seeds"] == 2).all()
     first = series[(series["controller"] == "ql") & (series["street"] == "minor")].iloc[0]
@@ -54,6 +56,8 @@ def test_the_convergence_caption_names_the_pruner_the_studies_used(fake):
     assert "trials stopped by the Wilcoxon pruner" in caption("wilcoxon")
     unpruned = caption("none")
     assert "Wilcoxon" not in unpruned and 'pruner "none"' in unpruned
-    studies = [SimpleNamespace(study=SimpleNamespace(name=name, pruner=pruner))
-               for name, pruner in (("a-typical", "wilcoxon"), ("a-ql", "none"))]  # fmt: skip
+    studies = [
+        SimpleNamespace(study=SimpleNamespace(name=name, pruner=pruner))
+        for name, pruner in (("a-typical", "wilcoxon"), ("a-ql", "none"))
+    ]
     assert "Wilcoxon pruner (in a-typical; the others: none)" in figures._pruning(studies)

@@ -50,8 +50,9 @@ def test_each_run_is_read_once(fake, monkeypatch):
     gathered = ri.gather(experiment)
     assert len(calls) == len(set(calls)) == 2 * 2 * 3  # 1-1: arrivals x controllers x seeds
     assert {c[1] for c in calls} == {"1-1"}
-    assert set(gathered.cycles_1_1) == {(a, c) for a in ("random", "platoon")
-                                        for c in ("typical", "ql")}  # fmt: skip
+    assert set(gathered.cycles_1_1) == {
+        (a, c) for a in ("random", "platoon") for c in ("typical", "ql")
+    }
     case = next(c for c in gathered.figure_runs if c.label == "1-1")
     assert case.seeds == (10000, 10001, 10002) and len(case.runs["ql"]) == 3
     missing = next(c for c in gathered.figure_runs if c.label == "3-1")
@@ -68,8 +69,10 @@ def test_profiles_split_by_paper_values(fake):
 
 
 def test_scores_are_read_with_numbers(tmp_path):
-    (tmp_path / "x.scores.csv").write_text("role,label,observed,simulated,ci_low,ci_high,"
-                                           "error_pct,weight\ncalibration,1-1,2,,x,3,1.5,1\n")
+    (tmp_path / "x.scores.csv").write_text(
+        "role,label,observed,simulated,ci_low,ci_high,"
+        "error_pct,weight\ncalibration,1-1,2,,x,3,1.5,1\n"
+    )
     (row,) = ri.load_scores(tmp_path / "x.toml", {"scores": "x.scores.csv"})
     assert row["area"] == "subject"  # written before the evaluation area was recorded
     assert row["observed"] == 2.0 and row["weight"] == 1.0 and row["error_pct"] == 1.5
@@ -78,8 +81,9 @@ def test_scores_are_read_with_numbers(tmp_path):
     assert ri.load_scores(tmp_path / "x.toml", {"scores": "absent.csv"}) is None
 
 
-@pytest.mark.parametrize("perturbed, expected", [(["best"], "best"), (["paper"], "paper"),
-                                                 ([], "best")])  # fmt: skip
+@pytest.mark.parametrize(
+    "perturbed, expected", [(["best"], "best"), (["paper"], "paper"), ([], "best")]
+)
 def test_main_source(perturbed, expected):
     import pandas as pd
 

@@ -12,17 +12,45 @@ from tuner.report.inputs import load_area_scores, load_scores
 from tuner.site.intersection import EvaluationSettings, load_intersection
 from tuner.site.profile import load_profile
 
-COLUMNS = ["role", "label", "profile", "arrivals", "controller", "street", "measure", "period",
-           "weight", "observed", "simulated", "ci_low", "ci_high", "seeds", "error_pct"]
+COLUMNS = [
+    "role",
+    "label",
+    "profile",
+    "arrivals",
+    "controller",
+    "street",
+    "measure",
+    "period",
+    "weight",
+    "observed",
+    "simulated",
+    "ci_low",
+    "ci_high",
+    "seeds",
+    "error_pct",
+]
 
 
-def _score(role, label, measure, observed, simulated, arrivals="random", controller="typical",
-           weight=1):  # fmt: skip
-    return {"role": role, "label": label, "profile": "profile1", "arrivals": arrivals,
-            "controller": controller, "street": "overall", "measure": measure, "period": "",
-            "weight": weight, "observed": observed, "simulated": simulated,
-            "ci_low": simulated - 1, "ci_high": simulated + 1, "seeds": 10,
-            "error_pct": 100 * (simulated / observed - 1)}  # fmt: skip
+def _score(
+    role, label, measure, observed, simulated, arrivals="random", controller="typical", weight=1
+):
+    return {
+        "role": role,
+        "label": label,
+        "profile": "profile1",
+        "arrivals": arrivals,
+        "controller": controller,
+        "street": "overall",
+        "measure": measure,
+        "period": "",
+        "weight": weight,
+        "observed": observed,
+        "simulated": simulated,
+        "ci_low": simulated - 1,
+        "ci_high": simulated + 1,
+        "seeds": 10,
+        "error_pct": 100 * (simulated / observed - 1),
+    }
 
 
 def write_scores(path, rows):
@@ -34,11 +62,19 @@ def write_scores(path, rows):
 
 def write_calibrated(tmp_path, rows):
     write_scores(tmp_path / "cal.scores.csv", rows)
-    provenance = {"source": "paper.toml", "base": "hcm", "trials": 5, "pruned": 2,
-                  "simulations": 40, "training_seeds": [0, 1, 2], "objective_value": 0.1,
-                  "objective": "weighted mean absolute relative error over the targets",
-                  "saturation_flow_veh_h": 2500.0, "scores": "cal.scores.csv",
-                  "sumo": "SUMO 1.28.0"}  # fmt: skip
+    provenance = {
+        "source": "paper.toml",
+        "base": "hcm",
+        "trials": 5,
+        "pruned": 2,
+        "simulations": 40,
+        "training_seeds": [0, 1, 2],
+        "objective_value": 0.1,
+        "objective": "weighted mean absolute relative error over the targets",
+        "saturation_flow_veh_h": 2500.0,
+        "scores": "cal.scores.csv",
+        "sumo": "SUMO 1.28.0",
+    }
     return dataclasses.replace(load_intersection("hcm"), calibration=provenance)
 
 
@@ -75,14 +111,18 @@ def test_calibration_section_reports_delay_errors_and_validation(tmp_path):
 def test_calibration_section_shows_table_6_in_both_evaluation_areas(tmp_path):
     def platoon(label, controller, observed, subject, route, measure="delay_s"):
         args = ("validation", label, measure, observed)
-        return (_score(*args, subject, "platoon", controller),
-                _score(*args, route, "platoon", controller))
+        return (
+            _score(*args, subject, "platoon", controller),
+            _score(*args, route, "platoon", controller),
+        )
 
-    pairs = [platoon("1-2", "typical", 30.0, 15.0, 27.0),  # -50 % / -10 %
-             platoon("2-1", "typical", 40.0, 16.0, 30.0),  # -60 % / -25 %
-             platoon("1-4", "typical", 13.0, 11.7, 18.2),  # -10 % / +40 %
-             platoon("1-2", "typical", 4.0, 0.4, 0.9, "stops"),
-             platoon("1-2", "ql", 30.0, 15.0, 24.0)]  # -50 % / -20 %  # fmt: skip
+    pairs = [
+        platoon("1-2", "typical", 30.0, 15.0, 27.0),  # -50 % / -10 %
+        platoon("2-1", "typical", 40.0, 16.0, 30.0),  # -60 % / -25 %
+        platoon("1-4", "typical", 13.0, 11.7, 18.2),  # -10 % / +40 %
+        platoon("1-2", "typical", 4.0, 0.4, 0.9, "stops"),
+        platoon("1-2", "ql", 30.0, 15.0, 24.0),
+    ]  # -50 % / -20 %
     intersection = write_calibrated(tmp_path, [p[0] for p in pairs])
     alone = section(intersection, tmp_path)
     assert "`tuner calibrate --score-area AREA` scores them in another" in alone
@@ -92,15 +132,22 @@ def test_calibration_section_shows_table_6_in_both_evaluation_areas(tmp_path):
     area_scores = load_area_scores(tmp_path / "cal.toml", scores)
     assert list(area_scores) == ["route"]
     text = ri.calibration(intersection, tmp_path / "cal.toml", scores, area_scores=area_scores)
-    assert ("| Rows | Measure | n | Median |error|, `subject` | Median |error|, `route` | "
-            "Largest |error|, `subject` | Largest |error|, `route` |") in text
-    assert ("| Typical, platoon arrivals | delay (s/veh) | 3 | 50.0 % | 25.0 % | 60.0 % | "
-            "40.0 % |") in text
-    assert ("Typical, median |error| over 3 rows **25.0 %** in `route` against 50.0 % in "
-            "`subject` (25.0 points better; the closer in 2 of the 3 rows: 1-2, 2-1); QL-B, "
-            "median |error| over 1 rows **20.0 %** in `route`") in text
-    assert ("| 1-2 | Typ | 30.00 | 15.00 [14.00, 16.00] | 27.00 [26.00, 28.00] | -50.0 % | "
-            "-10.0 % | 4.00 / 0.40 / 0.90 |") in text
+    assert (
+        "| Rows | Measure | n | Median |error|, `subject` | Median |error|, `route` | "
+        "Largest |error|, `subject` | Largest |error|, `route` |"
+    ) in text
+    assert (
+        "| Typical, platoon arrivals | delay (s/veh) | 3 | 50.0 % | 25.0 % | 60.0 % | 40.0 % |"
+    ) in text
+    assert (
+        "Typical, median |error| over 3 rows **25.0 %** in `route` against 50.0 % in "
+        "`subject` (25.0 points better; the closer in 2 of the 3 rows: 1-2, 2-1); QL-B, "
+        "median |error| over 1 rows **20.0 %** in `route`"
+    ) in text
+    assert (
+        "| 1-2 | Typ | 30.00 | 15.00 [14.00, 16.00] | 27.00 [26.00, 28.00] | -50.0 % | "
+        "-10.0 % | 4.00 / 0.40 / 0.90 |"
+    ) in text
     assert "| 1-4 | Typ | 13.00 | 11.70 [10.70, 12.70] | 18.20 [17.20, 19.20] |" in text
     # the rows say where they were scored, not the intersection (a copy set to route)
     copy = dataclasses.replace(intersection, evaluation=EvaluationSettings("route"))
@@ -117,20 +164,37 @@ def test_uncalibrated_and_missing_scores_are_said(tmp_path):
 
 def test_scenario_1_1_means_per_arrivals_and_controller():
     def row(controller, street, seed, delay, queue, max_outs):
-        return {"profile": "profile1", "scenario": "1-1", "arrivals": "random",
-                "controller": controller, "params_source": "best", "seed": seed, "street": street,
-                "delay_s": delay, "queue_m": queue, "max_queue_m": 2 * queue,
-                "max_outs": max_outs, "params": '{"gmax1": 75, "gmax2": 15}'}  # fmt: skip
+        return {
+            "profile": "profile1",
+            "scenario": "1-1",
+            "arrivals": "random",
+            "controller": controller,
+            "params_source": "best",
+            "seed": seed,
+            "street": street,
+            "delay_s": delay,
+            "queue_m": queue,
+            "max_queue_m": 2 * queue,
+            "max_outs": max_outs,
+            "params": '{"gmax1": 75, "gmax2": 15}',
+        }
 
-    results = pd.DataFrame([
-        row("typical", "overall", 1, 30.0, 10.0, 9), row("typical", "overall", 2, 50.0, 30.0, 11),
-        row("typical", "minor", 1, 60.0, 100.0, 6), row("typical", "minor", 2, 80.0, 300.0, 8),
-        row("typical", "major", 1, 10.0, 5.0, 3), row("typical", "major", 2, 20.0, 7.0, 3),
-    ])  # fmt: skip
-    cycles = {("random", "typical"): [
-        {"major_green_s": 60.0, "minor_green_s": 15.0, "length_s": 81.0},
-        {"major_green_s": 40.0, "minor_green_s": 17.0, "length_s": 63.0},
-    ]}  # fmt: skip
+    results = pd.DataFrame(
+        [
+            row("typical", "overall", 1, 30.0, 10.0, 9),
+            row("typical", "overall", 2, 50.0, 30.0, 11),
+            row("typical", "minor", 1, 60.0, 100.0, 6),
+            row("typical", "minor", 2, 80.0, 300.0, 8),
+            row("typical", "major", 1, 10.0, 5.0, 3),
+            row("typical", "major", 2, 20.0, 7.0, 3),
+        ]
+    )
+    cycles = {
+        ("random", "typical"): [
+            {"major_green_s": 60.0, "minor_green_s": 15.0, "length_s": 81.0},
+            {"major_green_s": 40.0, "minor_green_s": 17.0, "length_s": 63.0},
+        ]
+    }
     table = ri.scenario_1_1(results, "best", cycles)
     r = table[("random", "typical")]
     assert r["runs"] == 2 and r["delay_s"] == 40.0 and r["minor_queue_m"] == 200.0
@@ -158,8 +222,9 @@ def test_simulator_section_has_the_papers_column_only_for_the_paper():
     from tuner.site.intersection import SCENARIOS_DIR
 
     experiment = load_experiment(SCENARIOS_DIR.parent / "studies" / "smoke.toml")
-    inputs = SimpleNamespace(experiment=experiment, saturation_flow_veh_h=None,
-                             sumo_version="SUMO x")  # fmt: skip
+    inputs = SimpleNamespace(
+        experiment=experiment, saturation_flow_veh_h=None, sumo_version="SUMO x"
+    )
     paper = ri.simulator(inputs, paper=True)
     assert "| | Here | Paper |".replace("| |", "|  |") in paper and "VISSIM" in paper
     own = ri.simulator(inputs, paper=False)

@@ -50,13 +50,30 @@ def test_standings_count_significant_scenarios_on_delay():
     """Better or worse on the Holm-adjusted p, the sign of the mean difference saying
     which; the last scenario's raw p 0.01 is not significant once adjusted (0.2)."""
     rows = []
-    for k, (p, p_holm, diff, pct) in enumerate([(0.001, 0.01, 1.2, 8.0), (0.001, 0.01, -2.0, -9.0),
-                                                (0.30, 0.9, 0.5, 1.0), (0.01, 0.2, 0.5, 4.0)]):
-        rows.append({"profile": "p", "scenario": f"1-{k}", "arrivals": "random",
-                     "measure": "delay_s", "controller": "sotl", "rank": k % 2 + 1,
-                     "p_value": p, "p_holm": p_holm, "diff_mean": diff,
-                     "diff_ci_low": diff - 0.4, "diff_ci_high": diff + 0.4,
-                     "improvement_pct": pct})  # fmt: skip
+    for k, (p, p_holm, diff, pct) in enumerate(
+        [
+            (0.001, 0.01, 1.2, 8.0),
+            (0.001, 0.01, -2.0, -9.0),
+            (0.30, 0.9, 0.5, 1.0),
+            (0.01, 0.2, 0.5, 4.0),
+        ]
+    ):
+        rows.append(
+            {
+                "profile": "p",
+                "scenario": f"1-{k}",
+                "arrivals": "random",
+                "measure": "delay_s",
+                "controller": "sotl",
+                "rank": k % 2 + 1,
+                "p_value": p,
+                "p_holm": p_holm,
+                "diff_mean": diff,
+                "diff_ci_low": diff - 0.4,
+                "diff_ci_high": diff + 0.4,
+                "improvement_pct": pct,
+            }
+        )
     standing = league.standings(pd.DataFrame(rows)).iloc[0]
     assert (standing["better"], standing["worse"], standing["scenarios"]) == (1, 1, 4)
     assert standing["lower"] == 3

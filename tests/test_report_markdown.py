@@ -40,9 +40,14 @@ def test_csv_cells_have_one_format(tmp_path):
 
 
 def test_adaptive_replication_states_the_seeds_of_each_row():
-    results = pd.DataFrame([{"scenario": s, "arrivals": "random", "street": street, "seed": seed}
-                            for s, n in (("1-0", 5), ("1-1", 10)) for seed in range(n)
-                            for street in ("overall", "major")])  # fmt: skip
+    results = pd.DataFrame(
+        [
+            {"scenario": s, "arrivals": "random", "street": street, "seed": seed}
+            for s, n in (("1-0", 5), ("1-1", 10))
+            for seed in range(n)
+            for street in ("overall", "major")
+        ]
+    )
     adaptive = SimpleNamespace(robustness=SimpleNamespace(until="decided", seeds=range(30)))
     line = md.seeds_used(adaptive, results)
     assert line.startswith("\n- Seeds per row: added 5 at a time") and "up to 30" in line

@@ -22,12 +22,14 @@ from tuner.stages import results
 @pytest.mark.sumo
 def test_tune_hold_out_and_report_on_cologne1(tmp_path, capsys):
     path = tmp_path / "c1.toml"
-    path.write_text('intersection = "cologne1"\ntraining_seeds = { count = 2 }\n'
-                    '[[study]]\ncontroller = "typical"\ntrials = 1\npruner = "none"\n'
-                    "space = { gmax1 = [30, 31], gmax2 = [8, 9], gmax3 = [30, 31], "
-                    "gmax4 = [8, 9] }\n"
-                    "[robustness]\nseeds = { first = 10000, count = 2 }\n"
-                    'controllers = ["typical", "fixed"]\nperturbation = 0.2\n')  # fmt: skip
+    path.write_text(
+        'intersection = "cologne1"\ntraining_seeds = { count = 2 }\n'
+        '[[study]]\ncontroller = "typical"\ntrials = 1\npruner = "none"\n'
+        "space = { gmax1 = [30, 31], gmax2 = [8, 9], gmax3 = [30, 31], "
+        "gmax4 = [8, 9] }\n"
+        "[robustness]\nseeds = { first = 10000, count = 2 }\n"
+        'controllers = ["typical", "fixed"]\nperturbation = 0.2\n'
+    )
     root = ["--root", str(tmp_path)]
     assert main(["tune", str(path), *root]) == 0
     assert main(["robustness", str(path), *root, "--seeds", "1", "--jobs", "1"]) == 0
@@ -42,8 +44,10 @@ def test_tune_hold_out_and_report_on_cologne1(tmp_path, capsys):
     runs = results.load_results(experiment)
     assert set(runs["street"]) == {"overall"}
     assert set(runs["scenario"]) == {"own", "own-1", "own-2", "own-3", "own-4"}
-    fixed_s = [evaluate(experiment.intersection, None, "fixed", {}, seed).overall.delay_s
-               for seed in (10000, 10001)]  # fmt: skip
+    fixed_s = [
+        evaluate(experiment.intersection, None, "fixed", {}, seed).overall.delay_s
+        for seed in (10000, 10001)
+    ]
     table = pd.read_csv(experiment.report_dir / "site_results.csv").set_index("controller")
     assert table.loc["fixed", "delay_s"] == pytest.approx(np.mean(fixed_s), abs=1e-4)
     assert table.loc["fixed", "ratio_to_program"] == 1.0
@@ -51,8 +55,7 @@ def test_tune_hold_out_and_report_on_cologne1(tmp_path, capsys):
     own = runs[runs["scenario"] == "own"]
     delays = own[own["controller"] == "typical"].sort_values("seed")["delay_s"].to_numpy()
     assert typical["delay_s"] == pytest.approx(delays.mean(), abs=1e-4)
-    assert typical["ratio_to_program"] == pytest.approx(delays.mean() / np.mean(fixed_s),
-                                                        abs=1e-4)  # fmt: skip
+    assert typical["ratio_to_program"] == pytest.approx(delays.mean() / np.mean(fixed_s), abs=1e-4)
     assert table.loc["fixed", "saved_s"] == pytest.approx(np.mean(delays - fixed_s), abs=1e-4)
     assert (typical["trials"], typical["simulations"]) == (1, 2)
     assert sorted(json.loads(typical["params"])) == ["gmax1", "gmax2", "gmax3", "gmax4"]
@@ -74,8 +77,7 @@ def test_tune_hold_out_and_report_on_cologne1(tmp_path, capsys):
     assert (typical["green_s"] <= 31.0).all() and (typical["green_s"] >= 5.0).all()
     assert "## Per-phase timing at the site's own demand" in text
 
-    by_approach = pd.read_csv(experiment.report_dir / "site_approaches.csv",
-                              keep_default_na=False)  # fmt: skip
+    by_approach = pd.read_csv(experiment.report_dir / "site_approaches.csv", keep_default_na=False)
     fixed = by_approach[by_approach["controller"] == "fixed"]
     whole = fixed[fixed["movement"] == "all"].set_index("approach")
     assert len(whole) == 4 and set(whole["group"]) == {"north-south", "east-west"}
@@ -92,20 +94,38 @@ def test_tune_hold_out_and_report_on_cologne1(tmp_path, capsys):
     assert 'type="actuated" programID="tuner-typical"' in program.read_text()
     assert "## The tuned programs for sumo-gui" in text and "`program-typical.add.xml`" in text
     site = experiment.intersection
-    sumo = subprocess.run([sumo_binary("sumo"), "-n", str(site.net_file), "-r",
-                           str(site.route_files[0]), "-a", str(program), "--begin", "25200",
-                           "--end", "25500", "--no-step-log", "--no-warnings"],
-                          capture_output=True, text=True, timeout=120)  # fmt: skip
+    sumo = subprocess.run(
+        [
+            sumo_binary("sumo"),
+            "-n",
+            str(site.net_file),
+            "-r",
+            str(site.route_files[0]),
+            "-a",
+            str(program),
+            "--begin",
+            "25200",
+            "--end",
+            "25500",
+            "--no-step-log",
+            "--no-warnings",
+        ],
+        capture_output=True,
+        text=True,
+        timeout=120,
+    )
     assert sumo.returncode == 0, sumo.stderr  # SUMO runs it as written
 
     perturbed = pd.read_csv(experiment.report_dir / "site_perturbed.csv")
     assert len(perturbed) == 4 * 2  # scenarios x controllers
     cell = perturbed[(perturbed["scenario"] == "own-2") & (perturbed["controller"] == "fixed")]
-    own2 = runs[runs["scenario"] == "own-2"].pivot(index="seed", columns="controller",
-                                                   values="delay_s")  # fmt: skip
+    own2 = runs[runs["scenario"] == "own-2"].pivot(
+        index="seed", columns="controller", values="delay_s"
+    )
     assert cell["mean"].iloc[0] == pytest.approx(own2["fixed"].mean(), abs=1e-4)
-    assert cell["diff_mean"].iloc[0] == pytest.approx((own2["typical"] - own2["fixed"]).mean(),
-                                                      abs=1e-4)  # fmt: skip
+    assert cell["diff_mean"].iloc[0] == pytest.approx(
+        (own2["typical"] - own2["fixed"]).mean(), abs=1e-4
+    )
     assert "## Under +-20 % demand per street group" in text
     assert "| controller | north-south +20 %, east-west +20 % | north-south +20 %, " in text
 
@@ -114,11 +134,13 @@ def test_a_reference_file_is_read_and_checked(tmp_path):
     assert network_site.read_reference(tmp_path / "mine.net.xml") is None  # none beside it
     (tmp_path / "reference.toml").write_text(
         'source = "field counts"\nsimulator = "VISSIM 2024"\nprogram = "as timed"\n'
-        '[delay_s]\n"as timed" = 40.0\nadaptive = 30.0\n')  # fmt: skip
+        '[delay_s]\n"as timed" = 40.0\nadaptive = 30.0\n'
+    )
     reference = network_site.read_reference(tmp_path / "mine.net.xml")
     assert reference.ratios == {"as timed": 1.0, "adaptive": 0.75}
     (tmp_path / "reference.toml").write_text(
-        'source = "x"\nsimulator = "y"\nprogram = "fixed"\n[delay_s]\nother = 30.0\n')
+        'source = "x"\nsimulator = "y"\nprogram = "fixed"\n[delay_s]\nother = 30.0\n'
+    )
     from tuner.errors import InputError
 
     with pytest.raises(InputError, match='reference.toml: program: unknown "fixed"; choose other'):

@@ -44,8 +44,17 @@ def test_tables_have_the_papers_rows_and_columns(fake):
     t4 = read(out / "table4_optimum.csv")
     assert len(t4) == 12  # 3 profiles x 2 controllers x (paper, tuned)
     assert list(t4["source"]) == ["paper", "tuned"] * 6
-    for column in ("gmax1", "gmax2", "beta", "lb1", "lb2", "heldout_delay_s", "heldout_ci_low",
-                   "heldout_ci_high", "simulations"):  # fmt: skip
+    for column in (
+        "gmax1",
+        "gmax2",
+        "beta",
+        "lb1",
+        "lb2",
+        "heldout_delay_s",
+        "heldout_ci_low",
+        "heldout_ci_high",
+        "simulations",
+    ):
         assert column in t4.columns
     paper = t4[t4["source"] == "paper"]
     assert list(paper.loc[paper["controller"] == "typical", "gmax1"]) == [75, 70, 60]
@@ -53,8 +62,14 @@ def test_tables_have_the_papers_rows_and_columns(fake):
     assert t4["heldout_seeds"].eq(3).all()
     assert t4.loc[t4["source"] == "tuned", "simulations"].gt(0).all()
     text = path.read_text()
-    for heading in ("## Summary", "## Simulator", "## Table 4", "## Table 5", "## Table 6",
-                    "## Table 8"):  # fmt: skip
+    for heading in (
+        "## Summary",
+        "## Simulator",
+        "## Table 4",
+        "## Table 5",
+        "## Table 6",
+        "## Table 8",
+    ):
         assert heading in text
     assert "1.17 (sic)" in text
     assert "surely 12.17" in text
@@ -115,8 +130,9 @@ def test_timing_sheet_takes_units_and_meanings_from_the_registry(fake):
     timing = experiment.intersection.timing
     studies, by_name = [], {}
     for name, controller in registry.CONTROLLERS.items():
-        studies.append(SimpleNamespace(name=name, controller=name,
-                                       profile=SimpleNamespace(name="own")))  # fmt: skip
+        studies.append(
+            SimpleNamespace(name=name, controller=name, profile=SimpleNamespace(name="own"))
+        )
         best = {p.name: p.search_range[0] + 0.25 for p in controller.parameters}
         by_name[name] = SimpleNamespace(best=best)
     sheet = tables.timing_sheet(studies, by_name, timing)
@@ -135,11 +151,17 @@ def test_comparison_has_every_demand_level_and_arrival_type(fake):
     experiment = fake(profiles=("own",))
     inputs = gather(experiment)
     table = tables.comparison(inputs.results, "best")
-    assert list(table["demand"]) == [d for d in ("base", "major +20 %, minor +20 %",
-                                                 "major +20 %, minor -20 %",
-                                                 "major -20 %, minor +20 %",
-                                                 "major -20 %, minor -20 %")
-                                     for _ in (0, 1)]  # fmt: skip
+    assert list(table["demand"]) == [
+        d
+        for d in (
+            "base",
+            "major +20 %, minor +20 %",
+            "major +20 %, minor -20 %",
+            "major -20 %, minor +20 %",
+            "major -20 %, minor -20 %",
+        )
+        for _ in (0, 1)
+    ]
     assert list(table["arrivals"]) == ["random", "platoon"] * 5
     assert (table["n"] == 3).all()
     # The fake QL-B is 10 % better than typical control with random arrivals; platoons add
@@ -169,7 +191,8 @@ def test_studies_tuned_after_their_robustness_runs_are_stale(fake, monkeypatch):
     monkeypatch.setattr(results_db, "load_results", lambda e: results.copy())
     inputs = gather(experiment)
     assert tables.stale_studies(inputs.studies, inputs.results, {"main-and-5th"}) == [
-        "main-and-5th-ql"]
+        "main-and-5th-ql"
+    ]
     assert tables.stale_studies(inputs.studies, inputs.results, {"profile1"}) == []
     text = build_report(experiment).read_text()
     assert "Note: main-and-5th-ql was tuned further after its held-out runs" in text
@@ -184,18 +207,30 @@ def test_tuned_vs_paper_tests_equivalence_within_the_margin():
     dropped, -0.1 and 0.1 tie: p 1 (capped). QL-B: paper 20 s, tuned 19, 18, 17: p 2 / 2^3
     = 0.25. Holm over the two rows: 0.25 x 2 = 0.5, then 1."""
     rows = []
-    for controller, paper_s, tuned_s in (("typical", 10.0, (9.9, 10.0, 10.1)),
-                                         ("ql", 20.0, (19.0, 18.0, 17.0))):  # fmt: skip
+    for controller, paper_s, tuned_s in (
+        ("typical", 10.0, (9.9, 10.0, 10.1)),
+        ("ql", 20.0, (19.0, 18.0, 17.0)),
+    ):
         for seed, tuned in enumerate(tuned_s):
             for source, value in (("paper", paper_s), ("best", tuned)):
-                rows.append({"profile": "profile1", "scenario": "1-0", "arrivals": "random",
-                             "street": "overall", "controller": controller, "seed": seed,
-                             "params_source": source, "delay_s": value})
+                rows.append(
+                    {
+                        "profile": "profile1",
+                        "scenario": "1-0",
+                        "arrivals": "random",
+                        "street": "overall",
+                        "controller": controller,
+                        "seed": seed,
+                        "params_source": source,
+                        "delay_s": value,
+                    }
+                )
     table = tables.tuned_vs_paper(pd.DataFrame(rows)).set_index("controller")
     typical = table.loc["typical"]
     assert typical["margin_s"] == pytest.approx(0.2) and typical["reference_mean"] == 10.0
-    assert (typical["eq_ci_low"], typical["eq_ci_high"]) == pytest.approx((-0.1685854, 0.1685854),
-                                                                          abs=1e-6)
+    assert (typical["eq_ci_low"], typical["eq_ci_high"]) == pytest.approx(
+        (-0.1685854, 0.1685854), abs=1e-6
+    )
     assert typical["tost_p"] == pytest.approx(0.5 - (3 / 14) ** 0.5, abs=1e-9)
     assert typical["p_value"] == 1.0 and typical["p_holm"] == 1.0
     assert table.loc["ql", "p_value"] == pytest.approx(0.25)

@@ -19,19 +19,30 @@ from tuner.stages import results, robustness
 from tuner.stages.results import Run
 from tuner.vocabulary import RUN_MEASURES, STREET_ROWS
 
-SATURATION = {"veh_h": 1900.0, "source": "simulated", "sumo": "Eclipse SUMO sumo 1.28.0",
-              "seeds": [0, 1]}  # fmt: skip
+SATURATION = {
+    "veh_h": 1900.0,
+    "source": "simulated",
+    "sumo": "Eclipse SUMO sumo 1.28.0",
+    "seeds": [0, 1],
+}
 
 
 def made_up_details(run: Run) -> dict:
     """A run's details as `Evaluation.to_dict()` shapes them; the measures differ
     by street, controller, scenario and seed."""
-    out = {"controller": run.controller, "params": run.params, "seed": run.seed,
-           "cycles": [{"length_s": 90.0, "complete": True}], "time_series": []}  # fmt: skip
+    out = {
+        "controller": run.controller,
+        "params": run.params,
+        "seed": run.seed,
+        "cycles": [{"length_s": 90.0, "complete": True}],
+        "time_series": [],
+    }
     for k, street in enumerate(STREET_ROWS):
         delay_s = 10.0 * (k + 1) + run.seed % 7 + run.major_scale + (run.controller == "ql")
-        out[street] = {m: (int(delay_s) if m in ("vehicles", "served", "max_outs") else delay_s)
-                       for m in RUN_MEASURES}  # fmt: skip
+        out[street] = {
+            m: (int(delay_s) if m in ("vehicles", "served", "max_outs") else delay_s)
+            for m in RUN_MEASURES
+        }
     return out
 
 
@@ -65,14 +76,18 @@ def test_what_is_saved_is_what_is_read(experiment):
     assert list(df.columns) == list(results.COLUMNS)
     assert len(df) == 3 * len(runs) == 3 * 20
     run = next(r for r in runs if (r.scenario, r.controller, r.seed) == ("1-2", "ql", 10_001))
-    row = df[(df.scenario == "1-2") & (df.controller == "ql") & (df.seed == 10_001)
-             & (df.street == "minor")].iloc[0]  # fmt: skip
+    row = df[
+        (df.scenario == "1-2")
+        & (df.controller == "ql")
+        & (df.seed == 10_001)
+        & (df.street == "minor")
+    ].iloc[0]
     assert row["delay_s"] == made_up_details(run)["minor"]["delay_s"]
     assert (row["major_scale"], row["minor_scale"]) == (1.2, 0.8)
     assert json.loads(row["params"]) == run.params
     assert results.load_run(experiment, "profile1", "1-2", "random", "ql", 10_001) == (
         made_up_details(run)
-    )  # fmt: skip
+    )
     sweep = results.load_sweep(experiment)
     assert sweep.empty and list(sweep.columns) == list(results.SWEEP_COLUMNS)
     with pytest.raises(InputError, match=r"no robustness run profile1 1-2 random ql seed 9 "):
@@ -85,8 +100,9 @@ def test_a_run_is_saved_once_and_done_lists_it(experiment):
     run = robustness.plan(experiment, "paper")[0]
     frozen = robustness.frozen_params(experiment, "paper")
     path = results.results_path(experiment)
-    conn = results.open_for_writing(path, experiment.name, robustness._config(experiment),
-                                    frozen, initialised=False)  # fmt: skip
+    conn = results.open_for_writing(
+        path, experiment.name, robustness._config(experiment), frozen, initialised=False
+    )
     try:
         assert results.done(conn) == set()
         results.save(conn, run, made_up_details(run), 2.0, 1.5)
@@ -144,8 +160,12 @@ def test_eq2_queue_index_is_in_the_identity_only_when_not_the_default(experiment
     assert robustness._config(other)["intersection"]["timing"]["queue_index"] == "paper"
     changed = r"made with other settings \(changed: intersection\.timing\.queue_index\)"
     with pytest.raises(InputError, match=changed):
-        results.check_identity(path, experiment.name, robustness._config(other),
-                               robustness.frozen_params(other, "paper"))  # fmt: skip
+        results.check_identity(
+            path,
+            experiment.name,
+            robustness._config(other),
+            robustness.frozen_params(other, "paper"),
+        )
 
 
 def test_load_results_without_results(experiment):
@@ -159,9 +179,11 @@ def test_refused_input_leaves_results_untouched(tmp_path, capsys):
     db = store(load_experiment(path))
     before = fingerprint(db)
 
-    for argv, fragments in ((["--params", "tuned"], ["--params", "best or paper"]),
-                            (["--params", "paper", "--seeds", "0"], ["--seeds"]),
-                            (["--params", "paper", "--jobs", "0"], ["--jobs"])):  # fmt: skip
+    for argv, fragments in (
+        (["--params", "tuned"], ["--params", "best or paper"]),
+        (["--params", "paper", "--seeds", "0"], ["--seeds"]),
+        (["--params", "paper", "--jobs", "0"], ["--jobs"]),
+    ):
         assert_one_line_error(*robustness_cli(capsys, path, *argv), *fragments)
     # Same name, other settings (perturbation, held-out seeds).
     for changed in ({"perturbation": 0.25}, {"first": 20_000}):
@@ -170,8 +192,11 @@ def test_refused_input_leaves_results_untouched(tmp_path, capsys):
         other_db.parent.mkdir(parents=True, exist_ok=True)
         other_db.write_bytes(db.read_bytes())
         mark = fingerprint(other_db)
-        assert_one_line_error(*robustness_cli(capsys, other, "--params", "paper"), "other settings",
-                              "perturbation" if "perturbation" in changed else "seeds")  # fmt: skip
+        assert_one_line_error(
+            *robustness_cli(capsys, other, "--params", "paper"),
+            "other settings",
+            "perturbation" if "perturbation" in changed else "seeds",
+        )
         assert fingerprint(other_db) == mark
     # A results file of another experiment copied into this one's results directory.
     foreign = load_experiment(write_experiment(tmp_path / "y", name="other"))
@@ -221,12 +246,16 @@ def test_the_intersection_s_calibration_record_is_no_part_of_the_identity(tmp_pa
         site.write_text(text.replace(f"trials = {trials}\n", f"trials = {trials + 1}\n"))
         assert load_experiment(path).intersection.calibration["trials"] == trials + 1
         assert robustness.is_complete(load_experiment(path), "paper")
-        assert cli.main(["robustness", str(path), "--root", str(tmp_path), "--params",
-                         "paper"]) == 0  # fmt: skip
+        assert (
+            cli.main(["robustness", str(path), "--root", str(tmp_path), "--params", "paper"]) == 0
+        )
         assert "20 runs (20 already done, 0 run now)" in capsys.readouterr().out
         site.write_text(re.sub(r"(?m)^tau = .*$", "tau = 0.95", text))
-        assert_one_line_error(*robustness_cli(capsys, path, "--params", "paper"), "other settings",
-                              "(changed: intersection.simulation.vehicle.tau)")  # fmt: skip
+        assert_one_line_error(
+            *robustness_cli(capsys, path, "--params", "paper"),
+            "other settings",
+            "(changed: intersection.simulation.vehicle.tau)",
+        )
         assert fingerprint(db)[0] == before[0]
         db.unlink()
 
@@ -241,8 +270,10 @@ def test_results_of_an_older_schema_are_refused(tmp_path, capsys):
     conn = sqlite3.connect(db)
     with conn:
         conn.execute("CREATE TABLE meta (key TEXT PRIMARY KEY, value TEXT NOT NULL)")
-        conn.executemany("INSERT INTO meta VALUES (?, ?)",
-                         [("name", "rob"), ("identity", "0" * 16), ("schema", "1")])  # fmt: skip
+        conn.executemany(
+            "INSERT INTO meta VALUES (?, ?)",
+            [("name", "rob"), ("identity", "0" * 16), ("schema", "1")],
+        )
     conn.close()
     before = fingerprint(db)
     assert_one_line_error(*robustness_cli(capsys, path, "--params", "paper"), "results schema 1")

@@ -53,8 +53,9 @@ def fake_tuning(monkeypatch):
 
 
 def test_plan_counts_and_pairs(tmp_path, fake_tuning):
-    path = write_experiment(tmp_path, profiles=("profile2", "profile3"), seeds=3,
-                            arrivals=("random", "platoon"))  # fmt: skip
+    path = write_experiment(
+        tmp_path, profiles=("profile2", "profile3"), seeds=3, arrivals=("random", "platoon")
+    )
     experiment = load_experiment(path)
     paper_runs = plan(experiment, "paper")
     # 2 profiles x 5 demand levels x 2 arrival types x 3 seeds x 2 controllers.
@@ -63,8 +64,11 @@ def test_plan_counts_and_pairs(tmp_path, fake_tuning):
     assert {r.params_source for r in paper_runs} == {"paper"}
     # Profile 2's paper Table 4 optimum is frozen for its runs.
     p2 = next(s for s in experiment.studies if s.name == "profile2-ql")
-    assert all(r.params == p2.paper_params for r in paper_runs
-               if r.profile == "profile2" and r.controller == "ql")  # fmt: skip
+    assert all(
+        r.params == p2.paper_params
+        for r in paper_runs
+        if r.profile == "profile2" and r.controller == "ql"
+    )
     by_scenario = {(r.scenario, r.major_scale, r.minor_scale) for r in paper_runs}
     assert ("3-2", 1.2, 0.8) in by_scenario and ("3-3", 0.8, 1.2) in by_scenario
     # Both controllers on the same seeds in every scenario and arrival type.
@@ -137,10 +141,14 @@ def test_pairing_same_demanded_arrivals(finished):
         for arrivals in ("random", "platoon"):
             for seed in (10_000, 10_001):
                 series = {
-                    c: [(row["street"], row["begin_s"], row["vehicles"]) for row in
-                        load_run(finished, "profile1", scenario, arrivals, c, seed)["time_series"]]
+                    c: [
+                        (row["street"], row["begin_s"], row["vehicles"])
+                        for row in load_run(finished, "profile1", scenario, arrivals, c, seed)[
+                            "time_series"
+                        ]
+                    ]
                     for c in ("typical", "ql")
-                }  # fmt: skip
+                }
                 assert len(series["typical"]) == 4  # 2 streets x 2 bins of 300 s
                 for typ, ql in zip(series["typical"], series["ql"], strict=True):
                     if arrivals == "platoon" and typ[:2] == ("major", 300.0):
@@ -185,8 +193,9 @@ def test_best_params_and_paper_baseline(tmp_path, fake_tuning):
     paper = df[df.params_source == "paper"]
     assert set(paper.scenario) == {"1-0"} and set(paper.seed) == {10_000}
     assert json.loads(paper[paper.controller == "typical"].params.iloc[0]) == {
-        "gmax1": 75, "gmax2": 15
-    }  # fmt: skip
+        "gmax1": 75,
+        "gmax2": 15,
+    }
     assert load_run(experiment, "profile1", "1-0", "random", "ql", 10_000)["params"] == BEST["ql"]
     paper_ql = load_run(experiment, "profile1", "1-0", "random", "ql", 10_000, "paper")
     assert paper_ql["params"] == {"beta": 2.5, "lb1": 55, "lb2": 10}
@@ -199,8 +208,7 @@ def test_tuned_equal_to_paper_is_simulated_once(tmp_path, monkeypatch):
     """When a study's best trial is the paper's optimum, the base-demand paper run is
     the same simulation: saved as a copy, also when resuming after an interrupt."""
     same = {"typical": {"gmax1": 75, "gmax2": 15}, "ql": BEST["ql"]}  # typical = Table 4
-    monkeypatch.setattr(tuning, "best_params",
-                        lambda e, s, storage=None: dict(same[s.controller]))  # fmt: skip
+    monkeypatch.setattr(tuning, "best_params", lambda e, s, storage=None: dict(same[s.controller]))
     experiment = load_experiment(write_experiment(tmp_path, seeds=1, horizon_s=300.0))
     saved = []
 
@@ -210,8 +218,9 @@ def test_tuned_equal_to_paper_is_simulated_once(tmp_path, monkeypatch):
             raise KeyboardInterrupt  # its twin ("paper") is not saved yet
 
     with pytest.raises(KeyboardInterrupt):
-        run_robustness(experiment, "best", jobs=1, callback=stop_after_tuned_typical_base,
-                       progress=False)  # fmt: skip
+        run_robustness(
+            experiment, "best", jobs=1, callback=stop_after_tuned_typical_base, progress=False
+        )
     summary = run_robustness(experiment, "best", jobs=2, progress=False)
     # 12 runs; the paper typical run at base copies the saved tuned one: no simulation.
     assert summary.ran == 12 - len(saved) and summary.simulated == summary.ran - 1
@@ -222,8 +231,12 @@ def test_tuned_equal_to_paper_is_simulated_once(tmp_path, monkeypatch):
     )[list(results.MEASURES)]
     assert base.loc["best"].equals(base.loc["paper"])
     conn = sqlite3.connect(results.results_path(experiment))
-    walls = dict(conn.execute("SELECT params_source, wall_s FROM run_details WHERE "
-                              "scenario = '1-0' AND controller = 'typical'"))  # fmt: skip
+    walls = dict(
+        conn.execute(
+            "SELECT params_source, wall_s FROM run_details WHERE "
+            "scenario = '1-0' AND controller = 'typical'"
+        )
+    )
     conn.close()
     assert walls["best"] > 0 and walls["paper"] == 0
 
@@ -241,8 +254,7 @@ def test_paper_and_tuned_runs_side_by_side(tmp_path, monkeypatch):
     experiment = load_experiment(path)
     assert run_robustness(experiment, "paper", jobs=2, progress=False).ran == 10
     tuned = {"typical": dict(BEST["typical"]), "ql": dict(BEST["ql"])}
-    monkeypatch.setattr(tuning, "best_params",
-                        lambda e, s, storage=None: dict(tuned[s.controller]))  # fmt: skip
+    monkeypatch.setattr(tuning, "best_params", lambda e, s, storage=None: dict(tuned[s.controller]))
     summary = run_robustness(experiment, "best", jobs=2, progress=False)
     assert (summary.planned, summary.ran) == (12, 10)  # the 2 paper base runs are stored
     expected = {r.key for mode in ("paper", "best") for r in plan(experiment, mode)}
@@ -271,8 +283,10 @@ def test_study_missing_or_without_trials(tmp_path, capsys, monkeypatch):
     before = fingerprint(db)
 
     def no_study(experiment, study, storage=None):
-        raise InputError(f"study {study.name}: not found in {experiment.storage_url}; "
-                         f"run `tuner tune {experiment.path.name}` first")  # fmt: skip
+        raise InputError(
+            f"study {study.name}: not found in {experiment.storage_url}; "
+            f"run `tuner tune {experiment.path.name}` first"
+        )
 
     monkeypatch.setattr(tuning, "best_params", no_study)
     assert_one_line_error(*robustness_cli(capsys, path), "study profile1-typical: not found")
@@ -315,25 +329,34 @@ def test_sweep_plan_pairs_with_the_main_stage(tmp_path, fake_tuning):
     main = [r for r in runs if not r.is_sweep]
     assert len(main) == 5 * 2 * 3 * 2 + 2 * 3 * 2  # as without a sweep
     # 1 scenario x 2 arrival types x 3 seeds x 2 rates, QL-B only, after the main stage.
-    assert len(sweep) == 1 * 2 * 3 * 2 and runs[-len(sweep):] == sweep
+    assert len(sweep) == 1 * 2 * 3 * 2 and runs[-len(sweep) :] == sweep
     assert {(r.controller, r.estimator, r.params_source) for r in sweep} == {("ql", "est2", "best")}
     assert all(r.params == BEST["ql"] for r in sweep)
     assert {r.penetration for r in sweep} == {0.3, 1.0}
     # Every sweep run has its typical baseline in the main stage: same scenario, scales,
     # arrivals, seed and params source, true queues.
-    baseline = {(r.scenario, r.major_scale, r.minor_scale, r.arrivals, r.seed, r.params_source)
-                for r in main if r.controller == "typical"}  # fmt: skip
-    assert all((r.scenario, r.major_scale, r.minor_scale, r.arrivals, r.seed, r.params_source)
-               in baseline for r in sweep)  # fmt: skip
+    baseline = {
+        (r.scenario, r.major_scale, r.minor_scale, r.arrivals, r.seed, r.params_source)
+        for r in main
+        if r.controller == "typical"
+    }
+    assert all(
+        (r.scenario, r.major_scale, r.minor_scale, r.arrivals, r.seed, r.params_source) in baseline
+        for r in sweep
+    )
     assert len({r.key for r in runs}) == len(runs)
     # --seeds N applies to the sweep too.
     assert {r.seed for r in plan(experiment, "best", seeds=1) if r.is_sweep} == {10_000}
     # The sweep is part of the identity; no rates, no sweep (and the identity of old files).
     config = robustness._config(experiment)
-    assert config["sweep"] == {"penetration_rates": [0.3, 1.0], "estimator": "est2",
-                               "scenarios": ["profile1 1-1"]}  # fmt: skip
-    plain = load_experiment(write_experiment(tmp_path / "plain", seeds=3,
-                                             arrivals=("random", "platoon")))  # fmt: skip
+    assert config["sweep"] == {
+        "penetration_rates": [0.3, 1.0],
+        "estimator": "est2",
+        "scenarios": ["profile1 1-1"],
+    }
+    plain = load_experiment(
+        write_experiment(tmp_path / "plain", seeds=3, arrivals=("random", "platoon"))
+    )
     assert robustness._config(plain)["sweep"] is None
     assert not any(r.is_sweep for r in plan(plain, "best"))
 
@@ -355,8 +378,7 @@ def test_sweep_runs_pair_and_resume(tmp_path, capsys):
             raise KeyboardInterrupt
 
     with pytest.raises(KeyboardInterrupt):
-        run_robustness(experiment, "paper", jobs=2, callback=interrupt_in_the_sweep,
-                       progress=False)  # fmt: skip
+        run_robustness(experiment, "paper", jobs=2, callback=interrupt_in_the_sweep, progress=False)
     assert not is_complete(experiment, "paper")
     _, details = keys_in_db(results.results_path(experiment))
     assert sorted(details) == sorted(first)
@@ -385,14 +407,16 @@ def test_sweep_runs_pair_and_resume(tmp_path, capsys):
         assert at_p["vehicles"].equals(typical.set_index(index)["vehicles"])
     low = sweep[sweep.penetration == 0.3].set_index(index)["delay_s"]
     assert not low.equals(ql_true.set_index(index)["delay_s"])
-    details = load_run(experiment, "profile1", "1-1", "random", "ql", 10_001,
-                       estimator="est2", penetration=0.3)  # fmt: skip
+    details = load_run(
+        experiment, "profile1", "1-1", "random", "ql", 10_001, estimator="est2", penetration=0.3
+    )
     assert details["queue_source"] == {"estimator": "est2", "penetration": 0.3}
     true_run = load_run(experiment, "profile1", "1-1", "random", "ql", 10_001)
     assert true_run["queue_source"] == {"estimator": "true", "penetration": 1.0}
     with pytest.raises(InputError, match="from est2 at p = 0.5"):
-        load_run(experiment, "profile1", "1-1", "random", "ql", 10_001, estimator="est2",
-                 penetration=0.5)  # fmt: skip
+        load_run(
+            experiment, "profile1", "1-1", "random", "ql", 10_001, estimator="est2", penetration=0.5
+        )
 
     # The command prints the sweep's overview too (nothing left to run).
     capsys.readouterr()
@@ -401,17 +425,22 @@ def test_sweep_runs_pair_and_resume(tmp_path, capsys):
     assert "24 runs (4 of the penetration sweep) (24 already done, 0 run now)" in out
     sweep_part = out.split("penetration sweep: QL-B from est2")[1]
     assert [line.split()[2:4] for line in sweep_part.splitlines() if line.startswith("1-1")] == [
-        ["est2", "0.30"], ["est2", "1.00"], ["true", "1.00"]
-    ]  # fmt: skip
+        ["est2", "0.30"],
+        ["est2", "1.00"],
+        ["true", "1.00"],
+    ]
 
     # A changed sweep is refused like any other setting, the file untouched.
     db = results.results_path(experiment)
     before = fingerprint(db)
-    for changed in ('penetration_rates = [0.5, 1.0]\nsweep_scenarios = ["1-1"]',
-                    'penetration_rates = [1.0, 0.3]\nestimator = "est3"'):  # fmt: skip
+    for changed in (
+        'penetration_rates = [0.5, 1.0]\nsweep_scenarios = ["1-1"]',
+        'penetration_rates = [1.0, 0.3]\nestimator = "est3"',
+    ):
         write_experiment(tmp_path, horizon_s=600.0, sweep=changed)
-        assert_one_line_error(*robustness_cli(capsys, path, "--params", "paper"), "other settings",
-                              "changed: sweep")  # fmt: skip
+        assert_one_line_error(
+            *robustness_cli(capsys, path, "--params", "paper"), "other settings", "changed: sweep"
+        )
         assert not is_complete(load_experiment(path), "paper")
     assert fingerprint(db) == before
 
@@ -426,7 +455,7 @@ def test_sweep_runs_pair_and_resume(tmp_path, capsys):
         ('penetration_rates = [0.5]\nsweep_scenarios = ["one"]', "robustness.sweep_scenarios"),
         ("sweep_scenario = ['1-1']", "robustness.sweep_scenario: unknown field"),
     ],
-)  # fmt: skip
+)
 def test_bad_sweep_settings_one_line_exit_2(tmp_path, lines, field):
     path = write_experiment(tmp_path, sweep=lines)
     result = run_tuner("robustness", path, "--params", "paper", "--root", tmp_path)
@@ -451,8 +480,9 @@ def test_the_stage_measures_the_saturation_flow_once(tmp_path, monkeypatch):
 
     monkeypatch.setattr(loop, "measure_saturation_flow", counted)
     monkeypatch.setenv("TUNER_CACHE_DIR", str(tmp_path / "cache"))
-    experiment = load_experiment(write_experiment(tmp_path, seeds=1, horizon_s=300.0,
-                                                  intersection="hcm"))  # fmt: skip
+    experiment = load_experiment(
+        write_experiment(tmp_path, seeds=1, horizon_s=300.0, intersection="hcm")
+    )
     assert not experiment.intersection.calibration
     run_robustness(experiment, "paper", jobs=2, progress=False)
     assert calls == [experiment.intersection]
@@ -479,8 +509,11 @@ def test_the_stage_measures_the_saturation_flow_once(tmp_path, monkeypatch):
 
 def write_peers(tmp_path, controllers='["typical", "ql", "sotl", "webster"]') -> Path:
     path = write_experiment(tmp_path, seeds=2, sweep=f"controllers = {controllers}")
-    path.write_text(path.read_text().replace(
-        "[robustness]", '[[study]]\nprofile = "profile1"\ncontroller = "sotl"\n\n[robustness]'))
+    path.write_text(
+        path.read_text().replace(
+            "[robustness]", '[[study]]\nprofile = "profile1"\ncontroller = "sotl"\n\n[robustness]'
+        )
+    )
     return path
 
 
@@ -516,13 +549,17 @@ def test_the_evaluation_area_enters_the_identity_away_from_its_default(tmp_path)
     default = load_experiment(write_experiment(tmp_path / "default"))
     config = robustness._config(default)
     # as recorded before the setting existed, so older results stay valid
-    before = {k: v for k, v in dataclasses.asdict(default.intersection).items()
-              if k not in ("evaluation", "calibration")}  # fmt: skip
+    before = {
+        k: v
+        for k, v in dataclasses.asdict(default.intersection).items()
+        if k not in ("evaluation", "calibration")
+    }
     del before["timing"]["queue_index"]  # a later default, left out like the area
     assert config["intersection"] == before
     site = tmp_path / "route.toml"
     site.write_text(INTERSECTION_FILE.read_text() + '\n[evaluation]\narea = "route"\n')
     route = load_experiment(write_experiment(tmp_path / "route", intersection=str(site)))
     assert results.identity(robustness._config(route)) != results.identity(config)
-    assert robustness._config(route) == config | {"intersection": before | {
-        "evaluation": {"area": "route"}}}
+    assert robustness._config(route) == config | {
+        "intersection": before | {"evaluation": {"area": "route"}}
+    }

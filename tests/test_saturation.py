@@ -21,12 +21,18 @@ def test_the_calibrations_value_for_the_same_sumo_else_measured_once(
     version = intersection.calibration["sumo"]
     monkeypatch.setattr(network, "sumo_version", lambda: version)
     assert saturation_flow(intersection) == {
-        "veh_h": 2491.3, "source": "calibration", "sumo": version}  # fmt: skip
+        "veh_h": 2491.3,
+        "source": "calibration",
+        "sumo": version,
+    }
     assert measured == []
     monkeypatch.setattr(network, "sumo_version", lambda: "Eclipse SUMO sumo 9.9.9")
     assert saturation_flow(intersection) == {
-        "veh_h": 1834.6, "source": "simulated", "sumo": "Eclipse SUMO sumo 9.9.9",
-        "seeds": list(range(10))}  # fmt: skip
+        "veh_h": 1834.6,
+        "source": "simulated",
+        "sumo": "Eclipse SUMO sumo 9.9.9",
+        "seeds": list(range(10)),
+    }
     assert measured == [tuple(range(10))]
     assert saturation_flow(intersection)["veh_h"] == 1834.6  # from the cache
     assert measured == [tuple(range(10))]

@@ -41,18 +41,24 @@ def test_a_profile_file_by_path(tmp_path):
 @pytest.mark.parametrize(
     "text, message",
     [
-        ("interval_s = 900\nmajor_veh_h = [800, -5]\nminor_veh_h = [1, 2]\n",
-         r"major_veh_h\[1\]: volumes must be >= 0"),
-        ("interval_s = 900\nmajor_veh_h = [800, 900]\nminor_veh_h = [300]\n",
-         "minor_veh_h: has 1 intervals but major_veh_h has 2"),
+        (
+            "interval_s = 900\nmajor_veh_h = [800, -5]\nminor_veh_h = [1, 2]\n",
+            r"major_veh_h\[1\]: volumes must be >= 0",
+        ),
+        (
+            "interval_s = 900\nmajor_veh_h = [800, 900]\nminor_veh_h = [300]\n",
+            "minor_veh_h: has 1 intervals but major_veh_h has 2",
+        ),
         ("interval_s = 900\nmajor_veh_h = [800]\n", "minor_veh_h: missing field"),
-        ("interval_s = 900\nmajor_veh_h = [800]\nminor_veh_h = [1]\nspeed = 3\n",
-         "speed: unknown field"),
+        (
+            "interval_s = 900\nmajor_veh_h = [800]\nminor_veh_h = [1]\nspeed = 3\n",
+            "speed: unknown field",
+        ),
         ("interval_s = 900\nmajor_veh_h = ['a']\nminor_veh_h = [1]\n", "must be a number"),
         ("interval_s = 0\nmajor_veh_h = [800]\nminor_veh_h = [1]\n", "interval_s: must be > 0"),
         ("interval_s = = 3\n", "not valid TOML"),
     ],
-)  # fmt: skip
+)
 def test_bad_profiles_name_the_field(tmp_path, text, message):
     with pytest.raises(InputError, match=message):
         load_profile(write(tmp_path, text))
@@ -91,13 +97,15 @@ def test_the_evaluation_area_is_read_and_recorded_only_away_from_its_default(tmp
 @pytest.mark.parametrize(
     "table, message",
     [
-        ('area = "everywhere"', 'mine.toml: evaluation.area: unknown "everywhere"; '
-         "choose subject, route"),
+        (
+            'area = "everywhere"',
+            'mine.toml: evaluation.area: unknown "everywhere"; choose subject, route',
+        ),
         ('area = "routes"', 'mine.toml: evaluation.area: unknown "routes"; did you mean route?'),
         ("area = 1", "mine.toml: evaluation.area: must be a string, got 1"),
         ('region = "route"', "mine.toml: evaluation.region: unknown field; known: area"),
     ],
-)  # fmt: skip
+)
 def test_a_bad_evaluation_area_is_one_line_naming_the_field(tmp_path, table, message):
     with pytest.raises(InputError) as error:
         load_intersection(with_evaluation(tmp_path, table))

@@ -193,8 +193,9 @@ def test_a_trial_whose_worker_died_before_its_first_heartbeat_is_retried(tmp_pat
     assert outcome.complete == 4
     assert_accounted_for(trials, 4)
     assert [t.number for t in trials if t.state == optuna.trial.TrialState.FAIL] == [orphan.number]
-    assert [t.params for t in trials if orphan.number in t.system_attrs.get("retry_history", [])
-            ] == [{"x": x}]  # fmt: skip
+    assert [
+        t.params for t in trials if orphan.number in t.system_attrs.get("retry_history", [])
+    ] == [{"x": x}]
 
 
 def test_storage_and_heartbeat_errors_name_the_fix(tmp_path, monkeypatch):
@@ -213,8 +214,9 @@ def test_storage_and_heartbeat_errors_name_the_fix(tmp_path, monkeypatch):
 # ---------------------------------------------------------------- worker processes
 
 
-def trials_of(path: Path, name: str = "profile1-typical",
-              storage: str | None = None) -> list[optuna.trial.FrozenTrial]:  # fmt: skip
+def trials_of(
+    path: Path, name: str = "profile1-typical", storage: str | None = None
+) -> list[optuna.trial.FrozenTrial]:
     experiment = load_experiment(path)
     return tuning.load_study(experiment, name, storage).get_trials()
 
@@ -227,10 +229,11 @@ def assert_accounted_for(trials, target: int) -> None:
     assert not [t for t in trials if t.state in (states.RUNNING, states.WAITING)]
     for failed in (t for t in trials if t.state == states.FAIL):
         retries = [
-            t for t in trials
+            t
+            for t in trials
             if failed.number in t.system_attrs.get("retry_history", [])
             and t.state == states.COMPLETE
-        ]  # fmt: skip
+        ]
         assert retries, f"trial {failed.number} failed and was never retried"
         assert retries[-1].params == failed.params
 
@@ -334,8 +337,9 @@ def test_two_jobs_share_the_storage(write_experiment):
     studies = '[[study]]\nprofile = "profile1"\ncontroller = "ql"\nsampler = "random"\n'
     path = write_experiment(studies=studies, trials=6, defaults=ASYNC)
     with killed_at_exit(start_tuner("tune", path, "--jobs", "2")) as proc:
-        wait_while_running(proc, lambda: len(worker_pids(proc.pid)) == 2,
-                           "both workers running at once")  # fmt: skip
+        wait_while_running(
+            proc, lambda: len(worker_pids(proc.pid)) == 2, "both workers running at once"
+        )
         out, err = proc.communicate(timeout=TIMEOUT_S)
     assert proc.returncode == 0, err
     assert "locked" not in err and "Traceback" not in err
@@ -347,10 +351,18 @@ def test_two_jobs_share_the_storage(write_experiment):
     assert sum(bool(t.user_attrs.get("paper")) for t in trials) == 1
 
     listed = subprocess.run(
-        [str(Path(sys.executable).with_name("optuna")), "studies", "--storage",
-         load_experiment(path).storage_url, "-f", "value"],
-        capture_output=True, text=True, timeout=60,
-    )  # fmt: skip
+        [
+            str(Path(sys.executable).with_name("optuna")),
+            "studies",
+            "--storage",
+            load_experiment(path).storage_url,
+            "-f",
+            "value",
+        ],
+        capture_output=True,
+        text=True,
+        timeout=60,
+    )
     assert listed.returncode == 0 and "profile1-ql" in listed.stdout, listed.stderr
 
 
@@ -377,10 +389,12 @@ def waiting_for_a_lock(url: str) -> int:
 
     engine = sqlalchemy.create_engine(url, poolclass=sqlalchemy.pool.NullPool)
     with engine.connect() as connection:
-        return connection.execute(sqlalchemy.text(
-            "SELECT count(*) FROM pg_locks l JOIN pg_database d ON d.oid = l.database "
-            "WHERE l.locktype = 'advisory' AND NOT l.granted AND d.datname = current_database()"
-        )).scalar()  # fmt: skip
+        return connection.execute(
+            sqlalchemy.text(
+                "SELECT count(*) FROM pg_locks l JOIN pg_database d ON d.oid = l.database "
+                "WHERE l.locktype = 'advisory' AND NOT l.granted AND d.datname = current_database()"
+            )
+        ).scalar()
 
 
 def assert_paper_once(trials) -> None:
@@ -391,13 +405,23 @@ def assert_paper_once(trials) -> None:
 def test_processes_released_at_once_meet_the_exact_target_on_postgresql(postgres_url):
     """Toy trials take milliseconds, so without the study's lock processes released at
     once overshoot the target and enqueue the paper's point more than once."""
-    code = ("import sys; from tests.test_search import ToySearch; "
-            "from tuner.search.engine import run_search; "
-            "print('ready', flush=True); sys.stdin.readline(); "  # imported: wait for the go
-            f"run_search(ToySearch(), {postgres_url!r}, jobs=2, trials=30)")  # fmt: skip
-    processes = [subprocess.Popen([sys.executable, "-c", code], cwd=Path(__file__).parents[1],
-                                  stdin=subprocess.PIPE, stdout=subprocess.PIPE,
-                                  stderr=subprocess.PIPE, text=True) for _ in range(3)]  # fmt: skip
+    code = (
+        "import sys; from tests.test_search import ToySearch; "
+        "from tuner.search.engine import run_search; "
+        "print('ready', flush=True); sys.stdin.readline(); "  # imported: wait for the go
+        f"run_search(ToySearch(), {postgres_url!r}, jobs=2, trials=30)"
+    )
+    processes = [
+        subprocess.Popen(
+            [sys.executable, "-c", code],
+            cwd=Path(__file__).parents[1],
+            stdin=subprocess.PIPE,
+            stdout=subprocess.PIPE,
+            stderr=subprocess.PIPE,
+            text=True,
+        )
+        for _ in range(3)
+    ]
     with contextlib.ExitStack() as stack:
         for p in processes:
             stack.enter_context(killed_at_exit(p))
@@ -417,8 +441,13 @@ def test_two_processes_meet_the_exact_target_on_postgresql(write_experiment, pos
     path = write_experiment(trials=8, horizon_s=300.0, defaults=ASYNC)
     with StudyLock(postgres_url, "profile1-typical"):  # held here: both wait for the study
         processes = start_tuners(path, postgres_url)
-        wait_for(lambda: waiting_for_a_lock(postgres_url) == 2 or any(p.poll() is not None
-                 for p in processes), what="both processes at the study's lock")  # fmt: skip
+        wait_for(
+            lambda: (
+                waiting_for_a_lock(postgres_url) == 2
+                or any(p.poll() is not None for p in processes)
+            ),
+            what="both processes at the study's lock",
+        )
     outs = finish(processes)  # released at once
     trials = trials_of(path, storage=postgres_url)
     assert_accounted_for(trials, 8)
@@ -427,13 +456,14 @@ def test_two_processes_meet_the_exact_target_on_postgresql(write_experiment, pos
 
 
 @pytest.mark.sumo
-def test_a_killed_worker_on_postgresql_is_retried_by_either_process(write_experiment,
-                                                                    postgres_url):  # fmt: skip
+def test_a_killed_worker_on_postgresql_is_retried_by_either_process(write_experiment, postgres_url):
     path = write_experiment(trials=6, horizon_s=600.0, defaults=ASYNC)
     processes = start_tuners(path, postgres_url)
     try:
-        wait_for(mid_trial(path, 1, running=2, storage=postgres_url),
-                 what="a finished trial and one running in each process")  # fmt: skip
+        wait_for(
+            mid_trial(path, 1, running=2, storage=postgres_url),
+            what="a finished trial and one running in each process",
+        )
         (pid,) = worker_pids(processes[0].pid)
         os.kill(pid, signal.SIGKILL)  # mid-trial: both processes were running one
     finally:

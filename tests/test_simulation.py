@@ -127,11 +127,13 @@ def test_ql_max_greens_follow_eqs_1_2_from_queues_counted_at_each_red_end(
 
     def count(time_s):
         queued_veh[time_s] = [
-            sum(libsumo.vehicle.getSpeed(vid) <= 10 / 3.6
-                for vid in libsumo.lane.getLastStepVehicleIDs(f"{APPROACH[street]}_0"))
+            sum(
+                libsumo.vehicle.getSpeed(vid) <= 10 / 3.6
+                for vid in libsumo.lane.getLastStepVehicleIDs(f"{APPROACH[street]}_0")
+            )
             + len(libsumo.edge.getPendingVehicles(APPROACH[street]))
             for street in STREETS
-        ]  # fmt: skip
+        ]
 
     after_each_step(count)
     beta, lower_s = 8.0, (15.0, 5.0)  # beta high enough that the queues set most max greens
@@ -153,10 +155,10 @@ def test_ql_max_greens_follow_eqs_1_2_from_queues_counted_at_each_red_end(
     # the queue moves during the red: read when the red began it would differ in most
     # greens (each phase's red begins a yellow after its previous green)
     yellow_s = intersection.timing.yellow_s
-    reds = [(g.phase, before.end_s + yellow_s, g.start_s)
-            for before, g in zip(greens, greens[2:])]  # fmt: skip
-    moved = sum(queued_veh[begin_s][phase] != queued_veh[end_s][phase]
-                for phase, begin_s, end_s in reds)  # fmt: skip
+    reds = [(g.phase, before.end_s + yellow_s, g.start_s) for before, g in zip(greens, greens[2:])]
+    moved = sum(
+        queued_veh[begin_s][phase] != queued_veh[end_s][phase] for phase, begin_s, end_s in reds
+    )
     assert moved > 0.8 * len(reds)
 
 
@@ -252,8 +254,9 @@ def test_the_queue_is_sampled_once_a_second(name, profile1):
     demand = Demand(profile1, horizon_s=300.0)
     policy = make_policy("typical", {"gmax1": 75, "gmax2": 15}, intersection.timing)
     controller = ActuatedController(intersection.timing, policy)
-    raw = loop.run(build_scenario(intersection, demand), intersection, controller, 1, 300.0,
-                         from_entry=False)  # fmt: skip
+    raw = loop.run(
+        build_scenario(intersection, demand), intersection, controller, 1, 300.0, from_entry=False
+    )
     assert raw.queue_sample_s == 1.0
     assert all(len(samples) == 300 for samples in raw.queue_m.values())
     assert raw.queue_m["minor"].max() > 0  # the minor street queues at its red
@@ -296,8 +299,13 @@ def test_seeing_the_controller_only_at_its_next_decision_changes_no_green_and_no
 
 @pytest.mark.parametrize(
     ("controller", "params"),
-    [("typical", TYPICAL), ("sumo-actuated", {**TYPICAL, "max_gap_s": 3.0,
-                                              "detector_gap_s": 2.0, "passing_time_s": 2.0})],
+    [
+        ("typical", TYPICAL),
+        (
+            "sumo-actuated",
+            {**TYPICAL, "max_gap_s": 3.0, "detector_gap_s": 2.0, "passing_time_s": 2.0},
+        ),
+    ],
 )
 def test_a_run_pauses_the_cycle_collector_and_restores_it(
     intersection, profile1, after_each_step, controller, params

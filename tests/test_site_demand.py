@@ -18,12 +18,14 @@ from tuner.site.intersection import INTERSECTIONS_DIR
 
 def routes(n: int = 1000) -> ET.Element:
     """n trips from edge a, n from edge b, 10 from c, one second apart, and two flows."""
-    trips = "".join(f'<trip id="{e}{k}" depart="{k}.00" from="{e}" to="x"/>'
-                    for k in range(n) for e in "ab") + "".join(
-                    f'<trip id="c{k}" depart="{k}.00" from="c" to="x"/>' for k in range(10))
-    flows = ('<flow id="fa" from="a" to="x" begin="0" end="900" vehsPerHour="300"/>'
-             '<flow id="fb" from="b" to="x" begin="0" end="900" period="exp(0.05)"/>')
-    return ET.fromstring(f'<routes><vType id="car"/>{trips}{flows}</routes>')  # fmt: skip
+    trips = "".join(
+        f'<trip id="{e}{k}" depart="{k}.00" from="{e}" to="x"/>' for k in range(n) for e in "ab"
+    ) + "".join(f'<trip id="c{k}" depart="{k}.00" from="c" to="x"/>' for k in range(10))
+    flows = (
+        '<flow id="fa" from="a" to="x" begin="0" end="900" vehsPerHour="300"/>'
+        '<flow id="fb" from="b" to="x" begin="0" end="900" period="exp(0.05)"/>'
+    )
+    return ET.fromstring(f'<routes><vType id="car"/>{trips}{flows}</routes>')
 
 
 def group_of(element: ET.Element) -> str | None:
@@ -32,8 +34,9 @@ def group_of(element: ET.Element) -> str | None:
 
 def scaled(seed: int) -> ET.Element:
     root = routes()
-    scale_routes(root, group_of, {"up": 1.2, "down": 0.8}, np.random.default_rng(seed),
-                 (0.0, 1000.0))
+    scale_routes(
+        root, group_of, {"up": 1.2, "down": 0.8}, np.random.default_rng(seed), (0.0, 1000.0)
+    )
     return root
 
 
@@ -108,8 +111,11 @@ def test_a_group_edge_that_does_not_enter_the_light_is_refused(cologne1, tmp_pat
     import dataclasses
 
     site = dataclasses.replace(cologne1, groups={"a": ("27115123#2",), "b": ("28198821#3",)})
-    with pytest.raises(InputError, match=r"groups.a: '27115123#2' is not an incoming edge of "
-                       r"GS_cluster_357187_359543; its incoming edges: -32038056#3, "):
+    with pytest.raises(
+        InputError,
+        match=r"groups.a: '27115123#2' is not an incoming edge of "
+        r"GS_cluster_357187_359543; its incoming edges: -32038056#3, ",
+    ):
         scaled_site(site, {"a": 1.2}, seed=1)
     with pytest.raises(InputError, match="no street group 'c'; known: a, b"):
         scaled_site(site, {"c": 1.2}, seed=1)
@@ -118,9 +124,11 @@ def test_a_group_edge_that_does_not_enter_the_light_is_refused(cologne1, tmp_pat
 def test_an_edge_in_two_groups_is_refused_on_loading(tmp_path):
     networks = str(INTERSECTIONS_DIR.parent / "networks")
     text = (INTERSECTIONS_DIR / "cologne1.toml").read_text().replace("../networks", networks)
-    text = text.replace('east-west = ["-32038056#3", "28198821#3"]',
-                        'east-west = ["-32038056#3", "23429231#1"]')
+    text = text.replace(
+        'east-west = ["-32038056#3", "28198821#3"]', 'east-west = ["-32038056#3", "23429231#1"]'
+    )
     (tmp_path / "mine.toml").write_text(text)
-    with pytest.raises(InputError, match="groups.east-west: edge '23429231#1' is also in group "
-                       "north-south"):
+    with pytest.raises(
+        InputError, match="groups.east-west: edge '23429231#1' is also in group north-south"
+    ):
         load_site(tmp_path / "mine.toml")

@@ -63,8 +63,12 @@ def test_report_has_its_tables_and_figures(smoke):
     text = (report / "report.md").read_text()
     for title in ("Table 4", "Table 5", "Table 6", "Table 8"):
         assert title in text
-    for csv in ("table4_optimum.csv", "table5_random.csv", "table6_platoon.csv",
-                "table8_average.csv"):  # fmt: skip
+    for csv in (
+        "table4_optimum.csv",
+        "table5_random.csv",
+        "table6_platoon.csv",
+        "table8_average.csv",
+    ):
         assert (report / csv).stat().st_size > 0
     figures = sorted(p.name for p in report.glob("*.png"))
     assert "tuning_convergence.png" in figures and "fig9_greens_1-1.png" in figures

@@ -25,11 +25,19 @@ def rows(scenario, arrivals, typical, ql, street="overall", source="best", seeds
     out = []
     for controller, values in (("typical", typical), ("ql", ql)):
         for seed, value in zip(seeds, values, strict=False):
-            out.append({
-                "profile": "profile1", "scenario": scenario, "arrivals": arrivals,
-                "params_source": source, "street": street, "controller": controller,
-                "seed": seed, "delay_s": float(value), "stops": value / 10.0,
-            })  # fmt: skip
+            out.append(
+                {
+                    "profile": "profile1",
+                    "scenario": scenario,
+                    "arrivals": arrivals,
+                    "params_source": source,
+                    "street": street,
+                    "controller": controller,
+                    "seed": seed,
+                    "delay_s": float(value),
+                    "stops": value / 10.0,
+                }
+            )
     return out
 
 
@@ -64,10 +72,22 @@ def get(result, **where):
 def test_paired_comparison_by_hand(table):
     result = paired_comparison(table, "delay_s")
     assert list(result.columns) == [
-        "profile", "scenario", "arrivals", "params_source", "street", "measure", "n",
-        "typical_mean", "ql_mean", "improvement_pct", "diff_mean", "diff_sd", "ci_low", "ci_high",
+        "profile",
+        "scenario",
+        "arrivals",
+        "params_source",
+        "street",
+        "measure",
+        "n",
+        "typical_mean",
+        "ql_mean",
+        "improvement_pct",
+        "diff_mean",
+        "diff_sd",
+        "ci_low",
+        "ci_high",
         "p_value",
-    ]  # fmt: skip
+    ]
     assert len(result) == 7
 
     r = get(result, scenario="1-1", arrivals="random")
@@ -186,8 +206,15 @@ def test_equivalence_tost_by_hand():
 
 def test_average_improvements_table8(table):
     result = average_improvements(table, measures=("delay_s", "stops"))
-    columns = ["arrivals", "street", "measure", "improvement_pct", "n_scenarios", "min_pct",
-               "max_pct"]  # fmt: skip
+    columns = [
+        "arrivals",
+        "street",
+        "measure",
+        "improvement_pct",
+        "n_scenarios",
+        "min_pct",
+        "max_pct",
+    ]
     assert list(result.columns) == columns
     r = get(result, arrivals="random", measure="delay_s")
     # Mean of the perturbed scenarios' improvements, base 1-0 (100 %) left out:
@@ -217,11 +244,19 @@ def test_paper_table5_averages_to_table8():
 
 
 def test_max_outs_mean_per_run():
-    df = pd.DataFrame([
-        {"scenario": "1-1", "arrivals": "random", "street": "minor", "controller": c,
-         "seed": s, "max_outs": m}
-        for c, s, m in [("typical", 1, 30), ("typical", 2, 33), ("ql", 1, 10), ("ql", 2, 13)]
-    ])  # fmt: skip
+    df = pd.DataFrame(
+        [
+            {
+                "scenario": "1-1",
+                "arrivals": "random",
+                "street": "minor",
+                "controller": c,
+                "seed": s,
+                "max_outs": m,
+            }
+            for c, s, m in [("typical", 1, 30), ("typical", 2, 33), ("ql", 1, 10), ("ql", 2, 13)]
+        ]
+    )
     result = max_outs(df)
     r = get(result, street="minor")
     # typical (30 + 33) / 2 = 31.5, ql (10 + 13) / 2 = 11.5, two runs each.
@@ -270,8 +305,10 @@ def test_penetration_sweep_by_hand():
     delay = result[result["measure"] == "delay_s"]
     # Rates ascending, the true-queue reference last.
     assert list(zip(delay["estimator"], delay["penetration"])) == [
-        ("est2", 0.5), ("est2", 1.0), ("true", 1.0)
-    ]  # fmt: skip
+        ("est2", 0.5),
+        ("est2", 1.0),
+        ("true", 1.0),
+    ]
     assert list(result["measure"]) == ["delay_s"] * 3 + ["stops"] * 3
 
     r = get(delay, estimator="est2", penetration=0.5)
@@ -337,12 +374,23 @@ def test_league_table_by_hand():
     2 +- 4.303 / sqrt(3) = [-0.484, 4.484]; improvement (12 - 10) / 12 = 16.7 %.
     webster against typical on seeds 1, 2: 12 - 15, 14 - 17 = -3, -3."""
     rows = []
-    for controller, values in (("typical", (10, 12, 14)), ("ql", (9, 10, 11)),
-                               ("webster", (None, 15, 17))):  # fmt: skip
+    for controller, values in (
+        ("typical", (10, 12, 14)),
+        ("ql", (9, 10, 11)),
+        ("webster", (None, 15, 17)),
+    ):
         for seed, value in enumerate(values):
             if value is not None:
-                rows.append({"scenario": "1-1", "arrivals": "random", "street": "overall",
-                             "controller": controller, "seed": seed, "delay_s": float(value)})
+                rows.append(
+                    {
+                        "scenario": "1-1",
+                        "arrivals": "random",
+                        "street": "overall",
+                        "controller": controller,
+                        "seed": seed,
+                        "delay_s": float(value),
+                    }
+                )
     league = statistics.league_table(pd.DataFrame(rows), measures=("delay_s",))
     by = league.set_index("controller")
     assert by["rank"].to_dict() == {"typical": 2, "ql": 1, "webster": 3}
@@ -367,8 +415,10 @@ def test_league_table_by_hand():
 
 def test_a_seed_run_twice_is_refused_naming_the_keys_even_with_different_values():
     df = pd.DataFrame(rows("1-1", "random", [1, 2], [1, 2]) + rows("1-1", "random", [5], [6]))
-    message = ("duplicate runs for the same profile, scenario, arrivals, params_source, street, "
-               "seed, controller")  # fmt: skip
+    message = (
+        "duplicate runs for the same profile, scenario, arrivals, params_source, street, "
+        "seed, controller"
+    )
     with pytest.raises(ValueError) as paired:
         paired_differences(df, "delay_s")
     with pytest.raises(ValueError) as league:
@@ -409,11 +459,9 @@ def test_paired_sd_by_hand(table):
     """diff_sd, ddof 1: sqrt(5/3) for d = [1, 2, 3, 4], sqrt(7.7) for [1, -2, 3, 4, 5],
     sqrt(0.5) for the two pairs [-1, -2]; NaN for one pair."""
     result = paired_comparison(table, "delay_s")
-    assert get(result, scenario="1-1", arrivals="random").diff_sd == pytest.approx(
-        math.sqrt(5 / 3))
+    assert get(result, scenario="1-1", arrivals="random").diff_sd == pytest.approx(math.sqrt(5 / 3))
     assert get(result, scenario="1-2").diff_sd == pytest.approx(math.sqrt(7.7))
-    assert get(result, scenario="1-1", arrivals="platoon").diff_sd == pytest.approx(
-        math.sqrt(0.5))
+    assert get(result, scenario="1-1", arrivals="platoon").diff_sd == pytest.approx(math.sqrt(0.5))
     assert math.isnan(get(result, scenario="1-4").diff_sd)
 
 
@@ -421,10 +469,19 @@ def test_one_pair_and_no_common_seed_give_nan_without_warnings(table, recwarn):
     """A group of one pair (1-4) and a controller that shares no seed with the baseline
     give NaN, not numpy's "Degrees of freedom <= 0" or "Mean of empty slice"."""
     paired_comparison(table, "delay_s")
-    df = pd.DataFrame([{"scenario": "1-1", "arrivals": "random", "street": "overall",
-                        "controller": c, "seed": s, "delay_s": v}
-                       for c, s, v in (("typical", 1, 10.0), ("typical", 2, 12.0),
-                                       ("webster", 3, 11.0))])  # fmt: skip
+    df = pd.DataFrame(
+        [
+            {
+                "scenario": "1-1",
+                "arrivals": "random",
+                "street": "overall",
+                "controller": c,
+                "seed": s,
+                "delay_s": v,
+            }
+            for c, s, v in (("typical", 1, 10.0), ("typical", 2, 12.0), ("webster", 3, 11.0))
+        ]
+    )
     webster = get(statistics.league_table(df, measures=("delay_s",)), controller="webster")
     assert webster.n == 1 and webster.n_pairs == 0
     assert math.isnan(webster.baseline_mean) and math.isnan(webster.diff_mean)
@@ -448,18 +505,42 @@ def test_no_pairs_give_empty_tables_with_their_columns():
     """Only typical control ran: nothing to pair, compare or average."""
     df = pd.DataFrame(rows("1-1", "random", [10, 12], []))
     paired = paired_comparison(df, "delay_s")
-    assert paired.empty and list(paired.columns)[-4:] == ["diff_sd", "ci_low", "ci_high",
-                                                          "p_value"]  # fmt: skip
+    assert paired.empty and list(paired.columns)[-4:] == ["diff_sd", "ci_low", "ci_high", "p_value"]
     table = comparison_table(df, ("delay_s", "stops"))
     assert table.empty and list(table.columns) == [*paired.columns, "p_holm"]
     average = average_improvements(df, measures=("delay_s",))
     assert average.empty and list(average.columns) == [
-        "arrivals", "street", "measure", "improvement_pct", "n_scenarios", "min_pct", "max_pct"]
+        "arrivals",
+        "street",
+        "measure",
+        "improvement_pct",
+        "n_scenarios",
+        "min_pct",
+        "max_pct",
+    ]
     league = statistics.league_table(df.assign(controller="ql"), measures=("delay_s",))
     assert league.empty and list(league.columns) == [
-        "profile", "scenario", "arrivals", "params_source", "street", "measure", "controller",
-        "n", "mean", "ci_low", "ci_high", "rank", "n_pairs", "baseline_mean", "diff_mean",
-        "diff_ci_low", "diff_ci_high", "p_value", "p_holm", "improvement_pct"]  # fmt: skip
+        "profile",
+        "scenario",
+        "arrivals",
+        "params_source",
+        "street",
+        "measure",
+        "controller",
+        "n",
+        "mean",
+        "ci_low",
+        "ci_high",
+        "rank",
+        "n_pairs",
+        "baseline_mean",
+        "diff_mean",
+        "diff_ci_low",
+        "diff_ci_high",
+        "p_value",
+        "p_holm",
+        "improvement_pct",
+    ]
 
 
 def test_comparison_table_rows_have_one_label_each(table):
@@ -477,15 +558,27 @@ def test_average_improvements_refuses_two_sources_in_the_perturbed_scenarios(tab
     mixed = pd.concat([table, pd.DataFrame(rows("1-2", "random", [5], [4], source="paper"))])
     with pytest.raises(ValueError) as error:
         average_improvements(mixed, measures=("delay_s",))
-    assert str(error.value) == ("several params_source values in perturbed scenarios: "
-                                "['best', 'paper']; filter the table to one")  # fmt: skip
+    assert str(error.value) == (
+        "several params_source values in perturbed scenarios: "
+        "['best', 'paper']; filter the table to one"
+    )
 
 
 def test_max_outs_of_a_controller_that_did_not_run():
     """ql ran on the minor street only; typical nowhere: no mean, zero runs (integers)."""
-    df = pd.DataFrame([{"scenario": "1-1", "arrivals": "random", "street": street,
-                        "controller": "ql", "seed": 1, "max_outs": 7} for street in
-                       ("minor", "major")][:1])  # fmt: skip
+    df = pd.DataFrame(
+        [
+            {
+                "scenario": "1-1",
+                "arrivals": "random",
+                "street": street,
+                "controller": "ql",
+                "seed": 1,
+                "max_outs": 7,
+            }
+            for street in ("minor", "major")
+        ][:1]
+    )
     result = max_outs(df)
     r = get(result, street="minor")
     assert math.isnan(r.typical) and r.n_typical == 0 and (r.ql, r.n_ql) == (7, 1)
@@ -499,16 +592,30 @@ def test_league_table_goes_on_past_a_controller_absent_from_a_group():
     """max_pressure (first in the controllers' order) ran in 1-1 only; 1-2 still ranks the
     other two. Ranks are integers."""
     data = []
-    for scenario, controllers in (("1-1", ("max_pressure", "ql", "typical")),
-                                  ("1-2", ("ql", "typical"))):  # fmt: skip
+    for scenario, controllers in (
+        ("1-1", ("max_pressure", "ql", "typical")),
+        ("1-2", ("ql", "typical")),
+    ):
         for k, controller in enumerate(controllers):
-            data += [{"scenario": scenario, "arrivals": "random", "street": "overall",
-                      "controller": controller, "seed": s, "delay_s": 10.0 + k + s}
-                     for s in (1, 2)]  # fmt: skip
+            data += [
+                {
+                    "scenario": scenario,
+                    "arrivals": "random",
+                    "street": "overall",
+                    "controller": controller,
+                    "seed": s,
+                    "delay_s": 10.0 + k + s,
+                }
+                for s in (1, 2)
+            ]
     league = statistics.league_table(pd.DataFrame(data), measures=("delay_s",))
     assert list(zip(league["scenario"], league["controller"], league["rank"])) == [
-        ("1-1", "max_pressure", 1), ("1-1", "ql", 2), ("1-1", "typical", 3),
-        ("1-2", "ql", 1), ("1-2", "typical", 2)]  # fmt: skip
+        ("1-1", "max_pressure", 1),
+        ("1-1", "ql", 2),
+        ("1-1", "typical", 3),
+        ("1-2", "ql", 1),
+        ("1-2", "typical", 2),
+    ]
     assert league["rank"].dtype.kind == "i"
 
 
@@ -516,11 +623,36 @@ def test_penetration_sweep_columns_empty_or_not():
     from tuner.stages.statistics import penetration_sweep
 
     main, sweep = sweep_tables()
-    columns = ["profile", "scenario", "arrivals", "params_source", "estimator", "penetration",
-               "street", "measure", "n", "typical_mean", "ql_mean", "improvement_pct",
-               "diff_mean", "diff_sd", "ci_low", "ci_high", "p_value", "p_holm",
-               "improvement_ci_low", "improvement_ci_high", "loss_n", "loss_mean", "loss_sd",
-               "loss_ci_low", "loss_ci_high", "loss_p", "loss_p_holm", "true_ql_mean"]  # fmt: skip
+    columns = [
+        "profile",
+        "scenario",
+        "arrivals",
+        "params_source",
+        "estimator",
+        "penetration",
+        "street",
+        "measure",
+        "n",
+        "typical_mean",
+        "ql_mean",
+        "improvement_pct",
+        "diff_mean",
+        "diff_sd",
+        "ci_low",
+        "ci_high",
+        "p_value",
+        "p_holm",
+        "improvement_ci_low",
+        "improvement_ci_high",
+        "loss_n",
+        "loss_mean",
+        "loss_sd",
+        "loss_ci_low",
+        "loss_ci_high",
+        "loss_p",
+        "loss_p_holm",
+        "true_ql_mean",
+    ]
     assert list(penetration_sweep(main, sweep, ("delay_s",)).columns) == columns
     assert list(penetration_sweep(main, sweep.iloc[0:0], ("delay_s",)).columns) == columns
 
@@ -541,11 +673,24 @@ def test_penetration_sweep_puts_the_reference_last_whatever_the_estimators_name(
     main, sweep = sweep_tables()
     result = penetration_sweep(main, sweep.assign(estimator="window"), ("delay_s",))
     assert list(zip(result["estimator"], result["penetration"])) == [
-        ("window", 0.5), ("window", 1.0), ("true", 1.0)]
+        ("window", 0.5),
+        ("window", 1.0),
+        ("true", 1.0),
+    ]
 
 
 def test_max_outs_rows_in_the_order_the_groups_come():
-    df = pd.DataFrame([{"scenario": scenario, "arrivals": "random", "street": "minor",
-                        "controller": "typical", "seed": 1, "max_outs": m}
-                       for scenario, m in (("1-2", 5), ("1-1", 9), ("1-0", 1))])  # fmt: skip
+    df = pd.DataFrame(
+        [
+            {
+                "scenario": scenario,
+                "arrivals": "random",
+                "street": "minor",
+                "controller": "typical",
+                "seed": 1,
+                "max_outs": m,
+            }
+            for scenario, m in (("1-2", 5), ("1-1", 9), ("1-0", 1))
+        ]
+    )
     assert list(max_outs(df)["scenario"]) == ["1-2", "1-1", "1-0"]

@@ -14,9 +14,13 @@ def study_of(*trials) -> optuna.Study:
     """Finished trials in turn: (per-seed values, pruned)."""
     study = optuna.create_study()
     for values, pruned in trials:
-        study.add_trial(optuna.trial.create_trial(
-            value=sum(values) / len(values), intermediate_values=dict(enumerate(values)),
-            user_attrs={"pruned": pruned}))  # fmt: skip
+        study.add_trial(
+            optuna.trial.create_trial(
+                value=sum(values) / len(values),
+                intermediate_values=dict(enumerate(values)),
+                user_attrs={"pruned": pruned},
+            )
+        )
     return study
 
 
@@ -39,8 +43,11 @@ def test_no_study_converges_before_its_minimum_of_finished_trials():
     # nothing: Optuna's Terminator waits for 20 too
     study = study_of(BEFORE, *[WORSE] * 18)
     assert not converged(study, PATIENCE)  # 19 finished
-    study.add_trial(optuna.trial.create_trial(value=15.0, intermediate_values={0: 15.0},
-                                              user_attrs={"pruned": True}))  # fmt: skip
+    study.add_trial(
+        optuna.trial.create_trial(
+            value=15.0, intermediate_values={0: 15.0}, user_attrs={"pruned": True}
+        )
+    )
     assert converged(study, PATIENCE)  # 20
 
 
@@ -49,8 +56,11 @@ def test_a_study_spends_at_least_half_its_cap_before_it_may_stop():
     study = study_of(BEFORE, *[WORSE] * 58)  # converged by any patience short of 58
     assert converged(study, PATIENCE)
     assert not converged(study, PATIENCE, minimum_trials(120))  # 59 finished
-    study.add_trial(optuna.trial.create_trial(value=15.0, intermediate_values={0: 15.0},
-                                              user_attrs={"pruned": True}))  # fmt: skip
+    study.add_trial(
+        optuna.trial.create_trial(
+            value=15.0, intermediate_values={0: 15.0}, user_attrs={"pruned": True}
+        )
+    )
     assert converged(study, PATIENCE, minimum_trials(120))  # 60
 
 

@@ -40,8 +40,10 @@ def test_opens_by_socket_and_by_tcp(postgres_server):
 
 def test_wrong_password(postgres_server):
     message = error_of(postgres_server.tcp_url(password=BAD_PASSWORD))
-    assert message == (f"--storage: cannot open postgresql://postgres:***@127.0.0.1:"
-                       f"{postgres_server.port}/tuner: wrong user name or password")  # fmt: skip
+    assert message == (
+        f"--storage: cannot open postgresql://postgres:***@127.0.0.1:"
+        f"{postgres_server.port}/tuner: wrong user name or password"
+    )
 
 
 def test_missing_database(postgres_server):
@@ -72,8 +74,13 @@ def test_driver_not_installed():
 def test_each_command_says_one_line_and_exits_2(postgres_server, write_experiment, capsys):
     url = postgres_server.tcp_url(password=BAD_PASSWORD)
     experiment = str(write_experiment())
-    commands = (["tune", experiment], ["run", experiment], ["robustness", experiment],
-                ["report", experiment], ["calibrate", str(CALIBRATION)])
+    commands = (
+        ["tune", experiment],
+        ["run", experiment],
+        ["robustness", experiment],
+        ["report", experiment],
+        ["calibrate", str(CALIBRATION)],
+    )
     for command in commands:
         code = cli.main([*command, "--storage", url])
         err = capsys.readouterr().err
@@ -84,8 +91,10 @@ def test_each_command_says_one_line_and_exits_2(postgres_server, write_experimen
 def test_processes_create_the_tables_at_once(postgres_url):
     """Without a lock around it, 1 to 3 of 4 processes fail (UniqueViolation)."""
     code = f"from tuner.search.storage import open_storage; open_storage({postgres_url!r})"
-    processes = [subprocess.Popen([sys.executable, "-c", code], stderr=subprocess.PIPE,
-                                  text=True) for _ in range(4)]  # fmt: skip
+    processes = [
+        subprocess.Popen([sys.executable, "-c", code], stderr=subprocess.PIPE, text=True)
+        for _ in range(4)
+    ]
     errors = [p.communicate(timeout=120)[1] for p in processes]
     assert [p.returncode for p in processes] == [0] * 4, errors
     assert open_storage(postgres_url).get_all_studies() == []
@@ -93,11 +102,17 @@ def test_processes_create_the_tables_at_once(postgres_url):
 
 def test_the_study_lock_excludes_and_dies_with_its_holder(postgres_url):
     holder = subprocess.Popen(
-        [sys.executable, "-c", "import sys; from tuner.search.claim import StudyLock; "
-         f"StudyLock({postgres_url!r}, 's').acquire(); print('held', flush=True); "
-         "sys.stdin.read()"],  # holds it until killed
-        stdin=subprocess.PIPE, stdout=subprocess.PIPE, text=True,
-    )  # fmt: skip
+        [
+            sys.executable,
+            "-c",
+            "import sys; from tuner.search.claim import StudyLock; "
+            f"StudyLock({postgres_url!r}, 's').acquire(); print('held', flush=True); "
+            "sys.stdin.read()",
+        ],  # holds it until killed
+        stdin=subprocess.PIPE,
+        stdout=subprocess.PIPE,
+        text=True,
+    )
     with killed_at_exit(holder):
         assert holder.stdout.readline() == "held\n"
         lock = StudyLock(postgres_url, "s")

@@ -54,8 +54,10 @@ def test_ingolstadt1_has_three_green_phases_and_its_fixed_program():
 def test_the_papers_built_network_reads_as_two_phases_each_serving_one_link(intersection):
     signal = read_signal(build_network(intersection), SUBJECT_TLS)
     assert signal.link_count == 2
-    assert [(p.protected_links, p.permitted_links) for p in signal.phases] == [((0,), ()),
-                                                                               ((1,), ())]
+    assert [(p.protected_links, p.permitted_links) for p in signal.phases] == [
+        ((0,), ()),
+        ((1,), ()),
+    ]
     assert [p.lanes for p in signal.phases] == [("minor_approach_0",), ("major_approach_0",)]
     assert [signal.state(k, "G") for k in range(2)] == ["Gr", "rG"]
 

@@ -24,32 +24,61 @@ DELAY_BASED = {"gmax1": 20, "gmax2": 8, "detector_range_m": 100.0, "min_time_los
 PROGRAMS = {"sumo-actuated": ACTUATED, "sumo-delay-based": DELAY_BASED}
 # The paper's subject signal as its built network has it: link 0 the minor street, link 1
 # the major one (test_sumo_net reads it so).
-PAPER_SIGNAL = Signal("C", 2, (GreenPhase("major", (1,), (), ("major_approach_0",), 10.0),
-                               GreenPhase("minor", (0,), (), ("minor_approach_0",), 5.0)))
+PAPER_SIGNAL = Signal(
+    "C",
+    2,
+    (
+        GreenPhase("major", (1,), (), ("major_approach_0",), 10.0),
+        GreenPhase("minor", (0,), (), ("minor_approach_0",), 5.0),
+    ),
+)
 
 
 @pytest.mark.parametrize(
     "controller, change, message",
     [
-        ("sumo-actuated", {"gmax1": 9},
-         "params.gmax1: 9 s is below the min green of 10 s; raise it"),
-        ("sumo-delay-based", {"gmax2": 301},
-         "params.gmax2: 301 s is above the upper bound UB = 300 s; lower it"),
+        (
+            "sumo-actuated",
+            {"gmax1": 9},
+            "params.gmax1: 9 s is below the min green of 10 s; raise it",
+        ),
+        (
+            "sumo-delay-based",
+            {"gmax2": 301},
+            "params.gmax2: 301 s is above the upper bound UB = 300 s; lower it",
+        ),
         ("sumo-actuated", {"max_gap_s": 0}, "params.max_gap_s: must be > 0, got 0"),
         ("sumo-actuated", {"detector_gap_s": -1}, "params.detector_gap_s: must be >= 0, got -1"),
-        ("sumo-actuated", {"passing_time_s": math.nan},
-         "params.passing_time_s: must be a finite number, got nan"),
-        ("sumo-delay-based", {"detector_range_m": 0},
-         "params.detector_range_m: must be > 0, got 0"),
-        ("sumo-delay-based", {"min_time_loss_s": -0.5},
-         "params.min_time_loss_s: must be >= 0, got -0.5"),
-        ("sumo-delay-based", {"max_gap_s": 3},
-         "params: sumo-delay-based takes exactly gmax1, gmax2, detector_range_m, min_time_loss_s;"
-         " got gmax1, gmax2, detector_range_m, min_time_loss_s, max_gap_s"),
-        ("sumo-nema", {},
-         "controller: unknown SUMO program 'sumo-nema'; choose sumo-actuated or sumo-delay-based"),
+        (
+            "sumo-actuated",
+            {"passing_time_s": math.nan},
+            "params.passing_time_s: must be a finite number, got nan",
+        ),
+        (
+            "sumo-delay-based",
+            {"detector_range_m": 0},
+            "params.detector_range_m: must be > 0, got 0",
+        ),
+        (
+            "sumo-delay-based",
+            {"min_time_loss_s": -0.5},
+            "params.min_time_loss_s: must be >= 0, got -0.5",
+        ),
+        (
+            "sumo-delay-based",
+            {"max_gap_s": 3},
+            "params: sumo-delay-based takes exactly gmax1, gmax2, detector_range_m, "
+            "min_time_loss_s;"
+            " got gmax1, gmax2, detector_range_m, min_time_loss_s, max_gap_s",
+        ),
+        (
+            "sumo-nema",
+            {},
+            "controller: unknown SUMO program 'sumo-nema'; "
+            "choose sumo-actuated or sumo-delay-based",
+        ),
     ],
-)  # fmt: skip
+)
 def test_bad_parameters_are_one_line_errors_naming_the_field(controller, change, message):
     params = {**PROGRAMS.get(controller, ACTUATED), **change}
     with pytest.raises(InputError, match=f"^{re.escape(message)}$"):
@@ -57,8 +86,10 @@ def test_bad_parameters_are_one_line_errors_naming_the_field(controller, change,
 
 
 def test_no_parameters_are_named_as_none_and_a_max_green_may_equal_the_upper_bound():
-    expected = ("params: sumo-actuated takes exactly gmax1, gmax2, max_gap_s, detector_gap_s, "
-                "passing_time_s; got none")  # fmt: skip
+    expected = (
+        "params: sumo-actuated takes exactly gmax1, gmax2, max_gap_s, detector_gap_s, "
+        "passing_time_s; got none"
+    )
     with pytest.raises(InputError, match=f"^{re.escape(expected)}$"):
         make_program("sumo-actuated", {}, TIMING)
     at_upper_bound = {**ACTUATED, "gmax1": 300}  # UB = 300 s
@@ -79,9 +110,13 @@ def test_the_default_search_ranges_hold_valid_programs(controller, intersection)
 def test_the_program_cycles_green_yellow_all_red_for_each_street():
     phases = make_program("sumo-actuated", ACTUATED, TIMING).phases()
     assert [(p.phase, p.interval, p.duration_s, p.min_s, p.max_s) for p in phases] == [
-        (0, "G", 10.0, 10.0, 20.0), (0, "y", 2.0, None, None), (0, "r", 1.0, None, None),
-        (1, "G", 5.0, 5.0, 8.0), (1, "y", 2.0, None, None), (1, "r", 1.0, None, None),
-    ]  # fmt: skip
+        (0, "G", 10.0, 10.0, 20.0),
+        (0, "y", 2.0, None, None),
+        (0, "r", 1.0, None, None),
+        (1, "G", 5.0, 5.0, 8.0),
+        (1, "y", 2.0, None, None),
+        (1, "r", 1.0, None, None),
+    ]
     no_all_red = Timing((10.0, 5.0), 2.0, 0.0, 3.0, 300.0)
     phases = make_program("sumo-actuated", ACTUATED, no_all_red).phases()
     assert [p.interval for p in phases] == ["G", "y", "G", "y"]
@@ -92,8 +127,16 @@ def test_each_change_leads_to_the_next_phase_in_turn():
     params = ACTUATED | {"gmax3": 8.0}
     phases = make_program("sumo-actuated", params, three).phases()
     assert [(p.phase, p.interval, p.upcoming) for p in phases] == [
-        (0, "G", None), (0, "y", 1), (0, "r", 1), (1, "G", None), (1, "y", 2), (1, "r", 2),
-        (2, "G", None), (2, "y", 0), (2, "r", 0)]  # fmt: skip
+        (0, "G", None),
+        (0, "y", 1),
+        (0, "r", 1),
+        (1, "G", None),
+        (1, "y", 2),
+        (1, "r", 2),
+        (2, "G", None),
+        (2, "y", 0),
+        (2, "r", 0),
+    ]
 
 
 def test_the_program_file_uses_the_keys_sumo_reads():
@@ -107,8 +150,7 @@ def test_the_program_file_uses_the_keys_sumo_reads():
     assert [p.get("state") for p in logic.iter("phase")] == ["rG", "ry", "rr", "Gr", "yr", "rr"]
 
 
-def _run(intersection, profile, controller, params, seed=3, switches: Path | None = None,
-         **scales):  # fmt: skip
+def _run(intersection, profile, controller, params, seed=3, switches: Path | None = None, **scales):
     """A 15-minute run of a SUMO program; SUMO writes its own record of every switch of
     the subject signal to `switches` if given."""
     demand = Demand(profile, horizon_s=900.0, **scales)
@@ -116,20 +158,30 @@ def _run(intersection, profile, controller, params, seed=3, switches: Path | Non
     program = make_program(controller, params, intersection.timing)
     with pytest.MonkeyPatch.context() as mp:
         if switches is not None:
-            event = (f'<timedEvent type="SaveTLSSwitchStates" source="{SUBJECT_TLS}" '
-                     f'dest="{switches}"/>\n</additional>')  # fmt: skip
-            mp.setattr(loop, "program_additional",
-                       lambda p, s: program_additional(p, s).replace("</additional>", event))
+            event = (
+                f'<timedEvent type="SaveTLSSwitchStates" source="{SUBJECT_TLS}" '
+                f'dest="{switches}"/>\n</additional>'
+            )
+            mp.setattr(
+                loop,
+                "program_additional",
+                lambda p, s: program_additional(p, s).replace("</additional>", event),
+            )
         return loop.run_sumo_program(files, program, seed, demand.end_s, from_entry=False)
 
 
 def _sumo_greens(switches: Path, signal: Signal) -> list[tuple[int, float, float]]:
     """(phase, start, end) of each green, from SUMO's own record of its switches."""
-    states = [(float(e.get("time")), e.get("state"))
-              for e in ET.parse(switches).getroot().iter("tlsState")]  # fmt: skip
+    states = [
+        (float(e.get("time")), e.get("state"))
+        for e in ET.parse(switches).getroot().iter("tlsState")
+    ]
     phase = {signal.state(k, "G"): k for k in range(len(signal.phases))}
-    return [(phase[state], start_s, end_s)
-            for (start_s, state), (end_s, _) in zip(states, states[1:]) if "G" in state]
+    return [
+        (phase[state], start_s, end_s)
+        for (start_s, state), (end_s, _) in zip(states, states[1:])
+        if "G" in state
+    ]
 
 
 @pytest.fixture(scope="module")
@@ -138,8 +190,15 @@ def recorded(intersection, profile1, tmp_path_factory):
     out = {}
     for controller, params in PROGRAMS.items():
         switches = tmp_path_factory.mktemp("switches") / f"{controller}.xml"
-        raw = _run(intersection, profile1, controller, params, switches=switches,
-                   major_scale=1.2, minor_scale=1.2)  # fmt: skip
+        raw = _run(
+            intersection,
+            profile1,
+            controller,
+            params,
+            switches=switches,
+            major_scale=1.2,
+            minor_scale=1.2,
+        )
         out[controller] = (raw, _sumo_greens(switches, subject_signal(intersection)))
     return out
 
@@ -217,8 +276,9 @@ def _mean_green_s(raw):
         ("sumo-delay-based", "min_time_loss_s", 10.0, 0.0, True),
     ],
 )
-def test_each_parameter_reaches_sumo(intersection, profile1, controller, name, first, second,
-                                     shorter_greens_at_first):  # fmt: skip
+def test_each_parameter_reaches_sumo(
+    intersection, profile1, controller, name, first, second, shorter_greens_at_first
+):
     base = {**PROGRAMS[controller], "gmax1": 75, "gmax2": 15}
     a, b = (_run(intersection, profile1, controller, {**base, name: v}) for v in (first, second))
     assert a.greens != b.greens
@@ -237,6 +297,11 @@ def test_evaluate_measures_a_sumo_program_like_tuner_s_controllers(intersection,
         greens_s = cycle["major_green_s"] + cycle["minor_green_s"]
         assert cycle["length_s"] == greens_s + 2 * (timing.yellow_s + timing.all_red_s)
         assert (cycle["major_max_green_s"], cycle["minor_max_green_s"]) == (20, 8)
-    platoon = evaluate(intersection, Demand(profile1, "platoon", horizon_s=900.0),
-                       "sumo-delay-based", DELAY_BASED, seed=3)  # fmt: skip
+    platoon = evaluate(
+        intersection,
+        Demand(profile1, "platoon", horizon_s=900.0),
+        "sumo-delay-based",
+        DELAY_BASED,
+        seed=3,
+    )
     assert platoon.streets["major"].vehicles > 100 and platoon.streets["major"].delay_s > 0

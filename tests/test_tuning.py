@@ -54,8 +54,12 @@ def check_error(capsys, argv, *needles: str) -> str:
 
 def test_bad_arguments_are_one_line_exit_2(tmp_path, capsys, write_experiment):
     path = write_experiment()
-    check_error(capsys, ["tune", str(path), "--storage", "sqlite:////nonexistent/dir/x.db"],
-                "--storage", "/nonexistent/dir")  # fmt: skip
+    check_error(
+        capsys,
+        ["tune", str(path), "--storage", "sqlite:////nonexistent/dir/x.db"],
+        "--storage",
+        "/nonexistent/dir",
+    )
     check_error(capsys, ["tune", str(path), "--storage", "nosuchdb://x"], "--storage")
     check_error(capsys, ["tune", str(path), "--only", "profile7-ql"], "--only", "profile7-ql")
     check_error(capsys, ["tune", str(path), "--jobs", "0"], "--jobs")
@@ -82,10 +86,11 @@ def test_missing_study_helpers_raise_input_error(write_experiment):
 @pytest.mark.sumo
 def test_grid_study_prunes_and_enqueues_the_paper_trial(tmp_path, capsys, write_experiment):
     path = write_experiment(
-        typical_space=GRID_SPACE, seeds=8,
+        typical_space=GRID_SPACE,
+        seeds=8,
         studies='[[study]]\nprofile = "profile1"\ncontroller = "typical"\nsampler = "grid"\n',
         defaults="batch_size = 1",  # each trial pruned against the ones before it
-    )  # fmt: skip
+    )
     assert main(["tune", str(path)]) == 0
     out = capsys.readouterr().out
     assert "profile1-typical: 4/4 trials" in out  # 6 asked for, capped at the 2 x 2 grid
@@ -96,8 +101,11 @@ def test_grid_study_prunes_and_enqueues_the_paper_trial(tmp_path, capsys, write_
     assert all_complete(trials, 4)
     assert (tmp_path / "studies" / "exp.db").is_file()  # ROOT/studies/<name>.db
     assert sorted((t.params["gmax1"], t.params["gmax2"]) for t in trials) == [
-        (10, 5), (10, 15), (75, 5), (75, 15),
-    ]  # fmt: skip
+        (10, 5),
+        (10, 15),
+        (75, 5),
+        (75, 15),
+    ]
 
     paper = [t for t in trials if t.user_attrs.get("paper")]
     assert len(paper) == 1 and paper[0].number == 0
@@ -139,8 +147,9 @@ def test_grid_study_prunes_and_enqueues_the_paper_trial(tmp_path, capsys, write_
 @pytest.mark.sumo
 def test_a_trial_at_parameters_already_simulated_recalls_their_seeds(write_experiment):
     # 6 TPE trials on 4 points, a batch each: the sampler comes back to some
-    path = write_experiment(typical_space="{ gmax1 = [70, 75, 5], gmax2 = [10, 15, 5] }",
-                            defaults="batch_size = 1")  # fmt: skip
+    path = write_experiment(
+        typical_space="{ gmax1 = [70, 75, 5], gmax2 = [10, 15, 5] }", defaults="batch_size = 1"
+    )
     assert main(["tune", str(path)]) == 0
     experiment = load_experiment(path)
     study = experiment.studies[0]
@@ -188,9 +197,12 @@ def test_resume_tops_up_and_a_changed_study_is_refused(capsys, write_experiment)
 
 @pytest.mark.parametrize(
     ("old", "new"),
-    [("exit_m = 200.0", "exit_m = 250.0"), ("{ sigma = 0.3 }", "{ sigma = 0.2 }"),
-     ("[timing]", '[evaluation]\narea = "route"\n\n[timing]')],
-)  # fmt: skip
+    [
+        ("exit_m = 200.0", "exit_m = 250.0"),
+        ("{ sigma = 0.3 }", "{ sigma = 0.2 }"),
+        ("[timing]", '[evaluation]\narea = "route"\n\n[timing]'),
+    ],
+)
 def test_a_study_resumed_on_another_site_is_refused(tmp_path, capsys, write_experiment, old, new):
     site = tmp_path / "site.toml"
     site.write_text((INTERSECTIONS_DIR / "hcm.toml").read_text())
@@ -218,10 +230,12 @@ def test_a_network_site_study_ties_phases_resumes_and_knows_its_files(tmp_path, 
     site_file.parent.mkdir()
     site_file.write_text((INTERSECTIONS_DIR / "cologne1.toml").read_text())
     path = tmp_path / "c1.toml"
-    path.write_text(f'intersection = "{site_file}"\ntraining_seeds = {{ count = 2 }}\n'
-                    '[[study]]\ncontroller = "typical"\ntrials = 2\npruner = "none"\n'
-                    'tie = { gmax3 = "gmax1", gmax4 = "gmax2" }\n'  # the opposite phases
-                    '[robustness]\nseeds = { first = 10000, count = 2 }\n')
+    path.write_text(
+        f'intersection = "{site_file}"\ntraining_seeds = {{ count = 2 }}\n'
+        '[[study]]\ncontroller = "typical"\ntrials = 2\npruner = "none"\n'
+        'tie = { gmax3 = "gmax1", gmax4 = "gmax2" }\n'  # the opposite phases
+        "[robustness]\nseeds = { first = 10000, count = 2 }\n"
+    )
     assert main(["tune", str(path), "--jobs", "1"]) == 0
     first = trials_of(path, "cologne1-typical")
     assert all_complete(first, 2)
@@ -230,8 +244,9 @@ def test_a_network_site_study_ties_phases_resumes_and_knows_its_files(tmp_path, 
         assert sorted(trial.params) == ["gmax1", "gmax2"]  # searched; gmax3, gmax4 tied
         assert all(5 <= value <= 120 for value in trial.params.values())
         params = trial.params | {"gmax3": trial.params["gmax1"], "gmax4": trial.params["gmax2"]}
-        delays_s = [evaluate(site, None, "typical", params, seed).overall.delay_s
-                    for seed in (0, 1)]  # fmt: skip
+        delays_s = [
+            evaluate(site, None, "typical", params, seed).overall.delay_s for seed in (0, 1)
+        ]
         assert trial.value == pytest.approx(sum(delays_s) / 2, abs=1e-12)  # its own demand
     assert main(["tune", str(path), "--jobs", "1", "--trials", "3"]) == 0
     second = trials_of(path, "cologne1-typical")
@@ -243,6 +258,9 @@ def test_a_network_site_study_ties_phases_resumes_and_knows_its_files(tmp_path, 
 
     routes = tmp_path / "networks" / "cologne1" / "cologne1.rou.xml"
     text = routes.read_text()
-    routes.write_text(text.replace(text[text.index("\t<trip "):text.index("\n", text.index(
-        "\t<trip ")) + 1], "", 1))  # one trip fewer: another demand  # fmt: skip
+    routes.write_text(
+        text.replace(
+            text[text.index("\t<trip ") : text.index("\n", text.index("\t<trip ")) + 1], "", 1
+        )
+    )  # one trip fewer: another demand
     check_error(capsys, ["tune", str(path)], "different settings", "intersection")

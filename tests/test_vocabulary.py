@@ -5,9 +5,12 @@ from tuner.vocabulary import is_base, profile_numbers, scenarios
 
 def test_scenario_numbering():
     assert scenarios(1) == [
-        ("1-0", 1.0, 1.0), ("1-1", 1.2, 1.2), ("1-2", 1.2, 0.8), ("1-3", 0.8, 1.2),
+        ("1-0", 1.0, 1.0),
+        ("1-1", 1.2, 1.2),
+        ("1-2", 1.2, 0.8),
+        ("1-3", 0.8, 1.2),
         ("1-4", 0.8, 0.8),
-    ]  # fmt: skip
+    ]
     assert [s[0] for s in scenarios(3)] == ["3-0", "3-1", "3-2", "3-3", "3-4"]
     assert scenarios(2, 0.25)[2] == ("2-2", 1.25, 0.75)
     assert profile_numbers(("profile2", "profile3")) == {"profile2": 2, "profile3": 3}

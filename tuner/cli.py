@@ -53,35 +53,41 @@ def _add_evaluate(subparsers) -> None:
         help="a profile name from scenarios/profiles/ or a path to a profile .toml file "
         "(required but on a SUMO-network site, whose demand is its route files or a four-leg "
         "junction's counts)",
-    )  # fmt: skip
+    )
     parser.add_argument(
-        "--controller", required=True,
+        "--controller",
+        required=True,
         help="a controller of tuner.controllers.registry: " + ", ".join(CONTROLLERS),
-    )  # fmt: skip
+    )
     parser.add_argument(
-        "--params", default="",
+        "--params",
+        default="",
         help="the controller's parameters as name=value pairs separated by commas (each "
         "controller's are listed below); none for a controller without parameters",
-    )  # fmt: skip
+    )
     parser.add_argument("--seed", type=int, required=True, help="SUMO's random seed")
     parser.add_argument("--arrivals", help="random (default) or platoon")
     parser.add_argument("--major-scale", type=float, help="major volume factor (default 1)")
     parser.add_argument("--minor-scale", type=float, help="minor volume factor (default 1)")
     parser.add_argument("--horizon", type=float, help="simulated seconds (default: the profile)")
     parser.add_argument(
-        "--intersection", metavar="NAME|PATH",
+        "--intersection",
+        metavar="NAME|PATH",
         help="an intersection name from scenarios/intersections/ (calibrated, the default; "
         "hcm; cologne1, a SUMO-network site; main-and-5th, a four-leg junction) or a path to "
         "an intersection .toml file",
-    )  # fmt: skip
+    )
     parser.add_argument(
-        "--queue-source", default="true",
+        "--queue-source",
+        default="true",
         help="QL's end-of-red queues: true (default) or a CV estimator est1, est2, est3",
-    )  # fmt: skip
+    )
     parser.add_argument(
-        "--penetration", type=float, default=1.0,
+        "--penetration",
+        type=float,
+        default=1.0,
         help="CV penetration rate p in (0, 1] for --queue-source est1/est2/est3",
-    )  # fmt: skip
+    )
     parser.add_argument("--json", type=Path, help="also write every measure to this JSON file")
     parser.set_defaults(func=_evaluate)
 
@@ -102,12 +108,16 @@ def _evaluate(args) -> None:
         raise InputError(f"--intersection: {error}") from None
     demand = None
     if isinstance(intersection, NetworkSite):
-        given = [f"--{name.replace('_', '-')}" for name in
-                 ("profile", "arrivals", "major_scale", "minor_scale", "horizon")
-                 if getattr(args, name) is not None]  # fmt: skip
+        given = [
+            f"--{name.replace('_', '-')}"
+            for name in ("profile", "arrivals", "major_scale", "minor_scale", "horizon")
+            if getattr(args, name) is not None
+        ]
         if given:
-            raise InputError(f"{given[0]}: a SUMO-network site's demand is its route files (a "
-                             "four-leg junction's, its counts); leave it out")  # fmt: skip
+            raise InputError(
+                f"{given[0]}: a SUMO-network site's demand is its route files (a "
+                "four-leg junction's, its counts); leave it out"
+            )
     else:
         if args.profile is None:
             raise InputError("--profile: required; give a profile name or file")
@@ -161,8 +171,10 @@ def main(argv: list[str] | None = None) -> int:
         print(f"tuner: error: {error}", file=sys.stderr)
         return 1
     except KeyboardInterrupt:
-        print("tuner: interrupted; finished work is saved, rerun the same command to resume",
-              file=sys.stderr)  # fmt: skip
+        print(
+            "tuner: interrupted; finished work is saved, rerun the same command to resume",
+            file=sys.stderr,
+        )
         return 130
     return 0
 

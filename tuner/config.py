@@ -54,8 +54,11 @@ def read_csv(path: Path, columns: tuple[str, ...], what: str) -> list[Table]:
     path = Path(path)
     try:
         with open(path, newline="") as handle:
-            numbered = [(n, line) for n, line in enumerate(handle, start=1)
-                        if line.strip() and not line.startswith("#")]  # fmt: skip
+            numbered = [
+                (n, line)
+                for n, line in enumerate(handle, start=1)
+                if line.strip() and not line.startswith("#")
+            ]
     except FileNotFoundError:
         raise InputError(f"{path}: no such {what} file; check the path") from None
     if len(numbered) < 2:
@@ -66,11 +69,15 @@ def read_csv(path: Path, columns: tuple[str, ...], what: str) -> list[Table]:
     head.allow(columns, "column")
     tables = []
     for (line, _), values in zip(numbered[1:], rows):
-        row = Table(dict(zip(header, (v.strip() for v in values))), f"{path.name}:{line}",
-                    text=True)  # fmt: skip
-        row.check(len(values) == len(header), None,
-                  f"{len(values)} values under a header of {len(header)} columns",
-                  "quote a value that holds a comma")  # fmt: skip
+        row = Table(
+            dict(zip(header, (v.strip() for v in values))), f"{path.name}:{line}", text=True
+        )
+        row.check(
+            len(values) == len(header),
+            None,
+            f"{len(values)} values under a header of {len(header)} columns",
+            "quote a value that holds a comma",
+        )
         tables.append(row)
     return tables
 
@@ -114,8 +121,14 @@ class Table:
     errors in them are located there.
     """
 
-    def __init__(self, data: dict, file: str, name: str = "", text: bool = False,
-                 defaults: Table | None = None):  # fmt: skip
+    def __init__(
+        self,
+        data: dict,
+        file: str,
+        name: str = "",
+        text: bool = False,
+        defaults: Table | None = None,
+    ):
         self.data = data
         self.file = file
         self.name = name
@@ -189,8 +202,12 @@ class Table:
         ok = isinstance(value, int if integer else (int, float)) and not isinstance(value, bool)
         self.check(ok and math.isfinite(value), key, f"{expected}, got {as_written(value)}")
         gt, ge, lt, le = (bounds.get(k) for k in ("gt", "ge", "lt", "le"))
-        inside = ((gt is None or value > gt) and (ge is None or value >= ge)
-                  and (lt is None or value < lt) and (le is None or value <= le))  # fmt: skip
+        inside = (
+            (gt is None or value > gt)
+            and (ge is None or value >= ge)
+            and (lt is None or value < lt)
+            and (le is None or value <= le)
+        )
         self.check(inside, key, f"must be {range_text}, got {value:g}")
         return value
 
@@ -245,8 +262,12 @@ class Table:
         if values is None:
             return default
         out = tuple(self._string(f"{key}[{i}]", v, choices) for i, v in enumerate(values))
-        self.check(len(set(out)) == len(out), key, f"{as_written(values)} names one twice",
-                   "give each once")  # fmt: skip
+        self.check(
+            len(set(out)) == len(out),
+            key,
+            f"{as_written(values)} names one twice",
+            "give each once",
+        )
         return out
 
     def table(self, key: str, default=MISSING) -> Table:
@@ -279,11 +300,19 @@ class Table:
         spec = self._raw(key, MISSING)
         form = "[low, high] or [low, high, step]" if step else "[low, high]"
         lengths = (2, 3) if step else (2,)
-        self.check(isinstance(spec, list) and len(spec) in lengths, key,
-                   f"got {as_written(spec)}", f"write {form}")  # fmt: skip
+        self.check(
+            isinstance(spec, list) and len(spec) in lengths,
+            key,
+            f"got {as_written(spec)}",
+            f"write {form}",
+        )
         low, high, *rest = (float(self._number(key, v)) for v in spec)
-        self.check(low < high, key, f"low {low:g} must be below high {high:g} (inverted range)",
-                   f"write {form}")  # fmt: skip
+        self.check(
+            low < high,
+            key,
+            f"low {low:g} must be below high {high:g} (inverted range)",
+            f"write {form}",
+        )
         if not rest:
             return low, high, None
         divides = rest[0] > 0 and float((high - low) / rest[0]).is_integer()

@@ -48,15 +48,46 @@ from tuner.site.profile import Profile, load_profile
 SITE_DEMAND = "site"
 # The scenarios where QL control matters most (the paper's Figs. 7-10).
 SWEEP_SCENARIOS = ("1-1", "3-1")
-FIELDS = ("name", "intersection", "horizon_s", "training_seeds", "defaults", "study",
-          "robustness", "estimation")  # fmt: skip
-STUDY_FIELDS = ("name", "profile", "controller", "space", "trials", "sampler", "sampler_seed",
-                "pruner", "p_threshold", "parallel", "batch_size", "stop", "arrivals",
-                "enqueue_paper", "tie")  # fmt: skip
-ROBUSTNESS_FIELDS = ("seeds", "perturbation", "arrivals", "penetration_rates", "sweep_scenarios",
-                     "estimator", "controllers")  # fmt: skip
-ROOT_HELP = ("the directory for outputs: ROOT/studies/<name>.db, ROOT/results/<name>/ and "
-             "ROOT/reports/<name>/ (default: the current directory)")  # fmt: skip
+FIELDS = (
+    "name",
+    "intersection",
+    "horizon_s",
+    "training_seeds",
+    "defaults",
+    "study",
+    "robustness",
+    "estimation",
+)
+STUDY_FIELDS = (
+    "name",
+    "profile",
+    "controller",
+    "space",
+    "trials",
+    "sampler",
+    "sampler_seed",
+    "pruner",
+    "p_threshold",
+    "parallel",
+    "batch_size",
+    "stop",
+    "arrivals",
+    "enqueue_paper",
+    "tie",
+)
+ROBUSTNESS_FIELDS = (
+    "seeds",
+    "perturbation",
+    "arrivals",
+    "penetration_rates",
+    "sweep_scenarios",
+    "estimator",
+    "controllers",
+)
+ROOT_HELP = (
+    "the directory for outputs: ROOT/studies/<name>.db, ROOT/results/<name>/ and "
+    "ROOT/reports/<name>/ (default: the current directory)"
+)
 
 
 @dataclass(frozen=True)
@@ -223,14 +254,24 @@ def _ties(table: Table, names: list[str]) -> tuple[tuple[str, str], ...]:
     pairs = []
     for tied in ties.data:
         source = ties.string(tied, choices=names)
-        ties.check(source != tied and source not in ties.data, tied,
-                   f"{source} is not searched (tied itself)", "tie it to a searched one")
+        ties.check(
+            source != tied and source not in ties.data,
+            tied,
+            f"{source} is not searched (tied itself)",
+            "tie it to a searched one",
+        )
         pairs.append((tied, source))
     return tuple(pairs)
 
 
-def _space(space: Table | None, controller: str, sampler: str, context, where: str,
-           ties: tuple[tuple[str, str], ...] = ()) -> tuple[Parameter, ...]:  # fmt: skip
+def _space(
+    space: Table | None,
+    controller: str,
+    sampler: str,
+    context,
+    where: str,
+    ties: tuple[tuple[str, str], ...] = (),
+) -> tuple[Parameter, ...]:
     """The search space (the registry's default ranges where the file gives none,
     `where` naming the study in errors), the tied parameters left out; its low and
     high bounds must each make a valid controller."""
@@ -242,27 +283,42 @@ def _space(space: Table | None, controller: str, sampler: str, context, where: s
         for spec in specs:
             low, high = map(float, spec.search_range)
             if sampler == "grid" and not spec.integer:
-                raise InputError(f"{where}: the grid sampler needs a step for "
-                                 f"{spec.name}; write space.{controller}.{spec.name} = "
-                                 "[low, high, step]")
-            parameters.append(Parameter(spec.name, low, high, 1.0 if sampler == "grid" else None,
-                                        spec.integer))  # fmt: skip
+                raise InputError(
+                    f"{where}: the grid sampler needs a step for "
+                    f"{spec.name}; write space.{controller}.{spec.name} = "
+                    "[low, high, step]"
+                )
+            parameters.append(
+                Parameter(spec.name, low, high, 1.0 if sampler == "grid" else None, spec.integer)
+            )
     else:
         for name in tied:
-            space.check(name not in space, name, f"{name} is tied to {tied[name]}",
-                        "give its range to that one, or untie it")  # fmt: skip
+            space.check(
+                name not in space,
+                name,
+                f"{name} is tied to {tied[name]}",
+                "give its range to that one, or untie it",
+            )
         space.allow([spec.name for spec in specs], "parameter")
         for spec in specs:
             name = spec.name
             low, high, step = space.interval(name, step=True)
             if spec.integer:
-                space.check(low.is_integer() and high.is_integer(), name,
-                            f"{name} is whole-numbered ({spec.unit})",
-                            "use whole-number bounds")  # fmt: skip
-                space.check(step is None or step.is_integer(), name,
-                            f"step {step or 0:g} must be whole")  # fmt: skip
-            space.check(sampler != "grid" or step is not None, name,
-                        "the grid sampler needs a step", "write [low, high, step]")  # fmt: skip
+                space.check(
+                    low.is_integer() and high.is_integer(),
+                    name,
+                    f"{name} is whole-numbered ({spec.unit})",
+                    "use whole-number bounds",
+                )
+                space.check(
+                    step is None or step.is_integer(), name, f"step {step or 0:g} must be whole"
+                )
+            space.check(
+                sampler != "grid" or step is not None,
+                name,
+                "the grid sampler needs a step",
+                "write [low, high, step]",
+            )
             parameters.append(Parameter(name, low, high, step, spec.integer))
     # Every corner: the parameters' constraints are linear (a step below a limit,
     # say), so a box whose corners are valid controllers holds no invalid point.
@@ -278,19 +334,31 @@ def _space(space: Table | None, controller: str, sampler: str, context, where: s
     return tuple(parameters)
 
 
-def _study(table: Table, training_seeds, intersection: Intersection | NetworkSite,
-           site_name: str) -> Study:  # fmt: skip
+def _study(
+    table: Table, training_seeds, intersection: Intersection | NetworkSite, site_name: str
+) -> Study:
     controller = table.string("controller", choices=registry.CONTROLLERS)
-    table.check(registry.get(controller).tuned, "controller",
-                f"{controller} is computed, not tuned",
-                f"drop the study and list {controller} in robustness.controllers")  # fmt: skip
+    table.check(
+        registry.get(controller).tuned,
+        "controller",
+        f"{controller} is computed, not tuned",
+        f"drop the study and list {controller} in robustness.controllers",
+    )
     if isinstance(intersection, NetworkSite):
         for key in ("profile", "arrivals"):
-            table.check(key not in table, key, "a SUMO-network site's demand is its own (its "
-                        "route files, a four-leg junction's counts)", "leave it out")  # fmt: skip
-        table.check(registry.get(controller).tuned_on(intersection), "controller",
-                    f"{controller} runs the network's own program here: nothing to tune",
-                    f"drop the study and list {controller} in robustness.controllers")
+            table.check(
+                key not in table,
+                key,
+                "a SUMO-network site's demand is its own (its "
+                "route files, a four-leg junction's counts)",
+                "leave it out",
+            )
+        table.check(
+            registry.get(controller).tuned_on(intersection),
+            "controller",
+            f"{controller} runs the network's own program here: nothing to tune",
+            f"drop the study and list {controller} in robustness.controllers",
+        )
         profile, demand = None, None
     else:
         profile = table.located("profile", load_profile, table.string("profile"))
@@ -323,8 +391,9 @@ def _study(table: Table, training_seeds, intersection: Intersection | NetworkSit
         p_threshold=p_threshold,
         parallel=parallel,
         batch_size=batch_size,
-        arrivals=SITE_DEMAND if profile is None else table.string("arrivals", "random",
-                                                                  choices=ARRIVALS),
+        arrivals=SITE_DEMAND
+        if profile is None
+        else table.string("arrivals", "random", choices=ARRIVALS),
         training_seeds=training_seeds,
         enqueue_paper=table.boolean("enqueue_paper", True),
         demand=site_name if profile is None else profile.name,
@@ -352,25 +421,41 @@ def _held_out(rob: Table, training_seeds: tuple[int, ...]) -> tuple[tuple[int, .
     else:
         seeds, until = rob.seeds("seeds", 10_000), "all"
     overlap = set(seeds) & set(training_seeds)
-    rob.check(not overlap, "seeds", f"overlaps the training seeds ({min(overlap or [0])}...)",
-              "held-out seeds must be disjoint: raise robustness.seeds.first")  # fmt: skip
+    rob.check(
+        not overlap,
+        "seeds",
+        f"overlaps the training seeds ({min(overlap or [0])}...)",
+        "held-out seeds must be disjoint: raise robustness.seeds.first",
+    )
     return seeds, until
 
 
-def _robustness(rob: Table, training_seeds: tuple[int, ...], studies,
-                intersection: Intersection) -> Robustness:  # fmt: skip
+def _robustness(
+    rob: Table, training_seeds: tuple[int, ...], studies, intersection: Intersection
+) -> Robustness:
     rob.allow(ROBUSTNESS_FIELDS)
     seeds, until = _held_out(rob, training_seeds)
     rates = rob.numbers("penetration_rates", (), gt=0, le=1)
-    rob.check(until == "all" or not rates, "seeds.until", "decided does not drive the "
-              "penetration sweep", "leave until out, or drop penetration_rates")  # fmt: skip
-    rob.check(len(set(rates)) == len(rates), "penetration_rates", "a rate is given twice",
-              "give each once")  # fmt: skip
+    rob.check(
+        until == "all" or not rates,
+        "seeds.until",
+        "decided does not drive the penetration sweep",
+        "leave until out, or drop penetration_rates",
+    )
+    rob.check(
+        len(set(rates)) == len(rates),
+        "penetration_rates",
+        "a rate is given twice",
+        "give each once",
+    )
     scenarios = rob.strings("sweep_scenarios", SWEEP_SCENARIOS)
     for i, label in enumerate(scenarios):
-        rob.check(re.fullmatch(r"\d+-[0-4]", label) is not None, f"sweep_scenarios[{i}]",
-                  f"{label!r} is not a scenario label",
-                  "write one like '1-1' (profile number, then demand level 0-4)")  # fmt: skip
+        rob.check(
+            re.fullmatch(r"\d+-[0-4]", label) is not None,
+            f"sweep_scenarios[{i}]",
+            f"{label!r} is not a scenario label",
+            "write one like '1-1' (profile number, then demand level 0-4)",
+        )
     return Robustness(
         seeds=seeds,
         until=until,
@@ -387,23 +472,29 @@ def _stage_controllers(rob: Table, studies, intersection: Intersection) -> tuple
     """The stage's controllers: `robustness.controllers`, or every studied one; a
     computed one (Webster) must make a plan for every profile."""
     studied = {s.controller for s in studies}
-    listed = rob.strings("controllers", tuple(c for c in registry.CONTROLLERS if c in studied),
-                         choices=registry.CONTROLLERS)  # fmt: skip
+    listed = rob.strings(
+        "controllers",
+        tuple(c for c in registry.CONTROLLERS if c in studied),
+        choices=registry.CONTROLLERS,
+    )
     for controller in listed:
         tuned = registry.get(controller).tuned_on(intersection)
-        rob.check(not tuned or controller in studied, "controllers",
-                  f"{controller} has no study", f"add a [[study]] with controller = "
-                  f'"{controller}" for each profile, or drop it here')  # fmt: skip
+        rob.check(
+            not tuned or controller in studied,
+            "controllers",
+            f"{controller} has no study",
+            f'add a [[study]] with controller = "{controller}" for each profile, or drop it here',
+        )
         for demand in dict.fromkeys(s.demand for s in studies):
             if not tuned:
                 profile = next(s.profile for s in studies if s.demand == demand)
                 try:
-                    context = controller_context(intersection, profile and Demand(profile),
-                                                 controller)  # fmt: skip
+                    context = controller_context(
+                        intersection, profile and Demand(profile), controller
+                    )
                     registry.get(controller).validate({}, context)
                 except InputError as error:
-                    raise rob.error("controllers", f"{controller} on {demand}: {error}"
-                                    ) from None  # fmt: skip
+                    raise rob.error("controllers", f"{controller} on {demand}: {error}") from None
     return tuple(c for c in registry.CONTROLLERS if c in listed)
 
 
@@ -411,8 +502,10 @@ def _estimation(table: Table | None) -> Estimation | None:
     if table is None:
         return None
     table.allow(("seeds", "horizon_s"))
-    return Estimation(table.integer("seeds", Estimation.seeds, ge=1),
-                      table.number("horizon_s", Estimation.horizon_s, gt=0))  # fmt: skip
+    return Estimation(
+        table.integer("seeds", Estimation.seeds, ge=1),
+        table.number("horizon_s", Estimation.horizon_s, gt=0),
+    )
 
 
 def load_experiment(path: Path | str, root: Path | str | None = None) -> Experiment:
@@ -423,15 +516,24 @@ def load_experiment(path: Path | str, root: Path | str | None = None) -> Experim
     table = read_toml(path, "experiment")
     table.allow(FIELDS)
     name = table.string("name", path.stem)
-    table.check(re.fullmatch(r"[\w-][\w.-]*", name) is not None, "name",
-                f"{name!r} cannot name files", "use letters, digits, '-', '_' and '.'")
+    table.check(
+        re.fullmatch(r"[\w-][\w.-]*", name) is not None,
+        "name",
+        f"{name!r} cannot name files",
+        "use letters, digits, '-', '_' and '.'",
+    )
     intersection_name = table.string("intersection", str(INTERSECTION_FILE))
-    intersection_file = table.located("intersection", intersection_path, intersection_name,
-                                      path.parent).resolve()  # fmt: skip
+    intersection_file = table.located(
+        "intersection", intersection_path, intersection_name, path.parent
+    ).resolve()
     intersection = table.located("intersection", load_site, intersection_file)
     if isinstance(intersection, NetworkSite):
-        table.check("horizon_s" not in table, "horizon_s", "a SUMO-network site runs its own "
-                    "period ([network] begin_s to end_s)", "leave it out")  # fmt: skip
+        table.check(
+            "horizon_s" not in table,
+            "horizon_s",
+            "a SUMO-network site runs its own period ([network] begin_s to end_s)",
+            "leave it out",
+        )
     training_seeds = table.seeds("training_seeds")
     defaults = table.table("defaults", Table({}, table.file, "defaults"))
     defaults.allow(STUDY_FIELDS)
@@ -439,12 +541,14 @@ def load_experiment(path: Path | str, root: Path | str | None = None) -> Experim
     for study in table.tables("study"):
         study.allow(STUDY_FIELDS)
         with_defaults = Table(study.data, study.file, study.name, defaults=defaults)
-        studies.append(_study(with_defaults, training_seeds, intersection,
-                              intersection_file.stem))  # fmt: skip
+        studies.append(_study(with_defaults, training_seeds, intersection, intersection_file.stem))
     names = [s.name for s in studies]
-    table.check(len(set(names)) == len(names), "study",
-                f"study names must be unique, got {', '.join(names)}",
-                "give the studies of one profile and controller a name each")  # fmt: skip
+    table.check(
+        len(set(names)) == len(names),
+        "study",
+        f"study names must be unique, got {', '.join(names)}",
+        "give the studies of one profile and controller a name each",
+    )
     return Experiment(
         name=name,
         path=path.resolve(),
@@ -458,28 +562,43 @@ def load_experiment(path: Path | str, root: Path | str | None = None) -> Experim
     )
 
 
-def _site_robustness(table: Table, training_seeds, studies,
-                     intersection: Intersection | NetworkSite) -> Robustness:  # fmt: skip
+def _site_robustness(
+    table: Table, training_seeds, studies, intersection: Intersection | NetworkSite
+) -> Robustness:
     if not isinstance(intersection, NetworkSite):
         return _robustness(table.table("robustness"), training_seeds, studies, intersection)
     rob = table.table("robustness")
-    rob.allow(("seeds", "controllers", "perturbation"), "field (a SUMO-network site's stage "
-              "runs its own demand, scaled per street group, on held-out seeds)")  # fmt: skip
+    rob.allow(
+        ("seeds", "controllers", "perturbation"),
+        "field (a SUMO-network site's stage "
+        "runs its own demand, scaled per street group, on held-out seeds)",
+    )
     perturbation = rob.number("perturbation", 0.0, ge=0, lt=1)
     groups = list(intersection.groups)
-    rob.check(perturbation == 0 or len(groups) == 2, "perturbation",
-              f"the +-{perturbation:g} design scales two street groups, and the site names "
-              f"{len(groups)} ({', '.join(groups) or 'none'})",
-              "give two in its intersection file's [groups] table")  # fmt: skip
+    rob.check(
+        perturbation == 0 or len(groups) == 2,
+        "perturbation",
+        f"the +-{perturbation:g} design scales two street groups, and the site names "
+        f"{len(groups)} ({', '.join(groups) or 'none'})",
+        "give two in its intersection file's [groups] table",
+    )
     seeds, until = _held_out(rob, training_seeds)
-    return Robustness(seeds=seeds, perturbation=perturbation, arrivals=(SITE_DEMAND,),
-                      controllers=_stage_controllers(rob, studies, intersection),
-                      until=until)  # fmt: skip
+    return Robustness(
+        seeds=seeds,
+        perturbation=perturbation,
+        arrivals=(SITE_DEMAND,),
+        controllers=_stage_controllers(rob, studies, intersection),
+        until=until,
+    )
 
 
 def _site_estimation(table: Table, intersection: Intersection | NetworkSite) -> Estimation | None:
     if isinstance(intersection, NetworkSite):
-        table.check("estimation" not in table, "estimation", "the queue-estimator experiment "
-                    "needs the paper's one-lane approaches", "leave [estimation] out")
+        table.check(
+            "estimation" not in table,
+            "estimation",
+            "the queue-estimator experiment needs the paper's one-lane approaches",
+            "leave [estimation] out",
+        )
         return None
     return _estimation(table.table("estimation", None))

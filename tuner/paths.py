@@ -22,7 +22,7 @@ def shown_url(url: str) -> str:
     password replaced by ***."""
     prefix = "sqlite:///"
     if url.startswith(prefix):
-        return prefix + shown(url[len(prefix):])
+        return prefix + shown(url[len(prefix) :])
     return re.sub(r"^([\w+.-]+://[^:/@]*):.*@", r"\1:***@", url)  # to the last @
 
 

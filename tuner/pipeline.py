@@ -24,8 +24,13 @@ from tuner.experiment import add_root_argument, load_experiment
 from tuner.stages import robustness
 
 
-def run_experiment(path: Path, jobs: int | None = None, root: Path | None = None,
-                   storage: str | None = None, cluster: str | None = None) -> Path:  # fmt: skip
+def run_experiment(
+    path: Path,
+    jobs: int | None = None,
+    root: Path | None = None,
+    storage: str | None = None,
+    cluster: str | None = None,
+) -> Path:
     """Run every stage of an experiment file, the studies in `storage` (default:
     the experiment's) and the robustness stage on the Dask scheduler at `cluster`
     (default: local processes); return the report's path."""
@@ -38,8 +43,9 @@ def run_experiment(path: Path, jobs: int | None = None, root: Path | None = None
     stages = 4 if settings else 3
     pending = _incomplete(experiment, storage)
     if pending:
-        print(f"[1/{stages}] tuning {len(pending)} of {len(experiment.studies)} studies",
-              flush=True)  # fmt: skip
+        print(
+            f"[1/{stages}] tuning {len(pending)} of {len(experiment.studies)} studies", flush=True
+        )
     else:
         print(f"[1/{stages}] tuning: every study is complete", flush=True)
     while pending:  # until complete, trials running on other machines included
@@ -52,14 +58,13 @@ def run_experiment(path: Path, jobs: int | None = None, root: Path | None = None
     if robustness.is_complete(experiment, "best", storage):
         print(f"[2/{stages}] robustness: every run is stored", flush=True)
     else:
-        print(f"[2/{stages}] robustness stage" + (f" on {cluster}" if cluster else ""),
-              flush=True)  # fmt: skip
-        robustness.run_robustness(experiment, "best", jobs=jobs, storage=storage,
-                                  cluster=cluster)  # fmt: skip
+        print(f"[2/{stages}] robustness stage" + (f" on {cluster}" if cluster else ""), flush=True)
+        robustness.run_robustness(experiment, "best", jobs=jobs, storage=storage, cluster=cluster)
     if settings:
         out_dir = experiment.estimation_dir
-        if estimation.is_current(out_dir, experiment.intersection, settings.seeds,
-                                 settings.horizon_s):  # fmt: skip
+        if estimation.is_current(
+            out_dir, experiment.intersection, settings.seeds, settings.horizon_s
+        ):
             print("[3/4] queue-estimator experiment: its tables are current", flush=True)
         else:
             print("[3/4] queue-estimator experiment, for the report", flush=True)
@@ -98,5 +103,8 @@ def add_parser(subparsers) -> None:
     robustness.add_storage_argument(parser)
     robustness.add_cluster_argument(parser)
     add_root_argument(parser)
-    parser.set_defaults(func=lambda args: run_experiment(args.experiment, args.jobs, args.root,
-                                                         args.storage, args.cluster))
+    parser.set_defaults(
+        func=lambda args: run_experiment(
+            args.experiment, args.jobs, args.root, args.storage, args.cluster
+        )
+    )

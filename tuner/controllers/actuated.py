@@ -44,24 +44,41 @@ from tuner.site.intersection import Timing
 # The paper's two controllers (their optima, one per profile, are in the profile files).
 PARAMETERS = {
     "typical": (
-        ParameterSpec("gmax1", "s", True, (20, 120),
-                      "max green of the major street, the same every cycle",
-                      per_phase="max green of phase {k}, the same every cycle"),
-        ParameterSpec("gmax2", "s", True, (5, 60),
-                      "max green of the minor street, the same every cycle"),
+        ParameterSpec(
+            "gmax1",
+            "s",
+            True,
+            (20, 120),
+            "max green of the major street, the same every cycle",
+            per_phase="max green of phase {k}, the same every cycle",
+        ),
+        ParameterSpec(
+            "gmax2", "s", True, (5, 60), "max green of the minor street, the same every cycle"
+        ),
     ),
     "ql": (
-        ParameterSpec("beta", "s/veh", False, (0.5, 8.0),
-                      "weight of the queues in the paper's Eq. 1 (Eq. 2 for the minor street): "
-                      "max green of street i = max(LB_i, min(UB, beta N_i^2 / (N_i + N_j))), "
-                      "N_i its queue (veh) at the end of its red, N_j the other street's at the "
-                      "end of its latest red"),
-        ParameterSpec("lb1", "s", True, (10, 120),
-                      "lower bound LB_1 of the major street's max green (Eq. 1)",
-                      per_phase="lower bound LB_{k} of phase {k}'s max green (Eq. 1, every "
-                                "phase's queue in the denominator)"),
-        ParameterSpec("lb2", "s", True, (5, 60),
-                      "lower bound LB_2 of the minor street's max green (Eq. 2)"),
+        ParameterSpec(
+            "beta",
+            "s/veh",
+            False,
+            (0.5, 8.0),
+            "weight of the queues in the paper's Eq. 1 (Eq. 2 for the minor street): "
+            "max green of street i = max(LB_i, min(UB, beta N_i^2 / (N_i + N_j))), "
+            "N_i its queue (veh) at the end of its red, N_j the other street's at the "
+            "end of its latest red",
+        ),
+        ParameterSpec(
+            "lb1",
+            "s",
+            True,
+            (10, 120),
+            "lower bound LB_1 of the major street's max green (Eq. 1)",
+            per_phase="lower bound LB_{k} of phase {k}'s max green (Eq. 1, every "
+            "phase's queue in the denominator)",
+        ),
+        ParameterSpec(
+            "lb2", "s", True, (5, 60), "lower bound LB_2 of the minor street's max green (Eq. 2)"
+        ),
     ),
 }
 
@@ -193,8 +210,10 @@ class ActuatedController(SignalController):
         the count before the latest for a phase already served in this cycle."""
         if self.timing.queue_index == "latest":
             return self._latest_queues_veh
-        return [self._previous_queues_veh[j] if j < phase else self._latest_queues_veh[j]
-                for j in range(self.n_phases)]  # fmt: skip
+        return [
+            self._previous_queues_veh[j] if j < phase else self._latest_queues_veh[j]
+            for j in range(self.n_phases)
+        ]
 
     def _end_green(self, time_s: float, max_out: bool) -> None:
         super()._end_green(time_s, max_out)

@@ -57,9 +57,16 @@ def phase_parameters(specs: Sequence[ParameterSpec], timing: Timing) -> tuple[Pa
         stem = spec.name[:-1]
         if spec.per_phase:
             upper_s = math.floor(timing.max_green_upper_bound_s)
-            expanded += [replace(spec, name=f"{stem}{k}", meaning=spec.per_phase.format(k=k),
-                                 search_range=(math.ceil(min_green_s), upper_s), per_phase=None)
-                         for k, min_green_s in enumerate(timing.min_green_s, 1)]  # fmt: skip
+            expanded += [
+                replace(
+                    spec,
+                    name=f"{stem}{k}",
+                    meaning=spec.per_phase.format(k=k),
+                    search_range=(math.ceil(min_green_s), upper_s),
+                    per_phase=None,
+                )
+                for k, min_green_s in enumerate(timing.min_green_s, 1)
+            ]
         elif stem not in stems:
             expanded.append(spec)
     return tuple(expanded)

@@ -31,26 +31,51 @@ from tuner.site.intersection import Timing
 
 PARAMETERS = {
     "dynamic-max": (
-        ParameterSpec("gmax1", "s", True, (20, 120),
-                      "max green of the major street: its running max starts here and stays "
-                      "between it and limit1",
-                      per_phase="max green of phase {k}: its running max starts here and stays "
-                                "between it and limit{k}"),
-        ParameterSpec("gmax2", "s", True, (5, 60),
-                      "max green of the minor street: its running max starts here and stays "
-                      "between it and limit2"),
-        ParameterSpec("limit1", "s", True, (10, 180),
-                      "phaseDynamicMaxLimit of the major street: the running max's other bound "
-                      "(its upper one when above gmax1)",
-                      per_phase="phaseDynamicMaxLimit of phase {k}: the running max's other "
-                                "bound (its upper one when above gmax{k})"),
-        ParameterSpec("limit2", "s", True, (5, 90),
-                      "phaseDynamicMaxLimit of the minor street: the running max's other bound "
-                      "(its upper one when above gmax2)"),
-        ParameterSpec("step", "s", True, (1, 5),
-                      "phaseDynamicMaxStep, both streets: the running max rises this much at "
-                      "each max-out from the second in a row, falls as much at each gap-out "
-                      "from the second in a row"),
+        ParameterSpec(
+            "gmax1",
+            "s",
+            True,
+            (20, 120),
+            "max green of the major street: its running max starts here and stays "
+            "between it and limit1",
+            per_phase="max green of phase {k}: its running max starts here and stays "
+            "between it and limit{k}",
+        ),
+        ParameterSpec(
+            "gmax2",
+            "s",
+            True,
+            (5, 60),
+            "max green of the minor street: its running max starts here and stays "
+            "between it and limit2",
+        ),
+        ParameterSpec(
+            "limit1",
+            "s",
+            True,
+            (10, 180),
+            "phaseDynamicMaxLimit of the major street: the running max's other bound "
+            "(its upper one when above gmax1)",
+            per_phase="phaseDynamicMaxLimit of phase {k}: the running max's other "
+            "bound (its upper one when above gmax{k})",
+        ),
+        ParameterSpec(
+            "limit2",
+            "s",
+            True,
+            (5, 90),
+            "phaseDynamicMaxLimit of the minor street: the running max's other bound "
+            "(its upper one when above gmax2)",
+        ),
+        ParameterSpec(
+            "step",
+            "s",
+            True,
+            (1, 5),
+            "phaseDynamicMaxStep, both streets: the running max rises this much at "
+            "each max-out from the second in a row, falls as much at each gap-out "
+            "from the second in a row",
+        ),
     ),
 }
 

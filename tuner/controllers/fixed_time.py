@@ -124,9 +124,10 @@ class LaneDemand:
 
 
 def critical_volumes_veh_h(
-    veh_h: Mapping[tuple[str, str], float], protected: Sequence[frozenset],
+    veh_h: Mapping[tuple[str, str], float],
+    protected: Sequence[frozenset],
     permitted: Sequence[frozenset],
-) -> tuple[float, ...]:  # fmt: skip
+) -> tuple[float, ...]:
     """Each phase's critical lane volume (veh/h): the largest, over its lanes, of what it
     must serve there. A lane's movement is served by the phases that give it right of
     way, its volume shared equally among them; one no phase protects, by those that let
@@ -134,8 +135,9 @@ def critical_volumes_veh_h(
     left finds few gaps in busy oncoming traffic)."""
     load = [dict[str, float]() for _ in protected]
     for key, volume in veh_h.items():
-        phases = ([i for i, served in enumerate(protected) if key in served]
-                  or [i for i, served in enumerate(permitted) if key in served])  # fmt: skip
+        phases = [i for i, served in enumerate(protected) if key in served] or [
+            i for i, served in enumerate(permitted) if key in served
+        ]
         for i in phases:
             load[i][key[0]] = load[i].get(key[0], 0.0) + volume / len(phases)
     return tuple(max(lanes.values(), default=0.0) for lanes in load)
@@ -158,9 +160,12 @@ def site_webster_plans_s(
 
 
 def build_site_webster(
-    params: Mapping[str, float], timing: Timing, *, demand: LaneDemand,
+    params: Mapping[str, float],
+    timing: Timing,
+    *,
+    demand: LaneDemand,
     saturation_flow_veh_h: float,
-) -> FixedTimeController:  # fmt: skip
+) -> FixedTimeController:
     """A fresh Webster controller for a SUMO-network site's lane demand, checked."""
     check_names("webster", params, ())
     plans = site_webster_plans_s(demand, saturation_flow_veh_h, timing)

@@ -31,11 +31,20 @@ from tuner.site.intersection import Timing
 
 PARAMETERS = {
     "max-pressure": (
-        ParameterSpec("interval_s", "s", True, (1, 20),
-                      "time between queue comparisons, from the end of the min green on"),
-        ParameterSpec("margin_veh", "veh", True, (0, 10),
-                      "switch to the longest queue only when it exceeds the green street's by "
-                      "more than this"),
+        ParameterSpec(
+            "interval_s",
+            "s",
+            True,
+            (1, 20),
+            "time between queue comparisons, from the end of the min green on",
+        ),
+        ParameterSpec(
+            "margin_veh",
+            "veh",
+            True,
+            (0, 10),
+            "switch to the longest queue only when it exceeds the green street's by more than this",
+        ),
     ),
 }
 

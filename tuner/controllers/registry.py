@@ -91,19 +91,27 @@ def _actuated(name: str) -> Callable[[Mapping[str, float], Context], Built]:
 def _webster(params: Mapping[str, float], context: Context) -> Built:
     site = isinstance(context.intersection, NetworkSite)
     if (context.lane_demand if site else context.demand) is None:
-        raise InputError("webster: needs the site's demand per lane" if site else
-                         "webster: needs the demand profile its plan is computed from")
+        raise InputError(
+            "webster: needs the site's demand per lane"
+            if site
+            else "webster: needs the demand profile its plan is computed from"
+        )
     if context.saturation_flow_veh_h is None:
         raise InputError("webster: needs the intersection's saturation flow")
     if site:
         return fixed_time.build_site_webster(
-            params, context.intersection.timing, demand=context.lane_demand,
-            saturation_flow_veh_h=context.saturation_flow_veh_h)  # fmt: skip
+            params,
+            context.intersection.timing,
+            demand=context.lane_demand,
+            saturation_flow_veh_h=context.saturation_flow_veh_h,
+        )
     design = Demand(context.demand.profile)  # the profile's own volumes, as designed
     return fixed_time.build_webster(
-        params, context.intersection.timing, demand=design,
+        params,
+        context.intersection.timing,
+        demand=design,
         saturation_flow_veh_h=context.saturation_flow_veh_h,
-    )  # fmt: skip
+    )
 
 
 def _fixed(params: Mapping[str, float], context: Context) -> Built:
@@ -128,55 +136,78 @@ def _sumo_program(name: str) -> Callable[[Mapping[str, float], Context], Built]:
 
 _CONTROLLERS = (
     Controller(
-        "typical", "Typical", PARAMETERS["typical"],
+        "typical",
+        "Typical",
+        PARAMETERS["typical"],
         "fully actuated, fixed max greens gmax1 and gmax2 (the paper's baseline)",
         _actuated("typical"),
     ),
     Controller(
-        "ql", "QL-B", PARAMETERS["ql"],
+        "ql",
+        "QL-B",
+        PARAMETERS["ql"],
         "max green beta * N_i^2 / sum_j N_j from the end-of-red queues, within [LB_i, UB] "
         "(the paper's Eqs. 1-2)",
-        _actuated("ql"), reads_queues=True,
+        _actuated("ql"),
+        reads_queues=True,
     ),
     Controller(
-        "dynamic-max", "Dynamic max", dynamic_max.PARAMETERS["dynamic-max"],
+        "dynamic-max",
+        "Dynamic max",
+        dynamic_max.PARAMETERS["dynamic-max"],
         "NTCIP 1202 dynamic max: consecutive max-outs raise the max green a step, "
         "consecutive gap-outs lower it, between gmax and the limit",
         lambda params, context: dynamic_max.build(params, context.intersection.timing),
     ),
     Controller(
-        "max-pressure", "Max pressure", max_pressure.PARAMETERS["max-pressure"],
-        "serve the longest queue at each decision interval after the min green "
-        "(Varaiya 2013)",
+        "max-pressure",
+        "Max pressure",
+        max_pressure.PARAMETERS["max-pressure"],
+        "serve the longest queue at each decision interval after the min green (Varaiya 2013)",
         lambda params, context: max_pressure.build(
-            params, context.intersection.timing, step_length_s=_step_length_s(context),
-        ),  # fmt: skip
+            params,
+            context.intersection.timing,
+            step_length_s=_step_length_s(context),
+        ),
         reads_queues=True,
     ),
     Controller(
-        "sotl", "SOTL", sotl.PARAMETERS["sotl"],
+        "sotl",
+        "SOTL",
+        sotl.PARAMETERS["sotl"],
         "self-organizing lights: switch when the vehicle-seconds waiting on red pass "
         "theta, unless a small platoon is about to cross (Gershenson 2005)",
         lambda params, context: sotl.build(params, context.intersection.timing),
     ),
     Controller(
-        "webster", "Webster", fixed_time.PARAMETERS["webster"],
+        "webster",
+        "Webster",
+        fixed_time.PARAMETERS["webster"],
         "fixed time, Webster's cycle and greens for each 15-minute interval of the profile, "
         "or of a SUMO-network site's route files (Webster 1958)",
-        _webster, tuned=False, reads_saturation_flow=True,
+        _webster,
+        tuned=False,
+        reads_saturation_flow=True,
     ),
     Controller(
-        "fixed", "Fixed time", fixed_time.PARAMETERS["fixed"],
+        "fixed",
+        "Fixed time",
+        fixed_time.PARAMETERS["fixed"],
         "fixed time, one tuned pair of greens (a SUMO-network site: its own program)",
-        _fixed, network_program=True,
+        _fixed,
+        network_program=True,
     ),
     Controller(
-        "sumo-actuated", "SUMO actuated", sumo_programs.PARAMETERS["sumo-actuated"],
+        "sumo-actuated",
+        "SUMO actuated",
+        sumo_programs.PARAMETERS["sumo-actuated"],
         "SUMO's own actuated program (max green counted from the green's start)",
         _sumo_program("sumo-actuated"),
     ),
     Controller(
-        "sumo-delay-based", "SUMO delay-based", sumo_programs.PARAMETERS["sumo-delay-based"],
+        "sumo-delay-based",
+        "SUMO delay-based",
+        sumo_programs.PARAMETERS["sumo-delay-based"],
         "SUMO's own delay-based program (extends a green while approaching vehicles lose time)",
         _sumo_program("sumo-delay-based"),
     ),

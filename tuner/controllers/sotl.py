@@ -33,16 +33,30 @@ from tuner.site.intersection import Timing
 KAPPA_RANGE_M = 200.0
 PARAMETERS = {
     "sotl": (
-        ParameterSpec("theta", "veh*s", False, (10.0, 600.0),
-                      "past the min green the light switches when kappa, the vehicle-seconds of "
-                      f"the vehicles approaching the red within {KAPPA_RANGE_M:g} m of its stop "
-                      "line since the green began, passes theta"),
-        ParameterSpec("omega", "m", True, (0, 150),
-                      "platoon range: only vehicles within omega of the green's stop line can "
-                      "hold the green"),
-        ParameterSpec("mu", "veh", True, (0, 10),
-                      "largest platoon that holds the green: 0 < n <= mu vehicles within omega "
-                      "keep it from switching"),
+        ParameterSpec(
+            "theta",
+            "veh*s",
+            False,
+            (10.0, 600.0),
+            "past the min green the light switches when kappa, the vehicle-seconds of "
+            f"the vehicles approaching the red within {KAPPA_RANGE_M:g} m of its stop "
+            "line since the green began, passes theta",
+        ),
+        ParameterSpec(
+            "omega",
+            "m",
+            True,
+            (0, 150),
+            "platoon range: only vehicles within omega of the green's stop line can hold the green",
+        ),
+        ParameterSpec(
+            "mu",
+            "veh",
+            True,
+            (0, 10),
+            "largest platoon that holds the green: 0 < n <= mu vehicles within omega "
+            "keep it from switching",
+        ),
     ),
 }
 

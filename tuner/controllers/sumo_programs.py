@@ -64,34 +64,74 @@ from tuner.errors import InputError
 from tuner.site.intersection import Timing
 
 _MAX_GREENS = (
-    ParameterSpec("gmax1", "s", True, (20, 120),
-                  "maxDur of the major street's green: its max green, counted from its start",
-                  per_phase="maxDur of phase {k}'s green: its max green, counted from its start"),
-    ParameterSpec("gmax2", "s", True, (5, 60),
-                  "maxDur of the minor street's green: its max green, counted from its start"),
+    ParameterSpec(
+        "gmax1",
+        "s",
+        True,
+        (20, 120),
+        "maxDur of the major street's green: its max green, counted from its start",
+        per_phase="maxDur of phase {k}'s green: its max green, counted from its start",
+    ),
+    ParameterSpec(
+        "gmax2",
+        "s",
+        True,
+        (5, 60),
+        "maxDur of the minor street's green: its max green, counted from its start",
+    ),
 )
 
 PARAMETERS: dict[str, tuple[ParameterSpec, ...]] = {
     "sumo-actuated": (
         *_MAX_GREENS,
-        ParameterSpec("max_gap_s", "s", False, (1.0, 6.0),
-                      "SUMO's max-gap: past its minDur a green is extended while the time since "
-                      "its loop's last detection is below this", 3.0),
-        ParameterSpec("detector_gap_s", "s", False, (0.5, 5.0),
-                      "SUMO's detector-gap: each loop lies this much travel time at the speed "
-                      "limit upstream of the stop line", 2.0),
-        ParameterSpec("passing_time_s", "s", False, (0.5, 4.0),
-                      "SUMO's passing-time: a loop lies no farther than (minDur / passing-time "
-                      "+ 0.5) x 7.5 m upstream of the stop line", 1.9),
+        ParameterSpec(
+            "max_gap_s",
+            "s",
+            False,
+            (1.0, 6.0),
+            "SUMO's max-gap: past its minDur a green is extended while the time since "
+            "its loop's last detection is below this",
+            3.0,
+        ),
+        ParameterSpec(
+            "detector_gap_s",
+            "s",
+            False,
+            (0.5, 5.0),
+            "SUMO's detector-gap: each loop lies this much travel time at the speed "
+            "limit upstream of the stop line",
+            2.0,
+        ),
+        ParameterSpec(
+            "passing_time_s",
+            "s",
+            False,
+            (0.5, 4.0),
+            "SUMO's passing-time: a loop lies no farther than (minDur / passing-time "
+            "+ 0.5) x 7.5 m upstream of the stop line",
+            1.9,
+        ),
     ),
     "sumo-delay-based": (
         *_MAX_GREENS,
-        ParameterSpec("detector_range_m", "m", False, (20.0, 300.0),
-                      "SUMO's detectorRange: length of the detector upstream of each stop line "
-                      "that sees the approaching vehicles", 100.0),
-        ParameterSpec("min_time_loss_s", "s", False, (0.0, 10.0),
-                      "SUMO's minTimeloss: past its minDur a green is extended while a vehicle "
-                      "on its detector has lost more time than this", 1.0),
+        ParameterSpec(
+            "detector_range_m",
+            "m",
+            False,
+            (20.0, 300.0),
+            "SUMO's detectorRange: length of the detector upstream of each stop line "
+            "that sees the approaching vehicles",
+            100.0,
+        ),
+        ParameterSpec(
+            "min_time_loss_s",
+            "s",
+            False,
+            (0.0, 10.0),
+            "SUMO's minTimeloss: past its minDur a green is extended while a vehicle "
+            "on its detector has lost more time than this",
+            1.0,
+        ),
     ),
 }
 
@@ -156,7 +196,7 @@ def make_program(controller: str, params: Mapping[str, float], timing: Timing) -
             f"controller: unknown SUMO program {controller!r}; choose {' or '.join(PARAMETERS)}"
         )
     max_greens = [f"gmax{k}" for k in range(1, len(timing.min_green_s) + 1)]
-    others = [p.name for p in PARAMETERS[controller][len(_MAX_GREENS):]]
+    others = [p.name for p in PARAMETERS[controller][len(_MAX_GREENS) :]]
     expected = max_greens + others
     check_names(controller, params, expected)
     values = {name: float(params[name]) for name in expected}

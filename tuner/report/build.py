@@ -153,12 +153,14 @@ def _own_tables(inputs, save) -> OwnTables:
     if len(t4):
         t4["source"] = t4["source"].replace({"paper": "reference"})
     return OwnTables(
-        save(tables.timing_sheet(studies, by_name, experiment.intersection.timing),
-             "timing_sheet.csv"),
+        save(
+            tables.timing_sheet(studies, by_name, experiment.intersection.timing),
+            "timing_sheet.csv",
+        ),
         save(t4, "tuning.csv"),
         save(tables.tuned_vs_paper(results), "tuned_vs_reference.csv"),
         save(tables.comparison(results, inputs.source), "controllers.csv"),
-    )  # fmt: skip
+    )
 
 
 def _cv_tables(inputs, save, out: Path, notes: Notes) -> CvTables:
@@ -171,11 +173,14 @@ def _cv_tables(inputs, save, out: Path, notes: Notes) -> CvTables:
     if est is not None and est.cycles is not None and est.errors is not None:
         path = plots.estimation(est.cycles, est.errors, out / "estimation.png")
         figure = Figure(path.name, figures.CAPTIONS["estimation"])
-    sweep = save(tables.sweep_table(inputs.results, inputs.sweep, inputs.source),
-                 "penetration_sweep.csv")  # fmt: skip
+    sweep = save(
+        tables.sweep_table(inputs.results, inputs.sweep, inputs.source), "penetration_sweep.csv"
+    )
     if sweep.empty and experiment.robustness.penetration_rates and inputs.sweep_scenarios:
-        notes.add("Penetration sweep: no sweep runs stored; run `tuner robustness "
-                  f"{shown(experiment.path)}` to add them.")  # fmt: skip
+        notes.add(
+            "Penetration sweep: no sweep runs stored; run `tuner robustness "
+            f"{shown(experiment.path)}` to add them."
+        )
     return CvTables(t3, errors, figure, sweep)
 
 
@@ -189,8 +194,14 @@ def write(inputs, out: Path) -> Path:
     peers = _league(inputs, save, out) if league.wanted(inputs.results) else ""
     drawn = figures.draw(inputs, theirs.scenarios if theirs else {}, cvt.sweep, out, notes)
     csv_files = sorted(p.name for p in out.glob("*.csv"))
-    text = "\n\n".join(s.strip() for s in _sections(inputs, theirs, mine, cvt, drawn, csv_files,
-                                                     notes, peers) if s) + "\n"  # fmt: skip
+    text = (
+        "\n\n".join(
+            s.strip()
+            for s in _sections(inputs, theirs, mine, cvt, drawn, csv_files, notes, peers)
+            if s
+        )
+        + "\n"
+    )
     path = out / "report.md"
     path.write_text(text, encoding="utf-8")
     return path
@@ -205,42 +216,69 @@ def _league(inputs, save, out: Path) -> str:
     return league.section(table, ranking, league.figure(table, out))
 
 
-def _sections(inputs, theirs, mine, cvt: CvTables, drawn, csv_files, notes,
-              peers: str) -> list[str]:  # fmt: skip
+def _sections(
+    inputs, theirs, mine, cvt: CvTables, drawn, csv_files, notes, peers: str
+) -> list[str]:
     """report.md's sections in order: the paper's summary or the engineer's lead, the
     league of controllers, the intersection, the paper's tables, connected vehicles,
     figures, notes."""
     experiment, source = inputs.experiment, inputs.source
     sections = []
     if theirs:
-        evidence = claims.Evidence(theirs.scenarios, theirs.table8, theirs.table4,
-                                   theirs.vs_paper, theirs.max_outs,
-                                   figures.minor_queue_peaks_m(inputs.figure_runs),
-                                   inputs.paper_optimum, cvt.table3, cvt.sweep)  # fmt: skip
+        evidence = claims.Evidence(
+            theirs.scenarios,
+            theirs.table8,
+            theirs.table4,
+            theirs.vs_paper,
+            theirs.max_outs,
+            figures.minor_queue_peaks_m(inputs.figure_runs),
+            inputs.paper_optimum,
+            cvt.table3,
+            cvt.sweep,
+        )
         found = claims.check(evidence, estimation=inputs.estimation is not None)
-        sections += [paper.header(inputs, csv_files),
-                     paper.summary(experiment, theirs.scenarios, found)]  # fmt: skip
+        sections += [
+            paper.header(inputs, csv_files),
+            paper.summary(experiment, theirs.scenarios, found),
+        ]
     if mine:
         if not theirs:
             sections.append(engineer.header(inputs, csv_files))
-        sections += [engineer.summary(experiment, mine.comparison, mixed=bool(theirs)),
-                     engineer.timing_sheet(inputs, mine.sheet, mine.table4, mine.vs_reference),
-                     engineer.comparison(mine.comparison, source) if len(mine.comparison)
-                     else ""]  # fmt: skip
+        sections += [
+            engineer.summary(experiment, mine.comparison, mixed=bool(theirs)),
+            engineer.timing_sheet(inputs, mine.sheet, mine.table4, mine.vs_reference),
+            engineer.comparison(mine.comparison, source) if len(mine.comparison) else "",
+        ]
     sections.append(peers)
-    sections += [intersection.simulator(inputs, paper=bool(theirs)),
-                 intersection.calibration(experiment.intersection, experiment.intersection_file,
-                                          inputs.scores, paper=bool(theirs),
-                                          area_scores=inputs.area_scores)]  # fmt: skip
+    sections += [
+        intersection.simulator(inputs, paper=bool(theirs)),
+        intersection.calibration(
+            experiment.intersection,
+            experiment.intersection_file,
+            inputs.scores,
+            paper=bool(theirs),
+            area_scores=inputs.area_scores,
+        ),
+    ]
     if theirs:
         sections.append(paper.table4(inputs, theirs.table4, theirs.vs_paper))
         sections += [paper.scenarios(a, t, source) for a, t in theirs.scenarios.items()]
-        sections += [paper.table8(theirs.table8) if not theirs.table8.empty else "",
-                     paper.max_outs(theirs.max_outs) if not theirs.max_outs.empty else "",
-                     _scenario_1_1(inputs)]  # fmt: skip
+        sections += [
+            paper.table8(theirs.table8) if not theirs.table8.empty else "",
+            paper.max_outs(theirs.max_outs) if not theirs.max_outs.empty else "",
+            _scenario_1_1(inputs),
+        ]
     if theirs or inputs.estimation is not None or experiment.robustness.penetration_rates:
-        sections.append(cv.section(inputs, cvt.table3, cvt.errors, cvt.figure, cvt.sweep,
-                                   next(iter(drawn["sweep"]), None)))  # fmt: skip
+        sections.append(
+            cv.section(
+                inputs,
+                cvt.table3,
+                cvt.errors,
+                cvt.figure,
+                cvt.sweep,
+                next(iter(drawn["sweep"]), None),
+            )
+        )
     sections.append(figures.section(drawn, paper=bool(theirs)))
     sections.append(_notes(experiment, notes, with_paper=bool(theirs)))
     return sections
@@ -255,8 +293,13 @@ def _scenario_1_1(inputs) -> str:
         return ""
     table = intersection.scenario_1_1(inputs.results, inputs.source, inputs.cycles_1_1)
     return intersection.scenario_1_1_section(
-        table, inputs.saturation_flow_veh_h, profile, experiment.intersection.timing,
-        experiment.robustness.perturbation, paper_typical)  # fmt: skip
+        table,
+        inputs.saturation_flow_veh_h,
+        profile,
+        experiment.intersection.timing,
+        experiment.robustness.perturbation,
+        paper_typical,
+    )
 
 
 def _notes(experiment, notes: Notes, with_paper: bool) -> str:
@@ -290,10 +333,11 @@ def add_parser(subparsers) -> None:
     )
     parser.add_argument("experiment", type=Path, help="experiment file, e.g. studies/quick.toml")
     parser.add_argument(
-        "--storage", metavar="URL",
+        "--storage",
+        metavar="URL",
         help="the Optuna storage URL the studies were tuned in (default: "
         "sqlite:///ROOT/studies/<name>.db)",
-    )  # fmt: skip
+    )
     add_root_argument(parser)
     parser.set_defaults(func=_command)
 

@@ -73,8 +73,11 @@ def abstract(ev: Evidence, arrivals: str) -> Claim | None:
         return None
     paper = {m: pv.TABLE8_AVERAGE[arrivals][m]["overall"] for m in pv.MEASURES}
     ok = all((v > 0) == (p > 0) for v, p in zip(ours, paper.values()))
-    return Claim(_say("abstract", arrivals=arrivals, **paper), ok,
-                 f"ours {num(ours[0], 1)} %, {num(ours[1], 1)} %, {num(ours[2], 1)} % (Table 8)")
+    return Claim(
+        _say("abstract", arrivals=arrivals, **paper),
+        ok,
+        f"ours {num(ours[0], 1)} %, {num(ours[1], 1)} %, {num(ours[2], 1)} % (Table 8)",
+    )
 
 
 def _seeds(n: int) -> str:
@@ -95,16 +98,29 @@ def all_better(ev: Evidence) -> Claim | None:
             better += int((significant & (imp > 0)).sum())
             worse += int((significant & (imp < 0)).sum())
             lower += int((imp > 0).sum())
-    paper = [imp for arrivals, table in ev.scenario_tables.items()
-             for key in table["paper_scenario"] if key in pv.TABLES_BY_ARRIVALS[arrivals]
-             for _, _, imp in pv.TABLES_BY_ARRIVALS[arrivals][key]]  # fmt: skip
-    text = _say("all_better", not_better=sum(i <= 0 for i in paper), pairs=len(paper),
-                worse=sum(i < 0 for i in paper))  # fmt: skip
+    paper = [
+        imp
+        for arrivals, table in ev.scenario_tables.items()
+        for key in table["paper_scenario"]
+        if key in pv.TABLES_BY_ARRIVALS[arrivals]
+        for _, _, imp in pv.TABLES_BY_ARRIVALS[arrivals][key]
+    ]
+    text = _say(
+        "all_better",
+        not_better=sum(i <= 0 for i in paper),
+        pairs=len(paper),
+        worse=sum(i < 0 for i in paper),
+    )
     verdict = True if better == total else False if worse else None
     n = min(int(t["n"].min()) for t in ev.scenario_tables.values())
-    return Claim(text, verdict, f"QL-B is significantly better (Holm-adjusted p < {ALPHA:g}) in "
-                 f"{better} of {total} scenario-measure pairs and significantly worse in "
-                 f"{worse}; its mean is lower in {lower} of {total}", _seeds(n))  # fmt: skip
+    return Claim(
+        text,
+        verdict,
+        f"QL-B is significantly better (Holm-adjusted p < {ALPHA:g}) in "
+        f"{better} of {total} scenario-measure pairs and significantly worse in "
+        f"{worse}; its mean is lower in {lower} of {total}",
+        _seeds(n),
+    )
 
 
 def _demand_words(scenario: str) -> str:
@@ -117,18 +133,28 @@ def largest(ev: Evidence, arrivals: str = "random") -> Claim:
     """The largest delay improvement is in the paper's scenario of its largest."""
     paper_table = pv.TABLES_BY_ARRIVALS[arrivals]
     top_key = max(paper_table, key=lambda k: paper_table[k][0][2])
-    text = _say("largest", scenario=top_key, demand=_demand_words(top_key), arrivals=arrivals,
-                delay_pct=paper_table[top_key][0][2])  # fmt: skip
+    text = _say(
+        "largest",
+        scenario=top_key,
+        demand=_demand_words(top_key),
+        arrivals=arrivals,
+        delay_pct=paper_table[top_key][0][2],
+    )
     table = ev.scenario_tables.get(arrivals)
     if table is None or len(table) < 2 or not (table["paper_scenario"] == top_key).any():
-        return Claim(text, None, f"needs scenario {top_key} and other scenarios with {arrivals} "
-                     "arrivals")  # fmt: skip
+        return Claim(
+            text, None, f"needs scenario {top_key} and other scenarios with {arrivals} arrivals"
+        )
     if not table["delay_imp_pct"].notna().any():
-        return Claim(text, None, "– (no delay improvement is defined: typical control's mean "
-                     "delay is 0)")  # fmt: skip
+        return Claim(
+            text, None, "– (no delay improvement is defined: typical control's mean delay is 0)"
+        )
     top = table.loc[table["delay_imp_pct"].idxmax()]
-    return Claim(text, bool(top["paper_scenario"] == top_key),
-                 f"ours is largest in {top['scenario']} ({num(top['delay_imp_pct'], 1)} %)")
+    return Claim(
+        text,
+        bool(top["paper_scenario"] == top_key),
+        f"ours is largest in {top['scenario']} ({num(top['delay_imp_pct'], 1)} %)",
+    )
 
 
 def minor_street(ev: Evidence) -> Claim | None:
@@ -136,8 +162,11 @@ def minor_street(ev: Evidence) -> Claim | None:
     if ev.table8.empty:
         return None
     delay = ev.table8.iloc[0]
-    paper = {f"{a}_{s}": pv.TABLE8_AVERAGE[a]["delay_s"][s] for a in pv.ARRIVAL_TYPES
-             for s in ("major", "minor")}  # fmt: skip
+    paper = {
+        f"{a}_{s}": pv.TABLE8_AVERAGE[a]["delay_s"][s]
+        for a in pv.ARRIVAL_TYPES
+        for s in ("major", "minor")
+    }
     bits, oks = [], []
     for arrivals in pv.ARRIVAL_TYPES:
         major, minor = delay[f"{arrivals}_major_pct"], delay[f"{arrivals}_minor_pct"]
@@ -157,9 +186,11 @@ def platoon_smaller(ev: Evidence) -> Claim | None:
     if math.isnan(r) or math.isnan(p):
         return None
     paper = {a: pv.TABLE8_AVERAGE[a]["delay_s"]["overall"] for a in pv.ARRIVAL_TYPES}
-    return Claim(_say("platoon_smaller", **paper), bool((p < r) == (paper["platoon"] <
-                                                                      paper["random"])),
-                 f"ours: delay {num(r, 1)} % random, {num(p, 1)} % platoon")  # fmt: skip
+    return Claim(
+        _say("platoon_smaller", **paper),
+        bool((p < r) == (paper["platoon"] < paper["random"])),
+        f"ours: delay {num(r, 1)} % random, {num(p, 1)} % platoon",
+    )
 
 
 def _case(eq: Equivalence, lower_only: bool = False) -> bool | None:
@@ -180,23 +211,26 @@ def _all_shown(cases: list[bool | None]) -> bool | None:
 
 def _tally(cases: list[bool | None], eqs: list[Equivalence], of: str, unit: str) -> str:
     wide = sum(c is None and not e.testable for c, e in zip(cases, eqs))
-    text = (f"shown within the margin in {sum(c is True for c in cases)} of {len(cases)} {of}, "
-            f"beyond it in {sum(c is False for c in cases)}, neither in "
-            f"{sum(c is None for c in cases)} ({wide} with intervals wider than the margin's "
-            "band)")  # fmt: skip
+    text = (
+        f"shown within the margin in {sum(c is True for c in cases)} of {len(cases)} {of}, "
+        f"beyond it in {sum(c is False for c in cases)}, neither in "
+        f"{sum(c is None for c in cases)} ({wide} with intervals wider than the margin's "
+        "band)"
+    )
     widths = [e.ci_high - e.ci_low for e in eqs if not math.isnan(e.ci_low)]
     if not widths:
         return text + "; no intervals: fewer than 2 seeds"
     margins = [e.margin for e in eqs]
-    return (text + f"; 90 % intervals {min(widths):.2f}-{max(widths):.2f} {unit} wide, margins "
-            f"+-{min(margins):.2f}-{max(margins):.2f} {unit}")  # fmt: skip
+    return (
+        text + f"; 90 % intervals {min(widths):.2f}-{max(widths):.2f} {unit} wide, margins "
+        f"+-{min(margins):.2f}-{max(margins):.2f} {unit}"
+    )
 
 
 def _vs_paper_cases(vs: pd.DataFrame) -> tuple[list[bool | None], list[Equivalence]]:
     """Tuned minus paper, each study: the paper's no worse than the tuned optimum by
     more than the margin (`_case` with lower_only)."""
-    eqs = [Equivalence(r.margin_s, r.eq_ci_low, r.eq_ci_high, r.tost_p)
-           for r in vs.itertuples()]  # fmt: skip
+    eqs = [Equivalence(r.margin_s, r.eq_ci_low, r.eq_ci_high, r.tost_p) for r in vs.itertuples()]
     return [_case(e, lower_only=True) for e in eqs], eqs
 
 
@@ -209,9 +243,13 @@ def optimum(ev: Evidence) -> Claim | None:
         return None
     cases, eqs = _vs_paper_cases(vs)
     better = int((vs["diff_mean"] < 0).sum())
-    return Claim(_say("optimum", margin_pct=pv.EQUIVALENCE_MARGIN_PCT), _all_shown(cases),
-                 _tally(cases, eqs, "studies", "s/veh") + f"; the tuned optimum's mean is lower "
-                 f"in {better} of {len(vs)}", _seeds(int(vs["n"].min())))  # fmt: skip
+    return Claim(
+        _say("optimum", margin_pct=pv.EQUIVALENCE_MARGIN_PCT),
+        _all_shown(cases),
+        _tally(cases, eqs, "studies", "s/veh") + f"; the tuned optimum's mean is lower "
+        f"in {better} of {len(vs)}",
+        _seeds(int(vs["n"].min())),
+    )
 
 
 def _tuned(ev: Evidence) -> pd.DataFrame:
@@ -219,7 +257,7 @@ def _tuned(ev: Evidence) -> pd.DataFrame:
 
 
 def _winners(tuned: pd.DataFrame) -> str:
-    """"the winners of 12-trial studies", or "the tuned winners" without trial counts."""
+    """ "the winners of 12-trial studies", or "the tuned winners" without trial counts."""
     trials = sorted({int(t) for t in tuned["trials"].dropna()}) if "trials" in tuned else []
     if not trials:
         return "the tuned winners"
@@ -235,23 +273,31 @@ def beta_same(ev: Evidence) -> Claim | None:
     vs = ev.vs_paper[ev.vs_paper["controller"] == "ql"] if len(ev.vs_paper) else ev.vs_paper
     if not paper or vs.empty:
         return None
-    text = _say("beta_same", beta=", ".join(f"{b:g}" for b in paper),
-                margin_pct=pv.EQUIVALENCE_MARGIN_PCT)  # fmt: skip
+    text = _say(
+        "beta_same", beta=", ".join(f"{b:g}" for b in paper), margin_pct=pv.EQUIVALENCE_MARGIN_PCT
+    )
     tuned = _tuned(ev)
     betas = tuned[tuned["controller"] == "ql"]
-    winners = (f"; beta of {_winners(betas)}: "
-               + ", ".join(f"{r.profile} {r.beta:.2f}" for r in betas.itertuples())
-               if len(betas) else "")  # fmt: skip
+    winners = (
+        f"; beta of {_winners(betas)}: "
+        + ", ".join(f"{r.profile} {r.beta:.2f}" for r in betas.itertuples())
+        if len(betas)
+        else ""
+    )
     if len(paper) > 1:
         return Claim(text, None, "the paper's own Table 4 gives several betas" + winners)
     cases, eqs = _vs_paper_cases(vs)
     numbers = _tally(cases, eqs, "profiles", "s/veh") + winners
     verdict = _all_shown(cases)
     if verdict is False:
-        return Claim(text, None, numbers + "; where the tuned parameters do better, the "
-                     "paper's LB1 and LB2 differ from them too, so beta need not be why: needs "
-                     "held-out runs of each profile's tuned LBs with beta "
-                     f"{paper[0]:g}")  # fmt: skip
+        return Claim(
+            text,
+            None,
+            numbers + "; where the tuned parameters do better, the "
+            "paper's LB1 and LB2 differ from them too, so beta need not be why: needs "
+            "held-out runs of each profile's tuned LBs with beta "
+            f"{paper[0]:g}",
+        )
     return Claim(text, verdict, numbers, _seeds(int(vs["n"].min())))
 
 
@@ -263,8 +309,11 @@ def gmax_close_lb(ev: Evidence) -> Claim | None:
     """Not the tuned winners' values (12-trial studies do not identify them) but
     whether typical control with QL-B's LBs as max greens ties with its tuned max
     greens on held-out seeds: the stage makes no such runs, so not testable here."""
-    paper = [_gap_s(p["typical"], p["ql"]) for p in ev.paper_params.values()
-             if "typical" in p and "ql" in p]  # fmt: skip
+    paper = [
+        _gap_s(p["typical"], p["ql"])
+        for p in ev.paper_params.values()
+        if "typical" in p and "ql" in p
+    ]
     tuned = _tuned(ev)
     pairs = []
     for profile in ev.paper_params:
@@ -274,13 +323,19 @@ def gmax_close_lb(ev: Evidence) -> Claim | None:
             pairs.append((profile, typ.iloc[0], ql.iloc[0]))
     if not pairs or not paper:
         return None
-    values = "; ".join(f"{p}: gmax1 {t['gmax1']:.0f} / LB1 {q['lb1']:.0f}, gmax2 "
-                       f"{t['gmax2']:.0f} / LB2 {q['lb2']:.0f}" for p, t, q in pairs)  # fmt: skip
+    values = "; ".join(
+        f"{p}: gmax1 {t['gmax1']:.0f} / LB1 {q['lb1']:.0f}, gmax2 "
+        f"{t['gmax2']:.0f} / LB2 {q['lb2']:.0f}"
+        for p, t, q in pairs
+    )
     winners = _winners(tuned[tuned["profile"].isin([p for p, _, _ in pairs])])
-    return Claim(_say("gmax_close_lb", gap_s=max(paper)), None,
-                 "needs held-out runs of typical control with QL-B's LB1, LB2 as max greens, "
-                 f"which the stage does not make; {winners}, which the data do not identify: "
-                 f"{values}")  # fmt: skip
+    return Claim(
+        _say("gmax_close_lb", gap_s=max(paper)),
+        None,
+        "needs held-out runs of typical control with QL-B's LB1, LB2 as max greens, "
+        f"which the stage does not make; {winners}, which the data do not identify: "
+        f"{values}",
+    )
 
 
 def max_outs_minor(ev: Evidence, key: str = "1-1") -> Claim | None:
@@ -288,8 +343,11 @@ def max_outs_minor(ev: Evidence, key: str = "1-1") -> Claim | None:
     mo = ev.max_outs
     if mo.empty:
         return None
-    quoted = {f"{a}_{s}": pv.TEXT_MAX_OUTS[(key, a)][s] for a in pv.ARRIVAL_TYPES
-              for s in ("major", "minor")}  # fmt: skip
+    quoted = {
+        f"{a}_{s}": pv.TEXT_MAX_OUTS[(key, a)][s]
+        for a in pv.ARRIVAL_TYPES
+        for s in ("major", "minor")
+    }
     bits, oks = [], []
     for arrivals in pv.ARRIVAL_TYPES:
         keys = [paper_key(p, s) for p, s in zip(mo["profile"], mo["scenario"])]
@@ -298,12 +356,16 @@ def max_outs_minor(ev: Evidence, key: str = "1-1") -> Claim | None:
         if {"major", "minor"} <= set(by_street):
             paper_minor = quoted[f"{arrivals}_minor"] > quoted[f"{arrivals}_major"]
             oks.append((by_street["minor"] > by_street["major"]) == paper_minor)
-            bits.append(f"{arrivals}: major {by_street['major']:.1f}, minor "
-                        f"{by_street['minor']:.1f}")  # fmt: skip
+            bits.append(
+                f"{arrivals}: major {by_street['major']:.1f}, minor {by_street['minor']:.1f}"
+            )
     if not oks:
         return None
-    return Claim(_say("max_outs_minor", scenario=key, **quoted), all(oks),
-                 "mean max-outs per run under typical control, " + "; ".join(bits))
+    return Claim(
+        _say("max_outs_minor", scenario=key, **quoted),
+        all(oks),
+        "mean max-outs per run under typical control, " + "; ".join(bits),
+    )
 
 
 def queue_growth(ev: Evidence, large: str = "1-1", small: str = "3-1") -> Claim | None:
@@ -311,14 +373,18 @@ def queue_growth(ev: Evidence, large: str = "1-1", small: str = "3-1") -> Claim 
     if not ev.peaks_m:
         return None
     paper = pv.TEXT_TYPICAL_MINOR_QUEUE_M
-    text = _say("queue_growth", large=large, small=small, large_m=paper[large],
-                small_m=paper[small])  # fmt: skip
+    text = _say(
+        "queue_growth", large=large, small=small, large_m=paper[large], small_m=paper[small]
+    )
     if not {large, small} <= set(ev.peaks_m):
         return Claim(text, None, "needs platoon results for both scenarios")
     big, little = ev.peaks_m[large], ev.peaks_m[small]
-    return Claim(text, bool((big >= 2 * little) == (paper[large] >= 2 * paper[small])),
-                 f"highest 5-minute mean queue, platoon arrivals: {big:.0f} m in {large}, "
-                 f"{little:.0f} m in {small}")  # fmt: skip
+    return Claim(
+        text,
+        bool((big >= 2 * little) == (paper[large] >= 2 * paper[small])),
+        f"highest 5-minute mean queue, platoon arrivals: {big:.0f} m in {large}, "
+        f"{little:.0f} m in {small}",
+    )
 
 
 def _paper_best_estimator(rho: float) -> str:
@@ -340,13 +406,18 @@ def estimators(ev: Evidence) -> list[Claim]:
     paper_pct = [r[3][pv.ESTIMATORS.index("est2")] for r in pv.TABLE3_ESTIMATORS.values()]
     pct = ours["est2_rmse_pct"]
     return [
-        Claim(best_text, all(b == p for b, p in zip(best, papers)),
-              "lowest RMSE: " + ", ".join(f"rho {r:g} {b}" for r, b in zip(ours["rho"], best))),
-        Claim(_say("est2_rmse", low=min(paper_pct), high=max(paper_pct)),
-              bool(pct.round().max() <= max(paper_pct)),
-              f"ours {pct.min():.0f} % to {pct.max():.0f} % (rho {ours['rho'].min():g} ... "
-              f"{ours['rho'].max():g})"),
-    ]  # fmt: skip
+        Claim(
+            best_text,
+            all(b == p for b, p in zip(best, papers)),
+            "lowest RMSE: " + ", ".join(f"rho {r:g} {b}" for r, b in zip(ours["rho"], best)),
+        ),
+        Claim(
+            _say("est2_rmse", low=min(paper_pct), high=max(paper_pct)),
+            bool(pct.round().max() <= max(paper_pct)),
+            f"ours {pct.min():.0f} % to {pct.max():.0f} % (rho {ours['rho'].min():g} ... "
+            f"{ours['rho'].max():g})",
+        ),
+    ]
 
 
 def cv_ignorable(ev: Evidence) -> Claim:
@@ -361,24 +432,44 @@ def cv_ignorable(ev: Evidence) -> Claim:
     high = high.dropna(subset=["delay_loss", "delay_loss_eq_ci_low"])
     if high.empty:
         return Claim(text, None, f"needs sweep rates p >= {p_min:g} and at least 2 seeds")
-    eqs = [Equivalence(r.delay_loss_margin, r.delay_loss_eq_ci_low, r.delay_loss_eq_ci_high,
-                       r.delay_loss_tost_p) for r in high.itertuples()]  # fmt: skip
+    eqs = [
+        Equivalence(
+            r.delay_loss_margin,
+            r.delay_loss_eq_ci_low,
+            r.delay_loss_eq_ci_high,
+            r.delay_loss_tost_p,
+        )
+        for r in high.itertuples()
+    ]
     cases = [_case(e) for e in eqs]
     top = high.loc[high["delay_loss"].idxmax()]
-    return Claim(text, _all_shown(cases),
-                 "delay, QL-B from estimates minus from true queues: "
-                 + _tally(cases, eqs, "scenario x arrivals x p cases", "s/veh")
-                 + f"; largest mean loss {num(top['delay_loss'], 2, True)} s/veh "
-                 f"({top['scenario']} {top['arrivals']}, {top['estimator']} at p = "
-                 f"{top['penetration']:g})", _seeds(int(high["n"].min())))  # fmt: skip
+    return Claim(
+        text,
+        _all_shown(cases),
+        "delay, QL-B from estimates minus from true queues: "
+        + _tally(cases, eqs, "scenario x arrivals x p cases", "s/veh")
+        + f"; largest mean loss {num(top['delay_loss'], 2, True)} s/veh "
+        f"({top['scenario']} {top['arrivals']}, {top['estimator']} at p = "
+        f"{top['penetration']:g})",
+        _seeds(int(high["n"].min())),
+    )
 
 
 def check(ev: Evidence, estimation: bool) -> list[Claim]:
     """Every claim the experiment can speak to, in the paper's order; the
     estimator claims only when the experiment runs the estimator experiment."""
     found = [abstract(ev, a) for a in pv.ARRIVAL_TYPES]
-    found += [all_better(ev), largest(ev), minor_street(ev), platoon_smaller(ev), optimum(ev),
-              beta_same(ev), gmax_close_lb(ev), max_outs_minor(ev), queue_growth(ev)]
+    found += [
+        all_better(ev),
+        largest(ev),
+        minor_street(ev),
+        platoon_smaller(ev),
+        optimum(ev),
+        beta_same(ev),
+        gmax_close_lb(ev),
+        max_outs_minor(ev),
+        queue_growth(ev),
+    ]
     if estimation:
         found += estimators(ev)
     found.append(cv_ignorable(ev))

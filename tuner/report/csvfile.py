@@ -16,9 +16,23 @@ import pandas as pd
 
 from tuner.report.markdown import no_negative_zero
 
-INT_COLUMNS = {"n", "heldout_seeds", "trials", "complete_trials", "pruned_trials", "simulations",
-               "n_scenarios", "seed", "gmax1", "gmax2", "lb1", "lb2",
-               "paper_typical", "cycles", "loss_n"}  # fmt: skip
+INT_COLUMNS = {
+    "n",
+    "heldout_seeds",
+    "trials",
+    "complete_trials",
+    "pruned_trials",
+    "simulations",
+    "n_scenarios",
+    "seed",
+    "gmax1",
+    "gmax2",
+    "lb1",
+    "lb2",
+    "paper_typical",
+    "cycles",
+    "loss_n",
+}
 P_COLUMN_ENDINGS = ("_p", "p_holm", "tost_p")  # p-values: raw, Holm-adjusted, TOST
 
 

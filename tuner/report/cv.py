@@ -16,8 +16,10 @@ def _estimators(estimation, t3, errors, figure) -> list[str]:
     folder = shown(estimation.dir)
     lines = ["### Estimators: the paper's Table 3", ""]
     if t3 is None:
-        return lines + [f"Not available: `{folder}/{ESTIMATION_FILES['table3']}` is missing; run "
-                        f"`tuner estimation` first (it writes `{folder}/`)."]  # fmt: skip
+        return lines + [
+            f"Not available: `{folder}/{ESTIMATION_FILES['table3']}` is missing; run "
+            f"`tuner estimation` first (it writes `{folder}/`)."
+        ]
     lines += [
         "A single approach under a fixed-time signal (45 s red, capacity about 1,000 veh/h), "
         "Poisson arrivals at degree of saturation rho, "
@@ -25,33 +27,57 @@ def _estimators(estimation, t3, errors, figure) -> list[str]:
         "Per rho: the mean end-of-red queue, each estimator's mean (veh), its RMSE against the "
         "true queue cycle by cycle (veh) and that RMSE relative to the true mean. Est. 1 knows p "
         "and the arrival rate; Est. 2 and 3 estimate both from the CVs. Each cell: ours "
-        "(paper's).", "",
-    ]  # fmt: skip
-    headers = ["rho", "Cycles", "True QL", "Est. 1", "Est. 2", "Est. 3", "RMSE 1", "RMSE 2",
-               "RMSE 3", "%RMSE 1", "%RMSE 2", "%RMSE 3"]  # fmt: skip
+        "(paper's).",
+        "",
+    ]
+    headers = [
+        "rho",
+        "Cycles",
+        "True QL",
+        "Est. 1",
+        "Est. 2",
+        "Est. 3",
+        "RMSE 1",
+        "RMSE 2",
+        "RMSE 3",
+        "%RMSE 1",
+        "%RMSE 2",
+        "%RMSE 3",
+    ]
     rows = []
     for r in t3.to_dict("records"):
-        cells = [f"{r['rho']:g}", md.num(r["cycles"], 0),
-                 md.ours_and_paper(r["true_mean_veh"], r["paper_true_mean_veh"])]  # fmt: skip
+        cells = [
+            f"{r['rho']:g}",
+            md.num(r["cycles"], 0),
+            md.ours_and_paper(r["true_mean_veh"], r["paper_true_mean_veh"]),
+        ]
         for part, pct in (("mean_veh", False), ("rmse_veh", False), ("rmse_pct", True)):
-            cells += [md.ours_and_paper(r[f"{e}_{part}"], r[f"paper_{e}_{part}"], pct=pct)
-                      for e in pv.ESTIMATORS]  # fmt: skip
+            cells += [
+                md.ours_and_paper(r[f"{e}_{part}"], r[f"paper_{e}_{part}"], pct=pct)
+                for e in pv.ESTIMATORS
+            ]
         rows.append(cells)
     lines.append(md.table(headers, rows))
     if errors is not None and not errors.empty:
-        lines += ["", "Errors against the penetration rate (`estimation_errors_vs_p.csv` has "
-                  "every rho): each estimator's RMSE relative to the true mean queue, the mean "
-                  "over the rho values (their range in brackets).", ""]  # fmt: skip
+        lines += [
+            "",
+            "Errors against the penetration rate (`estimation_errors_vs_p.csv` has "
+            "every rho): each estimator's RMSE relative to the true mean queue, the mean "
+            "over the rho values (their range in brackets).",
+            "",
+        ]
         rows = []
         for p, sub in errors.groupby("penetration", sort=True):
             cells = [f"{p:g}", str(sub["rho"].nunique())]
             for e in pv.ESTIMATORS:
                 v = sub[f"{e}_rmse_pct"].dropna()
-                cells.append(f"{v.mean():.0f} % ({v.min():.0f}-{v.max():.0f} %)" if len(v)
-                             else md.DASH)  # fmt: skip
+                cells.append(
+                    f"{v.mean():.0f} % ({v.min():.0f}-{v.max():.0f} %)" if len(v) else md.DASH
+                )
             rows.append(cells)
-        lines.append(md.table(["p", "rho values", "Est. 1 %RMSE", "Est. 2 %RMSE",
-                               "Est. 3 %RMSE"], rows))  # fmt: skip
+        lines.append(
+            md.table(["p", "rho values", "Est. 1 %RMSE", "Est. 2 %RMSE", "Est. 3 %RMSE"], rows)
+        )
     if figure is not None:
         lines += md.image(figure)
     return lines
@@ -62,17 +88,23 @@ def _sweep(inputs, table, figure) -> list[str]:
     rob = experiment.robustness
     lines = ["### QL control from CV estimates: the penetration sweep", ""]
     if inputs.sweep_skipped:
-        lines += [f"Sweep scenario{'s' if len(inputs.sweep_skipped) > 1 else ''} "
-                  f"{', '.join(inputs.sweep_skipped)}: the profile is not in this "
-                  "experiment, skipped.", ""]  # fmt: skip
+        lines += [
+            f"Sweep scenario{'s' if len(inputs.sweep_skipped) > 1 else ''} "
+            f"{', '.join(inputs.sweep_skipped)}: the profile is not in this "
+            "experiment, skipped.",
+            "",
+        ]
     if not rob.penetration_rates:
-        return lines + ["No penetration sweep in this experiment: set "
-                        "`robustness.penetration_rates` (and, if wanted, `sweep_scenarios` and "
-                        f"`estimator`) in `{shown(experiment.path)}` and rerun `tuner "
-                        "robustness`."]  # fmt: skip
+        return lines + [
+            "No penetration sweep in this experiment: set "
+            "`robustness.penetration_rates` (and, if wanted, `sweep_scenarios` and "
+            f"`estimator`) in `{shown(experiment.path)}` and rerun `tuner "
+            "robustness`."
+        ]
     if table.empty:
-        return lines + [f"No sweep runs stored yet: run `tuner robustness "
-                        f"{shown(experiment.path)}`."]  # fmt: skip
+        return lines + [
+            f"No sweep runs stored yet: run `tuner robustness {shown(experiment.path)}`."
+        ]
     estimators = ", ".join(sorted(set(table.loc[table["estimator"] != "true", "estimator"])))
     n = int(table["n"].min())
     lines += [
@@ -87,31 +119,57 @@ def _sweep(inputs, table, figure) -> list[str]:
         "cost that much), its tests a second family; TOST: the 90 % interval that shows it "
         f"within +-{pv.EQUIVALENCE_MARGIN_PCT:g} % of QL-B's mean from true queues (the "
         "margin) when inside it.",
-    ]  # fmt: skip
-    headers = ["Scenario", "Arrivals", "Queues", "CV rate p", "Seeds", "Typ", "QL-B", "%Imp",
-               "95 % CI of %Imp", "p", "Holm", "QL-B - true", "95 % CI", "p (vs true)", "Holm",
-               "Margin", "TOST 90 % CI"]  # fmt: skip
+    ]
+    headers = [
+        "Scenario",
+        "Arrivals",
+        "Queues",
+        "CV rate p",
+        "Seeds",
+        "Typ",
+        "QL-B",
+        "%Imp",
+        "95 % CI of %Imp",
+        "p",
+        "Holm",
+        "QL-B - true",
+        "95 % CI",
+        "p (vs true)",
+        "Holm",
+        "Margin",
+        "TOST 90 % CI",
+    ]
     for measure in pv.MEASURES:
         short = SHORT[measure]
         lines += ["", f"**{pv.MEASURE_LABELS[measure]}**", ""]
         rows = []
         for r in table.to_dict("records"):
             ref = r["estimator"] == "true"
-            rows.append([r["scenario"], r["arrivals"],
-                         QUEUE_SOURCE_NAMES.get(r["estimator"], r["estimator"]),
-                         md.DASH if ref else f"{r['penetration']:g}", str(r["n"]),
-                         md.num(r[f"{short}_typ"]), md.num(r[f"{short}_ql"]),
-                         md.num(r[f"{short}_imp_pct"], 1) + " %",
-                         md.ci(r[f"{short}_imp_ci_low"], r[f"{short}_imp_ci_high"], 1),
-                         md.p_value(r[f"{short}_p"]), md.p_value(r[f"{short}_p_holm"]),
-                         md.DASH if ref else md.num(r[f"{short}_loss"], 2, True),
-                         md.DASH if ref else md.ci(r[f"{short}_loss_ci_low"],
-                                                   r[f"{short}_loss_ci_high"]),
-                         md.DASH if ref else md.p_value(r[f"{short}_loss_p"]),
-                         md.DASH if ref else md.p_value(r[f"{short}_loss_p_holm"]),
-                         md.DASH if ref else "+-" + md.num(r[f"{short}_loss_margin"]),
-                         md.DASH if ref else md.ci(r[f"{short}_loss_eq_ci_low"],
-                                                   r[f"{short}_loss_eq_ci_high"])])  # fmt: skip
+            rows.append(
+                [
+                    r["scenario"],
+                    r["arrivals"],
+                    QUEUE_SOURCE_NAMES.get(r["estimator"], r["estimator"]),
+                    md.DASH if ref else f"{r['penetration']:g}",
+                    str(r["n"]),
+                    md.num(r[f"{short}_typ"]),
+                    md.num(r[f"{short}_ql"]),
+                    md.num(r[f"{short}_imp_pct"], 1) + " %",
+                    md.ci(r[f"{short}_imp_ci_low"], r[f"{short}_imp_ci_high"], 1),
+                    md.p_value(r[f"{short}_p"]),
+                    md.p_value(r[f"{short}_p_holm"]),
+                    md.DASH if ref else md.num(r[f"{short}_loss"], 2, True),
+                    md.DASH
+                    if ref
+                    else md.ci(r[f"{short}_loss_ci_low"], r[f"{short}_loss_ci_high"]),
+                    md.DASH if ref else md.p_value(r[f"{short}_loss_p"]),
+                    md.DASH if ref else md.p_value(r[f"{short}_loss_p_holm"]),
+                    md.DASH if ref else "+-" + md.num(r[f"{short}_loss_margin"]),
+                    md.DASH
+                    if ref
+                    else md.ci(r[f"{short}_loss_eq_ci_low"], r[f"{short}_loss_eq_ci_high"]),
+                ]
+            )
         lines.append(md.table(headers, rows, "llll" + "r" * 13))
     if figure is not None:
         lines += md.image(figure)
@@ -123,15 +181,21 @@ def section(inputs, t3, errors, estimation_figure, sweep, sweep_figure) -> str:
     absent); `sweep`: tables.sweep_table; the figures as tuner.report.markdown.Figure."""
     lines = ["## Queue lengths from connected vehicles", ""]
     if inputs.estimation is not None:
-        lines += ["The paper (section 2.2) estimates each cycle's end-of-red queue from the "
-                  "connected vehicles (CVs) in it at penetration rate p, then evaluates its "
-                  "control with true queues only. Here: the estimators' accuracy beside its "
-                  "Table 3, and how much of QL-B's gain survives when its queues are estimated "
-                  "from CVs.", ""]  # fmt: skip
+        lines += [
+            "The paper (section 2.2) estimates each cycle's end-of-red queue from the "
+            "connected vehicles (CVs) in it at penetration rate p, then evaluates its "
+            "control with true queues only. Here: the estimators' accuracy beside its "
+            "Table 3, and how much of QL-B's gain survives when its queues are estimated "
+            "from CVs.",
+            "",
+        ]
         lines += _estimators(inputs.estimation, t3, errors, estimation_figure) + [""]
     else:
-        lines += ["How much of QL-B's gain survives when its end-of-red queues are estimated "
-                  "from the connected vehicles (CVs) at penetration rate p, as the paper's "
-                  "section 2.2 proposes. (The estimators' own accuracy is measured only when "
-                  "the experiment has an `[estimation]` section.)", ""]  # fmt: skip
+        lines += [
+            "How much of QL-B's gain survives when its end-of-red queues are estimated "
+            "from the connected vehicles (CVs) at penetration rate p, as the paper's "
+            "section 2.2 proposes. (The estimators' own accuracy is measured only when "
+            "the experiment has an `[estimation]` section.)",
+            "",
+        ]
     return "\n".join(lines + _sweep(inputs, sweep, sweep_figure))

@@ -16,19 +16,27 @@ from tuner.report import tables
 from tuner.report.labels import CONTROLLER_NAMES, SHORT
 from tuner.stages.statistics import ALPHA
 
-CONTROLLER_TITLES = {"typical": "Typical actuated (fixed max greens)",
-                     "ql": "QL-B (max greens from the queues at the end of red)",
-                     "both": "Both controllers (the intersection's timing)"}  # fmt: skip
-MEASURE_NAMES = {"delay_s": "Average delay (s/veh)", "stops": "Stops per vehicle",
-                 "queue_m": "Average queue (m)"}  # fmt: skip
+CONTROLLER_TITLES = {
+    "typical": "Typical actuated (fixed max greens)",
+    "ql": "QL-B (max greens from the queues at the end of red)",
+    "both": "Both controllers (the intersection's timing)",
+}
+MEASURE_NAMES = {
+    "delay_s": "Average delay (s/veh)",
+    "stops": "Stops per vehicle",
+    "queue_m": "Average queue (m)",
+}
 
 
 def header(inputs, csv_files: list[str]) -> str:
     experiment, results = inputs.experiment, inputs.results
     seeds = [int(x) for x in sorted(results["seed"].unique())]
     training = sorted({len(s.training_seeds) for s in experiment.studies})
-    horizon = (f"{experiment.horizon_s / 60:g} minutes of each profile" if experiment.horizon_s
-               else "each profile in full")  # fmt: skip
+    horizon = (
+        f"{experiment.horizon_s / 60:g} minutes of each profile"
+        if experiment.horizon_s
+        else "each profile in full"
+    )
     files = ", ".join(f"`{name}`" for name in csv_files)
     used = md.seeds_used(experiment, results)  # with adaptive replication
     intro = (
@@ -65,13 +73,19 @@ def summary(experiment, table: pd.DataFrame, mixed: bool = False) -> str:
     if experiment.horizon_s is not None and any(
         experiment.horizon_s < s.profile.duration_s for s in experiment.studies
     ):
-        lines += [f"Caution: this experiment simulates only {experiment.horizon_s / 60:g} "
-                  "minutes of each profile: the timing below is tuned for that part of it.", ""]
+        lines += [
+            f"Caution: this experiment simulates only {experiment.horizon_s / 60:g} "
+            "minutes of each profile: the timing below is tuned for that part of it.",
+            "",
+        ]
     n_min = int(table["n"].min()) if len(table) else 0
     if 0 < n_min < 6:
-        lines += [f"With {n_min} paired seeds the smallest possible two-sided Wilcoxon p is "
-                  f"{2.0 ** (1 - n_min):.3g}, so no difference can reach p < {ALPHA:g}: raise "
-                  "`robustness.seeds.count` for tests that can.", ""]  # fmt: skip
+        lines += [
+            f"With {n_min} paired seeds the smallest possible two-sided Wilcoxon p is "
+            f"{2.0 ** (1 - n_min):.3g}, so no difference can reach p < {ALPHA:g}: raise "
+            "`robustness.seeds.count` for tests that can.",
+            "",
+        ]
     for profile, sub in table.groupby("profile", sort=False):
         base = sub[(sub["demand"] == "base") & (sub["arrivals"] == "random")]
         if len(base):
@@ -81,14 +95,17 @@ def summary(experiment, table: pd.DataFrame, mixed: bool = False) -> str:
                 f"{md.num(-b['delay_imp_pct'], 1, True)} % ({md.num(b['delay_typ'])} -> "
                 f"{md.num(b['delay_ql'])} s/veh; 95 % CI of Typ - QL-B "
                 f"{md.ci(b['delay_diff_ci_low'], b['delay_diff_ci_high'])} s, p "
-                f"{md.p_value(b['delay_p'])}, Holm {md.p_value(b['delay_p_holm'])}).")  # fmt: skip
+                f"{md.p_value(b['delay_p'])}, Holm {md.p_value(b['delay_p_holm'])})."
+            )
         for measure in pv.MEASURES:
             short = SHORT[measure]
             imp, significant = sub[f"{short}_imp_pct"], sub[f"{short}_p_holm"] < ALPHA
-            lines.append(f"- {profile}, {MEASURE_NAMES[measure].lower()}: QL-B is significantly "
-                         f"lower (Holm) in {int((significant & (imp > 0)).sum())} of {len(sub)} "
-                         f"demand x arrival cases (its mean lower in {int((imp > 0).sum())}), "
-                         f"significantly higher in {int((significant & (imp < 0)).sum())}.")
+            lines.append(
+                f"- {profile}, {MEASURE_NAMES[measure].lower()}: QL-B is significantly "
+                f"lower (Holm) in {int((significant & (imp > 0)).sum())} of {len(sub)} "
+                f"demand x arrival cases (its mean lower in {int((imp > 0).sum())}), "
+                f"significantly higher in {int((significant & (imp < 0)).sum())}."
+            )
     return "\n".join(lines)
 
 
@@ -96,48 +113,95 @@ def timing_sheet(inputs, sheet: pd.DataFrame, t4: pd.DataFrame, vs_ref: pd.DataF
     """The recommended parameters of each controller with units, the intersection's
     own timing, and how each was found (`t4`: tables.table4 for these profiles)."""
     experiment = inputs.experiment
-    lines = ["## Recommended timing", "",
-             "The tuned parameters of each controller (each study's best complete trial), then "
-             f"the timing of `{experiment.intersection_file.name}` that both controllers share. "
-             "Key them into the controller as they stand; QL-B needs each approach's queue at "
-             "the end of its red (from detection or connected vehicles)."]  # fmt: skip
+    lines = [
+        "## Recommended timing",
+        "",
+        "The tuned parameters of each controller (each study's best complete trial), then "
+        f"the timing of `{experiment.intersection_file.name}` that both controllers share. "
+        "Key them into the controller as they stand; QL-B needs each approach's queue at "
+        "the end of its red (from detection or connected vehicles).",
+    ]
     for profile in dict.fromkeys(sheet.loc[sheet["profile"] != "", "profile"]):
         lines += ["", f"### {profile}", ""]
         rows = []
         for r in sheet[sheet["profile"].isin([profile, ""])].to_dict("records"):
-            rows.append([CONTROLLER_TITLES[r["controller"]], f"`{r['parameter']}`",
-                         f"{r['value']} {r['unit']}", r["meaning"]])
+            rows.append(
+                [
+                    CONTROLLER_TITLES[r["controller"]],
+                    f"`{r['parameter']}`",
+                    f"{r['value']} {r['unit']}",
+                    r["meaning"],
+                ]
+            )
         lines.append(md.table(["Controller", "Parameter", "Value", "Meaning"], rows, "llrl"))
     if t4.empty:
         return "\n".join(lines)
-    lines += ["", "How they were found: training delay is the tuning objective (mean over the "
-              "training seeds, random arrivals, your demand); held-out delay is the same "
-              "demand on the held-out seeds, mean with 95 % CI. Reference: the profile's "
-              "`[paper_optimum]` parameters, when it gives them.", ""]  # fmt: skip
+    lines += [
+        "",
+        "How they were found: training delay is the tuning objective (mean over the "
+        "training seeds, random arrivals, your demand); held-out delay is the same "
+        "demand on the held-out seeds, mean with 95 % CI. Reference: the profile's "
+        "`[paper_optimum]` parameters, when it gives them.",
+        "",
+    ]
     rows = []
     for r in t4.to_dict("records"):
-        trials = (f"{r['trials']:.0f} ({r['pruned_trials']:.0f})"
-                  if not math.isnan(r["trials"]) else md.DASH)  # fmt: skip
-        rows.append([r["profile"], CONTROLLER_NAMES[r["controller"]],
-                     "**tuned**" if r["source"] == "tuned" else r["source"],
-                     md.params_text(r, r["controller"]), md.num(r["training_delay_s"]),
-                     md.num(r["heldout_delay_s"]), md.ci(r["heldout_ci_low"], r["heldout_ci_high"]),
-                     str(r["heldout_seeds"]), trials, md.num(r["simulations"], 0)])  # fmt: skip
-    lines.append(md.table(["Profile", "Controller", "Source", "Parameters", "Training delay (s)",
-                           "Held-out delay (s)", "95 % CI", "Seeds", "Trials (pruned)",
-                           "Simulations"], rows, "llll" + "r" * 6))  # fmt: skip
+        trials = (
+            f"{r['trials']:.0f} ({r['pruned_trials']:.0f})"
+            if not math.isnan(r["trials"])
+            else md.DASH
+        )
+        rows.append(
+            [
+                r["profile"],
+                CONTROLLER_NAMES[r["controller"]],
+                "**tuned**" if r["source"] == "tuned" else r["source"],
+                md.params_text(r, r["controller"]),
+                md.num(r["training_delay_s"]),
+                md.num(r["heldout_delay_s"]),
+                md.ci(r["heldout_ci_low"], r["heldout_ci_high"]),
+                str(r["heldout_seeds"]),
+                trials,
+                md.num(r["simulations"], 0),
+            ]
+        )
+    lines.append(
+        md.table(
+            [
+                "Profile",
+                "Controller",
+                "Source",
+                "Parameters",
+                "Training delay (s)",
+                "Held-out delay (s)",
+                "95 % CI",
+                "Seeds",
+                "Trials (pruned)",
+                "Simulations",
+            ],
+            rows,
+            "llll" + "r" * 6,
+        )
+    )
     if not vs_ref.empty:
-        lines += ["", "Tuned minus reference, held-out delay at your demand, paired by seed "
-                  "(negative: the tuned timing is better); p (Holm) over these rows; margin: "
-                  f"{pv.EQUIVALENCE_MARGIN_PCT:g} % of the reference's delay, and the 90 % "
-                  "interval of TOST against it (inside +-margin: the two are shown to be the "
-                  "same within it):", ""]  # fmt: skip
+        lines += [
+            "",
+            "Tuned minus reference, held-out delay at your demand, paired by seed "
+            "(negative: the tuned timing is better); p (Holm) over these rows; margin: "
+            f"{pv.EQUIVALENCE_MARGIN_PCT:g} % of the reference's delay, and the 90 % "
+            "interval of TOST against it (inside +-margin: the two are shown to be the "
+            "same within it):",
+            "",
+        ]
         lines.append(md.tuned_minus(vs_ref, CONTROLLER_NAMES, "reference"))
     profiles = set(t4["profile"])
     stale = tables.stale_studies(inputs.studies, inputs.results, profiles)
     if stale:
-        lines += ["", f"Note: {', '.join(stale)} was tuned further after its held-out runs; "
-                  "rerun `tuner robustness` to test its current best."]  # fmt: skip
+        lines += [
+            "",
+            f"Note: {', '.join(stale)} was tuned further after its held-out runs; "
+            "rerun `tuner robustness` to test its current best.",
+        ]
     missing = tables.untuned_studies(experiment.studies, inputs.studies, profiles)
     if missing:
         lines += ["", f"Not tuned yet: {', '.join(missing)}; run `tuner tune`."]
@@ -147,21 +211,44 @@ def timing_sheet(inputs, sheet: pd.DataFrame, t4: pd.DataFrame, vs_ref: pd.DataF
 def comparison(table: pd.DataFrame, source: str) -> str:
     """QL-B against the baseline per demand level and arrival type, one table per measure."""
     n = int(table["n"].min())
-    lines = ["## QL-B against typical actuated control", "",
-             f"Held-out seeds, {n} paired per row"
-             f"{'' if source == 'best' else ' (reference parameters)'}. "
-             "Demand: your profile (base) and each street's volume changed by the robustness "
-             "stage's perturbation; arrivals: random, or platoons from the upstream signal on "
-             "the major street."]  # fmt: skip
-    headers = ["Profile", "Demand", "Arrivals", "Seeds", "Typ", "QL-B", "%Imp",
-               "95 % CI Typ-QL", "p", "p (Holm)"]  # fmt: skip
+    lines = [
+        "## QL-B against typical actuated control",
+        "",
+        f"Held-out seeds, {n} paired per row"
+        f"{'' if source == 'best' else ' (reference parameters)'}. "
+        "Demand: your profile (base) and each street's volume changed by the robustness "
+        "stage's perturbation; arrivals: random, or platoons from the upstream signal on "
+        "the major street.",
+    ]
+    headers = [
+        "Profile",
+        "Demand",
+        "Arrivals",
+        "Seeds",
+        "Typ",
+        "QL-B",
+        "%Imp",
+        "95 % CI Typ-QL",
+        "p",
+        "p (Holm)",
+    ]
     for measure in pv.MEASURES:
         short = SHORT[measure]
         lines += ["", f"**{MEASURE_NAMES[measure]}**", ""]
-        rows = [[r["profile"], r["demand"], r["arrivals"], str(r["n"]), md.num(r[f"{short}_typ"]),
-                 md.num(r[f"{short}_ql"]), md.num(r[f"{short}_imp_pct"], 1) + " %",
-                 md.ci(r[f"{short}_diff_ci_low"], r[f"{short}_diff_ci_high"]),
-                 md.p_value(r[f"{short}_p"]), md.p_value(r[f"{short}_p_holm"])]
-                for r in table.to_dict("records")]  # fmt: skip
+        rows = [
+            [
+                r["profile"],
+                r["demand"],
+                r["arrivals"],
+                str(r["n"]),
+                md.num(r[f"{short}_typ"]),
+                md.num(r[f"{short}_ql"]),
+                md.num(r[f"{short}_imp_pct"], 1) + " %",
+                md.ci(r[f"{short}_diff_ci_low"], r[f"{short}_diff_ci_high"]),
+                md.p_value(r[f"{short}_p"]),
+                md.p_value(r[f"{short}_p_holm"]),
+            ]
+            for r in table.to_dict("records")
+        ]
         lines.append(md.table(headers, rows, "lll" + "r" * 7))
     return "\n".join(lines)

@@ -72,14 +72,21 @@ CAPTIONS = {
         "the dashed line we agree with the paper; above it QL-B does better here than there."
     ),
 }
-TITLES = {"series": "Performance over time", "greens": "Green times and cycle lengths",
-          "tuning": "Tuning: simulations used and the parameter landscape",
-          "compare": "Ours against the paper"}  # fmt: skip
+TITLES = {
+    "series": "Performance over time",
+    "greens": "Green times and cycle lengths",
+    "tuning": "Tuning: simulations used and the parameter landscape",
+    "compare": "Ours against the paper",
+}
 PAPER_TITLES = {"series": " (paper's Figs. 7-8)", "greens": " (paper's Figs. 9-10)"}
-REFERENCES = {"paper": ("the paper's Table 4 optimum", "the paper's Table 4 values",
-                        "paper's Table 4"),
-              "own": ("the profile's reference parameters ([paper_optimum])",
-                      "the profile's reference parameters", "reference parameters")}  # fmt: skip
+REFERENCES = {
+    "paper": ("the paper's Table 4 optimum", "the paper's Table 4 values", "paper's Table 4"),
+    "own": (
+        "the profile's reference parameters ([paper_optimum])",
+        "the profile's reference parameters",
+        "reference parameters",
+    ),
+}
 
 
 # --------------------------------------------------------------------------- figure data
@@ -115,10 +122,17 @@ def mean_time_series(runs, bin_s: float) -> pd.DataFrame:
     for measure in ("delay_s", "stops"):
         df[f"{measure}_total"] = df[measure] * df["vehicles"]
     keys = ["controller", "street", "begin_s"]
-    out = df.groupby(keys, sort=True).agg(
-        delay_total=("delay_s_total", "sum"), stops_total=("stops_total", "sum"),
-        vehicles=("vehicles", "sum"), queue_m=("queue_m", "mean"), seeds=("queue_m", "size"),
-    ).reset_index()  # fmt: skip
+    out = (
+        df.groupby(keys, sort=True)
+        .agg(
+            delay_total=("delay_s_total", "sum"),
+            stops_total=("stops_total", "sum"),
+            vehicles=("vehicles", "sum"),
+            queue_m=("queue_m", "mean"),
+            seeds=("queue_m", "size"),
+        )
+        .reset_index()
+    )
     vehicles = out["vehicles"].where(out["vehicles"] > 0)
     out["delay_s"] = out["delay_total"] / vehicles
     out["stops"] = out["stops_total"] / vehicles
@@ -142,14 +156,16 @@ def minor_queue_peaks_m(figure_runs) -> dict[str, float]:
 
 def sweep_lines(table: pd.DataFrame, short: str = "delay") -> pd.DataFrame:
     """The sweep figure's points: one line per scenario and arrival type."""
-    lines = pd.DataFrame({
-        "line": table["scenario"] + ", " + table["arrivals"] + " arrivals",
-        "penetration": table["penetration"],
-        "improvement_pct": table[f"{short}_imp_pct"],
-        "improvement_ci_low": table[f"{short}_imp_ci_low"],
-        "improvement_ci_high": table[f"{short}_imp_ci_high"],
-        "reference": table["estimator"] == "true",
-    })  # fmt: skip
+    lines = pd.DataFrame(
+        {
+            "line": table["scenario"] + ", " + table["arrivals"] + " arrivals",
+            "penetration": table["penetration"],
+            "improvement_pct": table[f"{short}_imp_pct"],
+            "improvement_ci_low": table[f"{short}_imp_ci_low"],
+            "improvement_ci_high": table[f"{short}_imp_ci_high"],
+            "reference": table["estimator"] == "true",
+        }
+    )
     return lines.reset_index(drop=True)
 
 
@@ -163,10 +179,16 @@ def improvement_points(scenario_tables: dict) -> pd.DataFrame:
                 paper = getattr(row, f"paper_{short}_imp_pct")
                 ours = getattr(row, f"{short}_imp_pct")
                 if not (math.isnan(paper) or math.isnan(ours)):
-                    points.append({"arrivals": arrivals, "measure": pv.MEASURE_LABELS[measure],
-                                   "scenario": row.scenario, "paper_pct": paper,
-                                   "ours_pct": ours,
-                                   "highlight": row.paper_scenario == "1-1"})  # fmt: skip
+                    points.append(
+                        {
+                            "arrivals": arrivals,
+                            "measure": pv.MEASURE_LABELS[measure],
+                            "scenario": row.scenario,
+                            "paper_pct": paper,
+                            "ours_pct": ours,
+                            "highlight": row.paper_scenario == "1-1",
+                        }
+                    )
     return pd.DataFrame(points)
 
 
@@ -176,8 +198,11 @@ def improvement_points(scenario_tables: dict) -> pd.DataFrame:
 def _scenario_figures(case, out, notes, figures) -> None:
     """Time series and green times of one scenario (the paper's Figs. 7-10 for its own)."""
     paper = case.paper_figures
-    what = (f"Figs. {paper[0]} and {paper[1]} (scenario {case.label}, {case.arrivals} arrivals)"
-            if paper else f"Figures of {case.profile} at base demand")  # fmt: skip
+    what = (
+        f"Figs. {paper[0]} and {paper[1]} (scenario {case.label}, {case.arrivals} arrivals)"
+        if paper
+        else f"Figures of {case.profile} at base demand"
+    )
     if case.scenario is None:
         notes.add(f"{what}: no {case.arrivals} results for this scenario in this experiment.")
         return
@@ -185,34 +210,58 @@ def _scenario_figures(case, out, notes, figures) -> None:
         notes.add(f"{what}: scenario {case.label} has no seed run by both controllers.")
         return
     seeds = list(case.seeds)
-    names = (f"fig{paper[0]}_series_{case.label}.png", f"fig{paper[1]}_greens_{case.label}.png"
-             ) if paper else (f"series_{case.profile}.png", f"greens_{case.profile}.png")
+    names = (
+        (f"fig{paper[0]}_series_{case.label}.png", f"fig{paper[1]}_greens_{case.label}.png")
+        if paper
+        else (f"series_{case.profile}.png", f"greens_{case.profile}.png")
+    )
     fig = ("Fig. {0} (the paper's Fig. {0}): " if paper else "").format
     run = case.runs[PAPER_CONTROLLERS[0]][0]  # a run's scales: its demand as simulated
     demand = demand_label(run["major_scale"], run["minor_scale"])
-    where = (f"scenario {case.label} (demand {demand})" if paper
-             else f"{case.profile} at base demand")  # fmt: skip
+    where = (
+        f"scenario {case.label} (demand {demand})" if paper else f"{case.profile} at base demand"
+    )
     title = f"Scenario {case.label}" if paper else f"{case.profile}, base demand"
     plural = "s" if len(seeds) > 1 else ""
-    plots.time_series(mean_time_series(case.runs, TIME_SERIES_BIN_S),
-                      f"{title}, {case.arrivals} arrivals: mean of {len(seeds)} "
-                      f"seed{plural} per 5-minute bin", out / names[0])  # fmt: skip
+    plots.time_series(
+        mean_time_series(case.runs, TIME_SERIES_BIN_S),
+        f"{title}, {case.arrivals} arrivals: mean of {len(seeds)} seed{plural} per 5-minute bin",
+        out / names[0],
+    )
     caption = CAPTIONS["series"].format(
-        fig=fig(paper[0]) if paper else "", where=where, arrivals=case.arrivals, n=len(seeds),
-        plural=plural, seeds=md.seed_range(seeds))
+        fig=fig(paper[0]) if paper else "",
+        where=where,
+        arrivals=case.arrivals,
+        n=len(seeds),
+        plural=plural,
+        seeds=md.seed_range(seeds),
+    )
     figures["series"].append(Figure(names[0], caption[0].upper() + caption[1:]))
     cycles = {c: cycles_frame(case.runs[c][0]) for c in PAPER_CONTROLLERS}
     if any(df.empty for df in cycles.values()):
-        notes.add(f"{f'Fig. {paper[1]}' if paper else what}: scenario {case.label} seed "
-                  f"{seeds[0]} has no complete cycle.")  # fmt: skip
+        notes.add(
+            f"{f'Fig. {paper[1]}' if paper else what}: scenario {case.label} seed "
+            f"{seeds[0]} has no complete cycle."
+        )
         return
-    plots.green_times(cycles, f"{title}, {case.arrivals} arrivals, seed "
-                      f"{seeds[0]}: green times and cycle lengths", out / names[1])  # fmt: skip
-    counts = ", ".join(f"{CONTROLLER_NAMES[c]} {int(cycles[c]['major_max_out'].sum())} major / "
-                       f"{int(cycles[c]['minor_max_out'].sum())} minor" for c in PAPER_CONTROLLERS)
+    plots.green_times(
+        cycles,
+        f"{title}, {case.arrivals} arrivals, seed {seeds[0]}: green times and cycle lengths",
+        out / names[1],
+    )
+    counts = ", ".join(
+        f"{CONTROLLER_NAMES[c]} {int(cycles[c]['major_max_out'].sum())} major / "
+        f"{int(cycles[c]['minor_max_out'].sum())} minor"
+        for c in PAPER_CONTROLLERS
+    )
     where = f"scenario {case.label}" if paper else where
-    caption = CAPTIONS["greens"].format(fig=fig(paper[1]) if paper else "", where=where,
-                                        arrivals=case.arrivals, seed=seeds[0], counts=counts)
+    caption = CAPTIONS["greens"].format(
+        fig=fig(paper[1]) if paper else "",
+        where=where,
+        arrivals=case.arrivals,
+        seed=seeds[0],
+        counts=counts,
+    )
     figures["greens"].append(Figure(names[1], caption[0].upper() + caption[1:]))
 
 
@@ -233,25 +282,39 @@ def draw(inputs, scenario_tables: dict, sweep: pd.DataFrame, out, notes) -> dict
     for case in inputs.figure_runs:
         _scenario_figures(case, out, notes, figures)
     reference, values, legend = REFERENCES["paper" if inputs.paper_profiles else "own"]
-    panels = [{"title": f"{d.study.name}: {d.simulations} simulations, "
-               f"{int(d.trials['pruned'].sum())} of {len(d.trials)} trials pruned",
-               "trials": d.trials} for d in inputs.studies]  # fmt: skip
+    panels = [
+        {
+            "title": f"{d.study.name}: {d.simulations} simulations, "
+            f"{int(d.trials['pruned'].sum())} of {len(d.trials)} trials pruned",
+            "trials": d.trials,
+        }
+        for d in inputs.studies
+    ]
     plots.convergence(panels, out / "tuning_convergence.png", reference=legend)
-    costs = [f"{d.study.name} {grid_simulations(d.study):,}" for d in inputs.studies
-             if grid_simulations(d.study) is not None]  # fmt: skip
-    caption = CAPTIONS["convergence"].format(reference=reference,
-                                             pruning=_pruning(inputs.studies))  # fmt: skip
+    costs = [
+        f"{d.study.name} {grid_simulations(d.study):,}"
+        for d in inputs.studies
+        if grid_simulations(d.study) is not None
+    ]
+    caption = CAPTIONS["convergence"].format(reference=reference, pruning=_pruning(inputs.studies))
     if costs:
         caption += CAPTIONS["grid"].format(costs="; ".join(costs))
     figures["tuning"].append(Figure("tuning_convergence.png", caption))
     for data in inputs.studies:
         name = f"landscape_{data.study.name}.png"
-        plots.landscape(data.trials, list(PARAMS[data.study.controller]), data.best,
-                        data.study.paper_params, f"{data.study.name}: parameter landscape "
-                        f"({len(data.trials)} trials)", out / name, reference=legend)
+        plots.landscape(
+            data.trials,
+            list(PARAMS[data.study.controller]),
+            data.best,
+            data.study.paper_params,
+            f"{data.study.name}: parameter landscape ({len(data.trials)} trials)",
+            out / name,
+            reference=legend,
+        )
         marked = f"; X: {values}" if data.study.paper_params else ""
-        figures["tuning"].append(Figure(name, CAPTIONS["landscape"].format(
-            study=data.study.name, reference=marked)))  # fmt: skip
+        figures["tuning"].append(
+            Figure(name, CAPTIONS["landscape"].format(study=data.study.name, reference=marked))
+        )
     if inputs.paper_profiles:
         points = improvement_points(scenario_tables)
         if len(points):
@@ -262,8 +325,12 @@ def draw(inputs, scenario_tables: dict, sweep: pd.DataFrame, out, notes) -> dict
     if not sweep.empty:
         plots.penetration_sweep(sweep_lines(sweep), out / "penetration_sweep.png")
         estimator = ", ".join(sorted(set(sweep.loc[sweep["estimator"] != "true", "estimator"])))
-        figures["sweep"].append(Figure("penetration_sweep.png", CAPTIONS["sweep"].format(
-            estimator=estimator, n=int(sweep["n"].min()))))  # fmt: skip
+        figures["sweep"].append(
+            Figure(
+                "penetration_sweep.png",
+                CAPTIONS["sweep"].format(estimator=estimator, n=int(sweep["n"].min())),
+            )
+        )
     return figures
 
 

@@ -135,8 +135,11 @@ def gather(experiment, storage: str | None = None) -> Inputs:
         estimation=_load_estimation(experiment, notes) if experiment.estimation else None,
         sweep=_load_sweep(experiment) if present else pd.DataFrame(),
         sweep_scenarios=present,
-        sweep_skipped=tuple(s for s in experiment.robustness.sweep_scenarios
-                            if experiment.robustness.penetration_rates and s not in present),
+        sweep_skipped=tuple(
+            s
+            for s in experiment.robustness.sweep_scenarios
+            if experiment.robustness.penetration_rates and s not in present
+        ),
         scores=scores,
         area_scores=load_area_scores(experiment.intersection_file, scores),
         figure_runs=tuple(_figure_runs(experiment, results, source, runs)),
@@ -145,7 +148,7 @@ def gather(experiment, storage: str | None = None) -> Inputs:
         saturation_flow_veh_h=results_db.saturation_flow_veh_h(experiment),
         sumo_version=_sumo_version(),
         notes=tuple(notes),
-    )  # fmt: skip
+    )
 
 
 def main_source(results: pd.DataFrame) -> str:
@@ -168,18 +171,27 @@ def _trials_frame(optuna_study, study) -> pd.DataFrame:
         attrs = trial.user_attrs
         finished = trial.state == optuna.trial.TrialState.COMPLETE and trial.value is not None
         sims = int(attrs.get("simulations", len(trial.intermediate_values)))
-        rows.append({
-            "number": trial.number,
-            "finished": finished,
-            "value": float(trial.value) if finished else math.nan,
-            "pruned": bool(attrs.get("pruned", False))
-            or trial.state == optuna.trial.TrialState.PRUNED,
-            "paper": bool(attrs.get("paper", False)),
-            "simulations": sims,
-            **{p: trial.params.get(p, math.nan) for p in PARAMS[study.controller]},
-        })  # fmt: skip
-    columns = ["number", "finished", "value", "pruned", "paper", "simulations",
-               *PARAMS[study.controller]]  # fmt: skip
+        rows.append(
+            {
+                "number": trial.number,
+                "finished": finished,
+                "value": float(trial.value) if finished else math.nan,
+                "pruned": bool(attrs.get("pruned", False))
+                or trial.state == optuna.trial.TrialState.PRUNED,
+                "paper": bool(attrs.get("paper", False)),
+                "simulations": sims,
+                **{p: trial.params.get(p, math.nan) for p in PARAMS[study.controller]},
+            }
+        )
+    columns = [
+        "number",
+        "finished",
+        "value",
+        "pruned",
+        "paper",
+        "simulations",
+        *PARAMS[study.controller],
+    ]
     df = pd.DataFrame(rows, columns=columns)
     df["cum_simulations"] = df["simulations"].cumsum()
     df = df[df["finished"]].drop(columns="finished").reset_index(drop=True)
@@ -225,8 +237,9 @@ def _load_estimation(experiment, notes: list[str]) -> EstimatorExperiment:
     folder = experiment.estimation_dir
     table3_path = folder / ESTIMATION_FILES["table3"]
     if not table3_path.exists():
-        notes.append(f"Table 3 (queue estimators): no {shown(table3_path)}; run `tuner "
-                     "estimation` first.")  # fmt: skip
+        notes.append(
+            f"Table 3 (queue estimators): no {shown(table3_path)}; run `tuner estimation` first."
+        )
         return EstimatorExperiment(folder)
     errors_path, cycles_path = (folder / ESTIMATION_FILES[k] for k in ("errors", "cycles"))
     try:
@@ -234,8 +247,10 @@ def _load_estimation(experiment, notes: list[str]) -> EstimatorExperiment:
         errors = pd.read_csv(errors_path) if errors_path.exists() else None
         cycles = pd.read_csv(cycles_path) if cycles_path.exists() else None
     except (OSError, ValueError, pd.errors.ParserError) as error:
-        notes.append(f"Table 3 (queue estimators): cannot read {shown(folder)} ({error}); rerun "
-                     "`tuner estimation`.")  # fmt: skip
+        notes.append(
+            f"Table 3 (queue estimators): cannot read {shown(folder)} ({error}); rerun "
+            "`tuner estimation`."
+        )
         return EstimatorExperiment(folder)
     return EstimatorExperiment(folder, table3, errors, cycles)
 
@@ -328,17 +343,38 @@ class _RunCache:
         return self.runs[key]
 
 
-def _scenario_runs(results, runs: _RunCache, label, profile, scenario, arrivals,
-                   paper_figures=None) -> ScenarioRuns:  # fmt: skip
+def _scenario_runs(
+    results, runs: _RunCache, label, profile, scenario, arrivals, paper_figures=None
+) -> ScenarioRuns:
     """Every seed of one scenario and arrival type run by both controllers."""
-    found = results[(results["profile"] == profile) & (results["scenario"] == scenario)
-                    & (results["arrivals"] == arrivals) & (results["street"] == "overall")]
-    seeds = sorted(set.intersection(*(set(found.loc[found["controller"] == c, "seed"])
-                                      for c in PAPER_CONTROLLERS)))  # fmt: skip
-    by_controller = {c: tuple(runs.get(profile, scenario, arrivals, c, s) for s in seeds)
-                     for c in PAPER_CONTROLLERS} if seeds else {}  # fmt: skip
-    return ScenarioRuns(label, profile, scenario, arrivals, tuple(int(s) for s in seeds),
-                        by_controller, paper_figures)  # fmt: skip
+    found = results[
+        (results["profile"] == profile)
+        & (results["scenario"] == scenario)
+        & (results["arrivals"] == arrivals)
+        & (results["street"] == "overall")
+    ]
+    seeds = sorted(
+        set.intersection(
+            *(set(found.loc[found["controller"] == c, "seed"]) for c in PAPER_CONTROLLERS)
+        )
+    )
+    by_controller = (
+        {
+            c: tuple(runs.get(profile, scenario, arrivals, c, s) for s in seeds)
+            for c in PAPER_CONTROLLERS
+        }
+        if seeds
+        else {}
+    )
+    return ScenarioRuns(
+        label,
+        profile,
+        scenario,
+        arrivals,
+        tuple(int(s) for s in seeds),
+        by_controller,
+        paper_figures,
+    )
 
 
 def _figure_runs(experiment, results: pd.DataFrame, source: str, runs: _RunCache):
@@ -356,19 +392,27 @@ def _figure_runs(experiment, results: pd.DataFrame, source: str, runs: _RunCache
         if has_paper_values(profile):
             continue
         base = mine[(mine["profile"] == profile) & mine["scenario"].map(is_base)]
-        arrivals = "random" if (base["arrivals"] == "random").any() else next(
-            iter(base["arrivals"]), "random")  # fmt: skip
+        arrivals = (
+            "random"
+            if (base["arrivals"] == "random").any()
+            else next(iter(base["arrivals"]), "random")
+        )
         scenario = next(iter(base["scenario"]), None)
         yield _scenario_runs(mine, runs, scenario or profile, profile, scenario, arrivals)
 
 
 def _cycles_1_1(results: pd.DataFrame, source: str, runs: _RunCache) -> dict:
     """Scenario 1-1's complete cycles over every run, per arrivals and controller."""
-    wanted = results[(results["profile"] == "profile1") & (results["scenario"] == "1-1")
-                     & (results["params_source"] == source) & (results["street"] == "overall")]
+    wanted = results[
+        (results["profile"] == "profile1")
+        & (results["scenario"] == "1-1")
+        & (results["params_source"] == source)
+        & (results["street"] == "overall")
+    ]
     cycles: dict[tuple[str, str], list[dict]] = {}
     for r in wanted.itertuples(index=False):
         run = runs.get(r.profile, r.scenario, r.arrivals, r.controller, r.seed)
         cycles.setdefault((r.arrivals, r.controller), []).extend(
-            c for c in run["cycles"] if c["complete"])
+            c for c in run["cycles"] if c["complete"]
+        )
     return {key: tuple(value) for key, value in cycles.items()}

@@ -13,8 +13,11 @@ CONTROLLER_NAMES = {name: c.label for name, c in registry.CONTROLLERS.items()}
 PARAMS = {name: c.parameter_names for name, c in registry.CONTROLLERS.items()}
 SHORT = {"delay_s": "delay", "stops": "stops", "queue_m": "queue"}
 # What `tuner estimation` writes, as the report reads it.
-ESTIMATION_FILES = {"table3": "table3_estimators.csv", "errors": "estimation_errors.csv",
-                    "cycles": "estimation_cycles.csv"}  # fmt: skip
+ESTIMATION_FILES = {
+    "table3": "table3_estimators.csv",
+    "errors": "estimation_errors.csv",
+    "cycles": "estimation_cycles.csv",
+}
 PAPER_PROFILES = ("profile1", "profile2", "profile3")  # the paper's Table 2
 # The paper's Figs. 7-10: these scenarios, platoon arrivals, and their figure numbers
 # (time series, green times).

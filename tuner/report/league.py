@@ -37,10 +37,12 @@ def table(results: pd.DataFrame, source: str) -> pd.DataFrame:
         return league
     league["_order"] = league["scenario"].map(scenario_order)
     league["_arrivals"] = league["arrivals"].map({a: k for k, a in enumerate(ARRIVALS)})
-    league = league.sort_values(["profile", "_order", "_arrivals", "measure", "rank",
-                                 "controller"]).drop(columns="_arrivals")  # fmt: skip
+    league = league.sort_values(
+        ["profile", "_order", "_arrivals", "measure", "rank", "controller"]
+    ).drop(columns="_arrivals")
     return league.drop(columns=["_order", "street", "params_source"], errors="ignore").reset_index(
-        drop=True)  # fmt: skip
+        drop=True
+    )
 
 
 def standings(league: pd.DataFrame) -> pd.DataFrame:
@@ -53,16 +55,18 @@ def standings(league: pd.DataFrame) -> pd.DataFrame:
     rows = []
     for (arrivals, controller), sub in delay.groupby(["arrivals", "controller"], sort=False):
         significant = sub["p_holm"] < ALPHA
-        rows.append({
-            "arrivals": arrivals,
-            "controller": controller,
-            "scenarios": len(sub),
-            "mean_rank": float(sub["rank"].mean()),
-            "better": int((significant & (sub["diff_mean"] > 0)).sum()),
-            "worse": int((significant & (sub["diff_mean"] < 0)).sum()),
-            "lower": int((sub["diff_mean"] > 0).sum()),
-            "median_improvement_pct": float(sub["improvement_pct"].median()),
-        })  # fmt: skip
+        rows.append(
+            {
+                "arrivals": arrivals,
+                "controller": controller,
+                "scenarios": len(sub),
+                "mean_rank": float(sub["rank"].mean()),
+                "better": int((significant & (sub["diff_mean"] > 0)).sum()),
+                "worse": int((significant & (sub["diff_mean"] < 0)).sum()),
+                "lower": int((sub["diff_mean"] > 0).sum()),
+                "median_improvement_pct": float(sub["improvement_pct"].median()),
+            }
+        )
     out = pd.DataFrame(rows)
     if out.empty:
         return out
@@ -71,41 +75,75 @@ def standings(league: pd.DataFrame) -> pd.DataFrame:
 
 
 def figure(league: pd.DataFrame, out: Path) -> md.Figure:
-    points = league[(league["measure"] == "delay_s")
-                    & (league["controller"] != registry.BASELINE)]  # fmt: skip
-    plots.league(points[["arrivals", "scenario", "controller", "improvement_pct"]],
-                 CONTROLLER_NAMES, out / FIGURE)  # fmt: skip
-    return md.Figure(FIGURE, "Each controller's average delay against typical actuated "
-                     "control, one dot per scenario (held-out seeds, paired), the bar at the "
-                     "median; right of the dashed line is less delay.")  # fmt: skip
+    points = league[(league["measure"] == "delay_s") & (league["controller"] != registry.BASELINE)]
+    plots.league(
+        points[["arrivals", "scenario", "controller", "improvement_pct"]],
+        CONTROLLER_NAMES,
+        out / FIGURE,
+    )
+    return md.Figure(
+        FIGURE,
+        "Each controller's average delay against typical actuated "
+        "control, one dot per scenario (held-out seeds, paired), the bar at the "
+        "median; right of the dashed line is less delay.",
+    )
 
 
 def section(league: pd.DataFrame, ranking: pd.DataFrame, fig: md.Figure | None) -> str:
     tests = int(league["p_holm"].notna().sum())
-    lines = ["## The league: every controller against typical actuated control", "",
-             "Each controller ran with its tuned parameters (Webster's plan computed from the "
-             "profile) on the same held-out seeds as typical actuated control, so every "
-             "comparison is paired by seed. Improvement = (typical - controller) / typical; "
-             f"better or worse means a Holm-adjusted Wilcoxon p < {ALPHA:g}, the whole league "
-             f"(every controller, scenario, arrival type and measure: {tests} tests) one "
-             "family, so that the chance of even one false \"better\" or "
-             f"\"worse\" in it stays at or below {ALPHA:g}; lower: the mean is lower, whether "
-             "significant or not. All rows: `league.csv`.", ""]  # fmt: skip
+    lines = [
+        "## The league: every controller against typical actuated control",
+        "",
+        "Each controller ran with its tuned parameters (Webster's plan computed from the "
+        "profile) on the same held-out seeds as typical actuated control, so every "
+        "comparison is paired by seed. Improvement = (typical - controller) / typical; "
+        f"better or worse means a Holm-adjusted Wilcoxon p < {ALPHA:g}, the whole league "
+        f"(every controller, scenario, arrival type and measure: {tests} tests) one "
+        'family, so that the chance of even one false "better" or '
+        f'"worse" in it stays at or below {ALPHA:g}; lower: the mean is lower, whether '
+        "significant or not. All rows: `league.csv`.",
+        "",
+    ]
     for arrivals, sub in ranking.groupby("arrivals", sort=False):
-        lines += [f"**{arrivals.capitalize()} arrivals, delay over {sub['scenarios'].max()} "
-                  "scenarios**", ""]
-        rows = [[CONTROLLER_NAMES.get(r.controller, r.controller), md.num(r.mean_rank, 1),
-                 f"{r.better} / {r.worse} ({r.lower})", md.num(r.median_improvement_pct, 1, True),
-                 registry.CONTROLLERS[r.controller].rule if r.controller in registry.CONTROLLERS
-                 else ""] for r in sub.itertuples()]  # fmt: skip
-        lines += [md.table(["Controller", "Mean rank", "Better / worse (lower)",
-                            "Median improvement %", "Rule"], rows, "lrrrl"), ""]  # fmt: skip
+        lines += [
+            f"**{arrivals.capitalize()} arrivals, delay over {sub['scenarios'].max()} scenarios**",
+            "",
+        ]
+        rows = [
+            [
+                CONTROLLER_NAMES.get(r.controller, r.controller),
+                md.num(r.mean_rank, 1),
+                f"{r.better} / {r.worse} ({r.lower})",
+                md.num(r.median_improvement_pct, 1, True),
+                registry.CONTROLLERS[r.controller].rule
+                if r.controller in registry.CONTROLLERS
+                else "",
+            ]
+            for r in sub.itertuples()
+        ]
+        lines += [
+            md.table(
+                [
+                    "Controller",
+                    "Mean rank",
+                    "Better / worse (lower)",
+                    "Median improvement %",
+                    "Rule",
+                ],
+                rows,
+                "lrrrl",
+            ),
+            "",
+        ]
     if fig is not None:
         lines += md.image(fig) + [""]
     for (profile, scenario, arrivals), sub in league.groupby(
-            ["profile", "scenario", "arrivals"], sort=False):  # fmt: skip
-        lines += [f"<details><summary>Scenario {scenario} ({profile}), {arrivals} arrivals"
-                  "</summary>", ""]
+        ["profile", "scenario", "arrivals"], sort=False
+    ):
+        lines += [
+            f"<details><summary>Scenario {scenario} ({profile}), {arrivals} arrivals</summary>",
+            "",
+        ]
         wide = sub.set_index(["controller", "measure"])
         delay = sub[sub["measure"] == "delay_s"].sort_values("rank")
         rows = []
@@ -114,10 +152,19 @@ def section(league: pd.DataFrame, ranking: pd.DataFrame, fig: md.Figure | None) 
             for measure in PAPER_MEASURES:
                 m = wide.loc[(r.controller, measure)]
                 cells.append(f"{md.num(m['mean'])} {md.ci(m['ci_low'], m['ci_high'])}")
-            cells += [f"{md.num(r.diff_mean, 2, True)} {md.ci(r.diff_ci_low, r.diff_ci_high)}",
-                      md.p_value(r.p_value), md.p_value(r.p_holm)]  # fmt: skip
+            cells += [
+                f"{md.num(r.diff_mean, 2, True)} {md.ci(r.diff_ci_low, r.diff_ci_high)}",
+                md.p_value(r.p_value),
+                md.p_value(r.p_holm),
+            ]
             rows.append(cells)
-        headers = ["Rank", "Controller", *(SHORT[m] for m in PAPER_MEASURES),
-                   "delay saving vs typical", "p", "p (Holm)"]  # fmt: skip
+        headers = [
+            "Rank",
+            "Controller",
+            *(SHORT[m] for m in PAPER_MEASURES),
+            "delay saving vs typical",
+            "p",
+            "p (Holm)",
+        ]
         lines += [md.table(headers, rows, "rlrrrrrr"), "", "</details>", ""]
     return "\n".join(lines)

@@ -61,7 +61,7 @@ def paper_num(value, digits: int = 2, pct: bool = False) -> str:
 
 
 def ours_and_paper(ours, paper, digits: int = 2, pct: bool = False) -> str:
-    """"ours (paper's)", e.g. "21.00 (18.01)" or "13 % (12 %)"."""
+    """ "ours (paper's)", e.g. "21.00 (18.01)" or "13 % (12 %)"."""
     unit = " %" if pct else ""
     digits = 0 if pct else digits
     mine = num(ours, digits) + ("" if missing(ours) else unit)
@@ -72,8 +72,7 @@ def ours_and_paper(ours, paper, digits: int = 2, pct: bool = False) -> str:
 def table(headers: list[str], rows: list[list[str]], align: str | None = None) -> str:
     """A markdown table; `align` one letter per column (l, r, c), default l then r."""
     align = align or "l" + "r" * (len(headers) - 1)
-    lines = ["| " + " | ".join(headers) + " |",
-             "|" + "|".join(ALIGN_MARKS[a] for a in align) + "|"]  # fmt: skip
+    lines = ["| " + " | ".join(headers) + " |", "|" + "|".join(ALIGN_MARKS[a] for a in align) + "|"]
     return "\n".join(lines + ["| " + " | ".join(r) + " |" for r in rows])
 
 
@@ -90,7 +89,7 @@ def params_text(row, controller: str) -> str:
 
 
 def seed_range(seeds: list[int]) -> str:
-    """"seed 3", "seeds 10000-10003" or "seeds 1, 4, 9"."""
+    """ "seed 3", "seeds 10000-10003" or "seeds 1, 4, 9"."""
     if len(seeds) == 1:
         return f"seed {seeds[0]}"
     if seeds == list(range(seeds[0], seeds[-1] + 1)):
@@ -107,18 +106,43 @@ def seeds_used(experiment, results) -> str:
     overall = results[results["street"] == "overall"]
     counts = overall.groupby(["scenario", "arrivals"])["seed"].nunique()
     cells = ", ".join(f"{scenario} {arrivals} {n}" for (scenario, arrivals), n in counts.items())
-    return (f"\n- Seeds per row: added {replication.SEED_BATCH} at a time until the row's "
-            "comparisons were decided (a 95 % CI excluding 0, or narrower than "
-            f"{replication.DECIDED_FRACTION * 100:g} % of typical control's mean delay), up to "
-            f"{len(experiment.robustness.seeds)} (`tuner.stages.replication`): {cells}.")
+    return (
+        f"\n- Seeds per row: added {replication.SEED_BATCH} at a time until the row's "
+        "comparisons were decided (a 95 % CI excluding 0, or narrower than "
+        f"{replication.DECIDED_FRACTION * 100:g} % of typical control's mean delay), up to "
+        f"{len(experiment.robustness.seeds)} (`tuner.stages.replication`): {cells}."
+    )
 
 
 def tuned_minus(differences, names: dict, reference: str) -> str:
     """The held-out delay of each tuned optimum minus its `reference`'s ("paper",
     "reference"), paired by seed: a table of `tables.tuned_vs_paper` rows."""
-    rows = [[r.profile, names[r.controller], str(r.n), num(r.diff_mean, 2, True),
-             ci(r.ci_low, r.ci_high), p_value(r.p_value), p_value(r.p_holm),
-             f"+-{num(r.margin_s)}", ci(r.eq_ci_low, r.eq_ci_high)]
-            for r in differences.itertuples()]  # fmt: skip
-    return table(["Profile", "Controller", "Seeds", f"Tuned - {reference} (s)", "95 % CI", "p",
-                  "p (Holm)", "Margin (s)", "90 % CI"], rows, "llrrrrrrr")
+    rows = [
+        [
+            r.profile,
+            names[r.controller],
+            str(r.n),
+            num(r.diff_mean, 2, True),
+            ci(r.ci_low, r.ci_high),
+            p_value(r.p_value),
+            p_value(r.p_holm),
+            f"+-{num(r.margin_s)}",
+            ci(r.eq_ci_low, r.eq_ci_high),
+        ]
+        for r in differences.itertuples()
+    ]
+    return table(
+        [
+            "Profile",
+            "Controller",
+            "Seeds",
+            f"Tuned - {reference} (s)",
+            "95 % CI",
+            "p",
+            "p (Holm)",
+            "Margin (s)",
+            "90 % CI",
+        ],
+        rows,
+        "llrrrrrrr",
+    )

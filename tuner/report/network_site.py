@@ -91,15 +91,25 @@ def site_table(experiment, runs: pd.DataFrame, storage: str | None = None) -> pd
         if mine.empty:
             continue
         delay = mine.loc["delay_s"]
-        row = {"controller": controller, "label": registry.label(controller),
-               "params": runs.loc[runs["controller"] == controller, "params"].iloc[0],
-               "n": int(delay["n"])}  # fmt: skip
+        row = {
+            "controller": controller,
+            "label": registry.label(controller),
+            "params": runs.loc[runs["controller"] == controller, "params"].iloc[0],
+            "n": int(delay["n"]),
+        }
         for measure in MEASURES:
             m = mine.loc[measure]
-            row |= {measure: m["mean"], f"{measure}_ci_low": m["ci_low"],
-                    f"{measure}_ci_high": m["ci_high"]}  # fmt: skip
-        row |= {"saved_s": delay["diff_mean"], "saved_ci_low": delay["diff_ci_low"],
-                "saved_ci_high": delay["diff_ci_high"], "p_holm": delay["p_holm"]}  # fmt: skip
+            row |= {
+                measure: m["mean"],
+                f"{measure}_ci_low": m["ci_low"],
+                f"{measure}_ci_high": m["ci_high"],
+            }
+        row |= {
+            "saved_s": delay["diff_mean"],
+            "saved_ci_low": delay["diff_ci_low"],
+            "saved_ci_high": delay["diff_ci_high"],
+            "p_holm": delay["p_holm"],
+        }
         row |= _tuning_cost(experiment, controller, storage)
         rows.append(row)
     df = pd.DataFrame(rows)
@@ -118,17 +128,36 @@ def perturbed_table(runs: pd.DataFrame) -> pd.DataFrame:
         return pd.DataFrame()
     league = statistics.league_table(runs, ("delay_s",), registry.BASELINE)
     league["label"] = [registry.label(c) for c in league["controller"]]
-    return league[["scenario", "major_scale", "minor_scale", "controller", "label", "n", "mean",
-                   "diff_mean", "diff_ci_low", "diff_ci_high", "improvement_pct", "p_holm"]]
+    return league[
+        [
+            "scenario",
+            "major_scale",
+            "minor_scale",
+            "controller",
+            "label",
+            "n",
+            "mean",
+            "diff_mean",
+            "diff_ci_low",
+            "diff_ci_high",
+            "improvement_pct",
+            "p_holm",
+        ]
+    ]
 
 
 def own_demand_runs(experiment, controllers: list[str]) -> dict[str, list[dict]]:
     """Each controller's run details (`Evaluation.to_dict`) on the held-out seeds at
     the site's own demand."""
-    return {controller: [results.load_run(experiment, experiment.demands[0], SITE_SCENARIO,
-                                          SITE_DEMAND, controller, seed)
-                         for seed in experiment.robustness.seeds]
-            for controller in controllers}  # fmt: skip
+    return {
+        controller: [
+            results.load_run(
+                experiment, experiment.demands[0], SITE_SCENARIO, SITE_DEMAND, controller, seed
+            )
+            for seed in experiment.robustness.seeds
+        ]
+        for controller in controllers
+    }
 
 
 def phase_sheet(details: dict[str, list[dict]]) -> pd.DataFrame:
@@ -143,20 +172,27 @@ def phase_sheet(details: dict[str, list[dict]]) -> pd.DataFrame:
         for phase in runs[0]["phases"]:
             greens = cycles[f"{phase}_green_s"] if len(cycles) else pd.Series(dtype=float)
             served = cycles[greens > 0] if len(cycles) else cycles
-            rows.append({
-                "controller": controller, "label": registry.label(controller), "phase": phase,
-                "cycles": len(cycles),
-                "cycle_s": cycles["length_s"].mean() if len(cycles) else float("nan"),
-                "served_share": len(served) / len(cycles) if len(cycles) else float("nan"),
-                "green_s": served[f"{phase}_green_s"].mean() if len(served) else float("nan"),
-                "max_out_share": served[f"{phase}_max_out"].mean() if len(served) else float("nan"),
-                "queue_m": sum(run["phases"][phase]["queue_m"] for run in runs) / len(runs),
-            })  # fmt: skip
+            rows.append(
+                {
+                    "controller": controller,
+                    "label": registry.label(controller),
+                    "phase": phase,
+                    "cycles": len(cycles),
+                    "cycle_s": cycles["length_s"].mean() if len(cycles) else float("nan"),
+                    "served_share": len(served) / len(cycles) if len(cycles) else float("nan"),
+                    "green_s": served[f"{phase}_green_s"].mean() if len(served) else float("nan"),
+                    "max_out_share": served[f"{phase}_max_out"].mean()
+                    if len(served)
+                    else float("nan"),
+                    "queue_m": sum(run["phases"][phase]["queue_m"] for run in runs) / len(runs),
+                }
+            )
     return pd.DataFrame(rows)
 
 
-def approach_table(details: dict[str, list[dict]], names: dict[str, str],
-                   groups: dict[str, tuple[str, ...]]) -> pd.DataFrame:  # fmt: skip
+def approach_table(
+    details: dict[str, list[dict]], names: dict[str, str], groups: dict[str, tuple[str, ...]]
+) -> pd.DataFrame:
     """Per controller, approach (an incoming edge) and movement ("all": the whole
     approach), over the held-out seeds at the site's own demand: the mean over seeds
     of the vehicles per run and of their mean delay and stops, and the approach's
@@ -172,17 +208,29 @@ def approach_table(details: dict[str, list[dict]], names: dict[str, str],
         for approach in runs[0]["approaches"]:
             turns = dict.fromkeys(t for run in runs for t in run["movements"].get(approach, {}))
             for movement in ["all", *turns]:
-                cells = [run["approaches"][approach] if movement == "all"
-                         else run["movements"].get(approach, {}).get(movement) for run in runs]
+                cells = [
+                    run["approaches"][approach]
+                    if movement == "all"
+                    else run["movements"].get(approach, {}).get(movement)
+                    for run in runs
+                ]
                 seen = [c for c in cells if c and c["vehicles"]]
-                rows.append({
-                    "controller": controller, "label": registry.label(controller),
-                    "approach": approach, "name": names.get(approach, ""),
-                    "group": group_of.get(approach, ""), "movement": movement or "ends here",
-                    "vehicles": sum(c["vehicles"] for c in cells if c) / len(runs),
-                    "delay_s": _mean_of(seen, "delay_s"), "stops": _mean_of(seen, "stops"),
-                    "queue_m": _mean_of(cells, "queue_m") if movement == "all" else float("nan"),
-                })  # fmt: skip
+                rows.append(
+                    {
+                        "controller": controller,
+                        "label": registry.label(controller),
+                        "approach": approach,
+                        "name": names.get(approach, ""),
+                        "group": group_of.get(approach, ""),
+                        "movement": movement or "ends here",
+                        "vehicles": sum(c["vehicles"] for c in cells if c) / len(runs),
+                        "delay_s": _mean_of(seen, "delay_s"),
+                        "stops": _mean_of(seen, "stops"),
+                        "queue_m": _mean_of(cells, "queue_m")
+                        if movement == "all"
+                        else float("nan"),
+                    }
+                )
     return pd.DataFrame(rows)
 
 
@@ -196,16 +244,23 @@ def _tuning_cost(experiment, controller: str, storage: str | None) -> dict:
     NaN for an untuned controller."""
     study = next((s for s in experiment.studies if s.controller == controller), None)
     if study is None:
-        return {"trials": None, "simulations": None, "wall_s": float("nan"),
-                "train_delay_s": float("nan")}  # fmt: skip
+        return {
+            "trials": None,
+            "simulations": None,
+            "wall_s": float("nan"),
+            "train_delay_s": float("nan"),
+        }
     optuna_study = load_study(experiment, study, storage)
     trials = optuna_study.get_trials(deepcopy=False)
     starts = [t.datetime_start for t in trials if t.datetime_start]
     ends = [t.datetime_complete for t in trials if t.datetime_complete]
     best = best_trial(optuna_study)
-    return {"trials": len(trials), "simulations": simulations_used(optuna_study),
-            "wall_s": (max(ends) - min(starts)).total_seconds() if ends else float("nan"),
-            "train_delay_s": best.value if best else float("nan")}  # fmt: skip
+    return {
+        "trials": len(trials),
+        "simulations": simulations_used(optuna_study),
+        "wall_s": (max(ends) - min(starts)).total_seconds() if ends else float("nan"),
+        "train_delay_s": best.value if best else float("nan"),
+    }
 
 
 def write(experiment, storage: str | None, out: Path) -> None:
@@ -214,8 +269,10 @@ def write(experiment, storage: str | None, out: Path) -> None:
     runs = results.load_results(experiment)
     df = site_table(experiment, runs, storage)
     if df.empty:
-        raise InputError(f"no robustness results for {experiment.name}: run `tuner robustness "
-                         f"{experiment.path.name}`")  # fmt: skip
+        raise InputError(
+            f"no robustness results for {experiment.name}: run `tuner robustness "
+            f"{experiment.path.name}`"
+        )
     reference = read_reference(site.net_file)
     write_csv(df, out / "site_results.csv")
     perturbed = perturbed_table(runs)
@@ -223,14 +280,20 @@ def write(experiment, storage: str | None, out: Path) -> None:
     if not perturbed.empty:
         write_csv(perturbed, out / "site_perturbed.csv")
     name = experiment.intersection_file.stem
-    figure = Figure("site_delays.png", f"{name}: each controller's mean delay on the held-out "
-                    "seeds with its 95 % CI (left), and its ratio to the network's own program "
-                    "beside the reference's ratios (right).")  # fmt: skip
+    figure = Figure(
+        "site_delays.png",
+        f"{name}: each controller's mean delay on the held-out "
+        "seeds with its 95 % CI (left), and its ratio to the network's own program "
+        "beside the reference's ratios (right).",
+    )
     ratios = dict(zip(df["label"], df["ratio_to_program"], strict=True))
-    plots.site_delays(df[["label", "delay_s", "delay_s_ci_low", "delay_s_ci_high"]], ratios,
-                      reference.ratios if reference else {},
-                      (f"SUMO {sumo}", reference.simulator if reference else ""),
-                      out / figure.file)  # fmt: skip
+    plots.site_delays(
+        df[["label", "delay_s", "delay_s_ci_low", "delay_s_ci_high"]],
+        ratios,
+        reference.ratios if reference else {},
+        (f"SUMO {sumo}", reference.simulator if reference else ""),
+        out / figure.file,
+    )
     lines = _markdown(experiment, df, reference, figure, sumo)
     lines += _perturbed_markdown(experiment, perturbed, list(df["controller"]))
     details = own_demand_runs(experiment, list(df["controller"]))
@@ -253,76 +316,123 @@ def _perturbed_markdown(experiment, perturbed: pd.DataFrame, order: list[str]) -
     scenarios = perturbed.drop_duplicates("scenario")
     headers = ["controller"] + [
         f"{major} {(r.major_scale - 1) * 100:+.0f} %, {minor} {(r.minor_scale - 1) * 100:+.0f} %"
-        for r in scenarios.itertuples()]  # fmt: skip
+        for r in scenarios.itertuples()
+    ]
     rows = []
     for controller in order:
         mine = perturbed[perturbed["controller"] == controller]
         cells = []
         for scenario in scenarios["scenario"]:
             r = mine[mine["scenario"] == scenario].iloc[0]
-            mark = "" if r["controller"] == registry.BASELINE else (
-                f" ({num(r['improvement_pct'], 1, signed=True)} %"
-                + ("*" if r["p_holm"] < statistics.ALPHA else "") + ")")
+            mark = (
+                ""
+                if r["controller"] == registry.BASELINE
+                else (
+                    f" ({num(r['improvement_pct'], 1, signed=True)} %"
+                    + ("*" if r["p_holm"] < statistics.ALPHA else "")
+                    + ")"
+                )
+            )
             cells.append(num(r["mean"]) + mark)
         rows.append([registry.label(controller), *cells])
     n = int(perturbed["n"].max())
     p = experiment.robustness.perturbation
     percent = p * 100
-    return [f"## Under +-{percent:.0f} % demand per street group", "",
-            f"Each street group's vehicles resampled with the run's seed (scaled by {1 + p:g}, a "
-            f"group's vehicle gains a copy with probability {p:g}; by {1 - p:g}, it is dropped "
-            f"with probability {p:g}: `tuner.simulation.site_demand`), {n} held-out seeds per "
-            "cell. Mean delay (s/veh), "
-            f"and in brackets how much less than {registry.label(registry.BASELINE)}'s, * where "
-            "significant (Holm-adjusted exact Wilcoxon, 5 %).", "",
-            table(headers, rows), ""]
+    return [
+        f"## Under +-{percent:.0f} % demand per street group",
+        "",
+        f"Each street group's vehicles resampled with the run's seed (scaled by {1 + p:g}, a "
+        f"group's vehicle gains a copy with probability {p:g}; by {1 - p:g}, it is dropped "
+        f"with probability {p:g}: `tuner.simulation.site_demand`), {n} held-out seeds per "
+        "cell. Mean delay (s/veh), "
+        f"and in brackets how much less than {registry.label(registry.BASELINE)}'s, * where "
+        "significant (Holm-adjusted exact Wilcoxon, 5 %).",
+        "",
+        table(headers, rows),
+        "",
+    ]
 
 
-def _markdown(experiment, df: pd.DataFrame, reference: Reference | None, figure: Figure,
-              sumo: str) -> list[str]:  # fmt: skip
+def _markdown(
+    experiment, df: pd.DataFrame, reference: Reference | None, figure: Figure, sumo: str
+) -> list[str]:
     site = experiment.intersection
     name = experiment.intersection_file.stem
     seeds = list(experiment.robustness.seeds)
     training = list(experiment.studies[0].training_seeds) if experiment.studies else []
-    lines = [f"# {name}: tuned signal control on held-out seeds", "",
-             f"Traffic light `{site.tls_id}` of `{site.net_file.name}`, "
-             f"{len(site.timing.min_green_s)} green phases, {site.begin_s:g}-{site.end_s:g} s "
-             f"at the site's own demand, SUMO {sumo}. Each tuned controller is its "
-             f"study's best trial on training {seed_range(training)}; every controller runs on "
-             f"held-out {seed_range(seeds)}, paired by seed. Delay is tripinfo timeLoss + "
-             "departDelay over every vehicle, unfinished and never-inserted ones included "
-             "(RESCO's definition).", "",
-             "## Held-out results", ""]  # fmt: skip
-    headers = ["controller", "parameters", "delay (s/veh) [95 % CI]", "stops/veh", "queue (m)",
-               "of the program's delay", f"saved against {registry.label(registry.BASELINE)} "
-               "(s/veh) [95 % CI]", "p (Holm)", "tuning: trials, simulations, wall (min)",
-               "training delay (s/veh)"]  # fmt: skip
+    lines = [
+        f"# {name}: tuned signal control on held-out seeds",
+        "",
+        f"Traffic light `{site.tls_id}` of `{site.net_file.name}`, "
+        f"{len(site.timing.min_green_s)} green phases, {site.begin_s:g}-{site.end_s:g} s "
+        f"at the site's own demand, SUMO {sumo}. Each tuned controller is its "
+        f"study's best trial on training {seed_range(training)}; every controller runs on "
+        f"held-out {seed_range(seeds)}, paired by seed. Delay is tripinfo timeLoss + "
+        "departDelay over every vehicle, unfinished and never-inserted ones included "
+        "(RESCO's definition).",
+        "",
+        "## Held-out results",
+        "",
+    ]
+    headers = [
+        "controller",
+        "parameters",
+        "delay (s/veh) [95 % CI]",
+        "stops/veh",
+        "queue (m)",
+        "of the program's delay",
+        f"saved against {registry.label(registry.BASELINE)} (s/veh) [95 % CI]",
+        "p (Holm)",
+        "tuning: trials, simulations, wall (min)",
+        "training delay (s/veh)",
+    ]
     rows = []
     for r in df.to_dict("records"):
         baseline = r["controller"] == registry.BASELINE
-        cost = ("untuned" if r["trials"] is None or pd.isna(r["trials"]) else
-                f"{int(r['trials'])}, {int(r['simulations'])}, {num(r['wall_s'] / 60, 1)}")
-        rows.append([r["label"], _params(r["params"]),
-                     f"{num(r['delay_s'])} {ci(r['delay_s_ci_low'], r['delay_s_ci_high'])}",
-                     num(r["stops"]), num(r["queue_m"], 1), num(r["ratio_to_program"], 3),
-                     "the baseline" if baseline else
-                     f"{num(r['saved_s'], 2, signed=True)} "
-                     f"{ci(r['saved_ci_low'], r['saved_ci_high'])}",
-                     "" if baseline else p_value(r["p_holm"]), cost,
-                     num(r["train_delay_s"])])  # fmt: skip
+        cost = (
+            "untuned"
+            if r["trials"] is None or pd.isna(r["trials"])
+            else f"{int(r['trials'])}, {int(r['simulations'])}, {num(r['wall_s'] / 60, 1)}"
+        )
+        rows.append(
+            [
+                r["label"],
+                _params(r["params"]),
+                f"{num(r['delay_s'])} {ci(r['delay_s_ci_low'], r['delay_s_ci_high'])}",
+                num(r["stops"]),
+                num(r["queue_m"], 1),
+                num(r["ratio_to_program"], 3),
+                "the baseline"
+                if baseline
+                else f"{num(r['saved_s'], 2, signed=True)} "
+                f"{ci(r['saved_ci_low'], r['saved_ci_high'])}",
+                "" if baseline else p_value(r["p_holm"]),
+                cost,
+                num(r["train_delay_s"]),
+            ]
+        )
     lines += [table(headers, rows, "llrrrrrrrr"), *image(figure), ""]
-    lines += ["p: exact Wilcoxon signed-rank test of the paired differences, Holm-adjusted over "
-              "every test of the table's three measures (delay, stops, queue).", ""]
+    lines += [
+        "p: exact Wilcoxon signed-rank test of the paired differences, Holm-adjusted over "
+        "every test of the table's three measures (delay, stops, queue).",
+        "",
+    ]
     if reference is not None:
         program = df.loc[df["controller"] == PROGRAM, "delay_s"]
         here = f"{num(program.iloc[0])} s/veh here" if len(program) else "not run here"
-        lines += ["## The reference", "",
-                  f"{reference.source}, on {reference.simulator}. The network's own program "
-                  f"scores {num(reference.delays_s[reference.program])} s/veh there and {here} "
-                  f"(SUMO {sumo}): the simulators differ, so compare ratios to each "
-                  "one's own program, and loosely.", ""]  # fmt: skip
-        ref_rows = [[label, num(delay), num(reference.ratios[label], 3)]
-                    for label, delay in reference.delays_s.items()]  # fmt: skip
+        lines += [
+            "## The reference",
+            "",
+            f"{reference.source}, on {reference.simulator}. The network's own program "
+            f"scores {num(reference.delays_s[reference.program])} s/veh there and {here} "
+            f"(SUMO {sumo}): the simulators differ, so compare ratios to each "
+            "one's own program, and loosely.",
+            "",
+        ]
+        ref_rows = [
+            [label, num(delay), num(reference.ratios[label], 3)]
+            for label, delay in reference.delays_s.items()
+        ]
         lines += [table(["controller", "delay (s/veh)", "of the program's delay"], ref_rows), ""]
     return lines
 
@@ -341,8 +451,9 @@ def write_programs(experiment, df: pd.DataFrame, out: Path) -> list[str]:
         if r["controller"] in SUMO_PROGRAMS:
             program = make_program(r["controller"], params, site.timing)
         elif r["controller"] == registry.BASELINE:
-            defaults = {p.name: p.default for p in SUMO_PROGRAMS["sumo-actuated"]
-                        if p.default is not None} | {"max_gap_s": site.timing.gap_s}
+            defaults = {
+                p.name: p.default for p in SUMO_PROGRAMS["sumo-actuated"] if p.default is not None
+            } | {"max_gap_s": site.timing.gap_s}
             program = make_program("sumo-actuated", params | defaults, site.timing)
         else:
             continue
@@ -355,16 +466,31 @@ def write_programs(experiment, df: pd.DataFrame, out: Path) -> list[str]:
 def _sheet_markdown(sheet: pd.DataFrame) -> list[str]:
     rows = []
     for r in sheet.to_dict("records"):
-        rows.append([r["label"], r["phase"], num(r["cycle_s"], 1), _percent(r["served_share"]),
-                     num(r["green_s"], 1), _percent(r["max_out_share"]),
-                     num(r["queue_m"], 1)])  # fmt: skip
-    return ["## Per-phase timing at the site's own demand", "",
-            "Over the held-out seeds' complete cycles: each controller's mean cycle, how often "
-            "it served each green phase, the phase's mean green when served and the share of "
-            "those greens that reached their max green, and the phase's mean queue (its "
-            "longest lane's). `site_phases.csv` holds it.", "",
-            table(["controller", "phase", "cycle (s)", "served", "green (s)", "maxed out",
-                   "queue (m)"], rows), ""]  # fmt: skip
+        rows.append(
+            [
+                r["label"],
+                r["phase"],
+                num(r["cycle_s"], 1),
+                _percent(r["served_share"]),
+                num(r["green_s"], 1),
+                _percent(r["max_out_share"]),
+                num(r["queue_m"], 1),
+            ]
+        )
+    return [
+        "## Per-phase timing at the site's own demand",
+        "",
+        "Over the held-out seeds' complete cycles: each controller's mean cycle, how often "
+        "it served each green phase, the phase's mean green when served and the share of "
+        "those greens that reached their max green, and the phase's mean queue (its "
+        "longest lane's). `site_phases.csv` holds it.",
+        "",
+        table(
+            ["controller", "phase", "cycle (s)", "served", "green (s)", "maxed out", "queue (m)"],
+            rows,
+        ),
+        "",
+    ]
 
 
 def _approach_markdown(by_approach: pd.DataFrame) -> list[str]:
@@ -373,23 +499,41 @@ def _approach_markdown(by_approach: pd.DataFrame) -> list[str]:
     first = by_approach[by_approach["controller"] == controllers[0]]
     rows = []
     for r in first.to_dict("records"):
-        mine = by_approach[(by_approach["approach"] == r["approach"])
-                           & (by_approach["movement"] == r["movement"])]  # fmt: skip
+        mine = by_approach[
+            (by_approach["approach"] == r["approach"]) & (by_approach["movement"] == r["movement"])
+        ]
         delays = mine.set_index("controller")["delay_s"]
         whole = r["movement"] == "all"
-        where = (f"`{r['approach']}`" + (f" ({r['name']})" if r["name"] else "")
-                 + (f", {r['group']}" if r["group"] else "")) if whole else ""  # fmt: skip
-        rows.append([where, r["movement"], num(r["vehicles"], 1),
-                     *(num(delays.get(c, float("nan"))) for c in controllers)])
+        where = (
+            (
+                f"`{r['approach']}`"
+                + (f" ({r['name']})" if r["name"] else "")
+                + (f", {r['group']}" if r["group"] else "")
+            )
+            if whole
+            else ""
+        )
+        rows.append(
+            [
+                where,
+                r["movement"],
+                num(r["vehicles"], 1),
+                *(num(delays.get(c, float("nan"))) for c in controllers),
+            ]
+        )
     labels = [registry.label(c) for c in controllers]
-    return ["## Per approach and movement at the site's own demand", "",
-            "Mean delay (s/veh) of the vehicles that came in on each approach (an incoming "
-            "edge of the light, with its street name and street group), in all and per "
-            "movement, over the held-out seeds; vehicles per run beside. A vehicle's approach "
-            "and movement are read from its route (`tuner.simulation.approaches`). "
-            "`site_approaches.csv` holds the stops and each approach's queue too.", "",
-            table(["approach", "movement", "vehicles", *labels], rows,
-                  "ll" + "r" * (1 + len(labels))), ""]  # fmt: skip
+    return [
+        "## Per approach and movement at the site's own demand",
+        "",
+        "Mean delay (s/veh) of the vehicles that came in on each approach (an incoming "
+        "edge of the light, with its street name and street group), in all and per "
+        "movement, over the held-out seeds; vehicles per run beside. A vehicle's approach "
+        "and movement are read from its route (`tuner.simulation.approaches`). "
+        "`site_approaches.csv` holds the stops and each approach's queue too.",
+        "",
+        table(["approach", "movement", "vehicles", *labels], rows, "ll" + "r" * (1 + len(labels))),
+        "",
+    ]
 
 
 def _percent(share: float) -> str:
@@ -400,15 +544,20 @@ def _percent(share: float) -> str:
 def _programs_markdown(files: list[str]) -> list[str]:
     if not files:
         return []
-    return ["## The tuned programs for sumo-gui", "",
-            "Each file holds the light's program as SUMO runs it itself; open the network "
-            "with it (`sumo-gui -n NET -r ROUTES -a FILE`). "
-            + ", ".join(f"`{name}`" for name in files) + ". Typical actuated control is "
-            "written as SUMO's `actuated` type, its max greens as maxDur and its gap as "
-            "max-gap, and behaves differently from tuner's: SUMO counts the max green from "
-            "the start of the green, not from the conflicting call, does not rest in green, "
-            "and places its own loops upstream of the stop line "
-            "(`tuner/controllers/sumo_programs.py`).", ""]  # fmt: skip
+    return [
+        "## The tuned programs for sumo-gui",
+        "",
+        "Each file holds the light's program as SUMO runs it itself; open the network "
+        "with it (`sumo-gui -n NET -r ROUTES -a FILE`). "
+        + ", ".join(f"`{name}`" for name in files)
+        + ". Typical actuated control is "
+        "written as SUMO's `actuated` type, its max greens as maxDur and its gap as "
+        "max-gap, and behaves differently from tuner's: SUMO counts the max green from "
+        "the start of the green, not from the conflicting call, does not rest in green, "
+        "and places its own loops upstream of the stop line "
+        "(`tuner/controllers/sumo_programs.py`).",
+        "",
+    ]
 
 
 def _params(params_json: str) -> str:

@@ -85,8 +85,9 @@ CORRECTIONS = {("random", "1-3", "delay_s_ql"): 12.17}
 # percents). The paper's column heads are "%sqrt(CV_i)/EN_i"; the printed values
 # are RMSE_i / true mean QL (checked in the tests: 1.30 / 5.65 = 23 %).
 ESTIMATORS = ("est1", "est2", "est3")
-_Table3Row = tuple[float, tuple[float, float, float], tuple[float, float, float],
-                   tuple[float, float, float]]  # fmt: skip
+_Table3Row = tuple[
+    float, tuple[float, float, float], tuple[float, float, float], tuple[float, float, float]
+]
 TABLE3_ESTIMATORS: dict[float, _Table3Row] = {
     0.50: (5.65, (5.83, 5.98, 6.36), (1.30, 0.72, 1.33), (23, 13, 24)),
     0.60: (7.18, (7.08, 7.32, 7.59), (1.43, 1.04, 1.28), (20, 15, 18)),

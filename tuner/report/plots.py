@@ -67,13 +67,36 @@ def green_times(cycles: dict[str, pd.DataFrame], title: str, path: Path) -> Path
         ax.plot(x, df["length_s"], color=CYCLE_COLOR, lw=1.6, label="cycle length")
         for street in ("major", "minor"):
             color = STREET_COLORS[street]
-            ax.plot(x, df[f"{street}_green_s"], color=color, lw=1.4, marker="o", ms=2.5,
-                    label=f"{street} green")  # fmt: skip
-            ax.step(x, df[f"{street}_max_green_s"], where="mid", color=color, lw=1.0, ls="--",
-                    alpha=0.8, label=f"{street} max green")  # fmt: skip
+            ax.plot(
+                x,
+                df[f"{street}_green_s"],
+                color=color,
+                lw=1.4,
+                marker="o",
+                ms=2.5,
+                label=f"{street} green",
+            )
+            ax.step(
+                x,
+                df[f"{street}_max_green_s"],
+                where="mid",
+                color=color,
+                lw=1.0,
+                ls="--",
+                alpha=0.8,
+                label=f"{street} max green",
+            )
             out = df[df[f"{street}_max_out"].astype(bool)]
-            ax.plot(out["cycle"], out[f"{street}_green_s"], ls="none", marker="x", ms=6,
-                    mew=1.4, color=color, label=f"{street} max-out")  # fmt: skip
+            ax.plot(
+                out["cycle"],
+                out[f"{street}_green_s"],
+                ls="none",
+                marker="x",
+                ms=6,
+                mew=1.4,
+                color=color,
+                label=f"{street} max-out",
+            )
         ax.set_title(CONTROLLER_LABELS[controller], fontsize=10, loc="left")
         ax.set_ylabel("time (s)")
         ax.grid(alpha=0.3)
@@ -114,9 +137,15 @@ def time_series(series: pd.DataFrame, title: str, path: Path) -> Path:
                     continue
                 df = df.sort_values("begin_s")
                 mid_min = (df["begin_s"] + df["bin_s"] / 2) / 60.0
-                ax.plot(mid_min, df[measure], marker="o", ms=3, lw=1.5,
-                        color=CONTROLLER_COLORS[controller],
-                        label=CONTROLLER_LABELS[controller])  # fmt: skip
+                ax.plot(
+                    mid_min,
+                    df[measure],
+                    marker="o",
+                    ms=3,
+                    lw=1.5,
+                    color=CONTROLLER_COLORS[controller],
+                    label=CONTROLLER_LABELS[controller],
+                )
             ax.set_title(f"({next(letters)}) {street} street", fontsize=9.5, loc="left")
             ax.set_ylabel(SERIES_LABELS[measure])
             ax.set_ylim(bottom=0)
@@ -131,8 +160,9 @@ def time_series(series: pd.DataFrame, title: str, path: Path) -> Path:
     return _save(fig, path)
 
 
-def convergence(panels: list[dict], path: Path, ncols: int = 2,
-                reference: str = "paper's Table 4") -> Path:  # fmt: skip
+def convergence(
+    panels: list[dict], path: Path, ncols: int = 2, reference: str = "paper's Table 4"
+) -> Path:
     """Mean training delay of each trial against the simulations used so far.
 
     Each panel is a dict: title, trials (DataFrame: cum_simulations, value,
@@ -152,15 +182,45 @@ def convergence(panels: list[dict], path: Path, ncols: int = 2,
         df = panel["trials"]
         done = df[~df["pruned"]]
         pruned = df[df["pruned"]]
-        ax.step(df["cum_simulations"], df["best_so_far"], where="post", color="k", lw=1.4,
-                label="best so far")  # fmt: skip
-        ax.plot(done["cum_simulations"], done["value"], ls="none", marker="o", ms=4.5,
-                color="#1f77b4", label="complete trial")  # fmt: skip
-        ax.plot(pruned["cum_simulations"], pruned["value"], ls="none", marker="o", ms=5,
-                mfc="none", mec="#888888", label="pruned trial (partial mean)")  # fmt: skip
+        ax.step(
+            df["cum_simulations"],
+            df["best_so_far"],
+            where="post",
+            color="k",
+            lw=1.4,
+            label="best so far",
+        )
+        ax.plot(
+            done["cum_simulations"],
+            done["value"],
+            ls="none",
+            marker="o",
+            ms=4.5,
+            color="#1f77b4",
+            label="complete trial",
+        )
+        ax.plot(
+            pruned["cum_simulations"],
+            pruned["value"],
+            ls="none",
+            marker="o",
+            ms=5,
+            mfc="none",
+            mec="#888888",
+            label="pruned trial (partial mean)",
+        )
         paper = df[df["paper"]]
-        ax.plot(paper["cum_simulations"], paper["value"], ls="none", marker="*", ms=12,
-                color="#ff7f0e", mec="k", mew=0.5, label=f"{reference} trial")  # fmt: skip
+        ax.plot(
+            paper["cum_simulations"],
+            paper["value"],
+            ls="none",
+            marker="*",
+            ms=12,
+            color="#ff7f0e",
+            mec="k",
+            mew=0.5,
+            label=f"{reference} trial",
+        )
         values = df["value"].dropna()
         if len(values):
             best = float(df["best_so_far"].min())
@@ -175,11 +235,27 @@ def convergence(panels: list[dict], path: Path, ncols: int = 2,
     handles = [
         Line2D([], [], color="k", lw=1.4, label="best so far"),
         Line2D([], [], ls="none", marker="o", color="#1f77b4", label="complete trial"),
-        Line2D([], [], ls="none", marker="o", mfc="none", mec="#888888",
-               label="pruned trial (partial mean)"),
-        Line2D([], [], ls="none", marker="*", ms=12, color="#ff7f0e", mec="k", mew=0.5,
-               label=f"{reference} trial"),
-    ]  # fmt: skip
+        Line2D(
+            [],
+            [],
+            ls="none",
+            marker="o",
+            mfc="none",
+            mec="#888888",
+            label="pruned trial (partial mean)",
+        ),
+        Line2D(
+            [],
+            [],
+            ls="none",
+            marker="*",
+            ms=12,
+            color="#ff7f0e",
+            mec="k",
+            mew=0.5,
+            label=f"{reference} trial",
+        ),
+    ]
     fig.legend(handles=handles, loc="outside upper center", ncols=4, fontsize=8.5, frameon=False)
     return _save(fig, path)
 
@@ -200,9 +276,11 @@ def landscape(
     the 90th percentile so a few gridlocked candidates do not wash out the rest.
     `paper`: reference parameters to mark, named `reference` in the legend.
     """
-    pairs = [(params[0], params[1])] if len(params) == 2 else [
-        (params[1], params[2]), (params[0], params[1]), (params[0], params[2])
-    ]  # fmt: skip
+    pairs = (
+        [(params[0], params[1])]
+        if len(params) == 2
+        else [(params[1], params[2]), (params[0], params[1]), (params[0], params[2])]
+    )
     fig = Figure(figsize=(4.4 * len(pairs) + 1.2, 4.3), layout="constrained")
     axes = fig.subplots(1, len(pairs), squeeze=False)[0]
     done = trials[~trials["pruned"]]
@@ -213,17 +291,51 @@ def landscape(
     vmax = max(vmax, vmin + 1e-6)
     scatter = None
     for ax, (px, py) in zip(axes, pairs):
-        ax.scatter(pruned[px], pruned[py], s=22, facecolors="none", edgecolors="#999999",
-                   lw=0.8, label="pruned trial")  # fmt: skip
-        scatter = ax.scatter(done[px], done[py], c=values, cmap="viridis_r", vmin=vmin,
-                             vmax=vmax, s=30, edgecolors="k", linewidths=0.3,
-                             label="complete trial")  # fmt: skip
+        ax.scatter(
+            pruned[px],
+            pruned[py],
+            s=22,
+            facecolors="none",
+            edgecolors="#999999",
+            lw=0.8,
+            label="pruned trial",
+        )
+        scatter = ax.scatter(
+            done[px],
+            done[py],
+            c=values,
+            cmap="viridis_r",
+            vmin=vmin,
+            vmax=vmax,
+            s=30,
+            edgecolors="k",
+            linewidths=0.3,
+            label="complete trial",
+        )
         if best:
-            ax.plot(best[px], best[py], ls="none", marker="*", ms=20, color="#ff7f0e", mec="k",
-                    mew=0.7, label="tuned optimum")  # fmt: skip
+            ax.plot(
+                best[px],
+                best[py],
+                ls="none",
+                marker="*",
+                ms=20,
+                color="#ff7f0e",
+                mec="k",
+                mew=0.7,
+                label="tuned optimum",
+            )
         if paper:
-            ax.plot(paper[px], paper[py], ls="none", marker="X", ms=10, color="#d62728",
-                    mec="w", mew=0.8, label=reference)  # fmt: skip
+            ax.plot(
+                paper[px],
+                paper[py],
+                ls="none",
+                marker="X",
+                ms=10,
+                color="#d62728",
+                mec="w",
+                mew=0.8,
+                label=reference,
+            )
         ax.set_xlabel(PARAM_LABELS.get(px, px))
         ax.set_ylabel(PARAM_LABELS.get(py, py))
         ax.margins(0.08)
@@ -232,21 +344,54 @@ def landscape(
         bar = fig.colorbar(scatter, ax=list(axes), extend="max", shrink=0.9)
         bar.set_label("mean training delay (s/veh)")
     handles = [
-        Line2D([], [], ls="none", marker="o", ms=6, mfc="#bbbbbb", mec="k", mew=0.3,
-               label="complete trial (colour: delay)"),
-        Line2D([], [], ls="none", marker="o", ms=5, mfc="none", mec="#999999",
-               label="pruned trial"),
-    ]  # fmt: skip
+        Line2D(
+            [],
+            [],
+            ls="none",
+            marker="o",
+            ms=6,
+            mfc="#bbbbbb",
+            mec="k",
+            mew=0.3,
+            label="complete trial (colour: delay)",
+        ),
+        Line2D(
+            [], [], ls="none", marker="o", ms=5, mfc="none", mec="#999999", label="pruned trial"
+        ),
+    ]
     if best:
-        handles.append(Line2D([], [], ls="none", marker="*", ms=14, color="#ff7f0e", mec="k",
-                              mew=0.7, label="tuned optimum"))  # fmt: skip
+        handles.append(
+            Line2D(
+                [],
+                [],
+                ls="none",
+                marker="*",
+                ms=14,
+                color="#ff7f0e",
+                mec="k",
+                mew=0.7,
+                label="tuned optimum",
+            )
+        )
     if paper:
-        handles.append(Line2D([], [], ls="none", marker="X", ms=9, color="#d62728", mec="w",
-                              mew=0.8, label=reference))  # fmt: skip
+        handles.append(
+            Line2D(
+                [],
+                [],
+                ls="none",
+                marker="X",
+                ms=9,
+                color="#d62728",
+                mec="w",
+                mew=0.8,
+                label=reference,
+            )
+        )
     ncols = 4 if len(pairs) > 1 else 2  # one panel is too narrow for one row
     handles, _ = _rowwise(handles, [h.get_label() for h in handles], ncols)
-    fig.legend(handles=handles, loc="outside lower center", ncols=ncols, fontsize=8.5,
-               frameon=False)  # fmt: skip
+    fig.legend(
+        handles=handles, loc="outside lower center", ncols=ncols, fontsize=8.5, frameon=False
+    )
     fig.suptitle(title, fontsize=11)
     return _save(fig, path)
 
@@ -268,18 +413,40 @@ def improvements(points: pd.DataFrame, path: Path, highlight_label: str = "") ->
     pad = 0.06 * max(hi - lo, 1.0)
     for ax, arrival in zip(axes, arrivals):
         df = points[points["arrivals"] == arrival]
-        ax.plot([lo - pad, hi + pad], [lo - pad, hi + pad], color="#888888", lw=1, ls="--",
-                label="ours = paper")  # fmt: skip
+        ax.plot(
+            [lo - pad, hi + pad],
+            [lo - pad, hi + pad],
+            color="#888888",
+            lw=1,
+            ls="--",
+            label="ours = paper",
+        )
         ax.axhline(0, color="k", lw=0.6)
         ax.axvline(0, color="k", lw=0.6)
         for measure, marker in markers.items():
             m = df[df["measure"] == measure]
-            ax.plot(m["paper_pct"], m["ours_pct"], ls="none", marker=marker, ms=6, alpha=0.85,
-                    label=measure)  # fmt: skip
+            ax.plot(
+                m["paper_pct"],
+                m["ours_pct"],
+                ls="none",
+                marker=marker,
+                ms=6,
+                alpha=0.85,
+                label=measure,
+            )
         ringed = df[df["highlight"]]
         if len(ringed):
-            ax.plot(ringed["paper_pct"], ringed["ours_pct"], ls="none", marker="o", ms=13,
-                    mfc="none", mec="k", mew=1.0, label=highlight_label)  # fmt: skip
+            ax.plot(
+                ringed["paper_pct"],
+                ringed["ours_pct"],
+                ls="none",
+                marker="o",
+                ms=13,
+                mfc="none",
+                mec="k",
+                mew=1.0,
+                label=highlight_label,
+            )
         ax.set_xlim(lo - pad, hi + pad)
         ax.set_ylim(lo - pad, hi + pad)
         ax.set_aspect("equal")
@@ -288,13 +455,19 @@ def improvements(points: pd.DataFrame, path: Path, highlight_label: str = "") ->
         ax.set_ylabel("our improvement (%)")
         ax.grid(alpha=0.3)
     handles, labels = axes[0].get_legend_handles_labels()
-    fig.legend(handles, labels, loc="outside upper center", ncols=len(handles), fontsize=8.5,
-               frameon=False)  # fmt: skip
+    fig.legend(
+        handles, labels, loc="outside upper center", ncols=len(handles), fontsize=8.5, frameon=False
+    )
     return _save(fig, path)
 
 
-def estimation(observations: pd.DataFrame, errors: pd.DataFrame, path: Path,
-               penetration: float = 0.5, cycles: int = 40) -> Path:  # fmt: skip
+def estimation(
+    observations: pd.DataFrame,
+    errors: pd.DataFrame,
+    path: Path,
+    penetration: float = 0.5,
+    cycles: int = 40,
+) -> Path:
     """The estimator experiment (the paper's Figs. 3-4 and the p sweep).
 
     Top rows: for each rho, the true end-of-red queue and each estimator's
@@ -333,8 +506,13 @@ def estimation(observations: pd.DataFrame, errors: pd.DataFrame, path: Path,
         ax = axes[-1][j]
         for rho in rhos:
             frame = errors[errors["rho"] == rho].sort_values("penetration")
-            ax.plot(frame["penetration"], frame[f"{name}_rmse_pct"], marker="o", ms=3,
-                    label=f"rho = {rho:g}")  # fmt: skip
+            ax.plot(
+                frame["penetration"],
+                frame[f"{name}_rmse_pct"],
+                marker="o",
+                ms=3,
+                label=f"rho = {rho:g}",
+            )
         ax.set_title(f"{name}: error against penetration")
         ax.set_xlabel("CV penetration rate p")
         ax.set_ylabel("RMSE / true mean (%)")
@@ -370,18 +548,41 @@ def penetration_sweep(lines: pd.DataFrame, path: Path, measure_label: str = "del
         sweep = df[~df["reference"]].sort_values("penetration")
         x = sweep["penetration"].to_numpy(float) + dx
         y = sweep["improvement_pct"].to_numpy(float)
-        err = np.vstack([y - sweep["improvement_ci_low"].to_numpy(float),
-                         sweep["improvement_ci_high"].to_numpy(float) - y])  # fmt: skip
-        ax.errorbar(x, y, yerr=np.nan_to_num(err), color=color, marker="o", ms=5, lw=1.6,
-                    capsize=3, label=label)  # fmt: skip
+        err = np.vstack(
+            [
+                y - sweep["improvement_ci_low"].to_numpy(float),
+                sweep["improvement_ci_high"].to_numpy(float) - y,
+            ]
+        )
+        ax.errorbar(
+            x,
+            y,
+            yerr=np.nan_to_num(err),
+            color=color,
+            marker="o",
+            ms=5,
+            lw=1.6,
+            capsize=3,
+            label=label,
+        )
         ref = df[df["reference"]]
         if len(ref):
             r = ref.iloc[0]
             ax.axhline(r["improvement_pct"], color=color, lw=1, ls="--", alpha=0.6)
-            rerr = [[r["improvement_pct"] - r["improvement_ci_low"]],
-                    [r["improvement_ci_high"] - r["improvement_pct"]]]  # fmt: skip
-            ax.errorbar([true_x + dx], [r["improvement_pct"]], yerr=np.nan_to_num(rerr),
-                        color=color, marker="*", ms=11, capsize=3, ls="none")  # fmt: skip
+            rerr = [
+                [r["improvement_pct"] - r["improvement_ci_low"]],
+                [r["improvement_ci_high"] - r["improvement_pct"]],
+            ]
+            ax.errorbar(
+                [true_x + dx],
+                [r["improvement_pct"]],
+                yerr=np.nan_to_num(rerr),
+                color=color,
+                marker="*",
+                ms=11,
+                capsize=3,
+                ls="none",
+            )
     ax.axhline(0, color="k", lw=0.7)
     if rates:
         ax.axvline((rates[-1] + true_x) / 2, color="#aaaaaa", lw=0.8, ls=":")
@@ -392,8 +593,9 @@ def penetration_sweep(lines: pd.DataFrame, path: Path, measure_label: str = "del
     ax.set_ylabel(f"QL-B's {measure_label} improvement over typical (%)")
     ax.grid(alpha=0.3)
     handles, names = ax.get_legend_handles_labels()
-    handles.append(Line2D([], [], color="#555555", ls="--", marker="*", ms=10,
-                          label="QL-B from true queues"))  # fmt: skip
+    handles.append(
+        Line2D([], [], color="#555555", ls="--", marker="*", ms=10, label="QL-B from true queues")
+    )
     names.append("QL-B from true queues")
     ax.legend(handles, names, fontsize=8.5, loc="best", framealpha=0.9)
     return _save(fig, path)
@@ -426,8 +628,13 @@ def league(points: pd.DataFrame, labels: dict[str, str], path: Path) -> Path:
     return _save(fig, path)
 
 
-def site_delays(delays: pd.DataFrame, ratios: dict[str, float], reference: dict[str, float],
-                simulators: tuple[str, str], path: Path) -> Path:  # fmt: skip
+def site_delays(
+    delays: pd.DataFrame,
+    ratios: dict[str, float],
+    reference: dict[str, float],
+    simulators: tuple[str, str],
+    path: Path,
+) -> Path:
     """A network site's controllers: mean delay with its CI (left, best at the top),
     and each one's ratio to the network's own program beside the reference's
     ratios (right; `simulators` names tuner's and the reference's).
@@ -440,16 +647,20 @@ def site_delays(delays: pd.DataFrame, ratios: dict[str, float], reference: dict[
     axes = fig.subplots(1, panels, squeeze=False)[0]
     ax = axes[0]
     y = np.arange(len(delays))[::-1]
-    err = [delays["delay_s"] - delays["delay_s_ci_low"],
-           delays["delay_s_ci_high"] - delays["delay_s"]]  # fmt: skip
+    err = [
+        delays["delay_s"] - delays["delay_s_ci_low"],
+        delays["delay_s_ci_high"] - delays["delay_s"],
+    ]
     ax.barh(y, delays["delay_s"], xerr=err, color="#1f77b4", capsize=3)
     ax.set_yticks(y, delays["label"])
     ax.set_xlabel("average delay (s/veh), held-out seeds")
     ax.grid(axis="x", alpha=0.3)
     if reference:
         ax = axes[1]
-        labels = [*(f"{label} (tuner, {simulators[0]})" for label in ratios),
-                  *(f"{label} ({simulators[1]})" for label in reference)]  # fmt: skip
+        labels = [
+            *(f"{label} (tuner, {simulators[0]})" for label in ratios),
+            *(f"{label} ({simulators[1]})" for label in reference),
+        ]
         values = [*ratios.values(), *reference.values()]
         colors = ["#1f77b4"] * len(ratios) + ["#ff7f0e"] * len(reference)
         y = np.arange(len(values))[::-1]

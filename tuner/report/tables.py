@@ -31,8 +31,11 @@ STREETS_ORDER = {"major": 0, "minor": 1}
 
 
 def _base_random(results: pd.DataFrame) -> pd.DataFrame:
-    return results[results["scenario"].map(is_base) & (results["arrivals"] == "random")
-                   & (results["street"] == "overall")]  # fmt: skip
+    return results[
+        results["scenario"].map(is_base)
+        & (results["arrivals"] == "random")
+        & (results["street"] == "overall")
+    ]
 
 
 def table4(studies, data_by_name: dict, results: pd.DataFrame) -> pd.DataFrame:
@@ -46,8 +49,9 @@ def table4(studies, data_by_name: dict, results: pd.DataFrame) -> pd.DataFrame:
     rows = []
     for study in studies:
         data = data_by_name.get(study.name)
-        runs = base[(base["profile"] == study.profile.name)
-                    & (base["controller"] == study.controller)]  # fmt: skip
+        runs = base[
+            (base["profile"] == study.profile.name) & (base["controller"] == study.controller)
+        ]
         sources = {"paper": study.paper_params, "tuned": data.best if data else None}
         for source, params in sources.items():
             if params is None:
@@ -65,26 +69,30 @@ def table4(studies, data_by_name: dict, results: pd.DataFrame) -> pd.DataFrame:
                         training = float(paper_trials["value"].iloc[-1])
                         partial = bool(paper_trials["pruned"].iloc[-1])
             tuned = data is not None and source == "tuned"
-            rows.append({
-                "profile": study.profile.name,
-                "controller": study.controller,
-                "source": source,
-                **{p: params.get(p, math.nan) for p in names},
-                "training_delay_s": training,
-                "training_pruned": partial,
-                "heldout_delay_s": float(values.mean()) if len(values) else math.nan,
-                "heldout_ci_low": low,
-                "heldout_ci_high": high,
-                "heldout_seeds": len(values),
-                "trials": len(data.trials) if tuned else math.nan,
-                "pruned_trials": int(data.trials["pruned"].sum()) if tuned else math.nan,
-                "simulations": data.simulations if tuned else math.nan,
-            })  # fmt: skip
+            rows.append(
+                {
+                    "profile": study.profile.name,
+                    "controller": study.controller,
+                    "source": source,
+                    **{p: params.get(p, math.nan) for p in names},
+                    "training_delay_s": training,
+                    "training_pruned": partial,
+                    "heldout_delay_s": float(values.mean()) if len(values) else math.nan,
+                    "heldout_ci_low": low,
+                    "heldout_ci_high": high,
+                    "heldout_seeds": len(values),
+                    "trials": len(data.trials) if tuned else math.nan,
+                    "pruned_trials": int(data.trials["pruned"].sum()) if tuned else math.nan,
+                    "simulations": data.simulations if tuned else math.nan,
+                }
+            )
     df = pd.DataFrame(rows)
     if df.empty:
         return df
-    order = {"source": {"paper": 0, "tuned": 1}, "controller": {c: k for k, c in
-                                                               enumerate(CONTROLLERS)}}
+    order = {
+        "source": {"paper": 0, "tuned": 1},
+        "controller": {c: k for k, c in enumerate(CONTROLLERS)},
+    }
     return df.sort_values(
         ["profile", "controller", "source"],
         key=lambda col: col.map(order[col.name]) if col.name in order else col,
@@ -100,8 +108,10 @@ def tuned_vs_paper(results: pd.DataFrame) -> pd.DataFrame:
     reference's mean: eq_ci_low, eq_ci_high (the 90 % interval) and tost_p."""
     base = _base_random(results)
     rows = []
-    groups = sorted(base.groupby(["profile", "controller"], sort=False),
-                    key=lambda item: (item[0][0], CONTROLLERS.index(item[0][1])))  # fmt: skip
+    groups = sorted(
+        base.groupby(["profile", "controller"], sort=False),
+        key=lambda item: (item[0][0], CONTROLLERS.index(item[0][1])),
+    )
     for (profile, controller), sub in groups:
         wide = sub.pivot_table(index="seed", columns="params_source", values="delay_s")
         if not {"best", "paper"} <= set(wide.columns):
@@ -112,14 +122,37 @@ def tuned_vs_paper(results: pd.DataFrame) -> pd.DataFrame:
         margin_s = pv.EQUIVALENCE_MARGIN_PCT / 100 * float(both["paper"].mean())
         sd = float(diff.std(ddof=1)) if len(diff) > 1 else math.nan
         eq = statistics.equivalence(float(diff.mean()), sd, len(diff), margin_s)
-        rows.append({"profile": profile, "controller": controller, "n": len(diff),
-                     "reference_mean": float(both["paper"].mean()),
-                     "diff_mean": float(diff.mean()), "ci_low": low, "ci_high": high,
-                     "p_value": statistics.wilcoxon_p(diff), "margin_s": margin_s,
-                     "eq_ci_low": eq.ci_low, "eq_ci_high": eq.ci_high,
-                     "tost_p": eq.p_value})  # fmt: skip
-    columns = ["profile", "controller", "n", "reference_mean", "diff_mean", "ci_low", "ci_high",
-               "p_value", "p_holm", "margin_s", "eq_ci_low", "eq_ci_high", "tost_p"]
+        rows.append(
+            {
+                "profile": profile,
+                "controller": controller,
+                "n": len(diff),
+                "reference_mean": float(both["paper"].mean()),
+                "diff_mean": float(diff.mean()),
+                "ci_low": low,
+                "ci_high": high,
+                "p_value": statistics.wilcoxon_p(diff),
+                "margin_s": margin_s,
+                "eq_ci_low": eq.ci_low,
+                "eq_ci_high": eq.ci_high,
+                "tost_p": eq.p_value,
+            }
+        )
+    columns = [
+        "profile",
+        "controller",
+        "n",
+        "reference_mean",
+        "diff_mean",
+        "ci_low",
+        "ci_high",
+        "p_value",
+        "p_holm",
+        "margin_s",
+        "eq_ci_low",
+        "eq_ci_high",
+        "tost_p",
+    ]
     table = pd.DataFrame(rows, columns=columns)
     table["p_holm"] = statistics.holm(table["p_value"])
     return table
@@ -140,8 +173,11 @@ def _paired_columns(m, short: str) -> dict:
 
 def _sorted(out: pd.DataFrame, keys: list[str]) -> pd.DataFrame:
     """Rows in scenario order, then by `keys` (arrivals and streets in their order)."""
-    order = {"scenario": scenario_order, "arrivals": lambda a: ARRIVALS_ORDER.get(a, 2),
-             "street": lambda s: STREETS_ORDER.get(s, 2)}  # fmt: skip
+    order = {
+        "scenario": scenario_order,
+        "arrivals": lambda a: ARRIVALS_ORDER.get(a, 2),
+        "street": lambda s: STREETS_ORDER.get(s, 2),
+    }
     sort = pd.DataFrame({k: out[k].map(order[k]) if k in order else out[k] for k in keys})
     return out.loc[sort.sort_values(keys, kind="mergesort").index].reset_index(drop=True)
 
@@ -150,9 +186,12 @@ def scenario_table(results: pd.DataFrame, arrivals: str, source: str) -> pd.Data
     """Table 5 (random) or 6 (platoon): per perturbed scenario, each of the
     paper's measures for Typ and QL-B with % improvement, the 95 % CI of the
     paired difference (typical - ql) and its Wilcoxon p, beside the paper's."""
-    df = results[(results["arrivals"] == arrivals) & (results["street"] == "overall")
-                 & (results["params_source"] == source)
-                 & ~results["scenario"].map(is_base)]  # fmt: skip
+    df = results[
+        (results["arrivals"] == arrivals)
+        & (results["street"] == "overall")
+        & (results["params_source"] == source)
+        & ~results["scenario"].map(is_base)
+    ]
     if df.empty:
         return pd.DataFrame()
     long = statistics.comparison_table(df, pv.MEASURES)
@@ -160,9 +199,13 @@ def scenario_table(results: pd.DataFrame, arrivals: str, source: str) -> pd.Data
     for (profile, scenario), sub in long.groupby(["profile", "scenario"], sort=False):
         key = paper_key(profile, scenario)
         first = sub.iloc[0]
-        row = {"profile": profile, "scenario": scenario, "paper_scenario": key or "",
-               "demand": demand_label(first["major_scale"], first["minor_scale"]),
-               "n": int(sub["n"].min())}  # fmt: skip
+        row = {
+            "profile": profile,
+            "scenario": scenario,
+            "paper_scenario": key or "",
+            "demand": demand_label(first["major_scale"], first["minor_scale"]),
+            "n": int(sub["n"].min()),
+        }
         paper = pv.paper_row(arrivals, key) if key else None
         for measure in pv.MEASURES:
             m = sub[sub["measure"] == measure].iloc[0]
@@ -175,7 +218,7 @@ def scenario_table(results: pd.DataFrame, arrivals: str, source: str) -> pd.Data
 
 
 def demand_text(major_scale: float, minor_scale: float) -> str:
-    """"base", or each street's change, e.g. "major +20 %, minor -20 %"."""
+    """ "base", or each street's change, e.g. "major +20 %, minor -20 %"."""
     if major_scale == 1 and minor_scale == 1:
         return "base"
     return f"major {(major_scale - 1) * 100:+.0f} %, minor {(minor_scale - 1) * 100:+.0f} %"
@@ -201,9 +244,11 @@ def comparison(results: pd.DataFrame, source: str) -> pd.DataFrame:
     keys = ["profile", "scenario", "arrivals"]
     for group, sub in long.groupby(keys, sort=False):
         first = sub.iloc[0]
-        row = {**dict(zip(keys, group, strict=True)),
-               "demand": demand_text(first["major_scale"], first["minor_scale"]),
-               "n": int(sub["n"].min())}  # fmt: skip
+        row = {
+            **dict(zip(keys, group, strict=True)),
+            "demand": demand_text(first["major_scale"], first["minor_scale"]),
+            "n": int(sub["n"].min()),
+        }
         for measure in pv.MEASURES:
             row.update(_paired_columns(sub[sub["measure"] == measure].iloc[0], SHORT[measure]))
         rows.append(row)
@@ -223,22 +268,48 @@ def timing_sheet(studies, data_by_name: dict, timing) -> pd.DataFrame:
             continue
         for spec in registry.get(study.controller).parameters:
             value = float(data.best[spec.name])
-            rows.append({"profile": study.profile.name, "controller": study.controller,
-                         "parameter": spec.name,
-                         "value": f"{value:.0f}" if spec.integer else f"{value:.2f}",
-                         "unit": spec.unit, "meaning": spec.meaning})  # fmt: skip
+            rows.append(
+                {
+                    "profile": study.profile.name,
+                    "controller": study.controller,
+                    "parameter": spec.name,
+                    "value": f"{value:.0f}" if spec.integer else f"{value:.2f}",
+                    "unit": spec.unit,
+                    "meaning": spec.meaning,
+                }
+            )
         if study.controller == "ql":
-            rows.append({"profile": study.profile.name, "controller": "ql", "parameter": "ub",
-                         "value": f"{timing.max_green_upper_bound_s:g}", "unit": "s",
-                         "meaning": "upper bound of the max green"})  # fmt: skip
-    shared = [("gmin1", timing.min_green_s[0], "min green, major street"),
-              ("gmin2", timing.min_green_s[1], "min green, minor street"),
-              ("yellow", timing.yellow_s, "yellow"), ("all_red", timing.all_red_s, "all-red"),
-              ("gap", timing.gap_s, "unit extension (gap-out)")]  # fmt: skip
-    rows += [{"profile": "", "controller": "both", "parameter": name, "value": f"{value:g}",
-              "unit": "s", "meaning": meaning} for name, value, meaning in shared]  # fmt: skip
-    return pd.DataFrame(rows, columns=["profile", "controller", "parameter", "value", "unit",
-                                       "meaning"])  # fmt: skip
+            rows.append(
+                {
+                    "profile": study.profile.name,
+                    "controller": "ql",
+                    "parameter": "ub",
+                    "value": f"{timing.max_green_upper_bound_s:g}",
+                    "unit": "s",
+                    "meaning": "upper bound of the max green",
+                }
+            )
+    shared = [
+        ("gmin1", timing.min_green_s[0], "min green, major street"),
+        ("gmin2", timing.min_green_s[1], "min green, minor street"),
+        ("yellow", timing.yellow_s, "yellow"),
+        ("all_red", timing.all_red_s, "all-red"),
+        ("gap", timing.gap_s, "unit extension (gap-out)"),
+    ]
+    rows += [
+        {
+            "profile": "",
+            "controller": "both",
+            "parameter": name,
+            "value": f"{value:g}",
+            "unit": "s",
+            "meaning": meaning,
+        }
+        for name, value, meaning in shared
+    ]
+    return pd.DataFrame(
+        rows, columns=["profile", "controller", "parameter", "value", "unit", "meaning"]
+    )
 
 
 def table8(results: pd.DataFrame, source: str) -> pd.DataFrame:
@@ -254,8 +325,11 @@ def table8(results: pd.DataFrame, source: str) -> pd.DataFrame:
         row = {"measure": pv.MEASURE_LABELS[measure].split(" ")[0]}
         for arrivals in pv.ARRIVAL_TYPES:
             for street in pv.STREET_LABELS:
-                hit = avg[(avg["arrivals"] == arrivals) & (avg["street"] == street)
-                          & (avg["measure"] == measure)]  # fmt: skip
+                hit = avg[
+                    (avg["arrivals"] == arrivals)
+                    & (avg["street"] == street)
+                    & (avg["measure"] == measure)
+                ]
                 row[f"{arrivals}_{street}_pct"] = (
                     float(hit["improvement_pct"].iloc[0]) if len(hit) else math.nan
                 )
@@ -271,17 +345,27 @@ def max_outs_table(results: pd.DataFrame, source: str) -> pd.DataFrame:
     """Mean max-outs per one-hour run for scenarios 1-1 and 3-1 (the paper quotes
     them in its text), per arrivals, street and controller, beside the paper's."""
     wanted = results[(results["params_source"] == source) & (results["street"] != "overall")]
-    wanted = wanted[[paper_key(p, s) in FIGURE_SCENARIOS
-                     for p, s in zip(wanted["profile"], wanted["scenario"])]]  # fmt: skip
+    wanted = wanted[
+        [paper_key(p, s) in FIGURE_SCENARIOS for p, s in zip(wanted["profile"], wanted["scenario"])]
+    ]
     if wanted.empty:
         return pd.DataFrame()
     rows = []
     for r in statistics.max_outs(wanted).itertuples(index=False):
         key = paper_key(r.profile, r.scenario)
         quoted = pv.TEXT_MAX_OUTS.get((key, r.arrivals), {}).get(r.street, math.nan)
-        rows.append({"profile": r.profile, "scenario": r.scenario, "arrivals": r.arrivals,
-                     "street": r.street, "typical": r.typical, "ql": r.ql, "n": int(r.n_typical),
-                     "paper_typical": quoted})  # fmt: skip
+        rows.append(
+            {
+                "profile": r.profile,
+                "scenario": r.scenario,
+                "arrivals": r.arrivals,
+                "street": r.street,
+                "typical": r.typical,
+                "ql": r.ql,
+                "n": int(r.n_typical),
+                "paper_typical": quoted,
+            }
+        )
     return _sorted(pd.DataFrame(rows), ["scenario", "arrivals", "street"])
 
 
@@ -301,8 +385,10 @@ def table3(ours: pd.DataFrame) -> pd.DataFrame:
         hit = ours[(ours["rho"] - rho).abs() < 1e-6]
         mine = hit.iloc[0] if len(hit) else None
         paper = pv.table3_row(rho) or {}
-        row = {"rho": rho, "cycles": mine["cycles"] if mine is not None and "cycles" in mine
-               else math.nan}  # fmt: skip
+        row = {
+            "rho": rho,
+            "cycles": mine["cycles"] if mine is not None and "cycles" in mine else math.nan,
+        }
         for column in columns:
             row[column] = float(mine[column]) if mine is not None and column in mine else math.nan
             row[f"paper_{column}"] = paper.get(column, math.nan)
@@ -314,9 +400,11 @@ def errors_vs_penetration(errors: pd.DataFrame) -> pd.DataFrame:
     """tuner.stages.estimation's errors per rho and p, sorted by p then rho: the true
     mean queue and each estimator's mean, RMSE and relative RMSE."""
     columns = ["penetration", "rho", "cycles", "true_mean_veh"] + [
-        f"{e}_{part}" for e in pv.ESTIMATORS for part in ("mean_veh", "rmse_veh", "rmse_pct")
+        f"{e}_{part}"
+        for e in pv.ESTIMATORS
+        for part in ("mean_veh", "rmse_veh", "rmse_pct")
         if f"{e}_{part}" in errors.columns
-    ]  # fmt: skip
+    ]
     return errors[columns].sort_values(["penetration", "rho"]).reset_index(drop=True)
 
 
@@ -383,13 +471,16 @@ def stale_studies(data, results: pd.DataFrame, profiles) -> list[str]:
     for d in data:
         if d.study.profile.name not in profiles:
             continue
-        used = results[(results["profile"] == d.study.profile.name)
-                       & (results["controller"] == d.study.controller)
-                       & (results["params_source"] == "best")]["params"].unique()  # fmt: skip
+        used = results[
+            (results["profile"] == d.study.profile.name)
+            & (results["controller"] == d.study.controller)
+            & (results["params_source"] == "best")
+        ]["params"].unique()
         for text in used:
             params = json.loads(text)
-            if any(abs(float(params.get(k, math.nan)) - float(v)) > 1e-9
-                   for k, v in d.best.items()):  # fmt: skip
+            if any(
+                abs(float(params.get(k, math.nan)) - float(v)) > 1e-9 for k, v in d.best.items()
+            ):
                 stale.add(d.study.name)
     return sorted(stale)
 

@@ -78,8 +78,9 @@ class BatchTrial:
 
         if self._pruner is None or self._reference is None:
             return False
-        study = SimpleNamespace(best_trial=self._reference,
-                                direction=optuna.study.StudyDirection.MINIMIZE)  # fmt: skip
+        study = SimpleNamespace(
+            best_trial=self._reference, direction=optuna.study.StudyDirection.MINIMIZE
+        )
         return self._pruner.prune(study, self)
 
 
@@ -159,8 +160,7 @@ def stopped(study, optuna_study, target: int) -> bool:
         return True
     from tuner.search.stopping import converged, minimum_trials  # imports optuna
 
-    return study.stop == "converged" and converged(optuna_study,
-                                                   min_trials=minimum_trials(target))
+    return study.stop == "converged" and converged(optuna_study, min_trials=minimum_trials(target))
 
 
 def _set_claims(optuna_study, trials, claim) -> None:
@@ -187,8 +187,9 @@ def _save(optuna_study, lock, trial, value, user_attrs, steps) -> None:
             # Straight to the storage, not `tell`: the sampler's after-trial hook is for
             # optimize loops (BruteForceSampler stops one on an exhausted grid, which the
             # target already counts).
-            storage.set_trial_state_values(trial._trial_id, optuna.trial.TrialState.COMPLETE,
-                                           [float(value)])  # fmt: skip
+            storage.set_trial_state_values(
+                trial._trial_id, optuna.trial.TrialState.COMPLETE, [float(value)]
+            )
     except optuna.exceptions.UpdateFinishedTrialError:
         pass
 
@@ -205,8 +206,17 @@ def _stop(pool) -> None:
         process.join(5)
 
 
-def run_batches(search, optuna_study, lock, start_pool, target: int, size: int,
-                jobs: int, progress, poll_s: float) -> None:
+def run_batches(
+    search,
+    optuna_study,
+    lock,
+    start_pool,
+    target: int,
+    size: int,
+    jobs: int,
+    progress,
+    poll_s: float,
+) -> None:
     """Claim, evaluate and save batch trials, `jobs` at a time in processes from
     `start_pool(jobs)`, until the study has `target` finished trials."""
     token = uuid.uuid4().hex
@@ -219,16 +229,23 @@ def run_batches(search, optuna_study, lock, start_pool, target: int, size: int,
             while True:
                 elsewhere = 0
                 if len(running) < jobs:
-                    mine, elsewhere = _claim(optuna_study, lock, search, target, size, token,
-                                             jobs - len(running))  # fmt: skip
-                    frozen = {n: optuna_study.trials[n] for t in mine
-                              for key in (REFERENCE, REPEATS)
-                              if (n := t.user_attrs.get(key)) is not None}  # fmt: skip
+                    mine, elsewhere = _claim(
+                        optuna_study, lock, search, target, size, token, jobs - len(running)
+                    )
+                    frozen = {
+                        n: optuna_study.trials[n]
+                        for t in mine
+                        for key in (REFERENCE, REPEATS)
+                        if (n := t.user_attrs.get(key)) is not None
+                    }
                     for t in mine:
                         reference = frozen.get(t.user_attrs.get(REFERENCE))
                         earlier = frozen.get(t.user_attrs.get(REPEATS))
-                        running[pool.submit(evaluate, search, t.number, dict(t.params),
-                                            reference, earlier)] = t  # fmt: skip
+                        running[
+                            pool.submit(
+                                evaluate, search, t.number, dict(t.params), reference, earlier
+                            )
+                        ] = t
                 if not running:
                     if elsewhere:  # the batch's last trials run in another process
                         progress.update(snapshot(optuna_study))
@@ -236,8 +253,9 @@ def run_batches(search, optuna_study, lock, start_pool, target: int, size: int,
                         continue
                     pool.shutdown()
                     return
-                done, _ = concurrent.futures.wait(running, timeout=poll_s,
-                                                  return_when="FIRST_COMPLETED")  # fmt: skip
+                done, _ = concurrent.futures.wait(
+                    running, timeout=poll_s, return_when="FIRST_COMPLETED"
+                )
                 for future in done:
                     trial = running.pop(future)
                     _save(optuna_study, lock, trial, *future.result()[1:])

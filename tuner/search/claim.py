@@ -29,7 +29,6 @@ if TYPE_CHECKING:  # imported lazily: optuna costs half a second at start-up
     import optuna
 
 
-
 def workers_lock(url: str, study_name: str, context):
     """The lock that the workers of one round share: a StudyLock on PostgreSQL, else a
     new Lock of the multiprocessing `context` that starts them (one killed while

@@ -78,9 +78,12 @@ def search_budget(table: Table, steps: int, what: str, more: str) -> tuple[int, 
     how to add some."""
     trials = table.integer("trials", ge=1)
     pruner = table.string("pruner", "wilcoxon", choices=PRUNERS)
-    table.check(pruner != "wilcoxon" or steps >= MIN_SEEDS_FOR_PRUNING, "pruner",
-                f"wilcoxon needs at least {MIN_SEEDS_FOR_PRUNING} {what} (got {steps})",
-                f'{more} or set pruner = "none"')  # fmt: skip
+    table.check(
+        pruner != "wilcoxon" or steps >= MIN_SEEDS_FOR_PRUNING,
+        "pruner",
+        f"wilcoxon needs at least {MIN_SEEDS_FOR_PRUNING} {what} (got {steps})",
+        f'{more} or set pruner = "none"',
+    )
     return trials, pruner, table.number("p_threshold", 0.1, gt=0, lt=1)
 
 
@@ -91,8 +94,12 @@ def search_mode(table: Table) -> tuple[str, int, str]:
     parallel = table.string("parallel", "batches", choices=PARALLEL)
     batch_size = table.integer("batch_size", BATCH_SIZE, ge=1)
     stop = table.string("stop", "trials", choices=STOPS)
-    table.check(stop == "trials" or parallel == "batches", "stop",
-                "converged needs parallel = \"batches\"", "drop parallel = \"async\"")
+    table.check(
+        stop == "trials" or parallel == "batches",
+        "stop",
+        'converged needs parallel = "batches"',
+        'drop parallel = "async"',
+    )
     return parallel, batch_size, stop
 
 
@@ -244,9 +251,13 @@ def _create(search: Search, url: str) -> optuna.Study:
     backend = open_storage(url)
     try:
         optuna_study = optuna.create_study(
-            storage=backend, study_name=study.name, direction="minimize",
-            sampler=make_sampler(study), pruner=make_pruner(study), load_if_exists=True,
-        )  # fmt: skip
+            storage=backend,
+            study_name=study.name,
+            direction="minimize",
+            sampler=make_sampler(study),
+            pruner=make_pruner(study),
+            load_if_exists=True,
+        )
     except Exception as error:  # noqa: BLE001 - a storage that cannot be written to
         import sqlalchemy.exc
 
@@ -313,9 +324,11 @@ def _worker(
         # Distinct, reproducible sampler streams per worker and per resume.
         seed = int(np.random.SeedSequence([study.sampler_seed, index, first]).generate_state(1)[0])
         optuna_study = optuna.load_study(
-            study_name=study.name, storage=open_storage(url), sampler=make_sampler(study, seed),
+            study_name=study.name,
+            storage=open_storage(url),
+            sampler=make_sampler(study, seed),
             pruner=make_pruner(study),
-        )  # fmt: skip
+        )
         objective = search.objective(lock)
         for _ in range(target):  # a cap: never more trials than the whole target
             # A worker killed while sampling leaves the lock taken: go on without it.
@@ -388,8 +401,10 @@ def _wait_for_stale(optuna_study: optuna.Study, lock, progress: Progress) -> boo
     interval, grace = heartbeat_settings()
     running = optuna_study.get_trials(deepcopy=False, states=(state().RUNNING,))
     numbers = ", ".join(str(t.number) for t in running)
-    progress.note(f"trial(s) {numbers} RUNNING with no worker here: a dead worker's are failed "
-                  f"and retried once their heartbeat lapses (<= {grace} s)")  # fmt: skip
+    progress.note(
+        f"trial(s) {numbers} RUNNING with no worker here: a dead worker's are failed "
+        f"and retried once their heartbeat lapses (<= {grace} s)"
+    )
     deadline = time.monotonic() + grace + 2 * interval + 5
     while time.monotonic() < deadline:
         with lock:
@@ -459,8 +474,9 @@ def _run_async(search, url, target, jobs, optuna_study, lock, progress) -> None:
 
 def _start_pool(jobs: int) -> concurrent.futures.ProcessPoolExecutor:
     """Worker processes for batch trials (spawned: libsumo is not fork-safe)."""
-    return concurrent.futures.ProcessPoolExecutor(jobs, mp_context=SPAWN,
-                                                  initializer=_die_with_parent)  # fmt: skip
+    return concurrent.futures.ProcessPoolExecutor(
+        jobs, mp_context=SPAWN, initializer=_die_with_parent
+    )
 
 
 def run_search(search: Search, url: str, jobs: int = 1, trials: int | None = None) -> Outcome:
@@ -478,8 +494,17 @@ def run_search(search: Search, url: str, jobs: int = 1, trials: int | None = Non
     progress = Progress(study.name, target, snapshot(optuna_study), search.unit)
     try:
         if study.parallel == "batches":
-            batches.run_batches(search, optuna_study, lock, _start_pool, target,
-                                study.batch_size, jobs, progress, POLL_S)  # fmt: skip
+            batches.run_batches(
+                search,
+                optuna_study,
+                lock,
+                _start_pool,
+                target,
+                study.batch_size,
+                jobs,
+                progress,
+                POLL_S,
+            )
         else:
             _run_async(search, url, target, jobs, optuna_study, lock, progress)
         progress.update(snapshot(optuna_study))

@@ -46,9 +46,12 @@ class StudyLock:
         """Wait for the lock, at most `timeout` s (None: for ever); False when that ran out."""
         import sqlalchemy
 
-        engine = sqlalchemy.create_engine(self.url, poolclass=sqlalchemy.pool.NullPool,
-                                          connect_args=POSTGRES_CONNECT_ARGS,
-                                          isolation_level="AUTOCOMMIT")  # fmt: skip
+        engine = sqlalchemy.create_engine(
+            self.url,
+            poolclass=sqlalchemy.pool.NullPool,
+            connect_args=POSTGRES_CONNECT_ARGS,
+            isolation_level="AUTOCOMMIT",
+        )
         connection = engine.connect()
         wait_ms = 0 if timeout is None else max(1, int(timeout * 1000))  # 0: for ever
         try:

@@ -43,15 +43,20 @@ class Progress:
             from tqdm import tqdm
 
             self.bar = tqdm(
-                total=target, initial=min(start.complete, target), desc=name, unit="trial",
-                file=sys.stderr, dynamic_ncols=True,
-            )  # fmt: skip
+                total=target,
+                initial=min(start.complete, target),
+                desc=name,
+                unit="trial",
+                file=sys.stderr,
+                dynamic_ncols=True,
+            )
             self._postfix(start)
 
     def _postfix(self, s: Snapshot) -> None:
         best = f"{s.best:.2f}" if s.best is not None else "-"
-        self.bar.set_postfix_str(f"best {best} {self.unit}, pruned {s.pruned}, "
-                                 f"sims {s.simulations}")  # fmt: skip
+        self.bar.set_postfix_str(
+            f"best {best} {self.unit}, pruned {s.pruned}, sims {s.simulations}"
+        )
 
     def update(self, s: Snapshot) -> None:
         if s == self.last:
@@ -64,8 +69,9 @@ class Progress:
             print(
                 f"{self.name}: {s.complete}/{self.target} trials, best {best}, "
                 f"pruned {s.pruned}, failed {s.failed}, simulations {s.simulations}",
-                file=sys.stderr, flush=True,
-            )  # fmt: skip
+                file=sys.stderr,
+                flush=True,
+            )
         self.last = s
 
     def note(self, text: str) -> None:

@@ -47,8 +47,9 @@ def minimum_trials(cap: int) -> int:
     return max(MIN_TRIALS, math.ceil(cap / 2))
 
 
-def converged(optuna_study: optuna.Study, patience: int = PATIENCE,
-              min_trials: int = MIN_TRIALS) -> bool:  # fmt: skip
+def converged(
+    optuna_study: optuna.Study, patience: int = PATIENCE, min_trials: int = MIN_TRIALS
+) -> bool:
     """Whether the study has converged (module docstring)."""
     trials = optuna_study.get_trials(deepcopy=False)
     if len(finished(trials)) < min_trials:
@@ -58,10 +59,14 @@ def converged(optuna_study: optuna.Study, patience: int = PATIENCE,
 
 def _pair(trials: list, patience: int):
     """(best full trial now, best full trial `patience` finished trials ago), or None."""
-    done = sorted((t for t in trials if t.state.is_finished() and t.value is not None),
-                  key=lambda t: t.number)  # fmt: skip
-    full = [t for t in done if t.state == optuna.trial.TrialState.COMPLETE
-            and not t.user_attrs.get("pruned")]  # fmt: skip
+    done = sorted(
+        (t for t in trials if t.state.is_finished() and t.value is not None), key=lambda t: t.number
+    )
+    full = [
+        t
+        for t in done
+        if t.state == optuna.trial.TrialState.COMPLETE and not t.user_attrs.get("pruned")
+    ]
     if len(done) <= patience or not full:
         return None
     cut = done[-patience - 1].number

@@ -129,8 +129,10 @@ def open_storage(url: str, must_exist: bool = False) -> optuna.storages.RDBStora
 
 def _reason(url: str, error: BaseException) -> str:
     if isinstance(error, ImportError):
-        return (f"its database driver is missing ({error}); `pip install -e '.[cluster]'` "
-                "installs psycopg, the driver of postgresql:// URLs")  # fmt: skip
+        return (
+            f"its database driver is missing ({error}); `pip install -e '.[cluster]'` "
+            "installs psycopg, the driver of postgresql:// URLs"
+        )
     if is_postgres(url):
         return _postgres_reason(error)
     reason = str(error).strip().splitlines()[0] if str(error).strip() else type(error).__name__

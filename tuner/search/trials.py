@@ -28,14 +28,14 @@ def finished(trials) -> list:
 
 def claimed(optuna_study: optuna.Study) -> int:
     """Trials that count towards a target: COMPLETE or RUNNING."""
-    return len(optuna_study.get_trials(deepcopy=False,
-                                       states=(state().COMPLETE, state().RUNNING)))  # fmt: skip
+    return len(optuna_study.get_trials(deepcopy=False, states=(state().COMPLETE, state().RUNNING)))
 
 
 def _simulations(trials) -> int:
     # A WAITING retry carries a copy of its failed original's attrs: not its own work.
-    return sum(int(t.user_attrs.get("simulations", 0)) for t in trials
-               if t.state != state().WAITING)  # fmt: skip
+    return sum(
+        int(t.user_attrs.get("simulations", 0)) for t in trials if t.state != state().WAITING
+    )
 
 
 def simulations_used(optuna_study: optuna.Study) -> int:

@@ -86,14 +86,21 @@ def link_movements(site: NetworkSite) -> dict[int, tuple[str, str]]:
     net = read_net(site.net_file)
     out = {}
     for in_lane, out_lane, index in net.getTLS(site.tls_id).getConnections():
-        turn = next((TURNS.get(c.getDirection(), "") for c in in_lane.getOutgoing()
-                     if c.getToLane() == out_lane), "")  # fmt: skip
+        turn = next(
+            (
+                TURNS.get(c.getDirection(), "")
+                for c in in_lane.getOutgoing()
+                if c.getToLane() == out_lane
+            ),
+            "",
+        )
         out[index] = (in_lane.getID(), turn)
     return out
 
 
-def _counts(element: ET.Element, begin_s: float, end_s: float, interval_s: float,
-            n: int) -> list[tuple[int, float]]:  # fmt: skip
+def _counts(
+    element: ET.Element, begin_s: float, end_s: float, interval_s: float, n: int
+) -> list[tuple[int, float]]:
     """(interval, vehicles) that a vehicle, trip or flow adds; nothing outside the period."""
     if element.tag != "flow":
         try:
@@ -142,9 +149,10 @@ def _lanes_making(net, wheres: set[tuple[str, str]]) -> dict[tuple[str, str], li
     lanes = {}
     for approach, turn in wheres:
         lanes[(approach, turn)] = [
-            lane.getID() for lane in net.getEdge(approach).getLanes()
+            lane.getID()
+            for lane in net.getEdge(approach).getLanes()
             if any(TURNS.get(c.getDirection(), "") == turn for c in lane.getOutgoing())
-        ]  # fmt: skip
+        ]
     return lanes
 
 
@@ -180,8 +188,9 @@ def incoming_edges(net, tls_id: str) -> list:
 
 
 @functools.lru_cache(maxsize=4)
-def _movements(net_file: Path, route_files: tuple[Path, ...], tls_id: str,
-               contents: tuple[str, ...]) -> dict[str, tuple[str, str]]:  # fmt: skip
+def _movements(
+    net_file: Path, route_files: tuple[Path, ...], tls_id: str, contents: tuple[str, ...]
+) -> dict[str, tuple[str, str]]:
     net = read_net(net_file)
     incoming = {edge.getID() for edge in incoming_edges(net, tls_id)}
     table = {}
@@ -189,8 +198,7 @@ def _movements(net_file: Path, route_files: tuple[Path, ...], tls_id: str,
         root = ET.parse(path).getroot()
         for element in root:
             if element.tag in _VEHICLES and element.get("id"):
-                table[element.get("id")] = _movement(route_edges(element, root, net),
-                                                     incoming, net)  # fmt: skip
+                table[element.get("id")] = _movement(route_edges(element, root, net), incoming, net)
     return table
 
 

@@ -49,7 +49,8 @@ class Evaluation:
     phases: dict[str, measures.QueueMeasures] = dataclasses.field(default_factory=dict)
     approaches: dict[str, measures.ApproachMeasures] = dataclasses.field(default_factory=dict)
     movements: dict[str, dict[str, measures.ApproachMeasures]] = dataclasses.field(
-        default_factory=dict)
+        default_factory=dict
+    )
 
     def to_dict(self) -> dict:
         out = {
@@ -68,8 +69,10 @@ class Evaluation:
             out["phases"] = {name: dataclasses.asdict(q) for name, q in self.phases.items()}
         if self.approaches:
             out["approaches"] = {a: dataclasses.asdict(m) for a, m in self.approaches.items()}
-            out["movements"] = {a: {turn: dataclasses.asdict(m) for turn, m in by_turn.items()}
-                                for a, by_turn in self.movements.items()}  # fmt: skip
+            out["movements"] = {
+                a: {turn: dataclasses.asdict(m) for turn, m in by_turn.items()}
+                for a, by_turn in self.movements.items()
+            }
         out["cycles"] = self.cycles
         out["time_series"] = self.time_series
         return out
@@ -78,12 +81,19 @@ class Evaluation:
         """A few readable lines for the terminal."""
         params = ", ".join(f"{k}={v:g}" for k, v in self.params.items())
         demand = (
-            "demand from the route files" if self.arrivals == ROUTE_FILES
+            "demand from the route files"
+            if self.arrivals == ROUTE_FILES
             else f"{self.arrivals} arrivals, scales major x{self.major_scale:g} minor "
             f"x{self.minor_scale:g}"
-        )  # fmt: skip
-        w = max([8, *(len(name) + 1 for name in self.phases),  # the row names' column
-                 *(len(name) + 3 for name in self.approaches), 14])
+        )
+        w = max(
+            [
+                8,
+                *(len(name) + 1 for name in self.phases),  # the row names' column
+                *(len(name) + 3 for name in self.approaches),
+                14,
+            ]
+        )
         lines = [
             f"{self.controller} ({params}), seed {self.seed}, {demand}"
             + (
@@ -106,12 +116,16 @@ class Evaluation:
         if self.approaches:
             lines.append("approach, movement")
         for approach, m in self.approaches.items():  # an incoming edge's longest lane
-            lines.append(f"{'  ' + approach:{w}}{m.delay_s:12.2f}{m.stops:11.2f}"
-                         f"{_shown(m.queue_m, 9, '.1f')}{_shown(m.max_queue_m, 9, '.1f')}"
-                         f"{m.vehicles:9d}")  # fmt: skip
+            lines.append(
+                f"{'  ' + approach:{w}}{m.delay_s:12.2f}{m.stops:11.2f}"
+                f"{_shown(m.queue_m, 9, '.1f')}{_shown(m.max_queue_m, 9, '.1f')}"
+                f"{m.vehicles:9d}"
+            )
             for turn, t in self.movements.get(approach, {}).items():
-                lines.append(f"{'    ' + (turn or 'ends here'):{w}}{t.delay_s:12.2f}"
-                             f"{t.stops:11.2f}{'':18}{t.vehicles:9d}")  # fmt: skip
+                lines.append(
+                    f"{'    ' + (turn or 'ends here'):{w}}{t.delay_s:12.2f}"
+                    f"{t.stops:11.2f}{'':18}{t.vehicles:9d}"
+                )
         complete = [c for c in self.cycles if c["complete"]]
         if complete:
             mean_s = sum(c["length_s"] for c in complete) / len(complete)
@@ -146,8 +160,10 @@ def evaluate(
         raise InputError(f"queue_source: {controller} reads no queues; use true queues")
     if isinstance(intersection, NetworkSite):
         if queue_source != TRUE_QUEUES:
-            raise InputError("queue_source: the CV estimators read the paper's one-lane "
-                             "approaches; use true queues on a SUMO-network site")  # fmt: skip
+            raise InputError(
+                "queue_source: the CV estimators read the paper's one-lane "
+                "approaches; use true queues on a SUMO-network site"
+            )
     built = spec.build(params, controller_context(intersection, demand, controller))
     files = build_scenario(intersection, demand)
     from_entry = measured_from_entry(intersection, demand)
@@ -156,10 +172,15 @@ def evaluate(
         raw = loop.run_sumo_program(files, built, seed, end_s, from_entry)
     else:
         raw = loop.run(
-            files, intersection, built, seed, end_s, from_entry=from_entry,
+            files,
+            intersection,
+            built,
+            seed,
+            end_s,
+            from_entry=from_entry,
             queue_source=queue_source,
             arrival_rate_veh_s=None if demand is None else demand.rate_veh_s,
-        )  # fmt: skip
+        )
     phases = tuple(phase.name for phase in files.signal.phases)
     return _evaluation(raw, demand, controller, params, seed, queue_source, phases)
 
@@ -178,13 +199,21 @@ def _evaluation(raw, demand, controller, params, seed, queue_source, phases) -> 
     if demand is None:
         queues = {name: measures.queue_measures(raw.queue_m[name]) for name in phases}
         return Evaluation(
-            controller=controller, params=dict(params), seed=seed, arrivals=ROUTE_FILES,
-            major_scale=1.0, minor_scale=1.0, queue_source=queue_source,
+            controller=controller,
+            params=dict(params),
+            seed=seed,
+            arrivals=ROUTE_FILES,
+            major_scale=1.0,
+            minor_scale=1.0,
+            queue_source=queue_source,
             overall=measures.overall_measures({}, raw.trips, raw.greens, queues.values()),
-            streets={}, cycles=measures.cycles(raw.greens, raw.end_s, phases), time_series=[],
-            phases=queues, approaches=measures.approach_measures(raw.trips, raw.approach_queue_m),
+            streets={},
+            cycles=measures.cycles(raw.greens, raw.end_s, phases),
+            time_series=[],
+            phases=queues,
+            approaches=measures.approach_measures(raw.trips, raw.approach_queue_m),
             movements=measures.movement_measures(raw.trips),
-        )  # fmt: skip
+        )
     streets = {
         street: measures.street_measures(
             [t for t in raw.trips if t.street == street],

@@ -88,8 +88,11 @@ def links(site: FourLeg) -> tuple[Link, ...]:
                 from_median = serving.index(i)  # among the lanes of this turn
                 from_curb = len(serving) - 1 - from_median
                 exits = site.legs[exit_leg(movement(name, turn))].exit_lanes
-                to_lane = (exits - 1 - min(from_median, exits - 1) if turn in "ul"
-                           else min(from_curb, exits - 1))  # fmt: skip
+                to_lane = (
+                    exits - 1 - min(from_median, exits - 1)
+                    if turn in "ul"
+                    else min(from_curb, exits - 1)
+                )
                 found.append(Link(movement(name, turn), len(leg.lanes) - 1 - i, to_lane))
     return tuple(found)
 
@@ -100,8 +103,9 @@ def program(site: FourLeg) -> list[tuple[float, str, str]]:
     movements = [link.movement for link in links(site)]
     steps = []
     for phase in site.phases:
-        green = "".join("G" if m in phase.protected else "g" if m in phase.permitted else "r"
-                        for m in movements)  # fmt: skip
+        green = "".join(
+            "G" if m in phase.protected else "g" if m in phase.permitted else "r" for m in movements
+        )
         steps.append((phase.green_s, green, phase.name))
         steps.append((site.timing.yellow_s, "".join("r" if c == "r" else "y" for c in green), ""))
         if site.timing.all_red_s > 0:
@@ -116,14 +120,20 @@ def _plain_xml(site: FourLeg) -> dict[str, str]:
     edges = []
     for name, leg in site.legs.items():
         dx, dy = direction[name]
-        nodes.append(f'  <node id="{name}_end" x="{dx * leg.length_m:.2f}" '
-                     f'y="{dy * leg.length_m:.2f}" type="priority"/>')  # fmt: skip
-        ends = ((approach_edge(name), f"{name}_end", TLS_ID, len(leg.lanes)),
-                (exit_edge(name), TLS_ID, f"{name}_end", leg.exit_lanes))  # fmt: skip
+        nodes.append(
+            f'  <node id="{name}_end" x="{dx * leg.length_m:.2f}" '
+            f'y="{dy * leg.length_m:.2f}" type="priority"/>'
+        )
+        ends = (
+            (approach_edge(name), f"{name}_end", TLS_ID, len(leg.lanes)),
+            (exit_edge(name), TLS_ID, f"{name}_end", leg.exit_lanes),
+        )
         for edge, start, end, lanes in ends:
             if lanes:
-                edges.append(f'  <edge id="{edge}" from="{start}" to="{end}" numLanes="{lanes}" '
-                             f'speed="{leg.speed_limit_m_s}"/>')  # fmt: skip
+                edges.append(
+                    f'  <edge id="{edge}" from="{start}" to="{end}" numLanes="{lanes}" '
+                    f'speed="{leg.speed_limit_m_s}"/>'
+                )
     connections = [
         f'  <connection from="{approach_edge(parts(link.movement)[0])}" '
         f'to="{exit_edge(exit_leg(link.movement))}" '
@@ -139,10 +149,11 @@ def _plain_xml(site: FourLeg) -> dict[str, str]:
     return {
         "nodes.nod.xml": "<nodes>\n" + "\n".join(nodes) + "\n</nodes>\n",
         "edges.edg.xml": "<edges>\n" + "\n".join(edges) + "\n</edges>\n",
-        "connections.con.xml": "<connections>\n" + "\n".join(f"{c}/>" for c in connections)
+        "connections.con.xml": "<connections>\n"
+        + "\n".join(f"{c}/>" for c in connections)
         + "\n</connections>\n",
         "signal.tll.xml": "<tlLogics>\n" + "\n".join(logic + signal) + "\n</tlLogics>\n",
-    }  # fmt: skip
+    }
 
 
 def build_net(site: FourLeg) -> Path:
@@ -157,15 +168,24 @@ def build_net(site: FourLeg) -> Path:
         subprocess.run(
             [
                 sumo_binary("netconvert"),
-                "--node-files", "nodes.nod.xml",
-                "--edge-files", "edges.edg.xml",
-                "--connection-files", "connections.con.xml",
-                "--tllogic-files", "signal.tll.xml",
-                "--no-turnarounds", "true",
-                "--output-file", NET_FILE,
+                "--node-files",
+                "nodes.nod.xml",
+                "--edge-files",
+                "edges.edg.xml",
+                "--connection-files",
+                "connections.con.xml",
+                "--tllogic-files",
+                "signal.tll.xml",
+                "--no-turnarounds",
+                "true",
+                "--output-file",
+                NET_FILE,
             ],
-            cwd=tmp, check=True, capture_output=True, timeout=120,
-        )  # fmt: skip
+            cwd=tmp,
+            check=True,
+            capture_output=True,
+            timeout=120,
+        )
 
     _write_atomically(directory, write)
     return directory / NET_FILE
@@ -222,10 +242,17 @@ def four_leg_site(site: FourLeg) -> NetworkSite:
         gap_s=site.timing.gap_s,
         max_green_upper_bound_s=site.timing.max_green_upper_bound_s,
     )
-    groups = {name: tuple(approach_edge(leg) for leg in legs)
-              for name, legs in site.groups.items()}  # fmt: skip
-    return NetworkSite(files.net, files.tls_id, (files.routes,), 0.0, site.counts.duration_s,
-                       timing, site.simulation.step_length_s, groups)  # fmt: skip
+    groups = {name: tuple(approach_edge(leg) for leg in legs) for name, legs in site.groups.items()}
+    return NetworkSite(
+        files.net,
+        files.tls_id,
+        (files.routes,),
+        0.0,
+        site.counts.duration_s,
+        timing,
+        site.simulation.step_length_s,
+        groups,
+    )
 
 
 def min_greens_s(site: FourLeg, signal: Signal) -> tuple[float, ...]:

@@ -125,7 +125,7 @@ def _write_message(fd: int, message: bytes) -> None:
 def _write(fd: int, data: bytes) -> None:
     view = memoryview(data)
     while view:
-        view = view[os.write(fd, view):]
+        view = view[os.write(fd, view) :]
 
 
 def _read_message(fd: int) -> bytes:

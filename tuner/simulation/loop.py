@@ -119,13 +119,19 @@ def sumo_args(
     `program` file is loaded after the scenario's own additional file."""
     args = [
         sumo_binary("sumo"),
-        "--configuration-file", str(files.sumocfg),
-        "--seed", str(seed),
-        "--tripinfo-output", str(tripinfo),
-        "--tripinfo-output.write-unfinished", "true",
-        "--tripinfo-output.write-undeparted", "true",
-        "--no-warnings", "true",
-    ]  # fmt: skip
+        "--configuration-file",
+        str(files.sumocfg),
+        "--seed",
+        str(seed),
+        "--tripinfo-output",
+        str(tripinfo),
+        "--tripinfo-output.write-unfinished",
+        "true",
+        "--tripinfo-output.write-undeparted",
+        "true",
+        "--no-warnings",
+        "true",
+    ]
     if program is not None:
         args += ["--additional-files", f"{files.additional},{program}"]
     return args
@@ -149,9 +155,14 @@ class _Lane:
             return 0.0
         return measures.queue_length_m(
             reversed(traci.lane.getLastStepVehicleIDs(self.lane)),  # front first
-            traci.vehicle.getLanePosition, traci.vehicle.getSpeed,
-            self.length_m, self.vehicle_length_m, QUEUE_SPEED_M_S, QUEUE_MAX_GAP_M, queued,
-        )  # fmt: skip
+            traci.vehicle.getLanePosition,
+            traci.vehicle.getSpeed,
+            self.length_m,
+            self.vehicle_length_m,
+            QUEUE_SPEED_M_S,
+            QUEUE_MAX_GAP_M,
+            queued,
+        )
 
     def queue_veh(self) -> float:
         """Vehicles at or below 10 km/h on the lane, plus those waiting to enter its edge."""
@@ -201,8 +212,12 @@ class _PhaseLanes:
     in a left-turn phase); those its green holds at red are on the lanes it does
     not serve at all. The paper's phases have one lane each."""
 
-    def __init__(self, lanes: list[list[_Lane]], whole: list[list[_Lane]],
-                 reach: list[list[_StopBarReach]] | None = None):  # fmt: skip
+    def __init__(
+        self,
+        lanes: list[list[_Lane]],
+        whole: list[list[_Lane]],
+        reach: list[list[_StopBarReach]] | None = None,
+    ):
         self.lanes, self.whole, self.reach = lanes, whole, reach
         self.every = list({id(lane): lane for phase in lanes for lane in phase}.values())
         self.red_lanes = [[lane for lane in self.every if lane not in served] for served in lanes]
@@ -228,8 +243,10 @@ class _PhaseLanes:
         edges: dict[str, list[int]] = {}
         for k, lane in enumerate(self.every):
             edges.setdefault(lane.edge, []).append(k)
-        phases_m = [lanes_queue_m[:, [column[id(lane)] for lane in phase]].max(axis=1)
-                    for phase in self.lanes]  # fmt: skip
+        phases_m = [
+            lanes_queue_m[:, [column[id(lane)] for lane in phase]].max(axis=1)
+            for phase in self.lanes
+        ]
         return phases_m, {edge: lanes_queue_m[:, ks].max(axis=1) for edge, ks in edges.items()}
 
     def approaching_veh(self, phase: int, within_m: float) -> int:
@@ -257,9 +274,7 @@ class _Observation:
     """The controller's view of one step (`tuner.controllers.base.Observation`), read
     from SUMO only when asked; `read_queue` applies the run's queue source."""
 
-    def __init__(
-        self, signal: Signal, phases: _PhaseLanes, read_queue: Callable[[int], float]
-    ):
+    def __init__(self, signal: Signal, phases: _PhaseLanes, read_queue: Callable[[int], float]):
         self.time_since_detection_s = _StopBarGaps(signal)
         self.phases = phases
         self.read_queue = read_queue
@@ -330,8 +345,9 @@ class _ConnectedQueue:
 def _state_string(signal: Signal, controller: SignalController) -> str:
     """SUMO's state for what a controller shows: its phase's interval, and in a
     change interval the phase it leads to."""
-    return signal.state(controller.phase, controller.signal()[controller.phase],
-                        controller.upcoming_phase)
+    return signal.state(
+        controller.phase, controller.signal()[controller.phase], controller.upcoming_phase
+    )
 
 
 class _Recorder:
@@ -340,8 +356,7 @@ class _Recorder:
     longest lane's on a SUMO-network site), and, `from_entry`, the time loss and
     stops each major vehicle brings into the subject approach."""
 
-    def __init__(self, files: ScenarioFiles, phases: _PhaseLanes, step_s: float,
-                 from_entry: bool):  # fmt: skip
+    def __init__(self, files: ScenarioFiles, phases: _PhaseLanes, step_s: float, from_entry: bool):
         self.streets, self.phases, self.from_entry = files.streets, phases, from_entry
         self.names = files.streets or tuple(phase.name for phase in files.signal.phases)
         self.steps_per_sample = max(1, round(QUEUE_SAMPLE_S / step_s))
@@ -377,7 +392,8 @@ class _Recorder:
             for street in self.streets
         }
         samples_m = np.array(self.lanes_queue_m, dtype=float).reshape(
-            len(self.lanes_queue_m), len(self.phases.every))
+            len(self.lanes_queue_m), len(self.phases.every)
+        )
         phases_m, approaches_m = self.phases.longest(samples_m)
         return {
             "queue_m": dict(zip(self.names, phases_m, strict=True)),
@@ -416,8 +432,9 @@ def _run(files, controller, seed, end_s, from_entry, queue_source, arrival_rate_
     with _cycle_collection_paused(), tempfile.TemporaryDirectory(prefix="tuner-") as tmp:
         tripinfo = Path(tmp) / "tripinfo.xml"
         with _running(files, seed, tripinfo):
-            raw = _simulate(files, controller, end_s, from_entry, seed, queue_source,
-                            arrival_rate_veh_s)  # fmt: skip
+            raw = _simulate(
+                files, controller, end_s, from_entry, seed, queue_source, arrival_rate_veh_s
+            )
         trips = _read_trips(tripinfo, files, end_s, *raw.pop("entry"))
     return RawRun(trips=trips, **raw)
 
@@ -431,8 +448,10 @@ def _start(files: ScenarioFiles) -> _PhaseLanes:
     phases = files.signal.phases
     if files.streets:
         length_m = traci.vehicletype.getLength(VEHICLE_TYPE)
-        lanes = [[_Lane(f"{APPROACH[street]}_0", QUEUE_DETECTOR[street], lambda _: length_m)]
-                 for street in files.streets]  # fmt: skip
+        lanes = [
+            [_Lane(f"{APPROACH[street]}_0", QUEUE_DETECTOR[street], lambda _: length_m)]
+            for street in files.streets
+        ]
     else:
         names = dict.fromkeys(lane for phase in phases for lane in phase.lanes)
         lengths_m: dict[str, float] = {}  # a vehicle's length never changes: read it once
@@ -450,20 +469,23 @@ def _start(files: ScenarioFiles) -> _PhaseLanes:
         held = {link[0][0] for k, link in enumerate(links) if link and k not in phase.green_links}
         whole.append([lane for lane in phase_lanes if lane.lane not in held])
     reach = None
-    single_lanes = all(traci.edge.getLaneNumber(traci.lane.getEdgeID(name)) == 1
-                       for phase in phases for name in phase.lanes)  # fmt: skip
+    single_lanes = all(
+        traci.edge.getLaneNumber(traci.lane.getEdgeID(name)) == 1
+        for phase in phases
+        for name in phase.lanes
+    )
     if files.enters_at_lane_start and single_lanes:  # else a vehicle may change lanes into it
         types = traci.vehicletype.getIDList()
         top_speed_m_s = max(map(traci.vehicletype.getMaxSpeed, types))
         longest_m = max(map(traci.vehicletype.getLength, types))
-        reach = [[_StopBarReach(name, top_speed_m_s, longest_m) for name in phase.lanes]
-                 for phase in phases]  # fmt: skip
+        reach = [
+            [_StopBarReach(name, top_speed_m_s, longest_m) for name in phase.lanes]
+            for phase in phases
+        ]
     return _PhaseLanes(lanes, whole, reach)
 
 
-def _simulate(
-    files, controller, end_s, from_entry, seed, queue_source, arrival_rate_veh_s
-) -> dict:
+def _simulate(files, controller, end_s, from_entry, seed, queue_source, arrival_rate_veh_s) -> dict:
     """Times are counted from the scenario's begin."""
     step_s = traci.simulation.getDeltaT()
     subject, tls_id = files.signal, files.signal.tls_id
@@ -475,8 +497,9 @@ def _simulate(
 
     cv_queues = None
     if queue_source.estimator != "true":  # the paper's approaches, one lane each
-        cv_queues = [_ConnectedQueue(lanes[0], seed, queue_source.penetration)
-                     for lanes in phases.lanes]  # fmt: skip
+        cv_queues = [
+            _ConnectedQueue(lanes[0], seed, queue_source.penetration) for lanes in phases.lanes
+        ]
 
     def read_queue(phase: int) -> float:
         if cv_queues is None:
@@ -506,7 +529,8 @@ def _simulate(
                             cv_queues[phase].start_red(time_s)
                 signal = new_signal
                 traci.trafficlight.setRedYellowGreenState(
-                    tls_id, _state_string(subject, controller))
+                    tls_id, _state_string(subject, controller)
+                )
             decision_s = controller.next_decision_s(time_s, observation)
             # the last step at or before it (a hair's tolerance: waking early is harmless)
             decision_step = max(done + 1, math.floor(decision_s / step_s + 1e-9))
@@ -520,9 +544,12 @@ def _simulate(
 
 
 def run_sumo_program(
-    files: ScenarioFiles, program: SumoProgram | NetworkProgram, seed: int, end_s: float,
+    files: ScenarioFiles,
+    program: SumoProgram | NetworkProgram,
+    seed: int,
+    end_s: float,
     from_entry: bool,
-) -> RawRun:  # fmt: skip
+) -> RawRun:
     """Simulate until `end_s` with SUMO running `program` at the subject signal
     (`from_entry` as for `run`).
 
@@ -569,9 +596,12 @@ def _network_phases(signal: Signal) -> list[ProgramPhase]:
 
 
 def _simulate_program(
-    files: ScenarioFiles, phases: list[ProgramPhase], program_id: str | None, end_s: float,
+    files: ScenarioFiles,
+    phases: list[ProgramPhase],
+    program_id: str | None,
+    end_s: float,
     from_entry: bool,
-) -> dict:  # fmt: skip
+) -> dict:
     """SUMO runs `program_id` (None: the network's own, pretimed, program)."""
     step_s = traci.simulation.getDeltaT()
     tls_id = files.signal.tls_id
@@ -594,21 +624,31 @@ def _simulate_program(
             green = phases[index]
             if green.interval == GREEN:
                 max_out = program_id is not None and time_s - start_s >= green.max_s - step_s / 2
-                greens.append(GreenRecord(green.phase, start_s, time_s, green.max_s, max_out,
-                                          queue_at_red_end_veh))  # fmt: skip
+                greens.append(
+                    GreenRecord(
+                        green.phase, start_s, time_s, green.max_s, max_out, queue_at_red_end_veh
+                    )
+                )
             if phases[new_index].interval == GREEN:
                 start_s, queue_at_red_end_veh = time_s, queue_now_veh
             index = new_index
         recorder.after_step(k + 1)
     green = phases[index]
     if green.interval == GREEN:  # still running at the end
-        greens.append(GreenRecord(green.phase, start_s, end_s, green.max_s, False,
-                                  queue_at_red_end_veh))  # fmt: skip
+        greens.append(
+            GreenRecord(green.phase, start_s, end_s, green.max_s, False, queue_at_red_end_veh)
+        )
     return recorder.result(greens, step_s, end_s)
 
 
-def _read_trips(tripinfo: Path, files: ScenarioFiles, end_s: float, from_entry: bool,
-                entry_time_loss_s, entry_waiting_count) -> list[measures.Trip]:  # fmt: skip
+def _read_trips(
+    tripinfo: Path,
+    files: ScenarioFiles,
+    end_s: float,
+    from_entry: bool,
+    entry_time_loss_s,
+    entry_waiting_count,
+) -> list[measures.Trip]:
     """Each vehicle's trip, its times counted from the scenario's begin (as `end_s` is):
     its street (the paper's site) or its approach and movement (a SUMO-network site)."""
     begin_s, movement = files.begin_s, ""
@@ -627,8 +667,7 @@ def _read_trips(tripinfo: Path, files: ScenarioFiles, end_s: float, from_entry: 
             measures.Trip(
                 street=street,
                 # an undeparted vehicle's departDelay is its wait so far, to the end
-                desired_arrival_s=(depart_s - begin_s if depart_s >= 0 else end_s)
-                - depart_delay_s,
+                desired_arrival_s=(depart_s - begin_s if depart_s >= 0 else end_s) - depart_delay_s,
                 delay_s=measures.vehicle_delay_s(
                     float(element.get("timeLoss", 0.0)),
                     depart_delay_s,
@@ -644,9 +683,12 @@ def _read_trips(tripinfo: Path, files: ScenarioFiles, end_s: float, from_entry: 
 
 
 def measure_saturation_flow(
-    intersection: Intersection, seeds=range(10), red_s: float = 150.0, first: int = 5,
+    intersection: Intersection,
+    seeds=range(10),
+    red_s: float = 150.0,
+    first: int = 5,
     last: int = 35,
-) -> float:  # fmt: skip
+) -> float:
     """Stop-line saturation flow (veh/h/lane), pooled over seeds.
 
     The minor approach is held red for `red_s` under 1,500 veh/h (a queue of
@@ -689,9 +731,13 @@ def measure_saturation_flow(
 
 
 def observe_fixed_time_queues(
-    files: ScenarioFiles, seed: int, green_s: float, red_s: float, end_s: float,
+    files: ScenarioFiles,
+    seed: int,
+    green_s: float,
+    red_s: float,
+    end_s: float,
     penetrations: Sequence[float],
-) -> list[dict]:  # fmt: skip
+) -> list[dict]:
     """The paper's estimator experiment: the minor approach alone under a
     fixed-time signal (green, then red). At the end of every red, the true queue
     (vehicles at or below 10 km/h, plus any waiting to enter) and, for each
@@ -716,10 +762,14 @@ def observe_fixed_time_queues(
                     cv_queue.start_red(time_s)
             elif not red_now and (in_red or k == 0):
                 if in_red:
-                    rows.append({"seed": seed, "end_of_red_s": time_s,
-                                 "true_veh": approach.queue_veh(),
-                                 "observations": {p: q.observe(time_s)
-                                                  for p, q in cv_queues.items()}})  # fmt: skip
+                    rows.append(
+                        {
+                            "seed": seed,
+                            "end_of_red_s": time_s,
+                            "true_veh": approach.queue_veh(),
+                            "observations": {p: q.observe(time_s) for p, q in cv_queues.items()},
+                        }
+                    )
                 traci.trafficlight.setRedYellowGreenState(files.signal.tls_id, minor_green)
             in_red = red_now
             traci.simulationStep()
@@ -727,4 +777,3 @@ def observe_fixed_time_queues(
                 for cv_queue in cv_queues.values():
                     cv_queue.update(traci.simulation.getTime())
     return rows
-

@@ -62,11 +62,15 @@ def vehicle_stops(waiting_count: int, entry_waiting_count: int) -> int:
 
 
 def queue_length_m(
-    vehicles_front_first: Iterable[str], position_m: Callable[[str], float],
-    speed_m_s: Callable[[str], float], lane_length_m: float,
-    vehicle_length_m: Callable[[str], float], queue_speed_m_s: float, max_gap_m: float,
+    vehicles_front_first: Iterable[str],
+    position_m: Callable[[str], float],
+    speed_m_s: Callable[[str], float],
+    lane_length_m: float,
+    vehicle_length_m: Callable[[str], float],
+    queue_speed_m_s: float,
+    max_gap_m: float,
     queued_total: int | None = None,
-) -> float:  # fmt: skip
+) -> float:
     """Back of queue measured from the stop line (m), as VISSIM's queue counter.
 
     The queue is the line of vehicles reaching back from the stop line (the
@@ -157,8 +161,12 @@ def approach_measures(
         mine = [trip for trip in trips if trip.street == name]
         q = queue_measures(queue_m[name]) if name in queue_m else None
         out[name] = ApproachMeasures(
-            _mean([t.delay_s for t in mine]), _mean([t.stops for t in mine]), len(mine),
-            q.queue_m if q else None, q.max_queue_m if q else None)  # fmt: skip
+            _mean([t.delay_s for t in mine]),
+            _mean([t.stops for t in mine]),
+            len(mine),
+            q.queue_m if q else None,
+            q.max_queue_m if q else None,
+        )
     return out
 
 
@@ -171,12 +179,13 @@ def movement_measures(trips: list[Trip]) -> dict[str, dict[str, ApproachMeasures
             groups.setdefault(trip.street, {}).setdefault(trip.movement, []).append(trip)
     return {
         approach: {
-            movement: ApproachMeasures(_mean([t.delay_s for t in mine]),
-                                       _mean([t.stops for t in mine]), len(mine))
+            movement: ApproachMeasures(
+                _mean([t.delay_s for t in mine]), _mean([t.stops for t in mine]), len(mine)
+            )
             for movement, mine in sorted(by_movement.items())
         }
         for approach, by_movement in sorted(groups.items())
-    }  # fmt: skip
+    }
 
 
 def street_measures(
@@ -195,9 +204,11 @@ def street_measures(
 
 
 def overall_measures(
-    streets: dict[str, StreetMeasures], trips: list[Trip], greens: list[GreenRecord],
+    streets: dict[str, StreetMeasures],
+    trips: list[Trip],
+    greens: list[GreenRecord],
     phases: Iterable[QueueMeasures] = (),
-) -> StreetMeasures:  # fmt: skip
+) -> StreetMeasures:
     """Intersection totals: delay and stops per vehicle over all vehicles; queue
     lengths are the mean over the streets' approaches (VISSIM's node evaluation
     averages its queue counters), or where no street is measured (a SUMO-network

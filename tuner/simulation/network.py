@@ -102,8 +102,9 @@ class ScenarioFiles:
     # every vehicle enters an incoming lane at its start, never inserted part-way along
     # it (tuner's own flows); a route file may insert one anywhere
     enters_at_lane_start: bool = False
-    movements: Mapping[str, tuple[str, str]] = dataclasses.field(default_factory=dict,
-                                                                 compare=False)
+    movements: Mapping[str, tuple[str, str]] = dataclasses.field(
+        default_factory=dict, compare=False
+    )
 
     @property
     def sumocfg(self) -> Path:
@@ -235,8 +236,9 @@ def _tl_logic(program: sumo_programs.SumoProgram, program_id: str, signal: Signa
     return [*lines, "  </tlLogic>"]
 
 
-def program_additional(program: sumo_programs.SumoProgram, signal: Signal,
-                       program_id: str | None = None) -> str:  # fmt: skip
+def program_additional(
+    program: sumo_programs.SumoProgram, signal: Signal, program_id: str | None = None
+) -> str:
     """An additional file with one of SUMO's programs for the subject signal, its
     programID `program_id` (default: the controller's name); loaded after the
     scenario's own file, it is the program SUMO runs there."""
@@ -272,8 +274,9 @@ def _routes(intersection: Intersection, demand: Demand) -> str:
     return "\n".join(lines) + "\n"
 
 
-def _sumocfg(net: str, routes: str, additional: str, begin_s: float, end_s: float,
-             step_length_s: float) -> str:
+def _sumocfg(
+    net: str, routes: str, additional: str, begin_s: float, end_s: float, step_length_s: float
+) -> str:
     """The configuration that `sumo-gui scenario.sumocfg` opens (file names relative)."""
     return f"""<configuration>
   <input>
@@ -342,14 +345,21 @@ def build_network(intersection: Intersection) -> Path:
         subprocess.run(
             [
                 sumo_binary("netconvert"),
-                "--node-files", "nodes.nod.xml",
-                "--edge-files", "edges.edg.xml",
-                "--connection-files", "connections.con.xml",
-                "--no-turnarounds", "true",
-                "--output-file", "network.net.xml",
+                "--node-files",
+                "nodes.nod.xml",
+                "--edge-files",
+                "edges.edg.xml",
+                "--connection-files",
+                "connections.con.xml",
+                "--no-turnarounds",
+                "true",
+                "--output-file",
+                "network.net.xml",
             ],
-            cwd=tmp, check=True, capture_output=True,
-        )  # fmt: skip
+            cwd=tmp,
+            check=True,
+            capture_output=True,
+        )
 
     _write_atomically(directory, write)
     return directory / "network.net.xml"
@@ -376,27 +386,54 @@ def build_scenario(
         return build_site_scenario(intersection)
     net = build_network(intersection)
     signal = subject_signal(intersection)
-    settings = (intersection.geometry, intersection.timing, intersection.upstream_signal,
-                intersection.simulation)  # fmt: skip
+    settings = (
+        intersection.geometry,
+        intersection.timing,
+        intersection.upstream_signal,
+        intersection.simulation,
+    )
     templates = _source(
-        _additional, _tl_logic, sumo_programs, _routes, Demand.flows, _sumocfg, build_scenario,
-        stop_bar_detector, subject_signal, read_signal, Signal, _stop_bars, _queue_area,
+        _additional,
+        _tl_logic,
+        sumo_programs,
+        _routes,
+        Demand.flows,
+        _sumocfg,
+        build_scenario,
+        stop_bar_detector,
+        subject_signal,
+        read_signal,
+        Signal,
+        _stop_bars,
+        _queue_area,
     )
     key = digest(*settings, demand, net.parent.name, templates)  # the net's key has SUMO's version
-    files = ScenarioFiles(cache_dir() / f"scenario-{key}", signal, STREETS, UPSTREAM_TLS, 0.0,
-                          enters_at_lane_start=True)
+    files = ScenarioFiles(
+        cache_dir() / f"scenario-{key}",
+        signal,
+        STREETS,
+        UPSTREAM_TLS,
+        0.0,
+        enters_at_lane_start=True,
+    )
 
     def write(tmp: Path) -> None:
         shutil.copyfile(net, tmp / "network.net.xml")
         (tmp / files.additional.name).write_text(_additional(intersection, demand.profile, signal))
         (tmp / "demand.rou.xml").write_text(_routes(intersection, demand))
-        (tmp / "scenario.sumocfg").write_text(_sumocfg(
-            "network.net.xml", "demand.rou.xml", files.additional.name, 0.0, demand.end_s,
-            intersection.simulation.step_length_s))  # fmt: skip
+        (tmp / "scenario.sumocfg").write_text(
+            _sumocfg(
+                "network.net.xml",
+                "demand.rou.xml",
+                files.additional.name,
+                0.0,
+                demand.end_s,
+                intersection.simulation.step_length_s,
+            )
+        )
 
     _write_atomically(files.directory, write)
     return files
-
 
 
 def site_signal(site: NetworkSite) -> Signal:
@@ -408,8 +445,10 @@ def site_signal(site: NetworkSite) -> Signal:
             f"timing.min_green_s: {len(site.timing.min_green_s)} values for the "
             f"{len(signal.phases)} green phases of {site.tls_id!r} ({names}); give one per phase"
         )
-    phases = tuple(dataclasses.replace(p, min_green_s=min_s)
-                   for p, min_s in zip(signal.phases, site.timing.min_green_s))  # fmt: skip
+    phases = tuple(
+        dataclasses.replace(p, min_green_s=min_s)
+        for p, min_s in zip(signal.phases, site.timing.min_green_s)
+    )
     return dataclasses.replace(signal, phases=phases)
 
 
@@ -421,11 +460,27 @@ def build_site_scenario(site: NetworkSite) -> ScenarioFiles:
     given = (site.net_file, *site.route_files)
     contents = [file_sha256(path) for path in given]
     settings = (site.tls_id, site.begin_s, site.end_s, site.timing, site.step_length_s)
-    templates = _source(_stop_bars, stop_bar_detector, site_signal, read_signal, Signal,
-                        build_site_scenario, _queue_area, queue_detector, _sumocfg)  # fmt: skip
+    templates = _source(
+        _stop_bars,
+        stop_bar_detector,
+        site_signal,
+        read_signal,
+        Signal,
+        build_site_scenario,
+        _queue_area,
+        queue_detector,
+        _sumocfg,
+    )
     key = digest(contents, settings, sumo.__version__, templates)
-    files = ScenarioFiles(cache_dir() / f"site-{key}", signal, (), None, site.begin_s,
-                          fresh_process=True, movements=approaches.movements(site))
+    files = ScenarioFiles(
+        cache_dir() / f"site-{key}",
+        signal,
+        (),
+        None,
+        site.begin_s,
+        fresh_process=True,
+        movements=approaches.movements(site),
+    )
     routes = [f"demand{k}.rou.xml" for k in range(len(site.route_files))]
 
     def write(tmp: Path) -> None:
@@ -433,13 +488,23 @@ def build_site_scenario(site: NetworkSite) -> ScenarioFiles:
         for source, name in zip(site.route_files, routes):
             shutil.copyfile(source, tmp / name)
         lanes = dict.fromkeys(lane for phase in signal.phases for lane in phase.lanes)
-        detectors = [*_stop_bars(signal, STOP_BAR_DETECTOR_M),
-                     *(_queue_area(queue_detector(lane), lane) for lane in lanes)]  # fmt: skip
-        (tmp / files.additional.name).write_text("\n".join(["<additional>", *detectors,
-                                                            "</additional>"]) + "\n")
-        (tmp / files.sumocfg.name).write_text(_sumocfg(
-            files.net.name, ",".join(routes), files.additional.name, site.begin_s, site.end_s,
-            site.step_length_s))  # fmt: skip
+        detectors = [
+            *_stop_bars(signal, STOP_BAR_DETECTOR_M),
+            *(_queue_area(queue_detector(lane), lane) for lane in lanes),
+        ]
+        (tmp / files.additional.name).write_text(
+            "\n".join(["<additional>", *detectors, "</additional>"]) + "\n"
+        )
+        (tmp / files.sumocfg.name).write_text(
+            _sumocfg(
+                files.net.name,
+                ",".join(routes),
+                files.additional.name,
+                site.begin_s,
+                site.end_s,
+                site.step_length_s,
+            )
+        )
 
     _write_atomically(files.directory, write)
     return files

@@ -44,8 +44,12 @@ def saturation_flow(intersection: Intersection) -> dict:
     from tuner.simulation.loop import measure_saturation_flow
 
     veh_h = measure_saturation_flow(intersection, seeds=SEEDS)
-    record = {"veh_h": round(veh_h, 1), "source": "simulated", "sumo": version,
-              "seeds": list(SEEDS)}  # fmt: skip
+    record = {
+        "veh_h": round(veh_h, 1),
+        "source": "simulated",
+        "sumo": version,
+        "seeds": list(SEEDS),
+    }
     path.parent.mkdir(parents=True, exist_ok=True)
     with tempfile.NamedTemporaryFile("w", dir=path.parent, delete=False) as tmp:
         json.dump(record, tmp)
@@ -77,5 +81,7 @@ def controller_context(
     lane_demand = LaneDemand(
         tuple(lane_volumes_veh_h(design, SITE_INTERVAL_S)),
         tuple(frozenset(links[k] for k in p.protected_links) for p in phases),
-        tuple(frozenset(links[k] for k in p.permitted_links) for p in phases), SITE_INTERVAL_S)
+        tuple(frozenset(links[k] for k in p.permitted_links) for p in phases),
+        SITE_INTERVAL_S,
+    )
     return registry.Context(intersection, demand, LANE_SATURATION_FLOW_VEH_H, lane_demand)

@@ -48,8 +48,10 @@ def scaled_site(site: NetworkSite, group_scale: Mapping[str, float], seed: int) 
     1 for a group left out), drawn with `seed`; written once, in the cache."""
     unknown = sorted(set(group_scale) - set(site.groups))
     if unknown:
-        raise InputError(f"groups: {site.tls_id} has no street group {unknown[0]!r}; known: "
-                         f"{', '.join(site.groups) or 'none'}")  # fmt: skip
+        raise InputError(
+            f"groups: {site.tls_id} has no street group {unknown[0]!r}; known: "
+            f"{', '.join(site.groups) or 'none'}"
+        )
     scale = {group: float(group_scale.get(group, 1.0)) for group in site.groups}
     if all(value == 1.0 for value in scale.values()):
         return site
@@ -71,8 +73,11 @@ def scaled_site(site: NetworkSite, group_scale: Mapping[str, float], seed: int) 
             tree.write(tmp / name, encoding="unicode", xml_declaration=True)
 
     _write_atomically(folder, write)
-    return dataclasses.replace(site, route_files=tuple(folder / name for name in names),
-                               design_route_files=site.design_routes)
+    return dataclasses.replace(
+        site,
+        route_files=tuple(folder / name for name in names),
+        design_route_files=site.design_routes,
+    )
 
 
 def _edge_groups(net, site: NetworkSite) -> dict[str, str]:
@@ -82,9 +87,11 @@ def _edge_groups(net, site: NetworkSite) -> dict[str, str]:
     for group, edges in site.groups.items():
         for edge in edges:
             if edge not in incoming:
-                raise InputError(f"groups.{group}: {edge!r} is not an incoming edge of "
-                                 f"{site.tls_id}; its incoming edges: "
-                                 f"{', '.join(sorted(incoming))}")  # fmt: skip
+                raise InputError(
+                    f"groups.{group}: {edge!r} is not an incoming edge of "
+                    f"{site.tls_id}; its incoming edges: "
+                    f"{', '.join(sorted(incoming))}"
+                )
             edge_group[edge] = group
     return edge_group
 
@@ -95,8 +102,13 @@ def _group_of(element: ET.Element, root: ET.Element, net, edge_group: dict[str, 
     return next((edge_group[e] for e in edges if e in edge_group), None)
 
 
-def scale_routes(root: ET.Element, group_of, scale: Mapping[str, float],
-                 rng: np.random.Generator, period_s: tuple[float, float]) -> None:  # fmt: skip
+def scale_routes(
+    root: ET.Element,
+    group_of,
+    scale: Mapping[str, float],
+    rng: np.random.Generator,
+    period_s: tuple[float, float],
+) -> None:
     """Resample the vehicles and flows under `root` in place (module docstring);
     `group_of(element)` names an element's group (None: not scaled); a copy departs
     within the simulated `period_s` (begin, end)."""
@@ -117,8 +129,9 @@ def scale_routes(root: ET.Element, group_of, scale: Mapping[str, float],
     root.extend(kept)
 
 
-def _copy(element: ET.Element, k: int, rng: np.random.Generator,
-          period_s: tuple[float, float]) -> ET.Element:  # fmt: skip
+def _copy(
+    element: ET.Element, k: int, rng: np.random.Generator, period_s: tuple[float, float]
+) -> ET.Element:
     copy = ET.fromstring(ET.tostring(element))
     copy.set("id", f"{element.get('id')}#copy{k}")
     depart_s = float(element.get("depart")) + rng.uniform(-COPY_SHIFT_S, COPY_SHIFT_S)

@@ -26,9 +26,11 @@ _GREEN_PHASE_LETTERS = GREEN + PERMITTED + RED
 
 
 def read_signal(
-    net_path: Path | str, tls_id: str, min_green_s: float = DEFAULT_MIN_GREEN_S,
+    net_path: Path | str,
+    tls_id: str,
+    min_green_s: float = DEFAULT_MIN_GREEN_S,
     program_id: str | None = None,
-) -> Signal:  # fmt: skip
+) -> Signal:
     """The signal `tls_id` of the network at `net_path`, from its program
     `program_id` (by default its only one)."""
     net_path = Path(net_path)
@@ -73,13 +75,15 @@ def read_signal(
                 "tuner reads green phases of G, g and r only"
             )
         green = [link for link, c in enumerate(state) if c != RED]
-        phases.append(GreenPhase(
-            name=phase.name or f"phase {index}",
-            protected_links=tuple(k for k, c in enumerate(state) if c == GREEN),
-            permitted_links=tuple(k for k, c in enumerate(state) if c == PERMITTED),
-            lanes=tuple(dict.fromkeys(lane for link in green for lane in lanes.get(link, []))),
-            min_green_s=step.min_duration_s or min_green_s,
-        ))  # fmt: skip
+        phases.append(
+            GreenPhase(
+                name=phase.name or f"phase {index}",
+                protected_links=tuple(k for k, c in enumerate(state) if c == GREEN),
+                permitted_links=tuple(k for k, c in enumerate(state) if c == PERMITTED),
+                lanes=tuple(dict.fromkeys(lane for link in green for lane in lanes.get(link, []))),
+                min_green_s=step.min_duration_s or min_green_s,
+            )
+        )
     if not phases:
         raise InputError(
             f"{where}: traffic light {tls_id!r} has no green phase (none of its program's "

@@ -51,8 +51,10 @@ class Counts:
             except ValueError as error:
                 raise InputError(f"counts: {error}") from None
             if len(volumes) != self.intervals:
-                raise InputError(f"counts: {name} has {len(volumes)} intervals, others "
-                                 f"{self.intervals}; give each movement every interval")
+                raise InputError(
+                    f"counts: {name} has {len(volumes)} intervals, others "
+                    f"{self.intervals}; give each movement every interval"
+                )
             if not all(v >= 0 and math.isfinite(v) for v in volumes):
                 raise InputError(f"counts: {name} has a volume that is not >= 0 veh/h")
 
@@ -107,15 +109,20 @@ def _start_s(row: Table) -> float:
         start_s = float(text)
     except ValueError:
         start_s = math.nan
-    row.check(start_s >= 0 and math.isfinite(start_s), "start",
-              f"must be HH:MM, HH:MM:SS or seconds >= 0, got {text!r}")  # fmt: skip
+    row.check(
+        start_s >= 0 and math.isfinite(start_s),
+        "start",
+        f"must be HH:MM, HH:MM:SS or seconds >= 0, got {text!r}",
+    )
     return start_s
 
 
 def read_counts(
-    path: Path | str, unit: str, interval_s: float = 900.0,
+    path: Path | str,
+    unit: str,
+    interval_s: float = 900.0,
     movements: typing.Collection[str] | None = None,
-) -> Counts:  # fmt: skip
+) -> Counts:
     """Read a count file of `unit` (one of UNITS) and intervals of `interval_s`.
     With a site's `movements` ("north.l", ...), every row's approach must be one
     of the site's, a movement the site lacks must count zero, and every approach
@@ -128,12 +135,17 @@ def read_counts(
     rows = read_csv(path, COLUMNS, "counts")
     missing = [c for c in REQUIRED_COLUMNS if c not in rows[0].data]
     if missing:
-        raise InputError(f"{path.name}: no column {missing[0]!r}; the header needs "
-                         f"{', '.join(REQUIRED_COLUMNS)} (and u_turn if counted)")  # fmt: skip
+        raise InputError(
+            f"{path.name}: no column {missing[0]!r}; the header needs "
+            f"{', '.join(REQUIRED_COLUMNS)} (and u_turn if counted)"
+        )
     columns = [c for c in TURN_COLUMNS if c in rows[0].data]
     site = None if movements is None else set(movements)
-    approaches = LEGS if site is None else tuple(a for a in LEGS if any(
-        movement(a, t) in site for t in TURNS))  # fmt: skip
+    approaches = (
+        LEGS
+        if site is None
+        else tuple(a for a in LEGS if any(movement(a, t) in site for t in TURNS))
+    )
     to_veh_h = 3600.0 / interval_s if unit == "veh/interval" else 1.0
     by_row: dict[tuple[float, str], dict[str, float]] = {}
     first_row: dict[float, Table] = {}
@@ -141,20 +153,34 @@ def read_counts(
         start_s = _start_s(row)
         approach = row.string("approach").lower()
         if approach in LEGS:
-            row.check(approach in approaches, "approach", f"the site has no {approach} approach",
-                      f"it has {', '.join(approaches)}")  # fmt: skip
-        row.check(approach in approaches, "approach", f"unknown {approach!r}",
-                  did_you_mean(approach, approaches, "choose"))  # fmt: skip
-        row.check((start_s, approach) not in by_row, "approach",
-                  f"a second row for {approach} at {clock(start_s)}",
-                  "give one row per interval and approach")  # fmt: skip
+            row.check(
+                approach in approaches,
+                "approach",
+                f"the site has no {approach} approach",
+                f"it has {', '.join(approaches)}",
+            )
+        row.check(
+            approach in approaches,
+            "approach",
+            f"unknown {approach!r}",
+            did_you_mean(approach, approaches, "choose"),
+        )
+        row.check(
+            (start_s, approach) not in by_row,
+            "approach",
+            f"a second row for {approach} at {clock(start_s)}",
+            "give one row per interval and approach",
+        )
         volumes = {}
         for column in columns:
             name = movement(approach, TURN_COLUMNS[column])
             count = row.number(column, ge=0)
-            row.check(site is None or name in site or count == 0, column,
-                      f"{count:g} vehicles, but no lane of {approach} allows {column}",
-                      "give 0 or add the movement to the site")  # fmt: skip
+            row.check(
+                site is None or name in site or count == 0,
+                column,
+                f"{count:g} vehicles, but no lane of {approach} allows {column}",
+                "give 0 or add the movement to the site",
+            )
             volumes[name] = count * to_veh_h
         by_row[start_s, approach] = volumes
         first_row.setdefault(start_s, row)
@@ -162,16 +188,23 @@ def read_counts(
     for k, start_s in enumerate(starts):
         expected_s = starts[0] + k * interval_s
         first_row[start_s].check(
-            abs(start_s - expected_s) < 1e-6, "start",
+            abs(start_s - expected_s) < 1e-6,
+            "start",
             f"{clock(start_s)} does not follow the interval before it "
-            f"(every {interval_s:g} s from {clock(starts[0])})", f"expected {clock(expected_s)}",
-        )  # fmt: skip
+            f"(every {interval_s:g} s from {clock(starts[0])})",
+            f"expected {clock(expected_s)}",
+        )
     counted = [a for a in approaches if any(a == key[1] for key in by_row)]
     for approach in approaches if site is not None else counted:
         for start_s in starts:
             if (start_s, approach) not in by_row:
-                raise InputError(f"{path.name}: no row for {approach} at {clock(start_s)}; "
-                                 "give one (zeros if no vehicle came)")  # fmt: skip
-    veh_h = {name: tuple(by_row[start_s, approach][name] for start_s in starts)
-             for approach in counted for name in by_row[starts[0], approach]}  # fmt: skip
+                raise InputError(
+                    f"{path.name}: no row for {approach} at {clock(start_s)}; "
+                    "give one (zeros if no vehicle came)"
+                )
+    veh_h = {
+        name: tuple(by_row[start_s, approach][name] for start_s in starts)
+        for approach in counted
+        for name in by_row[starts[0], approach]
+    }
     return Counts(interval_s, starts[0], veh_h)

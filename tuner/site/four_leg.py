@@ -88,8 +88,11 @@ class FourLeg:
 
     def approach_scale(self, group_scale: dict[str, float]) -> dict[str, float]:
         """Each approach's demand factor from its group's (1 for a group left out)."""
-        return {approach: group_scale.get(group, 1.0)
-                for group, members in self.groups.items() for approach in members}  # fmt: skip
+        return {
+            approach: group_scale.get(group, 1.0)
+            for group, members in self.groups.items()
+            for approach in members
+        }
 
 
 def movements_of(legs: dict[str, Leg]) -> tuple[str, ...]:
@@ -100,18 +103,28 @@ def movements_of(legs: dict[str, Leg]) -> tuple[str, ...]:
 def _lanes(table: Table) -> tuple[str, ...]:
     """The `lanes` list: each lane's turns, put in TURNS order, lefts on the median side."""
     lanes = table.data.get("lanes", [])
-    table.check(isinstance(lanes, list) and all(isinstance(v, str) for v in lanes), "lanes",
-                "must be a list of each lane's turns, like [\"l\", \"s\", \"sr\"]")  # fmt: skip
+    table.check(
+        isinstance(lanes, list) and all(isinstance(v, str) for v in lanes),
+        "lanes",
+        'must be a list of each lane\'s turns, like ["l", "s", "sr"]',
+    )
     ordered = []
     for i, lane in enumerate(lanes):
         turns_ok = bool(lane) and set(lane) <= set(TURNS) and len(set(lane)) == len(lane)
-        table.check(turns_ok, f"lanes[{i}]", f"{lane!r} is no set of turns",
-                    "write each once, of u, l, s and r")  # fmt: skip
+        table.check(
+            turns_ok,
+            f"lanes[{i}]",
+            f"{lane!r} is no set of turns",
+            "write each once, of u, l, s and r",
+        )
         ordered.append("".join(t for t in TURNS if t in lane))
     for i, (inner, outer) in enumerate(zip(ordered, ordered[1:])):
-        table.check(TURNS.index(inner[-1]) <= TURNS.index(outer[0]), f"lanes[{i + 1}]",
-                    f"{lanes[i + 1]!r} has a turn left of lane {i}'s {lanes[i]!r}",
-                    "list the lanes from the median to the curb, lefts first")  # fmt: skip
+        table.check(
+            TURNS.index(inner[-1]) <= TURNS.index(outer[0]),
+            f"lanes[{i + 1}]",
+            f"{lanes[i + 1]!r} has a turn left of lane {i}'s {lanes[i]!r}",
+            "list the lanes from the median to the curb, lefts first",
+        )
     return tuple(ordered)
 
 
@@ -123,8 +136,12 @@ def _leg(table: Table) -> Leg:
         length_m=table.number("length_m", gt=0),
         speed_limit_m_s=table.number("speed_limit_m_s", gt=0),
     )
-    table.check(bool(leg.lanes) or leg.exit_lanes > 0, "lanes",
-                "the leg has no lane in or out", "give lanes, exit_lanes or both")  # fmt: skip
+    table.check(
+        bool(leg.lanes) or leg.exit_lanes > 0,
+        "lanes",
+        "the leg has no lane in or out",
+        "give lanes, exit_lanes or both",
+    )
     return leg
 
 
@@ -134,10 +151,11 @@ def _check_exits(table: Table, legs: dict[str, Leg]) -> None:
             for turn in lane:
                 to = exit_leg(movement(name, turn))
                 table.table(name).check(
-                    to in legs and legs[to].exit_lanes > 0, f"lanes[{i}]",
+                    to in legs and legs[to].exit_lanes > 0,
+                    f"lanes[{i}]",
                     f"its {TURN_NAMES[turn]} turn leaves by the {to} leg, which has no exit lane",
                     f"give [{to}] exit_lanes or take {turn!r} off the lane",
-                )  # fmt: skip
+                )
 
 
 def _movements(table: Table, key: str, legs: dict[str, Leg]) -> tuple[str, ...]:
@@ -148,10 +166,14 @@ def _movements(table: Table, key: str, legs: dict[str, Leg]) -> tuple[str, ...]:
         except ValueError as error:
             raise table.error(f"{key}[{i}]", str(error)) from None
         lanes = legs[approach].turns if approach in legs else ()
-        table.check(turn in lanes, f"{key}[{i}]",
-                    f"no lane of {approach} allows {TURN_NAMES[turn]} ({name})",
-                    f"serve one of {', '.join(movement(approach, t) for t in lanes) or 'none'}"
-                    if approach in legs else f"the site has no {approach} leg")  # fmt: skip
+        table.check(
+            turn in lanes,
+            f"{key}[{i}]",
+            f"no lane of {approach} allows {TURN_NAMES[turn]} ({name})",
+            f"serve one of {', '.join(movement(approach, t) for t in lanes) or 'none'}"
+            if approach in legs
+            else f"the site has no {approach} leg",
+        )
     return names
 
 
@@ -164,17 +186,27 @@ def _phase(table: Table, k: int, legs: dict[str, Leg]) -> Phase:
         min_green_s=table.number("min_green_s", gt=0),
         green_s=table.number("green_s", gt=0),
     )
-    table.check(bool(phase.movements), "protected", "the phase serves no movement",
-                "name its movements in protected (and permitted)")  # fmt: skip
+    table.check(
+        bool(phase.movements),
+        "protected",
+        "the phase serves no movement",
+        "name its movements in protected (and permitted)",
+    )
     both = sorted(set(phase.protected) & set(phase.permitted))
     table.check(not both, "permitted", f"{', '.join(both)} also protected", "give each once")
     for i, a in enumerate(phase.protected):
-        for b in phase.protected[i + 1:]:
-            table.check(not conflict(a, b), "protected",
-                        f"{a} and {b} cross or merge, and neither yields",
-                        "make one permitted or serve them in different phases")  # fmt: skip
-    table.check(phase.green_s >= phase.min_green_s, "green_s",
-                f"{phase.green_s:g} s is below the min green {phase.min_green_s:g} s")  # fmt: skip
+        for b in phase.protected[i + 1 :]:
+            table.check(
+                not conflict(a, b),
+                "protected",
+                f"{a} and {b} cross or merge, and neither yields",
+                "make one permitted or serve them in different phases",
+            )
+    table.check(
+        phase.green_s >= phase.min_green_s,
+        "green_s",
+        f"{phase.green_s:g} s is below the min green {phase.min_green_s:g} s",
+    )
     return phase
 
 
@@ -187,24 +219,31 @@ def _timing(table: Table, phases: tuple[Phase, ...]) -> Timing:
         max_green_upper_bound_s=table.number("max_green_upper_bound_s", gt=0),
     )
     longest = max(p.min_green_s for p in phases)
-    table.check(timing.max_green_upper_bound_s >= longest, "max_green_upper_bound_s",
-                f"must be at least the longest min green, {longest:g} s")  # fmt: skip
+    table.check(
+        timing.max_green_upper_bound_s >= longest,
+        "max_green_upper_bound_s",
+        f"must be at least the longest min green, {longest:g} s",
+    )
     return timing
 
 
 def _groups(table: Table, approaches: tuple[str, ...]) -> dict[str, tuple[str, ...]]:
     groups = {name: table.strings(name, choices=approaches) for name in table.data}
-    table.check(bool(groups), None, "no street group", "name one, like ns = [\"north\", \"south\"]")
+    table.check(bool(groups), None, "no street group", 'name one, like ns = ["north", "south"]')
     seen: dict[str, str] = {}
     for name, members in groups.items():
         for approach in members:
-            table.check(approach not in seen, name,
-                        f"{approach} is also in group {seen.get(approach)}",
-                        "put each approach in one group")  # fmt: skip
+            table.check(
+                approach not in seen,
+                name,
+                f"{approach} is also in group {seen.get(approach)}",
+                "put each approach in one group",
+            )
             seen[approach] = name
     for approach in approaches:
-        table.check(approach in seen, None, f"the {approach} approach is in no group",
-                    "add it to one")  # fmt: skip
+        table.check(
+            approach in seen, None, f"the {approach} approach is in no group", "add it to one"
+        )
     return groups
 
 
@@ -226,14 +265,22 @@ def load_four_leg(path: Path | str) -> FourLeg:
     table = read_toml(path, "four-leg intersection")
     table.allow(("description", *LEGS, "phase", "timing", "groups", "counts", "simulation"))
     legs = {name: _leg(table.table(name)) for name in LEGS if name in table}
-    table.check(len(legs) >= 3, None, f"{len(legs)} legs", "describe three or four of "
-                f"[{'], ['.join(LEGS)}]")  # fmt: skip
+    table.check(
+        len(legs) >= 3,
+        None,
+        f"{len(legs)} legs",
+        f"describe three or four of [{'], ['.join(LEGS)}]",
+    )
     _check_exits(table, legs)
     phase_tables = table.tables("phase")
     phases = tuple(_phase(t, k, legs) for k, t in enumerate(phase_tables))
     names = [p.name for p in phases]
-    table.check(len(set(names)) == len(names), "phase", f"names repeat ({', '.join(names)})",
-                "give each phase its own name")  # fmt: skip
+    table.check(
+        len(set(names)) == len(names),
+        "phase",
+        f"names repeat ({', '.join(names)})",
+        "give each phase its own name",
+    )
     table.check(len(phases) >= 2, "phase", "one green phase", "give at least two [[phase]] tables")
     site = FourLeg(
         name=path.stem,
@@ -247,8 +294,12 @@ def load_four_leg(path: Path | str) -> FourLeg:
     )
     served = {name for p in phases for name in p.movements}
     for name in site.movements:
-        table.check(name in served, "phase", f"no phase serves {name}",
-                    "add it to a phase's protected or permitted")  # fmt: skip
+        table.check(
+            name in served,
+            "phase",
+            f"no phase serves {name}",
+            "add it to a phase's protected or permitted",
+        )
     return site
 
 
@@ -258,4 +309,3 @@ def _counts(table: Table, folder: Path, legs: dict[str, Leg]) -> Counts:
     unit = table.string("unit", choices=UNITS)
     interval_s = table.number("interval_s", 900.0, gt=0)
     return table.located("file", read_counts, file, unit, interval_s, movements_of(legs))
-

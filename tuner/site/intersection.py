@@ -27,9 +27,20 @@ CAR_FOLLOWING_MODELS = ("Krauss", "IDM", "EIDM", "ACC", "CACC", "W99", "Wiedeman
 # Numeric SUMO vType attributes that shape discharge and delay at a signal
 # (sumo.dlr.de/docs/Definition_of_Vehicles,_Vehicle_Types,_and_Routes.html).
 VTYPE_ATTRIBUTES = (
-    "accel", "decel", "emergencyDecel", "apparentDecel", "sigma", "tau", "minGap", "length",
-    "maxSpeed", "speedFactor", "speedDev", "startupDelay", "actionStepLength",
-)  # fmt: skip
+    "accel",
+    "decel",
+    "emergencyDecel",
+    "apparentDecel",
+    "sigma",
+    "tau",
+    "minGap",
+    "length",
+    "maxSpeed",
+    "speedFactor",
+    "speedDev",
+    "startupDelay",
+    "actionStepLength",
+)
 
 
 def check_positive(
@@ -97,9 +108,12 @@ class Timing:
             "max_green_upper_bound_s",
             "must be at least the longest min green",
         )
-        table.check(self.queue_index in QUEUE_INDEXES, "queue_index",
-                    f"unknown {as_written(self.queue_index)}",
-                    did_you_mean(self.queue_index, QUEUE_INDEXES, "choose"))  # fmt: skip
+        table.check(
+            self.queue_index in QUEUE_INDEXES,
+            "queue_index",
+            f"unknown {as_written(self.queue_index)}",
+            did_you_mean(self.queue_index, QUEUE_INDEXES, "choose"),
+        )
 
 
 @dataclass(frozen=True)
@@ -130,8 +144,12 @@ class SimulationSettings:
     def validate(self, table: Table) -> None:
         check_positive(self, table, ["step_length_s"])
         model = self.car_following_model
-        table.check(model in CAR_FOLLOWING_MODELS, "car_following_model",
-                    f"unknown model {model!r}", did_you_mean(model, CAR_FOLLOWING_MODELS, "choose"))
+        table.check(
+            model in CAR_FOLLOWING_MODELS,
+            "car_following_model",
+            f"unknown model {model!r}",
+            did_you_mean(model, CAR_FOLLOWING_MODELS, "choose"),
+        )
         vehicle = table.table("vehicle", None)
         for key in self.vehicle:
             check_vtype_attribute(vehicle, key)
@@ -170,8 +188,12 @@ class EvaluationSettings:
 
 def check_vtype_attribute(table: Table, name: str) -> None:
     """A one-line error for an attribute that is not a numeric SUMO vType attribute."""
-    table.check(name in VTYPE_ATTRIBUTES, name, f"unknown vType attribute {name!r}",
-                did_you_mean(name, VTYPE_ATTRIBUTES, "choose one of"))  # fmt: skip
+    table.check(
+        name in VTYPE_ATTRIBUTES,
+        name,
+        f"unknown vType attribute {name!r}",
+        did_you_mean(name, VTYPE_ATTRIBUTES, "choose one of"),
+    )
 
 
 @dataclass(frozen=True)

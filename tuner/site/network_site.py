@@ -78,8 +78,16 @@ def read_network_site(table: Table, folder: Path) -> NetworkSite:
     simulation = table.table("simulation", Table({}, table.file, "simulation"))
     simulation.allow(("step_length_s",))
     step_s = simulation.number("step_length_s", 1.0, gt=0)
-    return NetworkSite(net_file, network.string("tls_id"), route_files, begin_s, end_s, timing,
-                       step_s, _groups(table))  # fmt: skip
+    return NetworkSite(
+        net_file,
+        network.string("tls_id"),
+        route_files,
+        begin_s,
+        end_s,
+        timing,
+        step_s,
+        _groups(table),
+    )
 
 
 def _groups(table: Table) -> dict[str, tuple[str, ...]]:
@@ -93,8 +101,12 @@ def _groups(table: Table) -> dict[str, tuple[str, ...]]:
         edges = groups_table.strings(name)
         groups_table.check(len(edges) > 0, name, "give at least one incoming edge id")
         for edge in edges:
-            groups_table.check(edge not in seen, name, f"edge {edge!r} is also in group "
-                               f"{seen.get(edge)}", "put each edge in one group")  # fmt: skip
+            groups_table.check(
+                edge not in seen,
+                name,
+                f"edge {edge!r} is also in group {seen.get(edge)}",
+                "put each edge in one group",
+            )
             seen[edge] = name
         groups[name] = edges
     return groups

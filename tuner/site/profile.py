@@ -32,13 +32,13 @@ class Profile:
             volumes = getattr(self, f"{street}_veh_h")
             table.check(len(volumes) > 0, f"{street}_veh_h", "give at least one interval")
             for i, value in enumerate(volumes):
-                table.check(value >= 0, f"{street}_veh_h[{i}]",
-                            f"volumes must be >= 0 veh/h, got {value:g}")  # fmt: skip
+                table.check(
+                    value >= 0, f"{street}_veh_h[{i}]", f"volumes must be >= 0 veh/h, got {value:g}"
+                )
         table.check(
             len(self.major_veh_h) == len(self.minor_veh_h),
             "minor_veh_h",
-            f"has {len(self.minor_veh_h)} intervals but major_veh_h has "
-            f"{len(self.major_veh_h)}",
+            f"has {len(self.minor_veh_h)} intervals but major_veh_h has {len(self.major_veh_h)}",
             "give one volume per interval for each street",
         )
         for controller, params in self.paper_optimum.items():
@@ -71,8 +71,9 @@ def load_profile(name_or_path: str) -> Profile:
                 f"unknown profile {name_or_path!r}; choose one of "
                 f"{', '.join(profile_names())} or give a path to a .toml profile file"
             )
-    table = Table({"name": path.stem, "description": "", **read_toml(path, "profile").data},
-                  path.name)  # fmt: skip
+    table = Table(
+        {"name": path.stem, "description": "", **read_toml(path, "profile").data}, path.name
+    )
     profile = table.to(Profile)
     profile.validate(table)
     return profile

@@ -71,8 +71,10 @@ class Signal:
             if len(set(links)) != len(links):
                 raise InputError(f"{where}: phase {p.name!r} shows a link both G and g")
             if links[0] < 0 or links[-1] >= self.link_count:
-                raise InputError(f"{where}: phase {p.name!r} names a link outside its links "
-                                 f"0-{self.link_count - 1}")
+                raise InputError(
+                    f"{where}: phase {p.name!r} names a link outside its links "
+                    f"0-{self.link_count - 1}"
+                )
             if not p.min_green_s > 0:
                 raise InputError(f"{where}: phase {p.name!r} min green must be > 0 s")
         for k, step in enumerate(self.program):
@@ -91,8 +93,11 @@ class Signal:
         if interval not in (GREEN, YELLOW, RED):
             raise ValueError(f"interval {interval!r} is none of {GREEN}, {YELLOW}, {RED}")
         own = self.phases[phase]
-        kept = set() if interval == GREEN or upcoming is None else set(
-            self.phases[upcoming].green_links)  # fmt: skip
+        kept = (
+            set()
+            if interval == GREEN or upcoming is None
+            else set(self.phases[upcoming].green_links)
+        )
         letters = [RED] * self.link_count
         for link in own.green_links:
             if interval == GREEN or link in kept:

@@ -48,16 +48,38 @@ from tuner.stages.calibration_targets import (
     simulate,
 )
 
-ROOT_HELP = ("the directory for outputs: ROOT/scenarios/intersections/<output>.toml with its "
-             "scores, and the study in ROOT/scenarios/calibration/<file>.db (default: the "
-             "output the file names, relative to it, and the study beside the file)")
+ROOT_HELP = (
+    "the directory for outputs: ROOT/scenarios/intersections/<output>.toml with its "
+    "scores, and the study in ROOT/scenarios/calibration/<file>.db (default: the "
+    "output the file names, relative to it, and the study beside the file)"
+)
 STEP = "step_length_s"
 TAU_DEFAULT_S = 1.0  # SUMO's default tau
-OBJECTIVES = {"rms": "weighted RMS relative error over the targets",
-              "mean_abs": "weighted mean absolute relative error over the targets"}  # fmt: skip
-FIELDS = ("name", "description", "base", "targets", "validation", "output", "objective", "trials",
-          "sampler_seed", "pruner", "p_threshold", "parallel", "batch_size", "stop",
-          "training_seeds", "heldout_seeds", "horizon_s", "space", "start")  # fmt: skip
+OBJECTIVES = {
+    "rms": "weighted RMS relative error over the targets",
+    "mean_abs": "weighted mean absolute relative error over the targets",
+}
+FIELDS = (
+    "name",
+    "description",
+    "base",
+    "targets",
+    "validation",
+    "output",
+    "objective",
+    "trials",
+    "sampler_seed",
+    "pruner",
+    "p_threshold",
+    "parallel",
+    "batch_size",
+    "stop",
+    "training_seeds",
+    "heldout_seeds",
+    "horizon_s",
+    "space",
+    "start",
+)
 
 
 @dataclass(frozen=True)
@@ -137,9 +159,13 @@ def _dimensions(space: Table, base: Intersection) -> tuple[Dimension, ...]:
     steps = next((d.choices for d in dims if d.name == STEP), (base.simulation.step_length_s,))
     tau = next((d for d in dims if d.name == "tau"), None)
     lowest_tau_s = tau.low if tau else base.simulation.vehicle.get("tau", TAU_DEFAULT_S)
-    space.check(lowest_tau_s >= max(steps), "tau",
-                f"{lowest_tau_s:g} s can fall below the step length {max(steps):g} s, where "
-                "SUMO's vehicles collide", "raise tau's low bound or drop the longer steps")
+    space.check(
+        lowest_tau_s >= max(steps),
+        "tau",
+        f"{lowest_tau_s:g} s can fall below the step length {max(steps):g} s, where "
+        "SUMO's vehicles collide",
+        "raise tau's low bound or drop the longer steps",
+    )
     return tuple(dims)
 
 
@@ -160,8 +186,12 @@ def _start(start: Table | None, dims: tuple[Dimension, ...]) -> tuple[tuple[str,
 def _input(table: Table, key: str, folder: Path) -> Path:
     """A file the calibration file names, relative to its folder."""
     path = _path(table.string(key), folder)
-    table.check(path.is_file(), key, f"{path} does not exist",
-                "give a path relative to the calibration file")  # fmt: skip
+    table.check(
+        path.is_file(),
+        key,
+        f"{path} does not exist",
+        "give a path relative to the calibration file",
+    )
     return path
 
 
@@ -183,10 +213,13 @@ def load_calibration(path: Path | str, root: Path | str | None = None) -> Calibr
     if "validation" in table:
         validation = load_targets(_input(table, "validation", path.parent), base)
     output_text = table.string("output")
-    table.check(output_text.endswith(".toml"), "output",
-                f"{as_written(output_text)} is not a .toml file",
-                "give the calibrated intersection's path, relative to this file, e.g. "
-                '"../intersections/calibrated.toml"')  # fmt: skip
+    table.check(
+        output_text.endswith(".toml"),
+        "output",
+        f"{as_written(output_text)} is not a .toml file",
+        "give the calibrated intersection's path, relative to this file, e.g. "
+        '"../intersections/calibrated.toml"',
+    )
     if root is None:
         output = _path(output_text, path.parent)
         storage = path.with_suffix(".db")
@@ -196,8 +229,12 @@ def load_calibration(path: Path | str, root: Path | str | None = None) -> Calibr
         storage = scenarios / "calibration" / f"{path.stem}.db"
     training_seeds = table.seeds("training_seeds")
     heldout_seeds = table.seeds("heldout_seeds", 10_000)
-    table.check(not set(training_seeds) & set(heldout_seeds), "heldout_seeds",
-                "overlaps the training seeds", "raise heldout_seeds.first")  # fmt: skip
+    table.check(
+        not set(training_seeds) & set(heldout_seeds),
+        "heldout_seeds",
+        "overlaps the training seeds",
+        "raise heldout_seeds.first",
+    )
     steps = len(groups(targets)) * len(training_seeds)
     parallel, batch_size, stop = search_mode(table)
     trials, pruner, p_threshold = search_budget(
@@ -297,8 +334,7 @@ class CalibrationSearch(Search):
         config = {
             # as before [evaluation] existed, its own [calibration] record left out
             "base": digest({**c.base.record(), "calibration": {}}),
-            "targets": [dataclasses.asdict(t) | {"profile": t.row()["profile"]}
-                        for t in c.targets],  # fmt: skip
+            "targets": [dataclasses.asdict(t) | {"profile": t.row()["profile"]} for t in c.targets],
             "training_seeds": list(c.training_seeds),
             "horizon_s": c.horizon_s,
             "space": [dataclasses.asdict(d) for d in c.dimensions],
@@ -341,8 +377,9 @@ def write_intersection(calibration: Calibration, params: dict, provenance: dict)
     return calibration.output
 
 
-def calibrate(calibration: Calibration, jobs: int = 1, trials: int | None = None,
-              storage: str | None = None) -> Path:  # fmt: skip
+def calibrate(
+    calibration: Calibration, jobs: int = 1, trials: int | None = None, storage: str | None = None
+) -> Path:
     """Search, write the calibrated intersection, score it on held-out seeds."""
     from tuner.simulation.loop import measure_saturation_flow
 
@@ -355,14 +392,18 @@ def calibrate(calibration: Calibration, jobs: int = 1, trials: int | None = None
     url = storage or calibration.storage_url
     open_storage(url)  # fail on a bad storage before any work
     calibration.output.parent.mkdir(parents=True, exist_ok=True)  # its journal comes first
-    print(f"[1/3] calibrating {calibration.name}: {len(calibration.targets)} targets, "
-          f"{len(groups(calibration.targets))} simulations x {len(calibration.training_seeds)} "
-          "seeds per trial", flush=True)  # fmt: skip
+    print(
+        f"[1/3] calibrating {calibration.name}: {len(calibration.targets)} targets, "
+        f"{len(groups(calibration.targets))} simulations x {len(calibration.training_seeds)} "
+        "seeds per trial",
+        flush=True,
+    )
     outcome = run_search(CalibrationSearch(calibration), url, jobs, trials)
     print(outcome.line(), flush=True)
     if outcome.best_params is None:
-        raise InputError(f"calibration {calibration.name!r}: no trial ran every simulation; "
-                         "raise --trials")  # fmt: skip
+        raise InputError(
+            f"calibration {calibration.name!r}: no trial ran every simulation; raise --trials"
+        )
     # Written to the file to 3 decimals, so scored as written.
     params = {k: round(v, 3) for k, v in outcome.best_params.items()}
     intersection = calibration.settings(params)
@@ -412,19 +453,33 @@ def add_parser(subparsers) -> None:
         "--params gmax1=75,gmax2=15 --seed 1",
         formatter_class=argparse.RawDescriptionHelpFormatter,
     )
-    parser.add_argument("calibration", type=Path, help="a calibration file, e.g. "
-                        "scenarios/calibration/paper.toml")  # fmt: skip
-    parser.add_argument("--trials", type=int, metavar="N",
-                        help="finished trials to reach (default: the file's)")  # fmt: skip
-    parser.add_argument("--jobs", type=int, default=1, metavar="N",
-                        help="worker processes (default 1; one simulation each)")  # fmt: skip
-    parser.add_argument("--storage", metavar="URL", help="an Optuna storage URL (default: "
-                        "sqlite:///<file>.db beside the calibration file, or under ROOT)")
-    parser.add_argument("--score-area", metavar="AREA",
-                        help="no search: score the intersection the file wrote on its held-out "
-                        f"seeds in evaluation area AREA ({', '.join(EVALUATION_AREAS)}); "
-                        "writes <output>.AREA.scores.csv, or <output>.scores.csv in the "
-                        "output's own area")  # fmt: skip
+    parser.add_argument(
+        "calibration", type=Path, help="a calibration file, e.g. scenarios/calibration/paper.toml"
+    )
+    parser.add_argument(
+        "--trials", type=int, metavar="N", help="finished trials to reach (default: the file's)"
+    )
+    parser.add_argument(
+        "--jobs",
+        type=int,
+        default=1,
+        metavar="N",
+        help="worker processes (default 1; one simulation each)",
+    )
+    parser.add_argument(
+        "--storage",
+        metavar="URL",
+        help="an Optuna storage URL (default: "
+        "sqlite:///<file>.db beside the calibration file, or under ROOT)",
+    )
+    parser.add_argument(
+        "--score-area",
+        metavar="AREA",
+        help="no search: score the intersection the file wrote on its held-out "
+        f"seeds in evaluation area AREA ({', '.join(EVALUATION_AREAS)}); "
+        "writes <output>.AREA.scores.csv, or <output>.scores.csv in the "
+        "output's own area",
+    )
     add_root_argument(parser, ROOT_HELP)
     parser.set_defaults(func=_main)
 

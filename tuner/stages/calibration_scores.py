@@ -52,26 +52,45 @@ def score(calibration, intersection: Intersection, jobs: int) -> list[dict]:
             record = json.loads(line)
             if record["settings"] == settings:
                 done[(record["seed"], record["key"])] = record["values"]
-    pending = [(seed, key) for key in by_key for seed in calibration.heldout_seeds
-               if (seed, json.dumps(key)) not in done]  # fmt: skip
-    bar = tqdm(total=len(by_key) * len(calibration.heldout_seeds), initial=len(done),
-               desc="held-out scores", unit="run", file=sys.stderr, dynamic_ncols=True,
-               disable=not sys.stderr.isatty())  # fmt: skip
+    pending = [
+        (seed, key)
+        for key in by_key
+        for seed in calibration.heldout_seeds
+        if (seed, json.dumps(key)) not in done
+    ]
+    bar = tqdm(
+        total=len(by_key) * len(calibration.heldout_seeds),
+        initial=len(done),
+        desc="held-out scores",
+        unit="run",
+        file=sys.stderr,
+        dynamic_ncols=True,
+        disable=not sys.stderr.isatty(),
+    )
     tasks = (
-        delayed(_heldout_task)(intersection, [everything[i] for i in by_key[key]], seed,
-                               calibration.horizon_s)
+        delayed(_heldout_task)(
+            intersection, [everything[i] for i in by_key[key]], seed, calibration.horizon_s
+        )
         for seed, key in pending
-    )  # fmt: skip
+    )
     try:
         if pending:
-            parallel = Parallel(n_jobs=min(jobs, len(pending)), backend="loky", batch_size=1,
-                                return_as="generator_unordered")  # fmt: skip
+            parallel = Parallel(
+                n_jobs=min(jobs, len(pending)),
+                backend="loky",
+                batch_size=1,
+                return_as="generator_unordered",
+            )
             with workers_ignore_ctrl_c():  # the pool starts here
                 finished = parallel(tasks)
             with open(journal, "a") as handle:
                 for seed, key, values in finished:
-                    record = {"settings": settings, "seed": seed, "key": json.dumps(key),
-                              "values": values}  # fmt: skip
+                    record = {
+                        "settings": settings,
+                        "seed": seed,
+                        "key": json.dumps(key),
+                        "values": values,
+                    }
                     handle.write(json.dumps(record) + "\n")
                     handle.flush()
                     done[(seed, record["key"])] = values
@@ -85,11 +104,18 @@ def score(calibration, intersection: Intersection, jobs: int) -> list[dict]:
         values = [done[(seed, json.dumps(key))][position] for seed in calibration.heldout_seeds]
         mean = stats.fmean(values)
         low, high = mean_ci(values)  # (NaN, NaN) for one seed
-        out.append(target.row() | {
-            "role": role, "simulated": mean, "ci_low": low, "ci_high": high,
-            "seeds": len(values), "error_pct": 100.0 * relative_error(mean, target.value),
-            "area": intersection.evaluation.area,
-        })  # fmt: skip
+        out.append(
+            target.row()
+            | {
+                "role": role,
+                "simulated": mean,
+                "ci_low": low,
+                "ci_high": high,
+                "seeds": len(values),
+                "error_pct": 100.0 * relative_error(mean, target.value),
+                "area": intersection.evaluation.area,
+            }
+        )
     return out
 
 
@@ -100,28 +126,49 @@ def area_scores_path(intersection_file: Path, area: str) -> Path:
 
 
 def write_scores(path: Path, scores: list[dict]) -> Path:
-    columns = ["role", "label", "profile", "arrivals", "controller", "street", "measure",
-               "period", "weight", "observed", "simulated", "ci_low", "ci_high", "seeds",
-               "error_pct", "area"]  # fmt: skip
+    columns = [
+        "role",
+        "label",
+        "profile",
+        "arrivals",
+        "controller",
+        "street",
+        "measure",
+        "period",
+        "weight",
+        "observed",
+        "simulated",
+        "ci_low",
+        "ci_high",
+        "seeds",
+        "error_pct",
+        "area",
+    ]
     tmp = path.with_suffix(".csv.tmp")
     with open(tmp, "w", newline="") as handle:
         writer = csv.DictWriter(handle, columns, extrasaction="ignore")
         writer.writeheader()
         for row in scores:
-            writer.writerow({k: (f"{v:.4g}" if isinstance(v, float) else v)
-                             for k, v in row.items()})  # fmt: skip
+            writer.writerow(
+                {k: (f"{v:.4g}" if isinstance(v, float) else v) for k, v in row.items()}
+            )
     tmp.replace(path)
     return path
 
 
 def summary(scores: list[dict]) -> dict:
     """Median and largest absolute relative error of the calibration delays."""
-    delays = [abs(r["error_pct"]) for r in scores
-              if r["role"] == "calibration" and r["measure"] == "delay_s"]  # fmt: skip
+    delays = [
+        abs(r["error_pct"])
+        for r in scores
+        if r["role"] == "calibration" and r["measure"] == "delay_s"
+    ]
     if not delays:
         return {}
-    return {"median_abs_delay_error_pct": stats.median(delays),
-            "max_abs_delay_error_pct": max(delays)}  # fmt: skip
+    return {
+        "median_abs_delay_error_pct": stats.median(delays),
+        "max_abs_delay_error_pct": max(delays),
+    }
 
 
 def score_area(calibration, area: str, jobs: int = 1) -> Path:
@@ -134,20 +181,25 @@ def score_area(calibration, area: str, jobs: int = 1) -> Path:
         raise InputError(f"--jobs: must be >= 1, got {jobs}")
     where = shown(calibration.output)
     if not calibration.output.exists():
-        raise InputError(f"{where}: not written yet; run `tuner calibrate "
-                         f"{shown(calibration.path)}` first")  # fmt: skip
+        raise InputError(
+            f"{where}: not written yet; run `tuner calibrate {shown(calibration.path)}` first"
+        )
     written = load_intersection(calibration.output)
     recorded = written.calibration.get("heldout_seeds")
     seeds = [calibration.heldout_seeds[0], calibration.heldout_seeds[-1]]
     if recorded != seeds:
-        raise InputError(f"{where}: records held-out seeds {recorded}, "
-                         f"{calibration.path.name} gives {seeds}; score with the file that "
-                         "wrote it")  # fmt: skip
+        raise InputError(
+            f"{where}: records held-out seeds {recorded}, "
+            f"{calibration.path.name} gives {seeds}; score with the file that "
+            "wrote it"
+        )
     intersection = dataclasses.replace(written, evaluation=EvaluationSettings(area))
     own = area == written.evaluation.area
     path = calibration.scores_path if own else area_scores_path(calibration.output, area)
-    print(f"scoring {where} in the {area} evaluation area on held-out seeds "
-          f"{seeds[0]}-{seeds[1]}", flush=True)  # fmt: skip
+    print(
+        f"scoring {where} in the {area} evaluation area on held-out seeds {seeds[0]}-{seeds[1]}",
+        flush=True,
+    )
     write_scores(path, score(calibration, intersection, jobs))
     print(f"scores: {shown(path)}")
     return path

@@ -41,8 +41,21 @@ SATURATION_FLOW = "saturation_flow_veh_h"
 MEASURES = (*RUN_MEASURES, SATURATION_FLOW)
 # Measures that a period (begin_s, end_s) can restrict, from the 5-minute time series.
 PERIOD_MEASURES = ("delay_s", "stops", "queue_m", "vehicles")
-TARGET_COLUMNS = ("label", "profile", "major_scale", "minor_scale", "arrivals", "controller",
-                  "params", "street", "measure", "value", "weight", "begin_s", "end_s")  # fmt: skip
+TARGET_COLUMNS = (
+    "label",
+    "profile",
+    "major_scale",
+    "minor_scale",
+    "arrivals",
+    "controller",
+    "params",
+    "street",
+    "measure",
+    "value",
+    "weight",
+    "begin_s",
+    "end_s",
+)
 
 
 @dataclass(frozen=True)
@@ -68,8 +81,14 @@ class Target:
         """Targets with one run key are measured from one simulation per seed."""
         if self.measure == SATURATION_FLOW:
             return (SATURATION_FLOW,)
-        return (self.profile.name, self.major_scale, self.minor_scale, self.arrivals,
-                self.controller, self.params)  # fmt: skip
+        return (
+            self.profile.name,
+            self.major_scale,
+            self.minor_scale,
+            self.arrivals,
+            self.controller,
+            self.params,
+        )
 
     def row(self) -> dict:
         """The target as a flat record (for the scores file and the report)."""
@@ -98,8 +117,9 @@ def load_targets(path: Path, base: Intersection) -> tuple[Target, ...]:
 def _target(row: Table, base: Intersection, profiles: dict[str, Profile]) -> Target:
     measure = row.string("measure", choices=MEASURES)
     value = row.number("value")
-    row.check(value > 0, "value", f"observed values must be > 0 (errors are relative), "
-              f"got {value:g}")  # fmt: skip
+    row.check(
+        value > 0, "value", f"observed values must be > 0 (errors are relative), got {value:g}"
+    )
     weight = row.number("weight", 1.0, ge=0)
     label = row.string("label", row.file)
     if measure == SATURATION_FLOW:
@@ -115,24 +135,42 @@ def _target(row: Table, base: Intersection, profiles: dict[str, Profile]) -> Tar
     if begin_s is not None or end_s is not None:
         _check_period(row, begin_s, end_s, measure, profiles[name])
     return Target(
-        label, profiles[name], major_scale, minor_scale,
-        row.string("arrivals", "random", choices=ARRIVALS), controller,
-        tuple(sorted(params.items())), row.string("street", "overall", choices=STREET_ROWS),
-        measure, value, weight, begin_s, end_s,
-    )  # fmt: skip
+        label,
+        profiles[name],
+        major_scale,
+        minor_scale,
+        row.string("arrivals", "random", choices=ARRIVALS),
+        controller,
+        tuple(sorted(params.items())),
+        row.string("street", "overall", choices=STREET_ROWS),
+        measure,
+        value,
+        weight,
+        begin_s,
+        end_s,
+    )
 
 
 def _check_period(row: Table, begin_s, end_s, measure: str, profile: Profile) -> None:
     from tuner.simulation.measures import TIME_SERIES_BIN_S
 
-    row.check(measure in PERIOD_MEASURES, "begin_s",
-              f"a period applies to {', '.join(PERIOD_MEASURES)}, not {measure}")  # fmt: skip
+    row.check(
+        measure in PERIOD_MEASURES,
+        "begin_s",
+        f"a period applies to {', '.join(PERIOD_MEASURES)}, not {measure}",
+    )
     both = begin_s is not None and end_s is not None
-    row.check(both and begin_s < end_s <= profile.duration_s, "end_s",
-              f"give 0 <= begin_s < end_s <= {profile.duration_s:g}")  # fmt: skip
+    row.check(
+        both and begin_s < end_s <= profile.duration_s,
+        "end_s",
+        f"give 0 <= begin_s < end_s <= {profile.duration_s:g}",
+    )
     for name, t in (("begin_s", begin_s), ("end_s", end_s)):
-        row.check(float(t / TIME_SERIES_BIN_S).is_integer(), name,
-                  f"{t:g} must be a multiple of {TIME_SERIES_BIN_S:g} s (the time-series bins)")
+        row.check(
+            float(t / TIME_SERIES_BIN_S).is_integer(),
+            name,
+            f"{t:g} must be a multiple of {TIME_SERIES_BIN_S:g} s (the time-series bins)",
+        )
 
 
 def groups(targets: tuple[Target, ...]) -> dict[tuple, list[int]]:
@@ -143,8 +181,9 @@ def groups(targets: tuple[Target, ...]) -> dict[tuple, list[int]]:
     return out
 
 
-def simulate(intersection: Intersection, targets: list[Target], seed: int,
-             horizon_s: float | None) -> list[float]:  # fmt: skip
+def simulate(
+    intersection: Intersection, targets: list[Target], seed: int, horizon_s: float | None
+) -> list[float]:
     """One simulation (one run key) on one seed: the simulated value of each target."""
     from tuner.simulation.evaluation import evaluate
     from tuner.simulation.loop import measure_saturation_flow
@@ -162,10 +201,11 @@ def _value(result, target: Target) -> float:
         measures = result.overall if target.street == "overall" else result.streets[target.street]
         return float(getattr(measures, target.measure))
     bins = [
-        row for row in result.time_series
+        row
+        for row in result.time_series
         if (target.street == "overall" or row["street"] == target.street)
         and target.begin_s <= row["begin_s"] < target.end_s
-    ]  # fmt: skip
+    ]
     if target.measure == "vehicles":
         return float(sum(row["vehicles"] for row in bins))
     if target.measure == "queue_m":  # the approaches' mean, as the overall queue

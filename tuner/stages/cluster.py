@@ -98,9 +98,18 @@ def execute(client, simulate: Callable, experiment, runs: list, on_result: Calla
 
     task = plain_errors(simulate)
     batch = uuid.uuid4().hex[:8]  # keys of this call only: never an earlier stage's results
-    futures = [client.submit(task, experiment.intersection, experiment.profile(run.profile),
-                             experiment.horizon_s, run, key=f"tuner-run-{batch}-{i}", pure=False)
-               for i, run in enumerate(runs)]  # fmt: skip
+    futures = [
+        client.submit(
+            task,
+            experiment.intersection,
+            experiment.profile(run.profile),
+            experiment.horizon_s,
+            run,
+            key=f"tuner-run-{batch}-{i}",
+            pure=False,
+        )
+        for i, run in enumerate(runs)
+    ]
     try:
         for future in as_completed(futures):
             on_result(*future.result())

@@ -64,8 +64,9 @@ def green_for_capacity_s(saturation_veh_h: float) -> float:
     return float(round(RED_S * CAPACITY_VEH_H / (saturation_veh_h - CAPACITY_VEH_H)))
 
 
-def observe(intersection, rho: float, seed: int, green_s: float, horizon_s: float,
-            penetrations=PENETRATIONS) -> pd.DataFrame:  # fmt: skip
+def observe(
+    intersection, rho: float, seed: int, green_s: float, horizon_s: float, penetrations=PENETRATIONS
+) -> pd.DataFrame:
     """One run: a row per end of red and penetration rate, with every estimate."""
     from tuner.simulation.loop import observe_fixed_time_queues
 
@@ -81,9 +82,16 @@ def observe(intersection, rho: float, seed: int, green_s: float, horizon_s: floa
         observe_fixed_time_queues(files, seed, green_s, RED_S, horizon_s, penetrations)
     ):
         for p, obs in row["observations"].items():
-            out = {"rho": rho, "seed": seed, "cycle": cycle, "penetration": p,
-                   "true_veh": row["true_veh"], "l": obs.last_cv_position_veh,
-                   "t_s": obs.last_cv_join_time_s, "m": obs.cvs_in_queue}  # fmt: skip
+            out = {
+                "rho": rho,
+                "seed": seed,
+                "cycle": cycle,
+                "penetration": p,
+                "true_veh": row["true_veh"],
+                "l": obs.last_cv_position_veh,
+                "t_s": obs.last_cv_join_time_s,
+                "m": obs.cvs_in_queue,
+            }
             for name in ESTIMATORS:
                 out[name] = estimate_queue_veh(name, obs, p, rate_veh_s)
             overflow_veh = akcelik_overflow_queue_veh(rho, capacity_veh_per_cycle, cycle + 1)
@@ -107,8 +115,9 @@ def errors(observations: pd.DataFrame) -> pd.DataFrame:
             row[f"{name}_mean_veh"] = estimate.mean()
             row[f"{name}_rmse_veh"] = rmse
             row[f"{name}_rmse_pct"] = 100.0 * rmse / true_mean if true_mean > 0 else np.nan
-            row[f"{name}_den_pct"] = (100.0 * (true_mean - estimate.mean()) / true_mean
-                                      if true_mean > 0 else np.nan)  # fmt: skip
+            row[f"{name}_den_pct"] = (
+                100.0 * (true_mean - estimate.mean()) / true_mean if true_mean > 0 else np.nan
+            )
         rows.append(row)
     return pd.DataFrame(rows)
 
@@ -130,9 +139,14 @@ RUNS_DIR = "runs"  # one CSV per finished (rho, seed) run, and the settings they
 def _settings(intersection: Intersection, seeds: int, horizon_s: float) -> dict:
     site = simulated_settings(intersection)
     site.pop("evaluation", None)  # the minor approach alone: the same in every area
-    return {"intersection": site, "seeds": seeds,
-            "horizon_s": horizon_s, "rhos": RHOS, "penetrations": PENETRATIONS,
-            "estimates": ESTIMATES}  # fmt: skip
+    return {
+        "intersection": site,
+        "seeds": seeds,
+        "horizon_s": horizon_s,
+        "rhos": RHOS,
+        "penetrations": PENETRATIONS,
+        "estimates": ESTIMATES,
+    }
 
 
 def _run_settings(intersection: Intersection, horizon_s: float) -> dict:
@@ -193,9 +207,12 @@ def _observe_run(intersection, rho: float, seed: int, green_s: float, horizon_s:
 
 
 def run_estimation(
-    intersection: Intersection, out_dir: Path, seeds: int = 5, horizon_s: float = 3600.0,
+    intersection: Intersection,
+    out_dir: Path,
+    seeds: int = 5,
+    horizon_s: float = 3600.0,
     jobs: int | None = None,
-) -> dict[str, Path]:  # fmt: skip
+) -> dict[str, Path]:
     """Run every rho and seed on `intersection`'s minor approach, in parallel
     processes; write the CSVs. Each run's observations are saved as it finishes
     (`RUNS_DIR`, at full precision), so an interrupted experiment resumes with
@@ -210,15 +227,24 @@ def run_estimation(
     runs_dir = _runs_for(out_dir / RUNS_DIR, _run_settings(intersection, horizon_s))
     tasks = [(rho, seed) for rho in RHOS for seed in range(seeds)]
     pending = [(rho, seed) for rho, seed in tasks if not _run_path(runs_dir, rho, seed).exists()]
-    bar = tqdm(total=len(tasks), initial=len(tasks) - len(pending), desc="estimation runs",
-               unit="run", file=sys.stderr, dynamic_ncols=True)  # fmt: skip
+    bar = tqdm(
+        total=len(tasks),
+        initial=len(tasks) - len(pending),
+        desc="estimation runs",
+        unit="run",
+        file=sys.stderr,
+        dynamic_ncols=True,
+    )
     try:
         if pending:
             n_jobs = min(jobs or os.cpu_count() or 1, len(pending))
-            parallel = Parallel(n_jobs=n_jobs, backend="loky", batch_size=1,
-                                return_as="generator_unordered")  # fmt: skip
-            runs = (delayed(_observe_run)(intersection, rho, seed, green_s, horizon_s)
-                    for rho, seed in pending)  # fmt: skip
+            parallel = Parallel(
+                n_jobs=n_jobs, backend="loky", batch_size=1, return_as="generator_unordered"
+            )
+            runs = (
+                delayed(_observe_run)(intersection, rho, seed, green_s, horizon_s)
+                for rho, seed in pending
+            )
             with workers_ignore_ctrl_c():  # the pool starts here
                 finished = parallel(runs)
             try:
@@ -251,8 +277,10 @@ def run_estimation(
     # Last: the settings say the tables are current (`is_current`).
     settings = _settings(intersection, seeds, horizon_s)
     _write_atomically(out_dir / SETTINGS_FILE, json.dumps(settings) + "\n")
-    print(f"saturation flow {saturation_veh_h:.0f} veh/h; fixed time green {green_s:g} s, "
-          f"red {RED_S:g} s")  # fmt: skip
+    print(
+        f"saturation flow {saturation_veh_h:.0f} veh/h; fixed time green {green_s:g} s, "
+        f"red {RED_S:g} s"
+    )
     print(table[table["penetration"] == TABLE3_PENETRATION].round(2).to_string(index=False))
     print(f"\n%dEN with an overflow queue (rho > {OVERFLOW_RHO:g}):")
     print(overflow.to_string(index=False, float_format="{:.3g}".format))
@@ -273,14 +301,20 @@ def add_parser(subparsers) -> None:
         formatter_class=argparse.RawDescriptionHelpFormatter,
     )
     parser.add_argument("experiment", type=Path, help="an experiment file, e.g. studies/quick.toml")
-    parser.add_argument("--seeds", type=int,
-                        help="one-hour runs per rho (default: the file's [estimation], else 5)")
-    parser.add_argument("--horizon", type=float,
-                        help="seconds per run (default: the file's [estimation], else 3600)")
+    parser.add_argument(
+        "--seeds", type=int, help="one-hour runs per rho (default: the file's [estimation], else 5)"
+    )
+    parser.add_argument(
+        "--horizon",
+        type=float,
+        help="seconds per run (default: the file's [estimation], else 3600)",
+    )
     parser.add_argument("--jobs", type=int, help="worker processes (default: all cores)")
-    parser.add_argument("--out", type=Path,
-                        help="output directory (default: where the report reads it, "
-                        "ROOT/reports/estimation/)")  # fmt: skip
+    parser.add_argument(
+        "--out",
+        type=Path,
+        help="output directory (default: where the report reads it, ROOT/reports/estimation/)",
+    )
     add_root_argument(parser)
     parser.set_defaults(func=_command)
 
@@ -290,10 +324,12 @@ def _command(args) -> None:
 
     experiment = load_experiment(args.experiment, args.root)
     if experiment.on_network_site:
-        raise InputError(f"{experiment.path.name}: the queue-estimator experiment runs on the "
-                         "paper's one-lane approaches, and "
-                         f"{experiment.intersection_file.stem} is a SUMO-network site; run it "
-                         "with studies/quick.toml or another experiment on the paper's site")
+        raise InputError(
+            f"{experiment.path.name}: the queue-estimator experiment runs on the "
+            "paper's one-lane approaches, and "
+            f"{experiment.intersection_file.stem} is a SUMO-network site; run it "
+            "with studies/quick.toml or another experiment on the paper's site"
+        )
     settings = experiment.estimation or Estimation()
     run_estimation(
         experiment.intersection,

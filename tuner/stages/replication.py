@@ -36,7 +36,7 @@ def is_decided(differences_s: Sequence[float], baseline_mean_s: float) -> bool:
 
 def steps(seeds: Sequence[int]) -> list[tuple[int, ...]]:
     """The seeds in the order they are added: batches of `SEED_BATCH`."""
-    return [tuple(seeds[k:k + SEED_BATCH]) for k in range(0, len(seeds), SEED_BATCH)]
+    return [tuple(seeds[k : k + SEED_BATCH]) for k in range(0, len(seeds), SEED_BATCH)]
 
 
 def undecided(rows, cells: set[tuple], seeds: set[int], baseline: str) -> set[tuple]:
@@ -50,8 +50,9 @@ def undecided(rows, cells: set[tuple], seeds: set[int], baseline: str) -> set[tu
         delays = group.pivot_table(index="seed", columns="controller", values="delay_s")
         base = delays[baseline]
         others = [c for c in delays.columns if c != baseline]
-        if not all(is_decided(list((delays[c] - base).dropna()), float(base.mean()))
-                   for c in others):  # fmt: skip
+        if not all(
+            is_decided(list((delays[c] - base).dropna()), float(base.mean())) for c in others
+        ):
             open_cells.add(cell)
     return open_cells | (cells - set(map(tuple, mine[list(CELL)].drop_duplicates().values)))
 

@@ -34,13 +34,30 @@ from tuner.simulation.estimators import TRUE_QUEUES, QueueSource
 from tuner.vocabulary import RUN_MEASURES, STREET_ROWS
 
 MEASURES = RUN_MEASURES
-KEY = ("profile", "scenario", "arrivals", "controller", "params_source", "estimator",
-       "penetration", "seed")  # fmt: skip
+KEY = (
+    "profile",
+    "scenario",
+    "arrivals",
+    "controller",
+    "params_source",
+    "estimator",
+    "penetration",
+    "seed",
+)
 # What `load_results` returns (main stage: true queues); `load_sweep` adds the queue source.
 COLUMNS = (
-    "profile", "scenario", "major_scale", "minor_scale", "arrivals", "controller",
-    "params_source", "params", "seed", "street", *MEASURES,
-)  # fmt: skip
+    "profile",
+    "scenario",
+    "major_scale",
+    "minor_scale",
+    "arrivals",
+    "controller",
+    "params_source",
+    "params",
+    "seed",
+    "street",
+    *MEASURES,
+)
 SWEEP_COLUMNS = (*COLUMNS[:8], "estimator", "penetration", *COLUMNS[8:])
 STORED_COLUMNS = SWEEP_COLUMNS
 DB_NAME = "robustness.db"
@@ -90,15 +107,31 @@ class Run:
 
     @property
     def key(self) -> tuple:
-        return (self.profile, self.scenario, self.arrivals, self.controller,
-                self.params_source, self.estimator, self.penetration, self.seed)  # fmt: skip
+        return (
+            self.profile,
+            self.scenario,
+            self.arrivals,
+            self.controller,
+            self.params_source,
+            self.estimator,
+            self.penetration,
+            self.seed,
+        )
 
     @property
     def simulation(self) -> tuple:
         """Runs that differ only in params_source (tuned optimum = paper's) are one
         simulation: the key without it, and the parameters."""
-        return (self.profile, self.scenario, self.arrivals, self.controller, self.estimator,
-                self.penetration, self.seed, json.dumps(self.params, sort_keys=True))  # fmt: skip
+        return (
+            self.profile,
+            self.scenario,
+            self.arrivals,
+            self.controller,
+            self.estimator,
+            self.penetration,
+            self.seed,
+            json.dumps(self.params, sort_keys=True),
+        )
 
     @property
     def is_sweep(self) -> bool:
@@ -132,8 +165,11 @@ def _changed_settings(stored: dict, config: dict) -> list[str]:
 
 def _differences(old, new, name: str) -> list[str]:
     if isinstance(old, dict) and isinstance(new, dict):
-        return [changed for key in sorted(old.keys() | new.keys())
-                for changed in _differences(old.get(key), new.get(key), f"{name}{key}.")]
+        return [
+            changed
+            for key in sorted(old.keys() | new.keys())
+            for changed in _differences(old.get(key), new.get(key), f"{name}{key}.")
+        ]
     return [] if old == new else [name.rstrip(".")]
 
 
@@ -195,8 +231,9 @@ def check_identity(path: Path, name: str, config: dict, frozen: dict) -> bool:
         for source, params in sources.items():
             old = stored_frozen.get(profile, {}).get(source)
             if old is not None and old != params:
-                changed = "; ".join(f"{c} {old.get(c)} now {params[c]}" for c in params
-                                    if old.get(c) != params[c])  # fmt: skip
+                changed = "; ".join(
+                    f"{c} {old.get(c)} now {params[c]}" for c in params if old.get(c) != params[c]
+                )
                 raise InputError(
                     f"{where}: holds {profile} runs with other {source} parameters ({changed}); "
                     "move the file away to start afresh"
@@ -215,8 +252,9 @@ def _check_schema(path: Path, meta: dict) -> None:
 # --------------------------------------------------------------------------- writing
 
 
-def open_for_writing(path: Path, name: str, config: dict, frozen: dict,
-                     initialised: bool) -> sqlite3.Connection:  # fmt: skip
+def open_for_writing(
+    path: Path, name: str, config: dict, frozen: dict, initialised: bool
+) -> sqlite3.Connection:
     """Open (after `check_identity`), creating the tables when new; add
     `frozen`'s parameters to those recorded."""
     path.parent.mkdir(parents=True, exist_ok=True)
@@ -239,8 +277,10 @@ def open_for_writing(path: Path, name: str, config: dict, frozen: dict,
         for profile, sources in json.loads(json.dumps(frozen)).items():
             merged.setdefault(profile, {}).update(sources)
         if merged != recorded:  # an unchanged file stays byte-identical
-            conn.execute("INSERT OR REPLACE INTO meta (key, value) VALUES ('frozen', ?)",
-                         (json.dumps(merged, sort_keys=True),))  # fmt: skip
+            conn.execute(
+                "INSERT OR REPLACE INTO meta (key, value) VALUES ('frozen', ?)",
+                (json.dumps(merged, sort_keys=True),),
+            )
     return conn
 
 
@@ -259,11 +299,24 @@ def save(conn: sqlite3.Connection, run: Run, details: dict, wall_s: float, cpu_s
     alone, its phases being in the details) and its details, in one transaction."""
     params = json.dumps(run.params, sort_keys=True)
     rows = [
-        (run.profile, run.scenario, run.major_scale, run.minor_scale, run.arrivals,
-         run.controller, run.params_source, params, run.estimator, run.penetration, run.seed,
-         street, *(details[street][m] for m in MEASURES))
-        for street in STREET_ROWS if street in details
-    ]  # fmt: skip
+        (
+            run.profile,
+            run.scenario,
+            run.major_scale,
+            run.minor_scale,
+            run.arrivals,
+            run.controller,
+            run.params_source,
+            params,
+            run.estimator,
+            run.penetration,
+            run.seed,
+            street,
+            *(details[street][m] for m in MEASURES),
+        )
+        for street in STREET_ROWS
+        if street in details
+    ]
     with conn:
         conn.executemany(
             f"INSERT OR IGNORE INTO runs ({', '.join(STORED_COLUMNS)}) "
@@ -297,8 +350,10 @@ def save_saturation_flow(conn: sqlite3.Connection, record: dict) -> None:
     """Store the saturation flow: ``veh_h``, ``source`` ("calibration" or
     "simulated"), ``sumo`` (version) and, when simulated, ``seeds``."""
     with conn:
-        conn.execute("INSERT OR REPLACE INTO meta (key, value) VALUES ('saturation_flow', ?)",
-                     (json.dumps(record, sort_keys=True),))  # fmt: skip
+        conn.execute(
+            "INSERT OR REPLACE INTO meta (key, value) VALUES ('saturation_flow', ?)",
+            (json.dumps(record, sort_keys=True),),
+        )
 
 
 # --------------------------------------------------------------------------- reading
@@ -388,9 +443,16 @@ def load_sweep(experiment):
 
 
 def load_run(
-    experiment, profile: str, scenario: str, arrivals: str, controller: str, seed: int,
-    params_source: str | None = None, estimator: str = "true", penetration: float = 1.0,
-) -> dict:  # fmt: skip
+    experiment,
+    profile: str,
+    scenario: str,
+    arrivals: str,
+    controller: str,
+    seed: int,
+    params_source: str | None = None,
+    estimator: str = "true",
+    penetration: float = 1.0,
+) -> dict:
     """One run's full `Evaluation.to_dict()` (measures, cycles, time series).
 
     ``params_source=None`` takes the tuned parameters' run ("best") when there

@@ -111,8 +111,9 @@ def _best_params(experiment, study, storage: str | None) -> dict:
     return dict(best_params(experiment, study, storage))
 
 
-def frozen_params(experiment, params: str = "best",
-                  storage: str | None = None) -> dict[str, dict[str, dict]]:  # fmt: skip
+def frozen_params(
+    experiment, params: str = "best", storage: str | None = None
+) -> dict[str, dict[str, dict]]:
     """{profile: {params_source: {controller: parameters}}} for the stage.
 
     ``params="paper"``: the profiles' Table 4 optimum under "paper", for the
@@ -176,8 +177,11 @@ def sweep_config(experiment) -> dict | None:
     if not found:
         return None
     rob = experiment.robustness
-    return {"penetration_rates": list(rob.penetration_rates), "estimator": rob.estimator,
-            "scenarios": [f"{profile} {label}" for profile, label, _, _ in found]}  # fmt: skip
+    return {
+        "penetration_rates": list(rob.penetration_rates),
+        "estimator": rob.estimator,
+        "scenarios": [f"{profile} {label}" for profile, label, _, _ in found],
+    }
 
 
 def plan(experiment, params: str = "best", seeds: int | None = None, frozen=None) -> list[Run]:
@@ -208,8 +212,19 @@ def plan(experiment, params: str = "best", seeds: int | None = None, frozen=None
                 for arrivals in experiment.robustness.arrivals:
                     for seed in all_seeds:
                         for controller, values in sources[source].items():
-                            runs.append(Run(profile, label, major, minor, arrivals, controller,
-                                            source, values, seed))  # fmt: skip
+                            runs.append(
+                                Run(
+                                    profile,
+                                    label,
+                                    major,
+                                    minor,
+                                    arrivals,
+                                    controller,
+                                    source,
+                                    values,
+                                    seed,
+                                )
+                            )
     rob = experiment.robustness
     for profile, label, major, minor in sweep_scenarios(experiment):
         if "ql" not in frozen[profile].get(params, {}):
@@ -218,8 +233,21 @@ def plan(experiment, params: str = "best", seeds: int | None = None, frozen=None
         for arrivals in rob.arrivals:
             for seed in all_seeds:
                 for p in rob.penetration_rates:
-                    runs.append(Run(profile, label, major, minor, arrivals, "ql", params, ql, seed,
-                                    rob.estimator, p))  # fmt: skip
+                    runs.append(
+                        Run(
+                            profile,
+                            label,
+                            major,
+                            minor,
+                            arrivals,
+                            "ql",
+                            params,
+                            ql,
+                            seed,
+                            rob.estimator,
+                            p,
+                        )
+                    )
     return runs
 
 
@@ -258,8 +286,10 @@ def _scenarios(experiment, demand: str) -> list[tuple[str, float, float]]:
         if not perturbation:
             return [(SITE_SCENARIO, 1.0, 1.0)]
         levels = scenarios(0, perturbation)
-        return [(SITE_SCENARIO if k == 0 else f"{SITE_SCENARIO}-{k}", major, minor)
-                for k, (_, major, minor) in enumerate(levels)]  # fmt: skip
+        return [
+            (SITE_SCENARIO if k == 0 else f"{SITE_SCENARIO}-{k}", major, minor)
+            for k, (_, major, minor) in enumerate(levels)
+        ]
     number = profile_numbers(experiment.profiles)[demand]
     return scenarios(number, experiment.robustness.perturbation)
 
@@ -269,8 +299,11 @@ def _config(experiment) -> dict:
     for the identity hash."""
     profiles = {}
     for p in filter(None, (study.profile for study in experiment.studies)):
-        profiles[p.name] = {"interval_s": p.interval_s, "major_veh_h": list(p.major_veh_h),
-                            "minor_veh_h": list(p.minor_veh_h)}  # fmt: skip
+        profiles[p.name] = {
+            "interval_s": p.interval_s,
+            "major_veh_h": list(p.major_veh_h),
+            "minor_veh_h": list(p.minor_veh_h),
+        }
     rob = experiment.robustness
     return {
         "seeds": list(rob.seeds),
@@ -328,8 +361,9 @@ def run_robustness(
         raise InputError(f"--jobs: must be >= 1, got {jobs}")
     adaptive = experiment.robustness.until == "decided"
     if adaptive and seeds is not None:
-        raise InputError("--seeds: robustness.seeds.until = \"decided\" picks the seeds "
-                         "itself; leave --seeds out")  # fmt: skip
+        raise InputError(
+            '--seeds: robustness.seeds.until = "decided" picks the seeds itself; leave --seeds out'
+        )
     frozen = frozen_params(experiment, params, storage)
     runs = plan(experiment, params, seeds, frozen)
     config = _config(experiment)
@@ -355,8 +389,9 @@ def run_robustness(
             simulate = functools.partial(dask_cluster.execute, client, _simulate)
         simulated, already = 0, len(runs) - len(pending)
         while pending:
-            simulated += _run_pending(conn, experiment, len(runs), pending, simulate, callback,
-                                      progress)  # fmt: skip
+            simulated += _run_pending(
+                conn, experiment, len(runs), pending, simulate, callback, progress
+            )
             if not adaptive:
                 break
             done = results.done(conn)
@@ -366,9 +401,16 @@ def run_robustness(
         conn.close()
         if client is not None:
             client.close()
-    return StageSummary(path, len(runs), already, len(runs) - already, simulated,
-                        time.perf_counter() - start, n_jobs,
-                        sum(r.is_sweep for r in runs))  # fmt: skip
+    return StageSummary(
+        path,
+        len(runs),
+        already,
+        len(runs) - already,
+        simulated,
+        time.perf_counter() - start,
+        n_jobs,
+        sum(r.is_sweep for r in runs),
+    )
 
 
 def _run_pending(conn, experiment, planned, pending, simulate, callback, progress) -> int:
@@ -379,8 +421,15 @@ def _run_pending(conn, experiment, planned, pending, simulate, callback, progres
     with wall_s = cpu_s = 0."""
     from tqdm import tqdm
 
-    bar = tqdm(total=planned, initial=planned - len(pending), desc="robustness", unit="run",
-               file=sys.stderr, disable=not progress, dynamic_ncols=True)  # fmt: skip
+    bar = tqdm(
+        total=planned,
+        initial=planned - len(pending),
+        desc="robustness",
+        unit="run",
+        file=sys.stderr,
+        disable=not progress,
+        dynamic_ncols=True,
+    )
     groups: dict[tuple, list[Run]] = {}
     for run in pending:
         groups.setdefault(run.simulation, []).append(run)
@@ -407,18 +456,24 @@ def _run_pending(conn, experiment, planned, pending, simulate, callback, progres
         bar.close()
 
 
-def execute(experiment, runs: list[Run], jobs: int,
-            on_result: Callable[[Run, dict, float, float], None]) -> None:  # fmt: skip
+def execute(
+    experiment, runs: list[Run], jobs: int, on_result: Callable[[Run, dict, float, float], None]
+) -> None:
     """Simulate `runs` in `jobs` worker processes (joblib, loky) and call
     `on_result(run, details, wall_s, cpu_s)` here, in the calling process, as
     each finishes (in any order). An exception from `on_result` (or Ctrl-C)
     cancels the runs not yet started."""
     from joblib import Parallel, delayed
 
-    tasks = (delayed(_simulate)(experiment.intersection, experiment.profile(run.profile),
-                                experiment.horizon_s, run) for run in runs)  # fmt: skip
-    parallel = Parallel(n_jobs=min(jobs, len(runs)), backend="loky", batch_size=1,
-                        return_as="generator_unordered")  # fmt: skip
+    tasks = (
+        delayed(_simulate)(
+            experiment.intersection, experiment.profile(run.profile), experiment.horizon_s, run
+        )
+        for run in runs
+    )
+    parallel = Parallel(
+        n_jobs=min(jobs, len(runs)), backend="loky", batch_size=1, return_as="generator_unordered"
+    )
     with workers_ignore_ctrl_c():  # the pool starts here
         finished = parallel(tasks)
     try:
@@ -506,9 +561,10 @@ def add_parser(subparsers) -> None:
     )
     parser.add_argument("experiment", type=Path, help="experiment file, e.g. studies/paper.toml")
     parser.add_argument(
-        "--params", default="best",
+        "--params",
+        default="best",
         help="best: each study's best trial (default); paper: the paper's Table 4 optimum",
-    )  # fmt: skip
+    )
     parser.add_argument("--seeds", type=int, help="use only the first N robustness seeds")
     parser.add_argument("--jobs", type=int, help="worker processes (default: all cores)")
     add_storage_argument(parser)
@@ -520,19 +576,21 @@ def add_parser(subparsers) -> None:
 def add_storage_argument(parser) -> None:
     """`--storage URL`: where the studies of `--params best` were tuned."""
     parser.add_argument(
-        "--storage", metavar="URL",
+        "--storage",
+        metavar="URL",
         help="the Optuna storage URL the studies were tuned in (default: "
         "sqlite:///ROOT/studies/<name>.db), e.g. postgresql://user:password@host/db",
-    )  # fmt: skip
+    )
 
 
 def add_cluster_argument(parser) -> None:
     """`--cluster ADDRESS`: the stage's runs on a Dask cluster instead of local processes."""
     parser.add_argument(
-        "--cluster", metavar="ADDRESS",
+        "--cluster",
+        metavar="ADDRESS",
         help="simulate on the workers of this Dask scheduler (e.g. tcp://HOST:8786; workers "
         "started with --nthreads 1) instead of local processes",
-    )  # fmt: skip
+    )
 
 
 def _command(args) -> None:
@@ -540,8 +598,9 @@ def _command(args) -> None:
 
     _check_params_mode(args.params)
     experiment = load_experiment(args.experiment, args.root)
-    summary = run_robustness(experiment, args.params, args.seeds, args.jobs,
-                             storage=args.storage, cluster=args.cluster)  # fmt: skip
+    summary = run_robustness(
+        experiment, args.params, args.seeds, args.jobs, storage=args.storage, cluster=args.cluster
+    )
     print(
         f"robustness {experiment.name}: {summary.planned} runs"
         + (f" ({summary.sweep_planned} of the penetration sweep)" if summary.sweep_planned else "")
@@ -562,19 +621,25 @@ def _print_league(experiment) -> None:
     the baseline's (paired by seed: the delay saved, its 95 % CI, Holm-adjusted p)."""
     from tuner.stages import statistics
 
-    table = statistics.league_table(results.load_results(experiment), ("delay_s",),
-                                    registry.BASELINE)  # fmt: skip
+    table = statistics.league_table(
+        results.load_results(experiment), ("delay_s",), registry.BASELINE
+    )
     table = table[table["street"] == "overall"].sort_values("mean")
-    print(f"{'controller':18}{'n':>4}{'delay s/veh':>13}{'better %':>14}"
-          f"{'95 % CI, s/veh saved':>28}{'p (Holm)':>10}")  # fmt: skip
+    print(
+        f"{'controller':18}{'n':>4}{'delay s/veh':>13}{'better %':>14}"
+        f"{'95 % CI, s/veh saved':>28}{'p (Holm)':>10}"
+    )
     for row in table.itertuples():
         if row.controller == registry.BASELINE:
-            print(f"{registry.label(row.controller):18}{row.n:4d}{row.mean:13.2f}"
-                  f"{'the baseline':>14}")  # fmt: skip
+            print(
+                f"{registry.label(row.controller):18}{row.n:4d}{row.mean:13.2f}{'the baseline':>14}"
+            )
             continue
         ci = f"[{row.diff_ci_low:.2f}, {row.diff_ci_high:.2f}]"
-        print(f"{registry.label(row.controller):18}{row.n:4d}{row.mean:13.2f}"
-              f"{row.improvement_pct:14.1f}{ci:>28}{row.p_holm:10.3f}")  # fmt: skip
+        print(
+            f"{registry.label(row.controller):18}{row.n:4d}{row.mean:13.2f}"
+            f"{row.improvement_pct:14.1f}{ci:>28}{row.p_holm:10.3f}"
+        )
 
 
 def _print_overview(experiment) -> None:
@@ -582,23 +647,33 @@ def _print_overview(experiment) -> None:
 
     table = statistics.paired_comparison(results.load_results(experiment), "delay_s")
     table = table[table["street"] == "overall"]
-    print(f"{'scenario':9}{'arrivals':9}{'params':7}{'n':>4}{'typical s':>11}{'ql s':>9}"
-          f"{'imp %':>8}{'95 % CI of typ-ql':>22}{'p':>8}")  # fmt: skip
+    print(
+        f"{'scenario':9}{'arrivals':9}{'params':7}{'n':>4}{'typical s':>11}{'ql s':>9}"
+        f"{'imp %':>8}{'95 % CI of typ-ql':>22}{'p':>8}"
+    )
     for row in table.itertuples():
         ci = f"[{row.ci_low:.2f}, {row.ci_high:.2f}]"
-        print(f"{row.scenario:9}{row.arrivals:9}{row.params_source:7}{row.n:4d}"
-              f"{row.typical_mean:11.2f}{row.ql_mean:9.2f}{row.improvement_pct:8.1f}"
-              f"{ci:>22}{row.p_value:8.3f}")  # fmt: skip
+        print(
+            f"{row.scenario:9}{row.arrivals:9}{row.params_source:7}{row.n:4d}"
+            f"{row.typical_mean:11.2f}{row.ql_mean:9.2f}{row.improvement_pct:8.1f}"
+            f"{ci:>22}{row.p_value:8.3f}"
+        )
     sweep = results.load_sweep(experiment)
     if sweep.empty:
         return
     table = statistics.penetration_sweep(results.load_results(experiment), sweep, ("delay_s",))
-    print(f"\npenetration sweep: QL-B from {', '.join(sorted(set(sweep['estimator'])))} "
-          "estimates against typical, delay, overall")  # fmt: skip
-    print(f"{'scenario':9}{'arrivals':9}{'queues':8}{'p':>6}{'n':>4}{'typical s':>11}{'ql s':>9}"
-          f"{'imp %':>8}{'95 % CI of typ-ql':>22}{'p-value':>9}")  # fmt: skip
+    print(
+        f"\npenetration sweep: QL-B from {', '.join(sorted(set(sweep['estimator'])))} "
+        "estimates against typical, delay, overall"
+    )
+    print(
+        f"{'scenario':9}{'arrivals':9}{'queues':8}{'p':>6}{'n':>4}{'typical s':>11}{'ql s':>9}"
+        f"{'imp %':>8}{'95 % CI of typ-ql':>22}{'p-value':>9}"
+    )
     for row in table.itertuples():
         ci = f"[{row.ci_low:.2f}, {row.ci_high:.2f}]"
-        print(f"{row.scenario:9}{row.arrivals:9}{row.estimator:8}{row.penetration:6.2f}{row.n:4d}"
-              f"{row.typical_mean:11.2f}{row.ql_mean:9.2f}{row.improvement_pct:8.1f}"
-              f"{ci:>22}{row.p_value:9.3f}")  # fmt: skip
+        print(
+            f"{row.scenario:9}{row.arrivals:9}{row.estimator:8}{row.penetration:6.2f}{row.n:4d}"
+            f"{row.typical_mean:11.2f}{row.ql_mean:9.2f}{row.improvement_pct:8.1f}"
+            f"{ci:>22}{row.p_value:9.3f}"
+        )

@@ -41,8 +41,17 @@ from tuner.simulation.estimators import TRUE_QUEUES
 from tuner.vocabulary import PAPER_MEASURES, is_base
 
 TYPICAL, QL = "typical", "ql"
-_GROUP = ("profile", "scenario", "major_scale", "minor_scale", "arrivals", "params_source",
-          "estimator", "penetration", "street")  # fmt: skip
+_GROUP = (
+    "profile",
+    "scenario",
+    "major_scale",
+    "minor_scale",
+    "arrivals",
+    "params_source",
+    "estimator",
+    "penetration",
+    "street",
+)
 _SWEEP_KEYS = ("profile", "scenario", "major_scale", "minor_scale", "arrivals", "params_source")
 ALPHA = 0.05  # the level of every test
 CONFIDENCE = 0.95  # of every t-interval of a mean; 1 - ALPHA
@@ -212,21 +221,34 @@ def paired_comparison(df: pd.DataFrame, measure: str) -> pd.DataFrame:
         typical_mean, ql_mean = float(sub[TYPICAL].mean()), float(sub[QL].mean())
         diff = sub["diff"].to_numpy()
         low, high = mean_ci(diff)
-        rows.append({
-            **dict(zip(keys, group, strict=True)),
-            "measure": measure,
-            "n": len(sub),
-            "typical_mean": typical_mean,
-            "ql_mean": ql_mean,
-            "improvement_pct": improvement_pct(typical_mean, ql_mean),
-            "diff_mean": float(diff.mean()),
-            "diff_sd": float(diff.std(ddof=1)) if len(diff) > 1 else math.nan,
-            "ci_low": low,
-            "ci_high": high,
-            "p_value": wilcoxon_p(diff),
-        })  # fmt: skip
-    columns = [*keys, "measure", "n", "typical_mean", "ql_mean", "improvement_pct", "diff_mean",
-               "diff_sd", "ci_low", "ci_high", "p_value"]  # fmt: skip
+        rows.append(
+            {
+                **dict(zip(keys, group, strict=True)),
+                "measure": measure,
+                "n": len(sub),
+                "typical_mean": typical_mean,
+                "ql_mean": ql_mean,
+                "improvement_pct": improvement_pct(typical_mean, ql_mean),
+                "diff_mean": float(diff.mean()),
+                "diff_sd": float(diff.std(ddof=1)) if len(diff) > 1 else math.nan,
+                "ci_low": low,
+                "ci_high": high,
+                "p_value": wilcoxon_p(diff),
+            }
+        )
+    columns = [
+        *keys,
+        "measure",
+        "n",
+        "typical_mean",
+        "ql_mean",
+        "improvement_pct",
+        "diff_mean",
+        "diff_sd",
+        "ci_low",
+        "ci_high",
+        "p_value",
+    ]
     return pd.DataFrame(rows, columns=columns)
 
 
@@ -240,8 +262,9 @@ def comparison_table(df: pd.DataFrame, measures=PAPER_MEASURES) -> pd.DataFrame:
     return table
 
 
-def penetration_sweep(results: pd.DataFrame, sweep: pd.DataFrame, measures=PAPER_MEASURES,
-                      streets=("overall",)) -> pd.DataFrame:  # fmt: skip
+def penetration_sweep(
+    results: pd.DataFrame, sweep: pd.DataFrame, measures=PAPER_MEASURES, streets=("overall",)
+) -> pd.DataFrame:
     """QL-B's improvement over typical control against the CV penetration rate.
 
     `results` is the main stage (`tuner.stages.results.load_results`: true queues):
@@ -273,11 +296,33 @@ def penetration_sweep(results: pd.DataFrame, sweep: pd.DataFrame, measures=PAPER
     keys = [k for k in _SWEEP_KEYS if k in sweep.columns and k in results.columns]
     sweep = sweep[sweep["street"].isin(streets)]
     if sweep.empty:
-        columns = [*keys, "estimator", "penetration", "street", "measure", "n", "typical_mean",
-                   "ql_mean", "improvement_pct", "diff_mean", "diff_sd", "ci_low", "ci_high",
-                   "p_value", "p_holm", "improvement_ci_low", "improvement_ci_high", "loss_n",
-                   "loss_mean", "loss_sd", "loss_ci_low", "loss_ci_high", "loss_p",
-                   "loss_p_holm", "true_ql_mean"]  # fmt: skip
+        columns = [
+            *keys,
+            "estimator",
+            "penetration",
+            "street",
+            "measure",
+            "n",
+            "typical_mean",
+            "ql_mean",
+            "improvement_pct",
+            "diff_mean",
+            "diff_sd",
+            "ci_low",
+            "ci_high",
+            "p_value",
+            "p_holm",
+            "improvement_ci_low",
+            "improvement_ci_high",
+            "loss_n",
+            "loss_mean",
+            "loss_sd",
+            "loss_ci_low",
+            "loss_ci_high",
+            "loss_p",
+            "loss_p_holm",
+            "true_ql_mean",
+        ]
         return pd.DataFrame(columns=columns)
     wanted = sweep[[*keys, "seed"]].drop_duplicates()
     base = results[results["street"].isin(streets)].merge(wanted, on=[*keys, "seed"])
@@ -290,31 +335,37 @@ def penetration_sweep(results: pd.DataFrame, sweep: pd.DataFrame, measures=PAPER
         rows = rows.assign(controller=QL)
         frames += [typical.assign(estimator=estimator, penetration=p), rows]
         # Against true-queue QL-B: true as the baseline ("typical"), the estimate as "ql".
-        losses.append(pd.concat([true_ql.assign(estimator=estimator, penetration=p,
-                                                controller=TYPICAL), rows]))  # fmt: skip
+        losses.append(
+            pd.concat(
+                [true_ql.assign(estimator=estimator, penetration=p, controller=TYPICAL), rows]
+            )
+        )
     columns = [*keys, "estimator", "penetration", "street", "seed", "controller", *measures]
     table = comparison_table(pd.concat(frames, ignore_index=True)[columns], measures)
     table["improvement_ci_low"] = table["ci_low"] / table["typical_mean"] * 100.0
     table["improvement_ci_high"] = table["ci_high"] / table["typical_mean"] * 100.0
     loss = comparison_table(pd.concat(losses, ignore_index=True)[columns], measures)
     group = [*keys, "estimator", "penetration", "street", "measure"]
-    loss = pd.DataFrame({
-        **{k: loss[k] for k in group},
-        "loss_n": loss["n"],
-        "loss_mean": -loss["diff_mean"],
-        "loss_sd": loss["diff_sd"],
-        "loss_ci_low": -loss["ci_high"],
-        "loss_ci_high": -loss["ci_low"],
-        "loss_p": loss["p_value"],
-        "loss_p_holm": loss["p_holm"],
-        "true_ql_mean": loss["typical_mean"],
-    })  # fmt: skip
+    loss = pd.DataFrame(
+        {
+            **{k: loss[k] for k in group},
+            "loss_n": loss["n"],
+            "loss_mean": -loss["diff_mean"],
+            "loss_sd": loss["diff_sd"],
+            "loss_ci_low": -loss["ci_high"],
+            "loss_ci_high": -loss["ci_low"],
+            "loss_p": loss["p_value"],
+            "loss_p_holm": loss["p_holm"],
+            "true_ql_mean": loss["typical_mean"],
+        }
+    )
     table = table.merge(loss, on=group, how="left")
     order = {m: k for k, m in enumerate(measures)}
     table["_m"] = table["measure"].map(order)
     table["_ref"] = table["estimator"] == TRUE_QUEUES.estimator
-    table = table.sort_values([*keys, "street", "_m", "_ref", "estimator", "penetration"],
-                              kind="mergesort")  # fmt: skip
+    table = table.sort_values(
+        [*keys, "street", "_m", "_ref", "estimator", "penetration"], kind="mergesort"
+    )
     return table.drop(columns=["_m", "_ref"]).reset_index(drop=True)
 
 
@@ -369,22 +420,32 @@ def average_improvements(
         ["arrivals", "street", "measure"], sort=False
     ):
         values = sub["improvement_pct"].dropna()
-        rows.append({
-            "arrivals": arrivals,
-            "street": street,
-            "measure": measure,
-            "improvement_pct": float(values.mean()),
-            "n_scenarios": len(values),
-            "min_pct": float(values.min()),
-            "max_pct": float(values.max()),
-        })  # fmt: skip
-    columns = ["arrivals", "street", "measure", "improvement_pct", "n_scenarios", "min_pct",
-               "max_pct"]  # fmt: skip
+        rows.append(
+            {
+                "arrivals": arrivals,
+                "street": street,
+                "measure": measure,
+                "improvement_pct": float(values.mean()),
+                "n_scenarios": len(values),
+                "min_pct": float(values.min()),
+                "max_pct": float(values.max()),
+            }
+        )
+    columns = [
+        "arrivals",
+        "street",
+        "measure",
+        "improvement_pct",
+        "n_scenarios",
+        "min_pct",
+        "max_pct",
+    ]
     return pd.DataFrame(rows, columns=columns)
 
 
-def league_table(df: pd.DataFrame, measures=PAPER_MEASURES, baseline: str = TYPICAL
-                 ) -> pd.DataFrame:  # fmt: skip
+def league_table(
+    df: pd.DataFrame, measures=PAPER_MEASURES, baseline: str = TYPICAL
+) -> pd.DataFrame:
     """Every controller against `baseline`, paired by seed, per group (as
     `paired_comparison`), controller and measure.
 
@@ -416,25 +477,42 @@ def league_table(df: pd.DataFrame, measures=PAPER_MEASURES, baseline: str = TYPI
                 diff_low, diff_high = mean_ci(diff)
                 base_mean = float(pairs[:, 0].mean()) if len(pairs) else math.nan
                 own_mean = float(pairs[:, 1].mean()) if len(pairs) else math.nan
-                rows.append({
-                    **dict(zip(keys, group, strict=True)),
-                    "measure": measure,
-                    "controller": controller,
-                    "n": len(values),
-                    "mean": float(values.mean()),
-                    "ci_low": low,
-                    "ci_high": high,
-                    "n_pairs": len(pairs),
-                    "baseline_mean": base_mean,
-                    "diff_mean": float(diff.mean()) if len(diff) else math.nan,
-                    "diff_ci_low": diff_low,
-                    "diff_ci_high": diff_high,
-                    "p_value": wilcoxon_p(diff),
-                    "improvement_pct": improvement_pct(base_mean, own_mean),
-                })  # fmt: skip
-    columns = [*keys, "measure", "controller", "n", "mean", "ci_low", "ci_high", "rank",
-               "n_pairs", "baseline_mean", "diff_mean", "diff_ci_low", "diff_ci_high", "p_value",
-               "p_holm", "improvement_pct"]  # fmt: skip
+                rows.append(
+                    {
+                        **dict(zip(keys, group, strict=True)),
+                        "measure": measure,
+                        "controller": controller,
+                        "n": len(values),
+                        "mean": float(values.mean()),
+                        "ci_low": low,
+                        "ci_high": high,
+                        "n_pairs": len(pairs),
+                        "baseline_mean": base_mean,
+                        "diff_mean": float(diff.mean()) if len(diff) else math.nan,
+                        "diff_ci_low": diff_low,
+                        "diff_ci_high": diff_high,
+                        "p_value": wilcoxon_p(diff),
+                        "improvement_pct": improvement_pct(base_mean, own_mean),
+                    }
+                )
+    columns = [
+        *keys,
+        "measure",
+        "controller",
+        "n",
+        "mean",
+        "ci_low",
+        "ci_high",
+        "rank",
+        "n_pairs",
+        "baseline_mean",
+        "diff_mean",
+        "diff_ci_low",
+        "diff_ci_high",
+        "p_value",
+        "p_holm",
+        "improvement_pct",
+    ]
     table = pd.DataFrame(rows)
     if table.empty:
         return pd.DataFrame(columns=columns)

@@ -104,8 +104,12 @@ class Objective(TrialObjective):
         super().__init__(study.pruner, lock)
         self.experiment = experiment
         self.study = study
-        self.demand = (None if study.profile is None else  # a SUMO-network site's own
-                       Demand(study.profile, study.arrivals, 1.0, 1.0, experiment.horizon_s))
+        self.demand = (
+            None
+            if study.profile is None
+            # a SUMO-network site's own
+            else Demand(study.profile, study.arrivals, 1.0, 1.0, experiment.horizon_s)
+        )
         self.measures: dict[int, object] = {}
 
     def suggest(self, trial: optuna.Trial) -> dict:
@@ -159,8 +163,9 @@ def _enqueue_paper(optuna_study: optuna.Study, study: Study) -> None:
         if p is None or not _on_step(p, float(value)):
             print(
                 f"tuner: note: {study.name}: the paper's {name}={value:g} is outside the search "
-                "space or off its step; not enqueued", file=sys.stderr,
-            )  # fmt: skip
+                "space or off its step; not enqueued",
+                file=sys.stderr,
+            )
             return
     for t in optuna_study.get_trials(deepcopy=False):
         if t.state == state().FAIL:
@@ -190,9 +195,11 @@ def load_study(
     backend = open_storage(url, must_exist=True)
     try:
         return optuna.load_study(
-            study_name=study.name, storage=backend, sampler=make_sampler(study),
+            study_name=study.name,
+            storage=backend,
+            sampler=make_sampler(study),
             pruner=make_pruner(study),
-        )  # fmt: skip
+        )
     except KeyError:
         raise InputError(
             f"study {study.name!r} not found in {shown_url(url)}: run "
@@ -268,18 +275,24 @@ def add_parser(subparsers) -> None:
     parser.add_argument("experiment", type=Path, help="an experiment file, e.g. studies/quick.toml")
     parser.add_argument("--only", metavar="NAME", help="tune only this study (e.g. profile1-ql)")
     parser.add_argument(
-        "--jobs", type=int, default=1, metavar="N",
+        "--jobs",
+        type=int,
+        default=1,
+        metavar="N",
         help="worker processes sharing the storage (default 1; one simulation each)",
-    )  # fmt: skip
+    )
     parser.add_argument(
-        "--trials", type=int, metavar="N",
+        "--trials",
+        type=int,
+        metavar="N",
         help="finished trials to reach per study (default: the file's)",
-    )  # fmt: skip
+    )
     parser.add_argument(
-        "--storage", metavar="URL",
+        "--storage",
+        metavar="URL",
         help="an Optuna storage URL (default: sqlite:///ROOT/studies/<name>.db); "
         "postgresql://user:password@host/db shares the studies between machines",
-    )  # fmt: skip
+    )
     add_root_argument(parser)
     parser.set_defaults(func=_command)
 
