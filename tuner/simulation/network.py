@@ -22,9 +22,10 @@ import os
 import shutil
 import subprocess
 import tempfile
-from collections.abc import Mapping
+from collections.abc import Callable, Mapping
 from dataclasses import dataclass
 from pathlib import Path
+from types import ModuleType
 
 import sumo
 
@@ -301,7 +302,7 @@ def _sumocfg(
 
 
 @functools.cache
-def _source(*functions) -> tuple[str, ...]:
+def _source(*functions: Callable[..., object] | ModuleType) -> tuple[str, ...]:
     """The source of the functions (or modules) that write a cache entry, for its
     key: an edit to a template builds new files. Read once per process (it is
     hashed as the list it was before, so the keys are unchanged)."""
@@ -314,7 +315,7 @@ def cache_dir() -> Path:
     return Path(os.environ.get("TUNER_CACHE_DIR", default))
 
 
-def _write_atomically(target: Path, write) -> None:
+def _write_atomically(target: Path, write: Callable[[Path], None]) -> None:
     """Build into a temporary directory, then rename; a concurrent builder's
     identical result wins the race harmlessly."""
     if target.exists():
@@ -384,6 +385,8 @@ def build_scenario(
     SUMO-network site's demand is its route files: `build_site_scenario`)."""
     if isinstance(intersection, NetworkSite):
         return build_site_scenario(intersection)
+    if demand is None:
+        raise TypeError("build_scenario: the paper's intersection needs a Demand")
     net = build_network(intersection)
     signal = subject_signal(intersection)
     settings = (
