@@ -1,53 +1,102 @@
-"""SUMO's input files: the scenario cache is keyed by everything that shapes them."""
+"""SUMO's input files: the scenario cache is keyed by everything that shapes them (the
+settings, SUMO's version, the source of the modules that write them and the values
+of their constants), and reused for the same inputs, in this process or another."""
 
-import dataclasses
-import inspect
 import os
+import re
+import shutil
 import subprocess
 import sys
+from pathlib import Path
 
 import pytest
 
-from tuner.controllers import sumo_programs
-from tuner.paths import digest
 from tuner.simulation import network
 from tuner.simulation.network import build_scenario
+from tuner.simulation.sites import load_site
+from tuner.site import network_site
 from tuner.site.demand import Demand
 
 pytestmark = pytest.mark.sumo
 
+ROOT = Path(network.__file__).parents[2]  # the checkout: tuner/ and scenarios/
 
-def test_the_cache_key_changes_with_the_sumo_version_and_the_templates(
-    tmp_path, monkeypatch, intersection, profile1
-):
-    monkeypatch.setenv("TUNER_CACHE_DIR", str(tmp_path))
+
+@pytest.fixture
+def cache(tmp_path, monkeypatch):
+    monkeypatch.setenv("TUNER_CACHE_DIR", str(tmp_path / "cache"))
+    return tmp_path / "cache"
+
+
+def test_the_cache_key_changes_with_the_sumo_version(cache, monkeypatch, intersection, profile1):
     demand = Demand(profile1, horizon_s=600.0)
     first = build_scenario(intersection, demand).directory
-    assert build_scenario(intersection, demand).directory == first  # reused
-
     monkeypatch.setattr(network.sumo, "__version__", "0.0.1")
-    upgraded = build_scenario(intersection, demand).directory
-    assert upgraded != first
-
-    original_routes = network._routes
-
-    def edited_routes(intersection, demand):
-        return original_routes(intersection, demand).replace("<routes", "<!-- edited -->\n<routes")
-
-    monkeypatch.setattr(network, "_routes", edited_routes)
-    edited = build_scenario(intersection, demand)
-    assert edited.directory not in (first, upgraded)
-    assert "<!-- edited -->" in (edited.directory / "demand.rou.xml").read_text()
+    assert build_scenario(intersection, demand).directory != first
 
 
-READ_COUNT = """
-import collections, inspect
-calls = collections.Counter()
-getsource = inspect.getsource
-def counting(obj):
-    calls[obj] += 1
-    return getsource(obj)
-inspect.getsource = counting
+@pytest.mark.parametrize(
+    ("constant", "value", "file", "expected"),
+    [
+        ("QUEUE_SPEED_M_S", 15.0 / 3.6, "signals_detectors.add.xml", 'speedThreshold="4.166667"'),
+        ("QUEUE_MAX_GAP_M", 25.0, "signals_detectors.add.xml", 'jamThreshold="25"'),
+        ("VEHICLE_TYPE", "passenger", "demand.rou.xml", 'type="passenger"'),
+    ],
+)
+def test_a_changed_constant_builds_new_files(
+    cache, monkeypatch, intersection, profile1, constant, value, file, expected
+):
+    demand = Demand(profile1, horizon_s=600.0)
+    before = build_scenario(intersection, demand).directory
+    monkeypatch.setattr(network, constant, value)
+    after = build_scenario(intersection, demand).directory
+    assert after != before
+    assert expected in (after / file).read_text()
+    assert expected not in (before / file).read_text()
+
+
+def test_a_changed_constant_of_another_module_builds_new_site_files(cache, monkeypatch):
+    site = load_site("cologne1")
+    before = build_scenario(site, None).additional
+    monkeypatch.setattr(network_site, "STOP_BAR_DETECTOR_M", 6.0)
+    after = build_scenario(site, None).additional
+    assert after.parent != before.parent
+    assert 'length="6.0"' in after.read_text()
+    assert 'length="6.0"' not in before.read_text()
+
+
+def test_a_constant_the_key_cannot_read_stops_the_build(cache, monkeypatch, intersection, profile1):
+    monkeypatch.setattr(network, "QUEUE_MAX_GAP_M", {20.0})
+    message = "tuner.simulation.network.QUEUE_MAX_GAP_M: the cache key cannot read a set"
+    with pytest.raises(TypeError, match=re.escape(message)):
+        build_scenario(intersection, Demand(profile1, horizon_s=600.0))
+    assert not cache.exists()
+
+
+def test_the_key_reads_every_tuner_module_the_writers_import():
+    modules = network._sources(network.__name__)
+    writers = {
+        "tuner.simulation.network",
+        "tuner.controllers.sumo_programs",  # SUMO's programs (_additional, program_additional)
+        "tuner.site.demand",  # Demand.flows (_routes)
+        "tuner.site.signal",  # Signal.state (_tl_logic)
+        "tuner.simulation.sumo_net",  # read_signal (subject_signal, site_signal)
+        "tuner.site.network_site",  # STOP_BAR_DETECTOR_M (build_site_scenario)
+    }
+    assert writers <= set(modules)
+    assert all(name.startswith("tuner.") for name in modules)
+    assert not any(name.startswith(("tuner.search", "tuner.report")) for name in modules)
+
+
+BUILD_FOUR = """
+import collections, pathlib
+reads = collections.Counter()
+read_bytes = pathlib.Path.read_bytes
+def counting(path):
+    if path.suffix == ".py":
+        reads[path] += 1
+    return read_bytes(path)
+pathlib.Path.read_bytes = counting
 from tuner.simulation.network import build_scenario
 from tuner.site.demand import Demand
 from tuner.site.intersection import load_intersection
@@ -55,58 +104,51 @@ from tuner.site.profile import load_profile
 profile = load_profile("profile1")
 for arrivals in ("random", "platoon"):
     for scale in (1.0, 1.2):
-        build_scenario(load_intersection(), Demand(profile, arrivals, scale, scale, 600.0))
-print(len(calls), max(calls.values()))
+        demand = Demand(profile, arrivals, scale, scale, 600.0)
+        print(build_scenario(load_intersection(), demand).directory.name)
+print(len(reads), max(reads.values()))
 """
 
 
-def test_the_templates_source_is_read_once_per_process(tmp_path):
-    env = {**os.environ, "TUNER_CACHE_DIR": str(tmp_path)}
+def build_four(cwd, cache):
+    """The four scenarios' directories built by a fresh process in `cwd` (the tuner
+    there), and how many source files it read, at most how many times each."""
     out = subprocess.run(
-        [sys.executable, "-c", READ_COUNT], capture_output=True, text=True, env=env, timeout=120
+        [sys.executable, "-c", BUILD_FOUR],
+        capture_output=True,
+        text=True,
+        cwd=cwd,
+        env={**os.environ, "TUNER_CACHE_DIR": str(cache)},
+        timeout=120,
     )
     assert out.returncode == 0, out.stderr
-    functions, most_reads = map(int, out.stdout.split())
-    assert functions == 15 and most_reads == 1  # 4 scenarios, each template read once
+    *directories, counts = out.stdout.split("\n")[:-1]
+    files, most_reads = map(int, counts.split())
+    return directories, files, most_reads
 
 
-def test_the_cache_key_is_the_hash_of_the_settings_and_the_templates_source(
-    tmp_path, monkeypatch, intersection, profile1
+def test_the_same_inputs_have_the_same_key_in_every_process_and_reuse_the_files(
+    cache, intersection, profile1
 ):
-    """The key's value as it always was, so existing caches stay valid."""
-    monkeypatch.setenv("TUNER_CACHE_DIR", str(tmp_path))
-    demand = Demand(profile1, "platoon", 1.2, 0.8, 600.0)
+    demand = Demand(profile1, "platoon", 1.2, 1.2, 600.0)
     files = build_scenario(intersection, demand)
-    net = network.build_network(intersection)
-    templates = [
-        inspect.getsource(f)
-        for f in (
-            network._additional,
-            network._tl_logic,
-            sumo_programs,
-            network._routes,
-            Demand.flows,
-            network._sumocfg,
-            build_scenario,
-            network.stop_bar_detector,
-            network.subject_signal,
-            network.read_signal,
-            network.Signal,
-            network._stop_bars,
-            network._queue_area,
-        )
-    ]
-    settings = (
-        intersection.geometry,
-        intersection.timing,
-        intersection.upstream_signal,
-        intersection.simulation,
-    )
-    key = digest(*settings, demand, net.parent.name, templates)
-    assert files.directory.name == f"scenario-{key}"
-    sources = [
-        inspect.getsource(network._nodes_and_edges),
-        inspect.getsource(network.build_network),
-    ]
-    geometry = dataclasses.asdict(intersection.geometry)
-    assert net.parent.name == f"net-{digest(geometry, network.sumo.__version__, sources)}"
+    written = {path.name: path.stat().st_mtime_ns for path in files.directory.iterdir()}
+    again = build_scenario(intersection, demand)
+    assert again == files
+    assert {path.name: path.stat().st_mtime_ns for path in again.directory.iterdir()} == written
+
+    directories, files_read, most_reads = build_four(ROOT, cache)
+    assert files.directory.name == directories[3]  # platoon at 1.2
+    assert len(set(directories)) == 4
+    assert files_read == len(network._sources(network.__name__)) and most_reads == 1
+
+
+def test_an_edit_to_a_module_the_writers_import_builds_new_files(tmp_path, cache):
+    """In a copy of tuner: a comment added to tuner/site/demand.py changes every key."""
+    shutil.copytree(ROOT / "tuner", tmp_path / "tuner", ignore=shutil.ignore_patterns("*.pyc"))
+    (tmp_path / "scenarios").symlink_to(ROOT / "scenarios")
+    before, *_ = build_four(tmp_path, cache)
+    demand_py = tmp_path / "tuner" / "site" / "demand.py"
+    demand_py.write_text(demand_py.read_text() + "# edited\n")
+    after, *_ = build_four(tmp_path, cache)
+    assert set(after).isdisjoint(before)

@@ -1,8 +1,7 @@
 """SUMO input files for one scenario: network, detectors, signal programs, demand.
 
 Files are written once into a cache directory named by the hash of everything
-that goes into them (the settings, SUMO's version and the source of the
-functions below that write them), with a `.sumocfg` beside them, so `sumo-gui scenario.sumocfg`
+that shapes them (`cache_key`), with a `.sumocfg` beside them, so `sumo-gui scenario.sumocfg`
 opens the scenario as it is (there SUMO's own actuated program with the paper's
 timings stands in for tuner's controller). One of SUMO's programs with tuned
 parameters (`sumo_programs`) is a small extra file per run (`program_additional`),
@@ -11,20 +10,33 @@ so the cache does not grow with the parameter sets a search tries.
 Edge and detector ids used by the simulation are the constants below; the subject
 signal (its links, phases and their lanes) is read from the built network
 (`subject_signal`) and travels with the files (`ScenarioFiles.signal`).
+
+The cache key (`cache_key`) is the settings, SUMO's version, the source of this module
+and of every tuner module it imports, directly or not (found from their import
+statements and read once per process), and the values of those modules' UPPER_CASE
+constants (read on every call: about half a millisecond). The dependencies are found,
+not listed, so a constant or a module added later is in the key without anyone
+remembering to add it; a constant whose value cannot be read as plain data stops the
+build (`_plain`) rather than being left out.
 """
 
 from __future__ import annotations
 
+import ast
 import dataclasses
 import functools
+import hashlib
+import importlib
+import importlib.util
 import inspect
 import os
+import re
 import shutil
 import subprocess
 import tempfile
 from collections.abc import Callable, Mapping
 from dataclasses import dataclass
-from pathlib import Path
+from pathlib import Path, PurePath
 from types import ModuleType
 
 import sumo
@@ -34,9 +46,10 @@ from tuner.errors import InputError
 from tuner.paths import digest, file_sha256
 from tuner.simulation import approaches
 from tuner.simulation.sumo_net import read_signal
+from tuner.site import network_site
 from tuner.site.demand import Demand
 from tuner.site.intersection import Intersection
-from tuner.site.network_site import STOP_BAR_DETECTOR_M, NetworkSite
+from tuner.site.network_site import NetworkSite
 from tuner.site.profile import Profile
 from tuner.site.signal import Signal
 from tuner.vocabulary import STREETS
@@ -304,9 +317,98 @@ def _sumocfg(
 @functools.cache
 def _source(*functions: Callable[..., object] | ModuleType) -> tuple[str, ...]:
     """The source of the functions (or modules) that write a cache entry, for its
-    key: an edit to a template builds new files. Read once per process (it is
-    hashed as the list it was before, so the keys are unchanged)."""
+    key: an edit to a template builds new files. Read once per process. (The
+    caches of `site_demand` and `four_leg_net`; this module's are keyed by `cache_key`.)"""
     return tuple(inspect.getsource(function) for function in functions)
+
+
+def cache_key(writer: str, *settings: object) -> str:
+    """The key of a cache entry that module `writer` builds from `settings`: their
+    digest with SUMO's version, the source of `writer` and of every tuner module it
+    imports, directly or not, and the values of those modules' constants."""
+    return digest(*settings, sumo.__version__, _sources(writer), _constants(writer))
+
+
+@functools.cache
+def _sources(writer: str) -> dict[str, str]:
+    """The SHA-256 of the source of `writer` and of every tuner module it imports,
+    directly or not, by module name; read once per process."""
+    found: dict[str, str] = {}
+    todo = [writer]
+    while todo:
+        name = todo.pop()
+        if name not in found:
+            source = Path(inspect.getfile(importlib.import_module(name))).read_bytes()
+            found[name] = hashlib.sha256(source).hexdigest()
+            todo += _tuner_imports(ast.parse(source))
+    return found
+
+
+def _tuner_imports(tree: ast.Module) -> set[str]:
+    """The tuner modules a module's source imports: at its top, inside a function or
+    for type checking alone."""
+    names: set[str] = set()
+    for node in ast.walk(tree):
+        if isinstance(node, ast.Import):
+            names |= {alias.name for alias in node.names}
+        elif isinstance(node, ast.ImportFrom) and node.module:
+            names |= {node.module, *(f"{node.module}.{alias.name}" for alias in node.names)}
+    return {name for name in names if name.startswith("tuner.") and _is_module(name)}
+
+
+def _is_module(name: str) -> bool:
+    """Whether `name` is a module (`tuner.site.signal`) rather than a name in one
+    (`tuner.site.signal.Signal`)."""
+    try:
+        return importlib.util.find_spec(name) is not None
+    except ModuleNotFoundError:  # a name inside a module that is not a package
+        return False
+
+
+_CONSTANT = re.compile(r"_?[A-Z][A-Z0-9_]*")
+
+
+def _constants(writer: str) -> dict[str, dict[str, object]]:
+    """The values of the constants (UPPER_CASE names, defined there or imported) of
+    the modules `_sources` hashes, by module; read on every call, so a changed value
+    builds new files."""
+    return {
+        module: {
+            name: _plain(value, f"{module}.{name}")
+            for name, value in vars(importlib.import_module(module)).items()
+            if _CONSTANT.fullmatch(name)
+        }
+        for module in _sources(writer)
+    }
+
+
+def _plain(value: object, name: str) -> object:
+    """A constant's value as JSON for the cache key: data as itself, a dataclass as
+    its fields, a path or a regular expression as its text, a module or an object
+    without attributes (a sentinel such as dataclasses.MISSING) by name. Any other
+    value is refused, so no constant escapes the key unseen."""
+    if value is None or isinstance(value, (bool, int, float, str)):
+        return value
+    if isinstance(value, (tuple, list)):
+        return [_plain(item, name) for item in value]
+    if isinstance(value, dict):
+        return [[_plain(key, name), _plain(item, name)] for key, item in value.items()]
+    if dataclasses.is_dataclass(value) and not isinstance(value, type):
+        fields = dataclasses.fields(value)
+        return {field.name: _plain(getattr(value, field.name), name) for field in fields}
+    if isinstance(value, PurePath):
+        return str(value)
+    if isinstance(value, re.Pattern):
+        return [value.pattern, value.flags]
+    if isinstance(value, ModuleType):
+        return value.__name__
+    if not callable(value) and getattr(value, "__dict__", None) == {}:
+        return type(value).__qualname__
+    raise TypeError(
+        f"{name}: the cache key cannot read a {type(value).__name__}; make it "
+        "plain data (numbers, strings, tuples, dicts, dataclasses) or teach network._plain "
+        "to read it"
+    )
 
 
 def cache_dir() -> Path:
@@ -334,9 +436,7 @@ def _write_atomically(target: Path, write: Callable[[Path], None]) -> None:
 
 def build_network(intersection: Intersection) -> Path:
     """Run netconvert once per geometry; return the cached network file."""
-    geometry = dataclasses.asdict(intersection.geometry)
-    key = digest(geometry, sumo.__version__, _source(_nodes_and_edges, build_network))
-    directory = cache_dir() / f"net-{key}"
+    directory = cache_dir() / f"net-{cache_key(__name__, intersection.geometry)}"
 
     def write(tmp: Path) -> None:
         nod, edg, con = _nodes_and_edges(intersection)
@@ -395,22 +495,7 @@ def build_scenario(
         intersection.upstream_signal,
         intersection.simulation,
     )
-    templates = _source(
-        _additional,
-        _tl_logic,
-        sumo_programs,
-        _routes,
-        Demand.flows,
-        _sumocfg,
-        build_scenario,
-        stop_bar_detector,
-        subject_signal,
-        read_signal,
-        Signal,
-        _stop_bars,
-        _queue_area,
-    )
-    key = digest(*settings, demand, net.parent.name, templates)  # the net's key has SUMO's version
+    key = cache_key(__name__, *settings, demand, net.parent.name)
     files = ScenarioFiles(
         cache_dir() / f"scenario-{key}",
         signal,
@@ -463,18 +548,7 @@ def build_site_scenario(site: NetworkSite) -> ScenarioFiles:
     given = (site.net_file, *site.route_files)
     contents = [file_sha256(path) for path in given]
     settings = (site.tls_id, site.begin_s, site.end_s, site.timing, site.step_length_s)
-    templates = _source(
-        _stop_bars,
-        stop_bar_detector,
-        site_signal,
-        read_signal,
-        Signal,
-        build_site_scenario,
-        _queue_area,
-        queue_detector,
-        _sumocfg,
-    )
-    key = digest(contents, settings, sumo.__version__, templates)
+    key = cache_key(__name__, contents, settings)
     files = ScenarioFiles(
         cache_dir() / f"site-{key}",
         signal,
@@ -492,7 +566,7 @@ def build_site_scenario(site: NetworkSite) -> ScenarioFiles:
             shutil.copyfile(source, tmp / name)
         lanes = dict.fromkeys(lane for phase in signal.phases for lane in phase.lanes)
         detectors = [
-            *_stop_bars(signal, STOP_BAR_DETECTOR_M),
+            *_stop_bars(signal, network_site.STOP_BAR_DETECTOR_M),
             *(_queue_area(queue_detector(lane), lane) for lane in lanes),
         ]
         (tmp / files.additional.name).write_text(
