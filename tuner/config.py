@@ -12,12 +12,15 @@ from __future__ import annotations
 import csv
 import dataclasses
 import difflib
+import enum
 import json
 import math
 import re
 import sys
 import typing
+from collections.abc import Callable, Collection, Iterable, Mapping
 from pathlib import Path
+from typing import TYPE_CHECKING, Any, Final, TypeVar
 
 from tuner.errors import InputError
 
@@ -26,7 +29,20 @@ if sys.version_info >= (3, 11):
 else:  # pragma: no cover - Python 3.10
     import tomli as tomllib
 
-MISSING = dataclasses.MISSING
+if TYPE_CHECKING:
+    from _typeshed import DataclassInstance
+
+
+class _Missing(enum.Enum):
+    """The default of a field that must be given."""
+
+    MISSING = enum.auto()
+
+
+MISSING: Final = _Missing.MISSING
+Default = TypeVar("Default")  # what an accessor returns for an absent field
+Loaded = TypeVar("Loaded")
+Record = TypeVar("Record", bound="DataclassInstance")
 
 
 def read_toml(path: Path, what: str) -> Table:
@@ -82,7 +98,7 @@ def read_csv(path: Path, columns: tuple[str, ...], what: str) -> list[Table]:
     return tables
 
 
-def as_written(value) -> str:
+def as_written(value: object) -> str:
     """A value as it is written in the file: true, "text", [1, 2]."""
     if isinstance(value, bool):
         return "true" if value else "false"
@@ -93,7 +109,7 @@ def as_written(value) -> str:
     return repr(value)
 
 
-def did_you_mean(word: str, options: typing.Iterable[str], otherwise: str) -> str:
+def did_you_mean(word: str, options: Iterable[str], otherwise: str) -> str:
     """The fix for an unknown word: "did you mean X?" for a near miss, else
     `otherwise` ("choose", "known:") and the options."""
     options = [str(o) for o in options]
@@ -101,7 +117,12 @@ def did_you_mean(word: str, options: typing.Iterable[str], otherwise: str) -> st
     return f"did you mean {close[0]}?" if close else f"{otherwise} {', '.join(options)}"
 
 
-def _bounds(gt=None, ge=None, lt=None, le=None) -> str:
+def _bounds(
+    gt: float | None = None,
+    ge: float | None = None,
+    lt: float | None = None,
+    le: float | None = None,
+) -> str:
     """A range in words: "> 0", ">= 1", "in (0, 1]"."""
     low = f"({gt:g}" if gt is not None else f"[{ge:g}" if ge is not None else ""
     high = f"{lt:g})" if lt is not None else f"{le:g}]" if le is not None else ""
@@ -123,12 +144,12 @@ class Table:
 
     def __init__(
         self,
-        data: dict,
+        data: dict[str, Any],
         file: str,
         name: str = "",
         text: bool = False,
         defaults: Table | None = None,
-    ):
+    ) -> None:
         self.data = data
         self.file = file
         self.name = name
@@ -139,10 +160,10 @@ class Table:
 
     def _home(self, key: str | None) -> Table:
         """The table the field's value comes from: this one or its defaults."""
-        here = key in self.data and not (self.text and self.data[key] == "")
-        if here or self.defaults is None or key not in self.defaults:
+        if key is None or self.defaults is None or key not in self.defaults:
             return self
-        return self.defaults
+        here = key in self.data and not (self.text and self.data[key] == "")
+        return self if here else self.defaults
 
     def _path(self, key: str | None) -> str:
         return ".".join(part for part in (self.name, key) if part)
@@ -161,7 +182,7 @@ class Table:
         if not ok:
             raise self.error(key, problem, fix)
 
-    def located(self, key: str | None, load, *args):
+    def located(self, key: str | None, load: Callable[..., Loaded], *args: Any) -> Loaded:
         """`load(*args)`, an InputError it raises located at this table's `key`
         (a file the field names, say)."""
         try:
@@ -169,7 +190,7 @@ class Table:
         except InputError as error:
             raise self.error(key, str(error)) from None
 
-    def allow(self, known: typing.Iterable[str], kind: str = "field") -> None:
+    def allow(self, known: Iterable[str], kind: str = "field") -> None:
         """Reject any key not in `known`, suggesting the closest one."""
         known = list(known)
         for key in self.data:
@@ -182,15 +203,15 @@ class Table:
         here = key in self.data and not (self.text and self.data[key] == "")
         return here or (self.defaults is not None and key in self.defaults)
 
-    def _raw(self, key: str, default):
-        """The value, or MISSING when absent and there is no default."""
+    def _value(self, key: str) -> Any:
+        """The field's value, here or in the defaults; an error when absent."""
         if key in self:
             return self._home(key).data[key]
-        if default is MISSING:
-            raise self.error(key, "missing field", "add it")
-        return MISSING
+        raise self.error(key, "missing field", "add it")
 
-    def _number(self, key: str, value, integer: bool = False, **bounds) -> float:
+    def _number(
+        self, key: str, value: Any, bounds: Mapping[str, float | None], integer: bool = False
+    ) -> float:
         kind = "a whole number" if integer else "a number"
         range_text = _bounds(**bounds)
         expected = f"must be {kind}{' ' + range_text if range_text else ''}"
@@ -211,56 +232,73 @@ class Table:
         self.check(inside, key, f"must be {range_text}, got {value:g}")
         return value
 
-    def number(self, key: str, default=MISSING, **bounds) -> float:
+    def number(
+        self, key: str, default: Default | _Missing = MISSING, **bounds: float | None
+    ) -> float | Default:
         """A finite number (int or float, never a bool), within `bounds` (gt, ge,
         lt, le), as a float; `default` when absent."""
-        value = self._raw(key, default)
-        return default if value is MISSING else float(self._number(key, value, **bounds))
+        if key not in self and default is not MISSING:
+            return default
+        return float(self._number(key, self._value(key), bounds))
 
-    def integer(self, key: str, default=MISSING, **bounds) -> int:
+    def integer(
+        self, key: str, default: Default | _Missing = MISSING, **bounds: float | None
+    ) -> int | Default:
         """A whole number (never a bool or a float), within `bounds`."""
-        value = self._raw(key, default)
-        return default if value is MISSING else int(self._number(key, value, True, **bounds))
+        if key not in self and default is not MISSING:
+            return default
+        return int(self._number(key, self._value(key), bounds, True))
 
-    def _string(self, key: str, value, choices) -> str:
+    def _string(self, key: str, value: Any, choices: Collection[str] | None) -> str:
         self.check(isinstance(value, str), key, f"must be a string, got {as_written(value)}")
         if choices is not None and value not in choices:
             fix = did_you_mean(value, choices, "choose")
             raise self.error(key, f"unknown {as_written(value)}", fix)
         return value
 
-    def string(self, key: str, default=MISSING, choices: typing.Iterable[str] | None = None) -> str:
+    def string(
+        self,
+        key: str,
+        default: Default | _Missing = MISSING,
+        choices: Collection[str] | None = None,
+    ) -> str | Default:
         """A string, one of `choices` when given."""
-        value = self._raw(key, default)
-        return default if value is MISSING else self._string(key, value, choices)
-
-    def boolean(self, key: str, default=MISSING) -> bool:
-        value = self._raw(key, default)
-        if value is MISSING:
+        if key not in self and default is not MISSING:
             return default
+        return self._string(key, self._value(key), choices)
+
+    def boolean(self, key: str, default: Default | _Missing = MISSING) -> bool | Default:
+        if key not in self and default is not MISSING:
+            return default
+        value = self._value(key)
         self.check(isinstance(value, bool), key, f"must be true or false, got {as_written(value)}")
         return value
 
-    def _list(self, key: str, default, what: str) -> list | None:
-        value = self._raw(key, default)
-        if value is MISSING:
-            return None
+    def _list(self, key: str, what: str) -> list[Any]:
+        value = self._value(key)
         written = as_written(value)
         self.check(isinstance(value, list), key, f"must be a list of {what}, got {written}")
         return value
 
-    def numbers(self, key: str, default=MISSING, **bounds) -> tuple[float, ...]:
+    def numbers(
+        self, key: str, default: Default | _Missing = MISSING, **bounds: float | None
+    ) -> tuple[float, ...] | Default:
         """A list of numbers, each within `bounds` (errors name `key[i]`)."""
-        values = self._list(key, default, "numbers")
-        if values is None:
+        if key not in self and default is not MISSING:
             return default
-        return tuple(float(self._number(f"{key}[{i}]", v, **bounds)) for i, v in enumerate(values))
+        values = self._list(key, "numbers")
+        return tuple(float(self._number(f"{key}[{i}]", v, bounds)) for i, v in enumerate(values))
 
-    def strings(self, key: str, default=MISSING, choices=None) -> tuple[str, ...]:
+    def strings(
+        self,
+        key: str,
+        default: Default | _Missing = MISSING,
+        choices: Collection[str] | None = None,
+    ) -> tuple[str, ...] | Default:
         """A list of distinct strings, each one of `choices` when given."""
-        values = self._list(key, default, "strings")
-        if values is None:
+        if key not in self and default is not MISSING:
             return default
+        values = self._list(key, "strings")
         out = tuple(self._string(f"{key}[{i}]", v, choices) for i, v in enumerate(values))
         self.check(
             len(set(out)) == len(out),
@@ -270,19 +308,19 @@ class Table:
         )
         return out
 
-    def table(self, key: str, default=MISSING) -> Table:
+    def table(self, key: str, default: Default | _Missing = MISSING) -> Table | Default:
         """A sub-table (errors name `table.key.field`); `default` when absent."""
-        value = self._raw(key, default)
-        if value is MISSING:
+        if key not in self and default is not MISSING:
             return default
+        value = self._value(key)
         self.check(isinstance(value, dict), key, f"must be a table, got {as_written(value)}")
         home = self._home(key)
         return Table(value, home.file, home._path(key), self.text)
 
     def tables(self, key: str) -> list[Table]:
         """An array of tables ([[key]]), at least one."""
-        values = self.data.get(key)
-        ok = isinstance(values, list) and values and all(isinstance(v, dict) for v in values)
+        values = self.data.get(key, [])
+        ok = isinstance(values, list) and bool(values) and all(isinstance(v, dict) for v in values)
         self.check(ok, key, f"give at least one [[{key}]] table")
         return [Table(v, self.file, f"{self._path(key)}[{i}]") for i, v in enumerate(values)]
 
@@ -297,7 +335,7 @@ class Table:
     def interval(self, key: str, step: bool = False) -> tuple[float, float, float | None]:
         """`[low, high]` (or, with `step`, also `[low, high, step]`), low < high,
         the step > 0 and dividing high - low: (low, high, step or None)."""
-        spec = self._raw(key, MISSING)
+        spec = self._value(key)
         form = "[low, high] or [low, high, step]" if step else "[low, high]"
         lengths = (2, 3) if step else (2,)
         self.check(
@@ -306,7 +344,7 @@ class Table:
             f"got {as_written(spec)}",
             f"write {form}",
         )
-        low, high, *rest = (float(self._number(key, v)) for v in spec)
+        low, high, *rest = (float(self._number(key, v, {})) for v in spec)
         self.check(
             low < high,
             key,
@@ -319,20 +357,22 @@ class Table:
         self.check(divides, key, f"step {rest[0]:g} must be > 0 and divide high - low")
         return low, high, rest[0]
 
-    def to(self, cls):
+    def to(self, cls: type[Record]) -> Record:
         """A dataclass from this table, field by field from its type hints (float,
         str, dict, tuple of floats, a nested dataclass); fields with defaults are
         optional, others required, unknown keys refused."""
         hints = typing.get_type_hints(cls)
         fields = {f.name: f for f in dataclasses.fields(cls)}
         self.allow(fields)
-        values = {}
+        values: dict[str, Any] = {}
         for name, f in fields.items():
-            optional = f.default is not MISSING or f.default_factory is not MISSING
+            optional = (
+                f.default is not dataclasses.MISSING or f.default_factory is not dataclasses.MISSING
+            )
             if name not in self and optional:
                 continue
             hint = hints[name]
-            if dataclasses.is_dataclass(hint):
+            if isinstance(hint, type) and dataclasses.is_dataclass(hint):
                 values[name] = self.table(name).to(hint)
             elif typing.get_origin(hint) is tuple:
                 values[name] = self.numbers(name)

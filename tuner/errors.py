@@ -1,6 +1,8 @@
 """The exception types that the command line turns into a one-line message,
 how pool workers leave Ctrl-C to the parent, and how the parent never loses one."""
 
+from __future__ import annotations
+
 import _thread
 import contextlib
 import multiprocessing
@@ -8,6 +10,7 @@ import os
 import signal
 import sys
 import threading
+from collections.abc import Callable, Iterator
 
 
 class InputError(ValueError):
@@ -24,7 +27,7 @@ class WorkerError(RuntimeError):
 
 
 @contextlib.contextmanager
-def workers_ignore_ctrl_c():
+def workers_ignore_ctrl_c() -> Iterator[None]:
     """Start a pool's worker processes in this block: they ignore Ctrl-C from birth.
     Ctrl-C reaches the whole process group, and only the parent should handle it
     (it stops the pool and reports one line; finished work is already saved); a
@@ -72,15 +75,20 @@ def deliver_swallowed_interrupts() -> None:
     "Exception ignored in ..." and carries on, so the command went on running. Raise
     it again in the main thread 10 ms later instead, without that message. Call
     once per process, as the command line starts."""
-    if getattr(sys.unraisablehook, "delivers_interrupts", False):
+    if isinstance(sys.unraisablehook, _InterruptDeliveringHook):
         return
-    default = sys.unraisablehook
+    sys.unraisablehook = _InterruptDeliveringHook(sys.unraisablehook)
 
-    def hook(unraisable) -> None:
+
+class _InterruptDeliveringHook:
+    """A `sys.unraisablehook` that raises a swallowed KeyboardInterrupt again in the
+    main thread and hands anything else to the hook it replaced."""
+
+    def __init__(self, default: Callable[[sys.UnraisableHookArgs], object]) -> None:
+        self.default = default
+
+    def __call__(self, unraisable: sys.UnraisableHookArgs) -> None:
         if isinstance(unraisable.exc_value, KeyboardInterrupt):
             threading.Timer(0.01, _thread.interrupt_main).start()
         else:
-            default(unraisable)
-
-    hook.delivers_interrupts = True
-    sys.unraisablehook = hook
+            self.default(unraisable)

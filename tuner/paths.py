@@ -7,6 +7,7 @@ import hashlib
 import json
 import re
 from pathlib import Path
+from typing import Any
 
 
 def shown(path: Path | str) -> str:
@@ -26,7 +27,7 @@ def shown_url(url: str) -> str:
     return re.sub(r"^([\w+.-]+://[^:/@]*):.*@", r"\1:***@", url)  # to the last @
 
 
-def digest(*parts) -> str:
+def digest(*parts: object) -> str:
     """16 hex digits of SHA-256 over the parts as sorted JSON (dataclasses as dicts)."""
     text = json.dumps(parts, sort_keys=True, default=_plain)
     return hashlib.sha256(text.encode()).hexdigest()[:16]
@@ -37,7 +38,7 @@ def file_sha256(path: Path) -> str:
     return hashlib.sha256(Path(path).read_bytes()).hexdigest()
 
 
-def _plain(value):
-    if dataclasses.is_dataclass(value):
+def _plain(value: object) -> dict[str, Any]:
+    if dataclasses.is_dataclass(value) and not isinstance(value, type):
         return dataclasses.asdict(value)
     raise TypeError(type(value))

@@ -47,7 +47,7 @@ def profile_numbers(profiles: tuple[str, ...]) -> dict[str, int]:
     ("profile3" -> 3), or, if any name has none or two names share one, the
     position in the experiment (1, 2, ...)."""
     derived = [re.search(r"(\d+)$", name) for name in profiles]
-    numbers = [int(m.group(1)) if m else None for m in derived]
-    if None in numbers or len(set(numbers)) != len(numbers):
+    numbers = [int(m.group(1)) for m in derived if m]
+    if len(numbers) != len(profiles) or len(set(numbers)) != len(numbers):
         numbers = list(range(1, len(profiles) + 1))
     return dict(zip(profiles, numbers, strict=True))

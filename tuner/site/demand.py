@@ -22,7 +22,7 @@ class Demand:
     minor_scale: float = 1.0
     horizon_s: float | None = None
 
-    def __post_init__(self):
+    def __post_init__(self) -> None:
         if self.arrivals not in ARRIVALS:
             raise InputError(f"arrivals: unknown {self.arrivals!r}; choose random or platoon")
         for street in STREETS:

@@ -14,6 +14,7 @@ import dataclasses
 import typing
 from dataclasses import dataclass, field
 from pathlib import Path
+from typing import Any
 
 from tuner.config import Table, as_written, did_you_mean, read_toml
 from tuner.errors import InputError
@@ -44,7 +45,7 @@ VTYPE_ATTRIBUTES = (
 
 
 def check_positive(
-    obj, table: Table, names: typing.Iterable[str], allow_zero: bool = False
+    obj: object, table: Table, names: typing.Iterable[str], allow_zero: bool = False
 ) -> None:
     """Each named field of `obj` is > 0 (>= 0 with `allow_zero`), or an error on `table`."""
     for name in names:
@@ -150,10 +151,11 @@ class SimulationSettings:
             f"unknown model {model!r}",
             did_you_mean(model, CAR_FOLLOWING_MODELS, "choose"),
         )
-        vehicle = table.table("vehicle", None)
-        for key in self.vehicle:
-            check_vtype_attribute(vehicle, key)
-            vehicle.number(key, ge=0)
+        if self.vehicle:  # read from a [vehicle] table
+            vehicle = table.table("vehicle")
+            for key in self.vehicle:
+                check_vtype_attribute(vehicle, key)
+                vehicle.number(key, ge=0)
         tau_s = self.vehicle.get("tau", 1.0)  # SUMO's default tau is 1 s
         table.check(
             tau_s >= self.step_length_s,
@@ -217,7 +219,7 @@ class Intersection:
         timing = table.table("timing")
         timing.check(len(self.timing.min_green_s) == 2, "min_green_s", "give [major, minor]")
 
-    def record(self) -> dict:
+    def record(self) -> dict[str, Any]:
         """The intersection as plain data (`dataclasses.asdict`), without the
         settings that came later while they hold their defaults (the [evaluation]
         table, `timing.queue_index`), so identities recorded before them stay valid."""
@@ -229,7 +231,13 @@ class Intersection:
         return record
 
 
-def simulated_settings(intersection) -> dict:
+class Recordable(typing.Protocol):
+    """A site that records itself as plain data: an `Intersection` or a `NetworkSite`."""
+
+    def record(self) -> dict[str, Any]: ...
+
+
+def simulated_settings(intersection: Recordable) -> dict[str, Any]:
     """The intersection (or a `NetworkSite`) as plain data for a results identity:
     its `record()` but the calibration record, which changes no simulation."""
     site = intersection.record()

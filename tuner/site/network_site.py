@@ -15,6 +15,7 @@ from __future__ import annotations
 import dataclasses
 from dataclasses import dataclass, field
 from pathlib import Path
+from typing import Any
 
 from tuner.config import Table
 from tuner.paths import file_sha256
@@ -49,7 +50,7 @@ class NetworkSite:
         also when the robustness stage runs it on resampled ones."""
         return self.design_route_files or self.route_files
 
-    def record(self) -> dict:
+    def record(self) -> dict[str, Any]:
         """The site as simulated at its own demand, as plain data for a results
         identity: its files by content (sha256), so a study moved with its files stays
         the same study; its groups left out (the robustness stage records them)."""
@@ -96,7 +97,8 @@ def _groups(table: Table) -> dict[str, tuple[str, ...]]:
     if "groups" not in table:
         return {}
     groups_table = table.table("groups")
-    groups, seen = {}, {}
+    groups: dict[str, tuple[str, ...]] = {}
+    seen: dict[str, str] = {}  # edge -> its group
     for name in groups_table.data:
         edges = groups_table.strings(name)
         groups_table.check(len(edges) > 0, name, "give at least one incoming edge id")
