@@ -34,6 +34,7 @@ from tuner.controllers.base import (
     GreenRecord,
     Observation,
     ParameterSpec,
+    PerPhase,
     SignalController,
     check_green_s,
     check_names,
@@ -157,7 +158,7 @@ def make_policy(controller: str, params: Mapping[str, float], timing: Timing) ->
 class ActuatedController(SignalController):
     """The actuated phase machine (module docstring) with a max-green policy."""
 
-    def __init__(self, timing: Timing, policy: MaxGreenPolicy, start_s: float = 0.0):
+    def __init__(self, timing: Timing, policy: MaxGreenPolicy, start_s: float = 0.0) -> None:
         self.policy = policy
         self._latest_queues_veh = [0.0] * len(timing.min_green_s)
         self._previous_queues_veh = [0.0] * len(timing.min_green_s)  # each one before the latest
@@ -219,10 +220,10 @@ class ActuatedController(SignalController):
         super()._end_green(time_s, max_out)
         self.policy.green_ended(self.greens[-1])
 
-    def _is_called(self, phase: int, time_s: float, gaps_s: Sequence[float]) -> bool:
+    def _is_called(self, phase: int, time_s: float, gaps_s: PerPhase) -> bool:
         """A red phase has a call if its detector saw a vehicle since its red began."""
         return gaps_s[phase] <= time_s - self._red_since_s[phase]
 
-    def _has_call(self, time_s: float, gaps_s: Sequence[float]) -> bool:
+    def _has_call(self, time_s: float, gaps_s: PerPhase) -> bool:
         """Whether any phase but the current one has a call."""
         return any(self._is_called(phase, time_s, gaps_s) for phase in self._others[self._phase])

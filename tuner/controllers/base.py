@@ -72,11 +72,22 @@ def phase_parameters(specs: Sequence[ParameterSpec], timing: Timing) -> tuple[Pa
     return tuple(expanded)
 
 
+class PerPhase(Protocol):
+    """A value per phase, read by its index (a tuple, or read from SUMO when asked)."""
+
+    def __getitem__(self, phase: int) -> float: ...
+
+    def __len__(self) -> int: ...
+
+
 class Observation(Protocol):
     """What a controller may read at one step; the simulation reads each item
     from SUMO only when the controller asks for it."""
 
-    time_since_detection_s: Sequence[float]  # per phase, 0 while the detector is occupied
+    @property
+    def time_since_detection_s(self) -> PerPhase:
+        """Per phase, the time since its stop-bar detector last saw a vehicle (s), 0
+        while the detector is occupied."""
 
     def queue_veh(self, phase: int) -> float:
         """The phase's queue now, from the run's queue source (true counts, or a
@@ -129,7 +140,9 @@ class SignalController(abc.ABC):
     state before calling `SignalController.__init__`, which starts phase 0's green.
     """
 
-    def __init__(self, timing: Timing, start_s: float = 0.0):
+    _max_green_s: float  # the bound of the green running, set by `_green_started`
+
+    def __init__(self, timing: Timing, start_s: float = 0.0) -> None:
         self.timing = timing
         self.n_phases = len(timing.min_green_s)
         self.greens: list[GreenRecord] = []
@@ -168,6 +181,7 @@ class SignalController(abc.ABC):
             self._set_interval(RED, time_s)
             self._red_since_s[self._phase] = time_s
         if self._interval == RED and time_s - self._interval_start_s >= self.timing.all_red_s:
+            assert self._upcoming is not None  # chosen as the green ended
             self._phase, self._upcoming = self._upcoming, None
             self._start_green(time_s, observation)
         return self._signal

@@ -83,7 +83,9 @@ PARAMETERS = {
 class DynamicMaxGreen(MaxGreenPolicy):
     """The running max of each phase, moved by consecutive max-outs and gap-outs."""
 
-    def __init__(self, max_greens_s: Sequence[float], limits_s: Sequence[float], step_s: float):
+    def __init__(
+        self, max_greens_s: Sequence[float], limits_s: Sequence[float], step_s: float
+    ) -> None:
         self.bounds_s = [(min(g, lim), max(g, lim)) for g, lim in zip(max_greens_s, limits_s)]
         self.step_s = step_s
         self.running_max_s = list(max_greens_s)

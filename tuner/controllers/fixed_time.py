@@ -64,7 +64,7 @@ class FixedTimeController(SignalController):
 
     def __init__(
         self, timing: Timing, plans_s: Sequence[Sequence[float]], interval_s: float = math.inf
-    ):
+    ) -> None:
         self.plans_s = [tuple(plan) for plan in plans_s]
         self.interval_s = interval_s
         self._plan_s = self.plans_s[0]

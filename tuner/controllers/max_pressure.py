@@ -52,7 +52,7 @@ PARAMETERS = {
 class MaxPressureController(SignalController):
     """Serves the longest queue, decided every `interval_s` past the min green."""
 
-    def __init__(self, timing: Timing, interval_s: float, margin_veh: float):
+    def __init__(self, timing: Timing, interval_s: float, margin_veh: float) -> None:
         self.interval_s = interval_s
         self.margin_veh = margin_veh
         self._decisions = 0  # decisions taken in the current green

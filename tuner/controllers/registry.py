@@ -89,29 +89,28 @@ def _actuated(name: str) -> Callable[[Mapping[str, float], Context], Built]:
 
 
 def _webster(params: Mapping[str, float], context: Context) -> Built:
-    site = isinstance(context.intersection, NetworkSite)
-    if (context.lane_demand if site else context.demand) is None:
-        raise InputError(
-            "webster: needs the site's demand per lane"
-            if site
-            else "webster: needs the demand profile its plan is computed from"
-        )
-    if context.saturation_flow_veh_h is None:
-        raise InputError("webster: needs the intersection's saturation flow")
-    if site:
+    timing = context.intersection.timing
+    if isinstance(context.intersection, NetworkSite):
+        if context.lane_demand is None:
+            raise InputError("webster: needs the site's demand per lane")
         return fixed_time.build_site_webster(
             params,
-            context.intersection.timing,
+            timing,
             demand=context.lane_demand,
-            saturation_flow_veh_h=context.saturation_flow_veh_h,
+            saturation_flow_veh_h=_saturation_flow_veh_h(context),
         )
+    if context.demand is None:
+        raise InputError("webster: needs the demand profile its plan is computed from")
     design = Demand(context.demand.profile)  # the profile's own volumes, as designed
     return fixed_time.build_webster(
-        params,
-        context.intersection.timing,
-        demand=design,
-        saturation_flow_veh_h=context.saturation_flow_veh_h,
+        params, timing, demand=design, saturation_flow_veh_h=_saturation_flow_veh_h(context)
     )
+
+
+def _saturation_flow_veh_h(context: Context) -> float:
+    if context.saturation_flow_veh_h is None:
+        raise InputError("webster: needs the intersection's saturation flow")
+    return context.saturation_flow_veh_h
 
 
 def _fixed(params: Mapping[str, float], context: Context) -> Built:

@@ -64,7 +64,7 @@ PARAMETERS = {
 class SotlController(SignalController):
     """Switches when the vehicle-seconds waited on red pass theta, keeping platoons whole."""
 
-    def __init__(self, timing: Timing, theta: float, omega_m: float, mu_veh: float):
+    def __init__(self, timing: Timing, theta: float, omega_m: float, mu_veh: float) -> None:
         self.theta = theta
         self.omega_m = omega_m
         self.mu_veh = mu_veh
