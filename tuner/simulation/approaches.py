@@ -22,6 +22,7 @@ from __future__ import annotations
 import functools
 import math
 import xml.etree.ElementTree as ET
+from collections.abc import Mapping
 from pathlib import Path
 
 import sumolib
@@ -41,7 +42,7 @@ def movements(site: NetworkSite) -> dict[str, tuple[str, str]]:
     return _movements(site.net_file, site.route_files, site.tls_id, contents)
 
 
-def movement_of(table: dict[str, tuple[str, str]], vehicle: str) -> tuple[str, str]:
+def movement_of(table: Mapping[str, tuple[str, str]], vehicle: str) -> tuple[str, str]:
     """A vehicle's (approach, movement) from `movements`' table, a flow's vehicle by its
     flow; (ELSEWHERE, "") for a vehicle the table lacks."""
     found = table.get(vehicle)
@@ -131,22 +132,27 @@ def _flow_rate_veh_s(flow: ET.Element, length_s: float) -> float:
     """A flow's mean rate (veh/s) in SUMO's terms (vehsPerHour, perHour, period,
     exp(rate), probability per second, number over its begin-end)."""
     for name in ("vehsPerHour", "perHour"):
-        if flow.get(name) is not None:
-            return float(flow.get(name)) / 3600.0
+        per_hour = flow.get(name)
+        if per_hour is not None:
+            return float(per_hour) / 3600.0
     period = flow.get("period")
     if period is not None:
         rate = poisson_rate_veh_s(period)
         return 1.0 / float(period) if rate is None else rate
-    if flow.get("probability") is not None:
-        return float(flow.get("probability"))
-    if flow.get("number") is not None and length_s > 0:
-        return float(flow.get("number")) / length_s
+    probability = flow.get("probability")
+    if probability is not None:
+        return float(probability)
+    number = flow.get("number")
+    if number is not None and length_s > 0:
+        return float(number) / length_s
     return 0.0
 
 
-def _lanes_making(net, wheres: set[tuple[str, str]]) -> dict[tuple[str, str], list[str]]:
+def _lanes_making(
+    net: sumolib.net.Net, wheres: set[tuple[str, str]]
+) -> dict[tuple[str, str], list[str]]:
     """(approach, movement) -> the approach's lanes with a connection of that movement."""
-    lanes = {}
+    lanes: dict[tuple[str, str], list[str]] = {}
     for approach, turn in wheres:
         lanes[(approach, turn)] = [
             lane.getID()
@@ -163,12 +169,12 @@ def approach_names(site: NetworkSite) -> dict[str, str]:
 
 
 @functools.lru_cache(maxsize=4)
-def read_net(net_file: Path):
+def read_net(net_file: Path) -> sumolib.net.Net:
     """The net, read once per process."""
     return sumolib.net.readNet(str(net_file))
 
 
-def route_edges(element: ET.Element, root: ET.Element, net) -> list[str]:
+def route_edges(element: ET.Element, root: ET.Element, net: sumolib.net.Net) -> list[str]:
     """The edges a vehicle, trip or flow under `root` drives (module docstring)."""
     route = element.find("route")
     if route is not None:
@@ -182,7 +188,7 @@ def route_edges(element: ET.Element, root: ET.Element, net) -> list[str]:
     return list(_shortest_path(net, origin, goal))
 
 
-def incoming_edges(net, tls_id: str) -> list:
+def incoming_edges(net: sumolib.net.Net, tls_id: str) -> list[sumolib.net.edge.Edge]:
     """The light's incoming edges (sumolib edges), in link order."""
     return list({c[0].getEdge(): None for c in net.getTLS(tls_id).getConnections()})
 
@@ -193,16 +199,17 @@ def _movements(
 ) -> dict[str, tuple[str, str]]:
     net = read_net(net_file)
     incoming = {edge.getID() for edge in incoming_edges(net, tls_id)}
-    table = {}
+    table: dict[str, tuple[str, str]] = {}
     for path in route_files:
         root = ET.parse(path).getroot()
         for element in root:
-            if element.tag in _VEHICLES and element.get("id"):
-                table[element.get("id")] = _movement(route_edges(element, root, net), incoming, net)
+            vehicle = element.get("id")
+            if element.tag in _VEHICLES and vehicle:
+                table[vehicle] = _movement(route_edges(element, root, net), incoming, net)
     return table
 
 
-def _movement(edges: list[str], incoming: set[str], net) -> tuple[str, str]:
+def _movement(edges: list[str], incoming: set[str], net: sumolib.net.Net) -> tuple[str, str]:
     k = next((k for k, edge in enumerate(edges) if edge in incoming), None)
     if k is None:
         return ELSEWHERE, ""
@@ -215,6 +222,6 @@ def _movement(edges: list[str], incoming: set[str], net) -> tuple[str, str]:
 
 
 @functools.lru_cache(maxsize=4096)
-def _shortest_path(net, origin: str, goal: str) -> tuple[str, ...]:
+def _shortest_path(net: sumolib.net.Net, origin: str, goal: str) -> tuple[str, ...]:
     path, _ = net.getShortestPath(net.getEdge(origin), net.getEdge(goal))
     return tuple(edge.getID() for edge in path or [])

@@ -11,6 +11,7 @@ from __future__ import annotations
 import dataclasses
 from collections.abc import Mapping
 from dataclasses import dataclass
+from typing import Any
 
 from tuner.controllers import registry
 from tuner.controllers.sumo_programs import NetworkProgram, SumoProgram
@@ -36,7 +37,7 @@ class Evaluation:
     with cycles and time series."""
 
     controller: str
-    params: dict
+    params: dict[str, float]
     seed: int
     arrivals: str
     major_scale: float
@@ -44,16 +45,16 @@ class Evaluation:
     queue_source: QueueSource
     overall: measures.StreetMeasures
     streets: dict[str, measures.StreetMeasures]
-    cycles: list[dict]
-    time_series: list[dict]
+    cycles: list[dict[str, Any]]
+    time_series: list[dict[str, Any]]
     phases: dict[str, measures.QueueMeasures] = dataclasses.field(default_factory=dict)
     approaches: dict[str, measures.ApproachMeasures] = dataclasses.field(default_factory=dict)
     movements: dict[str, dict[str, measures.ApproachMeasures]] = dataclasses.field(
         default_factory=dict
     )
 
-    def to_dict(self) -> dict:
-        out = {
+    def to_dict(self) -> dict[str, Any]:
+        out: dict[str, Any] = {
             "controller": self.controller,
             "params": self.params,
             "seed": self.seed,
@@ -115,11 +116,11 @@ class Evaluation:
             lines.append(f"{name:{w}}{'-':>12}{'-':>11}{q.queue_m:9.1f}{q.max_queue_m:9.1f}")
         if self.approaches:
             lines.append("approach, movement")
-        for approach, m in self.approaches.items():  # an incoming edge's longest lane
+        for approach, a in self.approaches.items():  # an incoming edge's longest lane
             lines.append(
-                f"{'  ' + approach:{w}}{m.delay_s:12.2f}{m.stops:11.2f}"
-                f"{_shown(m.queue_m, 9, '.1f')}{_shown(m.max_queue_m, 9, '.1f')}"
-                f"{m.vehicles:9d}"
+                f"{'  ' + approach:{w}}{a.delay_s:12.2f}{a.stops:11.2f}"
+                f"{_shown(a.queue_m, 9, '.1f')}{_shown(a.max_queue_m, 9, '.1f')}"
+                f"{a.vehicles:9d}"
             )
             for turn, t in self.movements.get(approach, {}).items():
                 lines.append(
@@ -133,7 +134,7 @@ class Evaluation:
         return "\n".join(lines)
 
 
-def _shown(value, width: int, spec: str) -> str:
+def _shown(value: float | None, width: int, spec: str) -> str:
     """A measure right-aligned in `width`, a dash where it was not measured."""
     return f"{'-':>{width}}" if value is None else f"{value:{width}{spec}}"
 
@@ -167,7 +168,12 @@ def evaluate(
     built = spec.build(params, controller_context(intersection, demand, controller))
     files = build_scenario(intersection, demand)
     from_entry = measured_from_entry(intersection, demand)
-    end_s = intersection.duration_s if demand is None else demand.end_s
+    if demand is not None:
+        end_s = demand.end_s
+    elif isinstance(intersection, NetworkSite):
+        end_s = intersection.duration_s  # its route files' period
+    else:
+        raise InputError("demand: the paper's intersection needs a demand profile")
     if isinstance(built, SumoProgram | NetworkProgram):
         raw = loop.run_sumo_program(files, built, seed, end_s, from_entry)
     else:
@@ -190,10 +196,19 @@ def measured_from_entry(intersection: Intersection | NetworkSite, demand: Demand
     with platoon arrivals in the `subject` evaluation area; in the `route` area
     they are measured over their whole route, through the upstream signal."""
     platoons = demand is not None and demand.arrivals == "platoon"
-    return platoons and intersection.evaluation.area == "subject"
+    subject = isinstance(intersection, Intersection) and intersection.evaluation.area == "subject"
+    return platoons and subject
 
 
-def _evaluation(raw, demand, controller, params, seed, queue_source, phases) -> Evaluation:
+def _evaluation(
+    raw: loop.RawRun,
+    demand: Demand | None,
+    controller: str,
+    params: Mapping[str, float],
+    seed: int,
+    queue_source: QueueSource,
+    phases: tuple[str, ...],
+) -> Evaluation:
     """Every measure of a finished run (`phases` names the signal's phases; a
     SUMO-network site, demand None, measures their queues, not streets)."""
     if demand is None:

@@ -33,7 +33,7 @@ import subprocess
 import sys
 import threading
 from collections.abc import Callable
-from typing import TypeVar
+from typing import Any, TypeVar
 
 from tuner.errors import WorkerError
 
@@ -41,7 +41,7 @@ Result = TypeVar("Result")
 _LENGTH = struct.Struct("<Q")  # the byte length of a pickled message, before it
 
 
-def call(function: Callable[..., Result], *args) -> Result:
+def call(function: Callable[..., Result], *args: Any) -> Result:
     """`function(*args)` in a fresh child process (both pickled); its exception,
     if any, is raised here."""
     return _server(function.__module__).call(function, args)
@@ -50,7 +50,7 @@ def call(function: Callable[..., Result], *args) -> Result:
 class _Server:
     """The parent's end: a request pipe and a result pipe to the server."""
 
-    def __init__(self, module: str):
+    def __init__(self, module: str) -> None:
         request_r, self.request_w = os.pipe()
         self.result_r, result_w = os.pipe()
         self.process = subprocess.Popen(
@@ -62,7 +62,7 @@ class _Server:
         self.pid = os.getpid()
         self.lock = threading.Lock()  # one request at a time
 
-    def call(self, function: Callable[..., Result], args: tuple) -> Result:
+    def call(self, function: Callable[..., Result], args: tuple[Any, ...]) -> Result:
         message = pickle.dumps((function, args))
         with self.lock:
             _write(self.request_w, b"\x01" + _LENGTH.pack(len(message)) + message)

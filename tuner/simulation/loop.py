@@ -24,9 +24,10 @@ import gc
 import math
 import tempfile
 import xml.etree.ElementTree as ET
-from collections.abc import Callable, Iterator, Sequence
+from collections.abc import Callable, Iterable, Iterator, Mapping, Sequence
 from dataclasses import dataclass
 from pathlib import Path
+from typing import Any
 
 import libsumo as traci
 import numpy as np
@@ -57,12 +58,13 @@ from tuner.simulation.network import (
     sumo_binary,
 )
 from tuner.site.intersection import Intersection
+from tuner.site.network_site import NetworkSite
 from tuner.site.signal import Signal
 from tuner.vocabulary import STREETS
 
 # The queue is measured once a second (every step at steps of 1 s or more): at
-# 0.5 s steps, sampling every step cost about 4 % of the run for a mean queue that
-# moved by under 1 %; the controller's own end-of-red queues are read when needed.
+# shorter steps, sampling every step costs run time and barely moves the mean queue;
+# the controller's own end-of-red queues are read when needed.
 QUEUE_SAMPLE_S = 1.0
 
 
@@ -86,9 +88,9 @@ def _cycle_collection_paused() -> Iterator[None]:
 
     A run makes thousands of short-lived objects, freed as they go, and a few hundred
     in cycles (sumolib's network objects); the former trigger collections that scan
-    the whole process: in a tuning worker (about 100,000 objects) a full one took
-    39 ms, a tenth of a run, once in ten runs. The collector runs again after the
-    block, on whatever it left.
+    the whole process, and in a tuning worker, which holds many objects, a full one
+    costs a sizeable share of a run. The collector runs again after the block, on
+    whatever it left.
     """
     enabled = gc.isenabled()
     gc.disable()
@@ -141,7 +143,7 @@ class _Lane:
     """Cheap per-step sensing of one incoming lane of the subject signal by its
     lane-area detector `detector` (vehicles at or below 10 km/h)."""
 
-    def __init__(self, lane: str, detector: str, vehicle_length_m: Callable[[str], float]):
+    def __init__(self, lane: str, detector: str, vehicle_length_m: Callable[[str], float]) -> None:
         self.lane = lane
         self.edge = traci.lane.getEdgeID(lane)
         self.length_m = traci.lane.getLength(lane)
@@ -187,7 +189,7 @@ class _StopBarReach:
     the lane's front one or drives faster than the fastest vehicle type's max speed,
     and one entering an empty lane has its front at most the longest type's length in."""
 
-    def __init__(self, lane: str, top_speed_m_s: float, longest_m: float):
+    def __init__(self, lane: str, top_speed_m_s: float, longest_m: float) -> None:
         self.lane, self.top_speed_m_s = lane, top_speed_m_s
         self.detector_m = traci.inductionloop.getPosition(stop_bar_detector(lane))
         self.empty_s = max(0.0, self.detector_m - longest_m) / top_speed_m_s
@@ -217,7 +219,7 @@ class _PhaseLanes:
         lanes: list[list[_Lane]],
         whole: list[list[_Lane]],
         reach: list[list[_StopBarReach]] | None = None,
-    ):
+    ) -> None:
         self.lanes, self.whole, self.reach = lanes, whole, reach
         self.every = list({id(lane): lane for phase in lanes for lane in phase}.values())
         self.red_lanes = [[lane for lane in self.every if lane not in served] for served in lanes]
@@ -236,7 +238,7 @@ class _PhaseLanes:
         """Each lane's queue (m) now, in the order of `every`."""
         return [lane.queue_m() for lane in self.every]
 
-    def longest(self, lanes_queue_m: np.ndarray) -> tuple[np.ndarray, dict[str, np.ndarray]]:
+    def longest(self, lanes_queue_m: np.ndarray) -> tuple[list[np.ndarray], dict[str, np.ndarray]]:
         """From samples of `lanes_queue_m` (a row each), each phase's queue and each
         approach's (an incoming edge's longest lane's), a value per sample."""
         column = {id(lane): k for k, lane in enumerate(self.every)}
@@ -256,11 +258,11 @@ class _PhaseLanes:
         return sum(lane.approaching_veh(within_m) for lane in self.red_lanes[green])
 
 
-class _StopBarGaps(Sequence[float]):
+class _StopBarGaps:
     """Each phase's time since one of its stop-bar detectors (one per incoming
     lane) last saw a vehicle (s), read from SUMO only when the controller asks."""
 
-    def __init__(self, signal: Signal):
+    def __init__(self, signal: Signal) -> None:
         self.detectors = [[stop_bar_detector(lane) for lane in p.lanes] for p in signal.phases]
 
     def __getitem__(self, phase: int) -> float:
@@ -274,7 +276,9 @@ class _Observation:
     """The controller's view of one step (`tuner.controllers.base.Observation`), read
     from SUMO only when asked; `read_queue` applies the run's queue source."""
 
-    def __init__(self, signal: Signal, phases: _PhaseLanes, read_queue: Callable[[int], float]):
+    def __init__(
+        self, signal: Signal, phases: _PhaseLanes, read_queue: Callable[[int], float]
+    ) -> None:
         self.time_since_detection_s = _StopBarGaps(signal)
         self.phases = phases
         self.read_queue = read_queue
@@ -302,7 +306,7 @@ class _ConnectedQueue:
     the caller has run the step's `update` yet.
     """
 
-    def __init__(self, approach: _Lane, seed: int, penetration: float):
+    def __init__(self, approach: _Lane, seed: int, penetration: float) -> None:
         self.approach = approach
         self.seed = seed
         self.penetration = penetration
@@ -356,7 +360,9 @@ class _Recorder:
     longest lane's on a SUMO-network site), and, `from_entry`, the time loss and
     stops each major vehicle brings into the subject approach."""
 
-    def __init__(self, files: ScenarioFiles, phases: _PhaseLanes, step_s: float, from_entry: bool):
+    def __init__(
+        self, files: ScenarioFiles, phases: _PhaseLanes, step_s: float, from_entry: bool
+    ) -> None:
         self.streets, self.phases, self.from_entry = files.streets, phases, from_entry
         self.names = files.streets or tuple(phase.name for phase in files.signal.phases)
         self.steps_per_sample = max(1, round(QUEUE_SAMPLE_S / step_s))
@@ -384,7 +390,7 @@ class _Recorder:
                         traci.vehicle.getParameter(vid, "device.tripinfo.waitingCount")
                     )
 
-    def result(self, greens: list[GreenRecord], step_s: float, end_s: float) -> dict:
+    def result(self, greens: list[GreenRecord], step_s: float, end_s: float) -> dict[str, Any]:
         """The run's fields for `RawRun` (but trips; queues by street, or by phase
         where no street is measured), and "entry" for `_read_trips`."""
         served = {
@@ -408,7 +414,7 @@ class _Recorder:
 
 def run(
     files: ScenarioFiles,
-    intersection: Intersection,
+    intersection: Intersection | NetworkSite,
     controller: SignalController,
     seed: int,
     end_s: float,
@@ -428,7 +434,15 @@ def run(
     return fresh_process.call(_run, *args) if files.fresh_process else _run(*args)
 
 
-def _run(files, controller, seed, end_s, from_entry, queue_source, arrival_rate_veh_s) -> RawRun:
+def _run(
+    files: ScenarioFiles,
+    controller: SignalController,
+    seed: int,
+    end_s: float,
+    from_entry: bool,
+    queue_source: QueueSource,
+    arrival_rate_veh_s: Callable[[str, float], float] | None,
+) -> RawRun:
     with _cycle_collection_paused(), tempfile.TemporaryDirectory(prefix="tuner-") as tmp:
         tripinfo = Path(tmp) / "tripinfo.xml"
         with _running(files, seed, tripinfo):
@@ -485,7 +499,15 @@ def _start(files: ScenarioFiles) -> _PhaseLanes:
     return _PhaseLanes(lanes, whole, reach)
 
 
-def _simulate(files, controller, end_s, from_entry, seed, queue_source, arrival_rate_veh_s) -> dict:
+def _simulate(
+    files: ScenarioFiles,
+    controller: SignalController,
+    end_s: float,
+    from_entry: bool,
+    seed: int,
+    queue_source: QueueSource,
+    arrival_rate_veh_s: Callable[[str, float], float] | None,
+) -> dict[str, Any]:
     """Times are counted from the scenario's begin."""
     step_s = traci.simulation.getDeltaT()
     subject, tls_id = files.signal, files.signal.tls_id
@@ -565,7 +587,13 @@ def run_sumo_program(
     return fresh_process.call(_run_program, *args) if files.fresh_process else _run_program(*args)
 
 
-def _run_program(files, program, seed, end_s, from_entry) -> RawRun:
+def _run_program(
+    files: ScenarioFiles,
+    program: SumoProgram | NetworkProgram,
+    seed: int,
+    end_s: float,
+    from_entry: bool,
+) -> RawRun:
     with _cycle_collection_paused(), tempfile.TemporaryDirectory(prefix="tuner-") as tmp:
         tripinfo = Path(tmp) / "tripinfo.xml"
         if isinstance(program, NetworkProgram):
@@ -601,7 +629,7 @@ def _simulate_program(
     program_id: str | None,
     end_s: float,
     from_entry: bool,
-) -> dict:
+) -> dict[str, Any]:
     """SUMO runs `program_id` (None: the network's own, pretimed, program)."""
     step_s = traci.simulation.getDeltaT()
     tls_id = files.signal.tls_id
@@ -646,23 +674,23 @@ def _read_trips(
     files: ScenarioFiles,
     end_s: float,
     from_entry: bool,
-    entry_time_loss_s,
-    entry_waiting_count,
+    entry_time_loss_s: Mapping[str, float],
+    entry_waiting_count: Mapping[str, int],
 ) -> list[measures.Trip]:
     """Each vehicle's trip, its times counted from the scenario's begin (as `end_s` is):
     its street (the paper's site) or its approach and movement (a SUMO-network site)."""
     begin_s, movement = files.begin_s, ""
     trips = []
     for element in ET.parse(tripinfo).getroot().iter("tripinfo"):
-        vid = element.get("id")
+        vid = element.attrib["id"]
         if files.streets:
             street = vid.split(".", 1)[0]
         else:
             street, movement = approaches.movement_of(files.movements, vid)
         if from_entry and street == "major" and vid not in entry_time_loss_s:
             continue  # still upstream of the subject approach
-        depart_delay_s = float(element.get("departDelay"))
-        depart_s = float(element.get("depart"))
+        depart_delay_s = float(element.attrib["departDelay"])
+        depart_s = float(element.attrib["depart"])
         trips.append(
             measures.Trip(
                 street=street,
@@ -684,7 +712,7 @@ def _read_trips(
 
 def measure_saturation_flow(
     intersection: Intersection,
-    seeds=range(10),
+    seeds: Iterable[int] = range(10),
     red_s: float = 150.0,
     first: int = 5,
     last: int = 35,
@@ -737,7 +765,7 @@ def observe_fixed_time_queues(
     red_s: float,
     end_s: float,
     penetrations: Sequence[float],
-) -> list[dict]:
+) -> list[dict[str, Any]]:
     """The paper's estimator experiment: the minor approach alone under a
     fixed-time signal (green, then red). At the end of every red, the true queue
     (vehicles at or below 10 km/h, plus any waiting to enter) and, for each

@@ -11,8 +11,9 @@ area it is every major vehicle, over its whole route.
 
 from __future__ import annotations
 
-from collections.abc import Callable, Iterable
+from collections.abc import Callable, Iterable, Sequence
 from dataclasses import dataclass
+from typing import Any
 
 import numpy as np
 
@@ -119,7 +120,7 @@ class StreetMeasures:
     max_outs: int
 
 
-def _mean(values) -> float:
+def _mean(values: Sequence[float] | np.ndarray) -> float:
     return float(np.mean(values)) if len(values) else 0.0
 
 
@@ -156,7 +157,7 @@ def approach_measures(
     """Each approach's measures, by name: those of `queue_m` (approach -> its queue
     sampled once a second) and any other that vehicles came in on."""
     names = sorted({*queue_m, *(trip.street for trip in trips if trip.street)})
-    out = {}
+    out: dict[str, ApproachMeasures] = {}
     for name in names:
         mine = [trip for trip in trips if trip.street == name]
         q = queue_measures(queue_m[name]) if name in queue_m else None
@@ -213,28 +214,35 @@ def overall_measures(
     lengths are the mean over the streets' approaches (VISSIM's node evaluation
     averages its queue counters), or where no street is measured (a SUMO-network
     site) over the `phases`' queues; served counts only with streets measured."""
-    queues = list(streets.values()) or list(phases)
+    # Any: a street's row always holds its queues and served count, which StreetMeasures
+    # types as optional for the overall row
+    street_rows: list[Any] = list(streets.values())
+    queues = street_rows or list(phases)
     return StreetMeasures(
         delay_s=_mean([trip.delay_s for trip in trips]),
         stops=_mean([trip.stops for trip in trips]),
         queue_m=_mean([q.queue_m for q in queues]) if queues else None,
         max_queue_m=max(q.max_queue_m for q in queues) if queues else None,
         vehicles=len(trips),
-        served=sum(s.served for s in streets.values()) if streets else None,
+        served=sum(s.served for s in street_rows) if streets else None,
         max_outs=sum(1 for green in greens if green.max_out),
     )
 
 
 def cycles(
-    greens: list[GreenRecord], end_s: float, phases: tuple[str, ...] = STREETS
-) -> list[dict]:
+    greens: list[GreenRecord], end_s: float, phases: Sequence[str] = STREETS
+) -> list[dict[str, Any]]:
     """One row per cycle: a cycle runs from one start of phase 0's green (the major
     street's) to the next; `phases` names the phases in the row's keys."""
     starts = [g.start_s for g in greens if g.phase == 0]
     rows = []
     for k, start_s in enumerate(starts):
         next_s = starts[k + 1] if k + 1 < len(starts) else end_s
-        row = {"start_s": start_s, "length_s": next_s - start_s, "complete": k + 1 < len(starts)}
+        row: dict[str, Any] = {
+            "start_s": start_s,
+            "length_s": next_s - start_s,
+            "complete": k + 1 < len(starts),
+        }
         for phase, street in enumerate(phases):
             green = next(
                 (g for g in greens if g.phase == phase and start_s <= g.start_s < next_s), None
@@ -249,7 +257,7 @@ def cycles(
 
 def time_series(
     trips: list[Trip], queue_m: dict[str, np.ndarray], sample_s: float, end_s: float
-) -> list[dict]:
+) -> list[dict[str, Any]]:
     """Per street (those of `queue_m`) and 5-minute bin: delay and stops of the
     vehicles whose desired arrival falls in the bin, and the time-averaged queue
     over the bin."""

@@ -21,10 +21,11 @@ import dataclasses
 import functools
 import math
 import xml.etree.ElementTree as ET
-from collections.abc import Mapping
+from collections.abc import Callable, Mapping
 from pathlib import Path
 
 import numpy as np
+import sumolib
 
 from tuner.errors import InputError
 from tuner.paths import digest, file_sha256
@@ -80,10 +81,10 @@ def scaled_site(site: NetworkSite, group_scale: Mapping[str, float], seed: int) 
     )
 
 
-def _edge_groups(net, site: NetworkSite) -> dict[str, str]:
+def _edge_groups(net: sumolib.net.Net, site: NetworkSite) -> dict[str, str]:
     """Incoming edge id -> its group; InputError for an edge not entering the signal."""
     incoming = {edge.getID() for edge in incoming_edges(net, site.tls_id)}
-    edge_group = {}
+    edge_group: dict[str, str] = {}
     for group, edges in site.groups.items():
         for edge in edges:
             if edge not in incoming:
@@ -96,7 +97,9 @@ def _edge_groups(net, site: NetworkSite) -> dict[str, str]:
     return edge_group
 
 
-def _group_of(element: ET.Element, root: ET.Element, net, edge_group: dict[str, str]):
+def _group_of(
+    element: ET.Element, root: ET.Element, net: sumolib.net.Net, edge_group: Mapping[str, str]
+) -> str | None:
     """The group of a vehicle, trip or flow: its first incoming edge's; None if none."""
     edges = route_edges(element, root, net)
     return next((edge_group[e] for e in edges if e in edge_group), None)
@@ -104,7 +107,7 @@ def _group_of(element: ET.Element, root: ET.Element, net, edge_group: dict[str, 
 
 def scale_routes(
     root: ET.Element,
-    group_of,
+    group_of: Callable[[ET.Element], str | None],
     scale: Mapping[str, float],
     rng: np.random.Generator,
     period_s: tuple[float, float],
@@ -117,7 +120,8 @@ def scale_routes(
         if element.tag not in (*_VEHICLES, "flow"):
             continue
         root.remove(element)
-        factor = scale.get(group_of(element), 1.0)
+        group = group_of(element)
+        factor = 1.0 if group is None else scale.get(group, 1.0)
         if element.tag == "flow":
             kept.append(_scaled_flow(element, factor))
             continue
@@ -134,7 +138,7 @@ def _copy(
 ) -> ET.Element:
     copy = ET.fromstring(ET.tostring(element))
     copy.set("id", f"{element.get('id')}#copy{k}")
-    depart_s = float(element.get("depart")) + rng.uniform(-COPY_SHIFT_S, COPY_SHIFT_S)
+    depart_s = float(element.attrib["depart"]) + rng.uniform(-COPY_SHIFT_S, COPY_SHIFT_S)
     begin_s, end_s = period_s  # SUMO loads no vehicle departing outside it
     copy.set("depart", f"{min(max(depart_s, begin_s), end_s - 1.0):.2f}")
     return copy
@@ -142,8 +146,9 @@ def _copy(
 
 def _scaled_flow(flow: ET.Element, factor: float) -> ET.Element:
     for name in _RATES:
-        if flow.get(name) is not None:
-            value = float(flow.get(name)) * factor
+        written = flow.get(name)
+        if written is not None:
+            value = float(written) * factor
             value = min(value, 1.0) if name == "probability" else value
             flow.set(name, str(round(value)) if name == "number" else f"{value:.6g}")
     period = flow.get("period")

@@ -92,6 +92,6 @@ def read_signal(
     return Signal(tls_id, len(program[0].state), tuple(phases), tuple(program))
 
 
-def _given(duration_s) -> float | None:
+def _given(duration_s: float | None) -> float | None:
     """A min or max duration as sumolib reads it (-1 or None: not given)."""
     return None if duration_s is None or float(duration_s) < 0 else float(duration_s)
