@@ -26,19 +26,10 @@ import subprocess
 from dataclasses import dataclass
 from pathlib import Path
 
-import sumo
-
 from tuner.errors import InputError
-from tuner.paths import digest
-from tuner.simulation.network import (
-    VEHICLE_TYPE,
-    _source,
-    _write_atomically,
-    cache_dir,
-    sumo_binary,
-)
+from tuner.simulation.cache import cache_dir, cache_key, write_atomically
+from tuner.simulation.network import VEHICLE_TYPE, sumo_binary
 from tuner.simulation.sumo_net import read_signal
-from tuner.site.counts import Counts
 from tuner.site.four_leg import FourLeg
 from tuner.site.intersection import Timing
 from tuner.site.movements import exit_leg, movement, parts
@@ -158,8 +149,7 @@ def _plain_xml(site: FourLeg) -> dict[str, str]:
 
 def build_net(site: FourLeg) -> Path:
     """Run netconvert once per legs, phases and timings; return the cached net."""
-    templates = _source(links, program, _plain_xml, build_net)
-    key = digest(site.legs, site.phases, site.timing, sumo.__version__, templates)
+    key = cache_key(__name__, site.legs, site.phases, site.timing)
     directory = cache_dir() / f"four-leg-net-{key}"
 
     def write(tmp: Path) -> None:
@@ -187,7 +177,7 @@ def build_net(site: FourLeg) -> Path:
             timeout=120,
         )
 
-    _write_atomically(directory, write)
+    write_atomically(directory, write)
     return directory / NET_FILE
 
 
@@ -219,13 +209,13 @@ def build_four_leg(site: FourLeg, group_scale: dict[str, float] | None = None) -
     net = build_net(site)
     scale = site.approach_scale(group_scale or {})
     vehicles = (site.simulation.car_following_model, site.simulation.vehicle)
-    key = digest(site.counts, scale, vehicles, _source(_routes, Counts.flows, build_four_leg))
+    key = cache_key(__name__, site.counts, scale, vehicles)
     directory = cache_dir() / f"four-leg-routes-{key}"
 
     def write(tmp: Path) -> None:
         (tmp / ROUTE_FILE).write_text(_routes(site, group_scale or {}))
 
-    _write_atomically(directory, write)
+    write_atomically(directory, write)
     return FourLegFiles(net, TLS_ID, directory / ROUTE_FILE)
 
 

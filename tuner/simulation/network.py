@@ -1,7 +1,8 @@
 """SUMO input files for one scenario: network, detectors, signal programs, demand.
 
 Files are written once into a cache directory named by the hash of everything
-that shapes them (`cache_key`), with a `.sumocfg` beside them, so `sumo-gui scenario.sumocfg`
+that shapes them (`tuner.simulation.cache`), with a `.sumocfg` beside them, so
+`sumo-gui scenario.sumocfg`
 opens the scenario as it is (there SUMO's own actuated program with the paper's
 timings stands in for tuner's controller). One of SUMO's programs with tuned
 parameters (`sumo_programs`) is a small extra file per run (`program_additional`),
@@ -11,40 +12,24 @@ Edge and detector ids used by the simulation are the constants below; the subjec
 signal (its links, phases and their lanes) is read from the built network
 (`subject_signal`) and travels with the files (`ScenarioFiles.signal`).
 
-The cache key (`cache_key`) is the settings, SUMO's version, the source of this module
-and of every tuner module it imports, directly or not (found from their import
-statements and read once per process), and the values of those modules' UPPER_CASE
-constants (read on every call: about half a millisecond). The dependencies are found,
-not listed, so a constant or a module added later is in the key without anyone
-remembering to add it; a constant whose value cannot be read as plain data stops the
-build (`_plain`) rather than being left out.
 """
 
 from __future__ import annotations
 
-import ast
 import dataclasses
-import functools
-import hashlib
-import importlib
-import importlib.util
-import inspect
-import os
-import re
 import shutil
 import subprocess
-import tempfile
-from collections.abc import Callable, Mapping
+from collections.abc import Mapping
 from dataclasses import dataclass
-from pathlib import Path, PurePath
-from types import ModuleType
+from pathlib import Path
 
 import sumo
 
 from tuner.controllers import sumo_programs
 from tuner.errors import InputError
-from tuner.paths import digest, file_sha256
+from tuner.paths import file_sha256
 from tuner.simulation import approaches
+from tuner.simulation.cache import cache_dir, cache_key, write_atomically
 from tuner.simulation.sumo_net import read_signal
 from tuner.site import network_site
 from tuner.site.demand import Demand
@@ -314,126 +299,6 @@ def _sumocfg(
 """
 
 
-@functools.cache
-def _source(*functions: Callable[..., object] | ModuleType) -> tuple[str, ...]:
-    """The source of the functions (or modules) that write a cache entry, for its
-    key: an edit to a template builds new files. Read once per process. (The
-    caches of `site_demand` and `four_leg_net`; this module's are keyed by `cache_key`.)"""
-    return tuple(inspect.getsource(function) for function in functions)
-
-
-def cache_key(writer: str, *settings: object) -> str:
-    """The key of a cache entry that module `writer` builds from `settings`: their
-    digest with SUMO's version, the source of `writer` and of every tuner module it
-    imports, directly or not, and the values of those modules' constants."""
-    return digest(*settings, sumo.__version__, _sources(writer), _constants(writer))
-
-
-@functools.cache
-def _sources(writer: str) -> dict[str, str]:
-    """The SHA-256 of the source of `writer` and of every tuner module it imports,
-    directly or not, by module name; read once per process."""
-    found: dict[str, str] = {}
-    todo = [writer]
-    while todo:
-        name = todo.pop()
-        if name not in found:
-            source = Path(inspect.getfile(importlib.import_module(name))).read_bytes()
-            found[name] = hashlib.sha256(source).hexdigest()
-            todo += _tuner_imports(ast.parse(source))
-    return found
-
-
-def _tuner_imports(tree: ast.Module) -> set[str]:
-    """The tuner modules a module's source imports: at its top, inside a function or
-    for type checking alone."""
-    names: set[str] = set()
-    for node in ast.walk(tree):
-        if isinstance(node, ast.Import):
-            names |= {alias.name for alias in node.names}
-        elif isinstance(node, ast.ImportFrom) and node.module:
-            names |= {node.module, *(f"{node.module}.{alias.name}" for alias in node.names)}
-    return {name for name in names if name.startswith("tuner.") and _is_module(name)}
-
-
-def _is_module(name: str) -> bool:
-    """Whether `name` is a module (`tuner.site.signal`) rather than a name in one
-    (`tuner.site.signal.Signal`)."""
-    try:
-        return importlib.util.find_spec(name) is not None
-    except ModuleNotFoundError:  # a name inside a module that is not a package
-        return False
-
-
-_CONSTANT = re.compile(r"_?[A-Z][A-Z0-9_]*")
-
-
-def _constants(writer: str) -> dict[str, dict[str, object]]:
-    """The values of the constants (UPPER_CASE names, defined there or imported) of
-    the modules `_sources` hashes, by module; read on every call, so a changed value
-    builds new files."""
-    return {
-        module: {
-            name: _plain(value, f"{module}.{name}")
-            for name, value in vars(importlib.import_module(module)).items()
-            if _CONSTANT.fullmatch(name)
-        }
-        for module in _sources(writer)
-    }
-
-
-def _plain(value: object, name: str) -> object:
-    """A constant's value as JSON for the cache key: data as itself, a dataclass as
-    its fields, a path or a regular expression as its text, a module or an object
-    without attributes (a sentinel such as dataclasses.MISSING) by name. Any other
-    value is refused, so no constant escapes the key unseen."""
-    if value is None or isinstance(value, (bool, int, float, str)):
-        return value
-    if isinstance(value, (tuple, list)):
-        return [_plain(item, name) for item in value]
-    if isinstance(value, dict):
-        return [[_plain(key, name), _plain(item, name)] for key, item in value.items()]
-    if dataclasses.is_dataclass(value) and not isinstance(value, type):
-        fields = dataclasses.fields(value)
-        return {field.name: _plain(getattr(value, field.name), name) for field in fields}
-    if isinstance(value, PurePath):
-        return str(value)
-    if isinstance(value, re.Pattern):
-        return [value.pattern, value.flags]
-    if isinstance(value, ModuleType):
-        return value.__name__
-    if not callable(value) and getattr(value, "__dict__", None) == {}:
-        return type(value).__qualname__
-    raise TypeError(
-        f"{name}: the cache key cannot read a {type(value).__name__}; make it "
-        "plain data (numbers, strings, tuples, dicts, dataclasses) or teach network._plain "
-        "to read it"
-    )
-
-
-def cache_dir() -> Path:
-    """Where built scenarios live: $TUNER_CACHE_DIR or ~/.cache/tuner."""
-    default = Path(os.environ.get("XDG_CACHE_HOME", Path.home() / ".cache")) / "tuner"
-    return Path(os.environ.get("TUNER_CACHE_DIR", default))
-
-
-def _write_atomically(target: Path, write: Callable[[Path], None]) -> None:
-    """Build into a temporary directory, then rename; a concurrent builder's
-    identical result wins the race harmlessly."""
-    if target.exists():
-        return
-    target.parent.mkdir(parents=True, exist_ok=True)
-    tmp = Path(tempfile.mkdtemp(dir=target.parent, prefix=".building-"))
-    try:
-        write(tmp)
-        os.replace(tmp, target)
-    except OSError:
-        if not target.exists():
-            raise
-    finally:
-        shutil.rmtree(tmp, ignore_errors=True)
-
-
 def build_network(intersection: Intersection) -> Path:
     """Run netconvert once per geometry; return the cached network file."""
     directory = cache_dir() / f"net-{cache_key(__name__, intersection.geometry)}"
@@ -462,7 +327,7 @@ def build_network(intersection: Intersection) -> Path:
             capture_output=True,
         )
 
-    _write_atomically(directory, write)
+    write_atomically(directory, write)
     return directory / "network.net.xml"
 
 
@@ -520,7 +385,7 @@ def build_scenario(
             )
         )
 
-    _write_atomically(files.directory, write)
+    write_atomically(files.directory, write)
     return files
 
 
@@ -583,5 +448,5 @@ def build_site_scenario(site: NetworkSite) -> ScenarioFiles:
             )
         )
 
-    _write_atomically(files.directory, write)
+    write_atomically(files.directory, write)
     return files

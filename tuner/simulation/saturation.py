@@ -16,8 +16,8 @@ import tempfile
 
 from tuner.controllers import registry
 from tuner.controllers.fixed_time import LaneDemand
-from tuner.paths import digest
 from tuner.simulation import network
+from tuner.simulation.cache import cache_dir, cache_key
 from tuner.site.demand import Demand
 from tuner.site.intersection import EvaluationSettings, Intersection
 from tuner.site.network_site import NetworkSite
@@ -38,7 +38,7 @@ def saturation_flow(intersection: Intersection) -> dict:
         return {"veh_h": float(calibrated), "source": "calibration", "sumo": version}
     # the evaluation area changes what is measured of a run, not the stop line's discharge
     settings = dataclasses.replace(intersection, calibration={}, evaluation=EvaluationSettings())
-    path = network.cache_dir() / "saturation" / f"{digest(settings.record(), version)}.json"
+    path = cache_dir() / "saturation" / f"{cache_key(__name__, settings.record(), version)}.json"
     if path.exists():
         return json.loads(path.read_text())
     from tuner.simulation.loop import measure_saturation_flow

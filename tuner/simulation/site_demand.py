@@ -28,14 +28,14 @@ import numpy as np
 import sumolib
 
 from tuner.errors import InputError
-from tuner.paths import digest, file_sha256
+from tuner.paths import file_sha256
 from tuner.simulation.approaches import (
     incoming_edges,
     poisson_rate_veh_s,
     read_net,
     route_edges,
 )
-from tuner.simulation.network import _source, _write_atomically, cache_dir
+from tuner.simulation.cache import cache_dir, cache_key, write_atomically
 from tuner.site.network_site import NetworkSite
 
 COPY_SHIFT_S = 60.0  # a copy departs within +-this of its original
@@ -57,8 +57,7 @@ def scaled_site(site: NetworkSite, group_scale: Mapping[str, float], seed: int) 
     if all(value == 1.0 for value in scale.values()):
         return site
     contents = [file_sha256(path) for path in (site.net_file, *site.route_files)]
-    templates = _source(scale_routes, _group_of, scaled_site)
-    key = digest(contents, site.tls_id, site.groups, scale, seed, templates)
+    key = cache_key(__name__, contents, site.tls_id, site.groups, scale, seed)
     folder = cache_dir() / f"demand-{key}"
     names = [f"scaled{k}.rou.xml" for k in range(len(site.route_files))]
 
@@ -73,7 +72,7 @@ def scaled_site(site: NetworkSite, group_scale: Mapping[str, float], seed: int) 
             scale_routes(root, group_of, scale, rng, (site.begin_s, site.end_s))
             tree.write(tmp / name, encoding="unicode", xml_declaration=True)
 
-    _write_atomically(folder, write)
+    write_atomically(folder, write)
     return dataclasses.replace(
         site,
         route_files=tuple(folder / name for name in names),

@@ -1,6 +1,7 @@
-"""SUMO's input files: the scenario cache is keyed by everything that shapes them (the
-settings, SUMO's version, the source of the modules that write them and the values
-of their constants), and reused for the same inputs, in this process or another."""
+"""The cache of SUMO's input files (tuner.simulation.cache): keyed by everything that
+shapes them (the settings, SUMO's version, the source of the modules that write them
+and the values of their constants), and reused for the same inputs, in this process
+or another."""
 
 import os
 import re
@@ -11,6 +12,7 @@ from pathlib import Path
 
 import pytest
 
+from tuner.simulation import cache as scenario_cache
 from tuner.simulation import network
 from tuner.simulation.network import build_scenario
 from tuner.simulation.sites import load_site
@@ -74,9 +76,10 @@ def test_a_constant_the_key_cannot_read_stops_the_build(cache, monkeypatch, inte
 
 
 def test_the_key_reads_every_tuner_module_the_writers_import():
-    modules = network._sources(network.__name__)
+    modules = scenario_cache._sources(network.__name__)
     writers = {
         "tuner.simulation.network",
+        "tuner.simulation.cache",
         "tuner.controllers.sumo_programs",  # SUMO's programs (_additional, program_additional)
         "tuner.site.demand",  # Demand.flows (_routes)
         "tuner.site.signal",  # Signal.state (_tl_logic)
@@ -140,7 +143,7 @@ def test_the_same_inputs_have_the_same_key_in_every_process_and_reuse_the_files(
     directories, files_read, most_reads = build_four(ROOT, cache)
     assert files.directory.name == directories[3]  # platoon at 1.2
     assert len(set(directories)) == 4
-    assert files_read == len(network._sources(network.__name__)) and most_reads == 1
+    assert files_read == len(scenario_cache._sources(network.__name__)) and most_reads == 1
 
 
 def test_an_edit_to_a_module_the_writers_import_builds_new_files(tmp_path, cache):
