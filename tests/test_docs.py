@@ -4,7 +4,8 @@
 - docs/architecture.md's module map lists exactly the modules under tuner/.
 - Every command shown works from a fresh clone as written. A command is a line of a
   fenced code block (or an indented one) that starts with `make`, `.venv/bin/...` or a
-  bare `tuner`, `python` or `pytest` (refused: a fresh clone has none of them on PATH).
+  bare `tuner`, `python` or `pytest` (refused: a fresh clone has none of them on PATH),
+  or inline code in the prose that starts with `.venv/bin/`.
   They run in a copy of the tracked files, with this venv as its `.venv` and the copy's
   package first on PYTHONPATH, after the docs' example files (a TOML or CSV block whose
   first line is `# path/in/the/repo`) are written into it. Short commands run as written:
@@ -180,7 +181,6 @@ def test_the_module_map_lists_exactly_the_modules_of_tuner():
 
 # --- (c) the commands ----------------------------------------------------------------------
 
-PROGRAMS = ("make", ".venv/bin/")
 BARE = ("tuner", "python", "python3", "pytest")
 ASSIGNMENT = re.compile(r"^[A-Z_]+=\S")
 
@@ -228,6 +228,10 @@ def _commands() -> list[Command]:
                     setup.append(line)
                 elif _is_command(line):
                     found.append(Command(at, line, tuple(setup)))
+        for number, line in enumerate(document.read_text().splitlines(), 1):
+            # a command in the prose (not a program's name alone)
+            for inline in re.findall(r"`(\.venv/bin/[^` ]+ [^`]+)`", line):
+                found.append(Command(f"{_name(document)}:{number}", inline))
     return found
 
 
@@ -284,7 +288,7 @@ def _mode(command: Command, copy: Path) -> str:
         return "check"
     if "--help" in argv or "-h" in argv:
         return "run"
-    if program == "tuner" and argv[1] == "evaluate":
+    if program == "tuner" and argv[1:2] == ["evaluate"]:
         return "run"
     if program == "ruff":
         return "run"
@@ -404,7 +408,8 @@ def test_the_docs_examples_load(fresh_copy):
     for name in EXAMPLES:
         if not name.endswith(".toml"):
             continue  # a CSV is read by the file that names it
-        folder = next(f for f in loaders if name.startswith(f))
+        folder = next((f for f in loaders if name.startswith(f)), None)
+        assert folder, f"{name}: an example in a folder that no loader reads"
         code = f"{loaders[folder]}; load({str(fresh_copy / name)!r})"
         done = _run([str(fresh_copy / ".venv/bin/python"), "-c", code], fresh_copy)
         assert done.returncode == 0, f"{name}:\n{done.stderr[-3000:]}"
