@@ -47,8 +47,8 @@ from scipy import stats
 from tuner.experiment import load_experiment
 from tuner.search import batches
 from tuner.search.trials import best_trial, finished, simulations_used
-from tuner.simulation.evaluation import evaluate
 from tuner.simulation.cache import cache_dir
+from tuner.simulation.evaluation import evaluate
 from tuner.site.demand import Demand
 from tuner.site.intersection import INTERSECTION_FILE, load_intersection
 from tuner.site.profile import load_profile
