@@ -5,9 +5,14 @@ from __future__ import annotations
 import argparse
 import json
 import sys
+from collections.abc import Mapping
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 from tuner.errors import InputError, WorkerError, deliver_swallowed_interrupts, quiet_pool_tracker
+
+if TYPE_CHECKING:
+    from tuner.controllers.registry import Controller
 
 EPILOG = """examples:
   tuner run studies/quick.toml          # tune, robustness, report (make run)
@@ -16,7 +21,7 @@ EPILOG = """examples:
 """
 
 
-def _parameters_text(controllers) -> str:
+def _parameters_text(controllers: Mapping[str, Controller]) -> str:
     """Each controller's parameters with their units, one line each, for the help."""
     width = max(map(len, controllers)) + 2
     lines = [
@@ -27,7 +32,7 @@ def _parameters_text(controllers) -> str:
     return "\n".join(["parameters of each controller (--params name=value,...):", *lines])
 
 
-def _add_evaluate(subparsers) -> None:
+def _add_evaluate(subparsers: argparse._SubParsersAction[argparse.ArgumentParser]) -> None:
     from tuner.controllers.registry import CONTROLLERS
 
     parser = subparsers.add_parser(
@@ -92,7 +97,7 @@ def _add_evaluate(subparsers) -> None:
     parser.set_defaults(func=_evaluate)
 
 
-def _evaluate(args) -> None:
+def _evaluate(args: argparse.Namespace) -> None:
     from tuner.controllers.base import parse_params
     from tuner.simulation.estimators import QueueSource
     from tuner.simulation.evaluation import evaluate
@@ -125,8 +130,10 @@ def _evaluate(args) -> None:
             profile = load_profile(args.profile)
         except InputError as error:
             raise InputError(f"--profile: {error}") from None
-        scales = [1.0 if scale is None else scale for scale in (args.major_scale, args.minor_scale)]
-        demand = Demand(profile, args.arrivals or "random", *scales, args.horizon)
+        major_scale, minor_scale = (
+            1.0 if scale is None else scale for scale in (args.major_scale, args.minor_scale)
+        )
+        demand = Demand(profile, args.arrivals or "random", major_scale, minor_scale, args.horizon)
     source = QueueSource(args.queue_source, args.penetration)
     params = parse_params(args.params)
     result = evaluate(intersection, demand, args.controller, params, args.seed, source)

@@ -22,8 +22,10 @@ the file (an intersection) are relative to the file's folder.
 
 from __future__ import annotations
 
+import argparse
 import itertools
 import re
+from collections.abc import Sequence
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -102,6 +104,7 @@ class Parameter:
 
     def grid(self) -> list[float]:
         """The stepped values (a grid study's parameters all have a step)."""
+        assert self.step is not None, f"{self.name} has no step"
         n = int(round((self.high - self.low) / self.step))
         return [self.low + k * self.step for k in range(n + 1)]
 
@@ -131,12 +134,12 @@ class Study:
     ties: tuple[tuple[str, str], ...] = ()
     stop: str = "trials"  # or "converged" (`tuner.search.stopping`), `trials` the cap
 
-    def with_ties(self, sampled: dict) -> dict:
+    def with_ties(self, sampled: dict[str, float]) -> dict[str, float]:
         """A trial's parameters with the tied ones filled in."""
         return sampled | {tied: sampled[source] for tied, source in self.ties}
 
     @property
-    def paper_params(self) -> dict | None:
+    def paper_params(self) -> dict[str, float] | None:
         return None if self.profile is None else self.profile.paper_optimum.get(self.controller)
 
 
@@ -231,7 +234,7 @@ class Experiment:
         raise InputError(f"--only: no study named {name!r} in {self.path.name}; known: {known}")
 
 
-def add_root_argument(parser, help: str = ROOT_HELP) -> None:
+def add_root_argument(parser: argparse.ArgumentParser, help: str = ROOT_HELP) -> None:
     """The `--root DIR` option of every command that reads or writes outputs."""
     parser.add_argument("--root", type=Path, metavar="DIR", help=help)
 
@@ -268,7 +271,7 @@ def _space(
     space: Table | None,
     controller: str,
     sampler: str,
-    context,
+    context: registry.Context,
     where: str,
     ties: tuple[tuple[str, str], ...] = (),
 ) -> tuple[Parameter, ...]:
@@ -335,7 +338,10 @@ def _space(
 
 
 def _study(
-    table: Table, training_seeds, intersection: Intersection | NetworkSite, site_name: str
+    table: Table,
+    training_seeds: tuple[int, ...],
+    intersection: Intersection | NetworkSite,
+    site_name: str,
 ) -> Study:
     controller = table.string("controller", choices=registry.CONTROLLERS)
     table.check(
@@ -344,6 +350,8 @@ def _study(
         f"{controller} is computed, not tuned",
         f"drop the study and list {controller} in robustness.controllers",
     )
+    profile: Profile | None = None
+    demand: Demand | None = None
     if isinstance(intersection, NetworkSite):
         for key in ("profile", "arrivals"):
             table.check(
@@ -359,7 +367,6 @@ def _study(
             f"{controller} runs the network's own program here: nothing to tune",
             f"drop the study and list {controller} in robustness.controllers",
         )
-        profile, demand = None, None
     else:
         profile = table.located("profile", load_profile, table.string("profile"))
         demand = Demand(profile)
@@ -431,7 +438,10 @@ def _held_out(rob: Table, training_seeds: tuple[int, ...]) -> tuple[tuple[int, .
 
 
 def _robustness(
-    rob: Table, training_seeds: tuple[int, ...], studies, intersection: Intersection
+    rob: Table,
+    training_seeds: tuple[int, ...],
+    studies: Sequence[Study],
+    intersection: Intersection,
 ) -> Robustness:
     rob.allow(ROBUSTNESS_FIELDS)
     seeds, until = _held_out(rob, training_seeds)
@@ -468,7 +478,9 @@ def _robustness(
     )
 
 
-def _stage_controllers(rob: Table, studies, intersection: Intersection) -> tuple[str, ...]:
+def _stage_controllers(
+    rob: Table, studies: Sequence[Study], intersection: Intersection | NetworkSite
+) -> tuple[str, ...]:
     """The stage's controllers: `robustness.controllers`, or every studied one; a
     computed one (Webster) must make a plan for every profile."""
     studied = {s.controller for s in studies}
@@ -489,9 +501,8 @@ def _stage_controllers(rob: Table, studies, intersection: Intersection) -> tuple
             if not tuned:
                 profile = next(s.profile for s in studies if s.demand == demand)
                 try:
-                    context = controller_context(
-                        intersection, profile and Demand(profile), controller
-                    )
+                    designed_on = None if profile is None else Demand(profile)
+                    context = controller_context(intersection, designed_on, controller)
                     registry.get(controller).validate({}, context)
                 except InputError as error:
                     raise rob.error("controllers", f"{controller} on {demand}: {error}") from None
@@ -563,7 +574,10 @@ def load_experiment(path: Path | str, root: Path | str | None = None) -> Experim
 
 
 def _site_robustness(
-    table: Table, training_seeds, studies, intersection: Intersection | NetworkSite
+    table: Table,
+    training_seeds: tuple[int, ...],
+    studies: Sequence[Study],
+    intersection: Intersection | NetworkSite,
 ) -> Robustness:
     if not isinstance(intersection, NetworkSite):
         return _robustness(table.table("robustness"), training_seeds, studies, intersection)

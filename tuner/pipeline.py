@@ -20,7 +20,8 @@ import argparse
 import os
 from pathlib import Path
 
-from tuner.experiment import add_root_argument, load_experiment
+from tuner.experiment import Experiment, Study, add_root_argument, load_experiment
+from tuner.site.intersection import Intersection
 from tuner.stages import robustness
 
 
@@ -61,15 +62,15 @@ def run_experiment(
         print(f"[2/{stages}] robustness stage" + (f" on {cluster}" if cluster else ""), flush=True)
         robustness.run_robustness(experiment, "best", jobs=jobs, storage=storage, cluster=cluster)
     if settings:
+        intersection = experiment.intersection
+        assert isinstance(intersection, Intersection), "a network site has no [estimation]"
         out_dir = experiment.estimation_dir
-        if estimation.is_current(
-            out_dir, experiment.intersection, settings.seeds, settings.horizon_s
-        ):
+        if estimation.is_current(out_dir, intersection, settings.seeds, settings.horizon_s):
             print("[3/4] queue-estimator experiment: its tables are current", flush=True)
         else:
             print("[3/4] queue-estimator experiment, for the report", flush=True)
             estimation.run_estimation(
-                experiment.intersection, out_dir, settings.seeds, settings.horizon_s, jobs
+                intersection, out_dir, settings.seeds, settings.horizon_s, jobs
             )
     print(f"[{stages}/{stages}] report", flush=True)
     report_path = build_report(experiment, storage)
@@ -77,14 +78,14 @@ def run_experiment(
     return report_path
 
 
-def _incomplete(experiment, storage: str | None) -> list:
+def _incomplete(experiment: Experiment, storage: str | None) -> list[Study]:
     """The studies short of their trial target."""
     from tuner.stages import tuning
 
     return [s for s in experiment.studies if not tuning.is_complete(experiment, s, storage)]
 
 
-def add_parser(subparsers) -> None:
+def add_parser(subparsers: argparse._SubParsersAction[argparse.ArgumentParser]) -> None:
     parser = subparsers.add_parser(
         "run",
         help="tune, robustness and report in order, skipping whatever is complete",

@@ -24,6 +24,7 @@ import json
 import statistics as stats
 from dataclasses import dataclass
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 from tuner.config import Table, as_written, read_toml
 from tuner.errors import InputError
@@ -47,6 +48,13 @@ from tuner.stages.calibration_targets import (
     objective_value,
     simulate,
 )
+
+if TYPE_CHECKING:  # imported lazily: optuna costs half a second at start-up
+    from multiprocessing.synchronize import Lock
+
+    import optuna
+
+    from tuner.search.postgres import StudyLock
 
 ROOT_HELP = (
     "the directory for outputs: ROOT/scenarios/intersections/<output>.toml with its "
@@ -130,7 +138,7 @@ class Calibration:
         """Held-out scores of every target and validation row, beside the output."""
         return self.output.with_suffix(".scores.csv")
 
-    def settings(self, params: dict) -> Intersection:
+    def settings(self, params: dict[str, float]) -> Intersection:
         """The base intersection with a trial's step length and vType attributes."""
         sim = self.base.simulation
         vehicle = {**sim.vehicle, **{k: v for k, v in params.items() if k != STEP}}
@@ -209,7 +217,7 @@ def load_calibration(path: Path | str, root: Path | str | None = None) -> Calibr
     base_name = table.string("base")
     base = table.located("base", load_intersection, intersection_path(base_name, path.parent))
     targets = load_targets(_input(table, "targets", path.parent), base)
-    validation = ()
+    validation: tuple[Target, ...] = ()
     if "validation" in table:
         validation = load_targets(_input(table, "validation", path.parent), base)
     output_text = table.string("output")
@@ -273,15 +281,15 @@ def load_calibration(path: Path | str, root: Path | str | None = None) -> Calibr
 class CalibrationObjective(TrialObjective):
     """A trial: every target's simulation on every training seed, seed by seed."""
 
-    def __init__(self, calibration: Calibration, lock=None):
+    def __init__(self, calibration: Calibration, lock: Lock | StudyLock | None = None) -> None:
         super().__init__(calibration.pruner, lock)
         self.calibration = calibration
         self.groups = groups(calibration.targets)
         self.intersection: Intersection | None = None
         self.simulated: dict[int, list[float]] = {}
 
-    def suggest(self, trial) -> dict:
-        params = {}
+    def suggest(self, trial: optuna.Trial) -> dict[str, float]:
+        params: dict[str, float] = {}
         for d in self.calibration.dimensions:
             if d.choices:
                 params[d.name] = trial.suggest_categorical(d.name, list(d.choices))
@@ -295,6 +303,7 @@ class CalibrationObjective(TrialObjective):
         return [(seed, key) for seed in self.calibration.training_seeds for key in self.groups]
 
     def run(self, params: dict, instance: tuple[int, tuple]) -> tuple[float, int]:
+        assert self.intersection is not None, "suggest sets the trial's intersection"
         seed, key = instance
         indices = self.groups[key]
         targets = [self.calibration.targets[i] for i in indices]
@@ -303,7 +312,7 @@ class CalibrationObjective(TrialObjective):
             self.simulated.setdefault(i, []).append(value)
         return objective_value(targets, values, self.calibration.objective), 1
 
-    def value(self, trial, done: list) -> float:
+    def value(self, trial: optuna.Trial, done: list) -> float:
         targets = self.calibration.targets
         measured = [i for i in range(len(targets)) if i in self.simulated]
         means = [stats.fmean(self.simulated[i]) for i in measured]
@@ -315,22 +324,18 @@ class CalibrationObjective(TrialObjective):
 class CalibrationSearch(Search):
     """The calibration study, for the trial engine of `tuner.search.engine`."""
 
-    calibration: Calibration
-
-    @property
-    def study(self) -> Calibration:
-        return self.calibration
+    study: Calibration
 
     @property
     def owner(self) -> str:
-        return self.calibration.name
+        return self.study.name
 
     @property
     def unit(self) -> str:
-        return {"rms": "RMS", "mean_abs": "mean |error|"}[self.calibration.objective]
+        return {"rms": "RMS", "mean_abs": "mean |error|"}[self.study.objective]
 
     def config(self) -> dict:
-        c = self.calibration
+        c = self.study
         config = {
             # as before [evaluation] existed, its own [calibration] record left out
             "base": digest({**c.base.record(), "calibration": {}}),
@@ -342,12 +347,12 @@ class CalibrationSearch(Search):
         }
         return json.loads(json.dumps(config))  # as stored: tuples become lists
 
-    def objective(self, lock=None) -> CalibrationObjective:
-        return CalibrationObjective(self.calibration, lock)
+    def objective(self, lock: Lock | StudyLock | None = None) -> CalibrationObjective:
+        return CalibrationObjective(self.study, lock)
 
-    def enqueue(self, optuna_study) -> None:
+    def enqueue(self, optuna_study: optuna.Study) -> None:
         """The file's `[start]` point, once."""
-        start = dict(self.calibration.start)
+        start = dict(self.study.start)
         if not start or any(t.user_attrs.get("start") for t in optuna_study.get_trials()):
             return
         optuna_study.enqueue_trial(start, user_attrs={"start": True})
@@ -356,7 +361,9 @@ class CalibrationSearch(Search):
 # ---------------------------------------------------------------- output
 
 
-def write_intersection(calibration: Calibration, params: dict, provenance: dict) -> Path:
+def write_intersection(
+    calibration: Calibration, params: dict[str, float], provenance: dict
+) -> Path:
     """The calibrated intersection: the base file's site with the best settings."""
     import tomli_w
 
@@ -400,7 +407,7 @@ def calibrate(
     )
     outcome = run_search(CalibrationSearch(calibration), url, jobs, trials)
     print(outcome.line(), flush=True)
-    if outcome.best_params is None:
+    if outcome.best_params is None or outcome.best_value is None:
         raise InputError(
             f"calibration {calibration.name!r}: no trial ran every simulation; raise --trials"
         )
@@ -439,7 +446,7 @@ def calibrate(
     return path
 
 
-def add_parser(subparsers) -> None:
+def add_parser(subparsers: argparse._SubParsersAction[argparse.ArgumentParser]) -> None:
     parser = subparsers.add_parser(
         "calibrate",
         help="fit the intersection's SUMO settings (step length, vType) to observed values",
@@ -484,7 +491,7 @@ def add_parser(subparsers) -> None:
     parser.set_defaults(func=_main)
 
 
-def _main(args) -> None:
+def _main(args: argparse.Namespace) -> None:
     calibration = load_calibration(args.calibration, args.root)
     if args.score_area is not None:
         for name in ("trials", "storage"):

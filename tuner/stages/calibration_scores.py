@@ -12,6 +12,7 @@ import json
 import statistics as stats
 import sys
 from pathlib import Path
+from typing import Protocol
 
 from tuner.errors import InputError, ignore_ctrl_c_in_worker, workers_ignore_ctrl_c
 from tuner.paths import digest, shown
@@ -21,20 +22,41 @@ from tuner.site.intersection import (
     Intersection,
     load_intersection,
 )
-from tuner.stages.calibration_targets import groups, relative_error, simulate
+from tuner.stages.calibration_targets import Target, groups, relative_error, simulate
 
 
-def _heldout_task(intersection, targets, seed, horizon_s):
+class Scored(Protocol):
+    """What scoring reads of a calibration (a `tuner.stages.calibration.Calibration`,
+    whose module imports this one)."""
+
+    @property
+    def path(self) -> Path: ...
+    @property
+    def targets(self) -> tuple[Target, ...]: ...
+    @property
+    def validation(self) -> tuple[Target, ...]: ...
+    @property
+    def output(self) -> Path: ...
+    @property
+    def heldout_seeds(self) -> tuple[int, ...]: ...
+    @property
+    def horizon_s(self) -> float | None: ...
+    @property
+    def scores_path(self) -> Path: ...
+
+
+def _heldout_task(
+    intersection: Intersection, targets: list[Target], seed: int, horizon_s: float | None
+) -> tuple[int, tuple, list[float]]:
     ignore_ctrl_c_in_worker()
     return seed, targets[0].run_key, simulate(intersection, targets, seed, horizon_s)
 
 
-def score(calibration, intersection: Intersection, jobs: int) -> list[dict]:
-    """Every target and validation row of `calibration` (a `tuner.stages.calibration.
-    Calibration`) on the held-out seeds: observed, simulated
-    mean with a 95 % t-interval over seeds, relative error, and the intersection's
-    evaluation area. Each run is appended
-    to a journal as it finishes, so an interrupted scoring resumes."""
+def score(calibration: Scored, intersection: Intersection, jobs: int) -> list[dict]:
+    """Every target and validation row of `calibration` on the held-out seeds: observed,
+    simulated mean with a 95 % t-interval over seeds, relative error, and the
+    intersection's evaluation area. Each run is appended to a journal as it finishes,
+    so an interrupted scoring resumes."""
     from joblib import Parallel, delayed
     from tqdm import tqdm
 
@@ -156,7 +178,7 @@ def write_scores(path: Path, scores: list[dict]) -> Path:
     return path
 
 
-def summary(scores: list[dict]) -> dict:
+def summary(scores: list[dict]) -> dict[str, float]:
     """Median and largest absolute relative error of the calibration delays."""
     delays = [
         abs(r["error_pct"])
@@ -171,7 +193,7 @@ def summary(scores: list[dict]) -> dict:
     }
 
 
-def score_area(calibration, area: str, jobs: int = 1) -> Path:
+def score_area(calibration: Scored, area: str, jobs: int = 1) -> Path:
     """Score the calibrated intersection already written, no search, on the
     held-out seeds it records, in evaluation area `area`: its scores file in its
     own area, `area_scores_path` in another."""

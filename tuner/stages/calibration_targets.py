@@ -24,8 +24,10 @@ from __future__ import annotations
 
 import math
 import statistics as stats
+from collections.abc import Sequence
 from dataclasses import dataclass
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 from tuner.config import Table, read_csv
 from tuner.controllers.actuated import make_policy
@@ -35,6 +37,9 @@ from tuner.site.demand import ARRIVALS, Demand
 from tuner.site.intersection import Intersection
 from tuner.site.profile import Profile, load_profile
 from tuner.vocabulary import RUN_MEASURES, STREET_ROWS, STREETS
+
+if TYPE_CHECKING:
+    from tuner.simulation.evaluation import Evaluation
 
 SATURATION_FLOW = "saturation_flow_veh_h"
 # Per-run measures (tuner.simulation.measures.StreetMeasures), and the stop-line saturation flow.
@@ -81,6 +86,7 @@ class Target:
         """Targets with one run key are measured from one simulation per seed."""
         if self.measure == SATURATION_FLOW:
             return (SATURATION_FLOW,)
+        assert self.profile is not None, "every target but the saturation flow has a profile"
         return (
             self.profile.name,
             self.major_scale,
@@ -151,7 +157,9 @@ def _target(row: Table, base: Intersection, profiles: dict[str, Profile]) -> Tar
     )
 
 
-def _check_period(row: Table, begin_s, end_s, measure: str, profile: Profile) -> None:
+def _check_period(
+    row: Table, begin_s: float | None, end_s: float | None, measure: str, profile: Profile
+) -> None:
     from tuner.simulation.measures import TIME_SERIES_BIN_S
 
     row.check(
@@ -159,12 +167,8 @@ def _check_period(row: Table, begin_s, end_s, measure: str, profile: Profile) ->
         "begin_s",
         f"a period applies to {', '.join(PERIOD_MEASURES)}, not {measure}",
     )
-    both = begin_s is not None and end_s is not None
-    row.check(
-        both and begin_s < end_s <= profile.duration_s,
-        "end_s",
-        f"give 0 <= begin_s < end_s <= {profile.duration_s:g}",
-    )
+    if begin_s is None or end_s is None or not begin_s < end_s <= profile.duration_s:
+        raise row.error("end_s", f"give 0 <= begin_s < end_s <= {profile.duration_s:g}")
     for name, t in (("begin_s", begin_s), ("end_s", end_s)):
         row.check(
             float(t / TIME_SERIES_BIN_S).is_integer(),
@@ -191,20 +195,23 @@ def simulate(
     first = targets[0]
     if first.measure == SATURATION_FLOW:
         return [measure_saturation_flow(intersection, seeds=[seed])] * len(targets)
+    assert first.profile is not None, "every target but the saturation flow has a profile"
     demand = Demand(first.profile, first.arrivals, first.major_scale, first.minor_scale, horizon_s)
     result = evaluate(intersection, demand, first.controller, dict(first.params), seed)
     return [_value(result, t) for t in targets]
 
 
-def _value(result, target: Target) -> float:
-    if target.begin_s is None:
+def _value(result: Evaluation, target: Target) -> float:
+    begin_s, end_s = target.begin_s, target.end_s
+    if begin_s is None:
         measures = result.overall if target.street == "overall" else result.streets[target.street]
         return float(getattr(measures, target.measure))
+    assert end_s is not None, "a period has both ends"
     bins = [
         row
         for row in result.time_series
         if (target.street == "overall" or row["street"] == target.street)
-        and target.begin_s <= row["begin_s"] < target.end_s
+        and begin_s <= row["begin_s"] < end_s
     ]
     if target.measure == "vehicles":
         return float(sum(row["vehicles"] for row in bins))
@@ -219,7 +226,9 @@ def relative_error(simulated: float, observed: float) -> float:
     return simulated / observed - 1.0
 
 
-def objective_value(targets, values: list[float], objective: str = "rms") -> float:
+def objective_value(
+    targets: Sequence[Target], values: list[float], objective: str = "rms"
+) -> float:
     """The weighted RMS (or mean absolute) relative error of simulated values."""
     total = sum(t.weight for t in targets)
     if total <= 0:

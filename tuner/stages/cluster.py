@@ -20,8 +20,20 @@ import functools
 import pickle
 import uuid
 from collections.abc import Callable
+from typing import TYPE_CHECKING, TypeVar
 
 from tuner.errors import InputError, WorkerError
+
+if TYPE_CHECKING:
+    from distributed import Client
+
+    from tuner.experiment import Experiment
+    from tuner.site.intersection import Intersection
+    from tuner.site.network_site import NetworkSite
+    from tuner.site.profile import Profile
+    from tuner.stages.results import Run
+
+Result = TypeVar("Result")
 
 CONNECT_TIMEOUT_S = 10
 
@@ -42,11 +54,11 @@ def _crosses(error: BaseException | None) -> bool:
     return True
 
 
-def plain_errors(function: Callable) -> Callable:
+def plain_errors(function: Callable[..., Result]) -> Callable[..., Result]:
     """`function`, raising TaskError with the text of an exception that would not pickle."""
 
     @functools.wraps(function)
-    def task(*args):
+    def task(*args: object) -> Result:
         try:
             return function(*args)
         except Exception as error:  # noqa: BLE001 - re-raised as it is, or as its text
@@ -58,7 +70,7 @@ def plain_errors(function: Callable) -> Callable:
     return task
 
 
-def connect(address: str):
+def connect(address: str) -> Client:
     """A client of the scheduler at `address`, whose workers run one thread each;
     InputError naming the fix otherwise."""
     from distributed import Client
@@ -84,12 +96,21 @@ def connect(address: str):
     return client
 
 
-def workers(client) -> int:
+def workers(client: Client) -> int:
     """The cluster's worker processes now (for the stage's summary)."""
     return len(client.nthreads())
 
 
-def execute(client, simulate: Callable, experiment, runs: list, on_result: Callable) -> None:
+def execute(
+    client: Client,
+    simulate: Callable[
+        [Intersection | NetworkSite, Profile | None, float | None, Run],
+        tuple[Run, dict, float, float],
+    ],
+    experiment: Experiment,
+    runs: list[Run],
+    on_result: Callable[[Run, dict, float, float], None],
+) -> None:
     """`robustness.execute` on the cluster: `simulate(intersection, profile,
     horizon_s, run)` each of `runs` on its workers and call `on_result(run,
     details, wall_s, cpu_s)` here as each finishes (in any order). An exception

@@ -29,6 +29,7 @@ import json
 import os
 import sys
 import warnings
+from collections.abc import Sequence
 from pathlib import Path
 
 import numpy as np
@@ -46,6 +47,7 @@ from tuner.simulation.network import build_scenario
 from tuner.simulation.saturation import saturation_flow_veh_h
 from tuner.site.demand import Demand
 from tuner.site.intersection import Intersection, simulated_settings
+from tuner.site.network_site import NetworkSite
 from tuner.site.profile import Profile
 
 RHOS = (0.5, 0.6, 0.7, 0.8, 0.88, 0.985)
@@ -65,7 +67,12 @@ def green_for_capacity_s(saturation_veh_h: float) -> float:
 
 
 def observe(
-    intersection, rho: float, seed: int, green_s: float, horizon_s: float, penetrations=PENETRATIONS
+    intersection: Intersection,
+    rho: float,
+    seed: int,
+    green_s: float,
+    horizon_s: float,
+    penetrations: Sequence[float] = PENETRATIONS,
 ) -> pd.DataFrame:
     """One run: a row per end of red and penetration rate, with every estimate."""
     from tuner.simulation.loop import observe_fixed_time_queues
@@ -162,7 +169,7 @@ def is_current(out_dir: Path, intersection: Intersection, seeds: int, horizon_s:
     return stored == _as_stored(_settings(intersection, seeds, horizon_s))
 
 
-def _read_json(path: Path):
+def _read_json(path: Path) -> object:
     try:
         return json.loads(path.read_text())
     except (OSError, ValueError):
@@ -201,7 +208,9 @@ def _read_run(path: Path) -> pd.DataFrame:
     return pd.read_csv(path, engine="python")
 
 
-def _observe_run(intersection, rho: float, seed: int, green_s: float, horizon_s: float):
+def _observe_run(
+    intersection: Intersection, rho: float, seed: int, green_s: float, horizon_s: float
+) -> tuple[float, int, pd.DataFrame]:
     """Worker: one run, and which it was."""
     return rho, seed, observe(intersection, rho, seed, green_s, horizon_s)
 
@@ -287,7 +296,7 @@ def run_estimation(
     return paths
 
 
-def add_parser(subparsers) -> None:
+def add_parser(subparsers: argparse._SubParsersAction[argparse.ArgumentParser]) -> None:
     parser = subparsers.add_parser(
         "estimation",
         help="reproduce the paper's queue-estimator experiment (Table 3, errors against p)",
@@ -319,11 +328,12 @@ def add_parser(subparsers) -> None:
     parser.set_defaults(func=_command)
 
 
-def _command(args) -> None:
+def _command(args: argparse.Namespace) -> None:
     from tuner.experiment import Estimation, load_experiment
 
     experiment = load_experiment(args.experiment, args.root)
-    if experiment.on_network_site:
+    intersection = experiment.intersection
+    if isinstance(intersection, NetworkSite):
         raise InputError(
             f"{experiment.path.name}: the queue-estimator experiment runs on the "
             "paper's one-lane approaches, and "
@@ -332,7 +342,7 @@ def _command(args) -> None:
         )
     settings = experiment.estimation or Estimation()
     run_estimation(
-        experiment.intersection,
+        intersection,
         experiment.estimation_dir if args.out is None else args.out,
         settings.seeds if args.seeds is None else args.seeds,
         settings.horizon_s if args.horizon is None else args.horizon,

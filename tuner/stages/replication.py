@@ -16,8 +16,12 @@ from __future__ import annotations
 import math
 import statistics
 from collections.abc import Sequence
+from typing import TYPE_CHECKING
 
 from scipy import stats
+
+if TYPE_CHECKING:
+    import pandas as pd
 
 SEED_BATCH = 5  # paired seeds added to an undecided cell at a time
 DECIDED_FRACTION = 0.02  # of the baseline's mean delay: the equivalence margin
@@ -39,7 +43,7 @@ def steps(seeds: Sequence[int]) -> list[tuple[int, ...]]:
     return [tuple(seeds[k : k + SEED_BATCH]) for k in range(0, len(seeds), SEED_BATCH)]
 
 
-def undecided(rows, cells: set[tuple], seeds: set[int], baseline: str) -> set[tuple]:
+def undecided(rows: pd.DataFrame, cells: set[tuple], seeds: set[int], baseline: str) -> set[tuple]:
     """Of `cells`, those not decided on `seeds`; `rows` are the stage's overall rows
     (`results.load_results`, street "overall"), a cell keyed by `CELL`."""
     mine = rows[rows["seed"].isin(seeds)]

@@ -27,11 +27,17 @@ import sqlite3
 import time
 from dataclasses import dataclass
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 from tuner.errors import InputError
 from tuner.paths import shown
 from tuner.simulation.estimators import TRUE_QUEUES, QueueSource
 from tuner.vocabulary import RUN_MEASURES, STREET_ROWS
+
+if TYPE_CHECKING:
+    import pandas as pd
+
+    from tuner.experiment import Experiment
 
 MEASURES = RUN_MEASURES
 KEY = (
@@ -100,7 +106,7 @@ class Run:
     arrivals: str
     controller: str
     params_source: str
-    params: dict
+    params: dict[str, float]
     seed: int
     estimator: str = "true"  # where QL's queues come from: true counts or a CV estimator
     penetration: float = 1.0  # CV penetration rate for an estimator
@@ -138,7 +144,7 @@ class Run:
         return QueueSource(self.estimator, self.penetration) != TRUE_QUEUES
 
 
-def results_path(experiment) -> Path:
+def results_path(experiment: Experiment) -> Path:
     return Path(experiment.results_dir) / DB_NAME
 
 
@@ -163,7 +169,7 @@ def _changed_settings(stored: dict, config: dict) -> list[str]:
     return _differences(stored, json.loads(json.dumps(config)), "")
 
 
-def _differences(old, new, name: str) -> list[str]:
+def _differences(old: object, new: object, name: str) -> list[str]:
     if isinstance(old, dict) and isinstance(new, dict):
         return [
             changed
@@ -231,11 +237,11 @@ def check_identity(path: Path, name: str, config: dict, frozen: dict) -> bool:
         for source, params in sources.items():
             old = stored_frozen.get(profile, {}).get(source)
             if old is not None and old != params:
-                changed = "; ".join(
+                changes = "; ".join(
                     f"{c} {old.get(c)} now {params[c]}" for c in params if old.get(c) != params[c]
                 )
                 raise InputError(
-                    f"{where}: holds {profile} runs with other {source} parameters ({changed}); "
+                    f"{where}: holds {profile} runs with other {source} parameters ({changes}); "
                     "move the file away to start afresh"
                 )
     return True
@@ -359,7 +365,7 @@ def save_saturation_flow(conn: sqlite3.Connection, record: dict) -> None:
 # --------------------------------------------------------------------------- reading
 
 
-def connect(experiment) -> sqlite3.Connection:
+def connect(experiment: Experiment) -> sqlite3.Connection:
     """A read-only connection to this experiment's results; InputError when the
     stage has not run or the file is another experiment's or another schema's."""
     path = results_path(experiment)
@@ -378,7 +384,7 @@ def connect(experiment) -> sqlite3.Connection:
     return _read_only(path)
 
 
-def saturation_flow_veh_h(experiment) -> float | None:
+def saturation_flow_veh_h(experiment: Experiment) -> float | None:
     """The stop-line saturation flow (veh/h per lane) the robustness stage stored
     for this experiment's intersection; None before the stage has stored one.
     InputError as `connect` for a file of another experiment or schema."""
@@ -392,7 +398,7 @@ def saturation_flow_veh_h(experiment) -> float | None:
     return None if record is None else float(json.loads(record)["veh_h"])
 
 
-def load_results(experiment, sweep: bool = False):
+def load_results(experiment: Experiment, sweep: bool = False) -> pd.DataFrame:
     """Every saved main-stage run (true queues) as a pandas DataFrame, one row
     per run and street; ``sweep=True``: the penetration sweep's runs instead
     (`load_sweep`).
@@ -423,7 +429,7 @@ def load_results(experiment, sweep: bool = False):
     return df
 
 
-def load_sweep(experiment):
+def load_sweep(experiment: Experiment) -> pd.DataFrame:
     """The penetration sweep's runs (QL-B from CV estimates), one row per run and
     street: the columns of `SWEEP_COLUMNS` (`COLUMNS` plus estimator and
     penetration). Empty (with those columns) when the stage has no sweep runs;
@@ -443,7 +449,7 @@ def load_sweep(experiment):
 
 
 def load_run(
-    experiment,
+    experiment: Experiment,
     profile: str,
     scenario: str,
     arrivals: str,

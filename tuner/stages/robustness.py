@@ -45,25 +45,33 @@ import argparse
 import functools
 import json
 import os
+import sqlite3
 import sys
 import time
 import warnings
 from collections.abc import Callable
 from dataclasses import dataclass
 from pathlib import Path
+from typing import Protocol
 
 from tuner.controllers import registry
 from tuner.errors import InputError, ignore_ctrl_c_in_worker, workers_ignore_ctrl_c
-from tuner.experiment import add_root_argument
+from tuner.experiment import Experiment, Study, add_root_argument
 from tuner.paths import shown
 from tuner.simulation.saturation import saturation_flow
-from tuner.site.intersection import simulated_settings
+from tuner.site.intersection import Intersection, simulated_settings
+from tuner.site.network_site import NetworkSite
+from tuner.site.profile import Profile
 from tuner.stages import cluster as dask_cluster
 from tuner.stages import replication, results
 from tuner.stages.results import Run
 from tuner.vocabulary import SITE_SCENARIO, is_base, profile_numbers, scenarios
 
 PARAMS_SOURCES = ("best", "paper")
+# {profile: {params_source: {controller: parameters}}}: the parameters the stage runs
+Frozen = dict[str, dict[str, dict[str, dict[str, float]]]]
+# a run's result as it arrives: (run, details, wall_s, cpu_s)
+OnResult = Callable[[Run, dict, float, float], None]
 
 
 # --------------------------------------------------------------------------- the plan
@@ -74,14 +82,14 @@ def _check_params_mode(params: str) -> None:
         raise InputError(f"--params: must be best or paper, got {params!r}")
 
 
-def _studies_by_profile(experiment) -> dict[str, dict]:
+def _studies_by_profile(experiment: Experiment) -> dict[str, dict[str, Study]]:
     """{profile: {controller: study}} for the stage's tuned controllers."""
     if registry.BASELINE not in experiment.robustness.controllers:
         raise InputError(
             f"{experiment.path.name}: robustness.controllers: the baseline {registry.BASELINE} "
             "is missing: the stage compares every controller with it; add its studies"
         )
-    by_profile: dict[str, dict] = {name: {} for name in experiment.demands}
+    by_profile: dict[str, dict[str, Study]] = {name: {} for name in experiment.demands}
     for study in experiment.studies:
         if study.controller not in experiment.robustness.controllers:
             continue
@@ -105,15 +113,15 @@ def _studies_by_profile(experiment) -> dict[str, dict]:
     return by_profile
 
 
-def _best_params(experiment, study, storage: str | None) -> dict:
+def _best_params(experiment: Experiment, study: Study, storage: str | None) -> dict[str, float]:
     from tuner.stages.tuning import best_params
 
     return dict(best_params(experiment, study, storage))
 
 
 def frozen_params(
-    experiment, params: str = "best", storage: str | None = None
-) -> dict[str, dict[str, dict]]:
+    experiment: Experiment, params: str = "best", storage: str | None = None
+) -> Frozen:
     """{profile: {params_source: {controller: parameters}}} for the stage.
 
     ``params="paper"``: the profiles' Table 4 optimum under "paper", for the
@@ -126,11 +134,13 @@ def frozen_params(
     """
     _check_params_mode(params)
     controllers = experiment.robustness.controllers
-    computed = {c: {} for c in controllers if not registry.get(c).tuned_on(experiment.intersection)}
-    frozen: dict[str, dict[str, dict]] = {}
+    computed: dict[str, dict[str, float]] = {
+        c: {} for c in controllers if not registry.get(c).tuned_on(experiment.intersection)
+    }
+    frozen: Frozen = {}
     for profile, slot in _studies_by_profile(experiment).items():
-        paper = {c: dict(slot[c].paper_params) for c in slot if slot[c].paper_params}
-        sources: dict[str, dict] = {}
+        paper = {c: dict(study.paper_params) for c, study in slot.items() if study.paper_params}
+        sources: dict[str, dict[str, dict[str, float]]] = {}
         if params == "best":
             tuned = {c: _best_params(experiment, slot[c], storage) for c in slot}
             sources["best"] = tuned | computed
@@ -151,7 +161,7 @@ def frozen_params(
     return frozen
 
 
-def sweep_scenarios(experiment) -> list[tuple[str, str, float, float]]:
+def sweep_scenarios(experiment: Experiment) -> list[tuple[str, str, float, float]]:
     """The penetration sweep's scenarios present in the experiment:
     (profile, label, major_scale, minor_scale), in the order of
     ``robustness.sweep_scenarios``; a label whose profile number is not in the
@@ -171,7 +181,7 @@ def sweep_scenarios(experiment) -> list[tuple[str, str, float, float]]:
     return found
 
 
-def sweep_config(experiment) -> dict | None:
+def sweep_config(experiment: Experiment) -> dict | None:
     """The sweep's settings as hashed into the identity (None: no sweep runs)."""
     found = sweep_scenarios(experiment)
     if not found:
@@ -184,7 +194,12 @@ def sweep_config(experiment) -> dict | None:
     }
 
 
-def plan(experiment, params: str = "best", seeds: int | None = None, frozen=None) -> list[Run]:
+def plan(
+    experiment: Experiment,
+    params: str = "best",
+    seeds: int | None = None,
+    frozen: Frozen | None = None,
+) -> list[Run]:
     """Every run of the stage, pairs of controllers adjacent, then the penetration
     sweep (QL-B only, the stage's own params source, from CV estimates at each rate).
 
@@ -251,7 +266,7 @@ def plan(experiment, params: str = "best", seeds: int | None = None, frozen=None
     return runs
 
 
-def needed(experiment, params: str, frozen, done: set[tuple]) -> list[Run]:
+def needed(experiment: Experiment, params: str, frozen: Frozen, done: set[tuple]) -> list[Run]:
     """With `seeds.until = "decided"` (`tuner.stages.replication`): the runs the
     stage needs so far, batch of seeds by batch, each batch only for the cells
     still undecided on the batches before; stops at the first batch not yet done."""
@@ -277,7 +292,7 @@ def _cell(run: Run) -> tuple:
     return tuple(getattr(run, key) for key in replication.CELL)
 
 
-def _scenarios(experiment, demand: str) -> list[tuple[str, float, float]]:
+def _scenarios(experiment: Experiment, demand: str) -> list[tuple[str, float, float]]:
     """A demand's scenarios (label, major_scale, minor_scale): a profile's five; a
     network site's own demand ("own"), and with a perturbation its two street groups
     scaled as the paper's streets are ("own-1" ... "own-4"; major: the first group)."""
@@ -294,7 +309,7 @@ def _scenarios(experiment, demand: str) -> list[tuple[str, float, float]]:
     return scenarios(number, experiment.robustness.perturbation)
 
 
-def _config(experiment) -> dict:
+def _config(experiment: Experiment) -> dict:
     """Everything but the frozen parameters that changes the stage's results,
     for the identity hash."""
     profiles = {}
@@ -314,7 +329,11 @@ def _config(experiment) -> dict:
         "profiles": profiles,
         "intersection": simulated_settings(experiment.intersection),
         "sweep": sweep_config(experiment),
-        **({"groups": experiment.intersection.groups} if experiment.on_network_site else {}),
+        **(
+            {"groups": experiment.intersection.groups}
+            if isinstance(experiment.intersection, NetworkSite)
+            else {}
+        ),
     }
 
 
@@ -336,7 +355,7 @@ class StageSummary:
 
 
 def run_robustness(
-    experiment,
+    experiment: Experiment,
     params: str = "best",
     seeds: int | None = None,
     jobs: int | None = None,
@@ -375,8 +394,9 @@ def run_robustness(
     conn = results.open_for_writing(path, experiment.name, config, frozen, initialised)
     start = time.perf_counter()
     try:
-        if not experiment.on_network_site and not results.has_saturation_flow(conn):
-            results.save_saturation_flow(conn, saturation_flow(experiment.intersection))
+        intersection = experiment.intersection  # a network site stores no saturation flow
+        if isinstance(intersection, Intersection) and not results.has_saturation_flow(conn):
+            results.save_saturation_flow(conn, saturation_flow(intersection))
         done = results.done(conn)
         if adaptive:
             runs = needed(experiment, params, frozen, done)
@@ -413,7 +433,22 @@ def run_robustness(
     )
 
 
-def _run_pending(conn, experiment, planned, pending, simulate, callback, progress) -> int:
+class Execute(Protocol):
+    """`execute`'s shape, its jobs (or the cluster) bound: simulate `runs`, calling
+    `on_result` with each as it finishes."""
+
+    def __call__(self, experiment: Experiment, runs: list[Run], *, on_result: OnResult) -> None: ...
+
+
+def _run_pending(
+    conn: sqlite3.Connection,
+    experiment: Experiment,
+    planned: int,
+    pending: list[Run],
+    simulate: Execute,
+    callback: Callable[[Run, dict], None] | None,
+    progress: bool,
+) -> int:
     """Save the pending runs, simulating each distinct simulation once by
     `simulate(experiment, runs, on_result)` (`execute`'s shape); return how many
     simulations ran. A run identical to a saved or simulated one (same demand,
@@ -456,9 +491,7 @@ def _run_pending(conn, experiment, planned, pending, simulate, callback, progres
         bar.close()
 
 
-def execute(
-    experiment, runs: list[Run], jobs: int, on_result: Callable[[Run, dict, float, float], None]
-) -> None:
+def execute(experiment: Experiment, runs: list[Run], jobs: int, on_result: OnResult) -> None:
     """Simulate `runs` in `jobs` worker processes (joblib, loky) and call
     `on_result(run, details, wall_s, cpu_s)` here, in the calling process, as
     each finishes (in any order). An exception from `on_result` (or Ctrl-C)
@@ -485,7 +518,12 @@ def execute(
             finished.close()
 
 
-def _simulate(intersection, profile, horizon_s, run: Run) -> tuple[Run, dict, float, float]:
+def _simulate(
+    intersection: Intersection | NetworkSite,
+    profile: Profile | None,
+    horizon_s: float | None,
+    run: Run,
+) -> tuple[Run, dict, float, float]:
     """Worker: one simulation (a separate process under loky); also its wall and
     CPU seconds (CPU time does not grow when other programs share the cores)."""
     from tuner.simulation.estimators import QueueSource
@@ -499,6 +537,7 @@ def _simulate(intersection, profile, horizon_s, run: Run) -> tuple[Run, dict, fl
     if profile is not None:
         demand = Demand(profile, run.arrivals, run.major_scale, run.minor_scale, horizon_s)
     elif (run.major_scale, run.minor_scale) != (1.0, 1.0):
+        assert isinstance(intersection, NetworkSite), "only a network site runs its own demand"
         major, minor = intersection.groups
         scale = {major: run.major_scale, minor: run.minor_scale}
         intersection = scaled_site(intersection, scale, run.seed)
@@ -507,7 +546,7 @@ def _simulate(intersection, profile, horizon_s, run: Run) -> tuple[Run, dict, fl
     return run, result.to_dict(), time.perf_counter() - start, time.process_time() - cpu
 
 
-def is_complete(experiment, params: str = "best", storage: str | None = None) -> bool:
+def is_complete(experiment: Experiment, params: str = "best", storage: str | None = None) -> bool:
     """True when the results database holds the saturation flow and every run of
     the full stage (all seeds) in this params mode under the current settings
     and parameters. When the database holds runs of this mode,
@@ -542,7 +581,7 @@ def is_complete(experiment, params: str = "best", storage: str | None = None) ->
 # --------------------------------------------------------------------------- command line
 
 
-def add_parser(subparsers) -> None:
+def add_parser(subparsers: argparse._SubParsersAction[argparse.ArgumentParser]) -> None:
     parser = subparsers.add_parser(
         "robustness",
         help="score the frozen optima under perturbed demand, random and platoon arrivals",
@@ -573,7 +612,7 @@ def add_parser(subparsers) -> None:
     parser.set_defaults(func=_command)
 
 
-def add_storage_argument(parser) -> None:
+def add_storage_argument(parser: argparse.ArgumentParser) -> None:
     """`--storage URL`: where the studies of `--params best` were tuned."""
     parser.add_argument(
         "--storage",
@@ -583,7 +622,7 @@ def add_storage_argument(parser) -> None:
     )
 
 
-def add_cluster_argument(parser) -> None:
+def add_cluster_argument(parser: argparse.ArgumentParser) -> None:
     """`--cluster ADDRESS`: the stage's runs on a Dask cluster instead of local processes."""
     parser.add_argument(
         "--cluster",
@@ -593,7 +632,7 @@ def add_cluster_argument(parser) -> None:
     )
 
 
-def _command(args) -> None:
+def _command(args: argparse.Namespace) -> None:
     from tuner.experiment import load_experiment
 
     _check_params_mode(args.params)
@@ -616,7 +655,7 @@ def _command(args) -> None:
         _print_overview(experiment)
 
 
-def _print_league(experiment) -> None:
+def _print_league(experiment: Experiment) -> None:
     """Every controller's mean delay on the held-out seeds, and how much better than
     the baseline's (paired by seed: the delay saved, its 95 % CI, Holm-adjusted p)."""
     from tuner.stages import statistics
@@ -642,7 +681,7 @@ def _print_league(experiment) -> None:
         )
 
 
-def _print_overview(experiment) -> None:
+def _print_overview(experiment: Experiment) -> None:
     from tuner.stages import statistics
 
     table = statistics.paired_comparison(results.load_results(experiment), "delay_s")

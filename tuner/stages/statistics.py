@@ -31,9 +31,11 @@ Nothing here simulates, plots or reads files.
 from __future__ import annotations
 
 import math
+from collections.abc import Sequence
 from dataclasses import dataclass
 
 import numpy as np
+import numpy.typing as npt
 import pandas as pd
 from scipy import stats
 
@@ -90,15 +92,15 @@ def improvement_pct(typical_mean: float, ql_mean: float) -> float:
     return (typical_mean - ql_mean) / typical_mean * 100.0
 
 
-def mean_ci(diff: np.ndarray, confidence: float = CONFIDENCE) -> tuple[float, float]:
+def mean_ci(diff: npt.ArrayLike, confidence: float = CONFIDENCE) -> tuple[float, float]:
     """t-interval of the mean of paired differences: mean +- t(n-1) * sd / sqrt(n),
     sd with ddof=1; (NaN, NaN) for n < 2."""
-    diff = np.asarray(diff, dtype=float)
-    n = len(diff)
+    values = np.asarray(diff, dtype=float)
+    n = len(values)
     if n < 2:
         return math.nan, math.nan
-    half = stats.t.ppf(0.5 + confidence / 2, n - 1) * diff.std(ddof=1) / math.sqrt(n)
-    return float(diff.mean() - half), float(diff.mean() + half)
+    half = stats.t.ppf(0.5 + confidence / 2, n - 1) * values.std(ddof=1) / math.sqrt(n)
+    return float(values.mean() - half), float(values.mean() + half)
 
 
 def wilcoxon_p(diff: np.ndarray) -> float:
@@ -120,7 +122,7 @@ def wilcoxon_p(diff: np.ndarray) -> float:
     return float(stats.wilcoxon(diff, zero_method="wilcox", method="exact").pvalue)
 
 
-def holm(p_values) -> np.ndarray:
+def holm(p_values: npt.ArrayLike) -> np.ndarray:
     """Holm's step-down adjustment of one family of p-values; NaN (no test) stays
     NaN and is not counted.
 
@@ -252,7 +254,7 @@ def paired_comparison(df: pd.DataFrame, measure: str) -> pd.DataFrame:
     return pd.DataFrame(rows, columns=columns)
 
 
-def comparison_table(df: pd.DataFrame, measures=PAPER_MEASURES) -> pd.DataFrame:
+def comparison_table(df: pd.DataFrame, measures: Sequence[str] = PAPER_MEASURES) -> pd.DataFrame:
     """`paired_comparison` for several measures, stacked (long format), plus p_holm:
     every row's p_value adjusted by `holm` over the whole table, one family (so pass
     one table's runs: Table 5 is the perturbed scenarios' random arrivals, street
@@ -263,7 +265,10 @@ def comparison_table(df: pd.DataFrame, measures=PAPER_MEASURES) -> pd.DataFrame:
 
 
 def penetration_sweep(
-    results: pd.DataFrame, sweep: pd.DataFrame, measures=PAPER_MEASURES, streets=("overall",)
+    results: pd.DataFrame,
+    sweep: pd.DataFrame,
+    measures: Sequence[str] = PAPER_MEASURES,
+    streets: Sequence[str] = ("overall",),
 ) -> pd.DataFrame:
     """QL-B's improvement over typical control against the CV penetration rate.
 
@@ -389,7 +394,7 @@ def max_outs(df: pd.DataFrame) -> pd.DataFrame:
 
 
 def average_improvements(
-    df: pd.DataFrame, measures=PAPER_MEASURES, include_base: bool = False
+    df: pd.DataFrame, measures: Sequence[str] = PAPER_MEASURES, include_base: bool = False
 ) -> pd.DataFrame:
     """Table 8: the mean of the per-scenario % improvements, per arrival type,
     street and measure, over the perturbed scenarios (labels P-1 ... P-4; with
@@ -444,7 +449,7 @@ def average_improvements(
 
 
 def league_table(
-    df: pd.DataFrame, measures=PAPER_MEASURES, baseline: str = TYPICAL
+    df: pd.DataFrame, measures: Sequence[str] = PAPER_MEASURES, baseline: str = TYPICAL
 ) -> pd.DataFrame:
     """Every controller against `baseline`, paired by seed, per group (as
     `paired_comparison`), controller and measure.

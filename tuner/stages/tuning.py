@@ -16,14 +16,13 @@ optimum.
 from __future__ import annotations
 
 import argparse
-import collections
 import dataclasses
 import sys
 from pathlib import Path
-from typing import TYPE_CHECKING
+from typing import TYPE_CHECKING, NamedTuple
 
 from tuner.errors import InputError
-from tuner.experiment import Experiment, Study, add_root_argument, load_experiment
+from tuner.experiment import Experiment, Parameter, Study, add_root_argument, load_experiment
 from tuner.paths import shown_url
 from tuner.search import batches
 from tuner.search.engine import (
@@ -39,7 +38,12 @@ from tuner.search.trials import best_trial, same_params, state
 from tuner.site.intersection import simulated_settings
 
 if TYPE_CHECKING:  # imported lazily: optuna costs half a second at start-up
+    from multiprocessing.synchronize import Lock
+
     import optuna
+
+    from tuner.search.postgres import StudyLock
+    from tuner.simulation.measures import StreetMeasures
 
 
 @dataclasses.dataclass(frozen=True)
@@ -68,7 +72,7 @@ class ControllerSearch(Search):
         }
         return config
 
-    def objective(self, lock=None) -> Objective:
+    def objective(self, lock: Lock | StudyLock | None = None) -> Objective:
         return Objective(self.experiment, self.study, lock)
 
     def enqueue(self, optuna_study: optuna.Study) -> None:
@@ -79,9 +83,9 @@ class ControllerSearch(Search):
         return self.study.paper_params if self.study.enqueue_paper else None
 
 
-def suggest(trial: optuna.Trial, study: Study) -> dict:
+def suggest(trial: optuna.Trial, study: Study) -> dict[str, float]:
     """Ints with a step for whole-second parameters, floats for beta."""
-    params = {}
+    params: dict[str, float] = {}
     for p in study.space:
         if p.integer:
             step = int(p.step) if p.step is not None else 1
@@ -91,14 +95,23 @@ def suggest(trial: optuna.Trial, study: Study) -> dict:
     return params
 
 
-_MEASURES = ("delay_s", "stops", "queue_m")  # kept per seed in a trial's user attrs
-_Recalled = collections.namedtuple("_Recalled", _MEASURES)  # one seed's, from an earlier trial
+class _Recalled(NamedTuple):
+    """One seed's measures, from an earlier trial."""
+
+    delay_s: float
+    stops: float
+    queue_m: float | None
+
+
+_MEASURES = _Recalled._fields  # kept per seed in a trial's user attrs
 
 
 class Objective(TrialObjective):
     """Mean overall delay over the training seeds, evaluated and reported seed by seed."""
 
-    def __init__(self, experiment: Experiment, study: Study, lock=None):
+    def __init__(
+        self, experiment: Experiment, study: Study, lock: Lock | StudyLock | None = None
+    ) -> None:
         from tuner.site.demand import Demand
 
         super().__init__(study.pruner, lock)
@@ -110,9 +123,9 @@ class Objective(TrialObjective):
             # a SUMO-network site's own
             else Demand(study.profile, study.arrivals, 1.0, 1.0, experiment.horizon_s)
         )
-        self.measures: dict[int, object] = {}
+        self.measures: dict[int, StreetMeasures | _Recalled] = {}
 
-    def suggest(self, trial: optuna.Trial) -> dict:
+    def suggest(self, trial: optuna.Trial) -> dict[str, float]:
         return self.study.with_ties(suggest(trial, self.study))
 
     def instances(self) -> list[int]:
@@ -143,7 +156,7 @@ class Objective(TrialObjective):
         return sum(m.delay_s for m in overall) / len(overall)
 
 
-def _on_step(p, value: float) -> bool:
+def _on_step(p: Parameter, value: float) -> bool:
     if not p.low - 1e-9 <= value <= p.high + 1e-9:
         return False
     if p.step is None:
@@ -207,7 +220,9 @@ def load_study(
         ) from None
 
 
-def best_params(experiment: Experiment, study: Study | str, storage: str | None = None) -> dict:
+def best_params(
+    experiment: Experiment, study: Study | str, storage: str | None = None
+) -> dict[str, float]:
     """Parameters of the best COMPLETE trial that ran every training seed."""
     study = _study_of(experiment, study)
     trial = best_trial(load_study(experiment, study, storage))
@@ -258,7 +273,7 @@ def tune(
 # ---------------------------------------------------------------- command line
 
 
-def add_parser(subparsers) -> None:
+def add_parser(subparsers: argparse._SubParsersAction[argparse.ArgumentParser]) -> None:
     parser = subparsers.add_parser(
         "tune",
         help="create or resume the Optuna studies of an experiment file",
@@ -297,7 +312,7 @@ def add_parser(subparsers) -> None:
     parser.set_defaults(func=_command)
 
 
-def _command(args) -> None:
+def _command(args: argparse.Namespace) -> None:
     experiment = load_experiment(args.experiment, args.root)
     for outcome in tune(experiment, args.only, args.jobs, args.trials, args.storage):
         print(outcome.line())
