@@ -12,12 +12,13 @@ from __future__ import annotations
 
 import argparse
 import shutil
+from collections.abc import Callable
 from dataclasses import dataclass, field
 from pathlib import Path
 
 import pandas as pd
 
-from tuner.experiment import add_root_argument
+from tuner.experiment import Experiment, add_root_argument
 from tuner.paths import shown
 from tuner.report import (
     claims,
@@ -33,8 +34,11 @@ from tuner.report import (
 )
 from tuner.report import paper_values as pv
 from tuner.report.csvfile import write_csv
-from tuner.report.inputs import gather
+from tuner.report.inputs import Inputs, gather, intersection_of, profile_of
 from tuner.report.markdown import Figure
+
+# Writes a table as CSV in the report directory (when it has rows) and returns it.
+Save = Callable[[pd.DataFrame, str], pd.DataFrame]
 
 
 @dataclass
@@ -48,7 +52,7 @@ class Notes:
             self.skipped.append(text)
 
 
-def build_report(experiment, storage: str | None = None) -> Path:
+def build_report(experiment: Experiment, storage: str | None = None) -> Path:
     """Write reports/<name>/ and return the path of report.md.
 
     InputError (exit 2) when no study is tuned yet or the robustness stage has
@@ -86,7 +90,7 @@ class PaperTables:
 
     table4: pd.DataFrame
     vs_paper: pd.DataFrame
-    scenarios: dict  # arrivals -> Table 5 or 6 (only those with results)
+    scenarios: dict[str, pd.DataFrame]  # arrivals -> Table 5 or 6 (only those with results)
     table8: pd.DataFrame
     max_outs: pd.DataFrame
 
@@ -111,7 +115,7 @@ class CvTables:
     sweep: pd.DataFrame
 
 
-def _saver(out: Path):
+def _saver(out: Path) -> Save:
     """A function writing a table to `out` as CSV (when it has rows) and returning it."""
 
     def save(table: pd.DataFrame, name: str) -> pd.DataFrame:
@@ -122,12 +126,12 @@ def _saver(out: Path):
     return save
 
 
-def _paper_tables(inputs, save, notes: Notes) -> PaperTables:
+def _paper_tables(inputs: Inputs, save: Save, notes: Notes) -> PaperTables:
     profiles, source = inputs.paper_profiles, inputs.source
     results = inputs.results[inputs.results["profile"].isin(profiles)]
-    studies = [s for s in inputs.experiment.studies if s.profile.name in profiles]
+    studies = [s for s in inputs.experiment.studies if profile_of(s).name in profiles]
     by_name = {d.study.name: d for d in inputs.studies}
-    scenario_tables = {}
+    scenario_tables: dict[str, pd.DataFrame] = {}
     for arrivals in pv.ARRIVAL_TYPES:
         number, name = paper.ARRIVAL_TABLES[arrivals]
         table = save(tables.scenario_table(results, arrivals, source), f"{name}.csv")
@@ -144,10 +148,10 @@ def _paper_tables(inputs, save, notes: Notes) -> PaperTables:
     )
 
 
-def _own_tables(inputs, save) -> OwnTables:
+def _own_tables(inputs: Inputs, save: Save) -> OwnTables:
     experiment, profiles = inputs.experiment, inputs.own_profiles
     results = inputs.results[inputs.results["profile"].isin(profiles)]
-    studies = [s for s in experiment.studies if s.profile.name in profiles]
+    studies = [s for s in experiment.studies if profile_of(s).name in profiles]
     by_name = {d.study.name: d for d in inputs.studies}
     t4 = tables.table4(studies, by_name, results)
     if len(t4):
@@ -163,7 +167,7 @@ def _own_tables(inputs, save) -> OwnTables:
     )
 
 
-def _cv_tables(inputs, save, out: Path, notes: Notes) -> CvTables:
+def _cv_tables(inputs: Inputs, save: Save, out: Path, notes: Notes) -> CvTables:
     experiment, est = inputs.experiment, inputs.estimation
     t3 = errors = figure = None
     if est is not None and est.table3 is not None:
@@ -184,7 +188,7 @@ def _cv_tables(inputs, save, out: Path, notes: Notes) -> CvTables:
     return CvTables(t3, errors, figure, sweep)
 
 
-def write(inputs, out: Path) -> Path:
+def write(inputs: Inputs, out: Path) -> Path:
     """Every table, figure and report.md of the report into `out`."""
     notes = Notes(list(inputs.notes))
     save = _saver(out)
@@ -207,7 +211,7 @@ def write(inputs, out: Path) -> Path:
     return path
 
 
-def _league(inputs, save, out: Path) -> str:
+def _league(inputs: Inputs, save: Save, out: Path) -> str:
     """The league section, its tables (CSV) and its figure."""
     table = save(league.table(inputs.results, inputs.source), "league.csv")
     if table.empty:
@@ -217,13 +221,20 @@ def _league(inputs, save, out: Path) -> str:
 
 
 def _sections(
-    inputs, theirs, mine, cvt: CvTables, drawn, csv_files, notes, peers: str
+    inputs: Inputs,
+    theirs: PaperTables | None,
+    mine: OwnTables | None,
+    cvt: CvTables,
+    drawn: dict[str, list[Figure]],
+    csv_files: list[str],
+    notes: Notes,
+    peers: str,
 ) -> list[str]:
     """report.md's sections in order: the paper's summary or the engineer's lead, the
     league of controllers, the intersection, the paper's tables, connected vehicles,
     figures, notes."""
     experiment, source = inputs.experiment, inputs.source
-    sections = []
+    sections: list[str] = []
     if theirs:
         evidence = claims.Evidence(
             theirs.scenarios,
@@ -253,7 +264,7 @@ def _sections(
     sections += [
         intersection.simulator(inputs, paper=bool(theirs)),
         intersection.calibration(
-            experiment.intersection,
+            intersection_of(experiment),
             experiment.intersection_file,
             inputs.scores,
             paper=bool(theirs),
@@ -284,10 +295,10 @@ def _sections(
     return sections
 
 
-def _scenario_1_1(inputs) -> str:
+def _scenario_1_1(inputs: Inputs) -> str:
     """Scenario 1-1 explained, when the experiment has the paper's profile 1."""
     experiment = inputs.experiment
-    profile = next((s.profile for s in experiment.studies if s.profile.name == "profile1"), None)
+    profile = experiment.profile("profile1")
     paper_typical = inputs.paper_optimum.get("profile1", {}).get("typical")
     if profile is None or not paper_typical:
         return ""
@@ -302,7 +313,7 @@ def _scenario_1_1(inputs) -> str:
     )
 
 
-def _notes(experiment, notes: Notes, with_paper: bool) -> str:
+def _notes(experiment: Experiment, notes: Notes, with_paper: bool) -> str:
     lines = ["## Not in this report", ""]
     if with_paper:
         lines += paper.absent_profiles(experiment)
@@ -317,7 +328,7 @@ def _notes(experiment, notes: Notes, with_paper: bool) -> str:
 # --------------------------------------------------------------------------- command line
 
 
-def add_parser(subparsers) -> None:
+def add_parser(subparsers: argparse._SubParsersAction[argparse.ArgumentParser]) -> None:
     parser = subparsers.add_parser(
         "report",
         help="write reports/<name>/: the tuned timing, tables and figures",
@@ -342,7 +353,7 @@ def add_parser(subparsers) -> None:
     parser.set_defaults(func=_command)
 
 
-def _command(args) -> None:
+def _command(args: argparse.Namespace) -> None:
     from tuner.experiment import load_experiment
 
     experiment = load_experiment(args.experiment, args.root)

@@ -30,7 +30,7 @@ from tuner.report.labels import SHORT, paper_key
 from tuner.report.markdown import num
 from tuner.stages.statistics import ALPHA, Equivalence
 
-VERDICTS = {True: "**holds**", False: "**does not hold**"}
+VERDICTS: dict[bool | None, str] = {True: "**holds**", False: "**does not hold**"}
 
 
 @dataclass(frozen=True)
@@ -55,12 +55,13 @@ class Evidence:
     vs_paper: pd.DataFrame
     max_outs: pd.DataFrame
     peaks_m: Mapping[str, float]  # paper scenario -> highest 5-minute minor queue, typical
-    paper_params: Mapping[str, Mapping[str, dict]]  # the paper's Table 4: profile1-3 -> controller
+    # the paper's Table 4: profile1-3 -> controller -> parameters
+    paper_params: Mapping[str, Mapping[str, Mapping[str, float]]]
     table3: pd.DataFrame | None = None  # None: no estimator experiment
     sweep: pd.DataFrame = field(default_factory=pd.DataFrame)
 
 
-def _say(key: str, **paper) -> str:
+def _say(key: str, **paper: object) -> str:
     return pv.CLAIMS[key].format(**paper)
 
 
@@ -301,7 +302,7 @@ def beta_same(ev: Evidence) -> Claim | None:
     return Claim(text, verdict, numbers, _seeds(int(vs["n"].min())))
 
 
-def _gap_s(typical: Mapping, ql: Mapping) -> float:
+def _gap_s(typical: Mapping[str, float], ql: Mapping[str, float]) -> float:
     return max(abs(typical["gmax1"] - ql["lb1"]), abs(typical["gmax2"] - ql["lb2"]))
 
 
@@ -391,7 +392,7 @@ def _paper_best_estimator(rho: float) -> str:
     """The estimator of lowest RMSE in the paper's Table 3 at this rho (over all its
     rows for a rho it does not have)."""
     row = pv.table3_row(rho)
-    rows = [row] if row else [pv.table3_row(r) for r in pv.TABLE3_ESTIMATORS]
+    rows = [row] if row else pv.table3_rows()
     return min(pv.ESTIMATORS, key=lambda e: sum(r[f"{e}_rmse_veh"] for r in rows))
 
 

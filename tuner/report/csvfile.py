@@ -36,7 +36,7 @@ INT_COLUMNS = {
 P_COLUMN_ENDINGS = ("_p", "p_holm", "tost_p")  # p-values: raw, Holm-adjusted, TOST
 
 
-def cell(value, column: str) -> str:
+def cell(value: object, column: str) -> str:
     if value is None:
         return ""
     if isinstance(value, (bool, np.bool_)):

@@ -4,15 +4,24 @@ QL-B run from CV estimates in the penetration sweep."""
 
 from __future__ import annotations
 
+import pandas as pd
+
 from tuner.paths import shown
 from tuner.report import markdown as md
 from tuner.report import paper_values as pv
+from tuner.report.inputs import EstimatorExperiment, Inputs
 from tuner.report.labels import ESTIMATION_FILES, SHORT
+from tuner.report.markdown import Figure
 
 QUEUE_SOURCE_NAMES = {"true": "true queues"}
 
 
-def _estimators(estimation, t3, errors, figure) -> list[str]:
+def _estimators(
+    estimation: EstimatorExperiment,
+    t3: pd.DataFrame | None,
+    errors: pd.DataFrame | None,
+    figure: Figure | None,
+) -> list[str]:
     folder = shown(estimation.dir)
     lines = ["### Estimators: the paper's Table 3", ""]
     if t3 is None:
@@ -83,7 +92,7 @@ def _estimators(estimation, t3, errors, figure) -> list[str]:
     return lines
 
 
-def _sweep(inputs, table, figure) -> list[str]:
+def _sweep(inputs: Inputs, table: pd.DataFrame, figure: Figure | None) -> list[str]:
     experiment = inputs.experiment
     rob = experiment.robustness
     lines = ["### QL control from CV estimates: the penetration sweep", ""]
@@ -176,7 +185,14 @@ def _sweep(inputs, table, figure) -> list[str]:
     return lines
 
 
-def section(inputs, t3, errors, estimation_figure, sweep, sweep_figure) -> str:
+def section(
+    inputs: Inputs,
+    t3: pd.DataFrame | None,
+    errors: pd.DataFrame | None,
+    estimation_figure: Figure | None,
+    sweep: pd.DataFrame,
+    sweep_figure: Figure | None,
+) -> str:
     """`t3`, `errors`: tuner.report.tables.table3 and errors_vs_penetration (None when
     absent); `sweep`: tables.sweep_table; the figures as tuner.report.markdown.Figure."""
     lines = ["## Queue lengths from connected vehicles", ""]

@@ -9,10 +9,12 @@ import math
 
 import pandas as pd
 
+from tuner.experiment import Experiment
 from tuner.paths import shown
 from tuner.report import markdown as md
 from tuner.report import paper_values as pv
 from tuner.report import tables
+from tuner.report.inputs import Inputs, profile_of
 from tuner.report.labels import CONTROLLER_NAMES, SHORT
 from tuner.stages.statistics import ALPHA
 
@@ -28,7 +30,7 @@ MEASURE_NAMES = {
 }
 
 
-def header(inputs, csv_files: list[str]) -> str:
+def header(inputs: Inputs, csv_files: list[str]) -> str:
     experiment, results = inputs.experiment, inputs.results
     seeds = [int(x) for x in sorted(results["seed"].unique())]
     training = sorted({len(s.training_seeds) for s in experiment.studies})
@@ -64,14 +66,14 @@ def header(inputs, csv_files: list[str]) -> str:
 """
 
 
-def summary(experiment, table: pd.DataFrame, mixed: bool = False) -> str:
+def summary(experiment: Experiment, table: pd.DataFrame, mixed: bool = False) -> str:
     """What QL-B does against the baseline, in a few lines; `mixed`: the experiment
     also has the paper's profiles (their summary comes first)."""
     lines = ["## Summary" + (": profiles without paper values" if mixed else ""), ""]
     if table.empty:
         return "\n".join(lines + ["No robustness results for these profiles yet."])
     if experiment.horizon_s is not None and any(
-        experiment.horizon_s < s.profile.duration_s for s in experiment.studies
+        experiment.horizon_s < profile_of(s).duration_s for s in experiment.studies
     ):
         lines += [
             f"Caution: this experiment simulates only {experiment.horizon_s / 60:g} "
@@ -109,7 +111,9 @@ def summary(experiment, table: pd.DataFrame, mixed: bool = False) -> str:
     return "\n".join(lines)
 
 
-def timing_sheet(inputs, sheet: pd.DataFrame, t4: pd.DataFrame, vs_ref: pd.DataFrame) -> str:
+def timing_sheet(
+    inputs: Inputs, sheet: pd.DataFrame, t4: pd.DataFrame, vs_ref: pd.DataFrame
+) -> str:
     """The recommended parameters of each controller with units, the intersection's
     own timing, and how each was found (`t4`: tables.table4 for these profiles)."""
     experiment = inputs.experiment

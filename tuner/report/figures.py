@@ -7,6 +7,9 @@ captions by section; `section` is the markdown that shows them.
 from __future__ import annotations
 
 import math
+from collections.abc import Iterable, Mapping, Sequence
+from pathlib import Path
+from typing import Protocol
 
 import numpy as np
 import pandas as pd
@@ -14,6 +17,7 @@ import pandas as pd
 from tuner.report import markdown as md
 from tuner.report import paper_values as pv
 from tuner.report import plots
+from tuner.report.inputs import Inputs, RunDetails, ScenarioRuns, StudyData
 from tuner.report.labels import CONTROLLER_NAMES, PAPER_CONTROLLERS, PARAMS, SHORT
 from tuner.report.markdown import Figure
 from tuner.report.tables import demand_label, grid_simulations
@@ -89,10 +93,16 @@ REFERENCES = {
 }
 
 
+class Notes(Protocol):
+    """Where a figure that cannot be drawn is said (tuner.report.build.Notes)."""
+
+    def add(self, text: str) -> None: ...
+
+
 # --------------------------------------------------------------------------- figure data
 
 
-def cycles_frame(run: dict) -> pd.DataFrame:
+def cycles_frame(run: RunDetails) -> pd.DataFrame:
     """Complete cycles of one run, numbered from 1."""
     df = pd.DataFrame([c for c in run["cycles"] if c.get("complete", True)])
     if df.empty:
@@ -104,7 +114,7 @@ def cycles_frame(run: dict) -> pd.DataFrame:
     return df
 
 
-def mean_time_series(runs, bin_s: float) -> pd.DataFrame:
+def mean_time_series(runs: Mapping[str, Sequence[RunDetails]], bin_s: float) -> pd.DataFrame:
     """Per controller, street and bin, over the seeds: delay and stops per vehicle
     pooled over the vehicles of every seed (a seed's bin weighs by its vehicles;
     NaN when no seed has a vehicle in the bin), and the plain mean of the queue
@@ -140,10 +150,10 @@ def mean_time_series(runs, bin_s: float) -> pd.DataFrame:
     return out[[*keys, "bin_s", "delay_s", "queue_m", "stops", "vehicles", "seeds"]]
 
 
-def minor_queue_peaks_m(figure_runs) -> dict[str, float]:
+def minor_queue_peaks_m(figure_runs: Iterable[ScenarioRuns]) -> dict[str, float]:
     """Per paper figure scenario, the highest 5-minute mean minor-street queue under
     typical control (the paper reads it off its Figs. 7-8)."""
-    peaks = {}
+    peaks: dict[str, float] = {}
     for case in figure_runs:
         if case.paper_figures is None or not case.seeds:
             continue
@@ -169,7 +179,7 @@ def sweep_lines(table: pd.DataFrame, short: str = "delay") -> pd.DataFrame:
     return lines.reset_index(drop=True)
 
 
-def improvement_points(scenario_tables: dict) -> pd.DataFrame:
+def improvement_points(scenario_tables: Mapping[str, pd.DataFrame]) -> pd.DataFrame:
     """Our % improvement against the paper's, one point per scenario and measure."""
     points = []
     for arrivals, table in scenario_tables.items():
@@ -195,7 +205,9 @@ def improvement_points(scenario_tables: dict) -> pd.DataFrame:
 # --------------------------------------------------------------------------- drawing
 
 
-def _scenario_figures(case, out, notes, figures) -> None:
+def _scenario_figures(
+    case: ScenarioRuns, out: Path, notes: Notes, figures: dict[str, list[Figure]]
+) -> None:
     """Time series and green times of one scenario (the paper's Figs. 7-10 for its own)."""
     paper = case.paper_figures
     what = (
@@ -265,7 +277,7 @@ def _scenario_figures(case, out, notes, figures) -> None:
     figures["greens"].append(Figure(names[1], caption[0].upper() + caption[1:]))
 
 
-def _pruning(studies) -> str:
+def _pruning(studies: Sequence[StudyData]) -> str:
     """The convergence caption's words for the pruner the studies used."""
     pruned = [d.study.name for d in studies if d.study.pruner == "wilcoxon"]
     if not pruned:
@@ -274,7 +286,13 @@ def _pruning(studies) -> str:
     return CAPTIONS["pruned"].format(which=which)
 
 
-def draw(inputs, scenario_tables: dict, sweep: pd.DataFrame, out, notes) -> dict:
+def draw(
+    inputs: Inputs,
+    scenario_tables: Mapping[str, pd.DataFrame],
+    sweep: pd.DataFrame,
+    out: Path,
+    notes: Notes,
+) -> dict[str, list[Figure]]:
     """Draw every figure into `out`; return {section: [Figure, ...]} (section
     "sweep" for the connected-vehicle section). Figures that cannot be drawn are
     said in `notes`."""
@@ -334,7 +352,7 @@ def draw(inputs, scenario_tables: dict, sweep: pd.DataFrame, out, notes) -> dict
     return figures
 
 
-def section(figures: dict, paper: bool) -> str:
+def section(figures: Mapping[str, list[Figure]], paper: bool) -> str:
     """The figures section; `paper`: titles name the paper's figure numbers."""
     lines = ["## Figures"]
     for key, title in TITLES.items():

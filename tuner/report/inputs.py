@@ -11,13 +11,15 @@ from __future__ import annotations
 
 import csv
 import math
-from collections.abc import Mapping
+from collections.abc import Iterator, Mapping, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
+from typing import TYPE_CHECKING, Any
 
 import pandas as pd
 
 from tuner.errors import InputError
+from tuner.experiment import Experiment, Study
 from tuner.paths import shown, shown_url
 from tuner.report.labels import (
     ESTIMATION_FILES,
@@ -30,24 +32,31 @@ from tuner.report.labels import (
 )
 from tuner.search.storage import open_storage
 from tuner.search.trials import simulations_used
-from tuner.site.intersection import EVALUATION_AREAS
-from tuner.site.profile import load_profile
+from tuner.site.intersection import EVALUATION_AREAS, Intersection
+from tuner.site.profile import Profile, load_profile
 from tuner.stages import results as results_db
 from tuner.stages import robustness, tuning
 from tuner.stages.calibration_scores import area_scores_path
 from tuner.vocabulary import is_base
 
+if TYPE_CHECKING:  # imported lazily: optuna costs half a second at start-up
+    import optuna
+
 # The estimator experiment (`tuner estimation`) writes here, beside reports/<name>/.
 SCORE_NUMBERS = ("observed", "simulated", "ci_low", "ci_high", "error_pct", "weight")
+# One row of a calibration scores file (`load_scores`): text, SCORE_NUMBERS as floats.
+ScoreRow = dict[str, Any]
+# One stored run (`tuner.stages.results.load_run`): measures, cycles, time series.
+RunDetails = dict[str, Any]
 
 
 @dataclass(frozen=True)
 class StudyData:
     """One tuned study as the report needs it."""
 
-    study: object  # tuner.experiment.Study
+    study: Study
     trials: pd.DataFrame  # one row per finished trial, in trial-number order
-    best: dict
+    best: dict[str, float]
     simulations: int
 
     @property
@@ -78,7 +87,7 @@ class ScenarioRuns:
     scenario: str | None
     arrivals: str
     seeds: tuple[int, ...] = ()
-    runs: Mapping[str, tuple[dict, ...]] = field(default_factory=dict)
+    runs: Mapping[str, tuple[RunDetails, ...]] = field(default_factory=dict)
     paper_figures: tuple[int, int] | None = None
 
 
@@ -86,7 +95,7 @@ class ScenarioRuns:
 class Inputs:
     """Every input of one report."""
 
-    experiment: object  # tuner.experiment.Experiment
+    experiment: Experiment
     studies: tuple[StudyData, ...]
     results: pd.DataFrame  # tuner.stages.results.load_results
     source: str  # the params_source of the perturbed scenarios
@@ -94,12 +103,14 @@ class Inputs:
     sweep: pd.DataFrame  # tuner.stages.results.load_sweep (empty: no sweep runs)
     sweep_scenarios: tuple[str, ...]  # the sweep's scenario labels in this experiment
     sweep_skipped: tuple[str, ...]  # sweep scenarios whose profile is not in the experiment
-    scores: tuple[dict, ...] | None  # the calibration's held-out scores
+    scores: tuple[ScoreRow, ...] | None  # the calibration's held-out scores
     # the same rows scored in the other evaluation areas (`tuner calibrate --score-area`)
-    area_scores: Mapping[str, tuple[dict, ...]]
+    area_scores: Mapping[str, tuple[ScoreRow, ...]]
     figure_runs: tuple[ScenarioRuns, ...]
-    cycles_1_1: Mapping[tuple[str, str], tuple[dict, ...]]  # (arrivals, controller) -> cycles
-    paper_optimum: Mapping[str, Mapping[str, dict]]  # the paper's Table 4, profile -> controller
+    # (arrivals, controller) -> cycles
+    cycles_1_1: Mapping[tuple[str, str], tuple[dict[str, Any], ...]]
+    # the paper's Table 4, profile -> controller -> parameters
+    paper_optimum: Mapping[str, Mapping[str, dict[str, float]]]
     saturation_flow_veh_h: float | None
     sumo_version: str
     notes: tuple[str, ...]  # what could not be read, and why
@@ -115,7 +126,20 @@ class Inputs:
         return tuple(p for p in self.experiment.profiles if not has_paper_values(p))
 
 
-def gather(experiment, storage: str | None = None) -> Inputs:
+def intersection_of(experiment: Experiment) -> Intersection:
+    """The experiment's intersection: every report but a SUMO-network site's has one
+    (that report is tuner.report.network_site's and gathers no Inputs)."""
+    assert isinstance(experiment.intersection, Intersection), "on a SUMO-network site"
+    return experiment.intersection
+
+
+def profile_of(study: Study) -> Profile:
+    """The profile a study is tuned on: every study has one off a SUMO-network site."""
+    assert study.profile is not None, "on a SUMO-network site"
+    return study.profile
+
+
+def gather(experiment: Experiment, storage: str | None = None) -> Inputs:
     """Read every input of the report once.
 
     InputError (exit 2) when no study is tuned yet or the robustness stage has
@@ -126,7 +150,7 @@ def gather(experiment, storage: str | None = None) -> Inputs:
     source = main_source(results)
     present = tuple(label for _, label, _, _ in robustness.sweep_scenarios(experiment))
     runs = _RunCache(experiment, source)
-    scores = load_scores(experiment.intersection_file, experiment.intersection.calibration)
+    scores = load_scores(experiment.intersection_file, intersection_of(experiment).calibration)
     return Inputs(
         experiment=experiment,
         studies=studies,
@@ -161,7 +185,7 @@ def main_source(results: pd.DataFrame) -> str:
 # --------------------------------------------------------------------------- studies
 
 
-def _trials_frame(optuna_study, study) -> pd.DataFrame:
+def _trials_frame(optuna_study: optuna.Study, study: Study) -> pd.DataFrame:
     """Finished trials (complete, or pruned with a partial mean) in number order,
     with cumulative simulations and the best complete value so far."""
     import optuna
@@ -169,13 +193,13 @@ def _trials_frame(optuna_study, study) -> pd.DataFrame:
     rows = []
     for trial in sorted(optuna_study.get_trials(deepcopy=False), key=lambda t: t.number):
         attrs = trial.user_attrs
-        finished = trial.state == optuna.trial.TrialState.COMPLETE and trial.value is not None
+        value = trial.value if trial.state == optuna.trial.TrialState.COMPLETE else None
         sims = int(attrs.get("simulations", len(trial.intermediate_values)))
         rows.append(
             {
                 "number": trial.number,
-                "finished": finished,
-                "value": float(trial.value) if finished else math.nan,
+                "finished": value is not None,
+                "value": math.nan if value is None else float(value),
                 "pruned": bool(attrs.get("pruned", False))
                 or trial.state == optuna.trial.TrialState.PRUNED,
                 "paper": bool(attrs.get("paper", False)),
@@ -200,7 +224,9 @@ def _trials_frame(optuna_study, study) -> pd.DataFrame:
     return df
 
 
-def _load_studies(experiment, storage: str | None, notes: list[str]) -> tuple[StudyData, ...]:
+def _load_studies(
+    experiment: Experiment, storage: str | None, notes: list[str]
+) -> tuple[StudyData, ...]:
     """Every study of the experiment found in storage with a complete trial."""
     url = storage or experiment.storage_url
     open_storage(url, must_exist=True)  # a storage that cannot be opened says why, not below
@@ -232,7 +258,7 @@ def _load_studies(experiment, storage: str | None, notes: list[str]) -> tuple[St
 # --------------------------------------------------------------------------- other stages
 
 
-def _load_estimation(experiment, notes: list[str]) -> EstimatorExperiment:
+def _load_estimation(experiment: Experiment, notes: list[str]) -> EstimatorExperiment:
     """The estimator experiment's tables and figure (None where absent)."""
     folder = experiment.estimation_dir
     table3_path = folder / ESTIMATION_FILES["table3"]
@@ -255,7 +281,7 @@ def _load_estimation(experiment, notes: list[str]) -> EstimatorExperiment:
     return EstimatorExperiment(folder, table3, errors, cycles)
 
 
-def _load_sweep(experiment) -> pd.DataFrame:
+def _load_sweep(experiment: Experiment) -> pd.DataFrame:
     """The penetration sweep's runs (empty when the stage stored none)."""
     try:
         return results_db.load_sweep(experiment)
@@ -263,14 +289,19 @@ def _load_sweep(experiment) -> pd.DataFrame:
         return pd.DataFrame(columns=list(results_db.SWEEP_COLUMNS))
 
 
-def _number(text) -> float:
+def _number(text: str | None) -> float:
+    """A scores file's cell as a number; NaN when it is empty, absent or not one."""
+    if text is None:
+        return math.nan
     try:
         return float(text)
-    except (TypeError, ValueError):
+    except ValueError:
         return math.nan
 
 
-def load_scores(intersection_file: Path, provenance: dict) -> tuple[dict, ...] | None:
+def load_scores(
+    intersection_file: Path, provenance: Mapping[str, Any]
+) -> tuple[ScoreRow, ...] | None:
     """The held-out scores `tuner calibrate` wrote beside a calibrated intersection,
     or None."""
     name = provenance.get("scores")
@@ -280,7 +311,7 @@ def load_scores(intersection_file: Path, provenance: dict) -> tuple[dict, ...] |
     return _read_scores(path, "subject")  # a file older than the area column: subject
 
 
-def _read_scores(path: Path, area: str) -> tuple[dict, ...]:
+def _read_scores(path: Path, area: str) -> tuple[ScoreRow, ...]:
     """A scores file's rows, in evaluation `area` unless they say which."""
     with open(path, newline="") as handle:
         rows = list(csv.DictReader(handle))
@@ -291,13 +322,15 @@ def _read_scores(path: Path, area: str) -> tuple[dict, ...]:
     return tuple(rows)
 
 
-def load_area_scores(intersection_file: Path, scores) -> dict[str, tuple[dict, ...]]:
+def load_area_scores(
+    intersection_file: Path, scores: Sequence[ScoreRow] | None
+) -> dict[str, tuple[ScoreRow, ...]]:
     """Beside a calibrated intersection's held-out `scores` (`load_scores`), the
     same rows in the other evaluation areas that `tuner calibrate --score-area`
     wrote, by area."""
     if not scores:
         return {}
-    out = {}
+    out: dict[str, tuple[ScoreRow, ...]] = {}
     for area in EVALUATION_AREAS:
         path = area_scores_path(intersection_file, area)
         if area != scores[0]["area"] and path.exists():
@@ -305,11 +338,11 @@ def load_area_scores(intersection_file: Path, scores) -> dict[str, tuple[dict, .
     return out
 
 
-def _paper_optimum(experiment) -> dict[str, dict]:
+def _paper_optimum(experiment: Experiment) -> dict[str, dict[str, dict[str, float]]]:
     """The paper's Table 4 from its profile files, when the experiment has one of them."""
     if not any(has_paper_values(p) for p in experiment.profiles):
         return {}
-    found = {}
+    found: dict[str, dict[str, dict[str, float]]] = {}
     for name in PAPER_PROFILES:
         try:
             found[name] = dict(load_profile(name).paper_optimum)
@@ -333,10 +366,13 @@ def _sumo_version() -> str:
 class _RunCache:
     """Each stored run read once (a figure and the 1-1 section share some)."""
 
-    def __init__(self, experiment, source: str):
-        self.experiment, self.source, self.runs = experiment, source, {}
+    def __init__(self, experiment: Experiment, source: str) -> None:
+        self.experiment, self.source = experiment, source
+        self.runs: dict[tuple[str, str, str, str, int], RunDetails] = {}
 
-    def get(self, profile: str, scenario: str, arrivals: str, controller: str, seed: int) -> dict:
+    def get(
+        self, profile: str, scenario: str, arrivals: str, controller: str, seed: int
+    ) -> RunDetails:
         key = (profile, scenario, arrivals, controller, int(seed))
         if key not in self.runs:
             self.runs[key] = results_db.load_run(self.experiment, *key, self.source)
@@ -344,9 +380,17 @@ class _RunCache:
 
 
 def _scenario_runs(
-    results, runs: _RunCache, label, profile, scenario, arrivals, paper_figures=None
+    results: pd.DataFrame,
+    runs: _RunCache,
+    label: str,
+    profile: str | None,
+    scenario: str | None,
+    arrivals: str,
+    paper_figures: tuple[int, int] | None = None,
 ) -> ScenarioRuns:
     """Every seed of one scenario and arrival type run by both controllers."""
+    if profile is None or scenario is None:  # not in the results: no seeds
+        return ScenarioRuns(label, profile, scenario, arrivals, paper_figures=paper_figures)
     found = results[
         (results["profile"] == profile)
         & (results["scenario"] == scenario)
@@ -377,7 +421,9 @@ def _scenario_runs(
     )
 
 
-def _figure_runs(experiment, results: pd.DataFrame, source: str, runs: _RunCache):
+def _figure_runs(
+    experiment: Experiment, results: pd.DataFrame, source: str, runs: _RunCache
+) -> Iterator[ScenarioRuns]:
     """The paper's Figs. 7-10 scenarios (platoon arrivals) when its profiles are in the
     experiment; for each of the engineer's own profiles, its base demand."""
     mine = results[results["params_source"] == source]
@@ -386,7 +432,11 @@ def _figure_runs(experiment, results: pd.DataFrame, source: str, runs: _RunCache
         for key, figures in FIGURE_SCENARIOS.items():
             profile = next((p for p in experiment.profiles if paper_key(p, key) == key), None)
             labels = platoon.loc[platoon["profile"] == profile, "scenario"].unique()
-            scenario = next((str(s) for s in labels if paper_key(profile, s) == key), None)
+            scenario = (
+                next((str(s) for s in labels if paper_key(profile, s) == key), None)
+                if profile is not None
+                else None
+            )
             yield _scenario_runs(platoon, runs, key, profile, scenario, "platoon", figures)
     for profile in experiment.profiles:
         if has_paper_values(profile):
@@ -401,7 +451,9 @@ def _figure_runs(experiment, results: pd.DataFrame, source: str, runs: _RunCache
         yield _scenario_runs(mine, runs, scenario or profile, profile, scenario, arrivals)
 
 
-def _cycles_1_1(results: pd.DataFrame, source: str, runs: _RunCache) -> dict:
+def _cycles_1_1(
+    results: pd.DataFrame, source: str, runs: _RunCache
+) -> dict[tuple[str, str], tuple[dict[str, Any], ...]]:
     """Scenario 1-1's complete cycles over every run, per arrivals and controller."""
     wanted = results[
         (results["profile"] == "profile1")
@@ -409,7 +461,7 @@ def _cycles_1_1(results: pd.DataFrame, source: str, runs: _RunCache) -> dict:
         & (results["params_source"] == source)
         & (results["street"] == "overall")
     ]
-    cycles: dict[tuple[str, str], list[dict]] = {}
+    cycles: dict[tuple[str, str], list[dict[str, Any]]] = {}
     for r in wanted.itertuples(index=False):
         run = runs.get(r.profile, r.scenario, r.arrivals, r.controller, r.seed)
         cycles.setdefault((r.arrivals, r.controller), []).extend(

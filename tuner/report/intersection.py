@@ -7,14 +7,19 @@ from __future__ import annotations
 import json
 import math
 import statistics as stats
+from collections.abc import Iterable, Mapping, Sequence
 from pathlib import Path
+from typing import Any
 
 import pandas as pd
 
 from tuner.report import markdown as md
 from tuner.report import paper_values as pv
+from tuner.report.inputs import Inputs, ScoreRow, intersection_of
 from tuner.report.labels import CONTROLLER_NAMES
 from tuner.simulation.network import QUEUE_SPEED_M_S
+from tuner.site.intersection import Intersection, Timing
+from tuner.site.profile import Profile
 
 MEASURE_NAMES = {
     "delay_s": "delay (s/veh)",
@@ -32,12 +37,13 @@ AREA_TEXT = {
 }
 
 
-def simulator(inputs, paper: bool) -> str:
+def simulator(inputs: Inputs, paper: bool) -> str:
     """How the intersection is simulated; `paper`: beside the paper's VISSIM set-up."""
     experiment = inputs.experiment
-    sim = experiment.intersection.simulation
-    up = experiment.intersection.upstream_signal
-    geo = experiment.intersection.geometry
+    intersection = intersection_of(experiment)
+    sim = intersection.simulation
+    up = intersection.upstream_signal
+    geo = intersection.geometry
     flow = inputs.saturation_flow_veh_h
     saturation = (
         "not measured: the intersection file stores none (`tuner calibrate` measures it)"
@@ -56,7 +62,7 @@ def simulator(inputs, paper: bool) -> str:
         [
             "Intersection",
             f"`{experiment.intersection_file.name}`"
-            + (" (calibrated: see below)" if experiment.intersection.calibration else ""),
+            + (" (calibrated: see below)" if intersection.calibration else ""),
             "VISSIM network of the paper's Fig. 5",
         ],
         ["Step length", f"{sim.step_length_s:g} s", "not stated"],
@@ -86,7 +92,7 @@ def simulator(inputs, paper: bool) -> str:
         ],
         [
             "Evaluation area",
-            AREA_TEXT[experiment.intersection.evaluation.area],
+            AREA_TEXT[intersection.evaluation.area],
             'a VISSIM node evaluation "such that ... the QLs never extend beyond the evaluation '
             'area"; whether it takes in the upstream signal is not stated',
         ],
@@ -127,14 +133,15 @@ def simulator(inputs, paper: bool) -> str:
     )
 
 
-def _score_rows(rows, weights: bool) -> list[list[str]]:
-    out = []
+def _score_rows(rows: Iterable[ScoreRow], weights: bool) -> list[list[str]]:
+    out: list[list[str]] = []
     for r in rows:
-        digits = 0 if r["measure"] == "saturation_flow_veh_h" else 2
+        measure: str = r["measure"]
+        digits = 0 if measure == "saturation_flow_veh_h" else 2
         out.append(
             [
                 r["label"],
-                MEASURE_NAMES.get(r["measure"], r["measure"]),
+                MEASURE_NAMES.get(measure, measure),
                 r["street"],
                 *([f"{r['weight']:g}"] if weights else []),
                 md.num(r["observed"], digits),
@@ -146,7 +153,7 @@ def _score_rows(rows, weights: bool) -> list[list[str]]:
     return out
 
 
-def delay_errors(rows) -> dict:
+def delay_errors(rows: Iterable[ScoreRow]) -> dict[str, Any]:
     """|error| of the calibration delays: median, largest, largest except 1-1."""
     delays = {
         r["label"]: abs(r["error_pct"])
@@ -160,23 +167,27 @@ def delay_errors(rows) -> dict:
         "n": len(delays),
         "median": stats.median(delays.values()),
         "max": max(delays.values()),
-        "max_label": max(delays, key=delays.get),
+        "max_label": max(delays, key=lambda label: delays[label]),
         "max_except_1_1": max(others) if others else math.nan,
     }
 
 
-def _seeds(seeds) -> str:
+def _seeds(seeds: Sequence[int] | None) -> str:
     if not seeds:
         return "?"
     return f"{seeds[0]}-{seeds[-1]}" if len(seeds) > 1 else str(seeds[0])
 
 
-def _platoon_puzzle(scenarios=("1-2", "2-1", "2-2")) -> str:
+def _platoon_puzzle(scenarios: tuple[str, ...] = ("1-2", "2-1", "2-2")) -> str:
     """Why the paper's platoon rows of these scenarios can hardly be the subject
     intersection's alone: its Table 6 against its Table 5 for the same demands."""
 
     def span(arrivals: str, measure: str) -> tuple[float, float]:
-        values = [pv.paper_row(arrivals, k)[f"{measure}_typ"] for k in scenarios]
+        values = []
+        for k in scenarios:
+            row = pv.paper_row(arrivals, k)
+            assert row is not None  # scenarios of the paper's tables
+            values.append(row[f"{measure}_typ"])
         return min(values), max(values)
 
     delay_p, stops_p = span("platoon", "delay_s"), span("platoon", "stops")
@@ -190,7 +201,9 @@ def _platoon_puzzle(scenarios=("1-2", "2-1", "2-2")) -> str:
     )
 
 
-def _validation(rows, arrivals: str, controller: str, measure: str) -> dict[str, dict]:
+def _validation(
+    rows: Iterable[ScoreRow], arrivals: str, controller: str, measure: str
+) -> dict[str, ScoreRow]:
     """The validation rows of one arrival type, controller and measure, by label."""
     return {
         r["label"]: r
@@ -202,7 +215,9 @@ def _validation(rows, arrivals: str, controller: str, measure: str) -> dict[str,
     }
 
 
-def _validation_summary(by_area: dict[str, list[dict]]) -> tuple[list[str], list[list[str]]]:
+def _validation_summary(
+    by_area: Mapping[str, Sequence[ScoreRow]],
+) -> tuple[list[str], list[list[str]]]:
     """Headers and rows: median and largest |error| per arrival type, controller
     and measure, one pair of columns per evaluation area when there are several."""
     validation = [r for r in next(iter(by_area.values())) if r["role"] == "validation"]
@@ -242,11 +257,11 @@ def _validation_summary(by_area: dict[str, list[dict]]) -> tuple[list[str], list
     return headers, rows
 
 
-def area_fit(by_area: dict[str, list[dict]]) -> dict[str, dict]:
+def area_fit(by_area: Mapping[str, Sequence[ScoreRow]]) -> dict[str, dict[str, Any]]:
     """Table 6 (the platoon validation rows) in each evaluation area, per
     controller: how many rows are scored in every area, the median |delay error|
     in each area, and the rows where each area is strictly the closest to the paper."""
-    out = {}
+    out: dict[str, dict[str, Any]] = {}
     for controller in ("typical", "ql"):
         errs = {
             a: {
@@ -271,12 +286,12 @@ def area_fit(by_area: dict[str, list[dict]]) -> dict[str, dict]:
     return out
 
 
-def _area_verdict(fit: dict[str, dict]) -> str:
+def _area_verdict(fit: Mapping[str, Mapping[str, Any]]) -> str:
     """Which evaluation area fits Table 6's delays better, per controller."""
     parts = []
     for controller, f in fit.items():
         median = {a: round(m, 1) for a, m in f["median"].items()}  # as shown
-        ranked = sorted(median, key=median.get)
+        ranked = sorted(median, key=lambda area: median[area])
         best, worst = ranked[0], ranked[-1]
         closest = f["closest"][best]
         parts.append(
@@ -289,7 +304,7 @@ def _area_verdict(fit: dict[str, dict]) -> str:
     return "Table 6's delays: " + "; ".join(parts) + "."
 
 
-def _area_rows(by_area: dict[str, list[dict]]) -> list[list[str]]:
+def _area_rows(by_area: Mapping[str, Sequence[ScoreRow]]) -> list[list[str]]:
     """Table 6's rows, delay and stops, in each evaluation area side by side."""
     out = []
     for controller in ("typical", "ql"):
@@ -316,7 +331,7 @@ def _area_rows(by_area: dict[str, list[dict]]) -> list[list[str]]:
     return sorted(out, key=lambda r: r[0])
 
 
-def _areas_section(by_area: dict[str, list[dict]]) -> list[str]:
+def _areas_section(by_area: Mapping[str, Sequence[ScoreRow]]) -> list[str]:
     """Table 6 scored in each evaluation area: the verdict and the rows."""
     fit = area_fit(by_area)
     if len(by_area) < 2 or not fit:
@@ -345,7 +360,11 @@ def _areas_section(by_area: dict[str, list[dict]]) -> list[str]:
 
 
 def calibration(
-    intersection, intersection_file, scores, paper: bool = True, area_scores=None
+    intersection: Intersection,
+    intersection_file: Path,
+    scores: Sequence[ScoreRow] | None,
+    paper: bool = True,
+    area_scores: Mapping[str, Sequence[ScoreRow]] | None = None,
 ) -> str:
     """Where the settings came from, each target observed against simulated on
     held-out seeds, and the validation rows (never fitted). `scores`: the held-out
@@ -477,12 +496,16 @@ def calibration(
     return "\n".join(lines)
 
 
-def _mean(values) -> float:
+def _mean(values: Iterable[float]) -> float:
     values = list(values)
     return stats.fmean(values) if values else math.nan
 
 
-def scenario_1_1(results: pd.DataFrame, source: str, cycles) -> dict:
+def scenario_1_1(
+    results: pd.DataFrame,
+    source: str,
+    cycles: Mapping[tuple[str, str], Sequence[Mapping[str, Any]]],
+) -> dict[tuple[str, str], dict[str, Any]]:
     """Scenario 1-1 under each arrival type and controller: minor-street delay
     and queue, max-outs per street, mean greens and cycle (from `cycles`, keyed
     (arrivals, controller), one list of complete cycles over all runs)."""
@@ -491,14 +514,14 @@ def scenario_1_1(results: pd.DataFrame, source: str, cycles) -> dict:
         & (results["scenario"] == "1-1")
         & (results["params_source"] == source)
     ]
-    out = {}
+    out: dict[tuple[str, str], dict[str, Any]] = {}
     for (arrivals, controller), group in wanted.groupby(["arrivals", "controller"], sort=False):
         by_street = {s: g for s, g in group.groupby("street")}
         minor, major = by_street.get("minor"), by_street.get("major")
         overall = by_street.get("overall")
         cyc = cycles.get((arrivals, controller), [])
 
-        def mean(frame, column):
+        def mean(frame: pd.DataFrame | None, column: str) -> float:
             return frame[column].mean() if frame is not None else math.nan
 
         out[(arrivals, controller)] = {
@@ -518,12 +541,12 @@ def scenario_1_1(results: pd.DataFrame, source: str, cycles) -> dict:
 
 
 def scenario_1_1_section(
-    table: dict,
+    table: Mapping[tuple[str, str], Mapping[str, Any]],
     saturation_veh_h: float | None,
-    profile,
-    timing,
+    profile: Profile,
+    timing: Timing,
     perturbation: float,
-    paper_typical: dict,
+    paper_typical: Mapping[str, float],
 ) -> str:
     """What the simulated intersection does in 1-1, against the paper. `profile`:
     profile 1 (its peak demand), `timing`: the intersection's, `paper_typical`: the

@@ -38,7 +38,7 @@ def has_paper_values(profile: str) -> bool:
     return paper_key(profile, "x-0") is not None
 
 
-def scenario_order(scenario: str) -> tuple:
+def scenario_order(scenario: str) -> tuple[int, str, int]:
     """Sort key of a "P-S" label: by profile number, then demand level."""
     parts = str(scenario).rsplit("-", 1)
     head = int(parts[0]) if parts[0].isdigit() else 10**6

@@ -6,8 +6,13 @@ A missing number (None or NaN) is shown as a dash; "-0.00" loses its sign.
 from __future__ import annotations
 
 import math
+from collections.abc import Mapping
 from dataclasses import dataclass
+from typing import Any
 
+import pandas as pd
+
+from tuner.experiment import Experiment
 from tuner.stages import replication
 
 DASH = "–"
@@ -22,7 +27,7 @@ class Figure:
     caption: str
 
 
-def missing(value) -> bool:
+def missing(value: object) -> bool:
     return value is None or (isinstance(value, float) and math.isnan(value))
 
 
@@ -31,7 +36,7 @@ def no_negative_zero(text: str) -> str:
     return text[1:] if text.startswith("-") and not text.strip("-0.,") else text
 
 
-def num(value, digits: int = 2, signed: bool = False) -> str:
+def num(value: float | None, digits: int = 2, signed: bool = False) -> str:
     """A number with `digits` decimals and thousands separators; `signed`: always a sign."""
     if missing(value):
         return DASH
@@ -41,26 +46,28 @@ def num(value, digits: int = 2, signed: bool = False) -> str:
     return no_negative_zero(f"{value:,.{digits}f}")
 
 
-def p_value(value) -> str:
-    if missing(value):
+def p_value(value: float | None) -> str:
+    if value is None or missing(value):
         return DASH
     return "<0.001" if value < 0.001 else f"{value:.3f}"
 
 
-def ci(low, high, digits: int = 2) -> str:
+def ci(low: float | None, high: float | None, digits: int = 2) -> str:
     if missing(low) or missing(high):
         return DASH
     return f"[{num(low, digits)}, {num(high, digits)}]"
 
 
-def paper_num(value, digits: int = 2, pct: bool = False) -> str:
+def paper_num(value: float | None, digits: int = 2, pct: bool = False) -> str:
     """A number as the paper prints it (percentages whole)."""
     if missing(value):
         return DASH
     return f"{value:.0f} %" if pct else f"{value:.{digits}f}"
 
 
-def ours_and_paper(ours, paper, digits: int = 2, pct: bool = False) -> str:
+def ours_and_paper(
+    ours: float | None, paper: float | None, digits: int = 2, pct: bool = False
+) -> str:
     """ "ours (paper's)", e.g. "21.00 (18.01)" or "13 % (12 %)"."""
     unit = " %" if pct else ""
     digits = 0 if pct else digits
@@ -81,7 +88,7 @@ def image(figure: Figure) -> list[str]:
     return ["", f"![{figure.file}]({figure.file})", "", f"*{figure.caption}*"]
 
 
-def params_text(row, controller: str) -> str:
+def params_text(row: Mapping[str, Any], controller: str) -> str:
     """A controller's parameters in a table cell, e.g. "gmax1 75 s, gmax2 15 s"."""
     if controller == "typical":
         return f"gmax1 {row['gmax1']:.0f} s, gmax2 {row['gmax2']:.0f} s"
@@ -97,7 +104,7 @@ def seed_range(seeds: list[int]) -> str:
     return "seeds " + ", ".join(str(s) for s in seeds)
 
 
-def seeds_used(experiment, results) -> str:
+def seeds_used(experiment: Experiment, results: pd.DataFrame) -> str:
     """With adaptive replication (`seeds.until = "decided"`), a list item (after a
     newline) giving how many held-out seeds each scenario and arrival type used; ""
     otherwise."""
@@ -114,7 +121,7 @@ def seeds_used(experiment, results) -> str:
     )
 
 
-def tuned_minus(differences, names: dict, reference: str) -> str:
+def tuned_minus(differences: pd.DataFrame, names: Mapping[str, str], reference: str) -> str:
     """The held-out delay of each tuned optimum minus its `reference`'s ("paper",
     "reference"), paired by seed: a table of `tables.tuned_vs_paper` rows."""
     rows = [

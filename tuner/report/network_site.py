@@ -12,8 +12,10 @@ each one's own program, and says which simulator each comes from.
 from __future__ import annotations
 
 import json
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 from pathlib import Path
+from typing import Any
 
 import pandas as pd
 
@@ -22,9 +24,10 @@ from tuner.controllers import registry
 from tuner.controllers.sumo_programs import PARAMETERS as SUMO_PROGRAMS
 from tuner.controllers.sumo_programs import make_program
 from tuner.errors import InputError
-from tuner.experiment import SITE_DEMAND
+from tuner.experiment import SITE_DEMAND, Experiment
 from tuner.report import plots
 from tuner.report.csvfile import write_csv
+from tuner.report.inputs import RunDetails
 from tuner.report.markdown import (
     DASH,
     Figure,
@@ -39,6 +42,7 @@ from tuner.report.markdown import (
 from tuner.search.trials import best_trial, simulations_used
 from tuner.simulation.approaches import approach_names
 from tuner.simulation.network import program_additional, site_signal, sumo_version
+from tuner.site.network_site import NetworkSite
 from tuner.stages import results, statistics
 from tuner.stages.tuning import load_study
 from tuner.vocabulary import SITE_SCENARIO
@@ -64,6 +68,12 @@ class Reference:
         return {label: d / self.delays_s[self.program] for label, d in self.delays_s.items()}
 
 
+def _site_of(experiment: Experiment) -> NetworkSite:
+    """The experiment's SUMO-network site (this report is only for one)."""
+    assert isinstance(experiment.intersection, NetworkSite), "not on a SUMO-network site"
+    return experiment.intersection
+
+
 def read_reference(net_file: Path) -> Reference | None:
     """The reference beside `net_file`, or None."""
     path = net_file.parent / REFERENCE_FILE
@@ -77,7 +87,9 @@ def read_reference(net_file: Path) -> Reference | None:
     return Reference(table.string("source"), table.string("simulator"), program, delays_s)
 
 
-def site_table(experiment, runs: pd.DataFrame, storage: str | None = None) -> pd.DataFrame:
+def site_table(
+    experiment: Experiment, runs: pd.DataFrame, storage: str | None = None
+) -> pd.DataFrame:
     """One row per controller of the stage, best mean delay first: its parameters,
     n held-out seeds, each measure's mean and 95 % CI, delay saved against the
     baseline (s/veh, its CI, Holm-adjusted Wilcoxon p over the table), the ratio
@@ -146,7 +158,7 @@ def perturbed_table(runs: pd.DataFrame) -> pd.DataFrame:
     ]
 
 
-def own_demand_runs(experiment, controllers: list[str]) -> dict[str, list[dict]]:
+def own_demand_runs(experiment: Experiment, controllers: list[str]) -> dict[str, list[RunDetails]]:
     """Each controller's run details (`Evaluation.to_dict`) on the held-out seeds at
     the site's own demand."""
     return {
@@ -160,7 +172,7 @@ def own_demand_runs(experiment, controllers: list[str]) -> dict[str, list[dict]]
     }
 
 
-def phase_sheet(details: dict[str, list[dict]]) -> pd.DataFrame:
+def phase_sheet(details: Mapping[str, Sequence[RunDetails]]) -> pd.DataFrame:
     """The timing each controller ran at the site's own demand, per green phase, over
     the held-out seeds' complete cycles: the cycle's mean length, the share of cycles
     that served the phase, its mean green when served, the share of those greens that
@@ -191,7 +203,9 @@ def phase_sheet(details: dict[str, list[dict]]) -> pd.DataFrame:
 
 
 def approach_table(
-    details: dict[str, list[dict]], names: dict[str, str], groups: dict[str, tuple[str, ...]]
+    details: Mapping[str, Sequence[RunDetails]],
+    names: Mapping[str, str],
+    groups: Mapping[str, tuple[str, ...]],
 ) -> pd.DataFrame:
     """Per controller, approach (an incoming edge) and movement ("all": the whole
     approach), over the held-out seeds at the site's own demand: the mean over seeds
@@ -234,12 +248,12 @@ def approach_table(
     return pd.DataFrame(rows)
 
 
-def _mean_of(cells: list[dict], measure: str) -> float:
+def _mean_of(cells: Sequence[Mapping[str, Any] | None], measure: str) -> float:
     values = [c[measure] for c in cells if c and c[measure] is not None]
     return sum(values) / len(values) if values else float("nan")
 
 
-def _tuning_cost(experiment, controller: str, storage: str | None) -> dict:
+def _tuning_cost(experiment: Experiment, controller: str, storage: str | None) -> dict[str, Any]:
     """trials, simulations and wall_s (first start to last end) of its study;
     NaN for an untuned controller."""
     study = next((s for s in experiment.studies if s.controller == controller), None)
@@ -263,9 +277,9 @@ def _tuning_cost(experiment, controller: str, storage: str | None) -> dict:
     }
 
 
-def write(experiment, storage: str | None, out: Path) -> None:
+def write(experiment: Experiment, storage: str | None, out: Path) -> None:
     """report.md, site_results.csv and site_delays.png in `out`."""
-    site = experiment.intersection
+    site = _site_of(experiment)
     runs = results.load_results(experiment)
     df = site_table(experiment, runs, storage)
     if df.empty:
@@ -308,11 +322,13 @@ def write(experiment, storage: str | None, out: Path) -> None:
     (out / "report.md").write_text("\n".join(lines) + "\n")
 
 
-def _perturbed_markdown(experiment, perturbed: pd.DataFrame, order: list[str]) -> list[str]:
+def _perturbed_markdown(
+    experiment: Experiment, perturbed: pd.DataFrame, order: list[str]
+) -> list[str]:
     """The perturbation's table, its controllers in `order` (the main table's)."""
     if perturbed.empty:
         return []
-    major, minor = experiment.intersection.groups
+    major, minor = _site_of(experiment).groups
     scenarios = perturbed.drop_duplicates("scenario")
     headers = ["controller"] + [
         f"{major} {(r.major_scale - 1) * 100:+.0f} %, {minor} {(r.minor_scale - 1) * 100:+.0f} %"
@@ -354,9 +370,9 @@ def _perturbed_markdown(experiment, perturbed: pd.DataFrame, order: list[str]) -
 
 
 def _markdown(
-    experiment, df: pd.DataFrame, reference: Reference | None, figure: Figure, sumo: str
+    experiment: Experiment, df: pd.DataFrame, reference: Reference | None, figure: Figure, sumo: str
 ) -> list[str]:
-    site = experiment.intersection
+    site = _site_of(experiment)
     name = experiment.intersection_file.stem
     seeds = list(experiment.robustness.seeds)
     training = list(experiment.studies[0].training_seeds) if experiment.studies else []
@@ -437,13 +453,13 @@ def _markdown(
     return lines
 
 
-def write_programs(experiment, df: pd.DataFrame, out: Path) -> list[str]:
+def write_programs(experiment: Experiment, df: pd.DataFrame, out: Path) -> list[str]:
     """For sumo-gui: an additional file per frozen controller that SUMO can run itself,
     `program-<controller>.add.xml`, the light's tlLogic with a programID of its own (the
     last program loaded is the one SUMO runs). SUMO's own programs as they ran;
     typical actuated control as SUMO's `actuated` type with its max greens as maxDur
     and its gap as max-gap (the differences: sumo_programs' docstring). Their names."""
-    site = experiment.intersection
+    site = _site_of(experiment)
     signal = site_signal(site)
     written = []
     for r in df.to_dict("records"):

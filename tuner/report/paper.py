@@ -4,13 +4,17 @@
 from __future__ import annotations
 
 import math
+from collections.abc import Collection, Iterable, Mapping
 
 import pandas as pd
 
+from tuner.experiment import Experiment
 from tuner.paths import shown
 from tuner.report import markdown as md
 from tuner.report import paper_values as pv
 from tuner.report import tables
+from tuner.report.claims import Claim
+from tuner.report.inputs import Inputs, profile_of
 from tuner.report.labels import CONTROLLER_NAMES, PAPER_PROFILES, SHORT
 from tuner.stages.statistics import ALPHA
 
@@ -18,7 +22,7 @@ ARRIVAL_TABLES = {"random": ("Table 5", "table5_random"), "platoon": ("Table 6",
 WORDS = {"delay_s": "average delay", "stops": "stops", "queue_m": "average queue"}
 
 
-def header(inputs, csv_files: list[str]) -> str:
+def header(inputs: Inputs, csv_files: list[str]) -> str:
     experiment, results = inputs.experiment, inputs.results
     seeds = [int(x) for x in sorted(results["seed"].unique())]
     horizon = (
@@ -53,11 +57,11 @@ out: confidence intervals and paired tests.
 """
 
 
-def caveats(experiment, n_min: int) -> list[str]:
+def caveats(experiment: Experiment, n_min: int) -> list[str]:
     """A short horizon or too few seeds for a test that can reach significance."""
     lines = []
     if experiment.horizon_s is not None and any(
-        experiment.horizon_s < s.profile.duration_s for s in experiment.studies
+        experiment.horizon_s < profile_of(s).duration_s for s in experiment.studies
     ):
         lines += [
             f"Caution: this experiment simulates only {experiment.horizon_s / 60:g} "
@@ -75,7 +79,7 @@ def caveats(experiment, n_min: int) -> list[str]:
     return lines
 
 
-def _family_note(scenario_tables: dict) -> list[str]:
+def _family_note(scenario_tables: Mapping[str, pd.DataFrame]) -> list[str]:
     """How significance is counted, with the size of each table's family."""
     sizes = sorted(
         {
@@ -101,7 +105,9 @@ def _family_note(scenario_tables: dict) -> list[str]:
     ]
 
 
-def summary(experiment, scenario_tables: dict, claims) -> str:
+def summary(
+    experiment: Experiment, scenario_tables: Mapping[str, pd.DataFrame], claims: Iterable[Claim]
+) -> str:
     lines = ["## Summary: which of the paper's conclusions hold here", ""]
     n_min = min((int(t["n"].min()) for t in scenario_tables.values()), default=0)
     lines += caveats(experiment, n_min)
@@ -128,7 +134,7 @@ def summary(experiment, scenario_tables: dict, claims) -> str:
     return "\n".join(lines)
 
 
-def tuning_notes(inputs, profiles) -> list[str]:
+def tuning_notes(inputs: Inputs, profiles: Collection[str]) -> list[str]:
     """Stale robustness runs and untuned studies of these profiles, said."""
     lines = []
     stale = tables.stale_studies(inputs.studies, inputs.results, profiles)
@@ -145,7 +151,7 @@ def tuning_notes(inputs, profiles) -> list[str]:
     return lines
 
 
-def table4(inputs, t4: pd.DataFrame, vs_paper: pd.DataFrame) -> str:
+def table4(inputs: Inputs, t4: pd.DataFrame, vs_paper: pd.DataFrame) -> str:
     lines = [
         "## Table 4: optimum parameters per profile",
         "",
@@ -271,6 +277,7 @@ def scenarios(arrivals: str, table: pd.DataFrame, source: str) -> str:
         lines.append(md.table(headers, rows, "ll" + "r" * 9))
     for (scenario, key), value in sic.items():
         printed = pv.paper_row(arrivals, scenario)
+        assert printed is not None  # a correction is of a row the paper prints
         lines += [
             "",
             f"(sic): in {scenario} the paper prints {printed[key]:.2f}; with its "
@@ -350,7 +357,7 @@ def max_outs(mo: pd.DataFrame) -> str:
     return "\n".join(lines)
 
 
-def absent_profiles(experiment) -> list[str]:
+def absent_profiles(experiment: Experiment) -> list[str]:
     """The paper's profiles not in this experiment, said."""
     absent = [p for p in PAPER_PROFILES if p not in experiment.profiles]
     if not absent:

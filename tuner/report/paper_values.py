@@ -203,7 +203,7 @@ def paper_row(arrivals: str, scenario: str) -> dict[str, float] | None:
     row = TABLES_BY_ARRIVALS[arrivals].get(scenario)
     if row is None:
         return None
-    out = {}
+    out: dict[str, float] = {}
     for measure, (typ, ql, imp) in zip(MEASURES, row):
         out[f"{measure}_typ"] = typ
         out[f"{measure}_ql"] = ql
@@ -215,15 +215,25 @@ def table3_row(rho: float) -> dict[str, float] | None:
     """One rho of Table 3 as a flat dict with tuner.stages.estimation's column names
     (true_mean_veh, est1_mean_veh, est1_rmse_veh, est1_rmse_pct, ...), or None
     when the paper has no row for that rho."""
-    for paper_rho, (true, means, rmses, pcts) in TABLE3_ESTIMATORS.items():
+    for paper_rho, row in TABLE3_ESTIMATORS.items():
         if abs(float(rho) - paper_rho) < 1e-6:
-            out = {"true_mean_veh": true}
-            for name, mean, rmse, pct in zip(ESTIMATORS, means, rmses, pcts, strict=True):
-                out[f"{name}_mean_veh"] = mean
-                out[f"{name}_rmse_veh"] = rmse
-                out[f"{name}_rmse_pct"] = pct
-            return out
+            return _table3_columns(row)
     return None
+
+
+def table3_rows() -> list[dict[str, float]]:
+    """Every rho of Table 3, in its order, each as `table3_row` gives it."""
+    return [_table3_columns(row) for row in TABLE3_ESTIMATORS.values()]
+
+
+def _table3_columns(row: _Table3Row) -> dict[str, float]:
+    true, means, rmses, pcts = row
+    out = {"true_mean_veh": true}
+    for name, mean, rmse, pct in zip(ESTIMATORS, means, rmses, pcts, strict=True):
+        out[f"{name}_mean_veh"] = mean
+        out[f"{name}_rmse_veh"] = rmse
+        out[f"{name}_rmse_pct"] = pct
+    return out
 
 
 def demand_change(scenario: str) -> str:

@@ -8,7 +8,9 @@ global changes and no GUI backend is ever touched.
 
 from __future__ import annotations
 
+from collections.abc import Mapping
 from pathlib import Path
+from typing import Any, TypeVar
 
 import numpy as np
 import pandas as pd
@@ -32,9 +34,13 @@ SERIES_LABELS = {
     "queue_m": "average queue (m)",
     "stops": "stops per vehicle",
 }
+Handle = TypeVar("Handle")
+Label = TypeVar("Label")
 
 
-def _rowwise(handles: list, labels: list, ncols: int) -> tuple[list, list]:
+def _rowwise(
+    handles: list[Handle], labels: list[Label], ncols: int
+) -> tuple[list[Handle], list[Label]]:
     """Reorder legend entries so that they read left to right, row by row
     (matplotlib fills a multi-column legend column by column)."""
     n = len(handles)
@@ -161,7 +167,7 @@ def time_series(series: pd.DataFrame, title: str, path: Path) -> Path:
 
 
 def convergence(
-    panels: list[dict], path: Path, ncols: int = 2, reference: str = "paper's Table 4"
+    panels: list[dict[str, Any]], path: Path, ncols: int = 2, reference: str = "paper's Table 4"
 ) -> Path:
     """Mean training delay of each trial against the simulations used so far.
 
@@ -263,8 +269,8 @@ def convergence(
 def landscape(
     trials: pd.DataFrame,
     params: list[str],
-    best: dict | None,
-    paper: dict | None,
+    best: Mapping[str, float] | None,
+    paper: Mapping[str, float] | None,
     title: str,
     path: Path,
     reference: str = "paper's Table 4",

@@ -9,12 +9,16 @@ from __future__ import annotations
 
 import json
 import math
+from collections.abc import Collection, Iterable, Mapping, Sequence
+from typing import Any
 
 import numpy as np
 import pandas as pd
 
 from tuner.controllers import registry
+from tuner.experiment import Study
 from tuner.report import paper_values as pv
+from tuner.report.inputs import StudyData, profile_of
 from tuner.report.labels import (
     CONTROLLERS,
     FIGURE_SCENARIOS,
@@ -23,6 +27,7 @@ from tuner.report.labels import (
     paper_key,
     scenario_order,
 )
+from tuner.site.intersection import Timing
 from tuner.stages import statistics
 from tuner.vocabulary import is_base
 
@@ -38,7 +43,9 @@ def _base_random(results: pd.DataFrame) -> pd.DataFrame:
     ]
 
 
-def table4(studies, data_by_name: dict, results: pd.DataFrame) -> pd.DataFrame:
+def table4(
+    studies: Sequence[Study], data_by_name: Mapping[str, StudyData], results: pd.DataFrame
+) -> pd.DataFrame:
     """Optimum per profile and controller: the paper's and ours, each with its
     training delay, held-out delay at base demand (random arrivals, mean over
     seeds, 95 % CI) and the simulations the study used. `studies`: the
@@ -48,10 +55,8 @@ def table4(studies, data_by_name: dict, results: pd.DataFrame) -> pd.DataFrame:
     names = dict.fromkeys(p for study in studies for p in PARAMS[study.controller])
     rows = []
     for study in studies:
-        data = data_by_name.get(study.name)
-        runs = base[
-            (base["profile"] == study.profile.name) & (base["controller"] == study.controller)
-        ]
+        data, profile = data_by_name.get(study.name), profile_of(study).name
+        runs = base[(base["profile"] == profile) & (base["controller"] == study.controller)]
         sources = {"paper": study.paper_params, "tuned": data.best if data else None}
         for source, params in sources.items():
             if params is None:
@@ -68,10 +73,10 @@ def table4(studies, data_by_name: dict, results: pd.DataFrame) -> pd.DataFrame:
                     if len(paper_trials):  # the latest retry, as tuning.paper_trial
                         training = float(paper_trials["value"].iloc[-1])
                         partial = bool(paper_trials["pruned"].iloc[-1])
-            tuned = data is not None and source == "tuned"
+            tuned = data if source == "tuned" else None  # the study's tuning, on its row
             rows.append(
                 {
-                    "profile": study.profile.name,
+                    "profile": profile,
                     "controller": study.controller,
                     "source": source,
                     **{p: params.get(p, math.nan) for p in names},
@@ -81,9 +86,9 @@ def table4(studies, data_by_name: dict, results: pd.DataFrame) -> pd.DataFrame:
                     "heldout_ci_low": low,
                     "heldout_ci_high": high,
                     "heldout_seeds": len(values),
-                    "trials": len(data.trials) if tuned else math.nan,
-                    "pruned_trials": int(data.trials["pruned"].sum()) if tuned else math.nan,
-                    "simulations": data.simulations if tuned else math.nan,
+                    "trials": len(tuned.trials) if tuned else math.nan,
+                    "pruned_trials": int(tuned.trials["pruned"].sum()) if tuned else math.nan,
+                    "simulations": tuned.simulations if tuned else math.nan,
                 }
             )
     df = pd.DataFrame(rows)
@@ -158,7 +163,7 @@ def tuned_vs_paper(results: pd.DataFrame) -> pd.DataFrame:
     return table
 
 
-def _paired_columns(m, short: str) -> dict:
+def _paired_columns(m: pd.Series, short: str) -> dict[str, Any]:
     """One measure's paired comparison (a tuner.stages.statistics row) as table columns."""
     return {
         f"{short}_typ": m["typical_mean"],
@@ -199,7 +204,7 @@ def scenario_table(results: pd.DataFrame, arrivals: str, source: str) -> pd.Data
     for (profile, scenario), sub in long.groupby(["profile", "scenario"], sort=False):
         key = paper_key(profile, scenario)
         first = sub.iloc[0]
-        row = {
+        row: dict[str, Any] = {
             "profile": profile,
             "scenario": scenario,
             "paper_scenario": key or "",
@@ -244,7 +249,7 @@ def comparison(results: pd.DataFrame, source: str) -> pd.DataFrame:
     keys = ["profile", "scenario", "arrivals"]
     for group, sub in long.groupby(keys, sort=False):
         first = sub.iloc[0]
-        row = {
+        row: dict[str, Any] = {
             **dict(zip(keys, group, strict=True)),
             "demand": demand_text(first["major_scale"], first["minor_scale"]),
             "n": int(sub["n"].min()),
@@ -255,7 +260,9 @@ def comparison(results: pd.DataFrame, source: str) -> pd.DataFrame:
     return _sorted(pd.DataFrame(rows), ["profile", "scenario", "arrivals"])
 
 
-def timing_sheet(studies, data_by_name: dict, timing) -> pd.DataFrame:
+def timing_sheet(
+    studies: Sequence[Study], data_by_name: Mapping[str, StudyData], timing: Timing
+) -> pd.DataFrame:
     """The recommended signal timing: per profile and controller, each tuned
     parameter with its unit and meaning (the registry's `ParameterSpec`), then the
     intersection's timing constants (tuner.site.intersection.Timing) that both
@@ -266,11 +273,12 @@ def timing_sheet(studies, data_by_name: dict, timing) -> pd.DataFrame:
         data = data_by_name.get(study.name)
         if data is None:
             continue
+        profile = profile_of(study).name
         for spec in registry.get(study.controller).parameters:
             value = float(data.best[spec.name])
             rows.append(
                 {
-                    "profile": study.profile.name,
+                    "profile": profile,
                     "controller": study.controller,
                     "parameter": spec.name,
                     "value": f"{value:.0f}" if spec.integer else f"{value:.2f}",
@@ -281,7 +289,7 @@ def timing_sheet(studies, data_by_name: dict, timing) -> pd.DataFrame:
         if study.controller == "ql":
             rows.append(
                 {
-                    "profile": study.profile.name,
+                    "profile": profile,
                     "controller": "ql",
                     "parameter": "ub",
                     "value": f"{timing.max_green_upper_bound_s:g}",
@@ -322,7 +330,7 @@ def table8(results: pd.DataFrame, source: str) -> pd.DataFrame:
     avg = statistics.average_improvements(df, pv.MEASURES)
     rows = []
     for measure in pv.MEASURES:
-        row = {"measure": pv.MEASURE_LABELS[measure].split(" ")[0]}
+        row: dict[str, str | float] = {"measure": pv.MEASURE_LABELS[measure].split(" ")[0]}
         for arrivals in pv.ARRIVAL_TYPES:
             for street in pv.STREET_LABELS:
                 hit = avg[
@@ -353,6 +361,7 @@ def max_outs_table(results: pd.DataFrame, source: str) -> pd.DataFrame:
     rows = []
     for r in statistics.max_outs(wanted).itertuples(index=False):
         key = paper_key(r.profile, r.scenario)
+        assert key is not None  # `wanted` holds the paper's scenarios only
         quoted = pv.TEXT_MAX_OUTS.get((key, r.arrivals), {}).get(r.street, math.nan)
         rows.append(
             {
@@ -385,7 +394,7 @@ def table3(ours: pd.DataFrame) -> pd.DataFrame:
         hit = ours[(ours["rho"] - rho).abs() < 1e-6]
         mine = hit.iloc[0] if len(hit) else None
         paper = pv.table3_row(rho) or {}
-        row = {
+        row: dict[str, float] = {
             "rho": rho,
             "cycles": mine["cycles"] if mine is not None and "cycles" in mine else math.nan,
         }
@@ -427,7 +436,7 @@ def sweep_table(results: pd.DataFrame, sweep: pd.DataFrame, source: str) -> pd.D
     keys = ["profile", "scenario", "arrivals", "estimator", "penetration"]
     rows = []
     for group, sub in long.groupby(keys, sort=False):
-        row = dict(zip(keys, group, strict=True))
+        row: dict[str, Any] = dict(zip(keys, group, strict=True))
         row["n"] = int(sub["n"].min())
         for measure in pv.MEASURES:
             m = sub[sub["measure"] == measure].iloc[0]
@@ -455,7 +464,7 @@ def sweep_table(results: pd.DataFrame, sweep: pd.DataFrame, source: str) -> pd.D
     return out.drop(columns=["_o", "_a", "_r"]).reset_index(drop=True)
 
 
-def grid_simulations(study) -> int | None:
+def grid_simulations(study: Study) -> int | None:
     """What a full grid over the study's stepped space on its training seeds would
     cost in simulations (None when a parameter has no step)."""
     if any(p.step is None for p in study.space):
@@ -463,16 +472,19 @@ def grid_simulations(study) -> int | None:
     return int(np.prod([len(p.grid()) for p in study.space])) * len(study.training_seeds)
 
 
-def stale_studies(data, results: pd.DataFrame, profiles) -> list[str]:
+def stale_studies(
+    data: Iterable[StudyData], results: pd.DataFrame, profiles: Collection[str]
+) -> list[str]:
     """Tuned studies (`data`: tuner.report.inputs.StudyData) of these profiles whose
     robustness runs used parameters other than their current best (tuned further
     afterwards)."""
-    stale = set()
+    stale: set[str] = set()
     for d in data:
-        if d.study.profile.name not in profiles:
+        profile = profile_of(d.study).name
+        if profile not in profiles:
             continue
         used = results[
-            (results["profile"] == d.study.profile.name)
+            (results["profile"] == profile)
             & (results["controller"] == d.study.controller)
             & (results["params_source"] == "best")
         ]["params"].unique()
@@ -485,7 +497,9 @@ def stale_studies(data, results: pd.DataFrame, profiles) -> list[str]:
     return sorted(stale)
 
 
-def untuned_studies(studies, data, profiles) -> list[str]:
+def untuned_studies(
+    studies: Iterable[Study], data: Iterable[StudyData], profiles: Collection[str]
+) -> list[str]:
     """The experiment's studies of these profiles with no tuned data."""
     tuned = {d.study.name for d in data}
-    return [s.name for s in studies if s.name not in tuned and s.profile.name in profiles]
+    return [s.name for s in studies if s.name not in tuned and profile_of(s).name in profiles]
