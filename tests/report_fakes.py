@@ -16,6 +16,9 @@ import pytest
 
 from tests import stage_files
 from tuner.experiment import load_experiment
+from tuner.simulation.estimators import TRUE_QUEUES
+from tuner.simulation.measures import Cycle, CycleGreen, StreetMeasures, TimeSeriesBin
+from tuner.simulation.outcome import Evaluation
 from tuner.vocabulary import profile_numbers, scenarios
 
 PAPER_SCENARIOS = [f"{p}-{s}" for p in (1, 2, 3) for s in (1, 2, 3, 4)]
@@ -206,7 +209,8 @@ def fake_results(experiment, seeds=None) -> pd.DataFrame:
 
 
 def fake_run(experiment, profile, scenario, arrivals, controller, seed, params_source=None):
-    """One run's details, like tuner.stages.results.load_run: 60 cycles, 12 bins."""
+    """One run, like tuner.stages.results.load_run: 60 cycles, 12 bins (no measures:
+    the report reads those from the results table)."""
     rng = np.random.default_rng([seed, controller == "ql", int(scenario[-1])])
     cycles, t = [], 0.0
     for k in range(60):
@@ -216,21 +220,11 @@ def fake_run(experiment, profile, scenario, arrivals, controller, seed, params_s
         major = float(min(major_max, max(10, rng.normal(30, 8) * surge)))
         minor = float(min(minor_max + 2, max(5, rng.normal(10, 3) * surge)))
         length = major + minor + 6
-        cycles.append(
-            {
-                "start_s": t,
-                "length_s": length,
-                "complete": k < 59,
-                "major_green_s": major,
-                "minor_green_s": minor,
-                "major_max_green_s": major_max,
-                "minor_max_green_s": minor_max,
-                "major_max_out": major >= major_max,
-                "minor_max_out": minor >= minor_max,
-                "major_queue_veh": 5.0,
-                "minor_queue_veh": 3.0,
-            }
+        greens = (
+            CycleGreen("major", major, major_max, major >= major_max, 5.0),
+            CycleGreen("minor", minor, minor_max, minor >= minor_max, 3.0),
         )
+        cycles.append(Cycle(t, length, k < 59, greens))
         t += length
     series = []
     for street in ("major", "minor"):
@@ -238,24 +232,31 @@ def fake_run(experiment, profile, scenario, arrivals, controller, seed, params_s
             height = 1.0 if controller == "typical" else 0.6
             peak = 1 + 2 * math.exp(-(((b - 5) / 2.5) ** 2)) * height
             series.append(
-                {
-                    "street": street,
-                    "begin_s": 300.0 * b,
-                    "delay_s": 10 * peak + rng.normal(0, 0.5),
-                    "stops": 0.5 * peak,
-                    "queue_m": 20 * peak * (2 if street == "minor" else 1),
-                    "vehicles": 80,
-                }
+                TimeSeriesBin(
+                    street=street,
+                    begin_s=300.0 * b,
+                    delay_s=10 * peak + rng.normal(0, 0.5),
+                    stops=0.5 * peak,
+                    queue_m=20 * peak * (2 if street == "minor" else 1),
+                    vehicles=80,
+                )
             )
     levels = scenarios(1, experiment.robustness.perturbation) if experiment else scenarios(1)
     _, major_scale, minor_scale = levels[int(scenario[-1])]
-    return {
-        "controller": controller,
-        "major_scale": major_scale,
-        "minor_scale": minor_scale,
-        "cycles": cycles,
-        "time_series": series,
-    }
+    unmeasured = StreetMeasures(0.0, 0.0, 0.0, 0.0, 0, 0, 0)
+    return Evaluation(
+        controller=controller,
+        params={},
+        seed=seed,
+        arrivals=arrivals,
+        major_scale=major_scale,
+        minor_scale=minor_scale,
+        queue_source=TRUE_QUEUES,
+        overall=unmeasured,
+        streets={},
+        cycles=cycles,
+        time_series=series,
+    )
 
 
 def fake_sweep(results: pd.DataFrame, rates) -> pd.DataFrame:

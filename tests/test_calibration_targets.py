@@ -9,6 +9,7 @@ from types import SimpleNamespace
 import pytest
 
 from tuner.errors import InputError
+from tuner.simulation.measures import TimeSeriesBin
 from tuner.site.intersection import load_intersection
 from tuner.stages import calibration_targets as ct
 
@@ -41,30 +42,9 @@ def test_targets_load_with_defaults_and_share_one_simulation(tmp_path):
 
 def test_period_targets_read_the_time_series():
     bins = [
-        {
-            "street": "major",
-            "begin_s": 0.0,
-            "delay_s": 10.0,
-            "stops": 1.0,
-            "queue_m": 4.0,
-            "vehicles": 30,
-        },
-        {
-            "street": "major",
-            "begin_s": 300.0,
-            "delay_s": 20.0,
-            "stops": 2.0,
-            "queue_m": 8.0,
-            "vehicles": 10,
-        },
-        {
-            "street": "minor",
-            "begin_s": 0.0,
-            "delay_s": 40.0,
-            "stops": 3.0,
-            "queue_m": 2.0,
-            "vehicles": 10,
-        },
+        TimeSeriesBin("major", 0.0, delay_s=10.0, stops=1.0, queue_m=4.0, vehicles=30),
+        TimeSeriesBin("major", 300.0, delay_s=20.0, stops=2.0, queue_m=8.0, vehicles=10),
+        TimeSeriesBin("minor", 0.0, delay_s=40.0, stops=3.0, queue_m=2.0, vehicles=10),
     ]
     result = SimpleNamespace(time_series=bins)
 

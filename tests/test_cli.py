@@ -107,13 +107,10 @@ def test_evaluate_writes_json_twice_identically(tmp_path):
     for street in ("overall", "major", "minor"):
         assert {"delay_s", "stops", "queue_m", "vehicles"} <= set(data[street])
     assert "max_outs" in data["major"] and "max_outs" in data["minor"]
-    assert {
-        "major_green_s",
-        "minor_green_s",
-        "major_max_green_s",
-        "minor_max_green_s",
-        "length_s",
-    } <= set(data["cycles"][0])
+    cycle = data["cycles"][0]
+    assert {"start_s", "length_s", "complete", "greens"} == set(cycle)
+    assert [green["phase"] for green in cycle["greens"]] == ["major", "minor"]
+    assert {"green_s", "max_green_s", "max_out", "queue_at_red_end_veh"} < set(cycle["greens"][0])
 
 
 @pytest.mark.sumo

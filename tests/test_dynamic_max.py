@@ -108,15 +108,15 @@ def test_runs_in_sumo_and_serves_both_streets(intersection, profile1):
     greens = [
         GreenRecord(
             phase,
-            c["start_s"],
-            c["start_s"] + c[f"{street}_green_s"],
-            c[f"{street}_max_green_s"],
-            c[f"{street}_max_out"],
+            c.start_s,
+            c.start_s + c.green(street).green_s,
+            c.green(street).max_green_s,
+            c.green(street).max_out,
             0.0,
         )
         for c in run.cycles
         for phase, street in enumerate(STREETS)
-        if c[f"{street}_max_green_s"] is not None
+        if c.green(street).max_green_s is not None
     ]
     replay = DynamicMaxGreen((20, 6), (40, 16), step_s=5)
     for green in greens:

@@ -97,12 +97,12 @@ def test_changing_p_changes_nothing_else(intersection, profile1):
     ]
 
     def demanded(run):
-        return [(r["street"], r["begin_s"], r["vehicles"]) for r in run.time_series]
+        return [(r.street, r.begin_s, r.vehicles) for r in run.time_series]
 
     assert demanded(runs[0]) == demanded(runs[1])
     # the control did change: the queues the controller saw differ
-    assert [c["minor_queue_veh"] for c in runs[0].cycles] != [
-        c["minor_queue_veh"] for c in runs[1].cycles
+    assert [c.green("minor").queue_at_red_end_veh for c in runs[0].cycles] != [
+        c.green("minor").queue_at_red_end_veh for c in runs[1].cycles
     ]
 
 

@@ -236,11 +236,11 @@ def test_runs_in_sumo_and_serves_both_streets(intersection, profile1, name):
     run = evaluate(intersection, demand, name, params, seed=2)
     assert all(run.streets[street].served > 50 for street in ("major", "minor"))
     step_s = intersection.simulation.step_length_s
-    complete = [c for c in run.cycles if c["complete"]]
+    complete = [c for c in run.cycles if c.complete]
     assert len(complete) >= 10
     for cycle in complete:  # each green ends at the first step at or after its plan
-        assert planned[0] <= cycle["major_green_s"] < planned[0] + step_s
-        assert planned[1] <= cycle["minor_green_s"] < planned[1] + step_s
+        assert planned[0] <= cycle.green("major").green_s < planned[0] + step_s
+        assert planned[1] <= cycle.green("minor").green_s < planned[1] + step_s
 
 
 def webster_delay_s(cycle_s: float, green_ratio: float, x: float, q_veh_s: float) -> float:
@@ -327,6 +327,6 @@ def test_webster_on_a_network_site_plans_on_its_own_demand_and_runs_its_plans():
     assert controller_context(scaled, None, "webster").lane_demand == context.lane_demand
     plans = fixed_time.site_webster_plans_s(context.lane_demand, 1800.0, site.timing)
     result = evaluate(site, None, "webster", {}, seed=1)
-    first_cycle = [c for c in result.cycles if c["complete"]][0]
-    greens_s = [first_cycle[f"{phase}_green_s"] for phase in result.phases]
+    first_cycle = [c for c in result.cycles if c.complete][0]
+    greens_s = [first_cycle.green(phase).green_s for phase in result.phases]
     assert greens_s == pytest.approx(plans[0], abs=1.0)  # in whole 1 s steps

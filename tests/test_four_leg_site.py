@@ -14,6 +14,7 @@ from tuner.cli import main
 from tuner.config import read_toml
 from tuner.errors import InputError
 from tuner.simulation.four_leg_net import build_four_leg, min_greens_s
+from tuner.simulation.measures import Cycle
 from tuner.simulation.network import site_signal
 from tuner.simulation.sites import load_site
 from tuner.site.four_leg import load_four_leg
@@ -188,10 +189,10 @@ def test_evaluate_runs_the_junctions_fixed_time_plan(tmp_path, capsys):
     expected = sum(csv_totals(COUNTS).values())  # 2,786 counted; Poisson arrivals
     assert abs(overall["vehicles"] - expected) < 4 * math.sqrt(expected)
     assert overall["max_outs"] == 0 and overall["delay_s"] > 0
-    complete = [c for c in result["cycles"] if c["complete"]]
-    assert len(complete) >= 35 and {c["length_s"] for c in complete} == {100.0}
+    complete = [c for c in map(Cycle.from_dict, result["cycles"]) if c.complete]
+    assert len(complete) >= 35 and {c.length_s for c in complete} == {100.0}
     for name, (_, green_s) in PLAN.items():
-        assert {c[f"{name}_green_s"] for c in complete} == {green_s}
+        assert {c.green(name).green_s for c in complete} == {green_s}
 
 
 @pytest.mark.sumo
@@ -204,11 +205,11 @@ def test_evaluate_runs_typical_control_with_one_max_green_per_phase(tmp_path, ca
         "--params",
         ",".join(f"{k}={v}" for k, v in TYPICAL.items()),
     )
-    cycles = [c for c in result["cycles"] if c["complete"]]
+    cycles = [c for c in map(Cycle.from_dict, result["cycles"]) if c.complete]
     for (name, (min_s, _)), gmax_s in zip(PLAN.items(), TYPICAL.values()):
-        served = [c for c in cycles if c[f"{name}_green_s"] > 0]
+        served = [c for c in cycles if c.green(name).green_s > 0]
         assert served, name
-        assert {c[f"{name}_max_green_s"] for c in served} == {gmax_s}
-        assert min(c[f"{name}_green_s"] for c in served) >= min_s
+        assert {c.green(name).max_green_s for c in served} == {gmax_s}
+        assert min(c.green(name).green_s for c in served) >= min_s
     assert result["overall"]["max_outs"] > 0
-    assert len({c["length_s"] for c in cycles}) > 1  # actuated: cycles vary
+    assert len({c.length_s for c in cycles}) > 1  # actuated: cycles vary

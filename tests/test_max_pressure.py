@@ -95,8 +95,8 @@ def test_runs_in_sumo_and_serves_both_streets(intersection, profile1):
     demand = Demand(profile1, horizon_s=900.0)
     run = evaluate(intersection, demand, "max-pressure", params, seed=2)
     assert all(run.streets[street].served > 50 for street in ("major", "minor"))
-    complete = [c for c in run.cycles if c["complete"]]
+    complete = [c for c in run.cycles if c.complete]
     assert len(complete) >= 10
     for cycle in complete:
-        assert cycle["major_green_s"] >= 10.0 and cycle["minor_green_s"] >= 5.0
-        assert not cycle["major_max_out"] and not cycle["minor_max_out"]
+        assert cycle.green("major").green_s >= 10.0 and cycle.green("minor").green_s >= 5.0
+        assert not cycle.green("major").max_out and not cycle.green("minor").max_out

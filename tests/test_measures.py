@@ -1,11 +1,15 @@
 """The measures' definitions on hand-made inputs."""
 
+import dataclasses
+
 import numpy as np
 import pytest
 
 from tuner.controllers.base import GreenRecord
 from tuner.simulation.measures import (
     ApproachMeasures,
+    Cycle,
+    CycleGreen,
     QueueMeasures,
     StreetMeasures,
     Trip,
@@ -146,12 +150,15 @@ def test_cycles_and_max_outs():
         green(0, 82, 100),
     ]
     rows = cycles(greens, end_s=100.0)
-    assert [(r["start_s"], r["length_s"]) for r in rows] == [(0, 51.0), (51, 31.0), (82, 18.0)]
-    assert [r["complete"] for r in rows] == [True, True, False]
-    assert rows[0]["major_green_s"] == 30 and rows[0]["minor_green_s"] == 15
-    assert (rows[0]["minor_max_green_s"], rows[0]["minor_queue_veh"]) == (15, 4.0)
-    assert rows[0]["minor_max_out"] and not rows[1]["minor_max_out"]
-    assert rows[2]["minor_green_s"] == 0.0 and rows[2]["minor_max_green_s"] is None
+    assert [(r.start_s, r.length_s) for r in rows] == [(0, 51.0), (51, 31.0), (82, 18.0)]
+    assert [r.complete for r in rows] == [True, True, False]
+    assert [g.phase for g in rows[0].greens] == ["major", "minor"]
+    assert rows[0].green("major").green_s == 30 and rows[0].green("minor").green_s == 15
+    assert rows[0].green("minor").max_green_s == 15
+    assert rows[0].green("minor").queue_at_red_end_veh == 4.0
+    assert rows[0].green("minor").max_out and not rows[1].green("minor").max_out
+    assert rows[2].green("minor") == CycleGreen("minor", 0.0, None, False, None)
+    assert Cycle.from_dict(dataclasses.asdict(rows[0])) == rows[0]
     trips = [Trip("minor", 10.0, 30.0, 1), Trip("minor", 20.0, 10.0, 0)]
     m = street_measures(trips, np.array([0.0, 10.0, 20.0]), 2, greens, phase=1)
     assert (m.delay_s, m.stops, m.queue_m, m.max_queue_m, m.max_outs) == (20.0, 0.5, 10.0, 20.0, 1)
@@ -212,12 +219,12 @@ def test_time_series_bins_by_desired_arrival():
         Trip("major", 300.0, 30.0, 2),
     ]
     queue_m = {"major": np.array([1.0] * 300 + [3.0] * 300), "minor": np.zeros(600)}
-    rows = [r for r in time_series(trips, queue_m, 1.0, 600.0) if r["street"] == "major"]
-    assert [(r["begin_s"], r["vehicles"], r["delay_s"], r["stops"]) for r in rows] == [
+    rows = [r for r in time_series(trips, queue_m, 1.0, 600.0) if r.street == "major"]
+    assert [(r.begin_s, r.vehicles, r.delay_s, r.stops) for r in rows] == [
         (0.0, 2, 6.0, 0.5),
         (300.0, 1, 30.0, 2.0),
     ]
-    assert [r["queue_m"] for r in rows] == [1.0, 3.0]
+    assert [r.queue_m for r in rows] == [1.0, 3.0]
 
 
 def test_time_series_bins_end_at_their_last_sample_whatever_the_sample_interval():
@@ -226,5 +233,5 @@ def test_time_series_bins_end_at_their_last_sample_whatever_the_sample_interval(
     samples = np.zeros(300)
     samples[149] = 150.0
     queue_m = {"major": samples, "minor": np.zeros(300)}
-    rows = [r for r in time_series([], queue_m, 2.0, 600.0) if r["street"] == "major"]
-    assert [(r["begin_s"], r["queue_m"]) for r in rows] == [(0.0, 1.0), (300.0, 0.0)]
+    rows = [r for r in time_series([], queue_m, 2.0, 600.0) if r.street == "major"]
+    assert [(r.begin_s, r.queue_m) for r in rows] == [(0.0, 1.0), (300.0, 0.0)]

@@ -17,6 +17,7 @@ from tuner.simulation import fresh_process, loop
 from tuner.simulation.estimators import TRUE_QUEUES, QueueSource
 from tuner.simulation.evaluation import evaluate
 from tuner.simulation.loop import _network_phases, _PhaseLanes, sumo_args
+from tuner.simulation.measures import Cycle
 from tuner.simulation.network import build_scenario, queue_detector, site_signal
 from tuner.simulation.sites import load_site
 from tuner.site.intersection import INTERSECTIONS_DIR, load_intersection
@@ -167,22 +168,22 @@ def test_the_networks_own_program_scores_as_bare_sumo_runs_it(cologne1, tmp_path
     queues = result["phases"]  # a phase's queue: its longest lane's
     assert overall["queue_m"] == pytest.approx(np.mean([q["queue_m"] for q in queues.values()]))
     assert overall["max_queue_m"] == max(q["max_queue_m"] for q in queues.values())
-    complete = [c for c in result["cycles"] if c["complete"]]
-    assert {c["length_s"] for c in complete} == {90.0}
+    complete = [c for c in map(Cycle.from_dict, result["cycles"]) if c.complete]
+    assert {c.length_s for c in complete} == {90.0}
     for name, green_s in {"phase 0": 29.0, "phase 2": 6.0, "phase 4": 29.0, "phase 6": 6.0}.items():
-        assert {c[f"{name}_green_s"] for c in complete} == {green_s}  # the program's
+        assert {c.green(name).green_s for c in complete} == {green_s}  # the program's
 
 
 @pytest.mark.sumo
 def test_typical_control_runs_the_four_phases_with_their_max_greens(cologne1):
     result = evaluate(cologne1, None, "typical", TYPICAL, seed=1)
     assert result.overall.vehicles == 2015
-    cycles = [c for c in result.cycles if c["complete"]]
+    cycles = [c for c in result.cycles if c.complete]
     for name, gmax_s in zip(("phase 0", "phase 2", "phase 4", "phase 6"), TYPICAL.values()):
-        served = [c for c in cycles if c[f"{name}_green_s"] > 0]
+        served = [c for c in cycles if c.green(name).green_s > 0]
         assert served, name  # every phase gets greens
-        assert {c[f"{name}_max_green_s"] for c in served} == {gmax_s}
-        assert min(c[f"{name}_green_s"] for c in served) >= 5.0  # its min green
+        assert {c.green(name).max_green_s for c in served} == {gmax_s}
+        assert min(c.green(name).green_s for c in served) >= 5.0  # its min green
     assert result.overall.max_outs > 0 and result.overall.delay_s > 0
 
 
@@ -378,13 +379,13 @@ def test_sumos_own_programs_run_the_networks_four_phases(cologne1, controller, e
     max_greens_s = {"gmax1": 30, "gmax2": 8, "gmax3": 25, "gmax4": 9}
     result = evaluate(cologne1, None, controller, max_greens_s | extra, seed=1)
     assert result.overall.vehicles == 2015
-    cycles = [c for c in result.cycles if c["complete"]]
+    cycles = [c for c in result.cycles if c.complete]
     assert len(cycles) > 20
     for name, gmax_s in zip(("phase 0", "phase 2", "phase 4", "phase 6"), max_greens_s.values()):
-        greens = [(c[f"{name}_green_s"], c[f"{name}_max_out"]) for c in cycles]
-        assert {c[f"{name}_max_green_s"] for c in cycles} == {gmax_s}  # its maxDur
+        greens = [(c.green(name).green_s, c.green(name).max_out) for c in cycles]
+        assert {c.green(name).max_green_s for c in cycles} == {gmax_s}  # its maxDur
         assert all(5.0 <= green_s <= gmax_s for green_s, _ in greens)  # minDur to maxDur
         assert all(max_out == (green_s == gmax_s) for green_s, max_out in greens)
     assert result.overall.max_outs >= sum(
-        c[f"{n}_max_out"] for c in cycles for n in ("phase 0", "phase 2", "phase 4", "phase 6")
+        c.green(n).max_out for c in cycles for n in ("phase 0", "phase 2", "phase 4", "phase 6")
     )

@@ -10,6 +10,7 @@ import pandas as pd
 import pytest
 
 from tuner.report import plots
+from tuner.simulation.measures import Cycle, CycleGreen
 
 
 @pytest.fixture
@@ -34,20 +35,20 @@ def visible(fig) -> list:
     return [ax for ax in fig.axes if ax.get_visible()]
 
 
-def cycles(controller: str, n: int = 12) -> pd.DataFrame:
-    k = np.arange(n)
-    return pd.DataFrame(
-        {
-            "cycle": k + 1,
-            "length_s": 60.0 + k,
-            "major_green_s": 35.0 + k % 5,
-            "minor_green_s": 15.0 + k % 3,
-            "major_max_green_s": 40.0,
-            "minor_max_green_s": 17.0 if controller == "ql" else 15.0,
-            "major_max_out": k % 4 == 0,
-            "minor_max_out": k % 3 == 0,
-        }
-    )
+def cycles(controller: str, n: int = 12) -> list[Cycle]:
+    minor_max_s = 17.0 if controller == "ql" else 15.0
+    return [
+        Cycle(
+            0.0,
+            60.0 + k,
+            True,
+            (
+                CycleGreen("major", 35.0 + k % 5, 40.0, k % 4 == 0, 5.0),
+                CycleGreen("minor", 15.0 + k % 3, minor_max_s, k % 3 == 0, 3.0),
+            ),
+        )
+        for k in range(n)
+    ]
 
 
 def test_green_times_one_panel_per_controller(tmp_path, saved):

@@ -36,16 +36,16 @@ def test_mean_time_series_pools_vehicles_and_averages_queues():
     series = figures.mean_time_series(runs, 300.0)
     assert len(series) == 2 * 2 * 12 and (series["seeds"] == 2).all()
     first = series[(series["controller"] == "ql") & (series["street"] == "minor")].iloc[0]
-    delays = [r["time_series"][12]["delay_s"] for r in runs["ql"]]  # minor, first bin
+    delays = [r.time_series[12].delay_s for r in runs["ql"]]  # minor, first bin
     assert math.isclose(first["delay_s"], sum(delays) / 2)  # equal vehicles: the plain mean
     assert first["vehicles"] == 160
 
 
-def test_cycles_frame_numbers_complete_cycles():
+def test_complete_cycles_leave_the_last_incomplete_one_out():
     run = fake_run(None, "profile1", "1-1", "random", "typical", 3)
-    frame = figures.cycles_frame(run)
-    assert list(frame["cycle"]) == list(range(1, 60))  # the last cycle is incomplete
-    assert frame["major_max_out"].dtype == bool
+    complete = figures.complete_cycles(run)
+    assert complete == run.cycles[:59]  # the last cycle is incomplete
+    assert all(c.complete for c in complete)
 
 
 def test_the_convergence_caption_names_the_pruner_the_studies_used(fake):

@@ -9,6 +9,7 @@ import pandas as pd
 
 from tuner.report import intersection as ri
 from tuner.report.inputs import load_area_scores, load_scores
+from tuner.simulation.measures import Cycle, CycleGreen
 from tuner.site.intersection import EvaluationSettings, load_intersection
 from tuner.site.profile import load_profile
 
@@ -189,12 +190,12 @@ def test_scenario_1_1_means_per_arrivals_and_controller():
             row("typical", "major", 2, 20.0, 7.0, 3),
         ]
     )
-    cycles = {
-        ("random", "typical"): [
-            {"major_green_s": 60.0, "minor_green_s": 15.0, "length_s": 81.0},
-            {"major_green_s": 40.0, "minor_green_s": 17.0, "length_s": 63.0},
-        ]
-    }
+
+    def cycle(major_s: float, minor_s: float, length_s: float) -> Cycle:
+        greens = (CycleGreen("major", major_s, 75.0, False, 3.0),)
+        return Cycle(0.0, length_s, True, (*greens, CycleGreen("minor", minor_s, 15.0, True, 5.0)))
+
+    cycles = {("random", "typical"): [cycle(60.0, 15.0, 81.0), cycle(40.0, 17.0, 63.0)]}
     table = ri.scenario_1_1(results, "best", cycles)
     r = table[("random", "typical")]
     assert r["runs"] == 2 and r["delay_s"] == 40.0 and r["minor_queue_m"] == 200.0

@@ -87,8 +87,8 @@ def test_tune_hold_out_and_report_on_cologne1(tmp_path, capsys):
         assert set(turns["movement"]) <= {"left", "through", "right", "u-turn"}
         assert turns["vehicles"].sum() == pytest.approx(r["vehicles"])
     run = results.load_run(experiment, experiment.demands[0], "own", "site", "fixed", 10000)
-    weighted_s = sum(a["delay_s"] * a["vehicles"] for a in run["approaches"].values())
-    assert weighted_s / 2011 == pytest.approx(run["overall"]["delay_s"], rel=0.02)
+    weighted_s = sum(a.delay_s * a.vehicles for a in run.approaches.values())
+    assert weighted_s / 2011 == pytest.approx(run.overall.delay_s, rel=0.02)
     assert "## Per approach and movement at the site's own demand" in text
     program = experiment.report_dir / "program-typical.add.xml"  # for sumo-gui
     assert 'type="actuated" programID="tuner-typical"' in program.read_text()

@@ -14,6 +14,9 @@ from tests.stage_files import load_experiment, robustness_cli, write_experiment
 from tuner import cli
 from tuner.errors import InputError
 from tuner.paths import shown
+from tuner.simulation.estimators import QueueSource
+from tuner.simulation.measures import Cycle, CycleGreen, StreetMeasures, TimeSeriesBin
+from tuner.simulation.outcome import Evaluation
 from tuner.site.intersection import INTERSECTIONS_DIR
 from tuner.stages import results, robustness
 from tuner.stages.results import Run
@@ -27,23 +30,35 @@ SATURATION = {
 }
 
 
-def made_up_details(run: Run) -> dict:
-    """A run's details as `Evaluation.to_dict()` shapes them; the measures differ
-    by street, controller, scenario and seed."""
-    out = {
-        "controller": run.controller,
-        "params": run.params,
-        "seed": run.seed,
-        "cycles": [{"length_s": 90.0, "complete": True}],
-        "time_series": [],
-    }
+def made_up_details(run: Run) -> Evaluation:
+    """A run's measures: they differ by street, controller, scenario and seed."""
+    measured = {}
     for k, street in enumerate(STREET_ROWS):
         delay_s = 10.0 * (k + 1) + run.seed % 7 + run.major_scale + (run.controller == "ql")
-        out[street] = {
-            m: (int(delay_s) if m in ("vehicles", "served", "max_outs") else delay_s)
-            for m in RUN_MEASURES
-        }
-    return out
+        measured[street] = StreetMeasures(
+            **{
+                m: (int(delay_s) if m in ("vehicles", "served", "max_outs") else delay_s)
+                for m in RUN_MEASURES
+            }
+        )
+    overall = measured.pop("overall")
+    greens = (
+        CycleGreen("major", 60.0, 75.0, False, 3.0),
+        CycleGreen("minor", 20.0, 20.0, True, 4.0),
+    )
+    return Evaluation(
+        controller=run.controller,
+        params=run.params,
+        seed=run.seed,
+        arrivals=run.arrivals,
+        major_scale=run.major_scale,
+        minor_scale=run.minor_scale,
+        queue_source=QueueSource(run.estimator, run.penetration),
+        overall=overall,
+        streets=measured,
+        cycles=[Cycle(0.0, 90.0, True, greens)],
+        time_series=[TimeSeriesBin("major", 0.0, 12.5, 0.5, 20.0, 30)],
+    )
 
 
 def store(experiment, params="paper", saturation=True, config=None) -> Path:
@@ -82,7 +97,7 @@ def test_what_is_saved_is_what_is_read(experiment):
         & (df.seed == 10_001)
         & (df.street == "minor")
     ].iloc[0]
-    assert row["delay_s"] == made_up_details(run)["minor"]["delay_s"]
+    assert row["delay_s"] == made_up_details(run).streets["minor"].delay_s
     assert (row["major_scale"], row["minor_scale"]) == (1.2, 0.8)
     assert json.loads(row["params"]) == run.params
     assert results.load_run(experiment, "profile1", "1-2", "random", "ql", 10_001) == (

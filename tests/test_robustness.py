@@ -28,6 +28,7 @@ from tests.stage_files import (
 from tuner import cli
 from tuner.errors import InputError
 from tuner.simulation import loop
+from tuner.simulation.estimators import QueueSource
 from tuner.stages import results, robustness, tuning
 from tuner.stages.results import load_results, load_run
 from tuner.stages.robustness import is_complete, plan, run_robustness
@@ -142,10 +143,10 @@ def test_pairing_same_demanded_arrivals(finished):
             for seed in (10_000, 10_001):
                 series = {
                     c: [
-                        (row["street"], row["begin_s"], row["vehicles"])
-                        for row in load_run(finished, "profile1", scenario, arrivals, c, seed)[
-                            "time_series"
-                        ]
+                        (row.street, row.begin_s, row.vehicles)
+                        for row in load_run(
+                            finished, "profile1", scenario, arrivals, c, seed
+                        ).time_series
                     ]
                     for c in ("typical", "ql")
                 }
@@ -156,9 +157,9 @@ def test_pairing_same_demanded_arrivals(finished):
                     else:
                         assert typ == ql
     details = load_run(finished, "profile1", "1-3", "platoon", "ql", 10_001)
-    assert (details["seed"], details["major_scale"], details["minor_scale"]) == (10_001, 0.8, 1.2)
-    assert details["params"] == {"beta": 2.5, "lb1": 55, "lb2": 10}
-    assert details["cycles"]
+    assert (details.seed, details.major_scale, details.minor_scale) == (10_001, 0.8, 1.2)
+    assert details.params == {"beta": 2.5, "lb1": 55, "lb2": 10}
+    assert details.cycles
 
 
 @pytest.mark.sumo
@@ -196,9 +197,9 @@ def test_best_params_and_paper_baseline(tmp_path, fake_tuning):
         "gmax1": 75,
         "gmax2": 15,
     }
-    assert load_run(experiment, "profile1", "1-0", "random", "ql", 10_000)["params"] == BEST["ql"]
+    assert load_run(experiment, "profile1", "1-0", "random", "ql", 10_000).params == BEST["ql"]
     paper_ql = load_run(experiment, "profile1", "1-0", "random", "ql", 10_000, "paper")
-    assert paper_ql["params"] == {"beta": 2.5, "lb1": 55, "lb2": 10}
+    assert paper_ql.params == {"beta": 2.5, "lb1": 55, "lb2": 10}
     assert is_complete(experiment, "best")
     assert_exactly_once(experiment, "best")
 
@@ -410,9 +411,9 @@ def test_sweep_runs_pair_and_resume(tmp_path, capsys):
     details = load_run(
         experiment, "profile1", "1-1", "random", "ql", 10_001, estimator="est2", penetration=0.3
     )
-    assert details["queue_source"] == {"estimator": "est2", "penetration": 0.3}
+    assert details.queue_source == QueueSource("est2", 0.3)
     true_run = load_run(experiment, "profile1", "1-1", "random", "ql", 10_001)
-    assert true_run["queue_source"] == {"estimator": "true", "penetration": 1.0}
+    assert true_run.queue_source == QueueSource("true", 1.0)
     with pytest.raises(InputError, match="from est2 at p = 0.5"):
         load_run(
             experiment, "profile1", "1-1", "random", "ql", 10_001, estimator="est2", penetration=0.5

@@ -65,7 +65,7 @@ def test_same_seed_gives_identical_json(runs):
 
 def test_controllers_on_one_seed_see_the_same_demanded_arrivals(runs):
     def demanded(run):
-        return [(r["street"], r["begin_s"], r["vehicles"]) for r in run.to_dict()["time_series"]]
+        return [(r.street, r.begin_s, r.vehicles) for r in run.time_series]
 
     assert demanded(runs["typical"]) == demanded(runs["ql"])
     assert runs["typical"].overall.vehicles == runs["ql"].overall.vehicles > 300
@@ -74,30 +74,30 @@ def test_controllers_on_one_seed_see_the_same_demanded_arrivals(runs):
 @pytest.mark.parametrize("name", ["typical", "ql", "platoon"])
 def test_cycle_timing_invariants(runs, name):
     run = runs[name]
-    complete = [c for c in run.cycles if c["complete"]]
+    complete = [c for c in run.cycles if c.complete]
     assert len(complete) >= 10
     for cycle in complete:
-        assert cycle["major_green_s"] >= 10.0
-        assert cycle["minor_green_s"] >= 5.0
-        assert cycle["length_s"] == pytest.approx(
-            cycle["major_green_s"] + cycle["minor_green_s"] + CLEARANCE_S
+        assert cycle.green("major").green_s >= 10.0
+        assert cycle.green("minor").green_s >= 5.0
+        assert cycle.length_s == pytest.approx(
+            cycle.green("major").green_s + cycle.green("minor").green_s + CLEARANCE_S
         )
         for street in ("major", "minor"):
-            if cycle[f"{street}_max_out"]:
+            if cycle.green(street).max_out:
                 # the max timer starts at or after green start, so a max-out green
                 # lasts at least its max green
-                assert cycle[f"{street}_green_s"] >= cycle[f"{street}_max_green_s"]
+                assert cycle.green(street).green_s >= cycle.green(street).max_green_s
 
 
 def test_max_greens_in_force(runs):
-    for cycle in (c for c in runs["typical"].cycles if c["complete"]):
-        assert (cycle["major_max_green_s"], cycle["minor_max_green_s"]) == (75, 15)
-    for cycle in (c for c in runs["ql"].cycles if c["complete"]):
-        assert 55 <= cycle["major_max_green_s"] <= 300
-        assert 10 <= cycle["minor_max_green_s"] <= 300
+    for cycle in (c for c in runs["typical"].cycles if c.complete):
+        assert (cycle.green("major").max_green_s, cycle.green("minor").max_green_s) == (75, 15)
+    for cycle in (c for c in runs["ql"].cycles if c.complete):
+        assert 55 <= cycle.green("major").max_green_s <= 300
+        assert 10 <= cycle.green("minor").max_green_s <= 300
     # under +20 % demand the queues push some max green above its lower bound
     assert any(
-        c["major_max_green_s"] > 55 or (c["minor_max_green_s"] or 0) > 10
+        c.green("major").max_green_s > 55 or (c.green("minor").max_green_s or 0) > 10
         for c in runs["platoon"].cycles
     )
 
@@ -112,7 +112,7 @@ def test_measures_are_consistent(runs):
             assert m["delay_s"] > 0 and m["stops"] > 0
             assert 0 < m["queue_m"] <= m["max_queue_m"]
             assert m["served"] <= m["vehicles"]
-            max_outs = sum(c[f"{street}_max_out"] for c in data["cycles"])
+            max_outs = sum(c.green(street).max_out for c in run.cycles)
             assert m["max_outs"] == max_outs
 
 
@@ -204,8 +204,8 @@ def test_demanded_counts_match_the_profile_in_every_interval(intersection, profi
     for seed in seeds:
         run = evaluate(intersection, demand, "typical", TYPICAL, seed=seed)
         for row in run.time_series:  # 5-minute bins by desired arrival
-            key = (row["street"], int(row["begin_s"] // profile1.interval_s))
-            counted[key] = counted.get(key, 0) + row["vehicles"]
+            key = (row.street, int(row.begin_s // profile1.interval_s))
+            counted[key] = counted.get(key, 0) + row.vehicles
     assert len(counted) == 2 * len(profile1.major_veh_h)
     for (street, k), vehicles in counted.items():
         veh_h = profile1.volumes_veh_h(street)[k] * demand.scale(street)
@@ -239,7 +239,7 @@ def test_every_demanded_vehicle_is_counted_even_if_never_inserted(profile1):
     demand = Demand(profile1, minor_scale=3.0, horizon_s=900.0)
     run = evaluate(load_intersection("hcm"), demand, "typical", {"gmax1": 75, "gmax2": 5}, seed=1)
     minor = run.streets["minor"]
-    binned = sum(r["vehicles"] for r in run.time_series if r["street"] == "minor")
+    binned = sum(r.vehicles for r in run.time_series if r.street == "minor")
     assert binned == minor.vehicles > minor.served
     assert minor.delay_s > 100  # the wait before insertion counts as delay
 

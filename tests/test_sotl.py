@@ -116,10 +116,10 @@ def test_runs_in_sumo_and_serves_both_streets(intersection, profile1):
     demand = Demand(profile1, horizon_s=900.0)
     run = evaluate(intersection, demand, "sotl", params, seed=2)
     assert all(run.streets[street].served > 50 for street in ("major", "minor"))
-    complete = [c for c in run.cycles if c["complete"]]
+    complete = [c for c in run.cycles if c.complete]
     assert len(complete) >= 10
     for cycle in complete:
-        assert cycle["major_green_s"] >= 10.0 and cycle["minor_green_s"] >= 5.0
+        assert cycle.green("major").green_s >= 10.0 and cycle.green("minor").green_s >= 5.0
 
 
 @pytest.mark.sumo

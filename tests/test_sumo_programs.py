@@ -293,10 +293,10 @@ def test_evaluate_measures_a_sumo_program_like_tuner_s_controllers(intersection,
     typical = evaluate(intersection, demand, "typical", {"gmax1": 20, "gmax2": 8}, seed=3)
     assert sumo.overall.vehicles == typical.overall.vehicles > 200  # the same demanded vehicles
     assert sumo.overall.delay_s > 0 and sumo.streets["minor"].served > 0
-    for cycle in (c for c in sumo.cycles if c["complete"]):
-        greens_s = cycle["major_green_s"] + cycle["minor_green_s"]
-        assert cycle["length_s"] == greens_s + 2 * (timing.yellow_s + timing.all_red_s)
-        assert (cycle["major_max_green_s"], cycle["minor_max_green_s"]) == (20, 8)
+    for cycle in (c for c in sumo.cycles if c.complete):
+        greens_s = cycle.green("major").green_s + cycle.green("minor").green_s
+        assert cycle.length_s == greens_s + 2 * (timing.yellow_s + timing.all_red_s)
+        assert (cycle.green("major").max_green_s, cycle.green("minor").max_green_s) == (20, 8)
     platoon = evaluate(
         intersection,
         Demand(profile1, "platoon", horizon_s=900.0),

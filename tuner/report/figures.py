@@ -6,22 +6,23 @@ captions by section; `section` is the markdown that shows them.
 
 from __future__ import annotations
 
+import dataclasses
 import math
 from collections.abc import Iterable, Mapping, Sequence
 from pathlib import Path
 from typing import Protocol
 
-import numpy as np
 import pandas as pd
 
 from tuner.report import markdown as md
 from tuner.report import paper_values as pv
 from tuner.report import plots
-from tuner.report.inputs import Inputs, RunDetails, ScenarioRuns, StudyData
+from tuner.report.inputs import Inputs, ScenarioRuns, StudyData
 from tuner.report.labels import CONTROLLER_NAMES, PAPER_CONTROLLERS, PARAMS, SHORT
 from tuner.report.markdown import Figure
 from tuner.report.tables import demand_label, grid_simulations
-from tuner.simulation.measures import TIME_SERIES_BIN_S
+from tuner.simulation.measures import TIME_SERIES_BIN_S, Cycle
+from tuner.simulation.outcome import Evaluation
 
 CAPTIONS = {
     "series": (
@@ -102,19 +103,12 @@ class Notes(Protocol):
 # --------------------------------------------------------------------------- figure data
 
 
-def cycles_frame(run: RunDetails) -> pd.DataFrame:
-    """Complete cycles of one run, numbered from 1."""
-    df = pd.DataFrame([c for c in run["cycles"] if c.get("complete", True)])
-    if df.empty:
-        return df
-    df.insert(0, "cycle", np.arange(1, len(df) + 1))
-    for street in ("major", "minor"):
-        df[f"{street}_max_green_s"] = pd.to_numeric(df[f"{street}_max_green_s"], errors="coerce")
-        df[f"{street}_max_out"] = df[f"{street}_max_out"].fillna(False).astype(bool)
-    return df
+def complete_cycles(run: Evaluation) -> list[Cycle]:
+    """The complete cycles of one run, in order."""
+    return [c for c in run.cycles if c.complete]
 
 
-def mean_time_series(runs: Mapping[str, Sequence[RunDetails]], bin_s: float) -> pd.DataFrame:
+def mean_time_series(runs: Mapping[str, Sequence[Evaluation]], bin_s: float) -> pd.DataFrame:
     """Per controller, street and bin, over the seeds: delay and stops per vehicle
     pooled over the vehicles of every seed (a seed's bin weighs by its vehicles;
     NaN when no seed has a vehicle in the bin), and the plain mean of the queue
@@ -123,7 +117,7 @@ def mean_time_series(runs: Mapping[str, Sequence[RunDetails]], bin_s: float) -> 
     frames = []
     for controller, dicts in runs.items():
         for run in dicts:
-            df = pd.DataFrame(run["time_series"])
+            df = pd.DataFrame([dataclasses.asdict(b) for b in run.time_series])
             df["controller"] = controller
             frames.append(df)
     if not frames:
@@ -229,7 +223,7 @@ def _scenario_figures(
     )
     fig = ("Fig. {0} (the paper's Fig. {0}): " if paper else "").format
     run = case.runs[PAPER_CONTROLLERS[0]][0]  # a run's scales: its demand as simulated
-    demand = demand_label(run["major_scale"], run["minor_scale"])
+    demand = demand_label(run.major_scale, run.minor_scale)
     where = (
         f"scenario {case.label} (demand {demand})" if paper else f"{case.profile} at base demand"
     )
@@ -249,8 +243,8 @@ def _scenario_figures(
         seeds=md.seed_range(seeds),
     )
     figures["series"].append(Figure(names[0], caption[0].upper() + caption[1:]))
-    cycles = {c: cycles_frame(case.runs[c][0]) for c in PAPER_CONTROLLERS}
-    if any(df.empty for df in cycles.values()):
+    cycles = {c: complete_cycles(case.runs[c][0]) for c in PAPER_CONTROLLERS}
+    if not all(cycles.values()):
         notes.add(
             f"{f'Fig. {paper[1]}' if paper else what}: scenario {case.label} seed "
             f"{seeds[0]} has no complete cycle."
@@ -262,8 +256,8 @@ def _scenario_figures(
         out / names[1],
     )
     counts = ", ".join(
-        f"{CONTROLLER_NAMES[c]} {int(cycles[c]['major_max_out'].sum())} major / "
-        f"{int(cycles[c]['minor_max_out'].sum())} minor"
+        f"{CONTROLLER_NAMES[c]} {sum(k.green('major').max_out for k in cycles[c])} major / "
+        f"{sum(k.green('minor').max_out for k in cycles[c])} minor"
         for c in PAPER_CONTROLLERS
     )
     where = f"scenario {case.label}" if paper else where

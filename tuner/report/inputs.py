@@ -32,6 +32,8 @@ from tuner.report.labels import (
 )
 from tuner.search.storage import open_storage
 from tuner.search.trials import simulations_used
+from tuner.simulation.measures import Cycle
+from tuner.simulation.outcome import Evaluation
 from tuner.site.intersection import EVALUATION_AREAS, Intersection
 from tuner.site.profile import Profile, load_profile
 from tuner.stages import results as results_db
@@ -46,8 +48,6 @@ if TYPE_CHECKING:  # imported lazily: optuna costs half a second at start-up
 SCORE_NUMBERS = ("observed", "simulated", "ci_low", "ci_high", "error_pct", "weight")
 # One row of a calibration scores file (`load_scores`): text, SCORE_NUMBERS as floats.
 ScoreRow = dict[str, Any]
-# One stored run (`tuner.stages.results.load_run`): measures, cycles, time series.
-RunDetails = dict[str, Any]
 
 
 @dataclass(frozen=True)
@@ -87,7 +87,7 @@ class ScenarioRuns:
     scenario: str | None
     arrivals: str
     seeds: tuple[int, ...] = ()
-    runs: Mapping[str, tuple[RunDetails, ...]] = field(default_factory=dict)
+    runs: Mapping[str, tuple[Evaluation, ...]] = field(default_factory=dict)
     paper_figures: tuple[int, int] | None = None
 
 
@@ -108,7 +108,7 @@ class Inputs:
     area_scores: Mapping[str, tuple[ScoreRow, ...]]
     figure_runs: tuple[ScenarioRuns, ...]
     # (arrivals, controller) -> cycles
-    cycles_1_1: Mapping[tuple[str, str], tuple[dict[str, Any], ...]]
+    cycles_1_1: Mapping[tuple[str, str], tuple[Cycle, ...]]
     # the paper's Table 4, profile -> controller -> parameters
     paper_optimum: Mapping[str, Mapping[str, dict[str, float]]]
     saturation_flow_veh_h: float | None
@@ -368,11 +368,11 @@ class _RunCache:
 
     def __init__(self, experiment: Experiment, source: str) -> None:
         self.experiment, self.source = experiment, source
-        self.runs: dict[tuple[str, str, str, str, int], RunDetails] = {}
+        self.runs: dict[tuple[str, str, str, str, int], Evaluation] = {}
 
     def get(
         self, profile: str, scenario: str, arrivals: str, controller: str, seed: int
-    ) -> RunDetails:
+    ) -> Evaluation:
         key = (profile, scenario, arrivals, controller, int(seed))
         if key not in self.runs:
             self.runs[key] = results_db.load_run(self.experiment, *key, self.source)
@@ -453,7 +453,7 @@ def _figure_runs(
 
 def _cycles_1_1(
     results: pd.DataFrame, source: str, runs: _RunCache
-) -> dict[tuple[str, str], tuple[dict[str, Any], ...]]:
+) -> dict[tuple[str, str], tuple[Cycle, ...]]:
     """Scenario 1-1's complete cycles over every run, per arrivals and controller."""
     wanted = results[
         (results["profile"] == "profile1")
@@ -461,10 +461,10 @@ def _cycles_1_1(
         & (results["params_source"] == source)
         & (results["street"] == "overall")
     ]
-    cycles: dict[tuple[str, str], list[dict[str, Any]]] = {}
+    cycles: dict[tuple[str, str], list[Cycle]] = {}
     for r in wanted.itertuples(index=False):
         run = runs.get(r.profile, r.scenario, r.arrivals, r.controller, r.seed)
         cycles.setdefault((r.arrivals, r.controller), []).extend(
-            c for c in run["cycles"] if c["complete"]
+            c for c in run.cycles if c.complete
         )
     return {key: tuple(value) for key, value in cycles.items()}

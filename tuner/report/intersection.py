@@ -17,6 +17,7 @@ from tuner.report import markdown as md
 from tuner.report import paper_values as pv
 from tuner.report.inputs import Inputs, ScoreRow, intersection_of
 from tuner.report.labels import CONTROLLER_NAMES
+from tuner.simulation.measures import Cycle
 from tuner.simulation.network import QUEUE_SPEED_M_S
 from tuner.site.intersection import Intersection, Timing
 from tuner.site.profile import Profile
@@ -504,7 +505,7 @@ def _mean(values: Iterable[float]) -> float:
 def scenario_1_1(
     results: pd.DataFrame,
     source: str,
-    cycles: Mapping[tuple[str, str], Sequence[Mapping[str, Any]]],
+    cycles: Mapping[tuple[str, str], Sequence[Cycle]],
 ) -> dict[tuple[str, str], dict[str, Any]]:
     """Scenario 1-1 under each arrival type and controller: minor-street delay
     and queue, max-outs per street, mean greens and cycle (from `cycles`, keyed
@@ -533,9 +534,9 @@ def scenario_1_1(
             "minor_max_queue_m": mean(minor, "max_queue_m"),
             "major_max_outs": mean(major, "max_outs"),
             "minor_max_outs": mean(minor, "max_outs"),
-            "major_green_s": _mean(c["major_green_s"] for c in cyc),
-            "minor_green_s": _mean(c["minor_green_s"] for c in cyc),
-            "cycle_s": _mean(c["length_s"] for c in cyc),
+            "major_green_s": _mean(c.green("major").green_s for c in cyc),
+            "minor_green_s": _mean(c.green("minor").green_s for c in cyc),
+            "cycle_s": _mean(c.length_s for c in cyc),
         }
     return out
 

@@ -17,6 +17,7 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
+import numpy as np
 import pandas as pd
 
 from tuner.config import read_toml
@@ -27,7 +28,6 @@ from tuner.errors import InputError
 from tuner.experiment import SITE_DEMAND, Experiment
 from tuner.report import plots
 from tuner.report.csvfile import write_csv
-from tuner.report.inputs import RunDetails
 from tuner.report.markdown import (
     DASH,
     Figure,
@@ -41,7 +41,9 @@ from tuner.report.markdown import (
 )
 from tuner.search.trials import best_trial, simulations_used
 from tuner.simulation.approaches import approach_names
+from tuner.simulation.measures import ApproachMeasures
 from tuner.simulation.network import program_additional, site_signal, sumo_version
+from tuner.simulation.outcome import Evaluation
 from tuner.site.network_site import NetworkSite
 from tuner.stages import results, statistics
 from tuner.stages.tuning import load_study
@@ -158,7 +160,7 @@ def perturbed_table(runs: pd.DataFrame) -> pd.DataFrame:
     ]
 
 
-def own_demand_runs(experiment: Experiment, controllers: list[str]) -> dict[str, list[RunDetails]]:
+def own_demand_runs(experiment: Experiment, controllers: list[str]) -> dict[str, list[Evaluation]]:
     """Each controller's run details (`Evaluation.to_dict`) on the held-out seeds at
     the site's own demand."""
     return {
@@ -172,7 +174,7 @@ def own_demand_runs(experiment: Experiment, controllers: list[str]) -> dict[str,
     }
 
 
-def phase_sheet(details: Mapping[str, Sequence[RunDetails]]) -> pd.DataFrame:
+def phase_sheet(details: Mapping[str, Sequence[Evaluation]]) -> pd.DataFrame:
     """The timing each controller ran at the site's own demand, per green phase, over
     the held-out seeds' complete cycles: the cycle's mean length, the share of cycles
     that served the phase, its mean green when served, the share of those greens that
@@ -180,30 +182,27 @@ def phase_sheet(details: Mapping[str, Sequence[RunDetails]]) -> pd.DataFrame:
     `own_demand_runs` gives them."""
     rows = []
     for controller, runs in details.items():
-        cycles = pd.DataFrame([c for run in runs for c in run["cycles"] if c["complete"]])
-        for phase in runs[0]["phases"]:
-            greens = cycles[f"{phase}_green_s"] if len(cycles) else pd.Series(dtype=float)
-            served = cycles[greens > 0] if len(cycles) else cycles
+        cycles = [c for run in runs for c in run.cycles if c.complete]
+        for phase in runs[0].phases:
+            served = [g for g in (c.green(phase) for c in cycles) if g.green_s > 0]
             rows.append(
                 {
                     "controller": controller,
                     "label": registry.label(controller),
                     "phase": phase,
                     "cycles": len(cycles),
-                    "cycle_s": cycles["length_s"].mean() if len(cycles) else float("nan"),
-                    "served_share": len(served) / len(cycles) if len(cycles) else float("nan"),
-                    "green_s": served[f"{phase}_green_s"].mean() if len(served) else float("nan"),
-                    "max_out_share": served[f"{phase}_max_out"].mean()
-                    if len(served)
-                    else float("nan"),
-                    "queue_m": sum(run["phases"][phase]["queue_m"] for run in runs) / len(runs),
+                    "cycle_s": _mean([c.length_s for c in cycles]),
+                    "served_share": len(served) / len(cycles) if cycles else float("nan"),
+                    "green_s": _mean([g.green_s for g in served]),
+                    "max_out_share": _mean([g.max_out for g in served]),
+                    "queue_m": sum(run.phases[phase].queue_m for run in runs) / len(runs),
                 }
             )
     return pd.DataFrame(rows)
 
 
 def approach_table(
-    details: Mapping[str, Sequence[RunDetails]],
+    details: Mapping[str, Sequence[Evaluation]],
     names: Mapping[str, str],
     groups: Mapping[str, tuple[str, ...]],
 ) -> pd.DataFrame:
@@ -214,21 +213,21 @@ def approach_table(
     group. A seed in which no vehicle made a movement leaves that movement's delay out
     of the mean. `details` as `own_demand_runs` gives them; empty for runs saved
     before tuner measured approaches."""
-    if not all("approaches" in run for runs in details.values() for run in runs):
+    if not all(run.approaches for runs in details.values() for run in runs):
         return pd.DataFrame()
     group_of = {edge: group for group, edges in groups.items() for edge in edges}
     rows = []
     for controller, runs in details.items():
-        for approach in runs[0]["approaches"]:
-            turns = dict.fromkeys(t for run in runs for t in run["movements"].get(approach, {}))
+        for approach in runs[0].approaches:
+            turns = dict.fromkeys(t for run in runs for t in run.movements.get(approach, {}))
             for movement in ["all", *turns]:
                 cells = [
-                    run["approaches"][approach]
+                    run.approaches[approach]
                     if movement == "all"
-                    else run["movements"].get(approach, {}).get(movement)
+                    else run.movements.get(approach, {}).get(movement)
                     for run in runs
                 ]
-                seen = [c for c in cells if c and c["vehicles"]]
+                seen = [c for c in cells if c and c.vehicles]
                 rows.append(
                     {
                         "controller": controller,
@@ -237,7 +236,7 @@ def approach_table(
                         "name": names.get(approach, ""),
                         "group": group_of.get(approach, ""),
                         "movement": movement or "ends here",
-                        "vehicles": sum(c["vehicles"] for c in cells if c) / len(runs),
+                        "vehicles": sum(c.vehicles for c in cells if c) / len(runs),
                         "delay_s": _mean_of(seen, "delay_s"),
                         "stops": _mean_of(seen, "stops"),
                         "queue_m": _mean_of(cells, "queue_m")
@@ -248,9 +247,13 @@ def approach_table(
     return pd.DataFrame(rows)
 
 
-def _mean_of(cells: Sequence[Mapping[str, Any] | None], measure: str) -> float:
-    values = [c[measure] for c in cells if c and c[measure] is not None]
+def _mean_of(cells: Sequence[ApproachMeasures | None], measure: str) -> float:
+    values = [getattr(c, measure) for c in cells if c and getattr(c, measure) is not None]
     return sum(values) / len(values) if values else float("nan")
+
+
+def _mean(values: Sequence[float]) -> float:
+    return float(np.mean(values)) if values else float("nan")
 
 
 def _tuning_cost(experiment: Experiment, controller: str, storage: str | None) -> dict[str, Any]:

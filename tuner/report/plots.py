@@ -8,7 +8,8 @@ global changes and no GUI backend is ever touched.
 
 from __future__ import annotations
 
-from collections.abc import Mapping
+import math
+from collections.abc import Mapping, Sequence
 from pathlib import Path
 from typing import Any, TypeVar
 
@@ -16,6 +17,8 @@ import numpy as np
 import pandas as pd
 from matplotlib.figure import Figure
 from matplotlib.lines import Line2D
+
+from tuner.simulation.measures import Cycle
 
 DPI = 110
 CONTROLLER_LABELS = {"typical": "Typical actuated", "ql": "QL-based"}
@@ -56,26 +59,25 @@ def _save(fig: Figure, path: Path) -> Path:
     return path
 
 
-def green_times(cycles: dict[str, pd.DataFrame], title: str, path: Path) -> Path:
+def green_times(cycles: Mapping[str, Sequence[Cycle]], title: str, path: Path) -> Path:
     """Green times and cycle lengths by cycle (the paper's Figs. 9-10).
 
-    `cycles` maps controller ('typical', 'ql') to a DataFrame with one row per
-    complete cycle: cycle (1-based), length_s, major_green_s, minor_green_s,
-    major_max_green_s, minor_max_green_s, major_max_out, minor_max_out.
-    One panel per controller, sharing both axes.
+    `cycles` maps controller ('typical', 'ql') to its run's complete cycles, numbered
+    from 1 on the x axis. One panel per controller, sharing both axes.
     """
     controllers = [c for c in ("typical", "ql") if c in cycles]
     fig = Figure(figsize=(9.0, 2.9 * len(controllers) + 1.0), layout="constrained")
     axes = fig.subplots(len(controllers), 1, sharex=True, sharey=True, squeeze=False)[:, 0]
     for ax, controller in zip(axes, controllers):
-        df = cycles[controller]
-        x = df["cycle"].to_numpy()
-        ax.plot(x, df["length_s"], color=CYCLE_COLOR, lw=1.6, label="cycle length")
+        run = cycles[controller]
+        x = np.arange(1, len(run) + 1)
+        ax.plot(x, [c.length_s for c in run], color=CYCLE_COLOR, lw=1.6, label="cycle length")
         for street in ("major", "minor"):
             color = STREET_COLORS[street]
+            greens = [c.green(street) for c in run]
             ax.plot(
                 x,
-                df[f"{street}_green_s"],
+                [g.green_s for g in greens],
                 color=color,
                 lw=1.4,
                 marker="o",
@@ -84,7 +86,7 @@ def green_times(cycles: dict[str, pd.DataFrame], title: str, path: Path) -> Path
             )
             ax.step(
                 x,
-                df[f"{street}_max_green_s"],
+                [math.nan if g.max_green_s is None else g.max_green_s for g in greens],
                 where="mid",
                 color=color,
                 lw=1.0,
@@ -92,10 +94,10 @@ def green_times(cycles: dict[str, pd.DataFrame], title: str, path: Path) -> Path
                 alpha=0.8,
                 label=f"{street} max green",
             )
-            out = df[df[f"{street}_max_out"].astype(bool)]
+            out = [(k, g.green_s) for k, g in zip(x, greens) if g.max_out]
             ax.plot(
-                out["cycle"],
-                out[f"{street}_green_s"],
+                [k for k, _ in out],
+                [green_s for _, green_s in out],
                 ls="none",
                 marker="x",
                 ms=6,
@@ -109,9 +111,9 @@ def green_times(cycles: dict[str, pd.DataFrame], title: str, path: Path) -> Path
         ax.set_ylim(bottom=0)
     # The QL max green can reach its upper bound (300 s) when a queue is long; what
     # matters is the green actually shown, which never exceeds the cycle.
-    tops = [float(cycles[c]["length_s"].max()) for c in controllers]
+    tops = [max(c.length_s for c in cycles[controller]) for controller in controllers]
     if "typical" in cycles:
-        tops += [float(cycles["typical"][f"{s}_max_green_s"].max()) for s in ("major", "minor")]
+        tops += [g.max_green_s for c in cycles["typical"] for g in c.greens if g.max_green_s]
     axes[-1].set_ylim(0, 1.08 * float(np.nanmax(tops)))
     axes[-1].set_xlabel("cycle number")
     axes[-1].set_xlim(0.5, max(len(cycles[c]) for c in controllers) + 0.5)

@@ -20,11 +20,12 @@ in a fresh process (`ScenarioFiles.fresh_process`, `tuner.simulation.fresh_proce
 from __future__ import annotations
 
 import contextlib
+import dataclasses
 import gc
 import math
 import tempfile
 import xml.etree.ElementTree as ET
-from collections.abc import Callable, Iterable, Iterator, Mapping, Sequence
+from collections.abc import Callable, Iterable, Iterator, Sequence
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
@@ -68,7 +69,16 @@ from tuner.vocabulary import STREETS
 QUEUE_SAMPLE_S = 1.0
 
 
-@dataclass
+@dataclass(frozen=True)
+class Entry:
+    """What each major vehicle brought into the subject approach, read as it entered:
+    its time loss (s) and stops so far, by vehicle id (`measured_from_entry` runs)."""
+
+    time_loss_s: dict[str, float]
+    waiting_count: dict[str, int]
+
+
+@dataclass(frozen=True)
 class RawRun:
     """What one simulation recorded, before any averaging: queues by street (the
     paper's site) or by phase, and on a SUMO-network site by approach too."""
@@ -363,17 +373,16 @@ class _Recorder:
     def __init__(
         self, files: ScenarioFiles, phases: _PhaseLanes, step_s: float, from_entry: bool
     ) -> None:
-        self.streets, self.phases, self.from_entry = files.streets, phases, from_entry
+        self.streets, self.phases = files.streets, phases
         self.names = files.streets or tuple(phase.name for phase in files.signal.phases)
         self.steps_per_sample = max(1, round(QUEUE_SAMPLE_S / step_s))
         self.lanes_queue_m: list[list[float]] = []  # a row of `phases.every` a sample
-        self.entry_time_loss_s: dict[str, float] = {}
-        self.entry_waiting_count: dict[str, int] = {}
+        self.entry = Entry({}, {}) if from_entry else None
 
     def next_step(self, done: int) -> int:
         """The next step to record after `done` steps: the next queue sample, or, while
         entering major vehicles are read from the entry detector, the next step."""
-        if self.from_entry:
+        if self.entry is not None:
             return done + 1
         return (done // self.steps_per_sample + 1) * self.steps_per_sample
 
@@ -382,17 +391,18 @@ class _Recorder:
         nothing: `next_step`)."""
         if done % self.steps_per_sample == 0:
             self.lanes_queue_m.append(self.phases.lanes_queue_m())
-        if self.from_entry:
+        if self.entry is not None:
             for vid in traci.inductionloop.getLastStepVehicleIDs(ENTRY_DETECTOR):
-                if vid not in self.entry_time_loss_s:
-                    self.entry_time_loss_s[vid] = traci.vehicle.getTimeLoss(vid)
-                    self.entry_waiting_count[vid] = int(
+                if vid not in self.entry.time_loss_s:
+                    self.entry.time_loss_s[vid] = traci.vehicle.getTimeLoss(vid)
+                    self.entry.waiting_count[vid] = int(
                         traci.vehicle.getParameter(vid, "device.tripinfo.waitingCount")
                     )
 
-    def result(self, greens: list[GreenRecord], step_s: float, end_s: float) -> dict[str, Any]:
-        """The run's fields for `RawRun` (but trips; queues by street, or by phase
-        where no street is measured), and "entry" for `_read_trips`."""
+    def result(self, greens: list[GreenRecord], step_s: float, end_s: float) -> RawRun:
+        """The run as recorded, its trips yet to be read (`_read_trips`, after SUMO
+        writes them on closing): queues by street, or by phase where no street is
+        measured."""
         served = {
             street: traci.inductionloop.getIntervalVehicleNumber(SERVED_DETECTOR[street])
             for street in self.streets
@@ -401,15 +411,15 @@ class _Recorder:
             len(self.lanes_queue_m), len(self.phases.every)
         )
         phases_m, approaches_m = self.phases.longest(samples_m)
-        return {
-            "queue_m": dict(zip(self.names, phases_m, strict=True)),
-            "approach_queue_m": {} if self.streets else approaches_m,
-            "served": served,
-            "greens": greens,
-            "queue_sample_s": self.steps_per_sample * step_s,
-            "end_s": end_s,
-            "entry": (self.from_entry, self.entry_time_loss_s, self.entry_waiting_count),
-        }
+        return RawRun(
+            trips=[],
+            queue_m=dict(zip(self.names, phases_m, strict=True)),
+            served=served,
+            greens=greens,
+            queue_sample_s=self.steps_per_sample * step_s,
+            end_s=end_s,
+            approach_queue_m={} if self.streets else approaches_m,
+        )
 
 
 def run(
@@ -446,11 +456,10 @@ def _run(
     with _cycle_collection_paused(), tempfile.TemporaryDirectory(prefix="tuner-") as tmp:
         tripinfo = Path(tmp) / "tripinfo.xml"
         with _running(files, seed, tripinfo):
-            raw = _simulate(
+            raw, entry = _simulate(
                 files, controller, end_s, from_entry, seed, queue_source, arrival_rate_veh_s
             )
-        trips = _read_trips(tripinfo, files, end_s, *raw.pop("entry"))
-    return RawRun(trips=trips, **raw)
+        return dataclasses.replace(raw, trips=_read_trips(tripinfo, files, end_s, entry))
 
 
 def _start(files: ScenarioFiles) -> _PhaseLanes:
@@ -507,7 +516,7 @@ def _simulate(
     seed: int,
     queue_source: QueueSource,
     arrival_rate_veh_s: Callable[[str, float], float] | None,
-) -> dict[str, Any]:
+) -> tuple[RawRun, Entry | None]:
     """Times are counted from the scenario's begin."""
     step_s = traci.simulation.getDeltaT()
     subject, tls_id = files.signal, files.signal.tls_id
@@ -562,7 +571,7 @@ def _simulate(
                     cv_queues[phase].update(time_s)
         recorder.after_step(done)
     controller.finish(end_s)
-    return recorder.result(controller.greens, step_s, end_s)
+    return recorder.result(controller.greens, step_s, end_s), recorder.entry
 
 
 def run_sumo_program(
@@ -603,9 +612,8 @@ def _run_program(
             additional.write_text(program_additional(program, files.signal))
             phases = program.phases()
         with _running(files, seed, tripinfo, additional):
-            raw = _simulate_program(files, phases, program_id, end_s, from_entry)
-        trips = _read_trips(tripinfo, files, end_s, *raw.pop("entry"))
-    return RawRun(trips=trips, **raw)
+            raw, entry = _simulate_program(files, phases, program_id, end_s, from_entry)
+        return dataclasses.replace(raw, trips=_read_trips(tripinfo, files, end_s, entry))
 
 
 def _network_phases(signal: Signal) -> list[ProgramPhase]:
@@ -629,7 +637,7 @@ def _simulate_program(
     program_id: str | None,
     end_s: float,
     from_entry: bool,
-) -> dict[str, Any]:
+) -> tuple[RawRun, Entry | None]:
     """SUMO runs `program_id` (None: the network's own, pretimed, program)."""
     step_s = traci.simulation.getDeltaT()
     tls_id = files.signal.tls_id
@@ -666,19 +674,18 @@ def _simulate_program(
         greens.append(
             GreenRecord(green.phase, start_s, end_s, green.max_s, False, queue_at_red_end_veh)
         )
-    return recorder.result(greens, step_s, end_s)
+    return recorder.result(greens, step_s, end_s), recorder.entry
 
 
 def _read_trips(
     tripinfo: Path,
     files: ScenarioFiles,
     end_s: float,
-    from_entry: bool,
-    entry_time_loss_s: Mapping[str, float],
-    entry_waiting_count: Mapping[str, int],
+    entry: Entry | None,
 ) -> list[measures.Trip]:
     """Each vehicle's trip, its times counted from the scenario's begin (as `end_s` is):
-    its street (the paper's site) or its approach and movement (a SUMO-network site)."""
+    its street (the paper's site) or its approach and movement (a SUMO-network site);
+    with `entry`, a major vehicle's is measured from its entry to the subject approach."""
     begin_s, movement = files.begin_s, ""
     trips = []
     for element in ET.parse(tripinfo).getroot().iter("tripinfo"):
@@ -687,7 +694,7 @@ def _read_trips(
             street = vid.split(".", 1)[0]
         else:
             street, movement = approaches.movement_of(files.movements, vid)
-        if from_entry and street == "major" and vid not in entry_time_loss_s:
+        if entry is not None and street == "major" and vid not in entry.time_loss_s:
             continue  # still upstream of the subject approach
         depart_delay_s = float(element.attrib["departDelay"])
         depart_s = float(element.attrib["depart"])
@@ -699,10 +706,11 @@ def _read_trips(
                 delay_s=measures.vehicle_delay_s(
                     float(element.get("timeLoss", 0.0)),
                     depart_delay_s,
-                    entry_time_loss_s.get(vid, 0.0),
+                    entry.time_loss_s.get(vid, 0.0) if entry else 0.0,
                 ),
                 stops=measures.vehicle_stops(
-                    int(element.get("waitingCount", 0)), entry_waiting_count.get(vid, 0)
+                    int(element.get("waitingCount", 0)),
+                    entry.waiting_count.get(vid, 0) if entry else 0,
                 ),
                 movement=movement,
             )

@@ -11,7 +11,7 @@ area it is every major vehicle, over its whole route.
 
 from __future__ import annotations
 
-from collections.abc import Callable, Iterable, Sequence
+from collections.abc import Callable, Iterable, Mapping, Sequence
 from dataclasses import dataclass
 from typing import Any
 
@@ -229,39 +229,85 @@ def overall_measures(
     )
 
 
-def cycles(
-    greens: list[GreenRecord], end_s: float, phases: Sequence[str] = STREETS
-) -> list[dict[str, Any]]:
-    """One row per cycle: a cycle runs from one start of phase 0's green (the major
-    street's) to the next; `phases` names the phases in the row's keys."""
+@dataclass(frozen=True)
+class CycleGreen:
+    """One phase's green in a cycle: its length, the max green in force, whether it
+    maxed out, and the queue at the end of its red (vehicles); a phase not served in
+    the cycle has green_s 0 and no max green or queue."""
+
+    phase: str
+    green_s: float
+    max_green_s: float | None
+    max_out: bool
+    queue_at_red_end_veh: float | None
+
+
+@dataclass(frozen=True)
+class Cycle:
+    """One cycle, from one start of phase 0's green to the next (the last runs to the
+    end of the run and is not `complete`), with each phase's green in phase order."""
+
+    start_s: float
+    length_s: float
+    complete: bool
+    greens: tuple[CycleGreen, ...]
+
+    def green(self, phase: str) -> CycleGreen:
+        """The green of the phase called `phase`."""
+        return next(green for green in self.greens if green.phase == phase)
+
+    @classmethod
+    def from_dict(cls, data: Mapping[str, Any]) -> Cycle:
+        """A cycle from its `dataclasses.asdict` (a stored run)."""
+        greens = tuple(CycleGreen(**green) for green in data["greens"])
+        return cls(data["start_s"], data["length_s"], data["complete"], greens)
+
+
+def cycles(greens: list[GreenRecord], end_s: float, phases: Sequence[str] = STREETS) -> list[Cycle]:
+    """The run's cycles: a cycle runs from one start of phase 0's green (the major
+    street's) to the next; `phases` names the phases."""
     starts = [g.start_s for g in greens if g.phase == 0]
-    rows = []
+    out = []
     for k, start_s in enumerate(starts):
         next_s = starts[k + 1] if k + 1 < len(starts) else end_s
-        row: dict[str, Any] = {
-            "start_s": start_s,
-            "length_s": next_s - start_s,
-            "complete": k + 1 < len(starts),
-        }
-        for phase, street in enumerate(phases):
+        served = []
+        for phase, name in enumerate(phases):
             green = next(
                 (g for g in greens if g.phase == phase and start_s <= g.start_s < next_s), None
             )
-            row[f"{street}_green_s"] = green.duration_s if green else 0.0
-            row[f"{street}_max_green_s"] = green.max_green_s if green else None
-            row[f"{street}_max_out"] = bool(green and green.max_out)
-            row[f"{street}_queue_veh"] = green.queue_at_red_end_veh if green else None
-        rows.append(row)
-    return rows
+            served.append(
+                CycleGreen(
+                    name,
+                    green.duration_s,
+                    green.max_green_s,
+                    green.max_out,
+                    green.queue_at_red_end_veh,
+                )
+                if green
+                else CycleGreen(name, 0.0, None, False, None)
+            )
+        out.append(Cycle(start_s, next_s - start_s, k + 1 < len(starts), tuple(served)))
+    return out
+
+
+@dataclass(frozen=True)
+class TimeSeriesBin:
+    """One street's vehicles in one 5-minute bin: the mean delay and stops of those
+    whose desired arrival falls in it, their number, and the time-averaged queue."""
+
+    street: str
+    begin_s: float
+    delay_s: float
+    stops: float
+    queue_m: float
+    vehicles: int
 
 
 def time_series(
     trips: list[Trip], queue_m: dict[str, np.ndarray], sample_s: float, end_s: float
-) -> list[dict[str, Any]]:
-    """Per street (those of `queue_m`) and 5-minute bin: delay and stops of the
-    vehicles whose desired arrival falls in the bin, and the time-averaged queue
-    over the bin."""
-    rows = []
+) -> list[TimeSeriesBin]:
+    """Per street (those of `queue_m`), its 5-minute bins (`TimeSeriesBin`)."""
+    bins = []
     edges = np.arange(0.0, end_s + TIME_SERIES_BIN_S, TIME_SERIES_BIN_S)
     for street in queue_m:
         street_trips = [t for t in trips if t.street == street]
@@ -270,14 +316,14 @@ def time_series(
         for begin_s, stop_s in zip(edges[:-1].tolist(), edges[1:].tolist()):
             in_bin = [t for t in street_trips if begin_s <= t.desired_arrival_s < stop_s]
             in_samples = samples[(sample_times > begin_s) & (sample_times <= stop_s)]
-            rows.append(
-                {
-                    "street": street,
-                    "begin_s": begin_s,
-                    "delay_s": _mean([t.delay_s for t in in_bin]),
-                    "stops": _mean([t.stops for t in in_bin]),
-                    "queue_m": _mean(in_samples),
-                    "vehicles": len(in_bin),
-                }
+            bins.append(
+                TimeSeriesBin(
+                    street=street,
+                    begin_s=begin_s,
+                    delay_s=_mean([t.delay_s for t in in_bin]),
+                    stops=_mean([t.stops for t in in_bin]),
+                    queue_m=_mean(in_samples),
+                    vehicles=len(in_bin),
+                )
             )
-    return rows
+    return bins

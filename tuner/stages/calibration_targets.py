@@ -39,7 +39,7 @@ from tuner.site.profile import Profile, load_profile
 from tuner.vocabulary import RUN_MEASURES, STREET_ROWS, STREETS
 
 if TYPE_CHECKING:
-    from tuner.simulation.evaluation import Evaluation
+    from tuner.simulation.outcome import Evaluation
 
 SATURATION_FLOW = "saturation_flow_veh_h"
 # Per-run measures (tuner.simulation.measures.StreetMeasures), and the stop-line saturation flow.
@@ -208,17 +208,17 @@ def _value(result: Evaluation, target: Target) -> float:
         return float(getattr(measures, target.measure))
     assert end_s is not None, "a period has both ends"
     bins = [
-        row
-        for row in result.time_series
-        if (target.street == "overall" or row["street"] == target.street)
-        and begin_s <= row["begin_s"] < end_s
+        b
+        for b in result.time_series
+        if (target.street == "overall" or b.street == target.street)
+        and begin_s <= b.begin_s < end_s
     ]
     if target.measure == "vehicles":
-        return float(sum(row["vehicles"] for row in bins))
+        return float(sum(b.vehicles for b in bins))
     if target.measure == "queue_m":  # the approaches' mean, as the overall queue
-        return stats.fmean(row["queue_m"] for row in bins) if bins else 0.0
-    vehicles = sum(row["vehicles"] for row in bins)
-    total = sum(row[target.measure] * row["vehicles"] for row in bins)
+        return stats.fmean(b.queue_m for b in bins) if bins else 0.0
+    vehicles = sum(b.vehicles for b in bins)
+    total = sum(getattr(b, target.measure) * b.vehicles for b in bins)
     return total / vehicles if vehicles else 0.0
 
 

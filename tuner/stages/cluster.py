@@ -28,6 +28,7 @@ if TYPE_CHECKING:
     from distributed import Client
 
     from tuner.experiment import Experiment
+    from tuner.simulation.outcome import Evaluation
     from tuner.site.intersection import Intersection
     from tuner.site.network_site import NetworkSite
     from tuner.site.profile import Profile
@@ -105,15 +106,15 @@ def execute(
     client: Client,
     simulate: Callable[
         [Intersection | NetworkSite, Profile | None, float | None, Run],
-        tuple[Run, dict, float, float],
+        tuple[Run, Evaluation, float, float],
     ],
     experiment: Experiment,
     runs: list[Run],
-    on_result: Callable[[Run, dict, float, float], None],
+    on_result: Callable[[Run, Evaluation, float, float], None],
 ) -> None:
     """`robustness.execute` on the cluster: `simulate(intersection, profile,
     horizon_s, run)` each of `runs` on its workers and call `on_result(run,
-    details, wall_s, cpu_s)` here as each finishes (in any order). An exception
+    evaluation, wall_s, cpu_s)` here as each finishes (in any order). An exception
     from `on_result` (or Ctrl-C) cancels the runs not yet done."""
     from distributed import KilledWorker, as_completed
 

@@ -32,6 +32,7 @@ from typing import TYPE_CHECKING
 from tuner.errors import InputError
 from tuner.paths import shown
 from tuner.simulation.estimators import TRUE_QUEUES, QueueSource
+from tuner.simulation.outcome import Evaluation
 from tuner.vocabulary import RUN_MEASURES, STREET_ROWS
 
 if TYPE_CHECKING:
@@ -68,8 +69,9 @@ SWEEP_COLUMNS = (*COLUMNS[:8], "estimator", "penetration", *COLUMNS[8:])
 STORED_COLUMNS = SWEEP_COLUMNS
 DB_NAME = "robustness.db"
 # 2: the queue source (estimator, penetration) is part of the key; 3: the frozen
-# parameters per source in meta (and sweep runs from the corrected CV observation)
-SCHEMA_VERSION = "3"
+# parameters per source in meta (and sweep runs from the corrected CV observation); 4: a
+# cycle's greens as a list of records in the details (`tuner.simulation.measures.Cycle`)
+SCHEMA_VERSION = "4"
 
 _SCHEMA = f"""
 CREATE TABLE IF NOT EXISTS meta (key TEXT PRIMARY KEY, value TEXT NOT NULL);
@@ -300,9 +302,12 @@ def done(conn: sqlite3.Connection) -> set[tuple]:
     return {tuple(r) for r in conn.execute(f"SELECT {', '.join(KEY)} FROM run_details")}
 
 
-def save(conn: sqlite3.Connection, run: Run, details: dict, wall_s: float, cpu_s: float) -> None:
+def save(
+    conn: sqlite3.Connection, run: Run, evaluation: Evaluation, wall_s: float, cpu_s: float
+) -> None:
     """One run: its street rows (overall, major, minor; a network site's overall
     alone, its phases being in the details) and its details, in one transaction."""
+    measured = {"overall": evaluation.overall, **evaluation.streets}
     params = json.dumps(run.params, sort_keys=True)
     rows = [
         (
@@ -318,10 +323,10 @@ def save(conn: sqlite3.Connection, run: Run, details: dict, wall_s: float, cpu_s
             run.penetration,
             run.seed,
             street,
-            *(details[street][m] for m in MEASURES),
+            *(getattr(measured[street], m) for m in MEASURES),
         )
         for street in STREET_ROWS
-        if street in details
+        if street in measured
     ]
     with conn:
         conn.executemany(
@@ -332,12 +337,12 @@ def save(conn: sqlite3.Connection, run: Run, details: dict, wall_s: float, cpu_s
         conn.execute(
             f"INSERT OR IGNORE INTO run_details ({', '.join(KEY)}, wall_s, cpu_s, details) "
             f"VALUES ({', '.join('?' * (len(KEY) + 3))})",
-            (*run.key, wall_s, cpu_s, json.dumps(details)),
+            (*run.key, wall_s, cpu_s, json.dumps(evaluation.to_dict())),
         )
 
 
-def saved_twin(conn: sqlite3.Connection, run: Run) -> dict | None:
-    """The details of a saved run that simulated exactly what `run` would."""
+def saved_twin(conn: sqlite3.Connection, run: Run) -> Evaluation | None:
+    """A saved run that simulated exactly what `run` would."""
     joined = " AND ".join(f"r.{k} = d.{k}" for k in KEY)
     wanted = " AND ".join(f"d.{k} = ?" for k in KEY if k != "params_source")
     row = conn.execute(
@@ -345,7 +350,7 @@ def saved_twin(conn: sqlite3.Connection, run: Run) -> dict | None:
         f"WHERE {wanted} AND r.params = ? LIMIT 1",
         run.simulation,
     ).fetchone()
-    return json.loads(row[0]) if row else None
+    return Evaluation.from_dict(json.loads(row[0])) if row else None
 
 
 def has_saturation_flow(conn: sqlite3.Connection) -> bool:
@@ -458,8 +463,8 @@ def load_run(
     params_source: str | None = None,
     estimator: str = "true",
     penetration: float = 1.0,
-) -> dict:
-    """One run's full `Evaluation.to_dict()` (measures, cycles, time series).
+) -> Evaluation:
+    """One run's every measure, cycles and time series.
 
     ``params_source=None`` takes the tuned parameters' run ("best") when there
     is one, else the only one saved. ``estimator`` and ``penetration`` pick a
@@ -485,4 +490,4 @@ def load_run(
             + ("" if estimator == "true" else f" from {estimator} at p = {penetration:g}")
             + f" in {experiment.name}: run `tuner robustness {shown(experiment.path)}`"
         )
-    return json.loads(found[params_source])
+    return Evaluation.from_dict(json.loads(found[params_source]))

@@ -58,6 +58,7 @@ from tuner.controllers import registry
 from tuner.errors import InputError, ignore_ctrl_c_in_worker, workers_ignore_ctrl_c
 from tuner.experiment import Experiment, Study, add_root_argument
 from tuner.paths import shown
+from tuner.simulation.outcome import Evaluation
 from tuner.simulation.saturation import saturation_flow
 from tuner.site.intersection import Intersection, simulated_settings
 from tuner.site.network_site import NetworkSite
@@ -70,8 +71,8 @@ from tuner.vocabulary import SITE_SCENARIO, is_base, profile_numbers, scenarios
 PARAMS_SOURCES = ("best", "paper")
 # {profile: {params_source: {controller: parameters}}}: the parameters the stage runs
 Frozen = dict[str, dict[str, dict[str, dict[str, float]]]]
-# a run's result as it arrives: (run, details, wall_s, cpu_s)
-OnResult = Callable[[Run, dict, float, float], None]
+# a run's result as it arrives: (run, its measures, wall_s, cpu_s)
+OnResult = Callable[[Run, Evaluation, float, float], None]
 
 
 # --------------------------------------------------------------------------- the plan
@@ -362,14 +363,14 @@ def run_robustness(
     *,
     storage: str | None = None,
     cluster: str | None = None,
-    callback: Callable[[Run, dict], None] | None = None,
+    callback: Callable[[Run, Evaluation], None] | None = None,
     progress: bool = True,
 ) -> StageSummary:
     """Run (or resume) the robustness stage; return what was done.
 
     The tuned parameters are read from `storage` (default: the experiment's);
     the runs are simulated by `jobs` local processes, or by the workers of the
-    Dask scheduler at `cluster` ("tcp://HOST:8786"). `callback(run, details)`
+    Dask scheduler at `cluster` ("tcp://HOST:8786"). `callback(run, evaluation)`
     is called after each run is saved (tests use it to interrupt the stage).
     All input is checked, and the cluster reached, before the results database
     is created or opened for writing. The saturation flow is stored first, when
@@ -446,7 +447,7 @@ def _run_pending(
     planned: int,
     pending: list[Run],
     simulate: Execute,
-    callback: Callable[[Run, dict], None] | None,
+    callback: Callable[[Run, Evaluation], None] | None,
     progress: bool,
 ) -> int:
     """Save the pending runs, simulating each distinct simulation once by
@@ -469,21 +470,23 @@ def _run_pending(
     for run in pending:
         groups.setdefault(run.simulation, []).append(run)
 
-    def save(run: Run, details: dict, wall_s: float, cpu_s: float) -> None:
+    def save(run: Run, evaluation: Evaluation, wall_s: float, cpu_s: float) -> None:
         for k, twin in enumerate(groups[run.simulation]):
-            results.save(conn, twin, details, wall_s if k == 0 else 0.0, cpu_s if k == 0 else 0.0)
+            results.save(
+                conn, twin, evaluation, wall_s if k == 0 else 0.0, cpu_s if k == 0 else 0.0
+            )
             bar.update(1)
             if callback is not None:
-                callback(twin, details)
+                callback(twin, evaluation)
 
     try:
         to_simulate = []
         for twins in groups.values():
-            details = results.saved_twin(conn, twins[0])
-            if details is None:
+            saved = results.saved_twin(conn, twins[0])
+            if saved is None:
                 to_simulate.append(twins[0])
             else:
-                save(twins[0], details, 0.0, 0.0)
+                save(twins[0], saved, 0.0, 0.0)
         if to_simulate:
             simulate(experiment, to_simulate, on_result=save)
         return len(to_simulate)
@@ -493,7 +496,7 @@ def _run_pending(
 
 def execute(experiment: Experiment, runs: list[Run], jobs: int, on_result: OnResult) -> None:
     """Simulate `runs` in `jobs` worker processes (joblib, loky) and call
-    `on_result(run, details, wall_s, cpu_s)` here, in the calling process, as
+    `on_result(run, evaluation, wall_s, cpu_s)` here, in the calling process, as
     each finishes (in any order). An exception from `on_result` (or Ctrl-C)
     cancels the runs not yet started."""
     from joblib import Parallel, delayed
@@ -510,8 +513,8 @@ def execute(experiment: Experiment, runs: list[Run], jobs: int, on_result: OnRes
     with workers_ignore_ctrl_c():  # the pool starts here
         finished = parallel(tasks)
     try:
-        for run, details, wall_s, cpu_s in finished:
-            on_result(run, details, wall_s, cpu_s)
+        for run, evaluation, wall_s, cpu_s in finished:
+            on_result(run, evaluation, wall_s, cpu_s)
     finally:
         with warnings.catch_warnings():  # "N tasks ... have been cancelled" after Ctrl-C
             warnings.simplefilter("ignore", UserWarning)
@@ -523,7 +526,7 @@ def _simulate(
     profile: Profile | None,
     horizon_s: float | None,
     run: Run,
-) -> tuple[Run, dict, float, float]:
+) -> tuple[Run, Evaluation, float, float]:
     """Worker: one simulation (a separate process under loky); also its wall and
     CPU seconds (CPU time does not grow when other programs share the cores)."""
     from tuner.simulation.estimators import QueueSource
@@ -543,7 +546,7 @@ def _simulate(
         intersection = scaled_site(intersection, scale, run.seed)
     source = QueueSource(run.estimator, run.penetration)
     result = evaluate(intersection, demand, run.controller, run.params, run.seed, source)
-    return run, result.to_dict(), time.perf_counter() - start, time.process_time() - cpu
+    return run, result, time.perf_counter() - start, time.process_time() - cpu
 
 
 def is_complete(experiment: Experiment, params: str = "best", storage: str | None = None) -> bool:
