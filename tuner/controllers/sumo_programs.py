@@ -26,10 +26,10 @@ it differs from the paper's controller (`controller.ActuatedController`):
   5 m stop-bar loop, read only at whole seconds of green; after a detection the
   green runs at least `detector_gap_s` more, for the vehicle seen to reach the
   stop line.
-With the same max greens (75/15 s, seeds 0-3) it has 10-15 % less delay than
-typical control on profiles 1 (x0.8, x1, x1.2) and 3; given tuner's stop-bar
-loops instead (SUMO's per-lane detector parameter), -1 to +6 % more. The gain
-is the loop's position; the rules above cost a little.
+With the same max greens it has less delay than typical control on the paper's
+site, and about as much given tuner's stop-bar loops instead (SUMO's per-lane
+detector parameter): the gain is the loop's position; the rules above cost a
+little (docs/benchmarks.md has the figures).
 
 `sumo-delay-based`, type "delay_based" (Oertel and Wagner, TRB 2011): a
 lane-area detector `detector_range_m` long upstream of each stop line (silently

@@ -1,15 +1,14 @@
 """Run one simulation in a process of its own, for sites whose SUMO results depend
 on what the process ran before.
 
-On RESCO's cologne1 (SUMO 1.28; its demand is `<trip>`s that SUMO routes at
-insertion) the same seed gives a different delay once other runs have happened in
-the same process, started or loaded (the network's own program, seed 2: 42.56 s
-fresh and in bare `sumo`, 43.41 s after seed 1 and others), and two processes with
-the same history need not agree. `--thread-rngs 1`, `--device.rerouting.probability
-0`, `--device.rerouting.adaptation-interval 0` and routing the trips beforehand with
-duarouter leave it. Nor does a fresh process agree across machines: on the project's
-CI machine bare `sumo` scored seed 6 at 42.61 s where tuner there, and bare `sumo` and
-tuner here, give 41.28 s. The paper's site (flows on fixed routes) repeats.
+On RESCO's cologne1 (its demand is `<trip>`s that SUMO routes at insertion) the same
+seed gives a different delay once other runs have happened in the same process,
+started or loaded, and two processes with the same history need not agree.
+`--thread-rngs 1`, `--device.rerouting.probability 0`,
+`--device.rerouting.adaptation-interval 0` and routing the trips beforehand with
+duarouter leave it; nor does a fresh process always agree across machines
+(docs/benchmarks.md has the figures). The paper's site (flows on fixed routes)
+repeats.
 
 So each such run is forked from a server process that imported libsumo and never
 simulated: every run starts from the same process state, whatever ran before.
