@@ -19,7 +19,8 @@ from tuner.controllers.actuated import (
     FixedMaxGreen,
     MaxGreenPolicy,
     QueueLengthMaxGreen,
-    make_policy,
+    fixed_max_green,
+    queue_length_max_green,
 )
 from tuner.controllers.base import GREEN, RED, YELLOW, parse_params
 from tuner.controllers.dynamic_max import DynamicMaxGreen
@@ -294,12 +295,14 @@ def test_ql_on_four_phases_puts_every_other_phases_queue_in_the_denominator(phas
     assert policy.max_green_s(0, (40.0, 0.0, 0.0, 0.0)) == pytest.approx(100.0)
 
 
-def test_ql_takes_one_lower_bound_per_phase():
+def test_each_phase_has_its_own_max_green_or_lower_bound():
     timing = Timing((5.0,) * 4, 3.0, 0.0, 3.0, 120.0)
-    with pytest.raises(InputError, match="ql takes exactly beta, lb1, lb2, lb3, lb4"):
-        make_policy("ql", {"beta": 2.5, "lb1": 20, "lb2": 6}, timing)
     params = {"beta": 2.5, "lb1": 20, "lb2": 6, "lb3": 20, "lb4": 7}
-    assert make_policy("ql", params, timing) == QueueLengthMaxGreen(2.5, (20, 6, 20, 7), 120.0)
+    assert queue_length_max_green(params, timing) == QueueLengthMaxGreen(2.5, (20, 6, 20, 7), 120.0)
+    params = {"gmax1": 30, "gmax2": 10, "gmax3": 40, "gmax4": 8}
+    assert fixed_max_green(params, timing) == FixedMaxGreen((30, 10, 40, 8))
+    with pytest.raises(InputError, match="^params.lb4: 4 s is below the min green of 5 s"):
+        queue_length_max_green({"beta": 2.5, "lb1": 20, "lb2": 6, "lb3": 20, "lb4": 4}, timing)
 
 
 def test_ql_max_green_uses_queue_at_end_of_red():
@@ -396,24 +399,20 @@ def test_eq2_queue_index_picks_the_major_queue_of_this_cycle_or_the_last(
     assert greens[1] == pytest.approx(minor_max_greens_s)
 
 
-def test_make_policy_validates_parameters():
+def test_the_policies_validate_their_parameters():
     with pytest.raises(InputError, match="lb1.*upper bound"):
-        make_policy("ql", {"beta": 2.5, "lb1": 400, "lb2": 10}, TIMING)
+        queue_length_max_green({"beta": 2.5, "lb1": 400, "lb2": 10}, TIMING)
     with pytest.raises(InputError, match="gmax1.*below the min green"):
-        make_policy("typical", {"gmax1": 5, "gmax2": 15}, TIMING)
-    with pytest.raises(InputError, match="unknown controller"):
-        make_policy("fixed", {}, TIMING)
-    with pytest.raises(InputError, match="takes exactly gmax1, gmax2"):
-        make_policy("typical", {"gmax1": 50}, TIMING)
-    with pytest.raises(InputError, match="^params: typical takes exactly gmax1, gmax2; got none$"):
-        make_policy("typical", {}, TIMING)
-    with pytest.raises(InputError, match="beta"):
-        make_policy("ql", {"beta": 0, "lb1": 50, "lb2": 10}, TIMING)
-    assert make_policy("typical", {"gmax1": 75, "gmax2": 15}, TIMING) == FixedMaxGreen((75, 15))
+        fixed_max_green({"gmax1": 5, "gmax2": 15}, TIMING)
+    with pytest.raises(InputError, match="gmax2.*upper bound"):
+        fixed_max_green({"gmax1": 75, "gmax2": 301}, TIMING)
+    with pytest.raises(InputError, match="^params.beta: must be > 0, got 0$"):
+        queue_length_max_green({"beta": 0, "lb1": 50, "lb2": 10}, TIMING)
+    assert fixed_max_green({"gmax1": 75, "gmax2": 15}, TIMING) == FixedMaxGreen((75, 15))
     # a max green equal to UB (300 s) is allowed; beta reaches the QL policy
-    assert make_policy("typical", {"gmax1": 300, "gmax2": 15}, TIMING) == FixedMaxGreen((300, 15))
-    assert make_policy("ql", {"beta": 2.5, "lb1": 50, "lb2": 10}, TIMING) == QueueLengthMaxGreen(
-        2.5, (50, 10), 300.0
+    assert fixed_max_green({"gmax1": 300, "gmax2": 15}, TIMING) == FixedMaxGreen((300, 15))
+    assert queue_length_max_green({"beta": 2.5, "lb1": 50, "lb2": 10}, TIMING) == (
+        QueueLengthMaxGreen(2.5, (50, 10), 300.0)
     )
 
 

@@ -3,7 +3,7 @@
 import pytest
 
 from tests.scripted import TIMING, Scripted, play
-from tuner.controllers import dynamic_max
+from tuner.controllers import dynamic_max, registry
 from tuner.controllers.base import GreenRecord
 from tuner.controllers.dynamic_max import DynamicMaxGreen
 from tuner.errors import InputError
@@ -88,9 +88,11 @@ def test_bad_parameters_name_the_field(change, message):
         dynamic_max.build({**PARAMS, **change}, TIMING)
 
 
-def test_parameters_must_be_exactly_the_five():
+def test_parameters_must_be_exactly_the_five(intersection):
+    context = registry.Context(intersection)
+    params = {"gmax1": 20, "gmax2": 8, "limit": 30, "step": 5}
     with pytest.raises(InputError, match="dynamic-max takes exactly gmax1, gmax2, limit1, limit2"):
-        dynamic_max.build({"gmax1": 20, "gmax2": 8, "limit": 30, "step": 5}, TIMING)
+        registry.build("dynamic-max", params, context)
 
 
 def test_a_step_past_a_bound_stops_at_it_so_any_step_up_to_the_limit_is_valid():

@@ -10,6 +10,7 @@ import pytest
 
 from tests.checks import assert_one_line_error
 from tuner.cli import main
+from tuner.controllers import registry
 from tuner.errors import InputError
 from tuner.experiment import Estimation, load_experiment
 from tuner.site.intersection import INTERSECTIONS_DIR
@@ -423,6 +424,27 @@ def test_a_profiles_bad_paper_optimum_is_refused_on_loading(tmp_path, write_expe
         f'profile = "{profile}"',
         "study[0].profile: its paper_optimum.typical: params.gmax2: 2 s is below the min green",
     )
+
+
+@pytest.mark.parametrize(
+    "table", ["fancy = { gmax1 = 75, gmax2 = 15 }", "typical = 75", "sotl = { theta = 60 }"]
+)
+def test_a_profiles_paper_optimum_names_one_of_the_papers_controllers(
+    tmp_path, write_experiment, table
+):
+    profile = tmp_path / "mine.toml"
+    profile.write_text(
+        f"interval_s = 900\nmajor_veh_h = [800]\nminor_veh_h = [200]\n[paper_optimum]\n{table}\n"
+    )
+    key = table.split(" ")[0]
+    expected = (
+        f"mine.toml: paper_optimum.{key}: not a controller's table; use tables named typical or ql"
+    )
+    with pytest.raises(InputError, match=f"^{re.escape(expected)}$"):
+        registry.load_profile(str(profile))
+    path = write_experiment(name="exp")
+    message = bad(path, 'profile = "profile1"', f'profile = "{profile}"', expected)
+    assert message == f"exp.toml: study[0].profile: {expected}"
 
 
 @pytest.mark.parametrize("command", ["tune", "robustness", "report", "run", "estimation"])

@@ -106,8 +106,6 @@ def test_a_sites_webster_plan_per_interval_on_three_phases():
         {}, timing, demand=demand, saturation_flow_veh_h=1800.0
     )
     assert controller.plans_s == plans and controller.interval_s == 900.0
-    with pytest.raises(InputError, match="^params: webster takes exactly no parameters; got x"):
-        fixed_time.build_site_webster({"x": 1}, timing, demand=demand, saturation_flow_veh_h=1800)
     busy = fixed_time.LaneDemand(({}, {("a", "through"): 1800.0}), lanes, (frozenset(),) * 3, 900)
     with pytest.raises(InputError, match=r"^webster: demand interval 1 \(900-1800 s\) has Y = "):
         fixed_time.site_webster_plans_s(busy, 1800.0, timing)
@@ -194,7 +192,6 @@ def test_webster_switches_to_the_next_interval_s_plan():
 @pytest.mark.parametrize(
     "params, saturation_flow_veh_h, message",
     [
-        ({"cycle_s": 60}, 1800.0, "webster takes exactly no parameters; got cycle_s"),
         ({}, 0.0, "saturation_flow_veh_h: must be > 0, got 0"),
     ],
 )
@@ -210,12 +207,20 @@ def test_webster_bad_inputs(params, saturation_flow_veh_h, message):
     [
         ({"green1_s": 8, "green2_s": 10}, r"params.green1_s: 8 s is below the min green of 10 s"),
         ({"green1_s": 20, "green2_s": 301}, r"params.green2_s: 301 s is above the upper bound"),
-        ({"cycle_s": 60, "green1_s": 20}, r"fixed takes exactly green1_s, green2_s"),
     ],
 )
 def test_fixed_bad_parameters_name_the_field(params, message):
     with pytest.raises(InputError, match=message):
         fixed_time.build_fixed(params, TIMING)
+
+
+def test_webster_takes_no_parameters_and_fixed_its_two_greens(intersection, profile1):
+    context = registry.Context(intersection, Demand(profile1), 1800.0)
+    expected = "^params: webster takes exactly no parameters; got cycle_s$"
+    with pytest.raises(InputError, match=expected):
+        registry.build("webster", {"cycle_s": 60}, context)
+    with pytest.raises(InputError, match="^params: fixed takes exactly green1_s, green2_s; got "):
+        registry.build("fixed", {"cycle_s": 60, "green1_s": 20}, context)
 
 
 @pytest.mark.sumo

@@ -3,7 +3,7 @@
 import pytest
 
 from tests.scripted import TIMING, Scripted, intervals, play
-from tuner.controllers import max_pressure
+from tuner.controllers import max_pressure, registry
 from tuner.controllers.base import GREEN, RED, YELLOW
 from tuner.errors import InputError
 from tuner.simulation.evaluation import evaluate
@@ -81,12 +81,17 @@ def test_a_green_ends_at_the_upper_bound_as_a_max_out():
         ({"interval_s": 0.5, "margin_veh": 1}, 0.5, r"params.interval_s: 0.5 s is below 1 s"),
         ({"interval_s": 1, "margin_veh": 1}, 2.0, r"params.interval_s: 1 s is below 2 s"),
         ({"interval_s": 5, "margin_veh": -1}, 1.0, r"params.margin_veh: must be >= 0"),
-        ({"interval_s": 5}, 1.0, r"max-pressure takes exactly interval_s, margin_veh"),
     ],
 )
 def test_bad_parameters_name_the_field(params, step_length_s, message):
     with pytest.raises(InputError, match=message):
         max_pressure.build(params, TIMING, step_length_s=step_length_s)
+
+
+def test_parameters_must_be_exactly_interval_and_margin(intersection):
+    context = registry.Context(intersection)
+    with pytest.raises(InputError, match="max-pressure takes exactly interval_s, margin_veh"):
+        registry.build("max-pressure", {"interval_s": 5}, context)
 
 
 @pytest.mark.sumo

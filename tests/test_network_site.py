@@ -11,7 +11,6 @@ import pytest
 
 from tuner.cli import main
 from tuner.controllers import registry
-from tuner.controllers.actuated import make_policy
 from tuner.errors import InputError
 from tuner.simulation import fresh_process, loop
 from tuner.simulation.estimators import TRUE_QUEUES, QueueSource
@@ -125,10 +124,14 @@ def test_a_change_in_turn_is_shown_as_the_networks_own_program_shows_it(cologne1
     assert signal.state(0, "y") == "rrrrryyyyyrrrrryyyyy"  # with no phase to follow
 
 
-def test_typical_takes_one_max_green_per_phase(cologne1):
+def test_typical_and_ql_take_one_max_green_or_lower_bound_per_phase(cologne1):
+    context = registry.Context(cologne1)
     with pytest.raises(InputError, match="typical takes exactly gmax1, gmax2, gmax3, gmax4"):
-        make_policy("typical", {"gmax1": 30, "gmax2": 10}, cologne1.timing)
-    assert make_policy("typical", TYPICAL, cologne1.timing).max_greens_s == (30, 10, 30, 10)
+        registry.build("typical", {"gmax1": 30, "gmax2": 10}, context)
+    assert registry.build("typical", TYPICAL, context).policy.max_greens_s == (30, 10, 30, 10)
+    with pytest.raises(InputError, match="ql takes exactly beta, lb1, lb2, lb3, lb4"):
+        registry.build("ql", {"beta": 2.5, "lb1": 20, "lb2": 6}, context)
+    assert registry.build("ql", N_PHASE["ql"], context).policy.lower_bounds_s == (20, 6, 20, 6)
 
 
 @pytest.mark.sumo

@@ -246,13 +246,13 @@ def test_every_demanded_vehicle_is_counted_even_if_never_inserted(profile1):
 
 @pytest.mark.parametrize("name", ["calibrated", "hcm"])  # steps of 0.5 s and 1 s
 def test_the_queue_is_sampled_once_a_second(name, profile1):
-    from tuner.controllers.actuated import ActuatedController, make_policy
+    from tuner.controllers.actuated import ActuatedController, fixed_max_green
     from tuner.simulation import loop
     from tuner.simulation.network import build_scenario
 
     intersection = load_intersection(name)
     demand = Demand(profile1, horizon_s=300.0)
-    policy = make_policy("typical", {"gmax1": 75, "gmax2": 15}, intersection.timing)
+    policy = fixed_max_green({"gmax1": 75, "gmax2": 15}, intersection.timing)
     controller = ActuatedController(intersection.timing, policy)
     raw = loop.run(
         build_scenario(intersection, demand), intersection, controller, 1, 300.0, from_entry=False

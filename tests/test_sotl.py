@@ -3,7 +3,7 @@
 import pytest
 
 from tests.scripted import TIMING, Scripted, intervals, play
-from tuner.controllers import sotl
+from tuner.controllers import registry, sotl
 from tuner.controllers.base import GREEN, RED
 from tuner.errors import InputError
 from tuner.simulation.evaluation import evaluate
@@ -105,9 +105,10 @@ def test_bad_parameters_name_the_field(change, message):
         sotl.build({**PARAMS, **change}, TIMING)
 
 
-def test_parameters_must_be_exactly_theta_omega_mu():
+def test_parameters_must_be_exactly_theta_omega_mu(intersection):
+    context = registry.Context(intersection)
     with pytest.raises(InputError, match="sotl takes exactly theta, omega, mu; got theta, mu"):
-        sotl.build({"theta": 30, "mu": 2}, TIMING)
+        registry.build("sotl", {"theta": 30, "mu": 2}, context)
 
 
 @pytest.mark.sumo

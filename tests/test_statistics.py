@@ -18,6 +18,9 @@ from tuner.stages.statistics import (
     wilcoxon_p,
 )
 
+# The paper's comparison: QL-B (the challenger) against typical actuated control.
+ARMS = {"baseline": "typical", "challenger": "ql"}
+
 
 def rows(scenario, arrivals, typical, ql, street="overall", source="best", seeds=None):
     """Runs of both controllers on seeds 1, 2, ... (delay_s given; stops = delay / 10)."""
@@ -70,7 +73,7 @@ def get(result, **where):
 
 
 def test_paired_comparison_by_hand(table):
-    result = paired_comparison(table, "delay_s")
+    result = paired_comparison(table, "delay_s", **ARMS)
     assert list(result.columns) == [
         "profile",
         "scenario",
@@ -79,8 +82,8 @@ def test_paired_comparison_by_hand(table):
         "street",
         "measure",
         "n",
-        "typical_mean",
-        "ql_mean",
+        "baseline_mean",
+        "challenger_mean",
         "improvement_pct",
         "diff_mean",
         "diff_sd",
@@ -92,7 +95,7 @@ def test_paired_comparison_by_hand(table):
 
     r = get(result, scenario="1-1", arrivals="random")
     # Seed 5 has no ql run: n = 4. Means: typical (10+12+14+20)/4 = 14, ql (9+10+11+16)/4 = 11.5.
-    assert r.n == 4 and r.typical_mean == 14.0 and r.ql_mean == 11.5
+    assert r.n == 4 and r.baseline_mean == 14.0 and r.challenger_mean == 11.5
     # % improvement = (14 - 11.5) / 14 * 100 = 17.857142857...
     assert r.improvement_pct == pytest.approx(17.857142857142858)
     # d = [1, 2, 3, 4]: mean 2.5; sd = sqrt((1.5^2 + 0.5^2 + 0.5^2 + 1.5^2) / 3) = sqrt(5/3)
@@ -107,7 +110,7 @@ def test_paired_comparison_by_hand(table):
 
     r = get(result, scenario="1-2")
     # Means: typical 35/5 = 7, ql 24/5 = 4.8; % improvement = 2.2 / 7 * 100 = 31.4285714.
-    assert (r.n, r.typical_mean, r.ql_mean) == (5, 7.0, 4.8)
+    assert (r.n, r.baseline_mean, r.challenger_mean) == (5, 7.0, 4.8)
     assert r.improvement_pct == pytest.approx(31.428571428571427)
     # d = [1, -2, 3, 4, 5]: mean 11/5 = 2.2; squared deviations 1.44 + 17.64 + 0.64 + 3.24
     # + 7.84 = 30.8, var = 30.8 / 4 = 7.7, sd = 2.7748874, se = sd / sqrt(5) = 1.2409674;
@@ -147,7 +150,7 @@ def test_comparison_table_adjusts_its_p_values_as_one_family(table):
     d = [10, 10] and 1-1 platoon d = [-1, -2] p 0.5 each (n = 2, one sign:
     2 x 1/4); 1-3, 1-4 and 1-0 (paper) have no test. Holm over m = 4: 0.125 x 4
     = 0.5, 0.1875 x 3 = 0.5625, 0.5 x 2 = 1, then max(1, 0.5 x 1) = 1."""
-    result = comparison_table(table, ("delay_s",))
+    result = comparison_table(table, ("delay_s",), **ARMS)
     p = {(r.scenario, r.arrivals, r.params_source): r.p_holm for r in result.itertuples()}
     assert p[("1-1", "random", "best")] == pytest.approx(0.5)
     assert p[("1-2", "random", "best")] == pytest.approx(0.5625)
@@ -205,7 +208,7 @@ def test_equivalence_tost_by_hand():
 
 
 def test_average_improvements_table8(table):
-    result = average_improvements(table, measures=("delay_s", "stops"))
+    result = average_improvements(table, measures=("delay_s", "stops"), **ARMS)
     columns = [
         "arrivals",
         "street",
@@ -232,7 +235,7 @@ def test_average_improvements_table8(table):
 
     # With the base scenario: only the perturbed scenarios' source ("best") counts,
     # (69.285714286 + 100) / 5 = 33.857142857.
-    with_base = average_improvements(table, measures=("delay_s",), include_base=True)
+    with_base = average_improvements(table, measures=("delay_s",), include_base=True, **ARMS)
     r = get(with_base, arrivals="random")
     assert (r.n_scenarios, r.improvement_pct) == (5, pytest.approx(33.857142857142854))
 
@@ -257,10 +260,10 @@ def test_max_outs_mean_per_run():
             for c, s, m in [("typical", 1, 30), ("typical", 2, 33), ("ql", 1, 10), ("ql", 2, 13)]
         ]
     )
-    result = max_outs(df)
+    result = max_outs(df, **ARMS)
     r = get(result, street="minor")
     # typical (30 + 33) / 2 = 31.5, ql (10 + 13) / 2 = 11.5, two runs each.
-    assert (r.typical, r.ql, r.n_typical, r.n_ql) == (31.5, 11.5, 2, 2)
+    assert (r.baseline, r.challenger, r.n_baseline, r.n_challenger) == (31.5, 11.5, 2, 2)
 
 
 def test_edge_cases():
@@ -270,7 +273,7 @@ def test_edge_cases():
     assert math.isnan(wilcoxon_p([0.0, 0.0]))
     df = pd.DataFrame(rows("1-1", "random", [1, 2], [1, 2]) * 2)
     with pytest.raises(ValueError, match="duplicate"):
-        paired_differences(df, "delay_s")
+        paired_differences(df, "delay_s", **ARMS)
 
 
 # --------------------------------------------------------------------------- penetration sweep
@@ -300,7 +303,7 @@ def test_penetration_sweep_by_hand():
     from tuner.stages.statistics import penetration_sweep
 
     main, sweep = sweep_tables()
-    result = penetration_sweep(main, sweep, ("delay_s", "stops"))
+    result = penetration_sweep(main, sweep, ("delay_s", "stops"), **ARMS)
     assert set(result["street"]) == {"overall"} and set(result["scenario"]) == {"1-1"}
     delay = result[result["measure"] == "delay_s"]
     # Rates ascending, the true-queue reference last.
@@ -313,7 +316,7 @@ def test_penetration_sweep_by_hand():
 
     r = get(delay, estimator="est2", penetration=0.5)
     # Typical on the sweep's seeds 1-3: mean 12; QL-B from est2: (9.5 + 11 + 12) / 3 = 10.8333.
-    assert r.n == 3 and r.typical_mean == 12.0 and r.ql_mean == pytest.approx(32.5 / 3)
+    assert r.n == 3 and r.baseline_mean == 12.0 and r.challenger_mean == pytest.approx(32.5 / 3)
     # d = typ - ql = [0.5, 1, 2]: mean 7/6; % improvement (7/6) / 12 * 100 = 9.7222 %.
     assert r.diff_mean == pytest.approx(7 / 6)
     assert r.improvement_pct == pytest.approx(9.722222222)
@@ -332,7 +335,7 @@ def test_penetration_sweep_by_hand():
     assert r.loss_ci_low == pytest.approx(5 / 6 - 0.7171088, abs=1e-6)
     assert r.loss_ci_high == pytest.approx(5 / 6 + 0.7171088, abs=1e-6)
     assert r.loss_p == pytest.approx(0.25)
-    assert r.loss_sd == pytest.approx(0.2886751, abs=1e-6) and r.true_ql_mean == 10.0
+    assert r.loss_sd == pytest.approx(0.2886751, abs=1e-6) and r.true_queues_mean == 10.0
     # Two families: six improvement tests (delay and stops of three rows), each p 0.25:
     # 6 x 0.25 capped at 1; two loss tests (p = 1.0 has none): 2 x 0.25.
     assert list(result["p_holm"]) == [1.0] * 6
@@ -344,7 +347,14 @@ def test_penetration_sweep_by_hand():
     # Reference: d = [1, 2, 3] on seeds 1-3 (seed 4 has no sweep run): 2 / 12 = 16.67 %.
     assert ref.n == 3 and ref.diff_mean == 2.0
     assert ref.improvement_pct == pytest.approx(100 / 6)
-    for column in ("typical_mean", "ql_mean", "improvement_pct", "ci_low", "ci_high", "p_value"):
+    for column in (
+        "baseline_mean",
+        "challenger_mean",
+        "improvement_pct",
+        "ci_low",
+        "ci_high",
+        "p_value",
+    ):
         assert one[column] == pytest.approx(ref[column])
     assert one.loss_mean == 0 and one.loss_ci_low == 0 and one.loss_ci_high == 0
     assert math.isnan(one.loss_p)  # every difference zero: no test
@@ -355,15 +365,57 @@ def test_penetration_sweep_by_hand():
     assert stops.improvement_pct == pytest.approx(r.improvement_pct)
 
     # Other streets on request; an empty sweep gives an empty table with the columns.
-    assert set(penetration_sweep(main, sweep, ("delay_s",), ("major",))["street"]) == {"major"}
-    empty = penetration_sweep(main, sweep.iloc[0:0], ("delay_s",))
+    assert set(penetration_sweep(main, sweep, ("delay_s",), ("major",), **ARMS)["street"]) == {
+        "major"
+    }
+    empty = penetration_sweep(main, sweep.iloc[0:0], ("delay_s",), **ARMS)
     assert empty.empty and "improvement_ci_low" in empty.columns
+
+
+def test_the_arms_may_be_named_by_another_column_and_either_be_the_baseline(table):
+    """The controllers in a column of another name give the same tables; swapping the
+    two arms negates every difference and keeps every test."""
+    renamed = table.rename(columns={"controller": "policy"})
+    arms = {**ARMS, "arm": "policy"}
+    for compare in (paired_comparison, paired_differences):
+        expected = compare(table, "delay_s", **ARMS)
+        pd.testing.assert_frame_equal(compare(renamed, "delay_s", **arms), expected)
+    measures = ("delay_s", "stops")
+    expected = comparison_table(table, measures, **ARMS)
+    pd.testing.assert_frame_equal(comparison_table(renamed, measures, **arms), expected)
+    expected = average_improvements(table, measures, **ARMS)
+    pd.testing.assert_frame_equal(average_improvements(renamed, measures, **arms), expected)
+    counts = table.assign(max_outs=table["delay_s"] // 2)
+    expected = max_outs(counts, **ARMS)
+    renamed_counts = counts.rename(columns={"controller": "policy"})
+    pd.testing.assert_frame_equal(max_outs(renamed_counts, **arms), expected)
+
+    forward = paired_comparison(table, "delay_s", **ARMS)
+    swapped = paired_comparison(table, "delay_s", baseline="ql", challenger="typical")
+    assert list(swapped["baseline_mean"]) == list(forward["challenger_mean"])
+    assert list(swapped["challenger_mean"]) == list(forward["baseline_mean"])
+    assert list(swapped["diff_mean"]) == list(-forward["diff_mean"])
+    pd.testing.assert_series_equal(swapped["p_value"], forward["p_value"])
+
+
+def test_an_arm_column_among_the_group_keys_is_compared_not_grouped_on(table):
+    """Typical control with the paper's parameters against the tuned ones at base
+    demand: arms on params_source, which otherwise keeps them apart. 1-0 random:
+    paper [50, 50], best [10, 10], d = [40, 40]: 80 % better; the scenarios run with
+    one source only have no pairs."""
+    typical = table[table["controller"] == "typical"]
+    arms = {"baseline": "paper", "challenger": "best", "arm": "params_source"}
+    result = paired_comparison(typical, "delay_s", **arms)
+    assert "params_source" not in result.columns
+    r = get(result, scenario="1-0")
+    assert (r.n, r.baseline_mean, r.challenger_mean, r.diff_mean) == (2, 50.0, 10.0, 40.0)
+    assert r.improvement_pct == 80.0 and len(result) == 1
 
 
 def test_sweep_columns_do_not_change_the_main_comparison(table):
     """The main-stage table has no estimator / penetration columns: paired_comparison's
     groups and columns are as before."""
-    result = paired_comparison(table, "delay_s")
+    result = paired_comparison(table, "delay_s", **ARMS)
     assert "estimator" not in result.columns and "penetration" not in result.columns
 
 
@@ -391,7 +443,7 @@ def test_league_table_by_hand():
                         "delay_s": float(value),
                     }
                 )
-    league = statistics.league_table(pd.DataFrame(rows), measures=("delay_s",))
+    league = statistics.league_table(pd.DataFrame(rows), measures=("delay_s",), baseline="typical")
     by = league.set_index("controller")
     assert by["rank"].to_dict() == {"typical": 2, "ql": 1, "webster": 3}
     assert by["n"].to_dict() == {"typical": 3, "ql": 3, "webster": 2}
@@ -420,9 +472,9 @@ def test_a_seed_run_twice_is_refused_naming_the_keys_even_with_different_values(
         "seed, controller"
     )
     with pytest.raises(ValueError) as paired:
-        paired_differences(df, "delay_s")
+        paired_differences(df, "delay_s", **ARMS)
     with pytest.raises(ValueError) as league:
-        statistics.league_table(df, measures=("delay_s",))
+        statistics.league_table(df, measures=("delay_s",), baseline="typical")
     assert str(paired.value) == str(league.value) == message
 
 
@@ -458,7 +510,7 @@ def test_equivalence_without_spread_on_the_margin_is_not_shown():
 def test_paired_sd_by_hand(table):
     """diff_sd, ddof 1: sqrt(5/3) for d = [1, 2, 3, 4], sqrt(7.7) for [1, -2, 3, 4, 5],
     sqrt(0.5) for the two pairs [-1, -2]; NaN for one pair."""
-    result = paired_comparison(table, "delay_s")
+    result = paired_comparison(table, "delay_s", **ARMS)
     assert get(result, scenario="1-1", arrivals="random").diff_sd == pytest.approx(math.sqrt(5 / 3))
     assert get(result, scenario="1-2").diff_sd == pytest.approx(math.sqrt(7.7))
     assert get(result, scenario="1-1", arrivals="platoon").diff_sd == pytest.approx(math.sqrt(0.5))
@@ -468,7 +520,7 @@ def test_paired_sd_by_hand(table):
 def test_one_pair_and_no_common_seed_give_nan_without_warnings(table, recwarn):
     """A group of one pair (1-4) and a controller that shares no seed with the baseline
     give NaN, not numpy's "Degrees of freedom <= 0" or "Mean of empty slice"."""
-    paired_comparison(table, "delay_s")
+    paired_comparison(table, "delay_s", **ARMS)
     df = pd.DataFrame(
         [
             {
@@ -482,7 +534,9 @@ def test_one_pair_and_no_common_seed_give_nan_without_warnings(table, recwarn):
             for c, s, v in (("typical", 1, 10.0), ("typical", 2, 12.0), ("webster", 3, 11.0))
         ]
     )
-    webster = get(statistics.league_table(df, measures=("delay_s",)), controller="webster")
+    webster = get(
+        statistics.league_table(df, measures=("delay_s",), baseline="typical"), controller="webster"
+    )
     assert webster.n == 1 and webster.n_pairs == 0
     assert math.isnan(webster.baseline_mean) and math.isnan(webster.diff_mean)
     assert math.isnan(webster.improvement_pct) and math.isnan(webster.p_value)
@@ -495,20 +549,20 @@ def test_a_group_key_left_empty_is_a_group_of_its_own():
     df = pd.DataFrame(data)
     df["major_scale"] = [1.2 if s == "1-1" else math.nan for s in df["scenario"]]
     df["max_outs"] = 3
-    assert list(paired_comparison(df, "delay_s")["n"]) == [2, 2]
-    assert len(max_outs(df)) == 2
-    league = statistics.league_table(df, measures=("delay_s",))
+    assert list(paired_comparison(df, "delay_s", **ARMS)["n"]) == [2, 2]
+    assert len(max_outs(df, **ARMS)) == 2
+    league = statistics.league_table(df, measures=("delay_s",), baseline="typical")
     assert len(league) == 4 and list(league["rank"]) == [1, 2, 1, 2]  # ql, typical
 
 
 def test_no_pairs_give_empty_tables_with_their_columns():
     """Only typical control ran: nothing to pair, compare or average."""
     df = pd.DataFrame(rows("1-1", "random", [10, 12], []))
-    paired = paired_comparison(df, "delay_s")
+    paired = paired_comparison(df, "delay_s", **ARMS)
     assert paired.empty and list(paired.columns)[-4:] == ["diff_sd", "ci_low", "ci_high", "p_value"]
-    table = comparison_table(df, ("delay_s", "stops"))
+    table = comparison_table(df, ("delay_s", "stops"), **ARMS)
     assert table.empty and list(table.columns) == [*paired.columns, "p_holm"]
-    average = average_improvements(df, measures=("delay_s",))
+    average = average_improvements(df, measures=("delay_s",), **ARMS)
     assert average.empty and list(average.columns) == [
         "arrivals",
         "street",
@@ -518,7 +572,9 @@ def test_no_pairs_give_empty_tables_with_their_columns():
         "min_pct",
         "max_pct",
     ]
-    league = statistics.league_table(df.assign(controller="ql"), measures=("delay_s",))
+    league = statistics.league_table(
+        df.assign(controller="ql"), measures=("delay_s",), baseline="typical"
+    )
     assert league.empty and list(league.columns) == [
         "profile",
         "scenario",
@@ -544,12 +600,12 @@ def test_no_pairs_give_empty_tables_with_their_columns():
 
 
 def test_comparison_table_rows_have_one_label_each(table):
-    result = comparison_table(table, ("delay_s", "stops"))
+    result = comparison_table(table, ("delay_s", "stops"), **ARMS)
     assert list(result.index) == list(range(14))
 
 
 def test_average_improvements_keeps_the_measures_order_and_names_the_street(table):
-    result = average_improvements(table, measures=("stops", "delay_s"))
+    result = average_improvements(table, measures=("stops", "delay_s"), **ARMS)
     assert list(result["measure"]) == ["stops", "stops", "delay_s", "delay_s"]
     assert set(result["street"]) == {"overall"}
 
@@ -557,7 +613,7 @@ def test_average_improvements_keeps_the_measures_order_and_names_the_street(tabl
 def test_average_improvements_refuses_two_sources_in_the_perturbed_scenarios(table):
     mixed = pd.concat([table, pd.DataFrame(rows("1-2", "random", [5], [4], source="paper"))])
     with pytest.raises(ValueError) as error:
-        average_improvements(mixed, measures=("delay_s",))
+        average_improvements(mixed, measures=("delay_s",), **ARMS)
     assert str(error.value) == (
         "several params_source values in perturbed scenarios: "
         "['best', 'paper']; filter the table to one"
@@ -579,13 +635,14 @@ def test_max_outs_of_a_controller_that_did_not_run():
             for street in ("minor", "major")
         ][:1]
     )
-    result = max_outs(df)
+    result = max_outs(df, **ARMS)
     r = get(result, street="minor")
-    assert math.isnan(r.typical) and r.n_typical == 0 and (r.ql, r.n_ql) == (7, 1)
+    assert math.isnan(r.baseline) and r.n_baseline == 0 and (r.challenger, r.n_challenger) == (7, 1)
     both = pd.concat([df, df.assign(street="major", controller="typical", max_outs=4)])
-    result = max_outs(both)
-    assert get(result, street="major").n_ql == 0 and get(result, street="minor").n_typical == 0
-    assert result["n_ql"].dtype.kind == result["n_typical"].dtype.kind == "i"
+    result = max_outs(both, **ARMS)
+    assert get(result, street="major").n_challenger == 0
+    assert get(result, street="minor").n_baseline == 0
+    assert result["n_challenger"].dtype.kind == result["n_baseline"].dtype.kind == "i"
 
 
 def test_league_table_goes_on_past_a_controller_absent_from_a_group():
@@ -608,7 +665,7 @@ def test_league_table_goes_on_past_a_controller_absent_from_a_group():
                 }
                 for s in (1, 2)
             ]
-    league = statistics.league_table(pd.DataFrame(data), measures=("delay_s",))
+    league = statistics.league_table(pd.DataFrame(data), measures=("delay_s",), baseline="typical")
     assert list(zip(league["scenario"], league["controller"], league["rank"])) == [
         ("1-1", "max_pressure", 1),
         ("1-1", "ql", 2),
@@ -633,8 +690,8 @@ def test_penetration_sweep_columns_empty_or_not():
         "street",
         "measure",
         "n",
-        "typical_mean",
-        "ql_mean",
+        "baseline_mean",
+        "challenger_mean",
         "improvement_pct",
         "diff_mean",
         "diff_sd",
@@ -651,10 +708,10 @@ def test_penetration_sweep_columns_empty_or_not():
         "loss_ci_high",
         "loss_p",
         "loss_p_holm",
-        "true_ql_mean",
+        "true_queues_mean",
     ]
-    assert list(penetration_sweep(main, sweep, ("delay_s",)).columns) == columns
-    assert list(penetration_sweep(main, sweep.iloc[0:0], ("delay_s",)).columns) == columns
+    assert list(penetration_sweep(main, sweep, ("delay_s",), **ARMS).columns) == columns
+    assert list(penetration_sweep(main, sweep.iloc[0:0], ("delay_s",), **ARMS).columns) == columns
 
 
 def test_penetration_sweep_pairs_on_the_keys_both_tables_have():
@@ -662,7 +719,7 @@ def test_penetration_sweep_pairs_on_the_keys_both_tables_have():
     from tuner.stages.statistics import penetration_sweep
 
     main, sweep = sweep_tables()
-    result = penetration_sweep(main.drop(columns="params_source"), sweep, ("delay_s",))
+    result = penetration_sweep(main.drop(columns="params_source"), sweep, ("delay_s",), **ARMS)
     assert "params_source" not in result.columns
     assert get(result, estimator="est2", penetration=0.5).diff_mean == pytest.approx(7 / 6)
 
@@ -671,7 +728,7 @@ def test_penetration_sweep_puts_the_reference_last_whatever_the_estimators_name(
     from tuner.stages.statistics import penetration_sweep
 
     main, sweep = sweep_tables()
-    result = penetration_sweep(main, sweep.assign(estimator="window"), ("delay_s",))
+    result = penetration_sweep(main, sweep.assign(estimator="window"), ("delay_s",), **ARMS)
     assert list(zip(result["estimator"], result["penetration"])) == [
         ("window", 0.5),
         ("window", 1.0),
@@ -693,4 +750,4 @@ def test_max_outs_rows_in_the_order_the_groups_come():
             for scenario, m in (("1-2", 5), ("1-1", 9), ("1-0", 1))
         ]
     )
-    assert list(max_outs(df)["scenario"]) == ["1-2", "1-1", "1-0"]
+    assert list(max_outs(df, **ARMS)["scenario"]) == ["1-2", "1-1", "1-0"]

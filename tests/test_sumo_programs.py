@@ -10,7 +10,10 @@ from pathlib import Path
 import pytest
 
 from tests.scripted import TIMING
-from tuner.controllers.sumo_programs import PARAMETERS, make_program
+from tuner.controllers import registry
+from tuner.controllers.sumo_programs import ACTUATED as SUMO_ACTUATED
+from tuner.controllers.sumo_programs import DELAY_BASED as SUMO_DELAY_BASED
+from tuner.controllers.sumo_programs import make_program
 from tuner.errors import InputError
 from tuner.simulation import loop
 from tuner.simulation.evaluation import evaluate
@@ -22,6 +25,7 @@ from tuner.site.signal import GreenPhase, Signal
 ACTUATED = {"gmax1": 20, "gmax2": 8, "max_gap_s": 3.0, "detector_gap_s": 2.0, "passing_time_s": 1.9}
 DELAY_BASED = {"gmax1": 20, "gmax2": 8, "detector_range_m": 100.0, "min_time_loss_s": 1.0}
 PROGRAMS = {"sumo-actuated": ACTUATED, "sumo-delay-based": DELAY_BASED}
+TYPES = {"sumo-actuated": SUMO_ACTUATED, "sumo-delay-based": SUMO_DELAY_BASED}
 # The paper's subject signal as its built network has it: link 0 the minor street, link 1
 # the major one (test_sumo_net reads it so).
 PAPER_SIGNAL = Signal(
@@ -71,44 +75,48 @@ PAPER_SIGNAL = Signal(
             "min_time_loss_s;"
             " got gmax1, gmax2, detector_range_m, min_time_loss_s, max_gap_s",
         ),
-        (
-            "sumo-nema",
-            {},
-            "controller: unknown SUMO program 'sumo-nema'; "
-            "choose sumo-actuated or sumo-delay-based",
-        ),
     ],
 )
-def test_bad_parameters_are_one_line_errors_naming_the_field(controller, change, message):
-    params = {**PROGRAMS.get(controller, ACTUATED), **change}
+def test_bad_parameters_are_one_line_errors_naming_the_field(
+    controller, change, message, intersection
+):
+    params = {**PROGRAMS[controller], **change}
     with pytest.raises(InputError, match=f"^{re.escape(message)}$"):
-        make_program(controller, params, TIMING)
+        registry.build(controller, params, registry.Context(intersection))
 
 
-def test_no_parameters_are_named_as_none_and_a_max_green_may_equal_the_upper_bound():
+def test_no_parameters_are_named_as_none_and_a_max_green_may_equal_the_upper_bound(intersection):
     expected = (
         "params: sumo-actuated takes exactly gmax1, gmax2, max_gap_s, detector_gap_s, "
         "passing_time_s; got none"
     )
     with pytest.raises(InputError, match=f"^{re.escape(expected)}$"):
-        make_program("sumo-actuated", {}, TIMING)
+        registry.build("sumo-actuated", {}, registry.Context(intersection))
     at_upper_bound = {**ACTUATED, "gmax1": 300}  # UB = 300 s
-    assert make_program("sumo-actuated", at_upper_bound, TIMING).max_greens_s == (300.0, 8.0)
+    program = make_program(SUMO_ACTUATED, at_upper_bound, TIMING, "sumo-actuated")
+    assert program.max_greens_s == (300.0, 8.0)
 
 
-@pytest.mark.parametrize("controller", PARAMETERS)
+def test_the_registry_loads_each_program_under_its_name_and_sumo_type(intersection):
+    for controller, params in PROGRAMS.items():
+        program = registry.build(controller, params, registry.Context(intersection))
+        assert (program.program_id, program.sumo_type) == (controller, TYPES[controller].sumo_type)
+    assert {c.sumo_program for c in registry.CONTROLLERS.values()} == {None, *TYPES.values()}
+
+
+@pytest.mark.parametrize("controller", PROGRAMS)
 def test_the_default_search_ranges_hold_valid_programs(controller, intersection):
-    parameters = PARAMETERS[controller]
+    parameters = TYPES[controller].parameters
     for corner in (0, 1):
         params = {p.name: p.search_range[corner] for p in parameters}
-        make_program(controller, params, intersection.timing)
+        make_program(TYPES[controller], params, intersection.timing, controller)
     for p in parameters:
         assert p.search_range[0] < p.search_range[1]
         assert p.default is None or p.search_range[0] <= p.default <= p.search_range[1]
 
 
 def test_the_program_cycles_green_yellow_all_red_for_each_street():
-    phases = make_program("sumo-actuated", ACTUATED, TIMING).phases()
+    phases = make_program(SUMO_ACTUATED, ACTUATED, TIMING, "sumo-actuated").phases()
     assert [(p.phase, p.interval, p.duration_s, p.min_s, p.max_s) for p in phases] == [
         (0, "G", 10.0, 10.0, 20.0),
         (0, "y", 2.0, None, None),
@@ -118,14 +126,14 @@ def test_the_program_cycles_green_yellow_all_red_for_each_street():
         (1, "r", 1.0, None, None),
     ]
     no_all_red = Timing((10.0, 5.0), 2.0, 0.0, 3.0, 300.0)
-    phases = make_program("sumo-actuated", ACTUATED, no_all_red).phases()
+    phases = make_program(SUMO_ACTUATED, ACTUATED, no_all_red, "sumo-actuated").phases()
     assert [p.interval for p in phases] == ["G", "y", "G", "y"]
 
 
 def test_each_change_leads_to_the_next_phase_in_turn():
     three = Timing((10.0, 5.0, 5.0), 2.0, 1.0, 3.0, 300.0)
     params = ACTUATED | {"gmax3": 8.0}
-    phases = make_program("sumo-actuated", params, three).phases()
+    phases = make_program(SUMO_ACTUATED, params, three, "sumo-actuated").phases()
     assert [(p.phase, p.interval, p.upcoming) for p in phases] == [
         (0, "G", None),
         (0, "y", 1),
@@ -140,7 +148,7 @@ def test_each_change_leads_to_the_next_phase_in_turn():
 
 
 def test_the_program_file_uses_the_keys_sumo_reads():
-    program = make_program("sumo-delay-based", DELAY_BASED, TIMING)
+    program = make_program(SUMO_DELAY_BASED, DELAY_BASED, TIMING, "sumo-delay-based")
     logic = ET.fromstring(program_additional(program, PAPER_SIGNAL)).find("tlLogic")
     assert (logic.get("type"), logic.get("programID")) == ("delay_based", "sumo-delay-based")
     # SUMO 1.28 reads "minTimeloss"; the documented "minTimeLoss" is ignored
@@ -155,7 +163,7 @@ def _run(intersection, profile, controller, params, seed=3, switches: Path | Non
     the subject signal to `switches` if given."""
     demand = Demand(profile, horizon_s=900.0, **scales)
     files = build_scenario(intersection, demand)
-    program = make_program(controller, params, intersection.timing)
+    program = registry.build(controller, params, registry.Context(intersection))
     with pytest.MonkeyPatch.context() as mp:
         if switches is not None:
             event = (

@@ -99,13 +99,13 @@ def _add_evaluate(subparsers: argparse._SubParsersAction[argparse.ArgumentParser
 
 def _evaluate(args: argparse.Namespace) -> None:
     from tuner.controllers.base import parse_params
+    from tuner.controllers.registry import load_profile
     from tuner.simulation.estimators import QueueSource
     from tuner.simulation.evaluation import evaluate
     from tuner.simulation.sites import load_site
     from tuner.site.demand import Demand
     from tuner.site.intersection import INTERSECTION_FILE
     from tuner.site.network_site import NetworkSite
-    from tuner.site.profile import load_profile
 
     try:
         intersection = load_site(args.intersection or INTERSECTION_FILE)

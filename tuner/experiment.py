@@ -44,7 +44,7 @@ from tuner.site.intersection import (
     intersection_path,
 )
 from tuner.site.network_site import NetworkSite
-from tuner.site.profile import Profile, load_profile
+from tuner.site.profile import Profile
 
 # The arrivals of a SUMO-network site's runs: its own route files or counts, as given.
 SITE_DEMAND = "site"
@@ -368,7 +368,7 @@ def _study(
             f"drop the study and list {controller} in robustness.controllers",
         )
     else:
-        profile = table.located("profile", load_profile, table.string("profile"))
+        profile = table.located("profile", registry.load_profile, table.string("profile"))
         demand = Demand(profile)
     spaces = table.table("space", None)
     if spaces is not None and controller in spaces:

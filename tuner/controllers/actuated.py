@@ -37,51 +37,50 @@ from tuner.controllers.base import (
     PerPhase,
     SignalController,
     check_green_s,
-    check_names,
 )
 from tuner.errors import InputError
 from tuner.site.intersection import Timing
 
-# The paper's two controllers (their optima, one per profile, are in the profile files).
-PARAMETERS = {
-    "typical": (
-        ParameterSpec(
-            "gmax1",
-            "s",
-            True,
-            (20, 120),
-            "max green of the major street, the same every cycle",
-            per_phase="max green of phase {k}, the same every cycle",
-        ),
-        ParameterSpec(
-            "gmax2", "s", True, (5, 60), "max green of the minor street, the same every cycle"
-        ),
+# Typical actuated control's parameters, a fixed max green per street (`fixed_max_green`;
+# the paper's optima of its two controllers, one per profile, are in the profile files).
+FIXED_MAX_GREEN_PARAMETERS = (
+    ParameterSpec(
+        "gmax1",
+        "s",
+        True,
+        (20, 120),
+        "max green of the major street, the same every cycle",
+        per_phase="max green of phase {k}, the same every cycle",
     ),
-    "ql": (
-        ParameterSpec(
-            "beta",
-            "s/veh",
-            False,
-            (0.5, 8.0),
-            "weight of the queues in the paper's Eq. 1 (Eq. 2 for the minor street): "
-            "max green of street i = max(LB_i, min(UB, beta N_i^2 / (N_i + N_j))), "
-            "N_i its queue (veh) at the end of its red, N_j the other street's at the "
-            "end of its latest red",
-        ),
-        ParameterSpec(
-            "lb1",
-            "s",
-            True,
-            (10, 120),
-            "lower bound LB_1 of the major street's max green (Eq. 1)",
-            per_phase="lower bound LB_{k} of phase {k}'s max green (Eq. 1, every "
-            "phase's queue in the denominator)",
-        ),
-        ParameterSpec(
-            "lb2", "s", True, (5, 60), "lower bound LB_2 of the minor street's max green (Eq. 2)"
-        ),
+    ParameterSpec(
+        "gmax2", "s", True, (5, 60), "max green of the minor street, the same every cycle"
     ),
-}
+)
+# QL-B's: the weight of the queues and a lower bound per street (`queue_length_max_green`).
+QUEUE_LENGTH_PARAMETERS = (
+    ParameterSpec(
+        "beta",
+        "s/veh",
+        False,
+        (0.5, 8.0),
+        "weight of the queues in the paper's Eq. 1 (Eq. 2 for the minor street): "
+        "max green of street i = max(LB_i, min(UB, beta N_i^2 / (N_i + N_j))), "
+        "N_i its queue (veh) at the end of its red, N_j the other street's at the "
+        "end of its latest red",
+    ),
+    ParameterSpec(
+        "lb1",
+        "s",
+        True,
+        (10, 120),
+        "lower bound LB_1 of the major street's max green (Eq. 1)",
+        per_phase="lower bound LB_{k} of phase {k}'s max green (Eq. 1, every "
+        "phase's queue in the denominator)",
+    ),
+    ParameterSpec(
+        "lb2", "s", True, (5, 60), "lower bound LB_2 of the minor street's max green (Eq. 2)"
+    ),
+)
 
 
 class MaxGreenPolicy(abc.ABC):
@@ -134,25 +133,34 @@ class QueueLengthMaxGreen(MaxGreenPolicy):
         return max(self.lower_bounds_s[phase], min(self.upper_bound_s, demand_s))
 
 
-def make_policy(controller: str, params: Mapping[str, float], timing: Timing) -> MaxGreenPolicy:
-    """Build and validate the max-green policy of a controller by name."""
-    if controller not in PARAMETERS:
-        raise InputError(f"controller: unknown controller {controller!r}; choose typical or ql")
-    phases = range(1, len(timing.min_green_s) + 1)
-    if controller == "typical":  # one max green per phase: gmax1, gmax2, ...
-        names = tuple(f"gmax{k}" for k in phases)
-        check_names(controller, params, names)
-    else:  # beta and one lower bound per phase: lb1, lb2, ...
-        names = tuple(f"lb{k}" for k in phases)
-        check_names(controller, params, ("beta", *names))
-        if params["beta"] <= 0:
-            raise InputError(f"params.beta: must be > 0, got {params['beta']}")
+def fixed_max_green(params: Mapping[str, float], timing: Timing) -> FixedMaxGreen:
+    """Typical actuated control's policy from its parameters, one max green per phase
+    (gmax1, gmax2, ...: the registry checks the names), each checked against the
+    phase's min green and UB."""
+    names = _per_phase("gmax", timing)
+    _check_greens_s(names, params, timing)
+    return FixedMaxGreen(tuple(params[name] for name in names))
+
+
+def queue_length_max_green(params: Mapping[str, float], timing: Timing) -> QueueLengthMaxGreen:
+    """QL-B's policy from its parameters: beta > 0 and one lower bound per phase (lb1,
+    lb2, ...: the registry checks the names), each checked against the phase's min
+    green and UB."""
+    names = _per_phase("lb", timing)
+    if params["beta"] <= 0:
+        raise InputError(f"params.beta: must be > 0, got {params['beta']}")
+    _check_greens_s(names, params, timing)
+    bounds = tuple(params[name] for name in names)
+    return QueueLengthMaxGreen(params["beta"], bounds, timing.max_green_upper_bound_s)
+
+
+def _per_phase(stem: str, timing: Timing) -> tuple[str, ...]:
+    return tuple(f"{stem}{k}" for k in range(1, len(timing.min_green_s) + 1))
+
+
+def _check_greens_s(names: Sequence[str], params: Mapping[str, float], timing: Timing) -> None:
     for phase, name in enumerate(names):
         check_green_s(name, params[name], phase, timing)
-    bounds = tuple(params[name] for name in names)
-    if controller == "typical":
-        return FixedMaxGreen(bounds)
-    return QueueLengthMaxGreen(params["beta"], bounds, timing.max_green_upper_bound_s)
 
 
 class ActuatedController(SignalController):

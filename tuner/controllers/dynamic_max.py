@@ -25,59 +25,57 @@ from __future__ import annotations
 from collections.abc import Mapping, Sequence
 
 from tuner.controllers.actuated import ActuatedController, MaxGreenPolicy
-from tuner.controllers.base import GreenRecord, ParameterSpec, check_green_s, check_names
+from tuner.controllers.base import GreenRecord, ParameterSpec, check_green_s
 from tuner.errors import InputError
 from tuner.site.intersection import Timing
 
-PARAMETERS = {
-    "dynamic-max": (
-        ParameterSpec(
-            "gmax1",
-            "s",
-            True,
-            (20, 120),
-            "max green of the major street: its running max starts here and stays "
-            "between it and limit1",
-            per_phase="max green of phase {k}: its running max starts here and stays "
-            "between it and limit{k}",
-        ),
-        ParameterSpec(
-            "gmax2",
-            "s",
-            True,
-            (5, 60),
-            "max green of the minor street: its running max starts here and stays "
-            "between it and limit2",
-        ),
-        ParameterSpec(
-            "limit1",
-            "s",
-            True,
-            (10, 180),
-            "phaseDynamicMaxLimit of the major street: the running max's other bound "
-            "(its upper one when above gmax1)",
-            per_phase="phaseDynamicMaxLimit of phase {k}: the running max's other "
-            "bound (its upper one when above gmax{k})",
-        ),
-        ParameterSpec(
-            "limit2",
-            "s",
-            True,
-            (5, 90),
-            "phaseDynamicMaxLimit of the minor street: the running max's other bound "
-            "(its upper one when above gmax2)",
-        ),
-        ParameterSpec(
-            "step",
-            "s",
-            True,
-            (1, 5),
-            "phaseDynamicMaxStep, both streets: the running max rises this much at "
-            "each max-out from the second in a row, falls as much at each gap-out "
-            "from the second in a row",
-        ),
+PARAMETERS = (
+    ParameterSpec(
+        "gmax1",
+        "s",
+        True,
+        (20, 120),
+        "max green of the major street: its running max starts here and stays "
+        "between it and limit1",
+        per_phase="max green of phase {k}: its running max starts here and stays "
+        "between it and limit{k}",
     ),
-}
+    ParameterSpec(
+        "gmax2",
+        "s",
+        True,
+        (5, 60),
+        "max green of the minor street: its running max starts here and stays "
+        "between it and limit2",
+    ),
+    ParameterSpec(
+        "limit1",
+        "s",
+        True,
+        (10, 180),
+        "phaseDynamicMaxLimit of the major street: the running max's other bound "
+        "(its upper one when above gmax1)",
+        per_phase="phaseDynamicMaxLimit of phase {k}: the running max's other "
+        "bound (its upper one when above gmax{k})",
+    ),
+    ParameterSpec(
+        "limit2",
+        "s",
+        True,
+        (5, 90),
+        "phaseDynamicMaxLimit of the minor street: the running max's other bound "
+        "(its upper one when above gmax2)",
+    ),
+    ParameterSpec(
+        "step",
+        "s",
+        True,
+        (1, 5),
+        "phaseDynamicMaxStep, both streets: the running max rises this much at "
+        "each max-out from the second in a row, falls as much at each gap-out "
+        "from the second in a row",
+    ),
+)
 
 
 class DynamicMaxGreen(MaxGreenPolicy):
@@ -107,10 +105,8 @@ class DynamicMaxGreen(MaxGreenPolicy):
 
 def validate(params: Mapping[str, float], timing: Timing) -> None:
     """Check dynamic-max parameters against the timing (a gmax and a limit per
-    phase: gmax1 ... gmaxN, limit1 ... limitN); an InputError names the field."""
-    phases = range(1, len(timing.min_green_s) + 1)
-    names = [*(f"gmax{k}" for k in phases), *(f"limit{k}" for k in phases), "step"]
-    check_names("dynamic-max", params, names)
+    phase: gmax1 ... gmaxN, limit1 ... limitN, and the step: the registry checks the
+    names); an InputError names the field."""
     for phase in range(len(timing.min_green_s)):
         for name in (f"gmax{phase + 1}", f"limit{phase + 1}"):
             check_green_s(name, params[name], phase, timing)

@@ -40,7 +40,6 @@ from tuner.controllers.base import (
     ParameterSpec,
     SignalController,
     check_green_s,
-    check_names,
 )
 from tuner.errors import InputError
 from tuner.site.intersection import Timing
@@ -49,13 +48,11 @@ from tuner.vocabulary import STREETS
 if TYPE_CHECKING:
     from tuner.site.demand import Demand
 
-PARAMETERS = {
-    "fixed": (
-        ParameterSpec("green1_s", "s", True, (10, 120), "green of the major street, every cycle"),
-        ParameterSpec("green2_s", "s", True, (5, 60), "green of the minor street, every cycle"),
-    ),
-    "webster": (),
-}
+# A fixed plan's two greens (`build_fixed`); Webster's plan takes no parameters.
+FIXED_PARAMETERS = (
+    ParameterSpec("green1_s", "s", True, (10, 120), "green of the major street, every cycle"),
+    ParameterSpec("green2_s", "s", True, (5, 60), "green of the minor street, every cycle"),
+)
 
 
 class FixedTimeController(SignalController):
@@ -167,15 +164,13 @@ def build_site_webster(
     saturation_flow_veh_h: float,
 ) -> FixedTimeController:
     """A fresh Webster controller for a SUMO-network site's lane demand, checked."""
-    check_names("webster", params, ())
     plans = site_webster_plans_s(demand, saturation_flow_veh_h, timing)
     return FixedTimeController(timing, plans, demand.interval_s)
 
 
 def validate_fixed(params: Mapping[str, float], timing: Timing) -> None:
     """Check a fixed plan's greens against the min greens and UB."""
-    check_names("fixed", params, [p.name for p in PARAMETERS["fixed"]])
-    for phase, spec in enumerate(PARAMETERS["fixed"]):
+    for phase, spec in enumerate(FIXED_PARAMETERS):
         check_green_s(spec.name, params[spec.name], phase, timing)
 
 
@@ -204,8 +199,8 @@ def webster_plans_s(
 def validate_webster(
     params: Mapping[str, float], timing: Timing, demand: Demand, saturation_flow_veh_h: float
 ) -> None:
-    """Webster takes no parameters, a positive saturation flow and Y < 1 in every interval."""
-    check_names("webster", params, ())
+    """Webster takes no parameters (the registry checks none is given), a positive
+    saturation flow and Y < 1 in every interval."""
     webster_plans_s(demand, saturation_flow_veh_h, timing)
 
 

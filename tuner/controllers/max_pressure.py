@@ -25,28 +25,26 @@ from __future__ import annotations
 
 from collections.abc import Mapping
 
-from tuner.controllers.base import Observation, ParameterSpec, SignalController, check_names
+from tuner.controllers.base import Observation, ParameterSpec, SignalController
 from tuner.errors import InputError
 from tuner.site.intersection import Timing
 
-PARAMETERS = {
-    "max-pressure": (
-        ParameterSpec(
-            "interval_s",
-            "s",
-            True,
-            (1, 20),
-            "time between queue comparisons, from the end of the min green on",
-        ),
-        ParameterSpec(
-            "margin_veh",
-            "veh",
-            True,
-            (0, 10),
-            "switch to the longest queue only when it exceeds the green street's by more than this",
-        ),
+PARAMETERS = (
+    ParameterSpec(
+        "interval_s",
+        "s",
+        True,
+        (1, 20),
+        "time between queue comparisons, from the end of the min green on",
     ),
-}
+    ParameterSpec(
+        "margin_veh",
+        "veh",
+        True,
+        (0, 10),
+        "switch to the longest queue only when it exceeds the green street's by more than this",
+    ),
+)
 
 
 class MaxPressureController(SignalController):
@@ -102,8 +100,8 @@ class MaxPressureController(SignalController):
 
 
 def validate(params: Mapping[str, float], timing: Timing, step_length_s: float) -> None:
-    """Check max-pressure parameters; an InputError names the field."""
-    check_names("max-pressure", params, [p.name for p in PARAMETERS["max-pressure"]])
+    """Check max-pressure parameters (their names the registry checks); an InputError
+    names the field."""
     interval_s = params["interval_s"]
     floor_s = max(1.0, step_length_s)
     if not interval_s >= floor_s:

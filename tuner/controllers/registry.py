@@ -1,14 +1,16 @@
 """Every signal controller tuner runs, in one table.
 
 Each entry declares the controller's name (as experiment files and the results
-spell it), its label in tables, its parameters (unit, whole or real, default
-search range: `controller.ParameterSpec`), its rule and source in one line, and
-how it is built for a run. Experiment files, tuning spaces, the robustness
+spell it), its labels in tables and figures, its parameters (unit, whole or real,
+default search range: `controller.ParameterSpec`), its rule and source in one line,
+and how it is built for a run. Experiment files, tuning spaces, the robustness
 stage, statistics and the report read this table; adding a controller is one
-module, one entry here and its tests.
+module, one entry here and its tests. No other module of tuner spells a
+controller's name: code that needs one of the roles below reads it from here.
 
 Typical actuated control is the baseline: every other controller is compared
-with it, paired by seed (the paper compares QL-B with it the same way).
+with it, paired by seed (the paper compares QL-B, its challenger, with it the same
+way).
 """
 
 from __future__ import annotations
@@ -16,16 +18,21 @@ from __future__ import annotations
 from collections.abc import Callable, Mapping
 from dataclasses import dataclass
 
-from tuner.controllers import dynamic_max, fixed_time, max_pressure, sotl, sumo_programs
-from tuner.controllers.actuated import PARAMETERS, ActuatedController, make_policy
+from tuner.config import Table
+from tuner.controllers import actuated, dynamic_max, fixed_time, max_pressure, sotl, sumo_programs
+from tuner.controllers.actuated import ActuatedController, MaxGreenPolicy
 from tuner.controllers.base import ParameterSpec, SignalController, check_names, phase_parameters
-from tuner.controllers.sumo_programs import NetworkProgram, SumoProgram
+from tuner.controllers.sumo_programs import NetworkProgram, ProgramType, SumoProgram
 from tuner.errors import InputError
+from tuner.site import profile as site_profile
 from tuner.site.demand import Demand
-from tuner.site.intersection import Intersection
+from tuner.site.intersection import Intersection, Timing
 from tuner.site.network_site import NetworkSite
+from tuner.site.profile import Profile
 
-BASELINE = "typical"
+BASELINE = "typical"  # every other controller is compared with it
+CHALLENGER = "ql"  # the paper's QL-B, which the paper compares with the baseline
+PAPER_CONTROLLERS = (BASELINE, CHALLENGER)  # the paper's two, in its tables and figures
 
 
 @dataclass(frozen=True)
@@ -50,14 +57,24 @@ class Controller:
     """One controller: how it is named, tuned and built."""
 
     name: str
-    label: str
+    label: str  # in tables ("QL-B")
     parameters: tuple[ParameterSpec, ...]
     rule: str
-    build: Callable[[Mapping[str, float], Context], Built]
+    builder: Callable[[Mapping[str, float], Context], Built]  # from parameters named right
     tuned: bool = True  # False: computed from the demand (Webster)
     reads_saturation_flow: bool = False  # built from Context.saturation_flow_veh_h
     reads_queues: bool = False  # its decisions use the queue source (CV estimates apply)
     network_program: bool = False  # on a SUMO-network site: the network's own, untuned
+    sumo_program: ProgramType | None = None  # one of SUMO's own programs, of this type
+    # The report's other names for it; each is its label unless given.
+    short_label: str = ""  # in narrow columns ("Typ")
+    long_label: str = ""  # on the timing sheet, with what it does
+    figure_label: str = ""  # in figures' legends and titles
+
+    def __post_init__(self) -> None:
+        for name in ("short_label", "long_label", "figure_label"):
+            if not getattr(self, name):
+                object.__setattr__(self, name, self.label)
 
     @property
     def parameter_names(self) -> tuple[str, ...]:
@@ -75,15 +92,24 @@ class Controller:
         """Whether a study tunes it on `site` (not Webster; not a network's own program)."""
         return self.tuned and (isinstance(site, Intersection) or not self.network_program)
 
+    def build(self, params: Mapping[str, float], context: Context) -> Built:
+        """A fresh controller for one run: `params` must be exactly its parameters on
+        the context's site (`parameters_for`), their values checked by its builder."""
+        expected = [p.name for p in self.parameters_for(context.intersection)]
+        check_names(self.name, params, expected)
+        return self.builder(params, context)
+
     def validate(self, params: Mapping[str, float], context: Context) -> None:
         """Raise InputError (naming the field) unless `params` build a controller."""
         self.build(params, context)
 
 
-def _actuated(name: str) -> Callable[[Mapping[str, float], Context], Built]:
+def _actuated(
+    policy: Callable[[Mapping[str, float], Timing], MaxGreenPolicy],
+) -> Callable[[Mapping[str, float], Context], Built]:
     def build(params: Mapping[str, float], context: Context) -> Built:
         timing = context.intersection.timing
-        return ActuatedController(timing, make_policy(name, params, timing))
+        return ActuatedController(timing, policy(params, timing))
 
     return build
 
@@ -114,9 +140,9 @@ def _saturation_flow_veh_h(context: Context) -> float:
 
 
 def _fixed(params: Mapping[str, float], context: Context) -> Built:
-    """A tuned pair of greens; on a SUMO-network site, the network's own program."""
+    """A tuned pair of greens; on a SUMO-network site, the network's own program (its
+    durations the network's: no parameters)."""
     if isinstance(context.intersection, NetworkSite):
-        check_names("fixed", params, ())  # the program's durations are the network's
         return NetworkProgram()
     return fixed_time.build_fixed(params, context.intersection.timing)
 
@@ -126,34 +152,41 @@ def _step_length_s(context: Context) -> float:
     return site.step_length_s if isinstance(site, NetworkSite) else site.simulation.step_length_s
 
 
-def _sumo_program(name: str) -> Callable[[Mapping[str, float], Context], Built]:
-    def build(params: Mapping[str, float], context: Context) -> Built:
-        return sumo_programs.make_program(name, params, context.intersection.timing)
+def _sumo_program(name: str, label: str, program: ProgramType, rule: str) -> Controller:
+    """One of SUMO's own programs, loaded under the controller's name."""
 
-    return build
+    def build(params: Mapping[str, float], context: Context) -> Built:
+        return sumo_programs.make_program(program, params, context.intersection.timing, name)
+
+    return Controller(name, label, program.parameters, rule, build, sumo_program=program)
 
 
 _CONTROLLERS = (
     Controller(
-        "typical",
+        BASELINE,
         "Typical",
-        PARAMETERS["typical"],
+        actuated.FIXED_MAX_GREEN_PARAMETERS,
         "fully actuated, fixed max greens gmax1 and gmax2 (the paper's baseline)",
-        _actuated("typical"),
+        _actuated(actuated.fixed_max_green),
+        short_label="Typ",
+        long_label="Typical actuated (fixed max greens)",
+        figure_label="Typical actuated",
     ),
     Controller(
-        "ql",
+        CHALLENGER,
         "QL-B",
-        PARAMETERS["ql"],
+        actuated.QUEUE_LENGTH_PARAMETERS,
         "max green beta * N_i^2 / sum_j N_j from the end-of-red queues, within [LB_i, UB] "
         "(the paper's Eqs. 1-2)",
-        _actuated("ql"),
+        _actuated(actuated.queue_length_max_green),
         reads_queues=True,
+        long_label="QL-B (max greens from the queues at the end of red)",
+        figure_label="QL-based",
     ),
     Controller(
         "dynamic-max",
         "Dynamic max",
-        dynamic_max.PARAMETERS["dynamic-max"],
+        dynamic_max.PARAMETERS,
         "NTCIP 1202 dynamic max: consecutive max-outs raise the max green a step, "
         "consecutive gap-outs lower it, between gmax and the limit",
         lambda params, context: dynamic_max.build(params, context.intersection.timing),
@@ -161,7 +194,7 @@ _CONTROLLERS = (
     Controller(
         "max-pressure",
         "Max pressure",
-        max_pressure.PARAMETERS["max-pressure"],
+        max_pressure.PARAMETERS,
         "serve the longest queue at each decision interval after the min green (Varaiya 2013)",
         lambda params, context: max_pressure.build(
             params,
@@ -173,7 +206,7 @@ _CONTROLLERS = (
     Controller(
         "sotl",
         "SOTL",
-        sotl.PARAMETERS["sotl"],
+        sotl.PARAMETERS,
         "self-organizing lights: switch when the vehicle-seconds waiting on red pass "
         "theta, unless a small platoon is about to cross (Gershenson 2005)",
         lambda params, context: sotl.build(params, context.intersection.timing),
@@ -181,7 +214,7 @@ _CONTROLLERS = (
     Controller(
         "webster",
         "Webster",
-        fixed_time.PARAMETERS["webster"],
+        (),
         "fixed time, Webster's cycle and greens for each 15-minute interval of the profile, "
         "or of a SUMO-network site's route files (Webster 1958)",
         _webster,
@@ -191,27 +224,27 @@ _CONTROLLERS = (
     Controller(
         "fixed",
         "Fixed time",
-        fixed_time.PARAMETERS["fixed"],
+        fixed_time.FIXED_PARAMETERS,
         "fixed time, one tuned pair of greens (a SUMO-network site: its own program)",
         _fixed,
         network_program=True,
     ),
-    Controller(
+    _sumo_program(
         "sumo-actuated",
         "SUMO actuated",
-        sumo_programs.PARAMETERS["sumo-actuated"],
+        sumo_programs.ACTUATED,
         "SUMO's own actuated program (max green counted from the green's start)",
-        _sumo_program("sumo-actuated"),
     ),
-    Controller(
+    _sumo_program(
         "sumo-delay-based",
         "SUMO delay-based",
-        sumo_programs.PARAMETERS["sumo-delay-based"],
+        sumo_programs.DELAY_BASED,
         "SUMO's own delay-based program (extends a green while approaching vehicles lose time)",
-        _sumo_program("sumo-delay-based"),
     ),
 )
 CONTROLLERS: dict[str, Controller] = {c.name: c for c in _CONTROLLERS}
+# On a SUMO-network site, the network's own program: the reference of its report.
+NETWORK_PROGRAM = next(c.name for c in _CONTROLLERS if c.network_program)
 
 
 def get(name: str) -> Controller:
@@ -229,3 +262,20 @@ def label(name: str) -> str:
 def build(name: str, params: Mapping[str, float], context: Context) -> Built:
     """A fresh controller for one run, its parameters checked."""
     return get(name).build(params, context)
+
+
+def load_profile(name_or_path: str) -> Profile:
+    """A demand profile (`tuner.site.profile.load_profile`) whose [paper_optimum]
+    tables are each named for one of the paper's controllers (what reads a profile
+    reads it through here)."""
+    path = site_profile.profile_path(name_or_path)
+    profile = site_profile.load_profile(str(path))
+    optimum = Table(profile.paper_optimum, path.name, "paper_optimum")
+    for controller, params in profile.paper_optimum.items():
+        optimum.check(
+            controller in PAPER_CONTROLLERS and isinstance(params, dict),
+            controller,
+            "not a controller's table",
+            f"use tables named {' or '.join(PAPER_CONTROLLERS)}",
+        )
+    return profile

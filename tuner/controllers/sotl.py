@@ -23,7 +23,7 @@ from __future__ import annotations
 
 from collections.abc import Mapping
 
-from tuner.controllers.base import Observation, ParameterSpec, SignalController, check_names
+from tuner.controllers.base import Observation, ParameterSpec, SignalController
 from tuner.errors import InputError
 from tuner.site.intersection import Timing
 
@@ -31,34 +31,32 @@ from tuner.site.intersection import Timing
 # 50 km/h speed limit, a radar's or camera's detection zone, and longer than
 # the minor street's red queue at the paper's volumes (about 20 vehicles).
 KAPPA_RANGE_M = 200.0
-PARAMETERS = {
-    "sotl": (
-        ParameterSpec(
-            "theta",
-            "veh*s",
-            False,
-            (10.0, 600.0),
-            "past the min green the light switches when kappa, the vehicle-seconds of "
-            f"the vehicles approaching the red within {KAPPA_RANGE_M:g} m of its stop "
-            "line since the green began, passes theta",
-        ),
-        ParameterSpec(
-            "omega",
-            "m",
-            True,
-            (0, 150),
-            "platoon range: only vehicles within omega of the green's stop line can hold the green",
-        ),
-        ParameterSpec(
-            "mu",
-            "veh",
-            True,
-            (0, 10),
-            "largest platoon that holds the green: 0 < n <= mu vehicles within omega "
-            "keep it from switching",
-        ),
+PARAMETERS = (
+    ParameterSpec(
+        "theta",
+        "veh*s",
+        False,
+        (10.0, 600.0),
+        "past the min green the light switches when kappa, the vehicle-seconds of "
+        f"the vehicles approaching the red within {KAPPA_RANGE_M:g} m of its stop "
+        "line since the green began, passes theta",
     ),
-}
+    ParameterSpec(
+        "omega",
+        "m",
+        True,
+        (0, 150),
+        "platoon range: only vehicles within omega of the green's stop line can hold the green",
+    ),
+    ParameterSpec(
+        "mu",
+        "veh",
+        True,
+        (0, 10),
+        "largest platoon that holds the green: 0 < n <= mu vehicles within omega "
+        "keep it from switching",
+    ),
+)
 
 
 class SotlController(SignalController):
@@ -91,8 +89,8 @@ class SotlController(SignalController):
 
 
 def validate(params: Mapping[str, float], timing: Timing) -> None:
-    """Check SOTL parameters; an InputError names the field."""
-    check_names("sotl", params, [p.name for p in PARAMETERS["sotl"]])
+    """Check SOTL parameters (their names the registry checks); an InputError names the
+    field."""
     for name, unit in (("theta", "veh*s"), ("omega", "m"), ("mu", "veh")):
         if not params[name] >= 0:
             raise InputError(f"params.{name}: must be >= 0 {unit}, got {params[name]:g}")

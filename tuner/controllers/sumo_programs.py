@@ -58,7 +58,6 @@ from tuner.controllers.base import (
     YELLOW,
     ParameterSpec,
     check_green_s,
-    check_names,
 )
 from tuner.errors import InputError
 from tuner.site.intersection import Timing
@@ -81,8 +80,24 @@ _MAX_GREENS = (
     ),
 )
 
-PARAMETERS: dict[str, tuple[ParameterSpec, ...]] = {
-    "sumo-actuated": (
+
+@dataclass(frozen=True)
+class ProgramType:
+    """One of SUMO's program types: its tlLogic type and the parameters it takes,
+    the max greens first."""
+
+    sumo_type: str
+    parameters: tuple[ParameterSpec, ...]
+
+    @property
+    def defaults(self) -> dict[str, float]:
+        """SUMO's default of each parameter that has one (all but the max greens)."""
+        return {p.name: p.default for p in self.parameters if p.default is not None}
+
+
+ACTUATED = ProgramType(
+    "actuated",
+    (
         *_MAX_GREENS,
         ParameterSpec(
             "max_gap_s",
@@ -112,7 +127,10 @@ PARAMETERS: dict[str, tuple[ParameterSpec, ...]] = {
             1.9,
         ),
     ),
-    "sumo-delay-based": (
+)
+DELAY_BASED = ProgramType(
+    "delay_based",
+    (
         *_MAX_GREENS,
         ParameterSpec(
             "detector_range_m",
@@ -133,7 +151,7 @@ PARAMETERS: dict[str, tuple[ParameterSpec, ...]] = {
             1.0,
         ),
     ),
-}
+)
 
 # The parameters besides the max greens are > 0, or >= 0 for these.
 _MAY_BE_ZERO = ("detector_gap_s", "min_time_loss_s")
@@ -156,9 +174,11 @@ class ProgramPhase:
 
 @dataclass(frozen=True)
 class SumoProgram:
-    """One of SUMO's programs for the subject signal, with validated parameters."""
+    """One of SUMO's programs for the subject signal, with validated parameters, loaded
+    under `program_id`."""
 
-    controller: str
+    program_id: str
+    sumo_type: str  # its tlLogic type
     params: Mapping[str, float]
     timing: Timing
 
@@ -184,21 +204,17 @@ class SumoProgram:
 @dataclass(frozen=True)
 class NetworkProgram:
     """The network's own program at the subject signal of a SUMO-network site, run
-    by SUMO as the network file has it: the site's `fixed` reference."""
-
-    controller: str = "fixed"
+    by SUMO as the network file has it: the site's fixed-time reference."""
 
 
-def make_program(controller: str, params: Mapping[str, float], timing: Timing) -> SumoProgram:
-    """Build and validate one of SUMO's programs by controller name."""
-    if controller not in PARAMETERS:
-        raise InputError(
-            f"controller: unknown SUMO program {controller!r}; choose {' or '.join(PARAMETERS)}"
-        )
+def make_program(
+    program_type: ProgramType, params: Mapping[str, float], timing: Timing, program_id: str
+) -> SumoProgram:
+    """One of SUMO's programs, its parameters (a max green per phase, gmax1 ... gmaxN,
+    and the type's others: the registry checks the names) validated."""
     max_greens = [f"gmax{k}" for k in range(1, len(timing.min_green_s) + 1)]
-    others = [p.name for p in PARAMETERS[controller][len(_MAX_GREENS) :]]
+    others = [p.name for p in program_type.parameters[len(_MAX_GREENS) :]]
     expected = max_greens + others
-    check_names(controller, params, expected)
     values = {name: float(params[name]) for name in expected}
     for name, value in values.items():
         if not math.isfinite(value):
@@ -209,4 +225,14 @@ def make_program(controller: str, params: Mapping[str, float], timing: Timing) -
         if values[name] < 0 or (values[name] == 0 and name not in _MAY_BE_ZERO):
             bound = ">= 0" if name in _MAY_BE_ZERO else "> 0"
             raise InputError(f"params.{name}: must be {bound}, got {values[name]:g}")
-    return SumoProgram(controller, values, timing)
+    return SumoProgram(program_id, program_type.sumo_type, values, timing)
+
+
+def actuated_with_max_greens(
+    max_greens_s: Mapping[str, float], timing: Timing, program_id: str
+) -> SumoProgram:
+    """SUMO's actuated program standing in for typical actuated control in sumo-gui:
+    its max greens (gmax1 ... gmaxN) as maxDur, the timing's gap as max-gap and
+    SUMO's defaults for the rest."""
+    params = {**ACTUATED.defaults, **max_greens_s, "max_gap_s": timing.gap_s}
+    return make_program(ACTUATED, params, timing, program_id)

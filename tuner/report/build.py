@@ -18,6 +18,7 @@ from pathlib import Path
 
 import pandas as pd
 
+from tuner.controllers import registry
 from tuner.experiment import Experiment, add_root_argument
 from tuner.paths import shown
 from tuner.report import (
@@ -299,7 +300,7 @@ def _scenario_1_1(inputs: Inputs) -> str:
     """Scenario 1-1 explained, when the experiment has the paper's profile 1."""
     experiment = inputs.experiment
     profile = experiment.profile("profile1")
-    paper_typical = inputs.paper_optimum.get("profile1", {}).get("typical")
+    paper_typical = inputs.paper_optimum.get("profile1", {}).get(registry.BASELINE)
     if profile is None or not paper_typical:
         return ""
     table = intersection.scenario_1_1(inputs.results, inputs.source, inputs.cycles_1_1)

@@ -25,6 +25,7 @@ from dataclasses import dataclass, field
 
 import pandas as pd
 
+from tuner.controllers import registry
 from tuner.report import paper_values as pv
 from tuner.report.labels import SHORT, paper_key
 from tuner.report.markdown import num
@@ -270,15 +271,19 @@ def beta_same(ev: Evidence) -> Claim | None:
     studies do not identify): the paper's parameters, one beta for every profile,
     shown no worse than each profile's tuned QL-B. Where they are not, their LBs
     differ too, so that is not testable here."""
-    paper = sorted({float(p["ql"]["beta"]) for p in ev.paper_params.values() if "ql" in p})
-    vs = ev.vs_paper[ev.vs_paper["controller"] == "ql"] if len(ev.vs_paper) else ev.vs_paper
+    challenger = registry.CHALLENGER
+    paper = sorted(
+        {float(p[challenger]["beta"]) for p in ev.paper_params.values() if challenger in p}
+    )
+    vs = ev.vs_paper
+    vs = vs[vs["controller"] == challenger] if len(vs) else vs
     if not paper or vs.empty:
         return None
     text = _say(
         "beta_same", beta=", ".join(f"{b:g}" for b in paper), margin_pct=pv.EQUIVALENCE_MARGIN_PCT
     )
     tuned = _tuned(ev)
-    betas = tuned[tuned["controller"] == "ql"]
+    betas = tuned[tuned["controller"] == challenger]
     winners = (
         f"; beta of {_winners(betas)}: "
         + ", ".join(f"{r.profile} {r.beta:.2f}" for r in betas.itertuples())
@@ -310,16 +315,17 @@ def gmax_close_lb(ev: Evidence) -> Claim | None:
     """Not the tuned winners' values (12-trial studies do not identify them) but
     whether typical control with QL-B's LBs as max greens ties with its tuned max
     greens on held-out seeds: the stage makes no such runs, so not testable here."""
+    baseline, challenger = registry.PAPER_CONTROLLERS
     paper = [
-        _gap_s(p["typical"], p["ql"])
+        _gap_s(p[baseline], p[challenger])
         for p in ev.paper_params.values()
-        if "typical" in p and "ql" in p
+        if baseline in p and challenger in p
     ]
     tuned = _tuned(ev)
     pairs = []
     for profile in ev.paper_params:
-        typ = tuned[(tuned["profile"] == profile) & (tuned["controller"] == "typical")]
-        ql = tuned[(tuned["profile"] == profile) & (tuned["controller"] == "ql")]
+        typ = tuned[(tuned["profile"] == profile) & (tuned["controller"] == baseline)]
+        ql = tuned[(tuned["profile"] == profile) & (tuned["controller"] == challenger)]
         if len(typ) and len(ql):
             pairs.append((profile, typ.iloc[0], ql.iloc[0]))
     if not pairs or not paper:
@@ -353,7 +359,7 @@ def max_outs_minor(ev: Evidence, key: str = "1-1") -> Claim | None:
     for arrivals in pv.ARRIVAL_TYPES:
         keys = [paper_key(p, s) for p, s in zip(mo["profile"], mo["scenario"])]
         sub = mo[(mo["arrivals"] == arrivals).to_numpy() & (pd.Series(keys) == key).to_numpy()]
-        by_street = {r.street: r.typical for r in sub.itertuples(index=False)}
+        by_street = {r["street"]: r[registry.BASELINE] for r in sub.to_dict("records")}
         if {"major", "minor"} <= set(by_street):
             paper_minor = quoted[f"{arrivals}_minor"] > quoted[f"{arrivals}_major"]
             oks.append((by_street["minor"] > by_street["major"]) == paper_minor)

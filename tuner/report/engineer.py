@@ -9,6 +9,7 @@ import math
 
 import pandas as pd
 
+from tuner.controllers import registry
 from tuner.experiment import Experiment
 from tuner.paths import shown
 from tuner.report import markdown as md
@@ -18,10 +19,9 @@ from tuner.report.inputs import Inputs, profile_of
 from tuner.report.labels import CONTROLLER_NAMES, SHORT
 from tuner.stages.statistics import ALPHA
 
-CONTROLLER_TITLES = {
-    "typical": "Typical actuated (fixed max greens)",
-    "ql": "QL-B (max greens from the queues at the end of red)",
-    "both": "Both controllers (the intersection's timing)",
+# The timing sheet's rows: each controller's, then the intersection's ("both").
+CONTROLLER_TITLES = {name: c.long_label for name, c in registry.CONTROLLERS.items()} | {
+    "both": "Both controllers (the intersection's timing)"
 }
 MEASURE_NAMES = {
     "delay_s": "Average delay (s/veh)",

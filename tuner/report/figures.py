@@ -14,11 +14,12 @@ from typing import Protocol
 import numpy as np
 import pandas as pd
 
+from tuner.controllers import registry
 from tuner.report import markdown as md
 from tuner.report import paper_values as pv
 from tuner.report import plots
 from tuner.report.inputs import Inputs, RunDetails, ScenarioRuns, StudyData
-from tuner.report.labels import CONTROLLER_NAMES, PAPER_CONTROLLERS, PARAMS, SHORT
+from tuner.report.labels import CONTROLLER_NAMES, PARAMS, SHORT
 from tuner.report.markdown import Figure
 from tuner.report.tables import demand_label, grid_simulations
 from tuner.simulation.measures import TIME_SERIES_BIN_S
@@ -158,7 +159,8 @@ def minor_queue_peaks_m(figure_runs: Iterable[ScenarioRuns]) -> dict[str, float]
         if case.paper_figures is None or not case.seeds:
             continue
         series = mean_time_series(case.runs, TIME_SERIES_BIN_S)
-        minor = series[(series["controller"] == "typical") & (series["street"] == "minor")]
+        baseline = series["controller"] == registry.BASELINE
+        minor = series[baseline & (series["street"] == "minor")]
         if len(minor):
             peaks[case.label] = float(minor["queue_m"].max())
     return peaks
@@ -228,7 +230,7 @@ def _scenario_figures(
         else (f"series_{case.profile}.png", f"greens_{case.profile}.png")
     )
     fig = ("Fig. {0} (the paper's Fig. {0}): " if paper else "").format
-    run = case.runs[PAPER_CONTROLLERS[0]][0]  # a run's scales: its demand as simulated
+    run = case.runs[registry.PAPER_CONTROLLERS[0]][0]  # a run's scales: its demand as simulated
     demand = demand_label(run["major_scale"], run["minor_scale"])
     where = (
         f"scenario {case.label} (demand {demand})" if paper else f"{case.profile} at base demand"
@@ -249,7 +251,7 @@ def _scenario_figures(
         seeds=md.seed_range(seeds),
     )
     figures["series"].append(Figure(names[0], caption[0].upper() + caption[1:]))
-    cycles = {c: cycles_frame(case.runs[c][0]) for c in PAPER_CONTROLLERS}
+    cycles = {c: cycles_frame(case.runs[c][0]) for c in registry.PAPER_CONTROLLERS}
     if any(df.empty for df in cycles.values()):
         notes.add(
             f"{f'Fig. {paper[1]}' if paper else what}: scenario {case.label} seed "
@@ -264,7 +266,7 @@ def _scenario_figures(
     counts = ", ".join(
         f"{CONTROLLER_NAMES[c]} {int(cycles[c]['major_max_out'].sum())} major / "
         f"{int(cycles[c]['minor_max_out'].sum())} minor"
-        for c in PAPER_CONTROLLERS
+        for c in registry.PAPER_CONTROLLERS
     )
     where = f"scenario {case.label}" if paper else where
     caption = CAPTIONS["greens"].format(

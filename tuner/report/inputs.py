@@ -18,13 +18,13 @@ from typing import TYPE_CHECKING, Any
 
 import pandas as pd
 
+from tuner.controllers import registry
 from tuner.errors import InputError
 from tuner.experiment import Experiment, Study
 from tuner.paths import shown, shown_url
 from tuner.report.labels import (
     ESTIMATION_FILES,
     FIGURE_SCENARIOS,
-    PAPER_CONTROLLERS,
     PAPER_PROFILES,
     PARAMS,
     has_paper_values,
@@ -33,7 +33,7 @@ from tuner.report.labels import (
 from tuner.search.storage import open_storage
 from tuner.search.trials import simulations_used
 from tuner.site.intersection import EVALUATION_AREAS, Intersection
-from tuner.site.profile import Profile, load_profile
+from tuner.site.profile import Profile
 from tuner.stages import results as results_db
 from tuner.stages import robustness, tuning
 from tuner.stages.calibration_scores import area_scores_path
@@ -345,7 +345,7 @@ def _paper_optimum(experiment: Experiment) -> dict[str, dict[str, dict[str, floa
     found: dict[str, dict[str, dict[str, float]]] = {}
     for name in PAPER_PROFILES:
         try:
-            found[name] = dict(load_profile(name).paper_optimum)
+            found[name] = dict(registry.load_profile(name).paper_optimum)
         except InputError:
             continue
     return found
@@ -399,13 +399,13 @@ def _scenario_runs(
     ]
     seeds = sorted(
         set.intersection(
-            *(set(found.loc[found["controller"] == c, "seed"]) for c in PAPER_CONTROLLERS)
+            *(set(found.loc[found["controller"] == c, "seed"]) for c in registry.PAPER_CONTROLLERS)
         )
     )
     by_controller = (
         {
             c: tuple(runs.get(profile, scenario, arrivals, c, s) for s in seeds)
-            for c in PAPER_CONTROLLERS
+            for c in registry.PAPER_CONTROLLERS
         }
         if seeds
         else {}

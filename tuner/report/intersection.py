@@ -13,6 +13,7 @@ from typing import Any
 
 import pandas as pd
 
+from tuner.controllers import registry
 from tuner.report import markdown as md
 from tuner.report import paper_values as pv
 from tuner.report.inputs import Inputs, ScoreRow, intersection_of
@@ -27,7 +28,9 @@ MEASURE_NAMES = {
     "queue_m": "queue (m)",
     "saturation_flow_veh_h": "saturation flow (veh/h)",
 }
-CONTROLLER_ORDER = {"typical": 0, "ql": 1}
+CONTROLLER_ORDER = {name: k for k, name in enumerate(registry.CONTROLLERS)}
+# The paper's delay of each of its two controllers (`paper_values.paper_row`).
+PAPER_DELAY = {registry.BASELINE: "delay_s_typ", registry.CHALLENGER: "delay_s_ql"}
 # The intersection's [evaluation] area, for the simulator table.
 AREA_TEXT = {
     "subject": "`subject`: delay and stops at the subject intersection; with platoon arrivals a "
@@ -223,7 +226,7 @@ def _validation_summary(
     validation = [r for r in next(iter(by_area.values())) if r["role"] == "validation"]
     groups = sorted(
         {(r["arrivals"], r["controller"]) for r in validation},
-        key=lambda g: (g[0] != "random", CONTROLLER_ORDER.get(g[1], 2)),
+        key=lambda g: (g[0] != "random", CONTROLLER_ORDER.get(g[1], len(CONTROLLER_ORDER))),
     )
     rows = []
     for arrivals, controller in groups:
@@ -262,7 +265,7 @@ def area_fit(by_area: Mapping[str, Sequence[ScoreRow]]) -> dict[str, dict[str, A
     controller: how many rows are scored in every area, the median |delay error|
     in each area, and the rows where each area is strictly the closest to the paper."""
     out: dict[str, dict[str, Any]] = {}
-    for controller in ("typical", "ql"):
+    for controller in registry.PAPER_CONTROLLERS:
         errs = {
             a: {
                 label: abs(r["error_pct"])
@@ -307,7 +310,7 @@ def _area_verdict(fit: Mapping[str, Mapping[str, Any]]) -> str:
 def _area_rows(by_area: Mapping[str, Sequence[ScoreRow]]) -> list[list[str]]:
     """Table 6's rows, delay and stops, in each evaluation area side by side."""
     out = []
-    for controller in ("typical", "ql"):
+    for controller in registry.PAPER_CONTROLLERS:
         delays = [_validation(rows, "platoon", controller, "delay_s") for rows in by_area.values()]
         stops = [_validation(rows, "platoon", controller, "stops") for rows in by_area.values()]
         for label in sorted(set.intersection(*(set(d) for d in delays))):
@@ -316,7 +319,7 @@ def _area_rows(by_area: Mapping[str, Sequence[ScoreRow]]) -> list[list[str]]:
             out.append(
                 [
                     label,
-                    "Typ" if controller == "typical" else "QL-B",
+                    registry.get(controller).short_label,
                     md.num(row[0]["observed"]),
                     *(f"{md.num(r['simulated'])} {md.ci(r['ci_low'], r['ci_high'])}" for r in row),
                     *(f"{r['error_pct']:+.1f} %" for r in row),
@@ -557,21 +560,18 @@ def scenario_1_1_section(
     rows = []
     for (arrivals, controller), r in table.items():
         paper = pv.paper_row(arrivals, "1-1") or {}
-        quoted = pv.TEXT_MAX_OUTS.get(("1-1", arrivals), {}) if controller == "typical" else {}
-        paper_delay = paper.get("delay_s_typ" if controller == "typical" else "delay_s_ql")
+        baseline = controller == registry.BASELINE
+        quoted = pv.TEXT_MAX_OUTS.get(("1-1", arrivals), {}) if baseline else {}
+        paper_delay = paper.get(PAPER_DELAY[controller]) if controller in PAPER_DELAY else None
         rows.append(
             [
                 arrivals,
-                "Typ" if controller == "typical" else "QL-B",
+                registry.get(controller).short_label,
                 str(r["runs"]),
                 f"{md.num(r['delay_s'])} ({md.num(paper_delay)})",
                 md.num(r["minor_delay_s"]),
                 md.num(r["minor_queue_m"], 1)
-                + (
-                    f" ({quoted_queue:.0f})"
-                    if controller == "typical" and arrivals == "platoon"
-                    else ""
-                ),
+                + (f" ({quoted_queue:.0f})" if baseline and arrivals == "platoon" else ""),
                 md.num(r["minor_max_queue_m"], 0),
                 md.num(r["major_max_outs"], 1) + (f" ({quoted['major']})" if quoted else ""),
                 md.num(r["minor_max_outs"], 1) + (f" ({quoted['minor']})" if quoted else ""),
@@ -580,7 +580,7 @@ def scenario_1_1_section(
                 md.num(r["cycle_s"], 1),
             ]
         )
-    typical = table.get(("random", "typical")) or next(iter(table.values()))
+    typical = table.get(("random", registry.BASELINE)) or next(iter(table.values()))
     minor_gmax_s = typical["params"].get("gmax2")
     up = 1 + perturbation
     peak_veh_h = {street: max(profile.volumes_veh_h(street)) * up for street in ("major", "minor")}
@@ -595,7 +595,7 @@ def scenario_1_1_section(
         )
     used = sorted({(c, json.dumps(r["params"], sort_keys=True)) for (_, c), r in table.items()})
     params_text = "; ".join(
-        f"{'Typ' if c == 'typical' else 'QL-B'} "
+        f"{registry.get(c).short_label} "
         + ", ".join(f"{k} {v:.3g}" for k, v in json.loads(p).items())
         for c, p in used
     )

@@ -8,7 +8,6 @@ import re
 from tuner.controllers import registry
 
 CONTROLLERS = tuple(registry.CONTROLLERS)  # the registry's order: the baseline first
-PAPER_CONTROLLERS = ("typical", "ql")  # the paper's two, compared in its tables and figures
 CONTROLLER_NAMES = {name: c.label for name, c in registry.CONTROLLERS.items()}
 PARAMS = {name: c.parameter_names for name, c in registry.CONTROLLERS.items()}
 SHORT = {"delay_s": "delay", "stops": "stops", "queue_m": "queue"}

@@ -13,7 +13,7 @@ import pandas as pd
 from tuner.controllers import registry
 from tuner.report import markdown as md
 from tuner.report import plots
-from tuner.report.labels import CONTROLLER_NAMES, PAPER_CONTROLLERS, SHORT, scenario_order
+from tuner.report.labels import CONTROLLER_NAMES, SHORT, scenario_order
 from tuner.site.demand import ARRIVALS
 from tuner.stages import statistics
 from tuner.stages.statistics import ALPHA
@@ -24,7 +24,7 @@ FIGURE = "league.png"
 
 def wanted(results: pd.DataFrame) -> bool:
     """True when the results hold a controller besides the paper's two."""
-    return bool(set(results["controller"]) - set(PAPER_CONTROLLERS))
+    return bool(set(results["controller"]) - set(registry.PAPER_CONTROLLERS))
 
 
 def table(results: pd.DataFrame, source: str) -> pd.DataFrame:
@@ -32,7 +32,7 @@ def table(results: pd.DataFrame, source: str) -> pd.DataFrame:
     rows by profile, scenario, arrivals, measure and rank."""
     df = results[(results["params_source"] == source) & (results["street"] == "overall")]
     df = df.drop(columns=["major_scale", "minor_scale", "params"], errors="ignore")
-    league = statistics.league_table(df, PAPER_MEASURES, registry.BASELINE)
+    league = statistics.league_table(df, PAPER_MEASURES, baseline=registry.BASELINE)
     if league.empty:
         return league
     league["_order"] = league["scenario"].map(scenario_order)

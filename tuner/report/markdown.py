@@ -12,6 +12,7 @@ from typing import Any
 
 import pandas as pd
 
+from tuner.controllers import registry
 from tuner.experiment import Experiment
 from tuner.stages import replication
 
@@ -90,7 +91,7 @@ def image(figure: Figure) -> list[str]:
 
 def params_text(row: Mapping[str, Any], controller: str) -> str:
     """A controller's parameters in a table cell, e.g. "gmax1 75 s, gmax2 15 s"."""
-    if controller == "typical":
+    if controller == registry.BASELINE:
         return f"gmax1 {row['gmax1']:.0f} s, gmax2 {row['gmax2']:.0f} s"
     return f"beta {row['beta']:.2f}, LB1 {row['lb1']:.0f} s, LB2 {row['lb2']:.0f} s"
 

@@ -21,8 +21,7 @@ import pandas as pd
 
 from tuner.config import read_toml
 from tuner.controllers import registry
-from tuner.controllers.sumo_programs import PARAMETERS as SUMO_PROGRAMS
-from tuner.controllers.sumo_programs import make_program
+from tuner.controllers.sumo_programs import actuated_with_max_greens, make_program
 from tuner.errors import InputError
 from tuner.experiment import SITE_DEMAND, Experiment
 from tuner.report import plots
@@ -47,7 +46,7 @@ from tuner.stages import results, statistics
 from tuner.stages.tuning import load_study
 from tuner.vocabulary import SITE_SCENARIO
 
-PROGRAM = "fixed"  # the network's own program
+PROGRAM = registry.NETWORK_PROGRAM  # the network's own program
 REFERENCE_FILE = "reference.toml"
 MEASURES = ("delay_s", "stops", "queue_m")
 
@@ -96,7 +95,7 @@ def site_table(
     of its delay to the network's program's, and its study's tuning cost; `runs`
     are the stage's results (`results.load_results`)."""
     runs = runs[(runs["street"] == "overall") & (runs["scenario"] == SITE_SCENARIO)]
-    league = statistics.league_table(runs, MEASURES, registry.BASELINE)
+    league = statistics.league_table(runs, MEASURES, baseline=registry.BASELINE)
     rows = []
     for controller in experiment.robustness.controllers:
         mine = league[league["controller"] == controller].set_index("measure")
@@ -138,7 +137,7 @@ def perturbed_table(runs: pd.DataFrame) -> pd.DataFrame:
     runs = runs[(runs["street"] == "overall") & (runs["scenario"] != SITE_SCENARIO)]
     if runs.empty:
         return pd.DataFrame()
-    league = statistics.league_table(runs, ("delay_s",), registry.BASELINE)
+    league = statistics.league_table(runs, ("delay_s",), baseline=registry.BASELINE)
     league["label"] = [registry.label(c) for c in league["controller"]]
     return league[
         [
@@ -463,18 +462,17 @@ def write_programs(experiment: Experiment, df: pd.DataFrame, out: Path) -> list[
     signal = site_signal(site)
     written = []
     for r in df.to_dict("records"):
-        params = json.loads(r["params"])
-        if r["controller"] in SUMO_PROGRAMS:
-            program = make_program(r["controller"], params, site.timing)
-        elif r["controller"] == registry.BASELINE:
-            defaults = {
-                p.name: p.default for p in SUMO_PROGRAMS["sumo-actuated"] if p.default is not None
-            } | {"max_gap_s": site.timing.gap_s}
-            program = make_program("sumo-actuated", params | defaults, site.timing)
+        controller, params = r["controller"], json.loads(r["params"])
+        program_id = f"tuner-{controller}"
+        sumo_program = registry.get(controller).sumo_program
+        if sumo_program is not None:
+            program = make_program(sumo_program, params, site.timing, program_id)
+        elif controller == registry.BASELINE:
+            program = actuated_with_max_greens(params, site.timing, program_id)
         else:
             continue
-        name = f"program-{r['controller']}.add.xml"
-        (out / name).write_text(program_additional(program, signal, f"tuner-{r['controller']}"))
+        name = f"program-{controller}.add.xml"
+        (out / name).write_text(program_additional(program, signal))
         written.append(name)
     return written
 

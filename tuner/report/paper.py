@@ -8,6 +8,7 @@ from collections.abc import Collection, Iterable, Mapping
 
 import pandas as pd
 
+from tuner.controllers import registry
 from tuner.experiment import Experiment
 from tuner.paths import shown
 from tuner.report import markdown as md
@@ -255,9 +256,9 @@ def scenarios(arrivals: str, table: pd.DataFrame, source: str) -> str:
         lines += ["", f"**{pv.MEASURE_LABELS[measure]}**", ""]
         rows = []
         for r in records:
-            paper = {part: md.paper_num(r[f"paper_{short}_{part}"]) for part in ("typ", "ql")}
+            paper = {part: md.paper_num(r[f"paper_{short}{part}"]) for part in ("_typ", "_ql")}
             for part in paper:
-                if (r["paper_scenario"], f"{measure}_{part}") in sic:
+                if (r["paper_scenario"], f"{measure}{part}") in sic:
                     paper[part] += " (sic)"
             rows.append(
                 [
@@ -269,8 +270,8 @@ def scenarios(arrivals: str, table: pd.DataFrame, source: str) -> str:
                     md.ci(r[f"{short}_diff_ci_low"], r[f"{short}_diff_ci_high"]),
                     md.p_value(r[f"{short}_p"]),
                     md.p_value(r[f"{short}_p_holm"]),
-                    paper["typ"],
-                    paper["ql"],
+                    paper["_typ"],
+                    paper["_ql"],
                     md.paper_num(r[f"paper_{short}_imp_pct"], pct=True),
                 ]
             )
@@ -339,15 +340,15 @@ def max_outs(mo: pd.DataFrame) -> str:
     ]
     rows = [
         [
-            r.scenario,
-            r.arrivals,
-            r.street,
-            md.num(r.typical, 1),
-            md.num(r.ql, 1),
-            str(r.n),
-            md.paper_num(r.paper_typical, 0),
+            r["scenario"],
+            r["arrivals"],
+            r["street"],
+            md.num(r[registry.BASELINE], 1),
+            md.num(r[registry.CHALLENGER], 1),
+            str(r["n"]),
+            md.paper_num(r["paper_typical"], 0),
         ]
-        for r in mo.itertuples(index=False)
+        for r in mo.to_dict("records")
     ]
     lines.append(
         md.table(

@@ -17,9 +17,24 @@ import pandas as pd
 from matplotlib.figure import Figure
 from matplotlib.lines import Line2D
 
+from tuner.controllers import registry
+
 DPI = 110
-CONTROLLER_LABELS = {"typical": "Typical actuated", "ql": "QL-based"}
-CONTROLLER_COLORS = {"typical": "#1f77b4", "ql": "#d62728"}
+CONTROLLER_LABELS = {name: c.figure_label for name, c in registry.CONTROLLERS.items()}
+# Matplotlib's tab10 with red second, assigned in the registry's order (the baseline blue).
+PALETTE = (
+    "#1f77b4",
+    "#d62728",
+    "#2ca02c",
+    "#9467bd",
+    "#ff7f0e",
+    "#8c564b",
+    "#e377c2",
+    "#7f7f7f",
+    "#bcbd22",
+    "#17becf",
+)
+CONTROLLER_COLORS = {name: PALETTE[k % len(PALETTE)] for k, name in enumerate(registry.CONTROLLERS)}
 STREET_COLORS = {"major": "#2ca02c", "minor": "#9467bd"}
 CYCLE_COLOR = "#404040"
 PARAM_LABELS = {
@@ -59,12 +74,12 @@ def _save(fig: Figure, path: Path) -> Path:
 def green_times(cycles: dict[str, pd.DataFrame], title: str, path: Path) -> Path:
     """Green times and cycle lengths by cycle (the paper's Figs. 9-10).
 
-    `cycles` maps controller ('typical', 'ql') to a DataFrame with one row per
+    `cycles` maps controller (the paper's two) to a DataFrame with one row per
     complete cycle: cycle (1-based), length_s, major_green_s, minor_green_s,
     major_max_green_s, minor_max_green_s, major_max_out, minor_max_out.
-    One panel per controller, sharing both axes.
+    One panel per controller in the registry's order, sharing both axes.
     """
-    controllers = [c for c in ("typical", "ql") if c in cycles]
+    controllers = [c for c in registry.CONTROLLERS if c in cycles]
     fig = Figure(figsize=(9.0, 2.9 * len(controllers) + 1.0), layout="constrained")
     axes = fig.subplots(len(controllers), 1, sharex=True, sharey=True, squeeze=False)[:, 0]
     for ax, controller in zip(axes, controllers):
@@ -108,10 +123,12 @@ def green_times(cycles: dict[str, pd.DataFrame], title: str, path: Path) -> Path
         ax.grid(alpha=0.3)
         ax.set_ylim(bottom=0)
     # The QL max green can reach its upper bound (300 s) when a queue is long; what
-    # matters is the green actually shown, which never exceeds the cycle.
+    # matters is the green actually shown, which never exceeds the cycle, and the
+    # baseline's fixed max greens.
     tops = [float(cycles[c]["length_s"].max()) for c in controllers]
-    if "typical" in cycles:
-        tops += [float(cycles["typical"][f"{s}_max_green_s"].max()) for s in ("major", "minor")]
+    if registry.BASELINE in cycles:
+        fixed = cycles[registry.BASELINE]
+        tops += [float(fixed[f"{s}_max_green_s"].max()) for s in ("major", "minor")]
     axes[-1].set_ylim(0, 1.08 * float(np.nanmax(tops)))
     axes[-1].set_xlabel("cycle number")
     axes[-1].set_xlim(0.5, max(len(cycles[c]) for c in controllers) + 0.5)
@@ -131,13 +148,14 @@ def time_series(series: pd.DataFrame, title: str, path: Path) -> Path:
     """
     measures = ("delay_s", "queue_m", "stops")
     streets = ("major", "minor")
+    controllers = [c for c in registry.CONTROLLERS if c in set(series["controller"])]
     fig = Figure(figsize=(9.5, 8.0), layout="constrained")
     axes = fig.subplots(len(measures), len(streets), sharex=True, squeeze=False)
     letters = iter("abcdef")
     for i, measure in enumerate(measures):
         for j, street in enumerate(streets):
             ax = axes[i, j]
-            for controller in ("typical", "ql"):
+            for controller in controllers:
                 df = series[(series["controller"] == controller) & (series["street"] == street)]
                 if df.empty:
                     continue

@@ -166,8 +166,8 @@ def tuned_vs_paper(results: pd.DataFrame) -> pd.DataFrame:
 def _paired_columns(m: pd.Series, short: str) -> dict[str, Any]:
     """One measure's paired comparison (a tuner.stages.statistics row) as table columns."""
     return {
-        f"{short}_typ": m["typical_mean"],
-        f"{short}_ql": m["ql_mean"],
+        f"{short}_typ": m["baseline_mean"],
+        f"{short}_ql": m["challenger_mean"],
         f"{short}_imp_pct": m["improvement_pct"],
         f"{short}_diff_ci_low": m["ci_low"],
         f"{short}_diff_ci_high": m["ci_high"],
@@ -199,7 +199,9 @@ def scenario_table(results: pd.DataFrame, arrivals: str, source: str) -> pd.Data
     ]
     if df.empty:
         return pd.DataFrame()
-    long = statistics.comparison_table(df, pv.MEASURES)
+    long = statistics.comparison_table(
+        df, pv.MEASURES, baseline=registry.BASELINE, challenger=registry.CHALLENGER
+    )
     rows = []
     for (profile, scenario), sub in long.groupby(["profile", "scenario"], sort=False):
         key = paper_key(profile, scenario)
@@ -216,8 +218,8 @@ def scenario_table(results: pd.DataFrame, arrivals: str, source: str) -> pd.Data
             m = sub[sub["measure"] == measure].iloc[0]
             short = SHORT[measure]
             row.update(_paired_columns(m, short))
-            for part in ("typ", "ql", "imp_pct"):
-                row[f"paper_{short}_{part}"] = paper[f"{measure}_{part}"] if paper else math.nan
+            for part in ("_typ", "_ql", "_imp_pct"):  # the paper's Typ, QL-B and %Imp
+                row[f"paper_{short}{part}"] = paper[f"{measure}{part}"] if paper else math.nan
         rows.append(row)
     return _sorted(pd.DataFrame(rows), ["scenario", "profile"])
 
@@ -244,7 +246,9 @@ def comparison(results: pd.DataFrame, source: str) -> pd.DataFrame:
     df = results[(results["street"] == "overall") & (results["params_source"] == source)]
     if df.empty:
         return pd.DataFrame()
-    long = statistics.comparison_table(df, pv.MEASURES)
+    long = statistics.comparison_table(
+        df, pv.MEASURES, baseline=registry.BASELINE, challenger=registry.CHALLENGER
+    )
     rows = []
     keys = ["profile", "scenario", "arrivals"]
     for group, sub in long.groupby(keys, sort=False):
@@ -286,11 +290,11 @@ def timing_sheet(
                     "meaning": spec.meaning,
                 }
             )
-        if study.controller == "ql":
+        if study.controller == registry.CHALLENGER:  # QL-B's Eq. 1 reads UB too
             rows.append(
                 {
                     "profile": profile,
-                    "controller": "ql",
+                    "controller": registry.CHALLENGER,
                     "parameter": "ub",
                     "value": f"{timing.max_green_upper_bound_s:g}",
                     "unit": "s",
@@ -327,7 +331,9 @@ def table8(results: pd.DataFrame, source: str) -> pd.DataFrame:
     df = results[(results["params_source"] == source) & ~results["scenario"].map(is_base)]
     if df.empty:
         return pd.DataFrame()
-    avg = statistics.average_improvements(df, pv.MEASURES)
+    avg = statistics.average_improvements(
+        df, pv.MEASURES, baseline=registry.BASELINE, challenger=registry.CHALLENGER
+    )
     rows = []
     for measure in pv.MEASURES:
         row: dict[str, str | float] = {"measure": pv.MEASURE_LABELS[measure].split(" ")[0]}
@@ -359,7 +365,8 @@ def max_outs_table(results: pd.DataFrame, source: str) -> pd.DataFrame:
     if wanted.empty:
         return pd.DataFrame()
     rows = []
-    for r in statistics.max_outs(wanted).itertuples(index=False):
+    means = statistics.max_outs(wanted, baseline=registry.BASELINE, challenger=registry.CHALLENGER)
+    for r in means.itertuples(index=False):
         key = paper_key(r.profile, r.scenario)
         assert key is not None  # `wanted` holds the paper's scenarios only
         quoted = pv.TEXT_MAX_OUTS.get((key, r.arrivals), {}).get(r.street, math.nan)
@@ -369,9 +376,9 @@ def max_outs_table(results: pd.DataFrame, source: str) -> pd.DataFrame:
                 "scenario": r.scenario,
                 "arrivals": r.arrivals,
                 "street": r.street,
-                "typical": r.typical,
-                "ql": r.ql,
-                "n": int(r.n_typical),
+                registry.BASELINE: r.baseline,
+                registry.CHALLENGER: r.challenger,
+                "n": int(r.n_baseline),
                 "paper_typical": quoted,
             }
         )
@@ -432,7 +439,9 @@ def sweep_table(results: pd.DataFrame, sweep: pd.DataFrame, source: str) -> pd.D
     if sweep.empty:
         return pd.DataFrame()
     main = results[results["params_source"] == source]
-    long = statistics.penetration_sweep(main, sweep, pv.MEASURES)
+    long = statistics.penetration_sweep(
+        main, sweep, pv.MEASURES, baseline=registry.BASELINE, challenger=registry.CHALLENGER
+    )
     keys = ["profile", "scenario", "arrivals", "estimator", "penetration"]
     rows = []
     for group, sub in long.groupby(keys, sort=False):
@@ -449,7 +458,7 @@ def sweep_table(results: pd.DataFrame, sweep: pd.DataFrame, source: str) -> pd.D
             row[f"{short}_loss_ci_high"] = m["loss_ci_high"]
             row[f"{short}_loss_p"] = m["loss_p"]
             row[f"{short}_loss_p_holm"] = m["loss_p_holm"]
-            margin = pv.EQUIVALENCE_MARGIN_PCT / 100 * m["true_ql_mean"]
+            margin = pv.EQUIVALENCE_MARGIN_PCT / 100 * m["true_queues_mean"]
             eq = statistics.equivalence(m["loss_mean"], m["loss_sd"], m["loss_n"], margin)
             row[f"{short}_loss_margin"] = margin
             row[f"{short}_loss_eq_ci_low"] = eq.ci_low

@@ -599,7 +599,7 @@ def _run_program(
         if isinstance(program, NetworkProgram):
             additional, program_id, phases = None, None, _network_phases(files.signal)
         else:
-            additional, program_id = Path(tmp) / "program.add.xml", program.controller
+            additional, program_id = Path(tmp) / "program.add.xml", program.program_id
             additional.write_text(program_additional(program, files.signal))
             phases = program.phases()
         with _running(files, seed, tripinfo, additional):

@@ -25,7 +25,7 @@ from pathlib import Path
 
 import sumo
 
-from tuner.controllers import sumo_programs
+from tuner.controllers import registry, sumo_programs
 from tuner.errors import InputError
 from tuner.paths import file_sha256
 from tuner.simulation import approaches
@@ -51,9 +51,8 @@ QUEUE_SPEED_M_S = 10.0 / 3.6
 # VISSIM's default max clear distance between vehicles of one queue.
 QUEUE_MAX_GAP_M = 20.0
 VEHICLE_TYPE = "car"
-# SUMO's names: the programs' types and their parameters' keys ("minTimeloss" with a
-# small l; SUMO 1.28 silently ignores the documented "minTimeLoss").
-_SUMO_TYPES = {"sumo-actuated": "actuated", "sumo-delay-based": "delay_based"}
+# SUMO's names for the programs' parameters ("minTimeloss" with a small l; SUMO 1.28
+# silently ignores the documented "minTimeLoss").
 _SUMO_KEYS = {
     "max_gap_s": "max-gap",
     "detector_gap_s": "detector-gap",
@@ -168,8 +167,8 @@ def _additional(intersection: Intersection, profile: Profile, signal: Signal) ->
     profile's published max greens, and the fixed-time one upstream."""
     t = intersection.timing
     ub_s = t.max_green_upper_bound_s
-    typical = profile.paper_optimum.get("typical", {})
-    gmax1, gmax2 = typical.get("gmax1", ub_s), typical.get("gmax2", ub_s)
+    published = profile.paper_optimum.get(registry.BASELINE, {})
+    gmax1, gmax2 = published.get("gmax1", ub_s), published.get("gmax2", ub_s)
     u = intersection.upstream_signal
     lines = ["<additional>", *_stop_bars(signal, intersection.geometry.stop_bar_detector_m)]
     for street in STREETS:
@@ -182,10 +181,8 @@ def _additional(intersection: Intersection, profile: Profile, signal: Signal) ->
         f'  <inductionLoop id="{ENTRY_DETECTOR}" lane="{APPROACH["major"]}_0" pos="1" '
         'period="86400" file="NUL" friendlyPos="true"/>'
     )
-    actuated = sumo_programs.PARAMETERS["sumo-actuated"]
-    defaults = {p.name: p.default for p in actuated if p.default is not None}
-    gui = {**defaults, "gmax1": gmax1, "gmax2": gmax2, "max_gap_s": t.gap_s}
-    lines += _tl_logic(sumo_programs.make_program("sumo-actuated", gui, t), "tuner", signal)
+    gui = sumo_programs.actuated_with_max_greens({"gmax1": gmax1, "gmax2": gmax2}, t, "tuner")
+    lines += _tl_logic(gui, signal)
     lines += [
         f'  <tlLogic id="{UPSTREAM_TLS}" type="static" programID="tuner" offset="0">',
         f'    <phase duration="{u.major_green_s}" state="GG"/>',
@@ -218,12 +215,12 @@ def _queue_area(detector: str, lane: str) -> str:
     )
 
 
-def _tl_logic(program: sumo_programs.SumoProgram, program_id: str, signal: Signal) -> list[str]:
+def _tl_logic(program: sumo_programs.SumoProgram, signal: Signal) -> list[str]:
     """One of SUMO's programs for the subject signal (the paper's "C" or a network
     site's light), as tlLogic lines."""
     lines = [
-        f'  <tlLogic id="{signal.tls_id}" type="{_SUMO_TYPES[program.controller]}" '
-        f'programID="{program_id}" offset="0">'
+        f'  <tlLogic id="{signal.tls_id}" type="{program.sumo_type}" '
+        f'programID="{program.program_id}" offset="0">'
     ]
     for name, value in program.params.items():
         if name in _SUMO_KEYS:
@@ -235,14 +232,10 @@ def _tl_logic(program: sumo_programs.SumoProgram, program_id: str, signal: Signa
     return [*lines, "  </tlLogic>"]
 
 
-def program_additional(
-    program: sumo_programs.SumoProgram, signal: Signal, program_id: str | None = None
-) -> str:
-    """An additional file with one of SUMO's programs for the subject signal, its
-    programID `program_id` (default: the controller's name); loaded after the
-    scenario's own file, it is the program SUMO runs there."""
-    program_id = program.controller if program_id is None else program_id
-    lines = ["<additional>", *_tl_logic(program, program_id, signal), "</additional>"]
+def program_additional(program: sumo_programs.SumoProgram, signal: Signal) -> str:
+    """An additional file with one of SUMO's programs for the subject signal, under its
+    programID; loaded after the scenario's own file, it is the program SUMO runs there."""
+    lines = ["<additional>", *_tl_logic(program, signal), "</additional>"]
     return "\n".join(lines) + "\n"
 
 

@@ -24,6 +24,8 @@ class Profile:
     interval_s: float
     major_veh_h: tuple[float, ...]
     minor_veh_h: tuple[float, ...]
+    # Published optimum parameters by controller name (the paper's Table 4, an
+    # engineer's reference); `tuner.experiment.load_profile` checks the names.
     paper_optimum: dict = field(default_factory=dict, compare=False)
 
     def validate(self, table: Table) -> None:
@@ -41,13 +43,6 @@ class Profile:
             f"has {len(self.minor_veh_h)} intervals but major_veh_h has {len(self.major_veh_h)}",
             "give one volume per interval for each street",
         )
-        for controller, params in self.paper_optimum.items():
-            table.check(
-                controller in ("typical", "ql") and isinstance(params, dict),
-                f"paper_optimum.{controller}",
-                "not a controller's table",
-                "use tables named typical or ql",
-            )
 
     @property
     def duration_s(self) -> float:
@@ -61,8 +56,8 @@ def profile_names() -> list[str]:
     return sorted(p.stem for p in PROFILES_DIR.glob("*.toml"))
 
 
-def load_profile(name_or_path: str) -> Profile:
-    """Read a profile by name (a file in scenarios/profiles/) or by path."""
+def profile_path(name_or_path: str) -> Path:
+    """A profile's file: by name, in scenarios/profiles/; or the path given."""
     path = Path(name_or_path)
     if path.suffix != ".toml":
         path = PROFILES_DIR / f"{name_or_path}.toml"
@@ -71,6 +66,12 @@ def load_profile(name_or_path: str) -> Profile:
                 f"unknown profile {name_or_path!r}; choose one of "
                 f"{', '.join(profile_names())} or give a path to a .toml profile file"
             )
+    return path
+
+
+def load_profile(name_or_path: str) -> Profile:
+    """Read a profile by name (a file in scenarios/profiles/) or by path."""
+    path = profile_path(name_or_path)
     table = Table(
         {"name": path.stem, "description": "", **read_toml(path, "profile").data}, path.name
     )

@@ -24,18 +24,18 @@ from __future__ import annotations
 
 import math
 import statistics as stats
-from collections.abc import Sequence
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 from pathlib import Path
 from typing import TYPE_CHECKING
 
 from tuner.config import Table, read_csv
-from tuner.controllers.actuated import make_policy
+from tuner.controllers import registry
 from tuner.controllers.base import parse_params
 from tuner.errors import InputError
 from tuner.site.demand import ARRIVALS, Demand
 from tuner.site.intersection import Intersection
-from tuner.site.profile import Profile, load_profile
+from tuner.site.profile import Profile
 from tuner.vocabulary import RUN_MEASURES, STREET_ROWS, STREETS
 
 if TYPE_CHECKING:
@@ -132,11 +132,11 @@ def _target(row: Table, base: Intersection, profiles: dict[str, Profile]) -> Tar
         return Target(label, None, 1.0, 1.0, "random", "", (), "minor", measure, value, weight)
     name = row.string("profile")
     if name not in profiles:
-        profiles[name] = row.located("profile", load_profile, name)
+        profiles[name] = row.located("profile", registry.load_profile, name)
     major_scale, minor_scale = (row.number(f"{s}_scale", 1.0, ge=0) for s in STREETS)
     controller = row.string("controller")
     params = row.located("params", parse_params, row.string("params", ""))
-    row.located(None, make_policy, controller, params, base.timing)
+    row.located(None, _check_controller, controller, params, base)
     begin_s, end_s = row.number("begin_s", None, ge=0), row.number("end_s", None, ge=0)
     if begin_s is not None or end_s is not None:
         _check_period(row, begin_s, end_s, measure, profiles[name])
@@ -155,6 +155,16 @@ def _target(row: Table, base: Intersection, profiles: dict[str, Profile]) -> Tar
         begin_s,
         end_s,
     )
+
+
+def _check_controller(controller: str, params: Mapping[str, float], base: Intersection) -> None:
+    """A target's controller is one of the paper's two, its parameters theirs."""
+    if controller not in registry.PAPER_CONTROLLERS:
+        raise InputError(
+            f"controller: unknown controller {controller!r}; "
+            f"choose {' or '.join(registry.PAPER_CONTROLLERS)}"
+        )
+    registry.get(controller).validate(params, registry.Context(base))
 
 
 def _check_period(

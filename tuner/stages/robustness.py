@@ -242,9 +242,9 @@ def plan(
                             )
     rob = experiment.robustness
     for profile, label, major, minor in sweep_scenarios(experiment):
-        if "ql" not in frozen[profile].get(params, {}):
+        if registry.CHALLENGER not in frozen[profile].get(params, {}):
             continue  # the sweep runs QL-B from CV estimates
-        ql = frozen[profile][params]["ql"]
+        challenger = frozen[profile][params][registry.CHALLENGER]
         for arrivals in rob.arrivals:
             for seed in all_seeds:
                 for p in rob.penetration_rates:
@@ -255,9 +255,9 @@ def plan(
                             major,
                             minor,
                             arrivals,
-                            "ql",
+                            registry.CHALLENGER,
                             params,
-                            ql,
+                            challenger,
                             seed,
                             rob.estimator,
                             p,
@@ -661,7 +661,7 @@ def _print_league(experiment: Experiment) -> None:
     from tuner.stages import statistics
 
     table = statistics.league_table(
-        results.load_results(experiment), ("delay_s",), registry.BASELINE
+        results.load_results(experiment), ("delay_s",), baseline=registry.BASELINE
     )
     table = table[table["street"] == "overall"].sort_values("mean")
     print(
@@ -684,35 +684,39 @@ def _print_league(experiment: Experiment) -> None:
 def _print_overview(experiment: Experiment) -> None:
     from tuner.stages import statistics
 
-    table = statistics.paired_comparison(results.load_results(experiment), "delay_s")
+    arms = {"baseline": registry.BASELINE, "challenger": registry.CHALLENGER}
+    baseline_s, challenger_s = (f"{name} s" for name in arms.values())
+    table = statistics.paired_comparison(results.load_results(experiment), "delay_s", **arms)
     table = table[table["street"] == "overall"]
     print(
-        f"{'scenario':9}{'arrivals':9}{'params':7}{'n':>4}{'typical s':>11}{'ql s':>9}"
+        f"{'scenario':9}{'arrivals':9}{'params':7}{'n':>4}{baseline_s:>11}{challenger_s:>9}"
         f"{'imp %':>8}{'95 % CI of typ-ql':>22}{'p':>8}"
     )
     for row in table.itertuples():
         ci = f"[{row.ci_low:.2f}, {row.ci_high:.2f}]"
         print(
             f"{row.scenario:9}{row.arrivals:9}{row.params_source:7}{row.n:4d}"
-            f"{row.typical_mean:11.2f}{row.ql_mean:9.2f}{row.improvement_pct:8.1f}"
+            f"{row.baseline_mean:11.2f}{row.challenger_mean:9.2f}{row.improvement_pct:8.1f}"
             f"{ci:>22}{row.p_value:8.3f}"
         )
     sweep = results.load_sweep(experiment)
     if sweep.empty:
         return
-    table = statistics.penetration_sweep(results.load_results(experiment), sweep, ("delay_s",))
+    table = statistics.penetration_sweep(
+        results.load_results(experiment), sweep, ("delay_s",), **arms
+    )
     print(
         f"\npenetration sweep: QL-B from {', '.join(sorted(set(sweep['estimator'])))} "
         "estimates against typical, delay, overall"
     )
     print(
-        f"{'scenario':9}{'arrivals':9}{'queues':8}{'p':>6}{'n':>4}{'typical s':>11}{'ql s':>9}"
-        f"{'imp %':>8}{'95 % CI of typ-ql':>22}{'p-value':>9}"
+        f"{'scenario':9}{'arrivals':9}{'queues':8}{'p':>6}{'n':>4}{baseline_s:>11}"
+        f"{challenger_s:>9}{'imp %':>8}{'95 % CI of typ-ql':>22}{'p-value':>9}"
     )
     for row in table.itertuples():
         ci = f"[{row.ci_low:.2f}, {row.ci_high:.2f}]"
         print(
             f"{row.scenario:9}{row.arrivals:9}{row.estimator:8}{row.penetration:6.2f}{row.n:4d}"
-            f"{row.typical_mean:11.2f}{row.ql_mean:9.2f}{row.improvement_pct:8.1f}"
+            f"{row.baseline_mean:11.2f}{row.challenger_mean:9.2f}{row.improvement_pct:8.1f}"
             f"{ci:>22}{row.p_value:9.3f}"
         )

@@ -1,22 +1,25 @@
 """Paired statistics of the robustness stage: pure functions on DataFrames.
 
 Input is a table like `tuner.stages.results.load_results`: one row per run and
-street, with at least the columns scenario, arrivals, street, controller
-("typical" or "ql"), seed and the measure; profile, major_scale, minor_scale and
-params_source are used as grouping keys when present.
+street, with at least the columns scenario, arrivals, street, seed, the measure
+and the column that names each run's arm (`controller` unless the caller says
+otherwise); profile, major_scale, minor_scale and params_source are used as
+grouping keys when present.
 
-Both controllers run on the same seeds, so the comparisons are paired by seed:
-the difference of a seed is typical - ql (positive: the QL-based controller is
-better, for delay, stops and queues alike). A scenario's % improvement is the
-paper's: (typical mean - ql mean) / typical mean * 100, from the means over the
-seeds both controllers ran. Table 8's average improvement is the plain mean of
-the per-scenario % improvements over the perturbed scenarios (P-1 ... P-4):
-with the paper's Table 5 values this gives its 6 %, 9 % and 10 %.
+A comparison pits a challenger against a baseline, both named by the caller (the
+paper's: QL-B against typical actuated control, `registry.CHALLENGER` against
+`registry.BASELINE`). Both run on the same seeds, so the comparisons are paired by
+seed: the difference of a seed is baseline - challenger (positive: the challenger
+is better, for delay, stops and queues alike). A scenario's % improvement is the
+paper's: (baseline mean - challenger mean) / baseline mean * 100, from the means
+over the seeds both ran. Table 8's average improvement is the plain mean of the
+per-scenario % improvements over the perturbed scenarios (P-1 ... P-4): with the
+paper's Table 5 values this gives its 6 %, 9 % and 10 %.
 
-The penetration sweep (`penetration_sweep`) pairs the same way: QL-B run from
-connected-vehicle estimates at rate p against typical control on the same
-scenario and seeds, and against QL-B from true queues (the loss the estimates
-cost).
+The penetration sweep (`penetration_sweep`) pairs the same way: the challenger run
+from connected-vehicle estimates at rate p against the baseline on the same
+scenario and seeds, and against the challenger from true queues (the loss the
+estimates cost).
 
 Tests, all at level ALPHA:
 - a difference: the two-sided Wilcoxon signed-rank test (`wilcoxon_p`), with
@@ -42,7 +45,6 @@ from scipy import stats
 from tuner.simulation.estimators import TRUE_QUEUES
 from tuner.vocabulary import PAPER_MEASURES, is_base
 
-TYPICAL, QL = "typical", "ql"
 _GROUP = (
     "profile",
     "scenario",
@@ -55,41 +57,57 @@ _GROUP = (
     "street",
 )
 _SWEEP_KEYS = ("profile", "scenario", "major_scale", "minor_scale", "arrivals", "params_source")
+# The columns of `paired_comparison` after the group keys.
+_COMPARISON = (
+    "measure",
+    "n",
+    "baseline_mean",
+    "challenger_mean",
+    "improvement_pct",
+    "diff_mean",
+    "diff_sd",
+    "ci_low",
+    "ci_high",
+    "p_value",
+)
 ALPHA = 0.05  # the level of every test
 CONFIDENCE = 0.95  # of every t-interval of a mean; 1 - ALPHA
 
 
-def _group_keys(df: pd.DataFrame) -> list[str]:
-    return [k for k in _GROUP if k in df.columns]
+def _group_keys(df: pd.DataFrame, arm: str) -> list[str]:
+    return [k for k in _GROUP if k in df.columns and k != arm]
 
 
-def paired_differences(df: pd.DataFrame, measure: str) -> pd.DataFrame:
-    """One row per group and seed run by both controllers: the group keys, seed,
-    `typical`, `ql` (the measure's values) and `diff` (typical - ql).
+def paired_differences(
+    df: pd.DataFrame, measure: str, *, baseline: str, challenger: str, arm: str = "controller"
+) -> pd.DataFrame:
+    """One row per group and seed run by both arms (`baseline` and `challenger`, as
+    column `arm` names them): the group keys, seed, `baseline`, `challenger` (the
+    measure's values) and `diff` (baseline - challenger).
 
-    Seeds that only one controller ran are left out. Raises ValueError when a
-    group holds the same seed and controller twice.
+    Seeds that only one arm ran are left out. Raises ValueError when a group holds
+    the same seed and arm twice.
     """
-    keys = _group_keys(df)
-    index = [*keys, "seed", "controller"]
+    keys = _group_keys(df, arm)
+    index = [*keys, "seed", arm]
     if df.duplicated(index).any():
         raise ValueError(f"duplicate runs for the same {', '.join(index)}")
-    wide = df.set_index(index)[measure].unstack("controller")
-    for controller in (TYPICAL, QL):
-        if controller not in wide.columns:
-            wide[controller] = np.nan
-    wide = wide[[TYPICAL, QL]].dropna().reset_index()
-    wide.columns.name = None
-    wide["diff"] = wide[TYPICAL] - wide[QL]
+    wide = df.set_index(index)[measure].unstack(arm)
+    for name in (baseline, challenger):
+        if name not in wide.columns:
+            wide[name] = np.nan
+    wide = wide[[baseline, challenger]].dropna().reset_index()
+    wide.columns = [*keys, "seed", "baseline", "challenger"]
+    wide["diff"] = wide["baseline"] - wide["challenger"]
     return wide
 
 
-def improvement_pct(typical_mean: float, ql_mean: float) -> float:
-    """The paper's % improvement: (typical - ql) / typical * 100; 0 when both are 0,
-    NaN when only typical is."""
-    if typical_mean == 0:
-        return 0.0 if ql_mean == 0 else math.nan
-    return (typical_mean - ql_mean) / typical_mean * 100.0
+def improvement_pct(baseline_mean: float, challenger_mean: float) -> float:
+    """The paper's % improvement: (baseline - challenger) / baseline * 100; 0 when
+    both are 0, NaN when only the baseline is."""
+    if baseline_mean == 0:
+        return 0.0 if challenger_mean == 0 else math.nan
+    return (baseline_mean - challenger_mean) / baseline_mean * 100.0
 
 
 def mean_ci(diff: npt.ArrayLike, confidence: float = CONFIDENCE) -> tuple[float, float]:
@@ -201,26 +219,32 @@ def equivalence(diff_mean: float, diff_sd: float, n: int, margin: float) -> Equi
     return Equivalence(margin, float(diff_mean - half), float(diff_mean + half), p)
 
 
-def paired_comparison(df: pd.DataFrame, measure: str) -> pd.DataFrame:
-    """Both controllers compared on one measure, per group (profile, scenario,
-    major_scale, minor_scale, arrivals, params_source, street: those present).
+def paired_comparison(
+    df: pd.DataFrame, measure: str, *, baseline: str, challenger: str, arm: str = "controller"
+) -> pd.DataFrame:
+    """The challenger against the baseline on one measure, per group (profile,
+    scenario, major_scale, minor_scale, arrivals, params_source, street: those
+    present), the arms as column `arm` names them.
 
     Columns: the group keys, then
     - measure: the measure's name;
-    - n: seeds run by both controllers (the pairs);
-    - typical_mean, ql_mean: means over those seeds;
-    - improvement_pct: (typical_mean - ql_mean) / typical_mean * 100 (the paper's);
-    - diff_mean: mean of typical - ql per seed (= typical_mean - ql_mean);
+    - n: seeds run by both arms (the pairs);
+    - baseline_mean, challenger_mean: means over those seeds;
+    - improvement_pct: (baseline_mean - challenger_mean) / baseline_mean * 100 (the
+      paper's);
+    - diff_mean: mean of baseline - challenger per seed (= baseline_mean -
+      challenger_mean);
     - diff_sd: their standard deviation (ddof=1; NaN for n < 2), for `equivalence`;
     - ci_low, ci_high: 95 % t-interval of diff_mean (NaN for n < 2);
     - p_value: two-sided Wilcoxon signed-rank p of the differences (NaN for
       n < 2 or all differences zero).
     """
-    pairs = paired_differences(df, measure)
-    keys = _group_keys(df)
+    pairs = paired_differences(df, measure, baseline=baseline, challenger=challenger, arm=arm)
+    keys = _group_keys(df, arm)
     rows = []
     for group, sub in pairs.groupby(keys, sort=False, dropna=False):
-        typical_mean, ql_mean = float(sub[TYPICAL].mean()), float(sub[QL].mean())
+        baseline_mean = float(sub["baseline"].mean())
+        challenger_mean = float(sub["challenger"].mean())
         diff = sub["diff"].to_numpy()
         low, high = mean_ci(diff)
         rows.append(
@@ -228,9 +252,9 @@ def paired_comparison(df: pd.DataFrame, measure: str) -> pd.DataFrame:
                 **dict(zip(keys, group, strict=True)),
                 "measure": measure,
                 "n": len(sub),
-                "typical_mean": typical_mean,
-                "ql_mean": ql_mean,
-                "improvement_pct": improvement_pct(typical_mean, ql_mean),
+                "baseline_mean": baseline_mean,
+                "challenger_mean": challenger_mean,
+                "improvement_pct": improvement_pct(baseline_mean, challenger_mean),
                 "diff_mean": float(diff.mean()),
                 "diff_sd": float(diff.std(ddof=1)) if len(diff) > 1 else math.nan,
                 "ci_low": low,
@@ -238,28 +262,23 @@ def paired_comparison(df: pd.DataFrame, measure: str) -> pd.DataFrame:
                 "p_value": wilcoxon_p(diff),
             }
         )
-    columns = [
-        *keys,
-        "measure",
-        "n",
-        "typical_mean",
-        "ql_mean",
-        "improvement_pct",
-        "diff_mean",
-        "diff_sd",
-        "ci_low",
-        "ci_high",
-        "p_value",
-    ]
-    return pd.DataFrame(rows, columns=columns)
+    return pd.DataFrame(rows, columns=[*keys, *_COMPARISON])
 
 
-def comparison_table(df: pd.DataFrame, measures: Sequence[str] = PAPER_MEASURES) -> pd.DataFrame:
+def comparison_table(
+    df: pd.DataFrame,
+    measures: Sequence[str] = PAPER_MEASURES,
+    *,
+    baseline: str,
+    challenger: str,
+    arm: str = "controller",
+) -> pd.DataFrame:
     """`paired_comparison` for several measures, stacked (long format), plus p_holm:
     every row's p_value adjusted by `holm` over the whole table, one family (so pass
     one table's runs: Table 5 is the perturbed scenarios' random arrivals, street
     "overall"; pivot on measure)."""
-    table = pd.concat([paired_comparison(df, m) for m in measures], ignore_index=True)
+    arms = {"baseline": baseline, "challenger": challenger, "arm": arm}
+    table = pd.concat([paired_comparison(df, m, **arms) for m in measures], ignore_index=True)
     table["p_holm"] = holm(table["p_value"])
     return table
 
@@ -269,31 +288,34 @@ def penetration_sweep(
     sweep: pd.DataFrame,
     measures: Sequence[str] = PAPER_MEASURES,
     streets: Sequence[str] = ("overall",),
+    *,
+    baseline: str,
+    challenger: str,
 ) -> pd.DataFrame:
-    """QL-B's improvement over typical control against the CV penetration rate.
+    """The challenger's improvement over the baseline against the CV penetration rate.
 
     `results` is the main stage (`tuner.stages.results.load_results`: true queues):
-    it gives the typical baseline and QL-B from true queues. `sweep` is
-    `tuner.stages.results.load_sweep`: QL-B from an estimator (column estimator) at
-    rate p (column penetration). Only the sweep's scenarios (profile, scenario,
-    arrivals, params_source, as present) and seeds are used, and the streets in
-    `streets`.
+    it gives the baseline and the challenger from true queues. `sweep` is
+    `tuner.stages.results.load_sweep`: the challenger from an estimator (column
+    estimator) at rate p (column penetration). Only the sweep's scenarios (profile,
+    scenario, arrivals, params_source, as present) and seeds are used, and the streets
+    in `streets`.
 
     One row per scenario, arrivals, params source, street, measure and queue
     source: each (estimator, penetration) of the sweep, and the true-queue
     reference (estimator "true", penetration 1.0). Columns: the group keys,
     estimator, penetration, street, then those of `comparison_table` (n,
-    typical_mean, ql_mean, improvement_pct, diff_mean, diff_sd, ci_low, ci_high:
-    the 95 % t-interval of the mean paired difference typical - ql, p_value:
-    Wilcoxon, p_holm: adjusted over the whole table), and
+    baseline_mean, challenger_mean, improvement_pct, diff_mean, diff_sd, ci_low,
+    ci_high: the 95 % t-interval of the mean paired difference baseline -
+    challenger, p_value: Wilcoxon, p_holm: adjusted over the whole table), and
     - improvement_ci_low, improvement_ci_high: that interval as a % of
-      typical_mean (typical_mean taken as fixed), the error bar of
+      baseline_mean (baseline_mean taken as fixed), the error bar of
       improvement_pct;
     - loss_n, loss_mean, loss_sd, loss_ci_low, loss_ci_high, loss_p,
-      loss_p_holm (a family of its own: every loss test of the table): QL-B from
-      estimates minus QL-B from true queues, paired by seed (positive: the
-      estimates cost that much), and true_ql_mean, QL-B from true queues on those
-      seeds; NaN on the reference rows.
+      loss_p_holm (a family of its own: every loss test of the table): the
+      challenger from estimates minus the challenger from true queues, paired by
+      seed (positive: the estimates cost that much), and true_queues_mean, the
+      challenger from true queues on those seeds; NaN on the reference rows.
 
     Rows are sorted by the group keys, measure (in the order given), then the
     sweep's rates ascending, the reference last.
@@ -306,16 +328,7 @@ def penetration_sweep(
             "estimator",
             "penetration",
             "street",
-            "measure",
-            "n",
-            "typical_mean",
-            "ql_mean",
-            "improvement_pct",
-            "diff_mean",
-            "diff_sd",
-            "ci_low",
-            "ci_high",
-            "p_value",
+            *_COMPARISON,
             "p_holm",
             "improvement_ci_low",
             "improvement_ci_high",
@@ -326,30 +339,34 @@ def penetration_sweep(
             "loss_ci_high",
             "loss_p",
             "loss_p_holm",
-            "true_ql_mean",
+            "true_queues_mean",
         ]
         return pd.DataFrame(columns=columns)
     wanted = sweep[[*keys, "seed"]].drop_duplicates()
     base = results[results["street"].isin(streets)].merge(wanted, on=[*keys, "seed"])
-    typical = base[base["controller"] == TYPICAL]
-    true_ql = base[base["controller"] == QL]
-    true_queues = {"estimator": TRUE_QUEUES.estimator, "penetration": TRUE_QUEUES.penetration}
-    frames = [typical.assign(**true_queues), true_ql.assign(**true_queues)]
+    baseline_runs = base[base["controller"] == baseline]
+    reference = {"estimator": TRUE_QUEUES.estimator, "penetration": TRUE_QUEUES.penetration}
+    true_queues = base[base["controller"] == challenger].assign(**reference)
+    columns = [*keys, "estimator", "penetration", "street", "seed", "controller", *measures]
+    frames = [baseline_runs.assign(**reference), true_queues]
     losses = []
     for (estimator, p), rows in sweep.groupby(["estimator", "penetration"], sort=True):
-        rows = rows.assign(controller=QL)
-        frames += [typical.assign(estimator=estimator, penetration=p), rows]
-        # Against true-queue QL-B: true as the baseline ("typical"), the estimate as "ql".
-        losses.append(
-            pd.concat(
-                [true_ql.assign(estimator=estimator, penetration=p, controller=TYPICAL), rows]
-            )
-        )
-    columns = [*keys, "estimator", "penetration", "street", "seed", "controller", *measures]
-    table = comparison_table(pd.concat(frames, ignore_index=True)[columns], measures)
-    table["improvement_ci_low"] = table["ci_low"] / table["typical_mean"] * 100.0
-    table["improvement_ci_high"] = table["ci_high"] / table["typical_mean"] * 100.0
-    loss = comparison_table(pd.concat(losses, ignore_index=True)[columns], measures)
+        rows = rows.assign(controller=challenger)
+        frames += [baseline_runs.assign(estimator=estimator, penetration=p), rows]
+        # The loss: estimates against true queues on this rate's seeds, the two queue
+        # sources named by their own column.
+        pair = pd.concat([true_queues.assign(penetration=p), rows])[columns]
+        arms = {"baseline": TRUE_QUEUES.estimator, "challenger": estimator, "arm": "estimator"}
+        losses += [paired_comparison(pair, m, **arms).assign(estimator=estimator) for m in measures]
+    table = comparison_table(
+        pd.concat(frames, ignore_index=True)[columns],
+        measures,
+        baseline=baseline,
+        challenger=challenger,
+    )
+    table["improvement_ci_low"] = table["ci_low"] / table["baseline_mean"] * 100.0
+    table["improvement_ci_high"] = table["ci_high"] / table["baseline_mean"] * 100.0
+    loss = pd.concat(losses, ignore_index=True)
     group = [*keys, "estimator", "penetration", "street", "measure"]
     loss = pd.DataFrame(
         {
@@ -360,8 +377,8 @@ def penetration_sweep(
             "loss_ci_low": -loss["ci_high"],
             "loss_ci_high": -loss["ci_low"],
             "loss_p": loss["p_value"],
-            "loss_p_holm": loss["p_holm"],
-            "true_ql_mean": loss["typical_mean"],
+            "loss_p_holm": holm(loss["p_value"]),
+            "true_queues_mean": loss["baseline_mean"],
         }
     )
     table = table.merge(loss, on=group, how="left")
@@ -374,31 +391,40 @@ def penetration_sweep(
     return table.drop(columns=["_m", "_ref"]).reset_index(drop=True)
 
 
-def max_outs(df: pd.DataFrame) -> pd.DataFrame:
-    """Mean max-outs per run, per group (as `paired_comparison`) and controller.
+def max_outs(
+    df: pd.DataFrame, *, baseline: str, challenger: str, arm: str = "controller"
+) -> pd.DataFrame:
+    """Mean max-outs per run of the baseline and the challenger (as column `arm`
+    names them), per group (as `paired_comparison`).
 
-    Columns: the group keys, then typical, ql (mean max-outs per one run) and
-    n_typical, n_ql (runs averaged). The street "overall" sums both phases.
+    Columns: the group keys, then baseline, challenger (mean max-outs per one run)
+    and n_baseline, n_challenger (runs averaged). The street "overall" sums both
+    phases.
     """
-    keys = _group_keys(df)
-    grouped = df.groupby([*keys, "controller"], sort=False, dropna=False)["max_outs"]
-    table = grouped.agg(["mean", "count"]).unstack("controller")
+    keys = _group_keys(df, arm)
+    grouped = df.groupby([*keys, arm], sort=False, dropna=False)["max_outs"]
+    table = grouped.agg(["mean", "count"]).unstack(arm)
     out = pd.DataFrame(index=table.index)
-    for controller in (TYPICAL, QL):
-        present = ("mean", controller) in table.columns
-        out[controller] = table[("mean", controller)] if present else np.nan
-        out[f"n_{controller}"] = (
-            table[("count", controller)].fillna(0).astype(int) if present else 0
-        )
+    for role, name in (("baseline", baseline), ("challenger", challenger)):
+        present = ("mean", name) in table.columns
+        out[role] = table[("mean", name)] if present else np.nan
+        out[f"n_{role}"] = table[("count", name)].fillna(0).astype(int) if present else 0
     return out.reset_index()
 
 
 def average_improvements(
-    df: pd.DataFrame, measures: Sequence[str] = PAPER_MEASURES, include_base: bool = False
+    df: pd.DataFrame,
+    measures: Sequence[str] = PAPER_MEASURES,
+    include_base: bool = False,
+    *,
+    baseline: str,
+    challenger: str,
+    arm: str = "controller",
 ) -> pd.DataFrame:
-    """Table 8: the mean of the per-scenario % improvements, per arrival type,
-    street and measure, over the perturbed scenarios (labels P-1 ... P-4; with
-    ``include_base`` also P-0) of every profile.
+    """Table 8: the mean of the per-scenario % improvements of the challenger over
+    the baseline (as `comparison_table`), per arrival type, street and measure, over
+    the perturbed scenarios (labels P-1 ... P-4; with ``include_base`` also P-0) of
+    every profile.
 
     Columns: arrivals, street, measure, improvement_pct (the mean), n_scenarios
     (how many scenario improvements were averaged), min_pct, max_pct.
@@ -419,7 +445,7 @@ def average_improvements(
             df = df[df["params_source"] == perturbed_sources[0]]
     if not include_base:
         df = df[~df["scenario"].map(is_base)]
-    table = comparison_table(df, measures)
+    table = comparison_table(df, measures, baseline=baseline, challenger=challenger, arm=arm)
     rows = []
     for (arrivals, street, measure), sub in table.groupby(
         ["arrivals", "street", "measure"], sort=False
@@ -449,7 +475,7 @@ def average_improvements(
 
 
 def league_table(
-    df: pd.DataFrame, measures: Sequence[str] = PAPER_MEASURES, baseline: str = TYPICAL
+    df: pd.DataFrame, measures: Sequence[str] = PAPER_MEASURES, *, baseline: str
 ) -> pd.DataFrame:
     """Every controller against `baseline`, paired by seed, per group (as
     `paired_comparison`), controller and measure.
@@ -462,7 +488,7 @@ def league_table(
     every test of the table, one family) and improvement_pct. The baseline's own
     row compares it with itself (diff 0, p NaN).
     """
-    keys = _group_keys(df)
+    keys = _group_keys(df, "controller")
     index = [*keys, "seed", "controller"]
     if df.duplicated(index).any():
         raise ValueError(f"duplicate runs for the same {', '.join(index)}")
