@@ -82,8 +82,8 @@ def paired_differences(
     df: pd.DataFrame, measure: str, *, baseline: str, challenger: str, arm: str = "controller"
 ) -> pd.DataFrame:
     """One row per group and seed run by both arms (`baseline` and `challenger`, as
-    column `arm` names them): the group keys, seed, `baseline`, `challenger` (the
-    measure's values) and `diff` (baseline - challenger).
+    column `arm` names them): the group keys, seed, then columns baseline and
+    challenger (each arm's value of the measure) and diff (baseline - challenger).
 
     Seeds that only one arm ran are left out. Raises ValueError when a group holds
     the same seed and arm twice.
