@@ -14,11 +14,12 @@ from typing import Protocol
 
 import pandas as pd
 
+from tuner.controllers import registry
 from tuner.report import markdown as md
 from tuner.report import paper_values as pv
 from tuner.report import plots
 from tuner.report.inputs import Inputs, ScenarioRuns, StudyData
-from tuner.report.labels import CONTROLLER_NAMES, PAPER_CONTROLLERS, PARAMS, SHORT
+from tuner.report.labels import CONTROLLER_NAMES, PARAMS, SHORT
 from tuner.report.markdown import Figure
 from tuner.report.tables import demand_label, grid_simulations
 from tuner.simulation.measures import TIME_SERIES_BIN_S, Cycle
@@ -152,7 +153,8 @@ def minor_queue_peaks_m(figure_runs: Iterable[ScenarioRuns]) -> dict[str, float]
         if case.paper_figures is None or not case.seeds:
             continue
         series = mean_time_series(case.runs, TIME_SERIES_BIN_S)
-        minor = series[(series["controller"] == "typical") & (series["street"] == "minor")]
+        baseline = series["controller"] == registry.BASELINE
+        minor = series[baseline & (series["street"] == "minor")]
         if len(minor):
             peaks[case.label] = float(minor["queue_m"].max())
     return peaks
@@ -222,7 +224,7 @@ def _scenario_figures(
         else (f"series_{case.profile}.png", f"greens_{case.profile}.png")
     )
     fig = ("Fig. {0} (the paper's Fig. {0}): " if paper else "").format
-    run = case.runs[PAPER_CONTROLLERS[0]][0]  # a run's scales: its demand as simulated
+    run = case.runs[registry.PAPER_CONTROLLERS[0]][0]  # a run's scales: its demand as simulated
     demand = demand_label(run.major_scale, run.minor_scale)
     where = (
         f"scenario {case.label} (demand {demand})" if paper else f"{case.profile} at base demand"
@@ -243,7 +245,7 @@ def _scenario_figures(
         seeds=md.seed_range(seeds),
     )
     figures["series"].append(Figure(names[0], caption[0].upper() + caption[1:]))
-    cycles = {c: complete_cycles(case.runs[c][0]) for c in PAPER_CONTROLLERS}
+    cycles = {c: complete_cycles(case.runs[c][0]) for c in registry.PAPER_CONTROLLERS}
     if not all(cycles.values()):
         notes.add(
             f"{f'Fig. {paper[1]}' if paper else what}: scenario {case.label} seed "
@@ -258,7 +260,7 @@ def _scenario_figures(
     counts = ", ".join(
         f"{CONTROLLER_NAMES[c]} {sum(k.green('major').max_out for k in cycles[c])} major / "
         f"{sum(k.green('minor').max_out for k in cycles[c])} minor"
-        for c in PAPER_CONTROLLERS
+        for c in registry.PAPER_CONTROLLERS
     )
     where = f"scenario {case.label}" if paper else where
     caption = CAPTIONS["greens"].format(

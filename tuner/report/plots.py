@@ -18,11 +18,25 @@ import pandas as pd
 from matplotlib.figure import Figure
 from matplotlib.lines import Line2D
 
+from tuner.controllers import registry
 from tuner.simulation.measures import Cycle
 
 DPI = 110
-CONTROLLER_LABELS = {"typical": "Typical actuated", "ql": "QL-based"}
-CONTROLLER_COLORS = {"typical": "#1f77b4", "ql": "#d62728"}
+CONTROLLER_LABELS = {name: c.figure_label for name, c in registry.CONTROLLERS.items()}
+# Matplotlib's tab10 with red second, assigned in the registry's order (the baseline blue).
+PALETTE = (
+    "#1f77b4",
+    "#d62728",
+    "#2ca02c",
+    "#9467bd",
+    "#ff7f0e",
+    "#8c564b",
+    "#e377c2",
+    "#7f7f7f",
+    "#bcbd22",
+    "#17becf",
+)
+CONTROLLER_COLORS = {name: PALETTE[k % len(PALETTE)] for k, name in enumerate(registry.CONTROLLERS)}
 STREET_COLORS = {"major": "#2ca02c", "minor": "#9467bd"}
 CYCLE_COLOR = "#404040"
 PARAM_LABELS = {
@@ -62,10 +76,11 @@ def _save(fig: Figure, path: Path) -> Path:
 def green_times(cycles: Mapping[str, Sequence[Cycle]], title: str, path: Path) -> Path:
     """Green times and cycle lengths by cycle (the paper's Figs. 9-10).
 
-    `cycles` maps controller ('typical', 'ql') to its run's complete cycles, numbered
-    from 1 on the x axis. One panel per controller, sharing both axes.
+    `cycles` maps controller (the paper's two) to its run's complete cycles, numbered
+    from 1 on the x axis. One panel per controller in the registry's order, sharing
+    both axes.
     """
-    controllers = [c for c in ("typical", "ql") if c in cycles]
+    controllers = [c for c in registry.CONTROLLERS if c in cycles]
     fig = Figure(figsize=(9.0, 2.9 * len(controllers) + 1.0), layout="constrained")
     axes = fig.subplots(len(controllers), 1, sharex=True, sharey=True, squeeze=False)[:, 0]
     for ax, controller in zip(axes, controllers):
@@ -110,10 +125,12 @@ def green_times(cycles: Mapping[str, Sequence[Cycle]], title: str, path: Path) -
         ax.grid(alpha=0.3)
         ax.set_ylim(bottom=0)
     # The QL max green can reach its upper bound (300 s) when a queue is long; what
-    # matters is the green actually shown, which never exceeds the cycle.
+    # matters is the green actually shown, which never exceeds the cycle, and the
+    # baseline's fixed max greens.
     tops = [max(c.length_s for c in cycles[controller]) for controller in controllers]
-    if "typical" in cycles:
-        tops += [g.max_green_s for c in cycles["typical"] for g in c.greens if g.max_green_s]
+    if registry.BASELINE in cycles:
+        fixed = cycles[registry.BASELINE]
+        tops += [g.max_green_s for c in fixed for g in c.greens if g.max_green_s]
     axes[-1].set_ylim(0, 1.08 * float(np.nanmax(tops)))
     axes[-1].set_xlabel("cycle number")
     axes[-1].set_xlim(0.5, max(len(cycles[c]) for c in controllers) + 0.5)
@@ -133,13 +150,14 @@ def time_series(series: pd.DataFrame, title: str, path: Path) -> Path:
     """
     measures = ("delay_s", "queue_m", "stops")
     streets = ("major", "minor")
+    controllers = [c for c in registry.CONTROLLERS if c in set(series["controller"])]
     fig = Figure(figsize=(9.5, 8.0), layout="constrained")
     axes = fig.subplots(len(measures), len(streets), sharex=True, squeeze=False)
     letters = iter("abcdef")
     for i, measure in enumerate(measures):
         for j, street in enumerate(streets):
             ax = axes[i, j]
-            for controller in ("typical", "ql"):
+            for controller in controllers:
                 df = series[(series["controller"] == controller) & (series["street"] == street)]
                 if df.empty:
                     continue

@@ -76,17 +76,17 @@ class _Server:
         os.close(self.result_r)
 
 
-_SERVER: _Server | None = None
+_server: _Server | None = None
 
 
 def _server(module: str) -> _Server:
     """This process's server, started with `module` loaded (a forked copy of a
     process starts its own)."""
-    global _SERVER
-    if _SERVER is None or _SERVER.pid != os.getpid():
-        _SERVER = _Server(module)
-        atexit.register(_SERVER.close)
-    return _SERVER
+    global _server
+    if _server is None or _server.pid != os.getpid():
+        _server = _Server(module)
+        atexit.register(_server.close)
+    return _server
 
 
 def _serve(request_fd: int, result_fd: int) -> None:
