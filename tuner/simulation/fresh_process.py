@@ -76,17 +76,17 @@ class _Server:
         os.close(self.result_r)
 
 
-_server: _Server | None = None
+_started: _Server | None = None  # this process's server, once started
 
 
 def _server(module: str) -> _Server:
     """This process's server, started with `module` loaded (a forked copy of a
     process starts its own)."""
-    global _server
-    if _server is None or _server.pid != os.getpid():
-        _server = _Server(module)
-        atexit.register(_server.close)
-    return _server
+    global _started
+    if _started is None or _started.pid != os.getpid():
+        _started = _Server(module)
+        atexit.register(_started.close)
+    return _started
 
 
 def _serve(request_fd: int, result_fd: int) -> None:
