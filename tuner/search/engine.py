@@ -1,15 +1,9 @@
 """The trial engine: one Optuna study searched by worker processes, resumable.
 
-A `Search` (its settings, identity and `TrialObjective`) is created or resumed
-by `run_search` in a storage (`tuner.search.storage`) and topped up to its target of
-finished trials: tuning a controller (`tuner.stages.tuning`) or calibrating the
-simulation (`tuner.stages.calibration`).
-
-A trial runs instance by instance (training seeds, or simulations x seeds),
-reporting each instance's value as a pruning step, so a WilcoxonPruner can stop
-a trial that is significantly worse than the best. A pruned trial returns the
-mean over the instances it ran and is marked `user_attrs["pruned"] = True`
-(raising TrialPruned would make TPE rank it by one arbitrary instance).
+A `Search` (its settings, identity and `TrialObjective`: `tuner.search.objective`)
+is created or resumed by `run_search` in a storage (`tuner.search.storage`) and
+topped up to its target of finished trials: tuning a controller
+(`tuner.stages.tuning`) or calibrating the simulation (`tuner.stages.calibration`).
 
 Parallel work uses worker *processes* (libsumo runs one simulation per process;
 Optuna's `n_jobs` uses threads, which return wrong numbers without an error).
@@ -24,7 +18,6 @@ retried on the next run, so a grid keeps no holes.
 
 from __future__ import annotations
 
-import abc
 import concurrent.futures
 import ctypes
 import dataclasses
@@ -35,26 +28,24 @@ import os
 import signal
 import sys
 import time
-from typing import TYPE_CHECKING, Protocol
+from collections.abc import Sequence
+from contextlib import AbstractContextManager
+from typing import TYPE_CHECKING, Any, cast
 
 from tuner.errors import InputError, WorkerError
 from tuner.paths import shown_url
 from tuner.search import batches
-from tuner.search.claim import fail_dead, parent_lock, workers_lock
+from tuner.search.claim import WorkersLock, fail_dead, parent_lock, workers_lock
+from tuner.search.objective import GridSettings, Search, Settings
+from tuner.search.objective import TrialObjective as TrialObjective  # the stages' import
 from tuner.search.progress import Progress
 from tuner.search.samplers import PRUNERS, make_pruner, make_sampler
 from tuner.search.storage import heartbeat_settings, open_storage
-from tuner.search.trials import (
-    best_trial,
-    claimed,
-    finished,
-    paper_trial,
-    repeat_of,
-    snapshot,
-    state,
-)
+from tuner.search.trials import best_trial, claimed, finished, paper_trial, snapshot, state
 
 if TYPE_CHECKING:  # imported lazily: optuna costs half a second at start-up
+    import multiprocessing.process
+
     import optuna
 
     from tuner.config import Table
@@ -103,22 +94,7 @@ def search_mode(table: Table) -> tuple[str, int, str]:
     return parallel, batch_size, stop
 
 
-class Settings(Protocol):
-    """What the engine reads of a search's settings (an experiment's `Study`, a
-    `Calibration`; a grid study's `space` too)."""
-
-    name: str
-    trials: int
-    sampler: str
-    sampler_seed: int
-    pruner: str
-    p_threshold: float
-    parallel: str
-    batch_size: int
-    stop: str
-
-
-def mode_config(study: Settings) -> dict:
+def mode_config(study: Settings) -> dict[str, Any]:
     """How a study's trials are sampled in parallel and when it stops, for its
     identity: batches of another size sample other trials."""
     if study.parallel != "batches":
@@ -131,127 +107,21 @@ def target_trials(study: Settings, trials: int | None = None) -> int:
     """Finished trials a study aims at: `trials` or the file's, capped at the grid size."""
     target = study.trials if trials is None else trials
     if study.sampler == "grid":
-        target = min(target, math.prod(len(p.grid()) for p in study.space))
+        space = cast(GridSettings, study).space
+        target = min(target, math.prod(len(p.grid()) for p in space))
     return target
 
 
-class Search(abc.ABC):
-    """One Optuna study as the trial engine sees it: settings, identity, objective.
-
-    `study` holds the settings the engine reads; `owner` names the file it
-    belongs to.
-    """
-
-    study: Settings
-    owner: str
-    unit = "s/veh"  # of the objective's value
-
-    @abc.abstractmethod
-    def config(self) -> dict:
-        """What the trials' values depend on; a resumed study must match it."""
-
-    @abc.abstractmethod
-    def objective(self, lock=None) -> TrialObjective:
-        """The objective a worker runs, releasing `lock` once it has sampled."""
-
-    @abc.abstractmethod
-    def enqueue(self, optuna_study: optuna.Study) -> None:
-        """Enqueue known points (once, across resumes)."""
-
-    @property
-    def reference_params(self) -> dict | None:
-        """Published parameters to report beside the best (the paper's optimum)."""
-        return None
-
-
-class TrialObjective(abc.ABC):
-    """A trial run instance by instance, each instance's value reported as a
-    pruning step (WilcoxonPruner pairs steps across trials), so a trial
-    significantly worse than the best stops early."""
-
-    def __init__(self, pruner: str, lock=None):
-        self.pruning = pruner != "none"
-        self.lock = lock
-        self.lock_held = False
-
-    def release(self) -> None:
-        if self.lock is not None and self.lock_held:
-            self.lock_held = False
-            self.lock.release()
-
-    @abc.abstractmethod
-    def suggest(self, trial: optuna.Trial) -> dict:
-        """Sample the trial's parameters."""
-
-    @abc.abstractmethod
-    def instances(self) -> list:
-        """The pruning steps, in order (e.g. training seeds)."""
-
-    @abc.abstractmethod
-    def run(self, params: dict, instance) -> tuple[float, int]:
-        """Evaluate one instance: (the value to report, simulations it took)."""
-
-    @abc.abstractmethod
-    def value(self, trial: optuna.Trial, done: list) -> float:
-        """The trial's value from the instances run so far; sets its user attrs."""
-
-    def recall(self, earlier: optuna.trial.FrozenTrial, instance) -> float | None:
-        """Instead of `run`: the value `earlier`, a finished trial at the same
-        parameters, reported for `instance` (kept for `value` as `run` keeps its
-        own), or None if it did not run it; by default nothing is recalled."""
-        return None
-
-    def __call__(self, trial: optuna.Trial, earlier=None) -> float:
-        """Run the trial instance by instance; an instance that `earlier` (by default
-        the study's `repeat_of` the trial's parameters) ran is recalled, not run."""
-        import optuna
-
-        try:
-            params = self.suggest(trial)
-        finally:
-            self.release()  # sampled: the next worker may ask now
-        started = time.perf_counter()
-        # A retried trial starts with its failed original's attrs: reset the counters.
-        for key, value in (("interrupted", False), ("simulations", 0), ("recalled", 0)):
-            if key in trial.user_attrs:
-                trial.set_user_attr(key, value)
-        if earlier is None and isinstance(trial, optuna.Trial):
-            earlier = repeat_of(trial.study.get_trials(deepcopy=False), trial.params)
-        instances = self.instances()
-        done, simulations, recalled, pruned = [], 0, 0, False
-        try:
-            for index, instance in enumerate(instances):
-                reported = None if earlier is None else self.recall(earlier, instance)
-                if reported is None:
-                    reported, used = self.run(params, instance)
-                else:
-                    used, recalled = 0, recalled + 1
-                    trial.set_user_attr("recalled", recalled)
-                done.append(instance)
-                simulations += used
-                trial.set_user_attr("simulations", simulations)
-                trial.report(reported, step=index)
-                last = index == len(instances) - 1
-                if self.pruning and not last and trial.should_prune():
-                    pruned = True
-                    break
-        except KeyboardInterrupt:
-            trial.set_user_attr("interrupted", True)  # failed by Optuna, retried on resume
-            raise
-        value = self.value(trial, done)
-        trial.set_user_attr("pruned", pruned)
-        trial.set_user_attr("wall_s", round(time.perf_counter() - started, 3))
-        return value
-
-
-def _create(search: Search, url: str) -> optuna.Study:
+def _create(search: Search, url: str) -> tuple[optuna.Study, optuna.storages.RDBStorage]:
+    """The search's study in the storage at `url` (created, or resumed if its identity
+    matches), and that storage."""
     import optuna
 
     study = search.study
-    backend = open_storage(url)
+    storage = open_storage(url)
     try:
         optuna_study = optuna.create_study(
-            storage=backend,
+            storage=storage,
             study_name=study.name,
             direction="minimize",
             sampler=make_sampler(study),
@@ -277,7 +147,7 @@ def _create(search: Search, url: str) -> optuna.Study:
             f"study {study.name!r} in {shown_url(url)} was tuned with different settings "
             f"({changed}); delete that study (`optuna delete-study`) or pass another --storage"
         )
-    return optuna_study
+    return optuna_study, storage
 
 
 def _retry_interrupted(optuna_study: optuna.Study) -> None:
@@ -306,7 +176,7 @@ def _die_with_parent() -> None:
 
 
 def _worker(
-    search: Search, url: str, target: int, index: int, first: int, lock, parent: int
+    search: Search, url: str, target: int, index: int, first: int, lock: WorkersLock, parent: int
 ) -> None:
     """One worker process: trial after trial until the study has `target` claimed trials.
 
@@ -323,9 +193,10 @@ def _worker(
         study = search.study
         # Distinct, reproducible sampler streams per worker and per resume.
         seed = int(np.random.SeedSequence([study.sampler_seed, index, first]).generate_state(1)[0])
+        storage = open_storage(url)
         optuna_study = optuna.load_study(
             study_name=study.name,
-            storage=open_storage(url),
+            storage=storage,
             sampler=make_sampler(study, seed),
             pruner=make_pruner(study),
         )
@@ -334,7 +205,7 @@ def _worker(
             # A worker killed while sampling leaves the lock taken: go on without it.
             objective.lock_held = lock.acquire(timeout=LOCK_TIMEOUT_S)
             try:
-                fail_dead(optuna_study)
+                fail_dead(optuna_study, storage)
                 if claimed(optuna_study) >= target:
                     break
                 optuna_study.optimize(objective, n_trials=1, gc_after_trial=False)
@@ -351,7 +222,7 @@ def _worker(
         sys.exit(130)
 
 
-def _stop_workers(workers: list) -> None:
+def _stop_workers(workers: Sequence[multiprocessing.process.BaseProcess]) -> None:
     """After Ctrl-C: let workers fail their trial themselves, then insist."""
     for wait_s, action in ((5, signal.SIGINT), (10, signal.SIGTERM), (5, None)):
         deadline = time.monotonic() + wait_s
@@ -361,13 +232,16 @@ def _stop_workers(workers: list) -> None:
         if not alive or action is None:
             break
         for w in alive:
-            os.kill(w.pid, action)
+            if w.pid is not None:
+                os.kill(w.pid, action)
     for w in workers:
         if w.is_alive():
             w.kill()
 
 
-def _run_workers(search, url, target, jobs, optuna_study, progress) -> list[int]:
+def _run_workers(
+    search: Search, url: str, target: int, jobs: int, optuna_study: optuna.Study, progress: Progress
+) -> list[int | None]:
     """Start up to `jobs` worker processes and watch them; their exit codes."""
     lock = workers_lock(url, search.study.name, SPAWN)
     first = len(optuna_study.get_trials(deepcopy=False))
@@ -392,7 +266,12 @@ def _run_workers(search, url, target, jobs, optuna_study, progress) -> list[int]
     return [w.exitcode for w in workers]
 
 
-def _wait_for_stale(optuna_study: optuna.Study, lock, progress: Progress) -> bool:
+def _wait_for_stale(
+    optuna_study: optuna.Study,
+    storage: optuna.storages.RDBStorage,
+    lock: AbstractContextManager[object],
+    progress: Progress,
+) -> bool:
     """Trials RUNNING with no local worker: wait for their heartbeats to lapse.
 
     True when they were failed (and retried); False when they are still alive
@@ -408,7 +287,7 @@ def _wait_for_stale(optuna_study: optuna.Study, lock, progress: Progress) -> boo
     deadline = time.monotonic() + grace + 2 * interval + 5
     while time.monotonic() < deadline:
         with lock:
-            fail_dead(optuna_study)
+            fail_dead(optuna_study, storage)
         if not optuna_study.get_trials(deepcopy=False, states=(state().RUNNING,)):
             return True
         time.sleep(POLL_S)
@@ -428,7 +307,7 @@ class Outcome:
     simulations: int
     wall_s: float
     best_value: float | None
-    best_params: dict | None
+    best_params: dict[str, Any] | None
     paper_value: float | None
     unit: str
     converged: bool = False  # stopped before its target (`stop = "converged"`)
@@ -448,7 +327,16 @@ class Outcome:
         return "; ".join(parts)
 
 
-def _run_async(search, url, target, jobs, optuna_study, lock, progress) -> None:
+def _run_async(
+    search: Search,
+    url: str,
+    target: int,
+    jobs: int,
+    optuna_study: optuna.Study,
+    storage: optuna.storages.RDBStorage,
+    lock: AbstractContextManager[object],
+    progress: Progress,
+) -> None:
     """Workers that each sample as soon as they are free, until the target."""
     study = search.study
     for _ in range(3 * target + 3):  # each round makes progress or stops
@@ -456,7 +344,7 @@ def _run_async(search, url, target, jobs, optuna_study, lock, progress) -> None:
             break
         free = target - claimed(optuna_study)
         if free <= 0:  # RUNNING trials, none of them ours
-            if _wait_for_stale(optuna_study, lock, progress):
+            if _wait_for_stale(optuna_study, storage, lock, progress):
                 continue
             break
         codes = _run_workers(search, url, target, min(jobs, free), optuna_study, progress)
@@ -469,7 +357,7 @@ def _run_async(search, url, target, jobs, optuna_study, lock, progress) -> None:
         if any(c is not None and c < 0 for c in codes):
             progress.note("a worker was killed; its trial will be retried")
         with lock:
-            fail_dead(optuna_study)
+            fail_dead(optuna_study, storage)
 
 
 def _start_pool(jobs: int) -> concurrent.futures.ProcessPoolExecutor:
@@ -484,11 +372,11 @@ def run_search(search: Search, url: str, jobs: int = 1, trials: int | None = Non
     study = search.study
     target = target_trials(study, trials)
     started = time.monotonic()
-    optuna_study = _create(search, url)
+    optuna_study, storage = _create(search, url)
     lock = parent_lock(url, study.name)
     with lock:  # once, whatever other processes do meanwhile
         if study.parallel == "async":  # batch trials are never failed: they are claimed again
-            fail_dead(optuna_study)
+            fail_dead(optuna_study, storage)
             _retry_interrupted(optuna_study)
         search.enqueue(optuna_study)
     progress = Progress(study.name, target, snapshot(optuna_study), search.unit)
@@ -497,6 +385,7 @@ def run_search(search: Search, url: str, jobs: int = 1, trials: int | None = Non
             batches.run_batches(
                 search,
                 optuna_study,
+                storage,
                 lock,
                 _start_pool,
                 target,
@@ -506,14 +395,13 @@ def run_search(search: Search, url: str, jobs: int = 1, trials: int | None = Non
                 POLL_S,
             )
         else:
-            _run_async(search, url, target, jobs, optuna_study, lock, progress)
+            _run_async(search, url, target, jobs, optuna_study, storage, lock, progress)
         progress.update(snapshot(optuna_study))
     finally:
         progress.close()
     snap = snapshot(optuna_study)
     best = best_trial(optuna_study)
     paper = paper_trial(optuna_study, search.reference_params)
-    paper_done = paper is not None and paper.state == state().COMPLETE
     return Outcome(
         name=study.name,
         target=target,
@@ -524,7 +412,7 @@ def run_search(search: Search, url: str, jobs: int = 1, trials: int | None = Non
         wall_s=time.monotonic() - started,
         best_value=best.value if best else None,
         best_params=dict(best.params) if best else None,
-        paper_value=paper.value if paper_done else None,
+        paper_value=paper.value if paper is not None and paper.state == state().COMPLETE else None,
         unit=search.unit,
         converged=snap.complete < target and batches.stopped(study, optuna_study, target),
     )

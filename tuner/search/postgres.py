@@ -5,6 +5,10 @@ machine and dropped by it when its holder dies."""
 from __future__ import annotations
 
 import hashlib
+from typing import TYPE_CHECKING
+
+if TYPE_CHECKING:  # imported lazily
+    import sqlalchemy
 
 CONNECT_TIMEOUT_S = 10  # libpq waits for ever on a host that drops packets
 # libpq parameters. Keepalives on both ends: a connection to a machine that vanished
@@ -37,7 +41,7 @@ class StudyLock:
     def __init__(self, url: str, name: str):
         self.url = url
         self.key = lock_key(name)
-        self._connection = None
+        self._connection: sqlalchemy.Connection | None = None
 
     def __getstate__(self) -> dict:
         return {"url": self.url, "key": self.key, "_connection": None}
@@ -75,5 +79,5 @@ class StudyLock:
         self.acquire()
         return self
 
-    def __exit__(self, *exc) -> None:
+    def __exit__(self, *exc: object) -> None:
         self.release()

@@ -50,20 +50,18 @@ class Progress:
                 file=sys.stderr,
                 dynamic_ncols=True,
             )
-            self._postfix(start)
+            self.bar.set_postfix_str(self._postfix(start))
 
-    def _postfix(self, s: Snapshot) -> None:
+    def _postfix(self, s: Snapshot) -> str:
         best = f"{s.best:.2f}" if s.best is not None else "-"
-        self.bar.set_postfix_str(
-            f"best {best} {self.unit}, pruned {s.pruned}, sims {s.simulations}"
-        )
+        return f"best {best} {self.unit}, pruned {s.pruned}, sims {s.simulations}"
 
     def update(self, s: Snapshot) -> None:
         if s == self.last:
             return
         if self.bar is not None:
             self.bar.update(min(s.complete, self.target) - self.bar.n)
-            self._postfix(s)
+            self.bar.set_postfix_str(self._postfix(s))
         elif s.complete != self.last.complete:
             best = f"{s.best:.4g} {self.unit}" if s.best is not None else "-"
             print(

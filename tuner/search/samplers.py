@@ -7,11 +7,14 @@ from typing import TYPE_CHECKING
 if TYPE_CHECKING:  # imported lazily: optuna costs half a second at start-up
     import optuna
 
+    from tuner.search.objective import Settings
+
 SAMPLERS = ("tpe", "grid", "random")
 PRUNERS = ("wilcoxon", "none")
 
 
-def make_sampler(study, seed: int | None = None) -> optuna.samplers.BaseSampler:
+def make_sampler(study: Settings, seed: int | None = None) -> optuna.samplers.BaseSampler:
+    """The study's sampler, seeded with `seed` or else the study's `sampler_seed`."""
     import optuna
 
     samplers = {
@@ -22,7 +25,7 @@ def make_sampler(study, seed: int | None = None) -> optuna.samplers.BaseSampler:
     return samplers[study.sampler](seed=study.sampler_seed if seed is None else seed)
 
 
-def make_pruner(study) -> optuna.pruners.BasePruner:
+def make_pruner(study: Settings) -> optuna.pruners.BasePruner:
     import optuna
 
     if study.pruner == "wilcoxon":

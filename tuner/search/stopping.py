@@ -11,32 +11,30 @@ more trials are unlikely to find a difference worth the simulations. No study
 stops before half its cap (`minimum_trials`), and never before `MIN_TRIALS`
 finished trials, Optuna's `Terminator` default: TPE's first 10 trials are random,
 and TPE finds a better basin after long runs without a gain often enough that an
-earlier stop costs quality (benchmarks/bench_converged.py: on `make paper`'s six
-studies, stops allowed from 20 trials with patience 24 chose points 2-6 % worse on
-held-out seeds than the 120-trial optima in 3 of 6). It is the comparison Optuna's
-`Terminator` makes, what is left to gain against the objective's error, with
-training seeds in place of cross-validation folds and the observed recent
-improvement in place of a Gaussian-process regret bound; written here because
-`optuna.terminator` is deprecated since Optuna 4.9 (to be removed in 6.0) and its
-regret bound needs torch. Only finished trials are read, so with batches of trials
-every process stops at the same trial.
+earlier stop costs quality (benchmarks/bench_converged.py measures it). It is the
+comparison Optuna's `Terminator` makes, what is left to gain against the objective's
+error, with training seeds in place of cross-validation folds and the observed
+recent improvement in place of a Gaussian-process regret bound; written here
+because `optuna.terminator` is deprecated since Optuna 4.9 (to be removed in 6.0)
+and its regret bound needs torch. Only finished trials are read, so with batches of
+trials every process stops at the same trial.
 """
 
 from __future__ import annotations
 
 import math
 import statistics
+from collections.abc import Sequence
 
 import optuna
+from optuna.trial import FrozenTrial
 
-from tuner.search.trials import finished
+from tuner.search.trials import finished, value_of
 
 # Finished trials without an improvement beyond the error: six batches of four, and no
-# stop before half the cap. On make paper's six studies, tuned with sampler seeds 0 and 1
-# (benchmarks/bench_converged.py), the choices were tied with the 120-trial optima on
-# held-out seeds in 10 of 12 (1.0 % and 1.7 % worse in the others) for 65 % of the
-# simulations; patience 32 also tied in 10 of 12 for 74 %, 40 in 11 for 80 %; from 20
-# trials on, patience 24 tied in 3 of 6 (README "Stopping when converged").
+# stop before half the cap. Chosen with benchmarks/bench_converged.py, which replays the
+# rule on finished studies and scores its choices on held-out seeds: a longer patience
+# costs simulations, a shorter one or an earlier start costs quality.
 PATIENCE = 24
 MIN_TRIALS = 20  # optuna.terminator.Terminator's min_n_trials
 
@@ -57,7 +55,7 @@ def converged(
     return recent_improvement(trials, patience) < paired_error(trials, patience)
 
 
-def _pair(trials: list, patience: int):
+def _pair(trials: Sequence[FrozenTrial], patience: int) -> tuple[FrozenTrial, FrozenTrial] | None:
     """(best full trial now, best full trial `patience` finished trials ago), or None."""
     done = sorted(
         (t for t in trials if t.state.is_finished() and t.value is not None), key=lambda t: t.number
@@ -73,16 +71,16 @@ def _pair(trials: list, patience: int):
     before = [t for t in full if t.number <= cut]
     if not before:
         return None
-    return min(full, key=lambda t: t.value), min(before, key=lambda t: t.value)
+    return min(full, key=value_of), min(before, key=value_of)
 
 
-def _differences(now, before) -> list[float]:
+def _differences(now: FrozenTrial, before: FrozenTrial) -> list[float]:
     """Per training seed (pruning step), `before` less `now`: what `now` saves."""
     steps = sorted(set(now.intermediate_values) & set(before.intermediate_values))
     return [before.intermediate_values[k] - now.intermediate_values[k] for k in steps]
 
 
-def recent_improvement(trials: list, patience: int) -> float:
+def recent_improvement(trials: Sequence[FrozenTrial], patience: int) -> float:
     """How much the best full trial improved on the best of `patience` finished
     trials ago, as the mean paired difference over the training seeds (inf until
     there is a full trial before the window)."""
@@ -93,7 +91,7 @@ def recent_improvement(trials: list, patience: int) -> float:
     return statistics.fmean(differences) if differences else math.inf
 
 
-def paired_error(trials: list, patience: int) -> float:
+def paired_error(trials: Sequence[FrozenTrial], patience: int) -> float:
     """The standard error of that paired difference over the training seeds; with
     no new best in the window (the same trial, improvement 0), the standard error
     of the best's own mean over its seeds."""

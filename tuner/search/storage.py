@@ -16,7 +16,7 @@ import contextlib
 import os
 import warnings
 from pathlib import Path
-from typing import TYPE_CHECKING
+from typing import TYPE_CHECKING, Any
 
 from tuner.errors import InputError
 from tuner.paths import shown_url
@@ -96,7 +96,8 @@ def open_storage(url: str, must_exist: bool = False) -> optuna.storages.RDBStora
 
     _quiet()
     path = _sqlite_path(url)
-    tables_lock = contextlib.nullcontext()
+    tables_lock: contextlib.AbstractContextManager[object] = contextlib.nullcontext()
+    engine_kwargs: dict[str, Any]
     if path is not None:
         if must_exist and not path.exists():
             raise InputError(f"--storage: {path} does not exist: run `tuner tune <file>` first")

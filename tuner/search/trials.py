@@ -6,22 +6,31 @@ a finished study (the tuned parameters, the report).
 
 from __future__ import annotations
 
-from typing import TYPE_CHECKING
+from collections.abc import Iterable
+from typing import TYPE_CHECKING, Any
 
 from tuner.search.progress import Snapshot
 
 if TYPE_CHECKING:  # imported lazily: optuna costs half a second at start-up
     import optuna
+    from optuna.trial import FrozenTrial
 
 
-def state():
+def state() -> type[optuna.trial.TrialState]:
     """optuna.trial.TrialState, imported when first needed."""
     import optuna
 
     return optuna.trial.TrialState
 
 
-def finished(trials) -> list:
+def value_of(trial: FrozenTrial) -> float:
+    """A finished trial's value (Optuna's `FrozenTrial.value`, None before it finishes)."""
+    if trial.value is None:
+        raise ValueError(f"trial {trial.number} has no value")
+    return trial.value
+
+
+def finished(trials: Iterable[FrozenTrial]) -> list[FrozenTrial]:
     """The COMPLETE trials (pruned ones included)."""
     return [t for t in trials if t.state == state().COMPLETE]
 
@@ -31,7 +40,7 @@ def claimed(optuna_study: optuna.Study) -> int:
     return len(optuna_study.get_trials(deepcopy=False, states=(state().COMPLETE, state().RUNNING)))
 
 
-def _simulations(trials) -> int:
+def _simulations(trials: Iterable[FrozenTrial]) -> int:
     # A WAITING retry carries a copy of its failed original's attrs: not its own work.
     return sum(
         int(t.user_attrs.get("simulations", 0)) for t in trials if t.state != state().WAITING
@@ -43,18 +52,20 @@ def simulations_used(optuna_study: optuna.Study) -> int:
     return _simulations(optuna_study.get_trials(deepcopy=False))
 
 
-def _full(trials) -> list:
+def _full(trials: Iterable[FrozenTrial]) -> list[FrozenTrial]:
     """COMPLETE trials that ran every instance (not pruned)."""
     return [t for t in finished(trials) if not t.user_attrs.get("pruned", False)]
 
 
-def best_trial(optuna_study: optuna.Study):
+def best_trial(optuna_study: optuna.Study) -> FrozenTrial | None:
     """The best COMPLETE trial that was not pruned, or None."""
     full = _full(optuna_study.get_trials(deepcopy=False))
-    return min(full, key=lambda t: t.value) if full else None
+    return min(full, key=value_of) if full else None
 
 
-def paper_trial(optuna_study: optuna.Study, params: dict | None = None):
+def paper_trial(
+    optuna_study: optuna.Study, params: dict[str, Any] | None = None
+) -> FrozenTrial | None:
     """The trial enqueued with the paper's Table 4 optimum (the latest retry), or None.
 
     With `params` (a Study's `paper_params`), a COMPLETE trial that the sampler
@@ -64,10 +75,11 @@ def paper_trial(optuna_study: optuna.Study, params: dict | None = None):
     marked = [t for t in trials if t.user_attrs.get("paper")]
     if not marked and params:
         marked = [t for t in trials if same_params(t.params, params)]
-    return (finished(marked) or marked or [None])[-1]
+    chosen = finished(marked) or marked
+    return chosen[-1] if chosen else None
 
 
-def repeat_of(trials, params: dict):
+def repeat_of(trials: Iterable[FrozenTrial], params: dict[str, Any]) -> FrozenTrial | None:
     """Of `trials`, the COMPLETE one at exactly `params` that ran the most instances
     (its pruning steps), or None: a trial sampled at a point already run can reuse
     its instances, as every instance's value is a function of the point and the
@@ -76,8 +88,11 @@ def repeat_of(trials, params: dict):
     return max(same, key=lambda t: (len(t.intermediate_values), -t.number)) if same else None
 
 
-def same_params(values: dict | None, params: dict) -> bool:
-    return bool(values) and all(
+def same_params(values: dict[str, Any] | None, params: dict[str, Any]) -> bool:
+    """Whether `values` holds every one of `params`, equal to within 1e-9."""
+    if not values:
+        return False
+    return all(
         name in values and abs(float(values[name]) - float(v)) < 1e-9 for name, v in params.items()
     )
 
@@ -91,5 +106,5 @@ def snapshot(optuna_study: optuna.Study) -> Snapshot:
         pruned=sum(1 for t in done if t.user_attrs.get("pruned")),
         failed=sum(1 for t in trials if t.state == state().FAIL),
         simulations=_simulations(trials),
-        best=min(t.value for t in full) if full else None,
+        best=min(map(value_of, full)) if full else None,
     )
