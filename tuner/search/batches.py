@@ -10,11 +10,12 @@ speed:
   TPE's constant liar sees the same running trials every time;
 - a trial is pruned only against the best trial of the earlier batches
   (Optuna's `WilcoxonPruner` rule, judged in an in-memory study holding that
-  trial alone), never against a result that another worker happened to finish first;
+  trial alone), never against a result that another worker happened to finish
+  first;
 - a trial is evaluated by whichever process claims it, away from Optuna (a
-  `BatchTrial` in a worker process), and its values, user attrs and pruning
-  steps are written back when it finishes, and it is told (`Study.tell`) through a
-  study whose sampler has nothing to do after a trial. A trial whose claimant stopped
+  `BatchTrial` in a worker process); its values, user attrs and pruning steps
+  are written back when it finishes, and it is told (`Study.tell`) through a
+  study whose sampler does nothing after a trial. A trial whose claimant stopped
   (Ctrl-C releases its claims; a killed process's claim lapses after the
   heartbeat grace period) stays RUNNING with its parameters and is claimed
   again, so an interrupted study resumes with the very trials it would have run;
@@ -53,7 +54,7 @@ BATCH = "batch"  # user attr: the batch a trial belongs to
 CLAIM = "claim"  # user attr: [claimant token, unix time of its last renewal]
 REFERENCE = "pruning_reference"  # user attr: the trial a batch trial is pruned against
 REPEATS = "repeats"  # user attr: an earlier batch's trial at the same parameters, recalled
-BROKEN_POOLS = 3  # pools broken by a killed worker in a row before the search gives up
+BROKEN_POOLS = 3  # a killed worker breaks the pool: the search gives up after more in a row
 
 
 def batch_seed(sampler_seed: int, batch: int) -> int:
