@@ -14,6 +14,7 @@ import contextlib
 import dataclasses
 import os
 import signal
+import sqlite3
 import subprocess
 import sys
 from pathlib import Path
@@ -238,10 +239,24 @@ def assert_accounted_for(trials, target: int) -> None:
         assert retries[-1].params == failed.params
 
 
+def storage_ready(path: Path) -> bool:
+    """Whether the experiment's SQLite storage has all its tables, read read-only with
+    sqlite3: opening it with Optuna while a tuner creates them can collide with that
+    tuner ("table ... already exists"), failing it. Optuna stamps alembic_version last."""
+    db = Path(load_experiment(path).storage_url.removeprefix("sqlite:///"))
+    try:
+        with contextlib.closing(sqlite3.connect(f"file:{db}?mode=ro", uri=True)) as conn:
+            return conn.execute("SELECT count(*) FROM alembic_version").fetchone()[0] > 0
+    except sqlite3.OperationalError:  # not created yet, or locked for a moment
+        return False
+
+
 def mid_trial(path: Path, done: int, running: int = 1, storage: str | None = None):
     """True once `done` trials finished and `running` others have run at least one seed."""
 
     def check():
+        if storage is None and not storage_ready(path):
+            return False
         try:
             trials = trials_of(path, storage=storage)
         except InputError:
