@@ -118,9 +118,7 @@ class BatchTrial:
     ) -> int:
         return self._fixed.suggest_int(name, low, high, step=step, log=log)
 
-    def suggest_categorical(
-        self, name: str, choices: Sequence[optuna.distributions.CategoricalChoiceType]
-    ) -> optuna.distributions.CategoricalChoiceType:
+    def suggest_categorical(self, name: str, choices: Sequence[float]) -> float:
         return self._fixed.suggest_categorical(name, choices)
 
     def report(self, value: float, step: int) -> None:

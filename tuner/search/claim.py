@@ -20,28 +20,21 @@ from __future__ import annotations
 import contextlib
 import copy
 import datetime
-from typing import TYPE_CHECKING, Protocol
+from typing import TYPE_CHECKING
 
 from tuner.search.postgres import StudyLock, is_postgres
 from tuner.search.storage import heartbeat_settings
 
 if TYPE_CHECKING:  # imported lazily: optuna costs half a second at start-up
     import multiprocessing.context
+    from multiprocessing.synchronize import Lock
 
     import optuna
 
 
-class WorkersLock(Protocol):
-    """The lock the workers of one round share: a `multiprocessing.Lock` or a `StudyLock`."""
-
-    def acquire(self, *, timeout: float | None = None) -> bool: ...
-
-    def release(self) -> None: ...
-
-
 def workers_lock(
     url: str, study_name: str, context: multiprocessing.context.BaseContext
-) -> WorkersLock:
+) -> Lock | StudyLock:
     """The lock that the workers of one round share: a StudyLock on PostgreSQL, else a
     new Lock of the multiprocessing `context` that starts them (one killed while
     holding it leaves it taken: the next round gets another)."""

@@ -35,7 +35,7 @@ from typing import TYPE_CHECKING, Any, cast
 from tuner.errors import InputError, WorkerError
 from tuner.paths import shown_url
 from tuner.search import batches
-from tuner.search.claim import WorkersLock, fail_dead, parent_lock, workers_lock
+from tuner.search.claim import fail_dead, parent_lock, workers_lock
 from tuner.search.objective import GridSettings, Search, Settings
 from tuner.search.objective import TrialObjective as TrialObjective  # the stages' import
 from tuner.search.progress import Progress
@@ -45,10 +45,12 @@ from tuner.search.trials import best_trial, claimed, finished, paper_trial, snap
 
 if TYPE_CHECKING:  # imported lazily: optuna costs half a second at start-up
     import multiprocessing.process
+    from multiprocessing.synchronize import Lock
 
     import optuna
 
     from tuner.config import Table
+    from tuner.search.postgres import StudyLock
 
 # "batches": the same trials whatever the workers (`tuner.search.batches`);
 # "async": each worker samples as soon as it is free (more throughput, no reruns).
@@ -176,7 +178,13 @@ def _die_with_parent() -> None:
 
 
 def _worker(
-    search: Search, url: str, target: int, index: int, first: int, lock: WorkersLock, parent: int
+    search: Search,
+    url: str,
+    target: int,
+    index: int,
+    first: int,
+    lock: Lock | StudyLock,
+    parent: int,
 ) -> None:
     """One worker process: trial after trial until the study has `target` claimed trials.
 

@@ -15,11 +15,14 @@ import time
 from collections.abc import Sequence
 from typing import TYPE_CHECKING, Any, Protocol
 
-from tuner.search.claim import WorkersLock
 from tuner.search.trials import repeat_of
 
 if TYPE_CHECKING:  # imported lazily: optuna costs half a second at start-up
+    from multiprocessing.synchronize import Lock
+
     import optuna
+
+    from tuner.search.postgres import StudyLock
 
 
 class Settings(Protocol):
@@ -90,9 +93,9 @@ class ObjectiveTrial(Protocol):
         self, name: str, low: int, high: int, *, step: int = 1, log: bool = False
     ) -> int: ...
 
-    def suggest_categorical(
-        self, name: str, choices: Sequence[optuna.distributions.CategoricalChoiceType]
-    ) -> optuna.distributions.CategoricalChoiceType: ...
+    def suggest_categorical(self, name: str, choices: Sequence[float]) -> float:
+        """One of `choices`: numbers, as tuner's searches give (Optuna's take strings too)."""
+        ...
 
     def report(self, value: float, step: int) -> None: ...
 
@@ -102,20 +105,27 @@ class ObjectiveTrial(Protocol):
 class Search(abc.ABC):
     """One Optuna study as the trial engine sees it: settings, identity, objective.
 
-    `study` holds the settings the engine reads; `owner` names the file it
-    belongs to.
+    `study` holds the settings the engine reads.
     """
 
     study: Settings
-    owner: str
-    unit = "s/veh"  # of the objective's value
+
+    @property
+    @abc.abstractmethod
+    def owner(self) -> str:
+        """The name of the file the search belongs to."""
+
+    @property
+    def unit(self) -> str:
+        """The unit of the objective's value."""
+        return "s/veh"
 
     @abc.abstractmethod
     def config(self) -> dict[str, Any]:
         """What the trials' values depend on; a resumed study must match it."""
 
     @abc.abstractmethod
-    def objective(self, lock: WorkersLock | None = None) -> TrialObjective:
+    def objective(self, lock: Lock | StudyLock | None = None) -> TrialObjective:
         """The objective a worker runs, releasing `lock` once it has sampled."""
 
     @abc.abstractmethod
@@ -133,7 +143,7 @@ class TrialObjective(abc.ABC):
     pruning step (WilcoxonPruner pairs steps across trials), so a trial
     significantly worse than the best stops early."""
 
-    def __init__(self, pruner: str, lock: WorkersLock | None = None):
+    def __init__(self, pruner: str, lock: Lock | StudyLock | None = None):
         self.pruning = pruner != "none"
         self.lock = lock
         self.lock_held = False
