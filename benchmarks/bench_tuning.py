@@ -165,11 +165,13 @@ def _replay(experiment, delays: dict, sampler_seed: int) -> tuple[int, int, tupl
     import optuna
 
     study = dataclasses.replace(experiment.studies[0], sampler_seed=sampler_seed)
-    optuna_study = optuna.create_study(direction="minimize")
+    storage = optuna.storages.InMemoryStorage()
+    optuna_study = optuna.create_study(storage=storage, direction="minimize")
     silent = types.SimpleNamespace(update=lambda snapshot: None, note=print)
     batches.run_batches(
         _GridSearch(experiment, study, delays),
         optuna_study,
+        storage,
         contextlib.nullcontext(),
         lambda jobs: _InProcess(),
         study.trials,

@@ -54,6 +54,7 @@ if TYPE_CHECKING:  # imported lazily: optuna costs half a second at start-up
 
     import optuna
 
+    from tuner.search.objective import ObjectiveTrial
     from tuner.search.postgres import StudyLock
 
 ROOT_HELP = (
@@ -288,7 +289,7 @@ class CalibrationObjective(TrialObjective):
         self.intersection: Intersection | None = None
         self.simulated: dict[int, list[float]] = {}
 
-    def suggest(self, trial: optuna.Trial) -> dict[str, float]:
+    def suggest(self, trial: ObjectiveTrial) -> dict[str, float]:
         params: dict[str, float] = {}
         for d in self.calibration.dimensions:
             if d.choices:
@@ -312,7 +313,7 @@ class CalibrationObjective(TrialObjective):
             self.simulated.setdefault(i, []).append(value)
         return objective_value(targets, values, self.calibration.objective), 1
 
-    def value(self, trial: optuna.Trial, done: list) -> float:
+    def value(self, trial: ObjectiveTrial, done: list) -> float:
         targets = self.calibration.targets
         measured = [i for i in range(len(targets)) if i in self.simulated]
         means = [stats.fmean(self.simulated[i]) for i in measured]

@@ -42,6 +42,7 @@ if TYPE_CHECKING:  # imported lazily: optuna costs half a second at start-up
 
     import optuna
 
+    from tuner.search.objective import ObjectiveTrial
     from tuner.search.postgres import StudyLock
     from tuner.simulation.measures import StreetMeasures
 
@@ -83,7 +84,7 @@ class ControllerSearch(Search):
         return self.study.paper_params if self.study.enqueue_paper else None
 
 
-def suggest(trial: optuna.Trial, study: Study) -> dict[str, float]:
+def suggest(trial: ObjectiveTrial, study: Study) -> dict[str, float]:
     """Ints with a step for whole-second parameters, floats for beta."""
     params: dict[str, float] = {}
     for p in study.space:
@@ -125,7 +126,7 @@ class Objective(TrialObjective):
         )
         self.measures: dict[int, StreetMeasures | _Recalled] = {}
 
-    def suggest(self, trial: optuna.Trial) -> dict[str, float]:
+    def suggest(self, trial: ObjectiveTrial) -> dict[str, float]:
         return self.study.with_ties(suggest(trial, self.study))
 
     def instances(self) -> list[int]:
@@ -148,7 +149,7 @@ class Objective(TrialObjective):
         self.measures[seed] = _Recalled(*(attrs[name][k] for name in _MEASURES))
         return self.measures[seed].delay_s
 
-    def value(self, trial: optuna.Trial, done: list[int]) -> float:
+    def value(self, trial: ObjectiveTrial, done: list[int]) -> float:
         overall = [self.measures[seed] for seed in done]
         trial.set_user_attr("seeds", done)
         for name in _MEASURES:
