@@ -26,7 +26,8 @@ from tests.test_search import (
 )
 from tuner.experiment import load_experiment
 from tuner.search.batches import BatchTrial, batch_seed
-from tuner.search.engine import TrialObjective, run_search
+from tuner.search.engine import run_search
+from tuner.search.objective import TrialObjective
 from tuner.search.stopping import PATIENCE, minimum_trials
 
 

@@ -70,6 +70,18 @@ def test_strings_booleans_and_choices():
     assert fails(table(b="yes").boolean, "b") == 'f.toml: t.b: must be true or false, got "yes"'
 
 
+def test_a_choice_is_one_of_a_literals_values_or_its_default():
+    samplers = ("tpe", "grid")
+    picked = table(s="grid").choice("s", samplers, "tpe")
+    assert picked == "grid" and picked is samplers[1]
+    assert table().choice("s", samplers, "tpe") == "tpe"
+    assert fails(table(s="tpee").choice, "s", samplers) == (
+        'f.toml: t.s: unknown "tpee"; did you mean tpe?'
+    )
+    assert fails(table(s=3).choice, "s", samplers) == "f.toml: t.s: must be a string, got 3"
+    assert "t.s: missing" in fails(table().choice, "s", samplers)
+
+
 def test_lists_of_numbers_and_of_strings():
     assert table(v=[1, 2.5]).numbers("v", ge=0) == (1.0, 2.5)
     assert table().numbers("v", ()) == ()

@@ -36,7 +36,8 @@ from tests.processes import (
 )
 from tuner.errors import InputError
 from tuner.experiment import load_experiment
-from tuner.search.engine import Search, TrialObjective, run_search
+from tuner.search.engine import run_search
+from tuner.search.objective import Search, TrialObjective
 from tuner.search.postgres import StudyLock
 from tuner.search.storage import heartbeat_settings, open_storage
 from tuner.stages import tuning

@@ -18,7 +18,7 @@ import math
 import re
 import sys
 import typing
-from collections.abc import Callable, Collection, Iterable, Mapping
+from collections.abc import Callable, Collection, Iterable, Mapping, Sequence
 from pathlib import Path
 from typing import TYPE_CHECKING, Any, Final, TypeVar
 
@@ -41,6 +41,7 @@ class _Missing(enum.Enum):
 
 MISSING: Final = _Missing.MISSING
 Default = TypeVar("Default")  # what an accessor returns for an absent field
+Choice = TypeVar("Choice", bound=str)  # a Literal of the values a field may take
 Loaded = TypeVar("Loaded")
 Record = TypeVar("Record", bound="DataclassInstance")
 
@@ -266,6 +267,15 @@ class Table:
         if key not in self and default is not MISSING:
             return default
         return self._string(key, self._value(key), choices)
+
+    def choice(
+        self, key: str, choices: Sequence[Choice], default: Choice | _Missing = MISSING
+    ) -> Choice:
+        """One of `choices` (a Literal's values), typed as they are."""
+        if key not in self and default is not MISSING:
+            return default
+        value = self._string(key, self._value(key), choices)
+        return next(choice for choice in choices if choice == value)
 
     def boolean(self, key: str, default: Default | _Missing = MISSING) -> bool | Default:
         if key not in self and default is not MISSING:

@@ -28,16 +28,18 @@ import re
 from collections.abc import Sequence
 from dataclasses import dataclass
 from pathlib import Path
+from typing import Final, Literal
 
 from tuner.config import Table, read_toml
 from tuner.controllers import registry
 from tuner.errors import InputError
 from tuner.search.engine import search_budget, search_mode
+from tuner.search.objective import Parallel, Pruner, Sampler, Stop
 from tuner.search.samplers import SAMPLERS
 from tuner.simulation.estimators import ESTIMATORS
 from tuner.simulation.saturation import controller_context
 from tuner.simulation.sites import load_site
-from tuner.site.demand import ARRIVALS, Demand
+from tuner.site.demand import ARRIVALS, Arrivals, Demand
 from tuner.site.intersection import (
     INTERSECTION_FILE,
     Intersection,
@@ -47,7 +49,8 @@ from tuner.site.network_site import NetworkSite
 from tuner.site.profile import Profile
 
 # The arrivals of a SUMO-network site's runs: its own route files or counts, as given.
-SITE_DEMAND = "site"
+SITE_DEMAND: Final = "site"
+StudyArrivals = Arrivals | Literal["site"]  # "site": a SUMO-network site's own demand
 # The scenarios where QL control matters most (the paper's Figs. 7-10).
 SWEEP_SCENARIOS = ("1-1", "3-1")
 FIELDS = (
@@ -119,20 +122,20 @@ class Study:
     controller: str
     space: tuple[Parameter, ...]
     trials: int
-    sampler: str
+    sampler: Sampler
     sampler_seed: int
-    pruner: str
+    pruner: Pruner
     p_threshold: float
-    parallel: str  # "batches" (the same trials whatever the workers) or "async"
+    parallel: Parallel  # "batches" (the same trials whatever the workers) or "async"
     batch_size: int
-    arrivals: str
+    arrivals: StudyArrivals
     training_seeds: tuple[int, ...]
     enqueue_paper: bool
     demand: str  # what it is tuned on: the profile's name, or a network site's own ("cologne1")
     # Tied parameters (`tie = { gmax3 = "gmax1" }`): each first one takes the second's
     # value, so it is not searched.
     ties: tuple[tuple[str, str], ...] = ()
-    stop: str = "trials"  # or "converged" (`tuner.search.stopping`), `trials` the cap
+    stop: Stop = "trials"  # or "converged" (`tuner.search.stopping`), `trials` the cap
 
     def with_ties(self, sampled: dict[str, float]) -> dict[str, float]:
         """A trial's parameters with the tied ones filled in."""
@@ -270,7 +273,7 @@ def _ties(table: Table, names: list[str]) -> tuple[tuple[str, str], ...]:
 def _space(
     space: Table | None,
     controller: str,
-    sampler: str,
+    sampler: Sampler,
     context: registry.Context,
     where: str,
     ties: tuple[tuple[str, str], ...] = (),
@@ -377,7 +380,7 @@ def _study(
         space_table = spaces  # one flat space for this study
     else:
         space_table = None  # the registry's default ranges
-    sampler = table.string("sampler", "tpe", choices=SAMPLERS)
+    sampler = table.choice("sampler", SAMPLERS, "tpe")
     context = registry.Context(intersection, demand)
     names = [spec.name for spec in registry.get(controller).parameters_for(intersection)]
     ties = _ties(table, names)
@@ -398,9 +401,7 @@ def _study(
         p_threshold=p_threshold,
         parallel=parallel,
         batch_size=batch_size,
-        arrivals=SITE_DEMAND
-        if profile is None
-        else table.string("arrivals", "random", choices=ARRIVALS),
+        arrivals=SITE_DEMAND if profile is None else table.choice("arrivals", ARRIVALS, "random"),
         training_seeds=training_seeds,
         enqueue_paper=table.boolean("enqueue_paper", True),
         demand=site_name if profile is None else profile.name,

@@ -36,8 +36,7 @@ from tuner.errors import InputError, WorkerError
 from tuner.paths import shown_url
 from tuner.search import batches
 from tuner.search.claim import fail_dead, parent_lock, workers_lock
-from tuner.search.objective import GridSettings, Search, Settings
-from tuner.search.objective import TrialObjective as TrialObjective  # the stages' import
+from tuner.search.objective import GridSettings, Parallel, Pruner, Search, Settings, Stop
 from tuner.search.progress import Progress
 from tuner.search.samplers import PRUNERS, make_pruner, make_sampler
 from tuner.search.storage import heartbeat_settings, open_storage
@@ -52,10 +51,8 @@ if TYPE_CHECKING:  # imported lazily: optuna costs half a second at start-up
     from tuner.config import Table
     from tuner.search.postgres import StudyLock
 
-# "batches": the same trials whatever the workers (`tuner.search.batches`);
-# "async": each worker samples as soon as it is free (more throughput, no reruns).
-PARALLEL = ("batches", "async")
-STOPS = ("trials", "converged")  # all the trials, or until converged (the trials a cap)
+PARALLEL: tuple[Parallel, ...] = ("batches", "async")
+STOPS: tuple[Stop, ...] = ("trials", "converged")
 BATCH_SIZE = 4
 # With n paired seeds the exact Wilcoxon p-value cannot fall below 2**-n, so at
 # p = 0.1 nothing is pruned before 4 seeds; below 6 seeds pruning barely bites.
@@ -65,12 +62,12 @@ LOCK_TIMEOUT_S = 60
 SPAWN = multiprocessing.get_context("spawn")  # starts the workers (libsumo is not fork-safe)
 
 
-def search_budget(table: Table, steps: int, what: str, more: str) -> tuple[int, str, float]:
+def search_budget(table: Table, steps: int, what: str, more: str) -> tuple[int, Pruner, float]:
     """(trials, pruner, p_threshold) of a search, read from its file. Wilcoxon
     pruning pairs `steps` (`what`: seeds, or simulations) per trial; `more` says
     how to add some."""
     trials = table.integer("trials", ge=1)
-    pruner = table.string("pruner", "wilcoxon", choices=PRUNERS)
+    pruner = table.choice("pruner", PRUNERS, "wilcoxon")
     table.check(
         pruner != "wilcoxon" or steps >= MIN_SEEDS_FOR_PRUNING,
         "pruner",
@@ -80,13 +77,13 @@ def search_budget(table: Table, steps: int, what: str, more: str) -> tuple[int, 
     return trials, pruner, table.number("p_threshold", 0.1, gt=0, lt=1)
 
 
-def search_mode(table: Table) -> tuple[str, int, str]:
+def search_mode(table: Table) -> tuple[Parallel, int, Stop]:
     """(parallel, batch_size, stop) of a search, read from its file: `stop` is
     "trials" (run all of them) or "converged" (`tuner.search.stopping`, the trials
     a cap), which batches need, so that every process stops at the same trial."""
-    parallel = table.string("parallel", "batches", choices=PARALLEL)
+    parallel = table.choice("parallel", PARALLEL, "batches")
     batch_size = table.integer("batch_size", BATCH_SIZE, ge=1)
-    stop = table.string("stop", "trials", choices=STOPS)
+    stop = table.choice("stop", STOPS, "trials")
     table.check(
         stop == "trials" or parallel == "batches",
         "stop",

@@ -13,7 +13,7 @@ from __future__ import annotations
 import abc
 import time
 from collections.abc import Sequence
-from typing import TYPE_CHECKING, Any, Protocol
+from typing import TYPE_CHECKING, Any, Literal, Protocol
 
 from tuner.search.trials import repeat_of
 
@@ -23,6 +23,15 @@ if TYPE_CHECKING:  # imported lazily: optuna costs half a second at start-up
     import optuna
 
     from tuner.search.postgres import StudyLock
+
+
+# A search's choices, as its file names them (`tuner.search.samplers`, `tuner.search.engine`).
+Sampler = Literal["tpe", "grid", "random"]
+Pruner = Literal["wilcoxon", "none"]
+# "batches": the same trials whatever the workers (`tuner.search.batches`);
+# "async": each worker samples as soon as it is free (more throughput, no reruns).
+Parallel = Literal["batches", "async"]
+Stop = Literal["trials", "converged"]  # all the trials, or until converged (the trials a cap)
 
 
 class Settings(Protocol):
@@ -36,25 +45,25 @@ class Settings(Protocol):
     def trials(self) -> int: ...
 
     @property
-    def sampler(self) -> str: ...
+    def sampler(self) -> Sampler: ...
 
     @property
     def sampler_seed(self) -> int: ...
 
     @property
-    def pruner(self) -> str: ...
+    def pruner(self) -> Pruner: ...
 
     @property
     def p_threshold(self) -> float: ...
 
     @property
-    def parallel(self) -> str: ...
+    def parallel(self) -> Parallel: ...
 
     @property
     def batch_size(self) -> int: ...
 
     @property
-    def stop(self) -> str: ...
+    def stop(self) -> Stop: ...
 
 
 class GridDimension(Protocol):

@@ -4,13 +4,15 @@ from __future__ import annotations
 
 from typing import TYPE_CHECKING
 
+from tuner.search.objective import Pruner, Sampler
+
 if TYPE_CHECKING:  # imported lazily: optuna costs half a second at start-up
     import optuna
 
     from tuner.search.objective import Settings
 
-SAMPLERS = ("tpe", "grid", "random")
-PRUNERS = ("wilcoxon", "none")
+SAMPLERS: tuple[Sampler, ...] = ("tpe", "grid", "random")
+PRUNERS: tuple[Pruner, ...] = ("wilcoxon", "none")
 
 
 def make_sampler(study: Settings, seed: int | None = None) -> optuna.samplers.BaseSampler:

@@ -4,12 +4,14 @@
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import Literal
 
 from tuner.errors import InputError
 from tuner.site.profile import Profile
 from tuner.vocabulary import STREETS
 
-ARRIVALS = ("random", "platoon")
+Arrivals = Literal["random", "platoon"]
+ARRIVALS: tuple[Arrivals, ...] = ("random", "platoon")
 
 
 @dataclass(frozen=True)
@@ -17,7 +19,7 @@ class Demand:
     """What arrives: a profile scaled per street, as random or platoon arrivals."""
 
     profile: Profile
-    arrivals: str = "random"
+    arrivals: str = "random"  # one of ARRIVALS, checked
     major_scale: float = 1.0
     minor_scale: float = 1.0
     horizon_s: float | None = None

@@ -30,7 +30,8 @@ from tuner.config import Table, as_written, read_toml
 from tuner.errors import InputError
 from tuner.experiment import add_root_argument, output_root
 from tuner.paths import digest, shown, shown_url
-from tuner.search.engine import Search, TrialObjective, run_search, search_budget, search_mode
+from tuner.search.engine import run_search, search_budget, search_mode
+from tuner.search.objective import Parallel, Pruner, Sampler, Search, Stop, TrialObjective
 from tuner.search.storage import open_storage
 from tuner.simulation.network import sumo_version
 from tuner.site.intersection import (
@@ -117,9 +118,9 @@ class Calibration:
     objective: str
     trials: int
     sampler_seed: int
-    pruner: str
+    pruner: Pruner
     p_threshold: float
-    parallel: str  # "batches" (the same trials whatever the workers) or "async"
+    parallel: Parallel  # "batches" (the same trials whatever the workers) or "async"
     batch_size: int
     training_seeds: tuple[int, ...]
     heldout_seeds: tuple[int, ...]
@@ -127,8 +128,8 @@ class Calibration:
     dimensions: tuple[Dimension, ...]
     start: tuple[tuple[str, float], ...]
     storage_path: Path  # the default storage's SQLite file
-    sampler: str = "tpe"
-    stop: str = "trials"  # or "converged" (`tuner.search.stopping`), `trials` the cap
+    sampler: Sampler = "tpe"
+    stop: Stop = "trials"  # or "converged" (`tuner.search.stopping`), `trials` the cap
 
     @property
     def storage_url(self) -> str:

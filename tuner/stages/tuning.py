@@ -25,13 +25,8 @@ from tuner.errors import InputError
 from tuner.experiment import Experiment, Parameter, Study, add_root_argument, load_experiment
 from tuner.paths import shown_url
 from tuner.search import batches
-from tuner.search.engine import (
-    Outcome,
-    Search,
-    TrialObjective,
-    run_search,
-    target_trials,
-)
+from tuner.search.engine import Outcome, run_search, target_trials
+from tuner.search.objective import Search, TrialObjective
 from tuner.search.samplers import make_pruner, make_sampler
 from tuner.search.storage import open_storage
 from tuner.search.trials import best_trial, same_params, state
