@@ -86,7 +86,7 @@ def unknown_vehicle(intersection, profile) -> None:
     from tuner.site.demand import Demand
 
     files = build_scenario(intersection, Demand(profile, horizon_s=60.0))
-    with loop._running(files, seed=1):
+    with loop.running(files, seed=1):
         libsumo.simulationStep()
         libsumo.vehicle.getSpeed("no-such-vehicle")
 

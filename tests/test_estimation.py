@@ -135,7 +135,7 @@ def test_a_cv_that_stops_in_the_last_step_of_red_joined_then(monkeypatch):
     # the step's update has run.
     from types import SimpleNamespace
 
-    from tuner.simulation import loop
+    from tuner.simulation import sensing
 
     lane_ids: list[str] = []
     fake = SimpleNamespace(
@@ -143,8 +143,8 @@ def test_a_cv_that_stops_in_the_last_step_of_red_joined_then(monkeypatch):
         vehicle=SimpleNamespace(getSpeed=lambda vid: 0.0),
         simulation=SimpleNamespace(getDeltaT=lambda: 1.0),
     )
-    monkeypatch.setattr(loop, "traci", fake)
-    queue = loop._ConnectedQueue(SimpleNamespace(lane="minor_0"), 1, penetration=1.0)
+    monkeypatch.setattr(sensing, "traci", fake)
+    queue = sensing.ConnectedQueue(SimpleNamespace(lane="minor_0"), 1, penetration=1.0)
     queue.start_red(0.0)
     for time_s in range(1, 10):
         queue.update(float(time_s))
@@ -159,7 +159,7 @@ def test_the_stage_runs_on_the_given_intersection_and_records_it(tmp_path, monke
     # SUMO-free: the simulations are faked; what is checked is which
     # intersection they are given and what the stored settings say.
     from tuner.report import plots
-    from tuner.simulation import loop
+    from tuner.simulation import probes
     from tuner.site.intersection import load_intersection
     from tuner.stages import estimation
 
@@ -184,7 +184,7 @@ def test_the_stage_runs_on_the_given_intersection_and_records_it(tmp_path, monke
             }
         )
 
-    monkeypatch.setattr(loop, "measure_saturation_flow", saturation_flow)
+    monkeypatch.setattr(probes, "measure_saturation_flow", saturation_flow)
     monkeypatch.setenv("TUNER_CACHE_DIR", str(tmp_path / "cache"))
     monkeypatch.setattr(estimation, "observe", one_cycle)
     monkeypatch.setattr(plots, "estimation", lambda observations, table, path: path)

@@ -15,9 +15,10 @@ from tuner.errors import InputError
 from tuner.simulation import fresh_process, loop
 from tuner.simulation.estimators import TRUE_QUEUES, QueueSource
 from tuner.simulation.evaluation import evaluate
-from tuner.simulation.loop import _network_phases, _PhaseLanes, sumo_args
+from tuner.simulation.loop import _network_phases, sumo_args
 from tuner.simulation.measures import Cycle
 from tuner.simulation.network import build_scenario, queue_detector, site_signal
+from tuner.simulation.sensing import PhaseLanes
 from tuner.simulation.sites import load_site
 from tuner.site.intersection import INTERSECTIONS_DIR, load_intersection
 from tuner.site.network_site import NetworkSite
@@ -249,7 +250,7 @@ def test_a_phases_queue_is_its_longest_lanes_and_its_approaching_vehicles_its_wh
     # another approach
     left_through, through_right = _FakeLane(7, 42.0, 3, "north"), _FakeLane(4, 55.0, 5, "north")
     other = _FakeLane(2, 10.0, 6, "east")
-    phases = _PhaseLanes(
+    phases = PhaseLanes(
         [[left_through, through_right], [left_through], [other]],
         [[left_through, through_right], [], [other]],
     )

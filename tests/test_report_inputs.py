@@ -11,12 +11,12 @@ from tuner.stages import results as results_db
 
 def test_saturation_flow_is_read_never_simulated(fake, monkeypatch):
     """The report shows what the robustness stage stored, and says so when nothing is."""
-    import tuner.simulation.loop
+    import tuner.simulation.probes
 
     def simulate(*args, **kwargs):
         raise AssertionError("the report simulated the saturation flow")
 
-    monkeypatch.setattr(tuner.simulation.loop, "measure_saturation_flow", simulate)
+    monkeypatch.setattr(tuner.simulation.probes, "measure_saturation_flow", simulate)
     experiment = fake(profiles=("profile1",))
     monkeypatch.setattr(results_db, "saturation_flow_veh_h", lambda e: 2345.0)
     assert ri.gather(experiment).saturation_flow_veh_h == 2345.0

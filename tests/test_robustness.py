@@ -27,7 +27,7 @@ from tests.stage_files import (
 )
 from tuner import cli
 from tuner.errors import InputError
-from tuner.simulation import loop
+from tuner.simulation import probes
 from tuner.simulation.estimators import QueueSource
 from tuner.stages import results, robustness, tuning
 from tuner.stages.results import load_results, load_run
@@ -472,14 +472,14 @@ def test_the_stage_measures_the_saturation_flow_once(tmp_path, monkeypatch):
     """An intersection without a calibration: measured in SUMO when the database is
     made, not on a rerun; a database from before it was stored gets it on the next
     run, with nothing else run and the identity unchanged."""
-    real = loop.measure_saturation_flow
+    real = probes.measure_saturation_flow
     calls = []
 
     def counted(site, seeds):
         calls.append(site)
         return real(site, seeds=seeds)
 
-    monkeypatch.setattr(loop, "measure_saturation_flow", counted)
+    monkeypatch.setattr(probes, "measure_saturation_flow", counted)
     monkeypatch.setenv("TUNER_CACHE_DIR", str(tmp_path / "cache"))
     experiment = load_experiment(
         write_experiment(tmp_path, seeds=1, horizon_s=300.0, intersection="hcm")

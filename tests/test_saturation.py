@@ -1,6 +1,6 @@
 """The saturation flow: the calibration's record, else measured once and cached."""
 
-from tuner.simulation import loop, network
+from tuner.simulation import network, probes
 from tuner.simulation.saturation import saturation_flow
 
 
@@ -17,7 +17,7 @@ def test_the_calibrations_value_for_the_same_sumo_else_measured_once(
         measured.append(tuple(seeds))
         return 1834.56
 
-    monkeypatch.setattr(loop, "measure_saturation_flow", measure)
+    monkeypatch.setattr(probes, "measure_saturation_flow", measure)
     version = intersection.calibration["sumo"]
     monkeypatch.setattr(network, "sumo_version", lambda: version)
     assert saturation_flow(intersection) == {

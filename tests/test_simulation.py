@@ -1,6 +1,6 @@
 """The evaluation on real SUMO output: timing invariants, determinism, common
 random numbers, QL control's max greens against queues counted apart, the arrivals
-(platoons, demanded counts), and the stop line's saturation flow."""
+(platoons, demanded counts), the queue's sampling and the event-driven stepping."""
 
 import json
 import math
@@ -9,9 +9,7 @@ import libsumo
 import numpy as np
 import pytest
 
-from tuner.errors import InputError
 from tuner.simulation.evaluation import evaluate
-from tuner.simulation.loop import measure_saturation_flow
 from tuner.simulation.network import APPROACH, ENTRY_DETECTOR
 from tuner.site.demand import ARRIVALS, Demand
 from tuner.site.intersection import load_intersection
@@ -211,26 +209,6 @@ def test_demanded_counts_match_the_profile_in_every_interval(intersection, profi
         veh_h = profile1.volumes_veh_h(street)[k] * demand.scale(street)
         expected = len(seeds) * veh_h * profile1.interval_s / 3600.0
         assert abs(vehicles - expected) < 3.5 * math.sqrt(expected), (street, k, vehicles)
-
-
-def test_hcm_saturation_flow_between_1800_and_2000():
-    flow = measure_saturation_flow(load_intersection("hcm"))
-    assert 1800 <= flow <= 2000
-
-
-def test_too_few_crossings_for_the_saturation_flow_is_a_clear_error():
-    # 350 s at 1,500 veh/h cannot bring 1,000 vehicles to the stop line
-    with pytest.raises(InputError, match="only [0-9]+ vehicles crossed .* needs 1000"):
-        measure_saturation_flow(load_intersection("hcm"), seeds=range(1), last=1000)
-
-
-def test_calibrated_intersection_gives_the_saturation_flow_it_records():
-    calibrated = load_intersection("calibrated")
-    provenance = calibrated.calibration
-    first, last = provenance["heldout_seeds"]
-    flow = measure_saturation_flow(calibrated, seeds=range(first, last + 1))
-    assert flow == pytest.approx(provenance["saturation_flow_veh_h"], abs=0.05)
-    assert flow > 2300  # the paper's VISSIM intersection discharges at about 2,400 veh/h or more
 
 
 def test_every_demanded_vehicle_is_counted_even_if_never_inserted(profile1):

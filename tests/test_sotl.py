@@ -127,13 +127,13 @@ def test_runs_in_sumo_and_serves_both_streets(intersection, profile1):
 def test_sumo_counts_the_vehicles_within_a_distance_of_the_stop_line(intersection, profile1):
     import libsumo
 
-    from tuner.simulation import loop
+    from tuner.simulation import loop, sensing
     from tuner.simulation.network import VEHICLE_TYPE, build_scenario
 
     files = build_scenario(intersection, Demand(profile1, horizon_s=300.0))
-    with loop._running(files, seed=1):
+    with loop.running(files, seed=1):
         length_m = libsumo.vehicletype.getLength(VEHICLE_TYPE)
-        approach = loop._Lane("minor_approach_0", "minor_queue", lambda _: length_m)
+        approach = sensing.Lane("minor_approach_0", "minor_queue", lambda _: length_m)
         while libsumo.simulation.getTime() < 240.0:
             libsumo.simulationStep()
         distances_m = [

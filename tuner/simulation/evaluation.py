@@ -18,6 +18,7 @@ from tuner.simulation import loop, measures
 from tuner.simulation.estimators import TRUE_QUEUES, QueueSource
 from tuner.simulation.network import build_scenario
 from tuner.simulation.outcome import ROUTE_FILES, Evaluation
+from tuner.simulation.recording import RawRun
 from tuner.simulation.saturation import controller_context
 from tuner.site.demand import Demand
 from tuner.site.intersection import Intersection
@@ -86,7 +87,7 @@ def measured_from_entry(intersection: Intersection | NetworkSite, demand: Demand
 
 
 def _evaluation(
-    raw: loop.RawRun,
+    raw: RawRun,
     demand: Demand | None,
     controller: str,
     params: Mapping[str, float],

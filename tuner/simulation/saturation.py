@@ -41,7 +41,7 @@ def saturation_flow(intersection: Intersection) -> dict:
     path = cache_dir() / "saturation" / f"{cache_key(__name__, settings.record(), version)}.json"
     if path.exists():
         return json.loads(path.read_text())
-    from tuner.simulation.loop import measure_saturation_flow
+    from tuner.simulation.probes import measure_saturation_flow
 
     veh_h = measure_saturation_flow(intersection, seeds=SEEDS)
     record = {

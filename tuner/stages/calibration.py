@@ -390,7 +390,7 @@ def calibrate(
     calibration: Calibration, jobs: int = 1, trials: int | None = None, storage: str | None = None
 ) -> Path:
     """Search, write the calibrated intersection, score it on held-out seeds."""
-    from tuner.simulation.loop import measure_saturation_flow
+    from tuner.simulation.probes import measure_saturation_flow
 
     if jobs < 1:
         raise InputError(f"--jobs: must be >= 1, got {jobs}")

@@ -200,7 +200,7 @@ def simulate(
 ) -> list[float]:
     """One simulation (one run key) on one seed: the simulated value of each target."""
     from tuner.simulation.evaluation import evaluate
-    from tuner.simulation.loop import measure_saturation_flow
+    from tuner.simulation.probes import measure_saturation_flow
 
     first = targets[0]
     if first.measure == SATURATION_FLOW:

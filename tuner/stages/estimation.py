@@ -75,7 +75,7 @@ def observe(
     penetrations: Sequence[float] = PENETRATIONS,
 ) -> pd.DataFrame:
     """One run: a row per end of red and penetration rate, with every estimate."""
-    from tuner.simulation.loop import observe_fixed_time_queues
+    from tuner.simulation.probes import observe_fixed_time_queues
 
     ignore_ctrl_c_in_worker()
     volume_veh_h = rho * CAPACITY_VEH_H

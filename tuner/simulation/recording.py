@@ -1,0 +1,144 @@
+"""What a run records, whoever drives the signal: the raw record (`RawRun`), the
+`Recorder` that fills it as SUMO steps, and each vehicle's trip read from SUMO's
+tripinfo output (`read_trips`)."""
+
+from __future__ import annotations
+
+import xml.etree.ElementTree as ET
+from dataclasses import dataclass
+from pathlib import Path
+
+import libsumo as traci
+import numpy as np
+
+from tuner.controllers.base import GreenRecord
+from tuner.simulation import approaches, measures
+from tuner.simulation.network import ENTRY_DETECTOR, SERVED_DETECTOR, ScenarioFiles
+from tuner.simulation.sensing import PhaseLanes
+
+# The queue is measured once a second (every step at steps of 1 s or more): at
+# shorter steps, sampling every step costs run time and barely moves the mean queue;
+# the controller's own end-of-red queues are read when needed.
+QUEUE_SAMPLE_S = 1.0
+
+
+@dataclass(frozen=True)
+class Entry:
+    """What each major vehicle brought into the subject approach, read as it entered:
+    its time loss (s) and stops so far, by vehicle id (`measured_from_entry` runs)."""
+
+    time_loss_s: dict[str, float]
+    waiting_count: dict[str, int]
+
+
+@dataclass(frozen=True)
+class RawRun:
+    """What one simulation recorded, before any averaging: queues by street (the
+    paper's site) or by phase, and on a SUMO-network site by approach too."""
+
+    trips: list[measures.Trip]
+    queue_m: dict[str, np.ndarray]
+    served: dict[str, int]
+    greens: list[GreenRecord]
+    queue_sample_s: float
+    end_s: float
+    approach_queue_m: dict[str, np.ndarray]
+
+
+class Recorder:
+    """What every run measures each step, whoever drives the signal: each
+    phase's queue once a second (its street's approach on the paper's site, its
+    longest lane's on a SUMO-network site), and, `from_entry`, the time loss and
+    stops each major vehicle brings into the subject approach."""
+
+    def __init__(
+        self, files: ScenarioFiles, phases: PhaseLanes, step_s: float, from_entry: bool
+    ) -> None:
+        self.streets, self.phases = files.streets, phases
+        self.names = files.streets or tuple(phase.name for phase in files.signal.phases)
+        self.steps_per_sample = max(1, round(QUEUE_SAMPLE_S / step_s))
+        self.lanes_queue_m: list[list[float]] = []  # a row of `phases.every` a sample
+        self.entry = Entry({}, {}) if from_entry else None
+
+    def next_step(self, done: int) -> int:
+        """The next step to record after `done` steps: the next queue sample, or, while
+        entering major vehicles are read from the entry detector, the next step."""
+        if self.entry is not None:
+            return done + 1
+        return (done // self.steps_per_sample + 1) * self.steps_per_sample
+
+    def after_step(self, done: int) -> None:
+        """Record after `done` steps (the steps between since the last call recorded
+        nothing: `next_step`)."""
+        if done % self.steps_per_sample == 0:
+            self.lanes_queue_m.append(self.phases.lanes_queue_m())
+        if self.entry is not None:
+            for vid in traci.inductionloop.getLastStepVehicleIDs(ENTRY_DETECTOR):
+                if vid not in self.entry.time_loss_s:
+                    self.entry.time_loss_s[vid] = traci.vehicle.getTimeLoss(vid)
+                    self.entry.waiting_count[vid] = int(
+                        traci.vehicle.getParameter(vid, "device.tripinfo.waitingCount")
+                    )
+
+    def result(self, greens: list[GreenRecord], step_s: float, end_s: float) -> RawRun:
+        """The run as recorded, its trips yet to be read (`read_trips`, after SUMO
+        writes them on closing): queues by street, or by phase where no street is
+        measured."""
+        served = {
+            street: traci.inductionloop.getIntervalVehicleNumber(SERVED_DETECTOR[street])
+            for street in self.streets
+        }
+        samples_m = np.array(self.lanes_queue_m, dtype=float).reshape(
+            len(self.lanes_queue_m), len(self.phases.every)
+        )
+        phases_m, approaches_m = self.phases.longest(samples_m)
+        return RawRun(
+            trips=[],
+            queue_m=dict(zip(self.names, phases_m, strict=True)),
+            served=served,
+            greens=greens,
+            queue_sample_s=self.steps_per_sample * step_s,
+            end_s=end_s,
+            approach_queue_m={} if self.streets else approaches_m,
+        )
+
+
+def read_trips(
+    tripinfo: Path,
+    files: ScenarioFiles,
+    end_s: float,
+    entry: Entry | None,
+) -> list[measures.Trip]:
+    """Each vehicle's trip, its times counted from the scenario's begin (as `end_s` is):
+    its street (the paper's site) or its approach and movement (a SUMO-network site);
+    with `entry`, a major vehicle's is measured from its entry to the subject approach."""
+    begin_s, movement = files.begin_s, ""
+    trips = []
+    for element in ET.parse(tripinfo).getroot().iter("tripinfo"):
+        vid = element.attrib["id"]
+        if files.streets:
+            street = vid.split(".", 1)[0]
+        else:
+            street, movement = approaches.movement_of(files.movements, vid)
+        if entry is not None and street == "major" and vid not in entry.time_loss_s:
+            continue  # still upstream of the subject approach
+        depart_delay_s = float(element.attrib["departDelay"])
+        depart_s = float(element.attrib["depart"])
+        trips.append(
+            measures.Trip(
+                street=street,
+                # an undeparted vehicle's departDelay is its wait so far, to the end
+                desired_arrival_s=(depart_s - begin_s if depart_s >= 0 else end_s) - depart_delay_s,
+                delay_s=measures.vehicle_delay_s(
+                    float(element.get("timeLoss", 0.0)),
+                    depart_delay_s,
+                    entry.time_loss_s.get(vid, 0.0) if entry else 0.0,
+                ),
+                stops=measures.vehicle_stops(
+                    int(element.get("waitingCount", 0)),
+                    entry.waiting_count.get(vid, 0) if entry else 0,
+                ),
+                movement=movement,
+            )
+        )
+    return trips
