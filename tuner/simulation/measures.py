@@ -134,7 +134,8 @@ class QueueMeasures:
 
 
 def queue_measures(queue_m: np.ndarray) -> QueueMeasures:
-    """`queue_m` is the back of queue sampled once a second (tuner.simulation.recording.QUEUE_SAMPLE_S)."""
+    """`queue_m` is the back of queue sampled once a second
+    (tuner.simulation.recording.QUEUE_SAMPLE_S)."""
     return QueueMeasures(_mean(queue_m), float(queue_m.max()) if len(queue_m) else 0.0)
 
 
@@ -192,7 +193,8 @@ def movement_measures(trips: list[Trip]) -> dict[str, dict[str, ApproachMeasures
 def street_measures(
     trips: list[Trip], queue_m: np.ndarray, served: int, greens: list[GreenRecord], phase: int
 ) -> StreetMeasures:
-    """`queue_m` is the back-of-queue length sampled once a second (tuner.simulation.recording.QUEUE_SAMPLE_S)."""
+    """`queue_m` is the back-of-queue length sampled once a second
+    (tuner.simulation.recording.QUEUE_SAMPLE_S)."""
     return StreetMeasures(
         delay_s=_mean([trip.delay_s for trip in trips]),
         stops=_mean([trip.stops for trip in trips]),
