@@ -1,8 +1,12 @@
 """Reading a SUMO network's traffic light into the signal model (sumolib): RESCO's two
 real intersections, the paper's built network, and the one-line errors."""
 
-import pytest
+import re
 
+import pytest
+import sumolib
+
+from tuner.cli import main
 from tuner.errors import InputError
 from tuner.simulation.network import SUBJECT_TLS, build_network, subject_signal
 from tuner.simulation.sumo_net import DEFAULT_MIN_GREEN_S, read_signal
@@ -11,6 +15,7 @@ from tuner.site.intersection import SCENARIOS_DIR
 NETWORKS = SCENARIOS_DIR / "networks"
 COLOGNE1 = NETWORKS / "cologne1" / "cologne1.net.xml"
 INGOLSTADT1 = NETWORKS / "ingolstadt1" / "ingolstadt1.net.xml"
+GRID4X4 = NETWORKS / "grid4x4" / "grid4x4.net.xml"
 
 
 def test_cologne1_has_four_green_phases_with_protected_permitted_lefts():
@@ -95,11 +100,98 @@ def test_a_signal_with_no_green_phase_is_refused(tmp_path):
         read_signal(path, "gneJ207")
 
 
-def test_a_green_phase_with_a_letter_tuner_does_not_show_is_refused(tmp_path):
-    path = tmp_path / "stop-arrow.net.xml"
-    path.write_text(INGOLSTADT1.read_text().replace('state="GGGrrrrr"', 'state="GGGsrrrr"'))
-    with pytest.raises(InputError, match="phase 2 shows 's'"):
-        read_signal(path, "gneJ207")
+def ingolstadt1_with(tmp_path, **states: str):
+    """ingolstadt1's net with some of its light's phase states replaced (old=new)."""
+    text = INGOLSTADT1.read_text()
+    for old, new in states.items():
+        assert f'state="{old}"' in text
+        text = text.replace(f'state="{old}"', f'state="{new}"')
+    path = tmp_path / "changed.net.xml"
+    path.write_text(text)
+    return path
+
+
+def test_grid4x4_reads_every_light_each_green_phase_as_the_program_shows_it():
+    net = sumolib.net.readNet(str(GRID4X4), withPrograms=True)
+    ids = sorted(tls.getID() for tls in net.getTrafficLights())
+    assert len(ids) == 16
+    for tls_id in ids:
+        signal = read_signal(GRID4X4, tls_id)
+        steps = [step.state for step in signal.program]
+        greens = [k for k, state in enumerate(steps) if "y" not in state]
+        assert len(signal.phases) == len(greens) == 8
+        # every green phase tuner shows is the program's own, right turns on red and all
+        assert [signal.state(k, "G") for k in range(8)] == [steps[k] for k in greens]
+        # and so is every change to the next green phase (here a yellow and no all-red)
+        assert [signal.state(k, "y", (k + 1) % 8) for k in range(8)] == [
+            steps[k + 1] for k in greens
+        ]
+        # a link the program shows s may turn on red in tuner's all-reds too
+        turns_on_red = {link for state in steps for link, c in enumerate(state) if c == "s"}
+        assert len(turns_on_red) == 12  # three lanes' right turns on each of four legs
+        assert {link for link, c in enumerate(signal.red_state) if c == "s"} == turns_on_red
+        for k in range(8):
+            assert signal.state(k, "r") == signal.red_state  # tuner's all-red
+            kept = set(signal.phases[k].green_links) & set(signal.phases[(k + 1) % 8].green_links)
+            all_red = signal.state(k, "r", (k + 1) % 8)  # before the next phase: kept links green
+            assert {link for link, c in enumerate(all_red) if c == "s"} == turns_on_red - kept
+        assert signal.state(0, "r") == "sssrrrrrrsssrrrrrrsssrrrrrrsssrrrrrr"
+
+
+def test_a_link_a_phase_shows_s_turns_on_red_in_every_other_interval(tmp_path):
+    path = ingolstadt1_with(tmp_path, GGGrrrrr="GGGsrrrr")  # link 3, G in phases 0 and 4
+    signal = read_signal(path, "gneJ207")
+    assert signal.red_state == "rrrsrrrr"
+    assert [signal.state(k, "G") for k in range(3)] == ["GGgGrGGG", "GGGsrrrr", "rrrGGGrr"]
+    assert signal.state(0, "y") == "yyyyryyy"  # its own yellow
+    assert signal.state(1, "r") == signal.state(0, "r") == "rrrsrrrr"
+
+
+def test_a_link_off_in_every_phase_is_unsignalised_and_keeps_its_letter(tmp_path):
+    # link 7 off (O, keeping its priority) in every phase, changes included
+    changes = {"yygyryyy": "yygyryyO", "yyyrrrrr": "yyyrrrrO", "rrryyyrr": "rrryyyrO"}
+    greens = {"GGgGrGGG": "GGgGrGGO", "GGGrrrrr": "GGGrrrrO", "rrrGGGrr": "rrrGGGrO"}
+    signal = read_signal(ingolstadt1_with(tmp_path, **greens, **changes), "gneJ207")
+    assert signal.red_state == "rrrrrrrO"
+    assert signal.phases[0].protected_links == (0, 1, 3, 5, 6)
+    for k in range(3):
+        assert [signal.state(k, i)[7] for i in "Gyr"] == ["O", "O", "O"]
+
+
+def test_a_phase_with_red_yellow_is_a_change_not_a_green(tmp_path):
+    path = ingolstadt1_with(tmp_path, yygyryyy="yyGuryyy")  # link 3 red-yellow before green
+    signal = read_signal(path, "gneJ207")
+    assert [p.name for p in signal.phases] == ["phase 0", "phase 2", "phase 4"]
+    assert signal.program[1].state == "yyGuryyy"
+
+
+@pytest.mark.parametrize(
+    "states, message",
+    [
+        (  # link 4: r in phase 0, s in phase 2
+            {"GGGrrrrr": "GGGrsrrr"},
+            "phase 2 shows link 4 's' (stop, then go) where phase 0 shows it 'r' (red); "
+            "tuner shows a link one letter wherever it is not green: give link 4",
+        ),
+        (  # link 3: green in phases 0 and 4, off in phase 2
+            {"GGGrrrrr": "GGGOrrrr"},
+            "phase 2 shows link 3 'O' (signal off) where phase 0 shows it 'G'; tuner keeps "
+            "a link off only when it is off in every phase: show link 3 'O' in every phase",
+        ),
+        (  # link 7: off and yielding in phase 0, red in phase 2
+            {"GGgGrGGG": "GGgGrGGo"},
+            "phase 2 shows link 7 'r' (red) where phase 0 shows it 'o' (signal off, yield)",
+        ),
+        ({"GGGrrrrr": "GGGxrrrr"}, "phase 2 shows 'x', none of SUMO's signal letters"),
+    ],
+)
+def test_a_program_tuner_cannot_show_as_it_is_is_refused_naming_phase_and_letter(
+    tmp_path, states, message
+):
+    with pytest.raises(InputError, match=re.escape(message)) as error:
+        read_signal(ingolstadt1_with(tmp_path, **states), "gneJ207")
+    assert str(error.value).startswith(f"{tmp_path / 'changed.net.xml'}: traffic light 'gneJ207' ")
+    assert "\n" not in str(error.value)
 
 
 def test_a_light_with_several_programs_reads_the_one_named(tmp_path):
@@ -114,3 +206,36 @@ def test_a_light_with_several_programs_reads_the_one_named(tmp_path):
         read_signal(path, "gneJ207")
     assert read_signal(path, "gneJ207", program_id="evening").program[0].duration_s == 50
     assert read_signal(path, "gneJ207", program_id="0").program[0].duration_s == 38
+
+
+@pytest.mark.sumo
+@pytest.mark.parametrize(
+    "controller, params",
+    [("fixed", []), ("typical", ["--params", ",".join(f"gmax{k}=10" for k in range(1, 9))])],
+)
+def test_a_light_of_grid4x4_runs_under_tuner_as_a_single_light_site(
+    tmp_path, capsys, controller, params
+):
+    site = tmp_path / "grid4x4-b1.toml"
+    site.write_text(
+        "[network]\n"
+        f'net_file = "{GRID4X4}"\n'
+        'tls_id = "B1"\n'
+        f'route_files = ["{GRID4X4.parent / "grid4x4_1.rou.xml"}"]\n'
+        "begin_s = 0\n"
+        "end_s = 600\n"
+        "[timing]\n"
+        f"min_green_s = [{', '.join(['5.0'] * 8)}]\n"
+        "yellow_s = 3.0\n"
+        "all_red_s = 0.0\n"
+        "gap_s = 3.0\n"
+        "max_green_upper_bound_s = 60.0\n"
+    )
+    args = ["evaluate", "--intersection", str(site), "--controller", controller, *params]
+    assert main([*args, "--seed", "1"]) == 0
+    lines = capsys.readouterr().out.splitlines()
+    overall = next(line.split() for line in lines if line.startswith("overall"))
+    assert float(overall[1]) > 0 and int(overall[5]) > 100  # delay s/veh, vehicles
+    assert [line.split()[1] for line in lines if line.startswith("phase ")] == [
+        str(2 * k) for k in range(8)
+    ]

@@ -1,14 +1,25 @@
 """Read one traffic light of a SUMO network (`.net.xml`) into a `Signal`, with sumolib.
 
 The green phases are the phases of the light's program that show a G or g and no
-y or u (those are changes between greens), in program order, each named by its
-index in the program ("phase 0", "phase 2", ...) unless the program names it. A
-phase's min green is its minDur where the program gives one, else `min_green_s`.
-The program itself is kept, durations and all, as the `fixed` reference.
+y or u (yellow, red-yellow: those are changes between greens, which tuner times
+itself), in program order, each named by its index in the program ("phase 0",
+"phase 2", ...) unless the program names it. A phase's min green is its minDur where
+the program gives one, else `min_green_s`. The program itself is kept, durations and
+all, as the `fixed` reference.
+
+Every letter SUMO shows is read. A link's letter where a green phase does not show it
+G or g is its red letter (`Signal.red_state`), shown wherever tuner shows it neither
+green nor yellow: r; s (stop, then go: a right turn on red, kept in other phases'
+greens and in tuner's changes and all-reds); o or O (signal off) for a link off in
+every green phase, unsignalised, the same letter in every interval. So each green
+phase tuner shows is the program's phase as it is. A program that tuner cannot show
+so is refused, naming the phase and the letter: a link shown two different red
+letters (r in one phase, s in another), or off in one phase and green in another.
 """
 
 from __future__ import annotations
 
+import dataclasses
 import xml.sax
 from pathlib import Path
 
@@ -16,13 +27,23 @@ import sumolib
 
 from tuner.errors import InputError
 from tuner.paths import shown
-from tuner.site.signal import PERMITTED, GreenPhase, ProgramStep, Signal
-from tuner.vocabulary import GREEN, RED
+from tuner.site.signal import (
+    OFF,
+    OFF_YIELDING,
+    PERMITTED,
+    RED_LETTERS,
+    GreenPhase,
+    ProgramStep,
+    Signal,
+)
+from tuner.vocabulary import GREEN, RED, YELLOW
 
 # netconvert's default min duration of an actuated phase (--tls.min-dur).
 DEFAULT_MIN_GREEN_S = 5.0
-_CHANGING = "yu"  # yellow, red-yellow: a phase with either is a change, not a green
-_GREEN_PHASE_LETTERS = GREEN + PERMITTED + RED
+_GREENS = GREEN + PERMITTED
+_CHANGING = YELLOW + "u"  # yellow, red-yellow: a phase with either is a change, not a green
+_SUMO_LETTERS = _GREENS + _CHANGING + RED_LETTERS
+_MEANING = {"r": "red", "s": "stop, then go", "o": "signal off, yield", "O": "signal off"}
 
 
 def read_signal(
@@ -56,40 +77,73 @@ def read_signal(
             f"{where}: traffic light {tls_id!r} has programs {', '.join(programs)}; "
             "name the one to read"
         )
+    sumo_phases = programs[program_id].getPhases()
     program = [
         ProgramStep(p.state, float(p.duration), _given(p.minDur), _given(p.maxDur))
-        for p in programs[program_id].getPhases()
+        for p in sumo_phases
     ]
     lanes: dict[int, list[str]] = {}
     for in_lane, _out_lane, link in tls.getConnections():
         lanes.setdefault(link, []).append(in_lane.getID())
+    greens = [
+        (index, step.state)
+        for index, step in enumerate(program)
+        if any(c in step.state for c in _GREENS) and not any(c in step.state for c in _CHANGING)
+    ]
     phases = []
-    for index, (step, phase) in enumerate(zip(program, programs[program_id].getPhases())):
-        state = step.state
-        if not any(c in state for c in GREEN + PERMITTED) or any(c in state for c in _CHANGING):
-            continue
-        other = sorted(set(state) - set(_GREEN_PHASE_LETTERS))
-        if other:
+    for index, state in greens:
+        unknown = sorted(set(state) - set(_SUMO_LETTERS))
+        if unknown:
             raise InputError(
-                f"{where}: traffic light {tls_id!r} phase {index} shows {''.join(other)!r}; "
-                "tuner reads green phases of G, g and r only"
+                f"{where}: traffic light {tls_id!r} phase {index} shows {''.join(unknown)!r}, "
+                f"none of SUMO's signal letters ({' '.join(_SUMO_LETTERS)}); correct its program"
             )
-        green = [link for link, c in enumerate(state) if c != RED]
+        green = [link for link, c in enumerate(state) if c in _GREENS]
         phases.append(
             GreenPhase(
-                name=phase.name or f"phase {index}",
+                name=sumo_phases[index].name or f"phase {index}",
                 protected_links=tuple(k for k, c in enumerate(state) if c == GREEN),
                 permitted_links=tuple(k for k, c in enumerate(state) if c == PERMITTED),
                 lanes=tuple(dict.fromkeys(lane for link in green for lane in lanes.get(link, []))),
-                min_green_s=step.min_duration_s or min_green_s,
+                min_green_s=program[index].min_duration_s or min_green_s,
             )
         )
     if not phases:
         raise InputError(
             f"{where}: traffic light {tls_id!r} has no green phase (none of its program's "
-            "phases shows G or g without y); give a signal that serves its links"
+            "phases shows G or g without y or u); give a signal that serves its links"
         )
-    return Signal(tls_id, len(program[0].state), tuple(phases), tuple(program))
+    signal = Signal(tls_id, len(program[0].state), tuple(phases), tuple(program))  # lengths
+    red_state = (_red_letter(where, tls_id, link, greens) for link in range(signal.link_count))
+    return dataclasses.replace(signal, red_state="".join(red_state))
+
+
+def _red_letter(where: str, tls_id: str, link: int, greens: list[tuple[int, str]]) -> str:
+    """The letter a link shows in the green phases (program index, state) that do not
+    show it green: one letter (r if every phase does), never o or O for a link a phase
+    shows green (module docstring); InputError otherwise."""
+    first: dict[str, int] = {}  # letter -> the first phase showing it
+    for index, state in greens:
+        first.setdefault(state[link], index)
+    held = [c for c in first if c not in _GREENS]
+    light = f"{where}: traffic light {tls_id!r}"
+    if len(held) > 1:
+        (a, phase_a), (b, phase_b) = ((c, first[c]) for c in held[:2])
+        raise InputError(
+            f"{light} phase {phase_b} shows link {link} {b!r} ({_MEANING[b]}) where phase "
+            f"{phase_a} shows it {a!r} ({_MEANING[a]}); tuner shows a link one letter wherever "
+            f"it is not green: give link {link} the same letter in every green phase that "
+            "does not serve it"
+        )
+    if held and held[0] in OFF_YIELDING + OFF and len(first) > 1:
+        off, green = held[0], next(c for c in first if c in _GREENS)
+        raise InputError(
+            f"{light} phase {first[off]} shows link {link} {off!r} ({_MEANING[off]}) where "
+            f"phase {first[green]} shows it {green!r}; tuner keeps a link off only when it "
+            f"is off in every phase: show link {link} {off!r} in every phase or signal it in "
+            "every phase"
+        )
+    return held[0] if held else RED
 
 
 def _given(duration_s: float | None) -> float | None:
