@@ -15,6 +15,11 @@ interval, for Webster's plan: a vehicle counts in the interval it departs in (at
 one junction it reaches the stop line within a minute or so), a flow by its rate
 over the interval, and a movement's vehicles are shared equally by the approach's
 lanes that make it.
+
+The route files are parsed once per process (`read_routes`) and checked as they are
+read: one that is not well-formed XML, or a vehicle, trip, flow or route naming an
+edge the net lacks, is an InputError naming the file and line (and the vehicle and the
+edge), before any simulation starts.
 """
 
 from __future__ import annotations
@@ -22,24 +27,76 @@ from __future__ import annotations
 import functools
 import math
 import xml.etree.ElementTree as ET
+import xml.parsers.expat
 from collections.abc import Mapping
+from dataclasses import dataclass
 from pathlib import Path
 
 import sumolib
 
-from tuner.paths import file_sha256
+from tuner.errors import InputError
+from tuner.paths import file_sha256, shown
 from tuner.site.network_site import NetworkSite
 
 ELSEWHERE = ""  # the approach of a vehicle that never reaches the signal
 TURNS = {"s": "through", "l": "left", "L": "left", "r": "right", "R": "right", "t": "u-turn"}
 _VEHICLES = ("vehicle", "trip", "flow")
+_NAMING_EDGES = (*_VEHICLES, "route", "routeDistribution")  # what SUMO checks edges of
+
+
+@dataclass(frozen=True)
+class RouteFile:
+    """A route file as parsed: its root element (read it, never change it: it is
+    shared) and the line each of the root's children starts on, in order."""
+
+    root: ET.Element
+    lines: tuple[int, ...]
 
 
 def movements(site: NetworkSite) -> dict[str, tuple[str, str]]:
     """Vehicle or flow id -> (approach edge id, movement) over the site's route files;
-    (ELSEWHERE, "") for one that never reaches the signal."""
+    (ELSEWHERE, "") for one that never reaches the signal. InputError for a bad route
+    file (module docstring)."""
     contents = tuple(file_sha256(path) for path in (site.net_file, *site.route_files))
     return _movements(site.net_file, site.route_files, site.tls_id, contents)
+
+
+def check_routes(site: NetworkSite) -> None:
+    """InputError, naming the file and line, for a route file of the site that is not
+    well-formed XML or names an edge the net lacks: the check `movements` makes as it
+    reads them (once per process)."""
+    movements(site)
+
+
+@functools.lru_cache(maxsize=8)
+def read_routes(path: Path, sha256: str) -> RouteFile:
+    """The route file at `path` (`sha256`, its content's, keys the cache), parsed once
+    per process; InputError naming the file and line where it is not well-formed XML."""
+    builder, parser, lines = ET.TreeBuilder(), xml.parsers.expat.ParserCreate(), []
+    depth = 0
+
+    def start(tag: str, attributes: dict[str, str]) -> None:
+        nonlocal depth
+        if depth == 1:
+            lines.append(parser.CurrentLineNumber)
+        depth += 1
+        builder.start(tag, attributes)
+
+    def end(tag: str) -> None:
+        nonlocal depth
+        depth -= 1
+        builder.end(tag)
+
+    parser.StartElementHandler, parser.EndElementHandler = start, end
+    try:
+        parser.Parse(Path(path).read_bytes(), True)
+    except xml.parsers.expat.ExpatError as error:
+        raise InputError(
+            f"{shown(path)}:{error.lineno}: not well-formed XML "
+            f"({xml.parsers.expat.ErrorString(error.code)} at column {error.offset}); "
+            "give a complete SUMO route file (is it cut short?)"
+        ) from None
+    return RouteFile(builder.close(), tuple(lines))
 
 
 def movement_of(table: Mapping[str, tuple[str, str]], vehicle: str) -> tuple[str, str]:
@@ -60,8 +117,7 @@ def lane_volumes_veh_h(site: NetworkSite, interval_s: float) -> list[dict[tuple[
     n = max(1, math.ceil(site.duration_s / interval_s - 1e-9))
     vehicles = [dict[tuple[str, str], float]() for _ in range(n)]
     for path in site.route_files:
-        root = ET.parse(path).getroot()
-        for element in root:
+        for element in read_routes(path, file_sha256(path)).root:
             if element.tag not in _VEHICLES:
                 continue
             where = movement_of(table, element.get("id", ""))
@@ -200,13 +256,30 @@ def _movements(
     net = read_net(net_file)
     incoming = {edge.getID() for edge in incoming_edges(net, tls_id)}
     table: dict[str, tuple[str, str]] = {}
-    for path in route_files:
-        root = ET.parse(path).getroot()
-        for element in root:
+    for path, sha256 in zip(route_files, contents[1:], strict=True):
+        routes = read_routes(path, sha256)
+        for element, line in zip(routes.root, routes.lines, strict=True):
+            unknown = _unknown_edge(element, net)
+            if unknown is not None:
+                raise InputError(
+                    f"{shown(path)}:{line}: {element.tag} {element.get('id')!r} names edge "
+                    f"{unknown!r}, which the network {shown(net_file)} lacks; correct the "
+                    "route file, or give the network its routes were made for"
+                )
             vehicle = element.get("id")
             if element.tag in _VEHICLES and vehicle:
-                table[vehicle] = _movement(route_edges(element, root, net), incoming, net)
+                table[vehicle] = _movement(route_edges(element, routes.root, net), incoming, net)
     return table
+
+
+def _unknown_edge(element: ET.Element, net: sumolib.net.Net) -> str | None:
+    """The first edge a vehicle, trip, flow or route (or route distribution) names
+    (its routes' edges, its from, to and via) that `net` lacks; None if none does."""
+    if element.tag not in _NAMING_EDGES:
+        return None
+    named = [edge for route in element.iter("route") for edge in route.get("edges", "").split()]
+    named += [element.get("from", ""), element.get("to", ""), *element.get("via", "").split()]
+    return next((edge for edge in named if edge and not net.hasEdge(edge)), None)
 
 
 def _movement(edges: list[str], incoming: set[str], net: sumolib.net.Net) -> tuple[str, str]:

@@ -30,6 +30,7 @@ import sumolib
 from tuner.errors import InputError
 from tuner.paths import file_sha256
 from tuner.simulation.approaches import (
+    check_routes,
     incoming_edges,
     poisson_rate_veh_s,
     read_net,
@@ -62,6 +63,7 @@ def scaled_site(site: NetworkSite, group_scale: Mapping[str, float], seed: int) 
     names = [f"scaled{k}.rou.xml" for k in range(len(site.route_files))]
 
     def write(tmp: Path) -> None:
+        check_routes(site)  # one line for a bad route file, before it is resampled here
         net = read_net(site.net_file)
         edge_group = _edge_groups(net, site)
         rng = np.random.default_rng([seed, 20])  # a stream of its own: 20, "resampled demand"
