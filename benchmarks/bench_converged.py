@@ -33,7 +33,7 @@ from types import SimpleNamespace
 from joblib import Parallel, delayed
 from scipy import stats
 
-from tuner.experiment import load_experiment
+from tuner.experiment.file import load_experiment
 from tuner.search import stopping
 from tuner.search.trials import best_trial
 from tuner.stages import tuning

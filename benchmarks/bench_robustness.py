@@ -15,7 +15,7 @@ import tempfile
 import time
 from pathlib import Path
 
-from tuner.experiment import load_experiment
+from tuner.experiment.file import load_experiment
 from tuner.stages.robustness import plan
 
 ROOT = Path(__file__).resolve().parents[1]

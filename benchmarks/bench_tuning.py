@@ -44,7 +44,7 @@ from pathlib import Path
 from joblib import Parallel, delayed
 from scipy import stats
 
-from tuner.experiment import load_experiment
+from tuner.experiment.file import load_experiment
 from tuner.search import batches
 from tuner.search.trials import best_trial, finished, simulations_used
 from tuner.simulation.cache import cache_dir

@@ -15,7 +15,7 @@ import pandas as pd
 import pytest
 
 from tests import stage_files
-from tuner.experiment import load_experiment
+from tuner.experiment.file import load_experiment
 from tuner.simulation.estimators import TRUE_QUEUES
 from tuner.simulation.measures import Cycle, CycleGreen, StreetMeasures, TimeSeriesBin
 from tuner.simulation.outcome import Evaluation

@@ -9,7 +9,7 @@ import sqlite3
 from pathlib import Path
 
 from tuner import cli
-from tuner import experiment as experiments
+from tuner.experiment import file as experiment_file
 from tuner.stages import results
 from tuner.stages.robustness import plan
 
@@ -76,7 +76,7 @@ def write_experiment(
 
 def load_experiment(path: Path):
     """Experiment files here live in ROOT/studies/ and keep their outputs in ROOT."""
-    return experiments.load_experiment(path, root=path.parents[1])
+    return experiment_file.load_experiment(path, root=path.parents[1])
 
 
 def robustness_cli(capsys, path: Path, *argv) -> tuple[int, str]:

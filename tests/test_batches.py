@@ -24,7 +24,7 @@ from tests.test_search import (
     start_tuners,
     trials_of,
 )
-from tuner.experiment import load_experiment
+from tuner.experiment.file import load_experiment
 from tuner.search.batches import BatchTrial, batch_seed
 from tuner.search.engine import run_search
 from tuner.search.objective import TrialObjective

@@ -399,7 +399,7 @@ def test_the_docs_show_commands_and_examples():
 def test_the_docs_examples_load(fresh_copy):
     """Each example file is valid where the docs put it: its loader accepts it."""
     loaders = {
-        "studies/": "from tuner.experiment import load_experiment as load",
+        "studies/": "from tuner.experiment.file import load_experiment as load",
         "scenarios/profiles/": "from tuner.site.profile import load_profile as load",
         "scenarios/calibration/": "from tuner.stages.calibration import load_calibration as load",
         "scenarios/intersections/": "from tuner.simulation.sites import load_site as load",

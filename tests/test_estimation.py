@@ -199,7 +199,7 @@ def test_tuner_estimation_writes_where_the_report_reads(monkeypatch):
     from pathlib import Path
 
     from tuner import cli
-    from tuner.experiment import load_experiment
+    from tuner.experiment.file import load_experiment
     from tuner.stages import estimation
 
     path = Path(__file__).parents[1] / "studies" / "quick.toml"

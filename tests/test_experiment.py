@@ -1,5 +1,7 @@
 """tuner.experiment: loading experiment files, every check made on loading (so
-every command refuses a bad file the same way), and where outputs go (--root)."""
+every command refuses a bad file the same way): the file, its studies and their
+spaces, and on a SUMO-network site. Outputs under a root: test_experiment_root.py;
+the robustness table's checks: test_experiment_robustness.py."""
 
 from __future__ import annotations
 
@@ -12,9 +14,9 @@ from tests.checks import assert_one_line_error
 from tuner.cli import main
 from tuner.controllers import registry
 from tuner.errors import InputError
-from tuner.experiment import Estimation, load_experiment
+from tuner.experiment.file import Estimation, load_experiment
 from tuner.site.intersection import INTERSECTIONS_DIR
-from tuner.stages import results, robustness, tuning
+from tuner.stages import robustness, tuning
 
 STUDIES = "\n".join(
     f'[[study]]\nprofile = "profile1"\ncontroller = "{c}"\n' for c in ("typical", "ql")
@@ -101,51 +103,6 @@ def test_defaults_apply_and_a_study_overrides_them(write_experiment):
         True,
     )
     assert (ql.name, ql.trials, ql.sampler, ql.enqueue_paper) == ("mine", 3, "random", False)
-
-
-# ---------------------------------------------------------------- outputs under a root
-
-
-def test_outputs_go_under_the_current_directory_by_default(tmp_path, write_experiment):
-    experiment = load_experiment(write_experiment(name="mine"))
-    assert experiment.root == tmp_path
-    assert experiment.storage_url == f"sqlite:///{tmp_path / 'studies' / 'mine.db'}"
-    assert experiment.results_dir == tmp_path / "results" / "mine"
-    assert experiment.report_dir == tmp_path / "reports" / "mine"
-    assert experiment.estimation_dir == tmp_path / "reports" / "estimation"
-    assert results.results_path(experiment) == tmp_path / "results" / "mine" / "robustness.db"
-
-
-def test_an_explicit_root_owns_the_outputs_not_the_files_folder(tmp_path, write_experiment):
-    """`tuner run ~/mine.toml` used to write to ~/../results/; now the root decides."""
-    path = write_experiment(name="mine")
-    (tmp_path / "out").mkdir()
-    experiment = load_experiment(path, root=tmp_path / "out")
-    assert experiment.storage_path == tmp_path / "out" / "studies" / "mine.db"
-    assert experiment.results_dir == tmp_path / "out" / "results" / "mine"
-    assert experiment.report_dir == tmp_path / "out" / "reports" / "mine"
-    assert experiment.estimation_dir == tmp_path / "out" / "reports" / "estimation"
-    with pytest.raises(InputError, match=r"--root: .*nowhere is not a directory"):
-        load_experiment(path, root=tmp_path / "nowhere")
-
-
-def test_the_root_is_no_part_of_any_identity(tmp_path, write_experiment):
-    path = write_experiment(studies=STUDIES)
-    (tmp_path / "elsewhere").mkdir()
-    here, there = load_experiment(path), load_experiment(path, root=tmp_path / "elsewhere")
-    assert robustness._config(here) == robustness._config(there)
-    for a, b in zip(here.studies, there.studies):
-        config = tuning.ControllerSearch(here, a).config()
-        assert config == tuning.ControllerSearch(there, b).config()
-
-
-@pytest.mark.sumo
-def test_tune_with_root_writes_its_studies_there(tmp_path, write_experiment, capsys):
-    path = write_experiment(trials=1)
-    (tmp_path / "out").mkdir()
-    assert main(["tune", str(path), "--root", "out", "--trials", "1", "--jobs", "1"]) == 0
-    assert (tmp_path / "out" / "studies" / "exp.db").is_file()
-    assert sorted(p.name for p in tmp_path.iterdir()) == ["exp.toml", "out"]
 
 
 # ---------------------------------------------------------------- refused files
@@ -338,58 +295,6 @@ def test_a_bad_experiment_names_the_field_and_the_fix(write_experiment, old, new
     bad(write_experiment(), old, new, needle)
 
 
-SEEDS = "seeds = { first = 10000, count = 2 }\n"
-
-
-@pytest.mark.parametrize(
-    "lines, needle",
-    [
-        ("", "robustness.seeds: missing field"),
-        (
-            "seeds = { first = 5, count = 2 }",
-            "robustness.seeds: overlaps the training seeds "
-            "(5...); held-out seeds must be disjoint: raise robustness.seeds.first",
-        ),
-        (SEEDS + "perturbation = 1", "robustness.perturbation: must be in (0, 1), got 1"),
-        (
-            SEEDS + "arrivals = ['random', 'platoons']",
-            'robustness.arrivals[1]: unknown "platoons"; did you mean platoon?',
-        ),
-        (
-            SEEDS + "arrivals = ['random', 'random']",
-            'robustness.arrivals: ["random", "random"] names one twice; give each once',
-        ),
-        (
-            SEEDS + "penetration_rates = [0.0, 1.0]",
-            "robustness.penetration_rates[0]: must be in (0, 1], got 0",
-        ),
-        (
-            SEEDS + "penetration_rates = [0.5, true]",
-            "robustness.penetration_rates[1]: must be a number in (0, 1], got true",
-        ),
-        (
-            SEEDS + "penetration_rates = [0.5, 0.5]",
-            "robustness.penetration_rates: a rate is given twice",
-        ),
-        (
-            SEEDS + "sweep_scenarios = ['one']",
-            "robustness.sweep_scenarios[0]: 'one' is not a scenario label; write one like '1-1'",
-        ),
-        (SEEDS + "estimator = 'est9'", 'robustness.estimator: unknown "est9"; did you mean est'),
-        (
-            SEEDS + "estimator = 'kalman'",
-            'robustness.estimator: unknown "kalman"; choose est1, est2, est3',
-        ),
-        (SEEDS + "seed = 3", "robustness.seed: unknown field; did you mean seeds?"),
-    ],
-)
-def test_a_bad_robustness_table_names_the_field(write_experiment, lines, needle):
-    path = write_experiment(robustness=lines)
-    with pytest.raises(InputError) as caught:
-        load_experiment(path)
-    assert str(caught.value).startswith("exp.toml: ") and needle in str(caught.value)
-
-
 @pytest.mark.parametrize(
     "table, needle",
     [
@@ -501,34 +406,6 @@ def test_bad_controllers_and_spaces_name_the_field(write_experiment, study, mess
     path = write_experiment(studies=f'[[study]]\nprofile = "profile1"\n{study}\n')
     with pytest.raises(InputError, match=re.escape(message)):
         load_experiment(path)
-
-
-def test_a_listed_tuned_controller_needs_a_study(write_experiment):
-    path = write_experiment(studies=STUDIES)
-    path.write_text(
-        path.read_text().replace("[robustness]", '[robustness]\ncontrollers = ["typical", "sotl"]')
-    )
-    with pytest.raises(InputError, match="robustness.controllers: sotl has no study"):
-        load_experiment(path)
-
-
-def test_webster_above_saturation_is_refused_on_load_in_one_line(
-    tmp_path, write_experiment, capsys
-):
-    """2,000 + 1,000 veh/h against 1,964 veh/h per lane (hcm): Y >= 1, no plan."""
-    (tmp_path / "jam.toml").write_text(
-        'description = "over capacity"\ninterval_s = 900.0\n'
-        "major_veh_h = [2000]\nminor_veh_h = [1000]\n"
-    )
-    studies = f'[[study]]\nprofile = "{tmp_path / "jam.toml"}"\ncontroller = "typical"\n'
-    path = write_experiment(
-        studies=studies,
-        robustness='seeds = { first = 10000, count = 2 }\ncontrollers = ["typical", "webster"]',
-    )
-    code = main(["robustness", str(path), "--root", str(tmp_path)])
-    assert_one_line_error(
-        code, capsys.readouterr().err, "robustness.controllers: webster on jam: ", "Y = "
-    )
 
 
 # ---------------------------------------------------------------- a SUMO-network site

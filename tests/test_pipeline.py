@@ -81,7 +81,7 @@ def test_run_on_many_machines_waits_for_a_trial_running_elsewhere(
     studies, runs the stage on the cluster and reports from PostgreSQL."""
     import threading
 
-    from tuner.experiment import load_experiment
+    from tuner.experiment.file import load_experiment
     from tuner.stages import results, robustness, tuning
 
     monkeypatch.setenv("TUNER_HEARTBEAT_S", "1")

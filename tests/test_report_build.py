@@ -157,7 +157,7 @@ def test_no_studies_says_run_tune_first(tmp_path, monkeypatch, capsys):
 
 
 def test_no_robustness_results_says_run_robustness_first(tmp_path, monkeypatch, capsys):
-    from tuner.experiment import load_experiment
+    from tuner.experiment.file import load_experiment
 
     monkeypatch.chdir(tmp_path)
     path = write_experiment(tmp_path, profiles=("profile1",))

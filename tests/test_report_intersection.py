@@ -219,7 +219,7 @@ def test_scenario_1_1_means_per_arrivals_and_controller():
 def test_simulator_section_has_the_papers_column_only_for_the_paper():
     from types import SimpleNamespace
 
-    from tuner.experiment import load_experiment
+    from tuner.experiment.file import load_experiment
     from tuner.site.intersection import SCENARIOS_DIR
 
     experiment = load_experiment(SCENARIOS_DIR.parent / "studies" / "smoke.toml")

@@ -12,7 +12,7 @@ import pandas as pd
 import pytest
 
 from tuner.cli import main
-from tuner.experiment import load_experiment
+from tuner.experiment.file import load_experiment
 from tuner.report import network_site
 from tuner.simulation.evaluation import evaluate
 from tuner.simulation.network import sumo_binary

@@ -35,7 +35,7 @@ from tests.processes import (
     worker_pids,
 )
 from tuner.errors import InputError
-from tuner.experiment import load_experiment
+from tuner.experiment.file import load_experiment
 from tuner.search.engine import run_search
 from tuner.search.objective import Search, TrialObjective
 from tuner.search.postgres import StudyLock

@@ -14,7 +14,7 @@ import pytest
 from tests.checks import assert_one_line_error
 from tuner.cli import main
 from tuner.errors import InputError
-from tuner.experiment import load_experiment
+from tuner.experiment.file import load_experiment
 from tuner.search.trials import simulations_used
 from tuner.simulation.evaluation import evaluate
 from tuner.site.demand import Demand

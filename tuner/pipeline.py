@@ -20,7 +20,9 @@ import argparse
 import os
 from pathlib import Path
 
-from tuner.experiment import Experiment, Study, add_root_argument, load_experiment
+from tuner.experiment.file import Experiment, load_experiment
+from tuner.experiment.root import add_root_argument
+from tuner.experiment.study import Study
 from tuner.site.intersection import Intersection
 from tuner.stages import robustness
 

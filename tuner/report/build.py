@@ -19,7 +19,8 @@ from pathlib import Path
 import pandas as pd
 
 from tuner.controllers import registry
-from tuner.experiment import Experiment, add_root_argument
+from tuner.experiment.file import Experiment
+from tuner.experiment.root import add_root_argument
 from tuner.paths import shown
 from tuner.report import (
     claims,
@@ -355,7 +356,7 @@ def add_parser(subparsers: argparse._SubParsersAction[argparse.ArgumentParser]) 
 
 
 def _command(args: argparse.Namespace) -> None:
-    from tuner.experiment import load_experiment
+    from tuner.experiment.file import load_experiment
 
     experiment = load_experiment(args.experiment, args.root)
     path = build_report(experiment, args.storage)

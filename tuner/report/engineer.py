@@ -10,7 +10,7 @@ import math
 import pandas as pd
 
 from tuner.controllers import registry
-from tuner.experiment import Experiment
+from tuner.experiment.file import Experiment
 from tuner.paths import shown
 from tuner.report import markdown as md
 from tuner.report import paper_values as pv

@@ -20,7 +20,8 @@ import pandas as pd
 
 from tuner.controllers import registry
 from tuner.errors import InputError
-from tuner.experiment import Experiment, Study
+from tuner.experiment.file import Experiment
+from tuner.experiment.study import Study
 from tuner.paths import shown, shown_url
 from tuner.report.labels import (
     ESTIMATION_FILES,

@@ -13,7 +13,7 @@ from typing import Any
 import pandas as pd
 
 from tuner.controllers import registry
-from tuner.experiment import Experiment
+from tuner.experiment.file import Experiment
 from tuner.stages import replication
 
 DASH = "–"

@@ -24,7 +24,8 @@ from tuner.config import read_toml
 from tuner.controllers import registry
 from tuner.controllers.sumo_programs import actuated_with_max_greens, make_program
 from tuner.errors import InputError
-from tuner.experiment import SITE_DEMAND, Experiment
+from tuner.experiment.file import Experiment
+from tuner.experiment.study import SITE_DEMAND
 from tuner.report import plots
 from tuner.report.csvfile import write_csv
 from tuner.report.markdown import (

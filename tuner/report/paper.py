@@ -9,7 +9,7 @@ from collections.abc import Collection, Iterable, Mapping
 import pandas as pd
 
 from tuner.controllers import registry
-from tuner.experiment import Experiment
+from tuner.experiment.file import Experiment
 from tuner.paths import shown
 from tuner.report import markdown as md
 from tuner.report import paper_values as pv

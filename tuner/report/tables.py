@@ -16,7 +16,7 @@ import numpy as np
 import pandas as pd
 
 from tuner.controllers import registry
-from tuner.experiment import Study
+from tuner.experiment.study import Study
 from tuner.report import paper_values as pv
 from tuner.report.inputs import StudyData, profile_of
 from tuner.report.labels import (
@@ -49,7 +49,7 @@ def table4(
     """Optimum per profile and controller: the paper's and ours, each with its
     training delay, held-out delay at base demand (random arrivals, mean over
     seeds, 95 % CI) and the simulations the study used. `studies`: the
-    experiment's (tuner.experiment.Study); `data_by_name`: the tuned ones
+    experiment's (tuner.experiment.study.Study); `data_by_name`: the tuned ones
     (tuner.report.inputs.StudyData) by study name."""
     base = _base_random(results)
     names = dict.fromkeys(p for study in studies for p in PARAMS[study.controller])

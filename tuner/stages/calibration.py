@@ -28,7 +28,7 @@ from typing import TYPE_CHECKING
 
 from tuner.config import Table, as_written, read_toml
 from tuner.errors import InputError
-from tuner.experiment import add_root_argument, output_root
+from tuner.experiment.root import add_root_argument, output_root
 from tuner.paths import digest, shown, shown_url
 from tuner.search.engine import run_search, search_budget, search_mode
 from tuner.search.objective import Parallel, Pruner, Sampler, Search, Stop, TrialObjective

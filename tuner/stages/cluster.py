@@ -27,7 +27,7 @@ from tuner.errors import InputError, WorkerError
 if TYPE_CHECKING:
     from distributed import Client
 
-    from tuner.experiment import Experiment
+    from tuner.experiment.file import Experiment
     from tuner.simulation.outcome import Evaluation
     from tuner.site.intersection import Intersection
     from tuner.site.network_site import NetworkSite

@@ -36,7 +36,7 @@ import numpy as np
 import pandas as pd
 
 from tuner.errors import InputError, ignore_ctrl_c_in_worker, workers_ignore_ctrl_c
-from tuner.experiment import add_root_argument
+from tuner.experiment.root import add_root_argument
 from tuner.simulation.estimators import (
     ESTIMATORS,
     akcelik_overflow_queue_veh,
@@ -329,7 +329,7 @@ def add_parser(subparsers: argparse._SubParsersAction[argparse.ArgumentParser]) 
 
 
 def _command(args: argparse.Namespace) -> None:
-    from tuner.experiment import Estimation, load_experiment
+    from tuner.experiment.file import Estimation, load_experiment
 
     experiment = load_experiment(args.experiment, args.root)
     intersection = experiment.intersection

@@ -38,7 +38,7 @@ from tuner.vocabulary import RUN_MEASURES, STREET_ROWS
 if TYPE_CHECKING:
     import pandas as pd
 
-    from tuner.experiment import Experiment
+    from tuner.experiment.file import Experiment
 
 MEASURES = RUN_MEASURES
 KEY = (

@@ -56,7 +56,9 @@ from typing import Protocol
 
 from tuner.controllers import registry
 from tuner.errors import InputError, ignore_ctrl_c_in_worker, workers_ignore_ctrl_c
-from tuner.experiment import Experiment, Study, add_root_argument
+from tuner.experiment.file import Experiment
+from tuner.experiment.root import add_root_argument
+from tuner.experiment.study import Study
 from tuner.paths import shown
 from tuner.simulation.outcome import Evaluation
 from tuner.simulation.saturation import saturation_flow
@@ -636,7 +638,7 @@ def add_cluster_argument(parser: argparse.ArgumentParser) -> None:
 
 
 def _command(args: argparse.Namespace) -> None:
-    from tuner.experiment import load_experiment
+    from tuner.experiment.file import load_experiment
 
     _check_params_mode(args.params)
     experiment = load_experiment(args.experiment, args.root)

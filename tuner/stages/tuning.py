@@ -22,7 +22,10 @@ from pathlib import Path
 from typing import TYPE_CHECKING, NamedTuple
 
 from tuner.errors import InputError
-from tuner.experiment import Experiment, Parameter, Study, add_root_argument, load_experiment
+from tuner.experiment.file import Experiment, load_experiment
+from tuner.experiment.root import add_root_argument
+from tuner.experiment.space import Parameter
+from tuner.experiment.study import Study
 from tuner.paths import shown_url
 from tuner.search import batches
 from tuner.search.engine import Outcome, run_search, target_trials
