@@ -25,7 +25,7 @@ class Profile:
     major_veh_h: tuple[float, ...]
     minor_veh_h: tuple[float, ...]
     # Published optimum parameters by controller name (the paper's Table 4, an
-    # engineer's reference); `tuner.experiment.load_profile` checks the names.
+    # engineer's reference); `tuner.controllers.registry.load_profile` checks the names.
     paper_optimum: dict = field(default_factory=dict, compare=False)
 
     def validate(self, table: Table) -> None:
