@@ -331,7 +331,9 @@ def _placeholder(*args, **kwargs):
 def fake(tmp_path, monkeypatch):
     """Build an experiment with fake studies and results; returns a factory. A profile
     "own" is the README's main-and-5th (no paper values)."""
-    from tuner.report import plots
+    from tuner.report.plots import cv as cv_plots
+    from tuner.report.plots import paper as paper_plots
+    from tuner.report.plots import tuning as tuning_plots
     from tuner.stages import results as results_db
 
     def make(
@@ -345,16 +347,14 @@ def fake(tmp_path, monkeypatch):
         pruner="wilcoxon",
     ):
         if not figures:  # drawing is slow; tests that look at figures ask for them
-            for name_ in (
-                "green_times",
-                "time_series",
-                "convergence",
-                "landscape",
-                "improvements",
-                "penetration_sweep",
-                "estimation",
-            ):
-                monkeypatch.setattr(plots, name_, _placeholder)
+            drawings = {
+                paper_plots: ("green_times", "time_series", "improvements"),
+                tuning_plots: ("convergence", "landscape"),
+                cv_plots: ("penetration_sweep", "estimation"),
+            }
+            for module, names in drawings.items():
+                for name_ in names:
+                    monkeypatch.setattr(module, name_, _placeholder)
         files = [write_own_profile(tmp_path) if p == "own" else p for p in profiles]
         path = write_experiment(
             tmp_path,

@@ -158,7 +158,6 @@ def test_a_cv_that_stops_in_the_last_step_of_red_joined_then(monkeypatch):
 def test_the_stage_runs_on_the_given_intersection_and_records_it(tmp_path, monkeypatch):
     # SUMO-free: the simulations are faked; what is checked is which
     # intersection they are given and what the stored settings say.
-    from tuner.report import plots
     from tuner.simulation import loop
     from tuner.site.intersection import load_intersection
     from tuner.stages import estimation
@@ -187,7 +186,6 @@ def test_the_stage_runs_on_the_given_intersection_and_records_it(tmp_path, monke
     monkeypatch.setattr(loop, "measure_saturation_flow", saturation_flow)
     monkeypatch.setenv("TUNER_CACHE_DIR", str(tmp_path / "cache"))
     monkeypatch.setattr(estimation, "observe", one_cycle)
-    monkeypatch.setattr(plots, "estimation", lambda observations, table, path: path)
     estimation.run_estimation(hcm, tmp_path, seeds=1, horizon_s=600.0, jobs=1)
     assert len(given) == 1 + len(estimation.RHOS) and all(i == hcm for i in given)
     assert estimation.is_current(tmp_path, hcm, 1, 600.0)

@@ -1,7 +1,7 @@
 """tuner.report.plots: each figure drawn from a small hand-made frame.
 
 Every function writes a PNG; the matplotlib Figure it saved is caught on its way
-to `plots._save`, so each test also checks what was drawn."""
+to `style.save`, so each test also checks what was drawn."""
 
 from __future__ import annotations
 
@@ -9,7 +9,7 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from tuner.report import plots
+from tuner.report.plots import cv, paper, style, tuning
 from tuner.simulation.measures import Cycle, CycleGreen
 
 
@@ -17,13 +17,13 @@ from tuner.simulation.measures import Cycle, CycleGreen
 def saved(monkeypatch):
     """The Figures the plotting functions saved, in order."""
     figures = []
-    save = plots._save
+    save = style.save
 
     def keep(fig, path):
         figures.append(fig)
         return save(fig, path)
 
-    monkeypatch.setattr(plots, "_save", keep)
+    monkeypatch.setattr(style, "save", keep)
     return figures
 
 
@@ -52,7 +52,7 @@ def cycles(controller: str, n: int = 12) -> list[Cycle]:
 
 
 def test_green_times_one_panel_per_controller(tmp_path, saved):
-    path = plots.green_times(
+    path = paper.green_times(
         {"typical": cycles("typical"), "ql": cycles("ql")}, "greens", tmp_path / "greens.png"
     )
     assert written(path)
@@ -60,7 +60,7 @@ def test_green_times_one_panel_per_controller(tmp_path, saved):
     assert [ax.get_title(loc="left") for ax in axes] == ["Typical actuated", "QL-based"]
     # cycle length, then per street: green, max green (step), max-outs
     assert all(len(ax.get_lines()) == 7 for ax in axes)
-    plots.green_times({"typical": cycles("typical")}, "one", tmp_path / "one.png")
+    paper.green_times({"typical": cycles("typical")}, "one", tmp_path / "one.png")
     assert len(visible(saved[1])) == 1
 
 
@@ -79,7 +79,7 @@ def test_time_series_has_each_measure_and_street(tmp_path, saved):
         for s in ("major", "minor")
         for b in range(12)
     ]
-    path = plots.time_series(pd.DataFrame(rows), "series", tmp_path / "series.png")
+    path = paper.time_series(pd.DataFrame(rows), "series", tmp_path / "series.png")
     assert written(path)
     axes = visible(saved[0])
     assert len(axes) == 6 and all(len(ax.get_lines()) == 2 for ax in axes)
@@ -100,7 +100,7 @@ def trials(params: list[str], n: int = 10) -> pd.DataFrame:
 
 def test_convergence_one_panel_per_study_and_the_reference_named(tmp_path, saved):
     panels = [{"title": f"study {k}", "trials": trials(["gmax1", "gmax2"])} for k in range(3)]
-    path = plots.convergence(panels, tmp_path / "conv.png", reference="reference parameters")
+    path = tuning.convergence(panels, tmp_path / "conv.png", reference="reference parameters")
     assert written(path)
     axes = visible(saved[0])
     assert [ax.get_title(loc="left") for ax in axes] == ["study 0", "study 1", "study 2"]
@@ -112,7 +112,7 @@ def test_landscape_panels_are_the_parameter_pairs(tmp_path, saved):
     params = ["beta", "lb1", "lb2"]
     df = trials(params)
     best = df.iloc[1][params].to_dict()
-    path = plots.landscape(
+    path = tuning.landscape(
         df, params, best, {"beta": 2.5, "lb1": 55, "lb2": 10}, "ql", tmp_path / "ql.png"
     )
     assert written(path)
@@ -124,7 +124,7 @@ def test_landscape_panels_are_the_parameter_pairs(tmp_path, saved):
     ]
     labels = [t.get_text() for t in saved[0].legends[0].get_texts()]
     assert "tuned optimum" in labels and "paper's Table 4" in labels
-    plots.landscape(
+    tuning.landscape(
         trials(["gmax1", "gmax2"]), ["gmax1", "gmax2"], None, None, "typ", tmp_path / "typ.png"
     )
     assert len([ax for ax in visible(saved[1]) if ax.get_label() != "<colorbar>"]) == 1
@@ -146,7 +146,7 @@ def test_improvements_one_panel_per_arrival_type(tmp_path, saved):
             for k in (1, 2, 3)
         ]
     )
-    path = plots.improvements(points, tmp_path / "imp.png", "scenario 1-1")
+    path = paper.improvements(points, tmp_path / "imp.png", "scenario 1-1")
     assert written(path)
     axes = visible(saved[0])
     assert [ax.get_title(loc="left") for ax in axes] == ["random arrivals", "platoon arrivals"]
@@ -182,7 +182,7 @@ def test_estimation_panels_per_rho_and_estimator(tmp_path, saved):
                     "est3_rmse_pct": 12.0,
                 }
             )
-    path = plots.estimation(pd.DataFrame(rows), pd.DataFrame(errors), tmp_path / "est.png")
+    path = cv.estimation(pd.DataFrame(rows), pd.DataFrame(errors), tmp_path / "est.png")
     assert written(path)
     axes = visible(saved[0])
     assert [ax.get_title() for ax in axes] == [
@@ -220,7 +220,7 @@ def test_penetration_sweep_lines_and_true_queue_levels(tmp_path, saved):
                 "reference": True,
             }
         )
-    path = plots.penetration_sweep(pd.DataFrame(rows), tmp_path / "sweep.png")
+    path = cv.penetration_sweep(pd.DataFrame(rows), tmp_path / "sweep.png")
     assert written(path)
     (ax,) = visible(saved[0])
     assert len(ax.containers) == 4  # per line: the sweep's error bars and the true-queue star

@@ -30,13 +30,13 @@ from tuner.report import (
     league,
     network_site,
     paper,
-    plots,
     tables,
 )
 from tuner.report import paper_values as pv
 from tuner.report.csvfile import write_csv
 from tuner.report.inputs import Inputs, gather, intersection_of, profile_of
 from tuner.report.markdown import Figure
+from tuner.report.plots import cv as cv_plots
 
 # Writes a table as CSV in the report directory (when it has rows) and returns it.
 Save = Callable[[pd.DataFrame, str], pd.DataFrame]
@@ -176,7 +176,7 @@ def _cv_tables(inputs: Inputs, save: Save, out: Path, notes: Notes) -> CvTables:
     if est is not None and est.errors is not None:
         errors = save(tables.errors_vs_penetration(est.errors), "estimation_errors_vs_p.csv")
     if est is not None and est.cycles is not None and est.errors is not None:
-        path = plots.estimation(est.cycles, est.errors, out / "estimation.png")
+        path = cv_plots.estimation(est.cycles, est.errors, out / "estimation.png")
         figure = Figure(path.name, figures.CAPTIONS["estimation"])
     sweep = save(
         tables.sweep_table(inputs.results, inputs.sweep, inputs.source), "penetration_sweep.csv"

@@ -17,10 +17,12 @@ import pandas as pd
 from tuner.controllers import registry
 from tuner.report import markdown as md
 from tuner.report import paper_values as pv
-from tuner.report import plots
 from tuner.report.inputs import Inputs, ScenarioRuns, StudyData
 from tuner.report.labels import CONTROLLER_NAMES, PARAMS, SHORT
 from tuner.report.markdown import Figure
+from tuner.report.plots import cv as cv_plots
+from tuner.report.plots import paper as paper_plots
+from tuner.report.plots import tuning as tuning_plots
 from tuner.report.tables import demand_label, grid_simulations
 from tuner.simulation.measures import TIME_SERIES_BIN_S, Cycle
 from tuner.simulation.outcome import Evaluation
@@ -231,7 +233,7 @@ def _scenario_figures(
     )
     title = f"Scenario {case.label}" if paper else f"{case.profile}, base demand"
     plural = "s" if len(seeds) > 1 else ""
-    plots.time_series(
+    paper_plots.time_series(
         mean_time_series(case.runs, TIME_SERIES_BIN_S),
         f"{title}, {case.arrivals} arrivals: mean of {len(seeds)} seed{plural} per 5-minute bin",
         out / names[0],
@@ -252,7 +254,7 @@ def _scenario_figures(
             f"{seeds[0]} has no complete cycle."
         )
         return
-    plots.green_times(
+    paper_plots.green_times(
         cycles,
         f"{title}, {case.arrivals} arrivals, seed {seeds[0]}: green times and cycle lengths",
         out / names[1],
@@ -304,7 +306,7 @@ def draw(
         }
         for d in inputs.studies
     ]
-    plots.convergence(panels, out / "tuning_convergence.png", reference=legend)
+    tuning_plots.convergence(panels, out / "tuning_convergence.png", reference=legend)
     costs = [
         f"{d.study.name} {grid_simulations(d.study):,}"
         for d in inputs.studies
@@ -316,7 +318,7 @@ def draw(
     figures["tuning"].append(Figure("tuning_convergence.png", caption))
     for data in inputs.studies:
         name = f"landscape_{data.study.name}.png"
-        plots.landscape(
+        tuning_plots.landscape(
             data.trials,
             list(PARAMS[data.study.controller]),
             data.best,
@@ -332,12 +334,12 @@ def draw(
     if inputs.paper_profiles:
         points = improvement_points(scenario_tables)
         if len(points):
-            plots.improvements(points, out / "improvements_vs_paper.png", "scenario 1-1")
+            paper_plots.improvements(points, out / "improvements_vs_paper.png", "scenario 1-1")
             figures["compare"].append(Figure("improvements_vs_paper.png", CAPTIONS["compare"]))
         else:
             notes.add("Improvement comparison figure: no scenario of the paper's profiles.")
     if not sweep.empty:
-        plots.penetration_sweep(sweep_lines(sweep), out / "penetration_sweep.png")
+        cv_plots.penetration_sweep(sweep_lines(sweep), out / "penetration_sweep.png")
         estimator = ", ".join(sorted(set(sweep.loc[sweep["estimator"] != "true", "estimator"])))
         figures["sweep"].append(
             Figure(

@@ -12,8 +12,8 @@ import pandas as pd
 
 from tuner.controllers import registry
 from tuner.report import markdown as md
-from tuner.report import plots
 from tuner.report.labels import CONTROLLER_NAMES, SHORT, scenario_order
+from tuner.report.plots import ranking
 from tuner.site.demand import ARRIVALS
 from tuner.stages import statistics
 from tuner.stages.statistics import ALPHA
@@ -76,7 +76,7 @@ def standings(league: pd.DataFrame) -> pd.DataFrame:
 
 def figure(league: pd.DataFrame, out: Path) -> md.Figure:
     points = league[(league["measure"] == "delay_s") & (league["controller"] != registry.BASELINE)]
-    plots.league(
+    ranking.league(
         points[["arrivals", "scenario", "controller", "improvement_pct"]],
         CONTROLLER_NAMES,
         out / FIGURE,

@@ -25,7 +25,6 @@ from tuner.controllers import registry
 from tuner.controllers.sumo_programs import actuated_with_max_greens, make_program
 from tuner.errors import InputError
 from tuner.experiment import SITE_DEMAND, Experiment
-from tuner.report import plots
 from tuner.report.csvfile import write_csv
 from tuner.report.markdown import (
     DASH,
@@ -38,6 +37,7 @@ from tuner.report.markdown import (
     seed_range,
     table,
 )
+from tuner.report.plots import ranking
 from tuner.search.trials import best_trial, simulations_used
 from tuner.simulation.approaches import approach_names
 from tuner.simulation.measures import ApproachMeasures
@@ -303,7 +303,7 @@ def write(experiment: Experiment, storage: str | None, out: Path) -> None:
         "beside the reference's ratios (right).",
     )
     ratios = dict(zip(df["label"], df["ratio_to_program"], strict=True))
-    plots.site_delays(
+    ranking.site_delays(
         df[["label", "delay_s", "delay_s_ci_low", "delay_s_ci_high"]],
         ratios,
         reference.ratios if reference else {},
