@@ -26,7 +26,6 @@ from tuner.report import (
     cv,
     engineer,
     figures,
-    intersection,
     league,
     network_site,
     paper,
@@ -35,6 +34,9 @@ from tuner.report import (
 from tuner.report import paper_values as pv
 from tuner.report.csvfile import write_csv
 from tuner.report.inputs import Inputs, gather, intersection_of, profile_of
+from tuner.report.intersection.calibration import calibration
+from tuner.report.intersection.scenario_1_1 import scenario_1_1, scenario_1_1_section
+from tuner.report.intersection.simulator import simulator
 from tuner.report.markdown import Figure
 from tuner.report.plots import cv as cv_plots
 
@@ -263,8 +265,8 @@ def _sections(
         ]
     sections.append(peers)
     sections += [
-        intersection.simulator(inputs, paper=bool(theirs)),
-        intersection.calibration(
+        simulator(inputs, paper=bool(theirs)),
+        calibration(
             intersection_of(experiment),
             experiment.intersection_file,
             inputs.scores,
@@ -303,8 +305,8 @@ def _scenario_1_1(inputs: Inputs) -> str:
     paper_typical = inputs.paper_optimum.get("profile1", {}).get(registry.BASELINE)
     if profile is None or not paper_typical:
         return ""
-    table = intersection.scenario_1_1(inputs.results, inputs.source, inputs.cycles_1_1)
-    return intersection.scenario_1_1_section(
+    table = scenario_1_1(inputs.results, inputs.source, inputs.cycles_1_1)
+    return scenario_1_1_section(
         table,
         inputs.saturation_flow_veh_h,
         profile,
