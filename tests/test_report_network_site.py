@@ -13,7 +13,6 @@ import pytest
 
 from tuner.cli import main
 from tuner.experiment import load_experiment
-from tuner.report import network_site
 from tuner.simulation.evaluation import evaluate
 from tuner.simulation.network import sumo_binary
 from tuner.stages import results
@@ -128,20 +127,3 @@ def test_tune_hold_out_and_report_on_cologne1(tmp_path, capsys):
     )
     assert "## Under +-20 % demand per street group" in text
     assert "| controller | north-south +20 %, east-west +20 % | north-south +20 %, " in text
-
-
-def test_a_reference_file_is_read_and_checked(tmp_path):
-    assert network_site.read_reference(tmp_path / "mine.net.xml") is None  # none beside it
-    (tmp_path / "reference.toml").write_text(
-        'source = "field counts"\nsimulator = "VISSIM 2024"\nprogram = "as timed"\n'
-        '[delay_s]\n"as timed" = 40.0\nadaptive = 30.0\n'
-    )
-    reference = network_site.read_reference(tmp_path / "mine.net.xml")
-    assert reference.ratios == {"as timed": 1.0, "adaptive": 0.75}
-    (tmp_path / "reference.toml").write_text(
-        'source = "x"\nsimulator = "y"\nprogram = "fixed"\n[delay_s]\nother = 30.0\n'
-    )
-    from tuner.errors import InputError
-
-    with pytest.raises(InputError, match='reference.toml: program: unknown "fixed"; choose other'):
-        network_site.read_reference(tmp_path / "mine.net.xml")

@@ -27,7 +27,6 @@ from tuner.report import (
     engineer,
     figures,
     league,
-    network_site,
     paper,
     tables,
 )
@@ -38,6 +37,7 @@ from tuner.report.intersection.calibration import calibration
 from tuner.report.intersection.scenario_1_1 import scenario_1_1, scenario_1_1_section
 from tuner.report.intersection.simulator import simulator
 from tuner.report.markdown import Figure
+from tuner.report.network_site import build as site_report
 from tuner.report.plots import cv as cv_plots
 
 # Writes a table as CSV in the report directory (when it has rows) and returns it.
@@ -72,7 +72,7 @@ def build_report(experiment: Experiment, storage: str | None = None) -> Path:
     work.mkdir()
     try:
         if inputs is None:
-            network_site.write(experiment, storage, work)
+            site_report.write(experiment, storage, work)
         else:
             write(inputs, work)
     except BaseException:
