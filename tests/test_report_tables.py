@@ -8,9 +8,11 @@ import pytest
 from report_fakes import PAPER_SCENARIOS, read
 
 from tuner.report import paper_values as pv
-from tuner.report import tables
 from tuner.report.build import build_report
 from tuner.report.inputs import gather
+from tuner.report.tables.comparison import comparison, demand_text
+from tuner.report.tables.cv import sweep_table
+from tuner.report.tables.tuning import stale_studies, timing_sheet, tuned_vs_paper
 
 
 def test_tables_have_the_papers_rows_and_columns(fake):
@@ -105,7 +107,7 @@ def test_timing_sheet_has_each_parameter_with_its_unit_and_the_shared_timing(fak
     experiment = fake(profiles=("own",))
     inputs = gather(experiment)
     by_name = {d.study.name: d for d in inputs.studies}
-    sheet = tables.timing_sheet(experiment.studies, by_name, experiment.intersection.timing)
+    sheet = timing_sheet(experiment.studies, by_name, experiment.intersection.timing)
     rows = {(r.controller, r.parameter): r for r in sheet.itertuples(index=False)}
     best = {d.study.controller: d.best for d in inputs.studies}
     assert rows[("typical", "gmax1")].value == f"{best['typical']['gmax1']:.0f}"
@@ -135,7 +137,7 @@ def test_timing_sheet_takes_units_and_meanings_from_the_registry(fake):
         )
         best = {p.name: p.search_range[0] + 0.25 for p in controller.parameters}
         by_name[name] = SimpleNamespace(best=best)
-    sheet = tables.timing_sheet(studies, by_name, timing)
+    sheet = timing_sheet(studies, by_name, timing)
     rows = {(r.controller, r.parameter): r for r in sheet.itertuples(index=False)}
     for name, controller in registry.CONTROLLERS.items():
         for p in controller.parameters:
@@ -150,7 +152,7 @@ def test_timing_sheet_takes_units_and_meanings_from_the_registry(fake):
 def test_comparison_has_every_demand_level_and_arrival_type(fake):
     experiment = fake(profiles=("own",))
     inputs = gather(experiment)
-    table = tables.comparison(inputs.results, "best")
+    table = comparison(inputs.results, "best")
     assert list(table["demand"]) == [
         d
         for d in (
@@ -173,12 +175,12 @@ def test_comparison_has_every_demand_level_and_arrival_type(fake):
 
 
 def test_demand_text():
-    assert tables.demand_text(1.0, 1.0) == "base"
-    assert tables.demand_text(1.1, 0.9) == "major +10 %, minor -10 %"
+    assert demand_text(1.0, 1.0) == "base"
+    assert demand_text(1.1, 0.9) == "major +10 %, minor -10 %"
 
 
 def test_sweep_table_of_no_runs_is_empty():
-    assert tables.sweep_table(pd.DataFrame(), pd.DataFrame(), "best").empty
+    assert sweep_table(pd.DataFrame(), pd.DataFrame(), "best").empty
 
 
 def test_studies_tuned_after_their_robustness_runs_are_stale(fake, monkeypatch):
@@ -190,10 +192,8 @@ def test_studies_tuned_after_their_robustness_runs_are_stale(fake, monkeypatch):
     results.loc[moved, "params"] = '{"beta": 9.0, "lb1": 10, "lb2": 5}'
     monkeypatch.setattr(results_db, "load_results", lambda e: results.copy())
     inputs = gather(experiment)
-    assert tables.stale_studies(inputs.studies, inputs.results, {"main-and-5th"}) == [
-        "main-and-5th-ql"
-    ]
-    assert tables.stale_studies(inputs.studies, inputs.results, {"profile1"}) == []
+    assert stale_studies(inputs.studies, inputs.results, {"main-and-5th"}) == ["main-and-5th-ql"]
+    assert stale_studies(inputs.studies, inputs.results, {"profile1"}) == []
     text = build_report(experiment).read_text()
     assert "Note: main-and-5th-ql was tuned further after its held-out runs" in text
     assert "Note: the robustness results for" not in text  # profile1's are current
@@ -225,7 +225,7 @@ def test_tuned_vs_paper_tests_equivalence_within_the_margin():
                         "delay_s": value,
                     }
                 )
-    table = tables.tuned_vs_paper(pd.DataFrame(rows)).set_index("controller")
+    table = tuned_vs_paper(pd.DataFrame(rows)).set_index("controller")
     typical = table.loc["typical"]
     assert typical["margin_s"] == pytest.approx(0.2) and typical["reference_mean"] == 10.0
     assert (typical["eq_ci_low"], typical["eq_ci_high"]) == pytest.approx(

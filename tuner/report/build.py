@@ -28,7 +28,6 @@ from tuner.report import (
     figures,
     league,
     paper,
-    tables,
 )
 from tuner.report import paper_values as pv
 from tuner.report.csvfile import write_csv
@@ -39,6 +38,9 @@ from tuner.report.intersection.simulator import simulator
 from tuner.report.markdown import Figure
 from tuner.report.network_site import build as site_report
 from tuner.report.plots import cv as cv_plots
+from tuner.report.tables.comparison import comparison, max_outs_table, scenario_table, table8
+from tuner.report.tables.cv import errors_vs_penetration, sweep_table, table3
+from tuner.report.tables.tuning import table4, timing_sheet, tuned_vs_paper
 
 # Writes a table as CSV in the report directory (when it has rows) and returns it.
 Save = Callable[[pd.DataFrame, str], pd.DataFrame]
@@ -137,17 +139,17 @@ def _paper_tables(inputs: Inputs, save: Save, notes: Notes) -> PaperTables:
     scenario_tables: dict[str, pd.DataFrame] = {}
     for arrivals in pv.ARRIVAL_TYPES:
         number, name = paper.ARRIVAL_TABLES[arrivals]
-        table = save(tables.scenario_table(results, arrivals, source), f"{name}.csv")
+        table = save(scenario_table(results, arrivals, source), f"{name}.csv")
         if table.empty:
             notes.add(f"{number}: no {arrivals}-arrival results.")
         else:
             scenario_tables[arrivals] = table
     return PaperTables(
-        save(tables.table4(studies, by_name, results), "table4_optimum.csv"),
-        save(tables.tuned_vs_paper(results), "table4_tuned_vs_paper.csv"),
+        save(table4(studies, by_name, results), "table4_optimum.csv"),
+        save(tuned_vs_paper(results), "table4_tuned_vs_paper.csv"),
         scenario_tables,
-        save(tables.table8(results, source), "table8_average.csv"),
-        save(tables.max_outs_table(results, source), "max_outs.csv"),
+        save(table8(results, source), "table8_average.csv"),
+        save(max_outs_table(results, source), "max_outs.csv"),
     )
 
 
@@ -156,17 +158,17 @@ def _own_tables(inputs: Inputs, save: Save) -> OwnTables:
     results = inputs.results[inputs.results["profile"].isin(profiles)]
     studies = [s for s in experiment.studies if profile_of(s).name in profiles]
     by_name = {d.study.name: d for d in inputs.studies}
-    t4 = tables.table4(studies, by_name, results)
+    t4 = table4(studies, by_name, results)
     if len(t4):
         t4["source"] = t4["source"].replace({"paper": "reference"})
     return OwnTables(
         save(
-            tables.timing_sheet(studies, by_name, experiment.intersection.timing),
+            timing_sheet(studies, by_name, experiment.intersection.timing),
             "timing_sheet.csv",
         ),
         save(t4, "tuning.csv"),
-        save(tables.tuned_vs_paper(results), "tuned_vs_reference.csv"),
-        save(tables.comparison(results, inputs.source), "controllers.csv"),
+        save(tuned_vs_paper(results), "tuned_vs_reference.csv"),
+        save(comparison(results, inputs.source), "controllers.csv"),
     )
 
 
@@ -174,15 +176,13 @@ def _cv_tables(inputs: Inputs, save: Save, out: Path, notes: Notes) -> CvTables:
     experiment, est = inputs.experiment, inputs.estimation
     t3 = errors = figure = None
     if est is not None and est.table3 is not None:
-        t3 = save(tables.table3(est.table3), "table3_estimators.csv")
+        t3 = save(table3(est.table3), "table3_estimators.csv")
     if est is not None and est.errors is not None:
-        errors = save(tables.errors_vs_penetration(est.errors), "estimation_errors_vs_p.csv")
+        errors = save(errors_vs_penetration(est.errors), "estimation_errors_vs_p.csv")
     if est is not None and est.cycles is not None and est.errors is not None:
         path = cv_plots.estimation(est.cycles, est.errors, out / "estimation.png")
         figure = Figure(path.name, figures.CAPTIONS["estimation"])
-    sweep = save(
-        tables.sweep_table(inputs.results, inputs.sweep, inputs.source), "penetration_sweep.csv"
-    )
+    sweep = save(sweep_table(inputs.results, inputs.sweep, inputs.source), "penetration_sweep.csv")
     if sweep.empty and experiment.robustness.penetration_rates and inputs.sweep_scenarios:
         notes.add(
             "Penetration sweep: no sweep runs stored; run `tuner robustness "

@@ -193,8 +193,8 @@ def section(
     sweep: pd.DataFrame,
     sweep_figure: Figure | None,
 ) -> str:
-    """`t3`, `errors`: tuner.report.tables.table3 and errors_vs_penetration (None when
-    absent); `sweep`: tables.sweep_table; the figures as tuner.report.markdown.Figure."""
+    """`t3`, `errors`: tuner.report.tables.cv.table3 and errors_vs_penetration (None when
+    absent); `sweep`: tables.cv.sweep_table; the figures as tuner.report.markdown.Figure."""
     lines = ["## Queue lengths from connected vehicles", ""]
     if inputs.estimation is not None:
         lines += [

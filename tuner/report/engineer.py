@@ -14,9 +14,9 @@ from tuner.experiment import Experiment
 from tuner.paths import shown
 from tuner.report import markdown as md
 from tuner.report import paper_values as pv
-from tuner.report import tables
 from tuner.report.inputs import Inputs, profile_of
 from tuner.report.labels import CONTROLLER_NAMES, SHORT
+from tuner.report.tables.tuning import stale_studies, untuned_studies
 from tuner.stages.statistics import ALPHA
 
 # The timing sheet's rows: each controller's, then the intersection's ("both").
@@ -115,7 +115,7 @@ def timing_sheet(
     inputs: Inputs, sheet: pd.DataFrame, t4: pd.DataFrame, vs_ref: pd.DataFrame
 ) -> str:
     """The recommended parameters of each controller with units, the intersection's
-    own timing, and how each was found (`t4`: tables.table4 for these profiles)."""
+    own timing, and how each was found (`t4`: tables.tuning.table4 for these profiles)."""
     experiment = inputs.experiment
     lines = [
         "## Recommended timing",
@@ -199,14 +199,14 @@ def timing_sheet(
         ]
         lines.append(md.tuned_minus(vs_ref, CONTROLLER_NAMES, "reference"))
     profiles = set(t4["profile"])
-    stale = tables.stale_studies(inputs.studies, inputs.results, profiles)
+    stale = stale_studies(inputs.studies, inputs.results, profiles)
     if stale:
         lines += [
             "",
             f"Note: {', '.join(stale)} was tuned further after its held-out runs; "
             "rerun `tuner robustness` to test its current best.",
         ]
-    missing = tables.untuned_studies(experiment.studies, inputs.studies, profiles)
+    missing = untuned_studies(experiment.studies, inputs.studies, profiles)
     if missing:
         lines += ["", f"Not tuned yet: {', '.join(missing)}; run `tuner tune`."]
     return "\n".join(lines)

@@ -23,7 +23,8 @@ from tuner.report.markdown import Figure
 from tuner.report.plots import cv as cv_plots
 from tuner.report.plots import paper as paper_plots
 from tuner.report.plots import tuning as tuning_plots
-from tuner.report.tables import demand_label, grid_simulations
+from tuner.report.tables.comparison import demand_label
+from tuner.report.tables.tuning import grid_simulations
 from tuner.simulation.measures import TIME_SERIES_BIN_S, Cycle
 from tuner.simulation.outcome import Evaluation
 

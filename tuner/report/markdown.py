@@ -124,7 +124,7 @@ def seeds_used(experiment: Experiment, results: pd.DataFrame) -> str:
 
 def tuned_minus(differences: pd.DataFrame, names: Mapping[str, str], reference: str) -> str:
     """The held-out delay of each tuned optimum minus its `reference`'s ("paper",
-    "reference"), paired by seed: a table of `tables.tuned_vs_paper` rows."""
+    "reference"), paired by seed: a table of `tables.tuning.tuned_vs_paper` rows."""
     rows = [
         [
             r.profile,

@@ -13,10 +13,10 @@ from tuner.experiment import Experiment
 from tuner.paths import shown
 from tuner.report import markdown as md
 from tuner.report import paper_values as pv
-from tuner.report import tables
 from tuner.report.claims import Claim
 from tuner.report.inputs import Inputs, profile_of
 from tuner.report.labels import CONTROLLER_NAMES, PAPER_PROFILES, SHORT
+from tuner.report.tables.tuning import stale_studies, untuned_studies
 from tuner.stages.statistics import ALPHA
 
 ARRIVAL_TABLES = {"random": ("Table 5", "table5_random"), "platoon": ("Table 6", "table6_platoon")}
@@ -138,7 +138,7 @@ def summary(
 def tuning_notes(inputs: Inputs, profiles: Collection[str]) -> list[str]:
     """Stale robustness runs and untuned studies of these profiles, said."""
     lines = []
-    stale = tables.stale_studies(inputs.studies, inputs.results, profiles)
+    stale = stale_studies(inputs.studies, inputs.results, profiles)
     if stale:
         lines += [
             "",
@@ -146,7 +146,7 @@ def tuning_notes(inputs: Inputs, profiles: Collection[str]) -> list[str]:
             "parameters other than the study's current best trial (the study was tuned "
             "further afterwards); rerun `tuner robustness` to refresh them.",
         ]
-    missing = tables.untuned_studies(inputs.experiment.studies, inputs.studies, profiles)
+    missing = untuned_studies(inputs.experiment.studies, inputs.studies, profiles)
     if missing:
         lines += ["", f"Not tuned yet: {', '.join(missing)} (only the paper's row is shown)."]
     return lines
