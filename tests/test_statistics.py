@@ -1,18 +1,17 @@
-"""tuner.stages.statistics on a small hand-made table, every expected value worked by hand."""
+"""tuner.stages.statistics and the tables of tuner.stages.comparison_tables on a small
+hand-made table, every expected value worked by hand."""
 
 import math
 
 import pandas as pd
 import pytest
 
-from tuner.stages import statistics
+from tuner.stages import comparison_tables
+from tuner.stages.comparison_tables import average_improvements, comparison_table, max_outs
 from tuner.stages.statistics import (
-    average_improvements,
-    comparison_table,
     equivalence,
     holm,
     improvement_pct,
-    max_outs,
     paired_comparison,
     paired_differences,
     wilcoxon_p,
@@ -300,7 +299,7 @@ def sweep_tables():
 
 
 def test_penetration_sweep_by_hand():
-    from tuner.stages.statistics import penetration_sweep
+    from tuner.stages.comparison_tables import penetration_sweep
 
     main, sweep = sweep_tables()
     result = penetration_sweep(main, sweep, ("delay_s", "stops"), **ARMS)
@@ -443,7 +442,9 @@ def test_league_table_by_hand():
                         "delay_s": float(value),
                     }
                 )
-    league = statistics.league_table(pd.DataFrame(rows), measures=("delay_s",), baseline="typical")
+    league = comparison_tables.league_table(
+        pd.DataFrame(rows), measures=("delay_s",), baseline="typical"
+    )
     by = league.set_index("controller")
     assert by["rank"].to_dict() == {"typical": 2, "ql": 1, "webster": 3}
     assert by["n"].to_dict() == {"typical": 3, "ql": 3, "webster": 2}
@@ -474,7 +475,7 @@ def test_a_seed_run_twice_is_refused_naming_the_keys_even_with_different_values(
     with pytest.raises(ValueError) as paired:
         paired_differences(df, "delay_s", **ARMS)
     with pytest.raises(ValueError) as league:
-        statistics.league_table(df, measures=("delay_s",), baseline="typical")
+        comparison_tables.league_table(df, measures=("delay_s",), baseline="typical")
     assert str(paired.value) == str(league.value) == message
 
 
@@ -535,7 +536,8 @@ def test_one_pair_and_no_common_seed_give_nan_without_warnings(table, recwarn):
         ]
     )
     webster = get(
-        statistics.league_table(df, measures=("delay_s",), baseline="typical"), controller="webster"
+        comparison_tables.league_table(df, measures=("delay_s",), baseline="typical"),
+        controller="webster",
     )
     assert webster.n == 1 and webster.n_pairs == 0
     assert math.isnan(webster.baseline_mean) and math.isnan(webster.diff_mean)
@@ -551,7 +553,7 @@ def test_a_group_key_left_empty_is_a_group_of_its_own():
     df["max_outs"] = 3
     assert list(paired_comparison(df, "delay_s", **ARMS)["n"]) == [2, 2]
     assert len(max_outs(df, **ARMS)) == 2
-    league = statistics.league_table(df, measures=("delay_s",), baseline="typical")
+    league = comparison_tables.league_table(df, measures=("delay_s",), baseline="typical")
     assert len(league) == 4 and list(league["rank"]) == [1, 2, 1, 2]  # ql, typical
 
 
@@ -572,7 +574,7 @@ def test_no_pairs_give_empty_tables_with_their_columns():
         "min_pct",
         "max_pct",
     ]
-    league = statistics.league_table(
+    league = comparison_tables.league_table(
         df.assign(controller="ql"), measures=("delay_s",), baseline="typical"
     )
     assert league.empty and list(league.columns) == [
@@ -665,7 +667,9 @@ def test_league_table_goes_on_past_a_controller_absent_from_a_group():
                 }
                 for s in (1, 2)
             ]
-    league = statistics.league_table(pd.DataFrame(data), measures=("delay_s",), baseline="typical")
+    league = comparison_tables.league_table(
+        pd.DataFrame(data), measures=("delay_s",), baseline="typical"
+    )
     assert list(zip(league["scenario"], league["controller"], league["rank"])) == [
         ("1-1", "max_pressure", 1),
         ("1-1", "ql", 2),
@@ -677,7 +681,7 @@ def test_league_table_goes_on_past_a_controller_absent_from_a_group():
 
 
 def test_penetration_sweep_columns_empty_or_not():
-    from tuner.stages.statistics import penetration_sweep
+    from tuner.stages.comparison_tables import penetration_sweep
 
     main, sweep = sweep_tables()
     columns = [
@@ -716,7 +720,7 @@ def test_penetration_sweep_columns_empty_or_not():
 
 def test_penetration_sweep_pairs_on_the_keys_both_tables_have():
     """The main stage without params_source: the sweep's is ignored, the numbers stand."""
-    from tuner.stages.statistics import penetration_sweep
+    from tuner.stages.comparison_tables import penetration_sweep
 
     main, sweep = sweep_tables()
     result = penetration_sweep(main.drop(columns="params_source"), sweep, ("delay_s",), **ARMS)
@@ -725,7 +729,7 @@ def test_penetration_sweep_pairs_on_the_keys_both_tables_have():
 
 
 def test_penetration_sweep_puts_the_reference_last_whatever_the_estimators_name():
-    from tuner.stages.statistics import penetration_sweep
+    from tuner.stages.comparison_tables import penetration_sweep
 
     main, sweep = sweep_tables()
     result = penetration_sweep(main, sweep.assign(estimator="window"), ("delay_s",), **ARMS)

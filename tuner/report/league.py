@@ -15,7 +15,7 @@ from tuner.report import markdown as md
 from tuner.report import plots
 from tuner.report.labels import CONTROLLER_NAMES, SHORT, scenario_order
 from tuner.site.demand import ARRIVALS
-from tuner.stages import statistics
+from tuner.stages import comparison_tables
 from tuner.stages.statistics import ALPHA
 from tuner.vocabulary import PAPER_MEASURES
 
@@ -28,11 +28,11 @@ def wanted(results: pd.DataFrame) -> bool:
 
 
 def table(results: pd.DataFrame, source: str) -> pd.DataFrame:
-    """`statistics.league_table` of the stage's main parameters, street overall,
+    """`comparison_tables.league_table` of the stage's main parameters, street overall,
     rows by profile, scenario, arrivals, measure and rank."""
     df = results[(results["params_source"] == source) & (results["street"] == "overall")]
     df = df.drop(columns=["major_scale", "minor_scale", "params"], errors="ignore")
-    league = statistics.league_table(df, PAPER_MEASURES, baseline=registry.BASELINE)
+    league = comparison_tables.league_table(df, PAPER_MEASURES, baseline=registry.BASELINE)
     if league.empty:
         return league
     league["_order"] = league["scenario"].map(scenario_order)

@@ -44,7 +44,7 @@ from tuner.simulation.measures import ApproachMeasures
 from tuner.simulation.network import program_additional, site_signal, sumo_version
 from tuner.simulation.outcome import Evaluation
 from tuner.site.network_site import NetworkSite
-from tuner.stages import results, statistics
+from tuner.stages import comparison_tables, results, statistics
 from tuner.stages.tuning import load_study
 from tuner.vocabulary import SITE_SCENARIO
 
@@ -97,7 +97,7 @@ def site_table(
     of its delay to the network's program's, and its study's tuning cost; `runs`
     are the stage's results (`results.load_results`)."""
     runs = runs[(runs["street"] == "overall") & (runs["scenario"] == SITE_SCENARIO)]
-    league = statistics.league_table(runs, MEASURES, baseline=registry.BASELINE)
+    league = comparison_tables.league_table(runs, MEASURES, baseline=registry.BASELINE)
     rows = []
     for controller in experiment.robustness.controllers:
         mine = league[league["controller"] == controller].set_index("measure")
@@ -139,7 +139,7 @@ def perturbed_table(runs: pd.DataFrame) -> pd.DataFrame:
     runs = runs[(runs["street"] == "overall") & (runs["scenario"] != SITE_SCENARIO)]
     if runs.empty:
         return pd.DataFrame()
-    league = statistics.league_table(runs, ("delay_s",), baseline=registry.BASELINE)
+    league = comparison_tables.league_table(runs, ("delay_s",), baseline=registry.BASELINE)
     league["label"] = [registry.label(c) for c in league["controller"]]
     return league[
         [

@@ -28,7 +28,7 @@ from tuner.report.labels import (
     scenario_order,
 )
 from tuner.site.intersection import Timing
-from tuner.stages import statistics
+from tuner.stages import comparison_tables, statistics
 from tuner.vocabulary import is_base
 
 ARRIVALS_ORDER = {"random": 0, "platoon": 1}
@@ -199,7 +199,7 @@ def scenario_table(results: pd.DataFrame, arrivals: str, source: str) -> pd.Data
     ]
     if df.empty:
         return pd.DataFrame()
-    long = statistics.comparison_table(
+    long = comparison_tables.comparison_table(
         df, pv.MEASURES, baseline=registry.BASELINE, challenger=registry.CHALLENGER
     )
     rows = []
@@ -246,7 +246,7 @@ def comparison(results: pd.DataFrame, source: str) -> pd.DataFrame:
     df = results[(results["street"] == "overall") & (results["params_source"] == source)]
     if df.empty:
         return pd.DataFrame()
-    long = statistics.comparison_table(
+    long = comparison_tables.comparison_table(
         df, pv.MEASURES, baseline=registry.BASELINE, challenger=registry.CHALLENGER
     )
     rows = []
@@ -331,7 +331,7 @@ def table8(results: pd.DataFrame, source: str) -> pd.DataFrame:
     df = results[(results["params_source"] == source) & ~results["scenario"].map(is_base)]
     if df.empty:
         return pd.DataFrame()
-    avg = statistics.average_improvements(
+    avg = comparison_tables.average_improvements(
         df, pv.MEASURES, baseline=registry.BASELINE, challenger=registry.CHALLENGER
     )
     rows = []
@@ -365,7 +365,9 @@ def max_outs_table(results: pd.DataFrame, source: str) -> pd.DataFrame:
     if wanted.empty:
         return pd.DataFrame()
     rows = []
-    means = statistics.max_outs(wanted, baseline=registry.BASELINE, challenger=registry.CHALLENGER)
+    means = comparison_tables.max_outs(
+        wanted, baseline=registry.BASELINE, challenger=registry.CHALLENGER
+    )
     for r in means.itertuples(index=False):
         key = paper_key(r.profile, r.scenario)
         assert key is not None  # `wanted` holds the paper's scenarios only
@@ -439,7 +441,7 @@ def sweep_table(results: pd.DataFrame, sweep: pd.DataFrame, source: str) -> pd.D
     if sweep.empty:
         return pd.DataFrame()
     main = results[results["params_source"] == source]
-    long = statistics.penetration_sweep(
+    long = comparison_tables.penetration_sweep(
         main, sweep, pv.MEASURES, baseline=registry.BASELINE, challenger=registry.CHALLENGER
     )
     keys = ["profile", "scenario", "arrivals", "estimator", "penetration"]

@@ -661,11 +661,9 @@ def _command(args: argparse.Namespace) -> None:
 def _print_league(experiment: Experiment) -> None:
     """Every controller's mean delay on the held-out seeds, and how much better than
     the baseline's (paired by seed: the delay saved, its 95 % CI, Holm-adjusted p)."""
-    from tuner.stages import statistics
+    from tuner.stages.comparison_tables import league_table
 
-    table = statistics.league_table(
-        results.load_results(experiment), ("delay_s",), baseline=registry.BASELINE
-    )
+    table = league_table(results.load_results(experiment), ("delay_s",), baseline=registry.BASELINE)
     table = table[table["street"] == "overall"].sort_values("mean")
     print(
         f"{'controller':18}{'n':>4}{'delay s/veh':>13}{'better %':>14}"
@@ -685,11 +683,12 @@ def _print_league(experiment: Experiment) -> None:
 
 
 def _print_overview(experiment: Experiment) -> None:
-    from tuner.stages import statistics
+    from tuner.stages.comparison_tables import penetration_sweep
+    from tuner.stages.statistics import paired_comparison
 
     arms = {"baseline": registry.BASELINE, "challenger": registry.CHALLENGER}
     baseline_s, challenger_s = (f"{name} s" for name in arms.values())
-    table = statistics.paired_comparison(results.load_results(experiment), "delay_s", **arms)
+    table = paired_comparison(results.load_results(experiment), "delay_s", **arms)
     table = table[table["street"] == "overall"]
     print(
         f"{'scenario':9}{'arrivals':9}{'params':7}{'n':>4}{baseline_s:>11}{challenger_s:>9}"
@@ -705,9 +704,7 @@ def _print_overview(experiment: Experiment) -> None:
     sweep = results.load_sweep(experiment)
     if sweep.empty:
         return
-    table = statistics.penetration_sweep(
-        results.load_results(experiment), sweep, ("delay_s",), **arms
-    )
+    table = penetration_sweep(results.load_results(experiment), sweep, ("delay_s",), **arms)
     print(
         f"\npenetration sweep: QL-B from {', '.join(sorted(set(sweep['estimator'])))} "
         "estimates against typical, delay, overall"
