@@ -16,7 +16,7 @@ import time
 from pathlib import Path
 
 from tuner.experiment import load_experiment
-from tuner.stages.robustness import plan
+from tuner.stages.robustness_plan import plan
 
 ROOT = Path(__file__).resolve().parents[1]
 SUBSET = """name = "bench"

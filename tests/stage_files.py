@@ -11,7 +11,7 @@ from pathlib import Path
 from tuner import cli
 from tuner import experiment as experiments
 from tuner.stages import results
-from tuner.stages.robustness import plan
+from tuner.stages.robustness_plan import plan
 
 TYPICAL_SPACE = "{ gmax1 = [20, 120, 1], gmax2 = [5, 60, 1] }"
 QL_SPACE = "{ beta = [0.5, 8.0], lb1 = [10, 120, 1], lb2 = [5, 60, 1] }"

@@ -17,7 +17,8 @@ from tests.processes import wait_for
 from tests.stage_files import assert_exactly_once, load_experiment, write_experiment
 from tuner import cli
 from tuner.stages import cluster, results
-from tuner.stages.robustness import plan, run_robustness
+from tuner.stages.robustness import run_robustness
+from tuner.stages.robustness_plan import plan
 
 pytestmark = pytest.mark.sumo
 

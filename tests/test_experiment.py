@@ -14,7 +14,7 @@ from tuner.controllers import registry
 from tuner.errors import InputError
 from tuner.experiment import Estimation, load_experiment
 from tuner.site.intersection import INTERSECTIONS_DIR
-from tuner.stages import results, robustness, tuning
+from tuner.stages import results, robustness_plan, tuning
 
 STUDIES = "\n".join(
     f'[[study]]\nprofile = "profile1"\ncontroller = "{c}"\n' for c in ("typical", "ql")
@@ -133,7 +133,7 @@ def test_the_root_is_no_part_of_any_identity(tmp_path, write_experiment):
     path = write_experiment(studies=STUDIES)
     (tmp_path / "elsewhere").mkdir()
     here, there = load_experiment(path), load_experiment(path, root=tmp_path / "elsewhere")
-    assert robustness._config(here) == robustness._config(there)
+    assert robustness_plan.config(here) == robustness_plan.config(there)
     for a, b in zip(here.studies, there.studies):
         config = tuning.ControllerSearch(here, a).config()
         assert config == tuning.ControllerSearch(there, b).config()
@@ -636,7 +636,7 @@ def test_a_network_site_stage_runs_its_held_out_seeds_at_its_own_demand(tmp_path
     assert rob.arrivals == ("site",) and rob.penetration_rates == ()
     assert experiment.demands == ("cologne1",) and experiment.profile("cologne1") is None
     frozen = {"cologne1": {"best": {"typical": {"gmax1": 30}, "fixed": {}}}}
-    runs = robustness.plan(experiment, frozen=frozen)
+    runs = robustness_plan.plan(experiment, frozen=frozen)
     assert [(r.profile, r.scenario, r.arrivals, r.controller, r.seed) for r in runs] == [
         ("cologne1", "own", "site", controller, seed)
         for seed in (500, 501, 502)
@@ -646,7 +646,7 @@ def test_a_network_site_stage_runs_its_held_out_seeds_at_its_own_demand(tmp_path
     path.write_text(
         path.read_text().replace("[robustness]\n", "[robustness]\nperturbation = 0.25\n")
     )
-    runs = robustness.plan(load_experiment(path), frozen=frozen, seeds=1)
+    runs = robustness_plan.plan(load_experiment(path), frozen=frozen, seeds=1)
     assert [(r.scenario, r.major_scale, r.minor_scale) for r in runs[::2]] == [
         ("own", 1.0, 1.0),
         ("own-1", 1.25, 1.25),

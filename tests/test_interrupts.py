@@ -38,7 +38,8 @@ from tests.stage_files import (
 from tuner.errors import workers_ignore_ctrl_c
 from tuner.simulation.saturation import saturation_flow_veh_h
 from tuner.stages import estimation, results
-from tuner.stages.robustness import is_complete, plan
+from tuner.stages.robustness import is_complete
+from tuner.stages.robustness_plan import plan
 
 # Ctrl-C must reach the tuner started here even when this test process inherited
 # SIGINT ignored (a background job, nohup): an ignored signal stays ignored in children.

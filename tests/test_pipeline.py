@@ -82,7 +82,7 @@ def test_run_on_many_machines_waits_for_a_trial_running_elsewhere(
     import threading
 
     from tuner.experiment import load_experiment
-    from tuner.stages import results, robustness, tuning
+    from tuner.stages import results, robustness, robustness_plan, tuning
 
     monkeypatch.setenv("TUNER_HEARTBEAT_S", "1")
     path = write_experiment(
@@ -141,6 +141,6 @@ def test_run_on_many_machines_waits_for_a_trial_running_elsewhere(
     assert (tmp_path / "reports" / "many" / "report.md").is_file()
     assert not (tmp_path / "studies").exists()  # the studies are in PostgreSQL only
     assert tuning.is_complete(experiment, typical, postgres_url)
-    frozen = robustness.frozen_params(experiment, "best", postgres_url)
+    frozen = robustness_plan.frozen_params(experiment, "best", postgres_url)
     assert json.loads(results.read_meta(results.results_path(experiment))["frozen"]) == frozen
     assert robustness.is_complete(experiment, "best", postgres_url)

@@ -18,7 +18,7 @@ from tuner.simulation.estimators import QueueSource
 from tuner.simulation.measures import Cycle, CycleGreen, StreetMeasures, TimeSeriesBin
 from tuner.simulation.outcome import Evaluation
 from tuner.site.intersection import INTERSECTIONS_DIR
-from tuner.stages import results, robustness
+from tuner.stages import results, robustness, robustness_plan
 from tuner.stages.results import Run
 from tuner.vocabulary import RUN_MEASURES, STREET_ROWS
 
@@ -64,13 +64,13 @@ def made_up_details(run: Run) -> Evaluation:
 def store(experiment, params="paper", saturation=True, config=None) -> Path:
     """The stage's database for every planned run, written as the stage writes it
     (`config`: another identity record than the stage's)."""
-    frozen = robustness.frozen_params(experiment, params)
-    config = config or robustness._config(experiment)
+    frozen = robustness_plan.frozen_params(experiment, params)
+    config = config or robustness_plan.config(experiment)
     path = results.results_path(experiment)
     initialised = results.check_identity(path, experiment.name, config, frozen)
     conn = results.open_for_writing(path, experiment.name, config, frozen, initialised)
     try:
-        for run in robustness.plan(experiment, params, None, frozen):
+        for run in robustness_plan.plan(experiment, params, None, frozen):
             results.save(conn, run, made_up_details(run), 1.0, 1.0)
         if saturation:
             results.save_saturation_flow(conn, SATURATION)
@@ -86,7 +86,7 @@ def experiment(tmp_path):
 
 def test_what_is_saved_is_what_is_read(experiment):
     store(experiment)
-    runs = robustness.plan(experiment, "paper")
+    runs = robustness_plan.plan(experiment, "paper")
     df = results.load_results(experiment)
     assert list(df.columns) == list(results.COLUMNS)
     assert len(df) == 3 * len(runs) == 3 * 20
@@ -112,11 +112,11 @@ def test_what_is_saved_is_what_is_read(experiment):
 
 
 def test_a_run_is_saved_once_and_done_lists_it(experiment):
-    run = robustness.plan(experiment, "paper")[0]
-    frozen = robustness.frozen_params(experiment, "paper")
+    run = robustness_plan.plan(experiment, "paper")[0]
+    frozen = robustness_plan.frozen_params(experiment, "paper")
     path = results.results_path(experiment)
     conn = results.open_for_writing(
-        path, experiment.name, robustness._config(experiment), frozen, initialised=False
+        path, experiment.name, robustness_plan.config(experiment), frozen, initialised=False
     )
     try:
         assert results.done(conn) == set()
@@ -131,7 +131,7 @@ def test_a_run_is_saved_once_and_done_lists_it(experiment):
 
 def test_saved_twin_is_the_same_simulation_under_another_params_source(experiment):
     store(experiment)
-    paper = robustness.plan(experiment, "paper")[0]
+    paper = robustness_plan.plan(experiment, "paper")[0]
     conn = results.connect(experiment)
     try:
         tuned_same = Run(**{**paper.__dict__, "params_source": "best"})
@@ -145,8 +145,8 @@ def test_saved_twin_is_the_same_simulation_under_another_params_source(experimen
 def test_reopening_with_the_same_parameters_leaves_the_file_byte_identical(experiment):
     path = store(experiment)
     before = fingerprint(path)[0]
-    frozen = robustness.frozen_params(experiment, "paper")
-    config = robustness._config(experiment)
+    frozen = robustness_plan.frozen_params(experiment, "paper")
+    config = robustness_plan.config(experiment)
     assert results.check_identity(path, experiment.name, config, frozen)
     results.open_for_writing(path, experiment.name, config, frozen, True).close()
     assert fingerprint(path)[0] == before
@@ -154,11 +154,11 @@ def test_reopening_with_the_same_parameters_leaves_the_file_byte_identical(exper
 
 def test_other_parameters_for_a_stored_source_are_refused_naming_the_file(experiment):
     path = store(experiment)
-    frozen = robustness.frozen_params(experiment, "paper")
+    frozen = robustness_plan.frozen_params(experiment, "paper")
     frozen["profile1"]["paper"]["ql"] = {**frozen["profile1"]["paper"]["ql"], "lb1": 99}
     refused = rf"^{re.escape(shown(path))}: holds profile1 runs with other paper parameters \(ql "
     with pytest.raises(InputError, match=refused + ".*'lb1': 99"):
-        results.check_identity(path, experiment.name, robustness._config(experiment), frozen)
+        results.check_identity(path, experiment.name, robustness_plan.config(experiment), frozen)
 
 
 def test_eq2_queue_index_is_in_the_identity_only_when_not_the_default(experiment):
@@ -166,20 +166,20 @@ def test_eq2_queue_index_is_in_the_identity_only_when_not_the_default(experiment
     ("paper") makes other results, refused by a database of the default's."""
     import dataclasses
 
-    config = robustness._config(experiment)
+    config = robustness_plan.config(experiment)
     assert "queue_index" not in config["intersection"]["timing"]
     path = store(experiment)
     site = experiment.intersection
     paper = dataclasses.replace(site, timing=dataclasses.replace(site.timing, queue_index="paper"))
     other = dataclasses.replace(experiment, intersection=paper)
-    assert robustness._config(other)["intersection"]["timing"]["queue_index"] == "paper"
+    assert robustness_plan.config(other)["intersection"]["timing"]["queue_index"] == "paper"
     changed = r"made with other settings \(changed: intersection\.timing\.queue_index\)"
     with pytest.raises(InputError, match=changed):
         results.check_identity(
             path,
             experiment.name,
-            robustness._config(other),
-            robustness.frozen_params(other, "paper"),
+            robustness_plan.config(other),
+            robustness_plan.frozen_params(other, "paper"),
         )
 
 
@@ -251,7 +251,7 @@ def test_the_intersection_s_calibration_record_is_no_part_of_the_identity(tmp_pa
     site.write_text(text)
     path = write_experiment(tmp_path, intersection=str(site))
     experiment = load_experiment(path)
-    with_record = robustness._config(experiment)
+    with_record = robustness_plan.config(experiment)
     with_record["intersection"]["calibration"] = experiment.intersection.calibration
     for config in (None, with_record):
         site.write_text(text)
@@ -310,4 +310,4 @@ def test_saturation_flow_is_read_from_meta_outside_the_identity(experiment):
     assert results.saturation_flow_veh_h(experiment) == 1900.0
     meta = results.read_meta(path)
     assert json.loads(meta["saturation_flow"]) == SATURATION
-    assert meta["identity"] == identity == results.identity(robustness._config(experiment))
+    assert meta["identity"] == identity == results.identity(robustness_plan.config(experiment))

@@ -29,9 +29,10 @@ from tuner import cli
 from tuner.errors import InputError
 from tuner.simulation import loop
 from tuner.simulation.estimators import QueueSource
-from tuner.stages import results, robustness, tuning
+from tuner.stages import results, robustness_plan, tuning
 from tuner.stages.results import load_results, load_run
-from tuner.stages.robustness import is_complete, plan, run_robustness
+from tuner.stages.robustness import is_complete, run_robustness
+from tuner.stages.robustness_plan import plan
 from tuner.vocabulary import scenarios
 
 BEST = {"typical": {"gmax1": 60, "gmax2": 20}, "ql": {"beta": 2.0, "lb1": 50, "lb2": 12}}
@@ -324,7 +325,7 @@ def test_sweep_plan_pairs_with_the_main_stage(tmp_path, fake_tuning):
     assert experiment.robustness.penetration_rates == (0.3, 1.0)  # sorted
     assert experiment.robustness.estimator == "est2"  # the default
     # 3-1 is skipped: profile 3 is not in this experiment.
-    assert robustness.sweep_scenarios(experiment) == [("profile1", "1-1", 1.2, 1.2)]
+    assert robustness_plan.sweep_scenarios(experiment) == [("profile1", "1-1", 1.2, 1.2)]
     runs = plan(experiment, "best")
     sweep = [r for r in runs if r.is_sweep]
     main = [r for r in runs if not r.is_sweep]
@@ -349,7 +350,7 @@ def test_sweep_plan_pairs_with_the_main_stage(tmp_path, fake_tuning):
     # --seeds N applies to the sweep too.
     assert {r.seed for r in plan(experiment, "best", seeds=1) if r.is_sweep} == {10_000}
     # The sweep is part of the identity; no rates, no sweep (and the identity of old files).
-    config = robustness._config(experiment)
+    config = robustness_plan.config(experiment)
     assert config["sweep"] == {
         "penetration_rates": [0.3, 1.0],
         "estimator": "est2",
@@ -358,7 +359,7 @@ def test_sweep_plan_pairs_with_the_main_stage(tmp_path, fake_tuning):
     plain = load_experiment(
         write_experiment(tmp_path / "plain", seeds=3, arrivals=("random", "platoon"))
     )
-    assert robustness._config(plain)["sweep"] is None
+    assert robustness_plan.config(plain)["sweep"] is None
     assert not any(r.is_sweep for r in plan(plain, "best"))
 
 
@@ -548,7 +549,7 @@ def test_the_evaluation_area_enters_the_identity_away_from_its_default(tmp_path)
     from tuner.site.intersection import INTERSECTION_FILE
 
     default = load_experiment(write_experiment(tmp_path / "default"))
-    config = robustness._config(default)
+    config = robustness_plan.config(default)
     # as recorded before the setting existed, so older results stay valid
     before = {
         k: v
@@ -560,7 +561,7 @@ def test_the_evaluation_area_enters_the_identity_away_from_its_default(tmp_path)
     site = tmp_path / "route.toml"
     site.write_text(INTERSECTION_FILE.read_text() + '\n[evaluation]\narea = "route"\n')
     route = load_experiment(write_experiment(tmp_path / "route", intersection=str(site)))
-    assert results.identity(robustness._config(route)) != results.identity(config)
-    assert robustness._config(route) == config | {
+    assert results.identity(robustness_plan.config(route)) != results.identity(config)
+    assert robustness_plan.config(route) == config | {
         "intersection": before | {"evaluation": {"area": "route"}}
     }

@@ -157,9 +157,9 @@ def build_parser() -> argparse.ArgumentParser:
     _add_evaluate(subparsers)
     from tuner import pipeline
     from tuner.report import build as report
-    from tuner.stages import calibration, estimation, robustness, tuning
+    from tuner.stages import calibration, estimation, robustness_command, tuning
 
-    for stage in (calibration, tuning, robustness, report, pipeline, estimation):
+    for stage in (calibration, tuning, robustness_command, report, pipeline, estimation):
         stage.add_parser(subparsers)
     return parser
 

@@ -22,7 +22,7 @@ from pathlib import Path
 
 from tuner.experiment import Experiment, Study, add_root_argument, load_experiment
 from tuner.site.intersection import Intersection
-from tuner.stages import robustness
+from tuner.stages import robustness, robustness_command
 
 
 def run_experiment(
@@ -101,8 +101,8 @@ def add_parser(subparsers: argparse._SubParsersAction[argparse.ArgumentParser]) 
     )
     parser.add_argument("experiment", type=Path, help="an experiment file, e.g. studies/quick.toml")
     parser.add_argument("--jobs", type=int, help="worker processes (default: all cores)")
-    robustness.add_storage_argument(parser)
-    robustness.add_cluster_argument(parser)
+    robustness_command.add_storage_argument(parser)
+    robustness_command.add_cluster_argument(parser)
     add_root_argument(parser)
     parser.set_defaults(
         func=lambda args: run_experiment(

@@ -37,7 +37,7 @@ from tuner.simulation.outcome import Evaluation
 from tuner.site.intersection import EVALUATION_AREAS, Intersection
 from tuner.site.profile import Profile
 from tuner.stages import results as results_db
-from tuner.stages import robustness, tuning
+from tuner.stages import robustness_plan, tuning
 from tuner.stages.calibration_scores import area_scores_path
 from tuner.vocabulary import is_base
 
@@ -148,7 +148,7 @@ def gather(experiment: Experiment, storage: str | None = None) -> Inputs:
     studies = _load_studies(experiment, storage, notes)
     results = results_db.load_results(experiment)
     source = main_source(results)
-    present = tuple(label for _, label, _, _ in robustness.sweep_scenarios(experiment))
+    present = tuple(label for _, label, _, _ in robustness_plan.sweep_scenarios(experiment))
     runs = _RunCache(experiment, source)
     scores = load_scores(experiment.intersection_file, intersection_of(experiment).calibration)
     return Inputs(
