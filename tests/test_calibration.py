@@ -1,4 +1,5 @@
-"""tuner.stages.calibration: calibration files, bad input, and a smoke calibration."""
+"""tuner.stages.calibration_file and tuner.stages.calibration: calibration files, bad input,
+and a smoke calibration."""
 
 from __future__ import annotations
 
@@ -17,8 +18,9 @@ from tuner import cli
 from tuner.errors import InputError
 from tuner.paths import digest
 from tuner.site.intersection import INTERSECTIONS_DIR, load_intersection
-from tuner.stages import calibration as cal
 from tuner.stages import calibration_scores
+from tuner.stages.calibration import CalibrationSearch
+from tuner.stages.calibration_file import Calibration, load_calibration
 from tuner.stages.calibration_targets import TARGET_COLUMNS
 
 HEADER = ",".join(TARGET_COLUMNS[:11])
@@ -51,7 +53,7 @@ def write_calibration(
 
 
 def test_a_calibration_file_loads_its_targets_and_validation(tmp_path):
-    c = cal.load_calibration(write_calibration(tmp_path))
+    c = load_calibration(write_calibration(tmp_path))
     assert [t.measure for t in c.targets] == ["delay_s", "saturation_flow_veh_h"]
     assert c.validation[0].weight == 1.0 and c.validation[0].street == "minor"
     assert c.output == (tmp_path / "mini.toml").resolve()
@@ -64,11 +66,11 @@ def test_outputs_go_under_root_when_given_else_where_the_file_says(tmp_path):
     path = write_calibration(tmp_path)
     root = tmp_path / "out"
     root.mkdir()
-    c = cal.load_calibration(path, root=root)
+    c = load_calibration(path, root=root)
     assert c.output == root.resolve() / "scenarios" / "intersections" / "mini.toml"
     assert c.storage_url == f"sqlite:///{root.resolve() / 'scenarios' / 'calibration' / 'cal.db'}"
-    assert cal.load_calibration(path).storage_url == f"sqlite:///{path.resolve().parent / 'cal.db'}"
-    shipped = cal.load_calibration("scenarios/calibration/paper.toml")  # make calibrate's
+    assert load_calibration(path).storage_url == f"sqlite:///{path.resolve().parent / 'cal.db'}"
+    shipped = load_calibration("scenarios/calibration/paper.toml")  # make calibrate's
     assert shipped.output == (INTERSECTIONS_DIR / "calibrated.toml").resolve()
     assert shipped.storage_url.endswith("/scenarios/calibration/paper.db")
     # a copy of the shipped files elsewhere (a clone beside the installed package)
@@ -76,11 +78,11 @@ def test_outputs_go_under_root_when_given_else_where_the_file_says(tmp_path):
     clone = tmp_path / "clone" / "scenarios"
     shutil.copytree(Path("scenarios/calibration"), clone / "calibration")
     shutil.copytree(INTERSECTIONS_DIR, clone / "intersections")
-    copied = cal.load_calibration(clone / "calibration" / "paper.toml")
+    copied = load_calibration(clone / "calibration" / "paper.toml")
     assert copied.output == (clone / "intersections" / "calibrated.toml").resolve()
     assert copied.base == shipped.base
     with pytest.raises(InputError, match=r"^--root: .*nowhere is not a directory"):
-        cal.load_calibration(path, root=tmp_path / "nowhere")
+        load_calibration(path, root=tmp_path / "nowhere")
     subparsers = next(a for a in cli.build_parser()._actions if a.dest == "command")
     text = " ".join(subparsers.choices["calibrate"].format_help().split())
     assert "--root DIR" in text and "ROOT/scenarios/intersections/" in text
@@ -112,7 +114,7 @@ def test_a_calibration_under_a_root_writes_nothing_beside_its_file(tmp_path):
 
 def test_settings_apply_step_and_vtype_attributes():
     c = SimpleNamespace(base=load_intersection("hcm"))
-    intersection = cal.Calibration.settings(c, {"step_length_s": 0.5, "tau": 0.8, "minGap": 2.0})
+    intersection = Calibration.settings(c, {"step_length_s": 0.5, "tau": 0.8, "minGap": 2.0})
     assert intersection.simulation.step_length_s == 0.5
     assert intersection.simulation.vehicle == {"sigma": 0.3, "tau": 0.8, "minGap": 2.0}
     assert intersection.geometry == c.base.geometry
@@ -125,7 +127,7 @@ def test_a_study_s_identity_holds_its_base_s_settings_not_the_base_s_record(tmp_
 
     def config(base_text):
         base.write_text(base_text)
-        return cal.CalibrationSearch(cal.load_calibration(path)).config()
+        return CalibrationSearch(load_calibration(path)).config()
 
     first = config(text)
     assert config(re.sub(r"(?m)^objective_value = .*$", "objective_value = 0.5", text)) == first
@@ -133,7 +135,7 @@ def test_a_study_s_identity_holds_its_base_s_settings_not_the_base_s_record(tmp_
     assert [key for key in first if changed[key] != first[key]] == ["base"]
     # A base without a record (hcm) keeps the digest its studies were made with.
     (tmp_path / "hcm").mkdir()
-    hcm = cal.CalibrationSearch(cal.load_calibration(write_calibration(tmp_path / "hcm")))
+    hcm = CalibrationSearch(load_calibration(write_calibration(tmp_path / "hcm")))
     assert hcm.config()["base"] == digest(load_intersection("hcm").record())
 
 
@@ -176,7 +178,7 @@ def test_a_study_s_identity_holds_its_base_s_settings_not_the_base_s_record(tmp_
 )
 def test_bad_calibration_input_names_the_field(tmp_path, change, message):
     with pytest.raises(InputError, match=message):
-        cal.load_calibration(write_calibration(tmp_path, **change))
+        load_calibration(write_calibration(tmp_path, **change))
 
 
 def test_bad_input_via_cli_is_one_line_exit_2(tmp_path):
@@ -249,16 +251,16 @@ def write_calibrated(tmp_path: Path, heldout_seeds=(100, 101)) -> Path:
 def test_scoring_in_an_area_needs_the_written_intersection_and_its_seeds(tmp_path, capsys):
     path = write_calibration(tmp_path)
     with pytest.raises(InputError, match=r"mini\.toml: not written yet; run `tuner calibrate "):
-        calibration_scores.score_area(cal.load_calibration(path), "route")
+        calibration_scores.score_area(load_calibration(path), "route")
     path = write_calibrated(tmp_path, heldout_seeds=(100, 109))
     with pytest.raises(
         InputError,
         match=r"mini\.toml: records held-out seeds \[100, 109\], "
         r"cal\.toml gives \[100, 101\]",
     ):
-        calibration_scores.score_area(cal.load_calibration(path), "route")
+        calibration_scores.score_area(load_calibration(path), "route")
     with pytest.raises(InputError, match="^--score-area: unknown 'all'; choose subject, route$"):
-        calibration_scores.score_area(cal.load_calibration(path), "all")
+        calibration_scores.score_area(load_calibration(path), "all")
     assert cli.main(["calibrate", str(path), "--score-area", "route", "--trials", "3"]) == 2
     assert capsys.readouterr().err == (
         "tuner: error: --trials: --score-area runs no search; leave it out\n"

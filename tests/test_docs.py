@@ -401,7 +401,9 @@ def test_the_docs_examples_load(fresh_copy):
     loaders = {
         "studies/": "from tuner.experiment import load_experiment as load",
         "scenarios/profiles/": "from tuner.site.profile import load_profile as load",
-        "scenarios/calibration/": "from tuner.stages.calibration import load_calibration as load",
+        "scenarios/calibration/": (
+            "from tuner.stages.calibration_file import load_calibration as load"
+        ),
         "scenarios/intersections/": "from tuner.simulation.sites import load_site as load",
     }
     checked = 0

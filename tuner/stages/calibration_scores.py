@@ -26,8 +26,7 @@ from tuner.stages.calibration_targets import Target, groups, relative_error, sim
 
 
 class Scored(Protocol):
-    """What scoring reads of a calibration (a `tuner.stages.calibration.Calibration`,
-    whose module imports this one)."""
+    """What scoring reads of a calibration (a `tuner.stages.calibration_file.Calibration`)."""
 
     @property
     def path(self) -> Path: ...
