@@ -71,6 +71,24 @@ def get(result, **where):
     return sub.iloc[0]
 
 
+def test_paired_differences_by_hand(table):
+    pairs = paired_differences(table, "delay_s", **ARMS)
+    assert list(pairs.columns) == [
+        "profile",
+        "scenario",
+        "arrivals",
+        "params_source",
+        "street",
+        "seed",
+        "baseline",
+        "challenger",
+        "diff",
+    ]
+    one = pairs[(pairs["scenario"] == "1-1") & (pairs["arrivals"] == "random")]
+    # Seed 5 has no ql run: left out. d = typical - ql = [10 - 9, 12 - 10, 14 - 11, 20 - 16].
+    assert list(one["seed"]) == [1, 2, 3, 4] and list(one["diff"]) == [1.0, 2.0, 3.0, 4.0]
+
+
 def test_paired_comparison_by_hand(table):
     result = paired_comparison(table, "delay_s", **ARMS)
     assert list(result.columns) == [
@@ -738,6 +756,29 @@ def test_penetration_sweep_puts_the_reference_last_whatever_the_estimators_name(
         ("window", 1.0),
         ("true", 1.0),
     ]
+
+
+def test_max_outs_of_arms_named_by_a_group_key():
+    """Typical control with the paper's parameters against the tuned ones: arms on
+    params_source, which is compared, not grouped on. paper (5 + 7) / 2 = 6, best 3."""
+    df = pd.DataFrame(
+        [
+            {
+                "scenario": "1-0",
+                "arrivals": "random",
+                "street": "minor",
+                "controller": "typical",
+                "params_source": source,
+                "seed": seed,
+                "max_outs": m,
+            }
+            for source, seed, m in (("paper", 1, 5), ("paper", 2, 7), ("best", 1, 3))
+        ]
+    )
+    result = max_outs(df, baseline="paper", challenger="best", arm="params_source")
+    assert "params_source" not in result.columns and len(result) == 1
+    r = get(result, street="minor")
+    assert (r.baseline, r.challenger, r.n_baseline, r.n_challenger) == (6.0, 3.0, 2, 1)
 
 
 def test_max_outs_rows_in_the_order_the_groups_come():
