@@ -8,7 +8,7 @@ import pytest
 from tuner.cli import main
 from tuner.errors import InputError
 from tuner.experiment.file import load_experiment
-from tuner.stages import results, robustness, tuning
+from tuner.stages import results, robustness_plan, tuning
 
 
 @pytest.fixture(autouse=True)
@@ -44,7 +44,7 @@ def test_the_root_is_no_part_of_any_identity(tmp_path, write_experiment):
     path = write_experiment()
     (tmp_path / "elsewhere").mkdir()
     here, there = load_experiment(path), load_experiment(path, root=tmp_path / "elsewhere")
-    assert robustness._config(here) == robustness._config(there)
+    assert robustness_plan.config(here) == robustness_plan.config(there)
     for a, b in zip(here.studies, there.studies):
         config = tuning.ControllerSearch(here, a).config()
         assert config == tuning.ControllerSearch(there, b).config()

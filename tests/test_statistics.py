@@ -1,18 +1,17 @@
-"""tuner.stages.statistics on a small hand-made table, every expected value worked by hand."""
+"""tuner.stages.statistics and the tables of tuner.stages.comparison_tables on a small
+hand-made table, every expected value worked by hand."""
 
 import math
 
 import pandas as pd
 import pytest
 
-from tuner.stages import statistics
+from tuner.stages import comparison_tables
+from tuner.stages.comparison_tables import average_improvements, comparison_table, max_outs
 from tuner.stages.statistics import (
-    average_improvements,
-    comparison_table,
     equivalence,
     holm,
     improvement_pct,
-    max_outs,
     paired_comparison,
     paired_differences,
     wilcoxon_p,
@@ -70,6 +69,24 @@ def get(result, **where):
         sub = sub[sub[column] == value]
     assert len(sub) == 1, where
     return sub.iloc[0]
+
+
+def test_paired_differences_by_hand(table):
+    pairs = paired_differences(table, "delay_s", **ARMS)
+    assert list(pairs.columns) == [
+        "profile",
+        "scenario",
+        "arrivals",
+        "params_source",
+        "street",
+        "seed",
+        "baseline",
+        "challenger",
+        "diff",
+    ]
+    one = pairs[(pairs["scenario"] == "1-1") & (pairs["arrivals"] == "random")]
+    # Seed 5 has no ql run: left out. d = typical - ql = [10 - 9, 12 - 10, 14 - 11, 20 - 16].
+    assert list(one["seed"]) == [1, 2, 3, 4] and list(one["diff"]) == [1.0, 2.0, 3.0, 4.0]
 
 
 def test_paired_comparison_by_hand(table):
@@ -300,7 +317,7 @@ def sweep_tables():
 
 
 def test_penetration_sweep_by_hand():
-    from tuner.stages.statistics import penetration_sweep
+    from tuner.stages.comparison_tables import penetration_sweep
 
     main, sweep = sweep_tables()
     result = penetration_sweep(main, sweep, ("delay_s", "stops"), **ARMS)
@@ -443,7 +460,9 @@ def test_league_table_by_hand():
                         "delay_s": float(value),
                     }
                 )
-    league = statistics.league_table(pd.DataFrame(rows), measures=("delay_s",), baseline="typical")
+    league = comparison_tables.league_table(
+        pd.DataFrame(rows), measures=("delay_s",), baseline="typical"
+    )
     by = league.set_index("controller")
     assert by["rank"].to_dict() == {"typical": 2, "ql": 1, "webster": 3}
     assert by["n"].to_dict() == {"typical": 3, "ql": 3, "webster": 2}
@@ -474,7 +493,7 @@ def test_a_seed_run_twice_is_refused_naming_the_keys_even_with_different_values(
     with pytest.raises(ValueError) as paired:
         paired_differences(df, "delay_s", **ARMS)
     with pytest.raises(ValueError) as league:
-        statistics.league_table(df, measures=("delay_s",), baseline="typical")
+        comparison_tables.league_table(df, measures=("delay_s",), baseline="typical")
     assert str(paired.value) == str(league.value) == message
 
 
@@ -535,7 +554,8 @@ def test_one_pair_and_no_common_seed_give_nan_without_warnings(table, recwarn):
         ]
     )
     webster = get(
-        statistics.league_table(df, measures=("delay_s",), baseline="typical"), controller="webster"
+        comparison_tables.league_table(df, measures=("delay_s",), baseline="typical"),
+        controller="webster",
     )
     assert webster.n == 1 and webster.n_pairs == 0
     assert math.isnan(webster.baseline_mean) and math.isnan(webster.diff_mean)
@@ -551,7 +571,7 @@ def test_a_group_key_left_empty_is_a_group_of_its_own():
     df["max_outs"] = 3
     assert list(paired_comparison(df, "delay_s", **ARMS)["n"]) == [2, 2]
     assert len(max_outs(df, **ARMS)) == 2
-    league = statistics.league_table(df, measures=("delay_s",), baseline="typical")
+    league = comparison_tables.league_table(df, measures=("delay_s",), baseline="typical")
     assert len(league) == 4 and list(league["rank"]) == [1, 2, 1, 2]  # ql, typical
 
 
@@ -572,7 +592,7 @@ def test_no_pairs_give_empty_tables_with_their_columns():
         "min_pct",
         "max_pct",
     ]
-    league = statistics.league_table(
+    league = comparison_tables.league_table(
         df.assign(controller="ql"), measures=("delay_s",), baseline="typical"
     )
     assert league.empty and list(league.columns) == [
@@ -665,7 +685,9 @@ def test_league_table_goes_on_past_a_controller_absent_from_a_group():
                 }
                 for s in (1, 2)
             ]
-    league = statistics.league_table(pd.DataFrame(data), measures=("delay_s",), baseline="typical")
+    league = comparison_tables.league_table(
+        pd.DataFrame(data), measures=("delay_s",), baseline="typical"
+    )
     assert list(zip(league["scenario"], league["controller"], league["rank"])) == [
         ("1-1", "max_pressure", 1),
         ("1-1", "ql", 2),
@@ -677,7 +699,7 @@ def test_league_table_goes_on_past_a_controller_absent_from_a_group():
 
 
 def test_penetration_sweep_columns_empty_or_not():
-    from tuner.stages.statistics import penetration_sweep
+    from tuner.stages.comparison_tables import penetration_sweep
 
     main, sweep = sweep_tables()
     columns = [
@@ -716,7 +738,7 @@ def test_penetration_sweep_columns_empty_or_not():
 
 def test_penetration_sweep_pairs_on_the_keys_both_tables_have():
     """The main stage without params_source: the sweep's is ignored, the numbers stand."""
-    from tuner.stages.statistics import penetration_sweep
+    from tuner.stages.comparison_tables import penetration_sweep
 
     main, sweep = sweep_tables()
     result = penetration_sweep(main.drop(columns="params_source"), sweep, ("delay_s",), **ARMS)
@@ -725,7 +747,7 @@ def test_penetration_sweep_pairs_on_the_keys_both_tables_have():
 
 
 def test_penetration_sweep_puts_the_reference_last_whatever_the_estimators_name():
-    from tuner.stages.statistics import penetration_sweep
+    from tuner.stages.comparison_tables import penetration_sweep
 
     main, sweep = sweep_tables()
     result = penetration_sweep(main, sweep.assign(estimator="window"), ("delay_s",), **ARMS)
@@ -734,6 +756,29 @@ def test_penetration_sweep_puts_the_reference_last_whatever_the_estimators_name(
         ("window", 1.0),
         ("true", 1.0),
     ]
+
+
+def test_max_outs_of_arms_named_by_a_group_key():
+    """Typical control with the paper's parameters against the tuned ones: arms on
+    params_source, which is compared, not grouped on. paper (5 + 7) / 2 = 6, best 3."""
+    df = pd.DataFrame(
+        [
+            {
+                "scenario": "1-0",
+                "arrivals": "random",
+                "street": "minor",
+                "controller": "typical",
+                "params_source": source,
+                "seed": seed,
+                "max_outs": m,
+            }
+            for source, seed, m in (("paper", 1, 5), ("paper", 2, 7), ("best", 1, 3))
+        ]
+    )
+    result = max_outs(df, baseline="paper", challenger="best", arm="params_source")
+    assert "params_source" not in result.columns and len(result) == 1
+    r = get(result, street="minor")
+    assert (r.baseline, r.challenger, r.n_baseline, r.n_challenger) == (6.0, 3.0, 2, 1)
 
 
 def test_max_outs_rows_in_the_order_the_groups_come():

@@ -13,7 +13,7 @@ import pandas as pd
 from tuner.controllers import registry
 from tuner.report import paper_values as pv
 from tuner.report.labels import FIGURE_SCENARIOS, SHORT, paper_key, scenario_order
-from tuner.stages import statistics
+from tuner.stages import comparison_tables
 from tuner.vocabulary import is_base
 
 ARRIVALS_ORDER = {"random": 0, "platoon": 1}
@@ -56,7 +56,7 @@ def scenario_table(results: pd.DataFrame, arrivals: str, source: str) -> pd.Data
     ]
     if df.empty:
         return pd.DataFrame()
-    long = statistics.comparison_table(
+    long = comparison_tables.comparison_table(
         df, pv.MEASURES, baseline=registry.BASELINE, challenger=registry.CHALLENGER
     )
     rows = []
@@ -103,7 +103,7 @@ def comparison(results: pd.DataFrame, source: str) -> pd.DataFrame:
     df = results[(results["street"] == "overall") & (results["params_source"] == source)]
     if df.empty:
         return pd.DataFrame()
-    long = statistics.comparison_table(
+    long = comparison_tables.comparison_table(
         df, pv.MEASURES, baseline=registry.BASELINE, challenger=registry.CHALLENGER
     )
     rows = []
@@ -128,7 +128,7 @@ def table8(results: pd.DataFrame, source: str) -> pd.DataFrame:
     df = results[(results["params_source"] == source) & ~results["scenario"].map(is_base)]
     if df.empty:
         return pd.DataFrame()
-    avg = statistics.average_improvements(
+    avg = comparison_tables.average_improvements(
         df, pv.MEASURES, baseline=registry.BASELINE, challenger=registry.CHALLENGER
     )
     rows = []
@@ -162,7 +162,9 @@ def max_outs_table(results: pd.DataFrame, source: str) -> pd.DataFrame:
     if wanted.empty:
         return pd.DataFrame()
     rows = []
-    means = statistics.max_outs(wanted, baseline=registry.BASELINE, challenger=registry.CHALLENGER)
+    means = comparison_tables.max_outs(
+        wanted, baseline=registry.BASELINE, challenger=registry.CHALLENGER
+    )
     for r in means.itertuples(index=False):
         key = paper_key(r.profile, r.scenario)
         assert key is not None  # `wanted` holds the paper's scenarios only

@@ -13,7 +13,7 @@ from tuner.controllers import registry
 from tuner.report import paper_values as pv
 from tuner.report.labels import SHORT, scenario_order
 from tuner.report.tables.comparison import ARRIVALS_ORDER, paired_columns
-from tuner.stages import statistics
+from tuner.stages import comparison_tables, statistics
 
 
 def table3(ours: pd.DataFrame) -> pd.DataFrame:
@@ -70,7 +70,7 @@ def sweep_table(results: pd.DataFrame, sweep: pd.DataFrame, source: str) -> pd.D
     if sweep.empty:
         return pd.DataFrame()
     main = results[results["params_source"] == source]
-    long = statistics.penetration_sweep(
+    long = comparison_tables.penetration_sweep(
         main, sweep, pv.MEASURES, baseline=registry.BASELINE, challenger=registry.CHALLENGER
     )
     keys = ["profile", "scenario", "arrivals", "estimator", "penetration"]
