@@ -19,7 +19,8 @@ run: $(STAMP)  ## the main job: studies/quick.toml end to end
 
 test: $(STAMP) postgres-server  ## ruff, unit and integration tests, and the smoke experiment
 	$(BIN)/ruff check tuner tests benchmarks
-	$(BIN)/pytest -q
+	$(BIN)/ruff format --check tuner tests benchmarks
+	$(BIN)/pytest -q -n 2 --dist loadgroup
 
 # The storage tests start their own PostgreSQL server from Debian's binaries, which
 # Debian keeps off PATH (/usr/lib/postgresql/<major>/bin); installed here when missing.

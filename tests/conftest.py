@@ -5,6 +5,7 @@ fake inputs."""
 
 import itertools
 import logging
+import os
 import signal
 from pathlib import Path
 
@@ -19,11 +20,24 @@ from tuner.site.profile import load_profile
 pytest_plugins = ["report_fakes"]  # the report tests' `fake` fixture
 
 
+def pytest_collection_modifyitems(items):
+    """The SUMO tests first: they are most of the suite's time, so with the suite
+    spread over processes (`pytest -n 2`, as `make test` runs it) the quick tests
+    fill in at the end instead of a long test starting last."""
+    items.sort(key=lambda item: item.get_closest_marker("sumo") is None)
+
+
 @pytest.fixture(autouse=True, scope="session")
 def _scenario_cache(tmp_path_factory):
-    """Build SUMO files into a cache private to this test session."""
+    """Build SUMO files into a cache private to this test session, shared by its
+    xdist workers (a build is atomic: a worker uses another's finished files)."""
+    session_tmp = tmp_path_factory.getbasetemp()
+    if os.environ.get("PYTEST_XDIST_WORKER"):  # a worker's basetemp is in the session's
+        session_tmp = session_tmp.parent
+    cache = session_tmp / "cache"
+    cache.mkdir(exist_ok=True)
     mp = pytest.MonkeyPatch()
-    mp.setenv("TUNER_CACHE_DIR", str(tmp_path_factory.mktemp("cache")))
+    mp.setenv("TUNER_CACHE_DIR", str(cache))
     yield
     mp.undo()
 
@@ -87,19 +101,34 @@ def postgres_url(postgres_server):
     return pg_server.create_database(postgres_server, f"test_{next(_databases)}")
 
 
+# Dask's own diagnostics (the event loop's health check every 20 ms, the workers'
+# statistical profiler, the system and memory monitors) cost an idle cluster about
+# 12 % of a core, and the tests' cluster idles most of the session: 2 % with these.
+QUIET_DASK = {
+    "distributed.admin.tick.interval": "1s",
+    "distributed.worker.profile.enabled": False,
+    "distributed.admin.system-monitor.interval": "5s",
+    "distributed.worker.memory.monitor-interval": "1s",
+}
+
+
 @pytest.fixture(scope="session")
 def dask_cluster():
     """A Dask cluster of two one-thread worker processes (distributed.LocalCluster)
     for the session; `.scheduler_address` is what `--cluster` takes."""
+    import dask
     from distributed import LocalCluster
 
-    with LocalCluster(
-        n_workers=2,
-        processes=True,
-        threads_per_worker=1,
-        dashboard_address=":0",
-        silence_logs=logging.ERROR,
-    ) as cluster:
+    with (
+        dask.config.set(QUIET_DASK),
+        LocalCluster(
+            n_workers=2,
+            processes=True,
+            threads_per_worker=1,
+            dashboard_address=":0",
+            silence_logs=logging.ERROR,
+        ) as cluster,
+    ):
         yield cluster
 
 

@@ -99,7 +99,12 @@ def finished(tmp_path_factory):
     return experiment
 
 
+# The tests of `finished` on one worker (`pytest -n`, --dist loadgroup): it runs once.
+on_the_finished_worker = pytest.mark.xdist_group("finished")
+
+
 @pytest.mark.sumo
+@on_the_finished_worker
 def test_one_worker_gives_the_results_of_two(finished, tmp_path):
     """Seed-determined: the stage on one worker stores what two stored, run for run."""
     experiment = load_experiment(write_experiment(tmp_path, arrivals=("random", "platoon")))
@@ -113,6 +118,7 @@ def test_one_worker_gives_the_results_of_two(finished, tmp_path):
 
 
 @pytest.mark.sumo
+@on_the_finished_worker
 def test_pairing_same_demanded_arrivals(finished):
     df = load_results(finished)
     assert list(df.columns) == list(results.COLUMNS)

@@ -14,6 +14,7 @@ import contextlib
 import dataclasses
 import os
 import signal
+import sqlite3
 import subprocess
 import sys
 from pathlib import Path
@@ -238,10 +239,26 @@ def assert_accounted_for(trials, target: int) -> None:
         assert retries[-1].params == failed.params
 
 
+def study_created(path: Path, name: str = "profile1-typical") -> bool:
+    """Whether the tuner has created the study in the experiment's SQLite file, read
+    read-only with sqlite3: opening the file with Optuna while the tuner creates it
+    makes both create Optuna's tables, and the tuner can lose (exit 2, "UNIQUE
+    constraint failed: alembic_version")."""
+    db = load_experiment(path).storage_url.removeprefix("sqlite:///")
+    try:
+        with contextlib.closing(sqlite3.connect(f"file:{db}?mode=ro", uri=True)) as conn:
+            query = "SELECT count(*) FROM studies WHERE study_name = ?"
+            return conn.execute(query, (name,)).fetchone()[0] > 0
+    except sqlite3.OperationalError:  # no file or no table yet, or locked for a moment
+        return False
+
+
 def mid_trial(path: Path, done: int, running: int = 1, storage: str | None = None):
     """True once `done` trials finished and `running` others have run at least one seed."""
 
     def check():
+        if storage is None and not study_created(path):
+            return False
         try:
             trials = trials_of(path, storage=storage)
         except InputError:

@@ -57,12 +57,18 @@ def runs(intersection, profile1):
     }
 
 
+# The tests of `runs` on one worker (`pytest -n`, --dist loadgroup): it runs once.
+on_the_runs_worker = pytest.mark.xdist_group("simulation-runs")
+
+
+@on_the_runs_worker
 def test_same_seed_gives_identical_json(runs):
     a = json.dumps(runs["typical"].to_dict(), sort_keys=True)
     b = json.dumps(runs["typical_again"].to_dict(), sort_keys=True)
     assert a == b
 
 
+@on_the_runs_worker
 def test_controllers_on_one_seed_see_the_same_demanded_arrivals(runs):
     def demanded(run):
         return [(r["street"], r["begin_s"], r["vehicles"]) for r in run.to_dict()["time_series"]]
@@ -71,6 +77,7 @@ def test_controllers_on_one_seed_see_the_same_demanded_arrivals(runs):
     assert runs["typical"].overall.vehicles == runs["ql"].overall.vehicles > 300
 
 
+@on_the_runs_worker
 @pytest.mark.parametrize("name", ["typical", "ql", "platoon"])
 def test_cycle_timing_invariants(runs, name):
     run = runs[name]
@@ -89,6 +96,7 @@ def test_cycle_timing_invariants(runs, name):
                 assert cycle[f"{street}_green_s"] >= cycle[f"{street}_max_green_s"]
 
 
+@on_the_runs_worker
 def test_max_greens_in_force(runs):
     for cycle in (c for c in runs["typical"].cycles if c["complete"]):
         assert (cycle["major_max_green_s"], cycle["minor_max_green_s"]) == (75, 15)
@@ -102,6 +110,7 @@ def test_max_greens_in_force(runs):
     )
 
 
+@on_the_runs_worker
 def test_measures_are_consistent(runs):
     for run in runs.values():
         data = run.to_dict()

@@ -12,7 +12,8 @@ from tests.processes import run_tuner
 
 ROOT = Path(__file__).resolve().parents[1]
 
-pytestmark = pytest.mark.sumo
+# One worker runs them all (`pytest -n`, --dist loadgroup): the experiment runs once.
+pytestmark = [pytest.mark.sumo, pytest.mark.xdist_group("smoke")]
 
 
 @pytest.fixture(scope="module")
