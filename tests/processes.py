@@ -16,9 +16,6 @@ from pathlib import Path
 
 TUNER = [sys.executable, "-m", "tuner.cli"]
 TIMEOUT_S = 600  # a subprocess that runs longer than this has hung
-# Between two looks at a state: a look that opens an Optuna study costs about 60 ms of
-# CPU, which a faster poll would take from the tuner it waits for (2 cores, 2 test workers).
-POLL_S = 0.2
 
 
 def run_tuner(*args, timeout: float = TIMEOUT_S, **kwargs) -> subprocess.CompletedProcess:
@@ -84,15 +81,15 @@ def interrupt(process: subprocess.Popen, timeout: float = 120) -> tuple[int, str
 
 
 def wait_for(predicate: Callable, timeout: float = 180.0, what: str = "condition"):
-    """Poll `predicate` every POLL_S until it returns something true (returned) or
-    the deadline passes (AssertionError naming `what`). Generous: a poll and the
-    tuner can wait on each other's SQLite lock."""
+    """Poll `predicate` until it returns something true (returned) or the deadline
+    passes (AssertionError naming `what`). Generous: a poll and the tuner can wait
+    on each other's SQLite lock."""
     deadline = time.monotonic() + timeout
     while time.monotonic() < deadline:
         value = predicate()
         if value:
             return value
-        time.sleep(POLL_S)
+        time.sleep(0.05)
     raise AssertionError(f"timed out after {timeout:g} s waiting for {what}")
 
 
