@@ -254,15 +254,20 @@ def study_created(path: Path, name: str = "profile1-typical") -> bool:
 
 
 def mid_trial(path: Path, done: int, running: int = 1, storage: str | None = None):
-    """True once `done` trials finished and `running` others have run at least one seed."""
+    """True once `done` trials finished and `running` others have run at least one seed.
+    The study is opened once, at the first look that finds it: an opening costs 60 ms
+    of CPU, which looks 50 ms apart would take from the tuner they wait for."""
+    opened = []
 
     def check():
-        if storage is None and not study_created(path):
-            return False
-        try:
-            trials = trials_of(path, storage=storage)
-        except InputError:
-            return False
+        if not opened:
+            if storage is None and not study_created(path):
+                return False
+            try:
+                opened.append(tuning.load_study(load_experiment(path), "profile1-typical", storage))
+            except InputError:
+                return False
+        trials = opened[0].get_trials()
         states = optuna.trial.TrialState
         complete = sum(t.state == states.COMPLETE for t in trials)
         started = [
@@ -278,19 +283,21 @@ def stopped_mid_trial(proc: subprocess.Popen, path: Path, done: int) -> int:
     another is running: a trial cannot then finish between the look and what the test
     does next (a kill), as it could while the worker ran on. Its pid."""
 
+    looks_mid_trial = mid_trial(path, done)
+
     def stopped() -> int | None:
         pids = worker_pids(proc.pid)
         if len(pids) != 1:
             return None  # a worker starting or gone
         (pid,) = pids
         os.kill(pid, signal.SIGSTOP)
-        if mid_trial(path, done)():
+        if looks_mid_trial():
             return pid
         os.kill(pid, signal.SIGCONT)  # between two trials: look again
         return None
 
     what = f"{done} finished trials and another running"
-    wait_while_running(proc, mid_trial(path, done), what)
+    wait_while_running(proc, looks_mid_trial, what)
     return wait_while_running(proc, stopped, f"{what}, its worker stopped")
 
 
