@@ -20,7 +20,7 @@ run: $(STAMP)  ## the main job: studies/quick.toml end to end
 test: $(STAMP) postgres-server  ## ruff, unit and integration tests, and the smoke experiment
 	$(BIN)/ruff check tuner tests benchmarks
 	$(BIN)/ruff format --check tuner tests benchmarks
-	$(BIN)/pytest -q -n 2 --dist loadgroup
+	$(BIN)/pytest -q -n auto --dist loadgroup
 
 # The storage tests start their own PostgreSQL server from Debian's binaries, which
 # Debian keeps off PATH (/usr/lib/postgresql/<major>/bin); installed here when missing.

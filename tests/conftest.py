@@ -1,7 +1,12 @@
 """Shared fixtures: the paper's intersection, a private scenario cache, the raw runs
 behind `evaluate`, small experiment files, Ctrl-C's default disposition, a PostgreSQL
 server and a Dask cluster started by the tests, and (from report_fakes) the report's
-fake inputs."""
+fake inputs; and the order the tests run in, longest first.
+
+`make test` spreads the tests over one process per core (pytest-xdist, `--dist
+loadgroup`): each worker has its own PostgreSQL server, Dask cluster and temporary
+folders, and they share the scenario cache. Tests that share a module-scoped fixture
+carry `pytest.mark.xdist_group(name)`, so one worker runs them and builds it once."""
 
 import itertools
 import logging
@@ -20,11 +25,21 @@ from tuner.site.profile import load_profile
 pytest_plugins = ["report_fakes"]  # the report tests' `fake` fixture
 
 
+# Fixtures whose tests start processes or build a whole report: seconds each.
+EXPENSIVE_FIXTURES = frozenset({"fake", "postgres_url", "dask_cluster", "write_experiment"})
+
+
 def pytest_collection_modifyitems(items):
-    """The SUMO tests first: they are most of the suite's time, so with the suite
-    spread over processes (`pytest -n 2`, as `make test` runs it) the quick tests
-    fill in at the end instead of a long test starting last."""
-    items.sort(key=lambda item: item.get_closest_marker("sumo") is None)
+    """The long tests first: those marked `sumo`, then those of the expensive
+    fixtures, then the quick rest. Spread over processes, the quick ones fill in
+    at the end, where a long test starting last would keep one process busy and
+    the others idle."""
+    items.sort(
+        key=lambda item: (
+            item.get_closest_marker("sumo") is None,
+            EXPENSIVE_FIXTURES.isdisjoint(item.fixturenames),
+        )
+    )
 
 
 @pytest.fixture(autouse=True, scope="session")
