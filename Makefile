@@ -17,9 +17,11 @@ $(STAMP): pyproject.toml
 run: $(STAMP)  ## the main job: studies/quick.toml end to end
 	$(BIN)/tuner run studies/quick.toml
 
-test: $(STAMP) postgres-server  ## ruff, unit and integration tests, and the smoke experiment
+test: $(STAMP) postgres-server  ## lint, format, types, unit and integration tests, the smoke experiment
+	$(BIN)/mypy tuner
+	$(BIN)/ruff format --check tuner tests benchmarks
 	$(BIN)/ruff check tuner tests benchmarks
-	$(BIN)/pytest -q
+	$(BIN)/pytest -q -n auto --dist loadgroup
 
 # The storage tests start their own PostgreSQL server from Debian's binaries, which
 # Debian keeps off PATH (/usr/lib/postgresql/<major>/bin); installed here when missing.

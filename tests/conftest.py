@@ -1,10 +1,16 @@
 """Shared fixtures: the paper's intersection, a private scenario cache, the raw runs
 behind `evaluate`, small experiment files, Ctrl-C's default disposition, a PostgreSQL
 server and a Dask cluster started by the tests, and (from report_fakes) the report's
-fake inputs."""
+fake inputs; and the order the tests run in, longest first.
+
+`make test` spreads the tests over one process per core (pytest-xdist, `--dist
+loadgroup`): each worker has its own PostgreSQL server, Dask cluster and temporary
+folders, and they share the scenario cache. Tests that share a module-scoped fixture
+carry `pytest.mark.xdist_group(name)`, so one worker runs them and builds it once."""
 
 import itertools
 import logging
+import os
 import signal
 from pathlib import Path
 
@@ -19,11 +25,34 @@ from tuner.site.profile import load_profile
 pytest_plugins = ["report_fakes"]  # the report tests' `fake` fixture
 
 
+# Fixtures whose tests start processes or build a whole report: seconds each.
+EXPENSIVE_FIXTURES = frozenset({"fake", "postgres_url", "dask_cluster", "write_experiment"})
+
+
+def pytest_collection_modifyitems(items):
+    """The long tests first: those marked `sumo`, then those of the expensive
+    fixtures, then the quick rest. Spread over processes, the quick ones fill in
+    at the end, where a long test starting last would keep one process busy and
+    the others idle."""
+    items.sort(
+        key=lambda item: (
+            item.get_closest_marker("sumo") is None,
+            EXPENSIVE_FIXTURES.isdisjoint(item.fixturenames),
+        )
+    )
+
+
 @pytest.fixture(autouse=True, scope="session")
 def _scenario_cache(tmp_path_factory):
-    """Build SUMO files into a cache private to this test session."""
+    """Build SUMO files into a cache private to this test session, shared by its
+    xdist workers (a build is atomic: a worker uses another's finished files)."""
+    session_tmp = tmp_path_factory.getbasetemp()
+    if os.environ.get("PYTEST_XDIST_WORKER"):  # a worker's basetemp is in the session's
+        session_tmp = session_tmp.parent
+    cache = session_tmp / "cache"
+    cache.mkdir(exist_ok=True)
     mp = pytest.MonkeyPatch()
-    mp.setenv("TUNER_CACHE_DIR", str(tmp_path_factory.mktemp("cache")))
+    mp.setenv("TUNER_CACHE_DIR", str(cache))
     yield
     mp.undo()
 
@@ -87,19 +116,34 @@ def postgres_url(postgres_server):
     return pg_server.create_database(postgres_server, f"test_{next(_databases)}")
 
 
+# Dask's own diagnostics (the event loop's health check every 20 ms, the workers'
+# statistical profiler, the system and memory monitors) cost an idle cluster about
+# 12 % of a core, and the tests' cluster idles most of the session: 2 % with these.
+QUIET_DASK = {
+    "distributed.admin.tick.interval": "1s",
+    "distributed.worker.profile.enabled": False,
+    "distributed.admin.system-monitor.interval": "5s",
+    "distributed.worker.memory.monitor-interval": "1s",
+}
+
+
 @pytest.fixture(scope="session")
 def dask_cluster():
     """A Dask cluster of two one-thread worker processes (distributed.LocalCluster)
     for the session; `.scheduler_address` is what `--cluster` takes."""
+    import dask
     from distributed import LocalCluster
 
-    with LocalCluster(
-        n_workers=2,
-        processes=True,
-        threads_per_worker=1,
-        dashboard_address=":0",
-        silence_logs=logging.ERROR,
-    ) as cluster:
+    with (
+        dask.config.set(QUIET_DASK),
+        LocalCluster(
+            n_workers=2,
+            processes=True,
+            threads_per_worker=1,
+            dashboard_address=":0",
+            silence_logs=logging.ERROR,
+        ) as cluster,
+    ):
         yield cluster
 
 

@@ -240,28 +240,35 @@ def assert_accounted_for(trials, target: int) -> None:
         assert retries[-1].params == failed.params
 
 
-def storage_ready(path: Path) -> bool:
-    """Whether the experiment's SQLite storage has all its tables, read read-only with
-    sqlite3: opening it with Optuna while a tuner creates them can collide with that
-    tuner ("table ... already exists"), failing it. Optuna stamps alembic_version last."""
-    db = Path(load_experiment(path).storage_url.removeprefix("sqlite:///"))
+def study_created(path: Path, name: str = "profile1-typical") -> bool:
+    """Whether the tuner has created the study in the experiment's SQLite file, read
+    read-only with sqlite3: opening the file with Optuna while the tuner creates it
+    makes both create Optuna's tables, and the tuner can lose (exit 2, "UNIQUE
+    constraint failed: alembic_version")."""
+    db = load_experiment(path).storage_url.removeprefix("sqlite:///")
     try:
         with contextlib.closing(sqlite3.connect(f"file:{db}?mode=ro", uri=True)) as conn:
-            return conn.execute("SELECT count(*) FROM alembic_version").fetchone()[0] > 0
-    except sqlite3.OperationalError:  # not created yet, or locked for a moment
+            query = "SELECT count(*) FROM studies WHERE study_name = ?"
+            return conn.execute(query, (name,)).fetchone()[0] > 0
+    except sqlite3.OperationalError:  # no file or no table yet, or locked for a moment
         return False
 
 
 def mid_trial(path: Path, done: int, running: int = 1, storage: str | None = None):
-    """True once `done` trials finished and `running` others have run at least one seed."""
+    """True once `done` trials finished and `running` others have run at least one seed.
+    The study is opened once, at the first look that finds it: an opening costs 60 ms
+    of CPU, which looks 50 ms apart would take from the tuner they wait for."""
+    opened = []
 
     def check():
-        if storage is None and not storage_ready(path):
-            return False
-        try:
-            trials = trials_of(path, storage=storage)
-        except InputError:
-            return False
+        if not opened:
+            if storage is None and not study_created(path):
+                return False
+            try:
+                opened.append(tuning.load_study(load_experiment(path), "profile1-typical", storage))
+            except InputError:
+                return False
+        trials = opened[0].get_trials()
         states = optuna.trial.TrialState
         complete = sum(t.state == states.COMPLETE for t in trials)
         started = [
@@ -277,19 +284,21 @@ def stopped_mid_trial(proc: subprocess.Popen, path: Path, done: int) -> int:
     another is running: a trial cannot then finish between the look and what the test
     does next (a kill), as it could while the worker ran on. Its pid."""
 
+    looks_mid_trial = mid_trial(path, done)
+
     def stopped() -> int | None:
         pids = worker_pids(proc.pid)
         if len(pids) != 1:
             return None  # a worker starting or gone
         (pid,) = pids
         os.kill(pid, signal.SIGSTOP)
-        if mid_trial(path, done)():
+        if looks_mid_trial():
             return pid
         os.kill(pid, signal.SIGCONT)  # between two trials: look again
         return None
 
     what = f"{done} finished trials and another running"
-    wait_while_running(proc, mid_trial(path, done), what)
+    wait_while_running(proc, looks_mid_trial, what)
     return wait_while_running(proc, stopped, f"{what}, its worker stopped")
 
 
