@@ -268,7 +268,10 @@ def mid_trial(path: Path, done: int, running: int = 1, storage: str | None = Non
                 opened.append(tuning.load_study(load_experiment(path), "profile1-typical", storage))
             except InputError:
                 return False
-        trials = opened[0].get_trials()
+        try:
+            trials = opened[0].get_trials()
+        except optuna.exceptions.StorageInternalError:  # a stopped worker holds SQLite's lock
+            return False
         states = optuna.trial.TrialState
         complete = sum(t.state == states.COMPLETE for t in trials)
         started = [
@@ -300,6 +303,28 @@ def stopped_mid_trial(proc: subprocess.Popen, path: Path, done: int) -> int:
     what = f"{done} finished trials and another running"
     wait_while_running(proc, looks_mid_trial, what)
     return wait_while_running(proc, stopped, f"{what}, its worker stopped")
+
+
+def stopped_mid_trials(processes: list[subprocess.Popen], path: Path, storage: str) -> list[int]:
+    """Each tuner's one worker, stopped (SIGSTOP) while a trial has finished and each
+    worker is running another: the look cannot miss that state, as it can while they
+    run on (a trial ends between two looks). Their pids, in the order of `processes`."""
+    looks_mid_trial = mid_trial(path, 1, running=len(processes), storage=storage)
+
+    def stopped() -> list[int] | None:
+        pids = [worker_pids(p.pid) for p in processes]
+        if any(len(p) != 1 for p in pids):
+            return None  # a worker starting or gone
+        workers = [pid for (pid,) in pids]
+        for pid in workers:
+            os.kill(pid, signal.SIGSTOP)
+        if looks_mid_trial():
+            return workers
+        for pid in workers:
+            os.kill(pid, signal.SIGCONT)  # a worker between two trials: look again
+        return None
+
+    return wait_for(stopped, what="a finished trial and one running in each process, stopped")
 
 
 def test_unwritable_storage_via_real_cli(write_experiment):
@@ -485,12 +510,9 @@ def test_a_killed_worker_on_postgresql_is_retried_by_either_process(write_experi
     path = write_experiment(trials=6, horizon_s=600.0, defaults=ASYNC)
     processes = start_tuners(path, postgres_url)
     try:
-        wait_for(
-            mid_trial(path, 1, running=2, storage=postgres_url),
-            what="a finished trial and one running in each process",
-        )
-        (pid,) = worker_pids(processes[0].pid)
-        os.kill(pid, signal.SIGKILL)  # mid-trial: both processes were running one
+        killed, other = stopped_mid_trials(processes, path, postgres_url)
+        os.kill(killed, signal.SIGKILL)  # mid-trial: both processes were running one
+        os.kill(other, signal.SIGCONT)
     finally:
         outs = finish(processes)
     assert "killed" in outs[0][1]
