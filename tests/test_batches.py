@@ -289,7 +289,8 @@ def test_an_interrupted_tuner_tune_ends_with_the_trials_of_an_uninterrupted_one(
     assert "FAIL" not in {t.state.name for t in trials} and "Traceback" not in err
     if interrupt == "ctrl-c":
         assert proc.returncode == 130 and "resume" in err.strip().splitlines()[-1], err
-        assert {t.user_attrs.get("claim") for t in trials if t.state.name == "RUNNING"} == {None}
+        claims = [t.user_attrs.get("claim") for t in trials if t.state.name == "RUNNING"]
+        assert claims == [None] * len(claims), claims  # every claim released
         assert run_tuner("tune", path).returncode == 0
     else:
         assert proc.returncode == 0 and "killed" in err, err

@@ -6,6 +6,7 @@ from __future__ import annotations
 import concurrent.futures
 import multiprocessing
 import time
+from pathlib import Path
 
 import pytest
 
@@ -17,6 +18,15 @@ SLEEP_S = 120.0  # far longer than the test: a worker still alive was not ended
 def _sleep(seconds: float) -> float:
     time.sleep(seconds)
     return seconds
+
+
+def _exited(pid: int) -> bool:
+    """Whether process `pid` has ended: gone, or a zombie not yet reaped."""
+    try:
+        stat = Path(f"/proc/{pid}/stat").read_text()
+    except FileNotFoundError:
+        return True
+    return stat[stat.rindex(")") + 2] in "ZX"
 
 
 def test_terminate_workers_ends_a_running_call_at_once():
@@ -32,7 +42,9 @@ def test_terminate_workers_ends_a_running_call_at_once():
     started = time.monotonic()
     terminate_workers(pool)
     assert time.monotonic() - started < 10
-    assert not workers[0].is_alive()
+    # by its pid: `is_alive` can say True of a worker the pool's own thread has just
+    # reaped (both wait for it; the loser's waitpid fails, read as "still running")
+    assert _exited(workers[0].pid)
 
 
 def test_terminate_workers_shuts_down_a_pool_without_processes():

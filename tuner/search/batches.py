@@ -227,6 +227,17 @@ def _set_claims(
         storage.set_trial_user_attr(_trial_id(storage, optuna_study, t.number), CLAIM, claim)
 
 
+def _release_claims(
+    storage: optuna.storages.BaseStorage, optuna_study: optuna.Study, token: str
+) -> None:
+    """Release every claim `token` holds, read back from the storage: also those of
+    trials claimed a moment before an interrupt, not yet submitted."""
+    mine = [
+        t for t in _open_trials(optuna_study) if (t.user_attrs.get(CLAIM) or [None])[0] == token
+    ]
+    _set_claims(storage, optuna_study, mine, None)
+
+
 def _claim(
     optuna_study: optuna.Study,
     storage: optuna.storages.BaseStorage,
@@ -369,14 +380,14 @@ def run_batches(
         except concurrent.futures.process.BrokenProcessPool:
             broken += 1
             terminate_workers(pool)
-            _set_claims(storage, optuna_study, running.values(), None)
+            _release_claims(storage, optuna_study, token)
             if broken > BROKEN_POOLS:
                 raise
             progress.note("a worker was killed; its trial runs again")
         except BaseException:
             terminate_workers(pool)
             try:
-                _set_claims(storage, optuna_study, running.values(), None)
+                _release_claims(storage, optuna_study, token)
             except Exception:  # noqa: BLE001 - the storage itself may be what failed
                 pass
             raise
