@@ -5,7 +5,7 @@ BIN := $(VENV)/bin
 STAMP := $(VENV)/.installed
 
 .PHONY: run test postgres-server smoke calibrate paper peers bench bench-tuning bench-cluster \
-	bench-batches bench-resco resco main-and-5th mutation lint \
+	bench-batches bench-resco bench-network resco resco-networks main-and-5th mutation lint \
 	clean distclean
 
 $(STAMP): pyproject.toml
@@ -50,12 +50,21 @@ bench-tuning: $(STAMP)  ## Optuna with pruning against the full grid, all trials
 	$(BIN)/python benchmarks/bench_tuning.py --replay 8
 	$(BIN)/python benchmarks/bench_tuning.py --stop converged --trials 60 --replay 8
 
-bench-resco: $(STAMP)  ## bare sumo on RESCO's cologne1 and ingolstadt1 under their own programs
+bench-bench-network: $(STAMP)  ## tuner's loop on ingolstadt21's programs against bare sumo; cost per light
+	$(BIN)/python benchmarks/bench_network.py
+
+resco: $(STAMP)  ## bare sumo on RESCO's cologne1 and ingolstadt1 under their own programs
 	$(BIN)/python benchmarks/bench_resco_fixed.py
 
 resco: $(STAMP)  ## RESCO's cologne1 and ingolstadt1: tune, held-out seeds, report (about 45 min)
 	$(BIN)/tuner run studies/cologne1.toml
 	$(BIN)/tuner run studies/ingolstadt1.toml
+
+resco-networks: $(STAMP)  ## RESCO's cologne8, ingolstadt7, ingolstadt21, grid4x4: every light tuned
+	$(BIN)/tuner run studies/cologne8.toml
+	$(BIN)/tuner run studies/ingolstadt7.toml
+	$(BIN)/tuner run studies/grid4x4.toml
+	$(BIN)/tuner run studies/ingolstadt21.toml
 
 main-and-5th: $(STAMP)  ## the four-leg example from counts: tune, held-out seeds, report (about 11 min)
 	$(BIN)/tuner run studies/main-and-5th.toml

@@ -1,6 +1,7 @@
 """Digests of what a fixed set of evaluations decided and measured, bit for bit.
 
-Each line: a run, then a SHA-256 of its raw record (every green's phase, start,
+Each line: a run (the paper's site, RESCO's one-light and multi-light maps, the
+four-leg example), then a SHA-256 of its raw record (every green's phase, start,
 end, max green, max-out and end-of-red queue; every queue sample; every trip) and
 of its measures (`Evaluation.to_dict`). Run it before and after a change to the
 simulation loop or a controller: equal digests mean equal decisions and measures.
@@ -153,6 +154,9 @@ RUNS = [
         1,
         None,
     ),
+    # sites of several lights: every light its own controller
+    ("cologne8", None, None, 1.0, 1.0, "typical", {"gmax_scale": 1.2}, 1, None),
+    ("grid4x4", None, None, 1.0, 1.0, "max-pressure", {"interval_s": 5, "margin_veh": 1}, 1, None),
 ]
 
 
@@ -181,7 +185,7 @@ def main() -> None:
         raw_digest = hashlib.sha256(
             pickle.dumps(
                 (
-                    raw.greens,
+                    raw.all_greens,
                     {k: v.tobytes() for k, v in raw.queue_m.items()},
                     raw.served,
                     raw.trips,
@@ -194,7 +198,7 @@ def main() -> None:
         ).hexdigest()
         print(
             f"{site_name} {profile or ''} {arrivals or ''} {major:g}/{minor:g} {controller} "
-            f"{json.dumps(params)} seed {seed} {cv or 'true'}: greens {len(raw.greens)} "
+            f"{json.dumps(params)} seed {seed} {cv or 'true'}: greens {len(raw.all_greens)} "
             f"delay {result.overall.delay_s:.4f} raw {raw_digest[:16]} measures {measures[:16]}",
             flush=True,
         )

@@ -1,5 +1,6 @@
 """Assertions several test modules share."""
 
+import dataclasses
 import hashlib
 from pathlib import Path
 
@@ -29,3 +30,10 @@ def assert_interrupted(code: int, err: str) -> None:
 def fingerprint(path: Path) -> tuple:
     """A file's content and modification time: equal when it was not written to."""
     return hashlib.sha256(path.read_bytes()).hexdigest(), path.stat().st_mtime_ns
+
+
+def retimed(site, **changes):
+    """A one-light SUMO-network site with its light's timing changed (dataclasses.replace)."""
+    (light,) = site.lights
+    timing = dataclasses.replace(light.timing, **changes)
+    return dataclasses.replace(site, lights=(dataclasses.replace(light, timing=timing),))

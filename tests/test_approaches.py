@@ -53,7 +53,7 @@ def test_every_vehicle_comes_in_and_turns_as_the_route_sumo_drives_it(name, tmp_
         timeout=300,
     )
     net = sumolib.net.readNet(str(site.net_file))
-    incoming = {c[0].getEdge().getID() for c in net.getTLS(site.tls_id).getConnections()}
+    incoming = {c[0].getEdge().getID() for c in net.getTLS(site.tls_ids[0]).getConnections()}
     turn = {
         (c.attrib["from"], c.attrib["to"]): TURN_OF_DIR.get(c.attrib.get("dir"), "")
         for c in ET.parse(site.net_file).getroot().iter("connection")

@@ -53,13 +53,13 @@ def test_the_measures_are_those_of_the_run(intersection, profile1, raw_runs):
         assert got.queue_m == pytest.approx(raw.queue_m[street].mean())
         assert got.max_queue_m == raw.queue_m[street].max()
         assert got.served == raw.served[street]
-        assert got.max_outs == sum(g.max_out for g in raw.greens if g.phase == phase)
+        assert got.max_outs == sum(g.max_out for g in raw.all_greens if g.phase == phase)
         assert got == measures.street_measures(
-            trips, raw.queue_m[street], raw.served[street], raw.greens, phase
+            trips, raw.queue_m[street], raw.served[street], raw.all_greens, phase
         )
-    assert result.overall == measures.overall_measures(result.streets, raw.trips, raw.greens)
+    assert result.overall == measures.overall_measures(result.streets, raw.trips, raw.all_greens)
     assert result.overall.delay_s == pytest.approx(np.mean([t.delay_s for t in raw.trips]))
-    assert result.cycles == measures.cycles(raw.greens, raw.end_s)
+    assert result.cycles == measures.cycles(raw.all_greens, raw.end_s)
     assert result.time_series == measures.time_series(
         raw.trips, raw.queue_m, raw.queue_sample_s, raw.end_s
     )

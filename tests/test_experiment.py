@@ -145,7 +145,7 @@ def bad(path, old: str, new: str, needle: str) -> str:
             "intersection = ",
             "intersection = 'nowhere'\n#",
             "intersection: unknown intersection "
-            "'nowhere'; choose one of calibrated, cologne1, hcm, ingolstadt1",
+            "'nowhere'; choose one of calibrated, cologne1, cologne8, grid4x4, hcm, ingolstadt1",
         ),
         ("training_seeds = { count = 6 }", "", "training_seeds: missing field; add it"),
         ("count = 6", "count = 0", "training_seeds.count: must be >= 1, got 0"),

@@ -330,7 +330,7 @@ def test_webster_on_a_network_site_plans_on_its_own_demand_and_runs_its_plans():
     assert context.saturation_flow_veh_h == 1800.0 and len(context.lane_demand.veh_h) == 4
     scaled = scaled_site(site, {"north-south": 1.2}, seed=3)  # the robustness stage's
     assert controller_context(scaled, None, "webster").lane_demand == context.lane_demand
-    plans = fixed_time.site_webster_plans_s(context.lane_demand, 1800.0, site.timing)
+    plans = fixed_time.site_webster_plans_s(context.lane_demand, 1800.0, site.lights[0].timing)
     result = evaluate(site, None, "webster", {}, seed=1)
     first_cycle = [c for c in result.cycles if c.complete][0]
     greens_s = [first_cycle.green(phase).green_s for phase in result.phases]

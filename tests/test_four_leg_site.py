@@ -15,7 +15,7 @@ from tuner.config import read_toml
 from tuner.errors import InputError
 from tuner.simulation.four_leg_net import build_four_leg, min_greens_s
 from tuner.simulation.measures import Cycle
-from tuner.simulation.network import site_signal
+from tuner.simulation.network import site_signals
 from tuner.simulation.sites import load_site
 from tuner.site.four_leg import load_four_leg
 from tuner.site.intersection import (
@@ -145,15 +145,15 @@ def test_the_junction_is_a_network_site_of_its_net_flows_and_plan():
     site = load_site("main-and-5th")
     files = build_four_leg(load_four_leg(EXAMPLE))
     assert isinstance(site, NetworkSite)
-    assert (site.net_file, site.tls_id, site.route_files) == (files.net, "C", (files.routes,))
+    assert (site.net_file, site.tls_ids, site.route_files) == (files.net, ("C",), (files.routes,))
     assert (site.begin_s, site.end_s, site.step_length_s) == (0.0, 3600.0, 1.0)
     assert (
-        site.timing.yellow_s,
-        site.timing.all_red_s,
-        site.timing.gap_s,
-        site.timing.max_green_upper_bound_s,
+        site.lights[0].timing.yellow_s,
+        site.lights[0].timing.all_red_s,
+        site.lights[0].timing.gap_s,
+        site.lights[0].timing.max_green_upper_bound_s,
     ) == (3.5, 1.5, 3.0, 60.0)
-    signal = site_signal(site)
+    (signal,) = site_signals(site)
     assert [(p.name, p.min_green_s) for p in signal.phases] == [
         (name, min_s) for name, (min_s, _) in PLAN.items()
     ]

@@ -9,6 +9,7 @@ import xml.etree.ElementTree as ET
 import numpy as np
 import pytest
 
+from tests.checks import retimed
 from tuner.cli import main
 from tuner.controllers import registry
 from tuner.errors import InputError
@@ -17,7 +18,7 @@ from tuner.simulation.estimators import TRUE_QUEUES, QueueSource
 from tuner.simulation.evaluation import evaluate
 from tuner.simulation.loop import _network_phases, sumo_args
 from tuner.simulation.measures import Cycle
-from tuner.simulation.network import build_scenario, queue_detector, site_signal
+from tuner.simulation.network import build_scenario, queue_detector, site_signals
 from tuner.simulation.sensing import PhaseLanes
 from tuner.simulation.sites import load_site
 from tuner.site.intersection import INTERSECTIONS_DIR, load_intersection
@@ -45,13 +46,14 @@ def write(tmp_path, text: str):
 def test_the_site_file_names_the_net_the_light_the_routes_and_the_period(cologne1):
     assert cologne1.net_file.name == "cologne1.net.xml" and cologne1.net_file.is_file()
     assert [p.name for p in cologne1.route_files] == ["cologne1.rou.xml"]
-    assert (cologne1.tls_id, cologne1.begin_s, cologne1.end_s) == (
-        "GS_cluster_357187_359543",
+    assert (cologne1.tls_ids, cologne1.begin_s, cologne1.end_s) == (
+        ("GS_cluster_357187_359543",),
         25200.0,
         28800.0,
     )
     assert cologne1.duration_s == 3600.0 and cologne1.step_length_s == 1.0
-    assert cologne1.timing.min_green_s == (5.0,) * 4 and cologne1.timing.yellow_s == 3.0
+    timing = cologne1.lights[0].timing
+    assert timing.min_green_s == (5.0,) * 4 and timing.yellow_s == 3.0
     assert load_site() == load_intersection()  # the paper's template, as before
 
 
@@ -78,22 +80,18 @@ def test_a_bad_site_file_names_the_field(tmp_path, old, new, message):
 
 
 def test_one_min_green_per_green_phase(cologne1):
-    import dataclasses
-
-    three = dataclasses.replace(
-        cologne1, timing=dataclasses.replace(cologne1.timing, min_green_s=(5.0, 5.0, 5.0))
-    )
+    three = retimed(cologne1, min_green_s=(5.0, 5.0, 5.0))
     with pytest.raises(
         InputError,
         match=r"3 values for the 4 green phases of "
         r"'GS_cluster_357187_359543' \(phase 0, phase 2",
     ):
-        site_signal(three)
-    assert [p.min_green_s for p in site_signal(cologne1).phases] == [5.0] * 4
+        site_signals(three)
+    assert [p.min_green_s for p in site_signals(cologne1)[0].phases] == [5.0] * 4
 
 
 def test_the_networks_program_maps_to_its_green_phases_yellows_and_all_reds(cologne1):
-    phases = _network_phases(site_signal(cologne1))
+    phases = _network_phases(site_signals(cologne1)[0])
     # 29/5/6/5/29/5/6/5 s: each green phase's green, then its change (y in each)
     assert [(p.phase, p.interval, p.duration_s) for p in phases] == [
         (0, "G", 29),
@@ -110,7 +108,7 @@ def test_the_networks_program_maps_to_its_green_phases_yellows_and_all_reds(colo
 
 def test_a_change_in_turn_is_shown_as_the_networks_own_program_shows_it(cologne1):
     # its lefts go from permitted to protected without stopping: g through the yellow
-    signal = site_signal(cologne1)
+    (signal,) = site_signals(cologne1)
     own = [step.state for step in signal.program if "y" in step.state]
     shown = [signal.state(k, "y", upcoming=(k + 1) % 4) for k in range(4)]
     assert (
@@ -355,20 +353,20 @@ def test_a_controller_runs_ten_minutes_on_four_phases_showing_only_their_states(
 
     monkeypatch.setattr(loop.traci.trafficlight, "setRedYellowGreenState", record)
     controller = registry.build(name, N_PHASE[name], registry.Context(cologne1))
-    raw = loop._run(files, controller, 1, 600.0, False, TRUE_QUEUES, None)  # in this process
+    raw = loop._run(files, (controller,), 1, 600.0, False, TRUE_QUEUES, None)  # in this process
     assert {tls_id for tls_id, _ in shown} == {signal.tls_id}
     assert {state for _, state in shown} <= states  # one phase's G, its change, all red
-    served = {g.phase for g in raw.greens}
+    served = {g.phase for g in raw.all_greens}
     # max pressure never finds a protected left's lane longer than the through phase's,
     # which holds it too: it lets those lefts go permitted there
     assert served == ({0, 2} if name == "max-pressure" else {0, 1, 2, 3})
-    for green in raw.greens[:-1]:
+    for green in raw.all_greens[:-1]:
         assert green.duration_s >= signal.phases[green.phase].min_green_s
-    assert max(g.queue_at_red_end_veh for g in raw.greens) > 0  # queues read per phase
+    assert max(g.queue_at_red_end_veh for g in raw.all_greens) > 0  # queues read per phase
     if name == "ql":  # each max green from its phase's lower bound and the queues
-        bounds = [N_PHASE["ql"][f"lb{g.phase + 1}"] for g in raw.greens]
-        assert all(g.max_green_s >= lb for g, lb in zip(raw.greens, bounds, strict=True))
-        assert any(g.max_green_s > lb for g, lb in zip(raw.greens, bounds, strict=True))
+        bounds = [N_PHASE["ql"][f"lb{g.phase + 1}"] for g in raw.all_greens]
+        assert all(g.max_green_s >= lb for g, lb in zip(raw.all_greens, bounds, strict=True))
+        assert any(g.max_green_s > lb for g, lb in zip(raw.all_greens, bounds, strict=True))
 
 
 @pytest.mark.sumo

@@ -146,7 +146,7 @@ def test_ql_max_greens_follow_eqs_1_2_from_queues_counted_at_each_red_end(
     beta, lower_s = 8.0, (15.0, 5.0)  # beta high enough that the queues set most max greens
     params = {"beta": beta, "lb1": lower_s[0], "lb2": lower_s[1]}
     evaluate(intersection, Demand(profile1, horizon_s=900.0), "ql", params, seed=3)
-    greens = raw_runs[0].greens
+    greens = raw_runs[0].all_greens
     upper_s = intersection.timing.max_green_upper_bound_s
     latest_veh = [0, 0]  # N_i at the end of each phase's latest red; none before the first
     for green in greens:
@@ -241,9 +241,7 @@ def test_the_queue_is_sampled_once_a_second(name, profile1):
     demand = Demand(profile1, horizon_s=300.0)
     policy = fixed_max_green({"gmax1": 75, "gmax2": 15}, intersection.timing)
     controller = ActuatedController(intersection.timing, policy)
-    raw = loop.run(
-        build_scenario(intersection, demand), intersection, controller, 1, 300.0, from_entry=False
-    )
+    raw = loop.run(build_scenario(intersection, demand), [controller], 1, 300.0, from_entry=False)
     assert raw.queue_sample_s == 1.0
     assert all(len(samples) == 300 for samples in raw.queue_m.values())
     assert raw.queue_m["minor"].max() > 0  # the minor street queues at its red

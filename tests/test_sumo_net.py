@@ -239,3 +239,15 @@ def test_a_light_of_grid4x4_runs_under_tuner_as_a_single_light_site(
     assert [line.split()[1] for line in lines if line.startswith("phase ")] == [
         str(2 * k) for k in range(8)
     ]
+
+
+def test_a_phase_green_only_to_links_no_lane_enters_is_left_out():
+    # ingolstadt21's cluster_1427494838_273472399: program phase 4 shows G on links 0
+    # and 1 only, which no connection uses (no lane enters them)
+    from tuner.site.intersection import INTERSECTIONS_DIR
+
+    net = INTERSECTIONS_DIR / ".." / "networks" / "ingolstadt21" / "ingolstadt21.net.xml"
+    signal = read_signal(net, "cluster_1427494838_273472399")
+    assert [p.name for p in signal.phases] == ["phase 0", "phase 2", "phase 6"]
+    assert all(p.lanes for p in signal.phases)
+    assert signal.red_state[:2] == "rr" and len(signal.program) == 8  # the program as it is

@@ -149,7 +149,9 @@ def test_each_change_leads_to_the_next_phase_in_turn():
 
 def test_the_program_file_uses_the_keys_sumo_reads():
     program = make_program(SUMO_DELAY_BASED, DELAY_BASED, TIMING, "sumo-delay-based")
-    logic = ET.fromstring(program_additional(program, PAPER_SIGNAL)).find("tlLogic")
+    logic = ET.fromstring(program_additional({PAPER_SIGNAL.tls_id: program}, (PAPER_SIGNAL,))).find(
+        "tlLogic"
+    )
     assert (logic.get("type"), logic.get("programID")) == ("delay_based", "sumo-delay-based")
     # SUMO 1.28 reads "minTimeloss"; the documented "minTimeLoss" is ignored
     keys = {p.get("key"): float(p.get("value")) for p in logic.iter("param")}
@@ -175,7 +177,7 @@ def _run(intersection, profile, controller, params, seed=3, switches: Path | Non
                 "program_additional",
                 lambda p, s: program_additional(p, s).replace("</additional>", event),
             )
-        return loop.run_sumo_program(files, program, seed, demand.end_s, from_entry=False)
+        return loop.run_sumo_program(files, [program], seed, demand.end_s, from_entry=False)
 
 
 def _sumo_greens(switches: Path, signal: Signal) -> list[tuple[int, float, float]]:
@@ -222,11 +224,11 @@ def test_each_program_serves_both_streets_in_turn(runs, controller, intersection
     raw = runs[controller]
     clearance_s = intersection.timing.yellow_s + intersection.timing.all_red_s
     assert raw.served["major"] > 100 and raw.served["minor"] > 30
-    assert {g.phase for g in raw.greens} == {0, 1}
-    for before, after in zip(raw.greens, raw.greens[1:]):
+    assert {g.phase for g in raw.all_greens} == {0, 1}
+    for before, after in zip(raw.all_greens, raw.all_greens[1:]):
         assert after.phase != before.phase
         assert after.start_s - before.end_s == pytest.approx(clearance_s)
-    assert any(g.queue_at_red_end_veh > 0 for g in raw.greens if g.phase == 1)
+    assert any(g.queue_at_red_end_veh > 0 for g in raw.all_greens if g.phase == 1)
 
 
 @pytest.mark.sumo
@@ -235,7 +237,7 @@ def test_every_green_lasts_from_min_dur_to_max_dur_and_maxes_out_only_there(
     recorded, controller, intersection
 ):
     raw, sumo_greens = recorded[controller]
-    greens = raw.greens[:-1]  # the last may be cut short by the end of the run
+    greens = raw.all_greens[:-1]  # the last may be cut short by the end of the run
     # the greens recorded are the ones SUMO switched, at SUMO's own switch times
     assert [(g.phase, g.start_s, g.end_s) for g in greens] == sumo_greens[: len(greens)]
     for green, (phase, start_s, end_s) in zip(greens, sumo_greens):
@@ -254,7 +256,7 @@ def test_every_green_lasts_from_min_dur_to_max_dur_and_maxes_out_only_there(
 @pytest.mark.sumo
 def test_sumo_actuated_gives_an_empty_street_its_min_green_every_cycle(intersection, profile1):
     raw = _run(intersection, profile1, "sumo-actuated", ACTUATED, minor_scale=0.0)
-    minor = [g for g in raw.greens[:-1] if g.phase == 1]
+    minor = [g for g in raw.all_greens[:-1] if g.phase == 1]
     assert raw.served["minor"] == 0 and len(minor) > 20
     assert all(g.duration_s == intersection.timing.min_green_s[1] for g in minor)  # no rest
 
@@ -264,13 +266,13 @@ def test_sumo_delay_based_holds_the_green_to_max_dur_while_the_other_street_is_e
     intersection, profile1
 ):
     raw = _run(intersection, profile1, "sumo-delay-based", DELAY_BASED, minor_scale=0.0)
-    major = [g for g in raw.greens[:-1] if g.phase == 0]
+    major = [g for g in raw.all_greens[:-1] if g.phase == 0]
     assert len(major) > 20
     assert all(g.duration_s == DELAY_BASED["gmax1"] and g.max_out for g in major)
 
 
 def _mean_green_s(raw):
-    return statistics.mean(g.duration_s for g in raw.greens[:-1])
+    return statistics.mean(g.duration_s for g in raw.all_greens[:-1])
 
 
 @pytest.mark.sumo
@@ -289,7 +291,7 @@ def test_each_parameter_reaches_sumo(
 ):
     base = {**PROGRAMS[controller], "gmax1": 75, "gmax2": 15}
     a, b = (_run(intersection, profile1, controller, {**base, name: v}) for v in (first, second))
-    assert a.greens != b.greens
+    assert a.all_greens != b.all_greens
     if shorter_greens_at_first:
         assert _mean_green_s(a) < _mean_green_s(b)
 

@@ -16,10 +16,18 @@ way).
 from __future__ import annotations
 
 from collections.abc import Callable, Mapping
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 from tuner.config import Table
-from tuner.controllers import actuated, dynamic_max, fixed_time, max_pressure, sotl, sumo_programs
+from tuner.controllers import (
+    actuated,
+    dynamic_max,
+    fixed_time,
+    lights,
+    max_pressure,
+    sotl,
+    sumo_programs,
+)
 from tuner.controllers.actuated import ActuatedController, MaxGreenPolicy
 from tuner.controllers.base import ParameterSpec, SignalController, check_names, phase_parameters
 from tuner.controllers.sumo_programs import NetworkProgram, ProgramType, SumoProgram
@@ -27,7 +35,7 @@ from tuner.errors import InputError
 from tuner.site import profile as site_profile
 from tuner.site.demand import Demand
 from tuner.site.intersection import Intersection, Timing
-from tuner.site.network_site import NetworkSite
+from tuner.site.network_site import Light, NetworkSite
 from tuner.site.profile import Profile
 
 BASELINE = "typical"  # every other controller is compared with it
@@ -47,6 +55,20 @@ class Context:
     demand: Demand | None = None
     saturation_flow_veh_h: float | None = None
     lane_demand: fixed_time.LaneDemand | None = None
+    light: Light | None = None  # on a SUMO-network site, the light being built for
+
+    @property
+    def timing(self) -> Timing:
+        """The timing of the light being built for."""
+        if isinstance(self.intersection, Intersection):
+            return self.intersection.timing
+        return (self.light or self.intersection.one_light("this context")).timing
+
+    def lights(self) -> tuple[Context, ...]:
+        """A context per light the site controls, in the site's order."""
+        if isinstance(self.intersection, Intersection):
+            return (self,)
+        return tuple(replace(self, light=light) for light in self.intersection.lights)
 
 
 Built = SignalController | SumoProgram | NetworkProgram  # the programs SUMO runs itself
@@ -80,42 +102,69 @@ class Controller:
     def parameter_names(self) -> tuple[str, ...]:
         return tuple(p.name for p in self.parameters)
 
-    def parameters_for(self, site: Intersection | NetworkSite) -> tuple[ParameterSpec, ...]:
+    def parameters_for(
+        self, site: Intersection | NetworkSite, share: lights.Share = "light"
+    ) -> tuple[ParameterSpec, ...]:
         """Its parameters on `site`: the paper's two streets as declared; on a
         SUMO-network site, one per green phase where they are per phase
-        (`controllers.base.phase_parameters`), none for the network's own program."""
+        (`controllers.base.phase_parameters`), per light or shared as `share` says
+        (`tuner.controllers.lights`), none for the network's own program."""
         if isinstance(site, Intersection):
             return self.parameters
-        return () if self.network_program else phase_parameters(self.parameters, site.timing)
+        if self.network_program:
+            return ()
+        return lights.site_parameters(self.parameters, site.lights, share)
 
     def tuned_on(self, site: Intersection | NetworkSite) -> bool:
         """Whether a study tunes it on `site` (not Webster; not a network's own program)."""
         return self.tuned and (isinstance(site, Intersection) or not self.network_program)
 
     def build(self, params: Mapping[str, float], context: Context) -> Built:
-        """A fresh controller for one run: `params` must be exactly its parameters on
-        the context's site (`parameters_for`), their values checked by its builder."""
-        expected = [p.name for p in self.parameters_for(context.intersection)]
-        check_names(self.name, params, expected)
+        """A fresh controller for one run on the context's light: `params` must be
+        exactly its parameters there, their values checked by its builder."""
+        if isinstance(context.intersection, Intersection):
+            expected = self.parameters
+        else:
+            expected = (
+                () if self.network_program else phase_parameters(self.parameters, context.timing)
+            )
+        check_names(self.name, params, [p.name for p in expected])
         return self.builder(params, context)
 
+    def build_lights(self, params: Mapping[str, float], context: Context) -> tuple[Built, ...]:
+        """A fresh controller for each light of the context's site, in the site's
+        order: on a site of several lights each reads its own values from `params`
+        (`tuner.controllers.lights.light_params`)."""
+        per_light = context.lights()
+        if len(per_light) == 1:
+            return (self.build(params, per_light[0]),)
+        if self.network_program:  # on a site of several lights: each light's own program
+            check_names(self.name, params, [])
+            return tuple(self.build(params, c) for c in per_light)
+        site_lights = [c.light for c in per_light if c.light is not None]
+        lights.check_used(params, self.parameters, site_lights)
+        return tuple(
+            self.build(lights.light_params(params, self.parameters, light), c)
+            for light, c in zip(site_lights, per_light, strict=True)
+        )
+
     def validate(self, params: Mapping[str, float], context: Context) -> None:
-        """Raise InputError (naming the field) unless `params` build a controller."""
-        self.build(params, context)
+        """Raise InputError (naming the field) unless `params` build a controller
+        on every light."""
+        self.build_lights(params, context)
 
 
 def _actuated(
     policy: Callable[[Mapping[str, float], Timing], MaxGreenPolicy],
 ) -> Callable[[Mapping[str, float], Context], Built]:
     def build(params: Mapping[str, float], context: Context) -> Built:
-        timing = context.intersection.timing
-        return ActuatedController(timing, policy(params, timing))
+        return ActuatedController(context.timing, policy(params, context.timing))
 
     return build
 
 
 def _webster(params: Mapping[str, float], context: Context) -> Built:
-    timing = context.intersection.timing
+    timing = context.timing
     if isinstance(context.intersection, NetworkSite):
         if context.lane_demand is None:
             raise InputError("webster: needs the site's demand per lane")
@@ -144,7 +193,7 @@ def _fixed(params: Mapping[str, float], context: Context) -> Built:
     durations the network's: no parameters)."""
     if isinstance(context.intersection, NetworkSite):
         return NetworkProgram()
-    return fixed_time.build_fixed(params, context.intersection.timing)
+    return fixed_time.build_fixed(params, context.timing)
 
 
 def _step_length_s(context: Context) -> float:
@@ -156,7 +205,7 @@ def _sumo_program(name: str, label: str, program: ProgramType, rule: str) -> Con
     """One of SUMO's own programs, loaded under the controller's name."""
 
     def build(params: Mapping[str, float], context: Context) -> Built:
-        return sumo_programs.make_program(program, params, context.intersection.timing, name)
+        return sumo_programs.make_program(program, params, context.timing, name)
 
     return Controller(name, label, program.parameters, rule, build, sumo_program=program)
 
@@ -189,7 +238,7 @@ _CONTROLLERS = (
         dynamic_max.PARAMETERS,
         "NTCIP 1202 dynamic max: consecutive max-outs raise the max green a step, "
         "consecutive gap-outs lower it, between gmax and the limit",
-        lambda params, context: dynamic_max.build(params, context.intersection.timing),
+        lambda params, context: dynamic_max.build(params, context.timing),
     ),
     Controller(
         "max-pressure",
@@ -198,7 +247,7 @@ _CONTROLLERS = (
         "serve the longest queue at each decision interval after the min green (Varaiya 2013)",
         lambda params, context: max_pressure.build(
             params,
-            context.intersection.timing,
+            context.timing,
             step_length_s=_step_length_s(context),
         ),
         reads_queues=True,
@@ -209,7 +258,7 @@ _CONTROLLERS = (
         sotl.PARAMETERS,
         "self-organizing lights: switch when the vehicle-seconds waiting on red pass "
         "theta, unless a small platoon is about to cross (Gershenson 2005)",
-        lambda params, context: sotl.build(params, context.intersection.timing),
+        lambda params, context: sotl.build(params, context.timing),
     ),
     Controller(
         "webster",

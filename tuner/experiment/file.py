@@ -82,6 +82,14 @@ class Experiment:
     def on_network_site(self) -> bool:
         return isinstance(self.intersection, NetworkSite)
 
+    @property
+    def template(self) -> Intersection:
+        """The paper's template intersection, for what only it has (its two streets'
+        timing, its profiles); InputError on a SUMO-network site."""
+        if not isinstance(self.intersection, Intersection):
+            raise InputError(f"{self.path.name}: this needs the paper's template intersection")
+        return self.intersection
+
     def profile(self, demand: str) -> Profile | None:
         """The profile a demand name stands for (None: a network site's own)."""
         return next((s.profile for s in self.studies if s.demand == demand), None)

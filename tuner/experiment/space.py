@@ -11,6 +11,7 @@ from dataclasses import dataclass
 
 from tuner.config import Table
 from tuner.controllers import registry
+from tuner.controllers.lights import Share
 from tuner.errors import InputError
 from tuner.search.objective import Sampler
 
@@ -59,12 +60,14 @@ def read_space(
     context: registry.Context,
     where: str,
     ties: tuple[tuple[str, str], ...] = (),
+    share: Share = "light",
 ) -> tuple[Parameter, ...]:
     """The search space (the registry's default ranges where the file gives none,
-    `where` naming the study in errors), the tied parameters left out; its low and
-    high bounds must each make a valid controller."""
+    `where` naming the study in errors, the parameters shared as `share` says), the
+    tied parameters left out; its low and high bounds must each make a valid
+    controller."""
     tied = dict(ties)
-    all_specs = registry.get(controller).parameters_for(context.intersection)
+    all_specs = registry.get(controller).parameters_for(context.intersection, share)
     specs = [spec for spec in all_specs if spec.name not in tied]
     parameters = []
     if space is None:
@@ -109,9 +112,11 @@ def read_space(
             )
             parameters.append(Parameter(name, low, high, step, spec.integer))
     # Every corner: the parameters' constraints are linear (a step below a limit,
-    # say), so a box whose corners are valid controllers holds no invalid point.
-    for corner in itertools.product(*[(p.low, p.high) for p in parameters]):
-        params = {p.name: value for p, value in zip(parameters, corner)}
+    # say), so a box whose corners are valid controllers holds no invalid point. They
+    # bind one light's parameters together, never two lights': so the corners of each
+    # light's own parameters with the shared ones, the other lights' at their lows.
+    for corner in _corners(parameters):
+        params = corner
         params |= {name: params[source] for name, source in ties}
         try:
             registry.get(controller).validate(params, context)
@@ -120,3 +125,21 @@ def read_space(
             shown = ", ".join(f"{name} = {value:g}" for name, value in params.items())
             raise InputError(f"{at}: its corner {shown}: {error}") from None
     return tuple(parameters)
+
+
+def _corners(parameters: list[Parameter]) -> list[dict[str, float]]:
+    """The corners to check (`read_space`), in parameter order: of each light's
+    parameters (named "<light>.<name>") with the shared ones, the others at their lows;
+    every corner of the box where no parameter names a light."""
+    groups: dict[str, list[Parameter]] = {}
+    for p in parameters:
+        light, _, _ = p.name.rpartition(".")
+        groups.setdefault(light, []).append(p)
+    shared = groups.pop("", [])
+    corners = []
+    for own in list(groups.values()) or [[]]:
+        free = shared + own
+        for values in itertools.product(*[(p.low, p.high) for p in free]):
+            at = {p.name: v for p, v in zip(free, values)}
+            corners.append({p.name: at.get(p.name, p.low) for p in parameters})
+    return corners

@@ -11,6 +11,7 @@ from typing import Final, Literal
 
 from tuner.config import Table
 from tuner.controllers import registry
+from tuner.controllers.lights import SHARES, Share
 from tuner.errors import InputError
 from tuner.experiment.space import Parameter, read_space, read_ties
 from tuner.search.engine import search_budget, search_mode
@@ -37,6 +38,7 @@ STUDY_FIELDS = (
     "parallel",
     "batch_size",
     "stop",
+    "share",
     "arrivals",
     "enqueue_paper",
     "tie",
@@ -67,6 +69,9 @@ class Study:
     # value, so it is not searched.
     ties: tuple[tuple[str, str], ...] = ()
     stop: Stop = "trials"  # or "converged" (`tuner.search.stopping`), `trials` the cap
+    # On a site of several lights: a set of parameters per light, or one for the
+    # network (`tuner.controllers.lights`).
+    share: Share = "light"
 
     def with_ties(self, sampled: dict[str, float]) -> dict[str, float]:
         """A trial's parameters with the tied ones filled in."""
@@ -120,10 +125,12 @@ def read_study(
     else:
         space_table = None  # the registry's default ranges
     sampler = table.choice("sampler", SAMPLERS, "tpe")
+    share = table.choice("share", SHARES, "light")
     context = registry.Context(intersection, demand)
-    names = [spec.name for spec in registry.get(controller).parameters_for(intersection)]
-    ties = read_ties(table, names)
-    space = read_space(space_table, controller, sampler, context, table.where("controller"), ties)
+    specs = registry.get(controller).parameters_for(intersection, share)
+    ties = read_ties(table, [spec.name for spec in specs])
+    where = table.where("controller")
+    space = read_space(space_table, controller, sampler, context, where, ties, share)
     trials, pruner, p_threshold = search_budget(
         table, len(training_seeds), "training seeds", "raise training_seeds.count"
     )
@@ -146,6 +153,7 @@ def read_study(
         demand=site_name if profile is None else profile.name,
         ties=ties,
         stop=stop,
+        share=share,
     )
     if study.paper_params:
         try:

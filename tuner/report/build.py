@@ -164,7 +164,7 @@ def _own_tables(inputs: Inputs, save: Save) -> OwnTables:
         t4["source"] = t4["source"].replace({"paper": "reference"})
     return OwnTables(
         save(
-            timing_sheet(studies, by_name, experiment.intersection.timing),
+            timing_sheet(studies, by_name, experiment.template.timing),
             "timing_sheet.csv",
         ),
         save(t4, "tuning.csv"),
@@ -311,7 +311,7 @@ def _scenario_1_1(inputs: Inputs) -> str:
         table,
         inputs.saturation_flow_veh_h,
         profile,
-        experiment.intersection.timing,
+        experiment.template.timing,
         experiment.robustness.perturbation,
         paper_typical,
     )

@@ -1,7 +1,7 @@
-"""Which approach of a SUMO-network site's signal each vehicle comes in on, and which
+"""Which approach of a SUMO-network site's lights each vehicle comes in on, and which
 movement it makes there, read from the net (sumolib) and the route files.
 
-A vehicle's approach is the first incoming edge of the signal on its way: its
+A vehicle's approach is the first incoming edge of a controlled light on its way: its
 route's edges, or for a `<trip>` the shortest path from its `from` to its `to`
 edge (sumolib, by length: at a single junction there is one way through it). Its
 movement is the direction of the connection from that edge to the next one on its
@@ -58,7 +58,7 @@ def movements(site: NetworkSite) -> dict[str, tuple[str, str]]:
     (ELSEWHERE, "") for one that never reaches the signal. InputError for a bad route
     file (module docstring)."""
     contents = tuple(file_sha256(path) for path in (site.net_file, *site.route_files))
-    return _movements(site.net_file, site.route_files, site.tls_id, contents)
+    return _movements(site.net_file, site.route_files, site.tls_ids, contents)
 
 
 def check_routes(site: NetworkSite) -> None:
@@ -139,10 +139,11 @@ def lane_volumes_veh_h(site: NetworkSite, interval_s: float) -> list[dict[tuple[
 
 
 def link_movements(site: NetworkSite) -> dict[int, tuple[str, str]]:
-    """Each link of the signal -> (its incoming lane, its movement)."""
+    """Each link of the site's one light -> (its incoming lane, its movement)."""
     net = read_net(site.net_file)
     out = {}
-    for in_lane, out_lane, index in net.getTLS(site.tls_id).getConnections():
+    tls_id = site.one_light("a plan designed on the demand per lane (Webster's)").tls_id
+    for in_lane, out_lane, index in net.getTLS(tls_id).getConnections():
         turn = next(
             (
                 TURNS.get(c.getDirection(), "")
@@ -219,9 +220,9 @@ def _lanes_making(
 
 
 def approach_names(site: NetworkSite) -> dict[str, str]:
-    """Each incoming edge of the signal -> its street name in the net ("" if none)."""
+    """Each incoming edge of the site's lights -> its street name in the net ("" if none)."""
     net = read_net(site.net_file)
-    return {edge.getID(): edge.getName() or "" for edge in incoming_edges(net, site.tls_id)}
+    return {edge.getID(): edge.getName() or "" for edge in incoming_edges(net, *site.tls_ids)}
 
 
 @functools.lru_cache(maxsize=4)
@@ -244,17 +245,22 @@ def route_edges(element: ET.Element, root: ET.Element, net: sumolib.net.Net) -> 
     return list(_shortest_path(net, origin, goal))
 
 
-def incoming_edges(net: sumolib.net.Net, tls_id: str) -> list[sumolib.net.edge.Edge]:
-    """The light's incoming edges (sumolib edges), in link order."""
-    return list({c[0].getEdge(): None for c in net.getTLS(tls_id).getConnections()})
+def incoming_edges(net: sumolib.net.Net, *tls_ids: str) -> list[sumolib.net.edge.Edge]:
+    """The lights' incoming edges (sumolib edges), each once, in link order light by
+    light."""
+    connections = (c for tls_id in tls_ids for c in net.getTLS(tls_id).getConnections())
+    return list({c[0].getEdge(): None for c in connections})
 
 
 @functools.lru_cache(maxsize=4)
 def _movements(
-    net_file: Path, route_files: tuple[Path, ...], tls_id: str, contents: tuple[str, ...]
+    net_file: Path,
+    route_files: tuple[Path, ...],
+    tls_ids: tuple[str, ...],
+    contents: tuple[str, ...],
 ) -> dict[str, tuple[str, str]]:
     net = read_net(net_file)
-    incoming = {edge.getID() for edge in incoming_edges(net, tls_id)}
+    incoming = {edge.getID() for edge in incoming_edges(net, *tls_ids)}
     table: dict[str, tuple[str, str]] = {}
     for path, sha256 in zip(route_files, contents[1:], strict=True):
         routes = read_routes(path, sha256)

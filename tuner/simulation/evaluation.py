@@ -12,11 +12,12 @@ from __future__ import annotations
 from collections.abc import Mapping
 
 from tuner.controllers import registry
+from tuner.controllers.base import SignalController
 from tuner.controllers.sumo_programs import NetworkProgram, SumoProgram
 from tuner.errors import InputError
 from tuner.simulation import loop, measures
 from tuner.simulation.estimators import TRUE_QUEUES, QueueSource
-from tuner.simulation.network import build_scenario
+from tuner.simulation.network import ScenarioFiles, build_scenario
 from tuner.simulation.outcome import ROUTE_FILES, Evaluation
 from tuner.simulation.recording import RawRun
 from tuner.simulation.saturation import controller_context
@@ -51,7 +52,7 @@ def evaluate(
                 "queue_source: the CV estimators read the paper's one-lane "
                 "approaches; use true queues on a SUMO-network site"
             )
-    built = spec.build(params, controller_context(intersection, demand, controller))
+    built = spec.build_lights(params, controller_context(intersection, demand, controller))
     files = build_scenario(intersection, demand)
     from_entry = measured_from_entry(intersection, demand)
     if demand is not None:
@@ -60,21 +61,20 @@ def evaluate(
         end_s = intersection.duration_s  # its route files' period
     else:
         raise InputError("demand: the paper's intersection needs a demand profile")
-    if isinstance(built, SumoProgram | NetworkProgram):
-        raw = loop.run_sumo_program(files, built, seed, end_s, from_entry)
+    programs = [b for b in built if isinstance(b, SumoProgram | NetworkProgram)]
+    if programs:
+        raw = loop.run_sumo_program(files, programs, seed, end_s, from_entry)
     else:
         raw = loop.run(
             files,
-            intersection,
-            built,
+            [b for b in built if isinstance(b, SignalController)],
             seed,
             end_s,
             from_entry=from_entry,
             queue_source=queue_source,
             arrival_rate_veh_s=None if demand is None else demand.rate_veh_s,
         )
-    phases = tuple(phase.name for phase in files.signal.phases)
-    return _evaluation(raw, demand, controller, params, seed, queue_source, phases)
+    return _evaluation(raw, files, demand, controller, params, seed, queue_source)
 
 
 def measured_from_entry(intersection: Intersection | NetworkSite, demand: Demand | None) -> bool:
@@ -88,17 +88,26 @@ def measured_from_entry(intersection: Intersection | NetworkSite, demand: Demand
 
 def _evaluation(
     raw: RawRun,
+    files: ScenarioFiles,
     demand: Demand | None,
     controller: str,
     params: Mapping[str, float],
     seed: int,
     queue_source: QueueSource,
-    phases: tuple[str, ...],
 ) -> Evaluation:
-    """Every measure of a finished run (`phases` names the signal's phases; a
-    SUMO-network site, demand None, measures their queues, not streets)."""
+    """Every measure of a finished run (a SUMO-network site, demand None, measures
+    its phases' queues, not streets; on a site of several lights, each light's
+    cycles apart)."""
+    greens = raw.all_greens
     if demand is None:
-        queues = {name: measures.queue_measures(raw.queue_m[name]) for name in phases}
+        queues = {name: measures.queue_measures(queue_m) for name, queue_m in raw.queue_m.items()}
+        light_cycles = {
+            signal.tls_id: measures.cycles(
+                raw.greens[signal.tls_id], raw.end_s, [p.name for p in signal.phases]
+            )
+            for signal in files.signals
+        }
+        several = len(files.signals) > 1
         return Evaluation(
             controller=controller,
             params=dict(params),
@@ -107,20 +116,22 @@ def _evaluation(
             major_scale=1.0,
             minor_scale=1.0,
             queue_source=queue_source,
-            overall=measures.overall_measures({}, raw.trips, raw.greens, queues.values()),
+            overall=measures.overall_measures({}, raw.trips, greens, queues.values()),
             streets={},
-            cycles=measures.cycles(raw.greens, raw.end_s, phases),
+            cycles=[] if several else light_cycles[files.signal.tls_id],
             time_series=[],
             phases=queues,
             approaches=measures.approach_measures(raw.trips, raw.approach_queue_m),
             movements=measures.movement_measures(raw.trips),
+            light_cycles=light_cycles if several else {},
         )
+    phases = tuple(phase.name for phase in files.signal.phases)
     streets = {
         street: measures.street_measures(
             [t for t in raw.trips if t.street == street],
             raw.queue_m[street],
             raw.served[street],
-            raw.greens,
+            greens,
             phase,
         )
         for phase, street in enumerate(raw.queue_m)  # the streets measured
@@ -133,8 +144,8 @@ def _evaluation(
         major_scale=demand.major_scale,
         minor_scale=demand.minor_scale,
         queue_source=queue_source,
-        overall=measures.overall_measures(streets, raw.trips, raw.greens),
+        overall=measures.overall_measures(streets, raw.trips, greens),
         streets=streets,
-        cycles=measures.cycles(raw.greens, raw.end_s, phases),
+        cycles=measures.cycles(greens, raw.end_s, phases),
         time_series=measures.time_series(raw.trips, raw.queue_m, raw.queue_sample_s, raw.end_s),
     )

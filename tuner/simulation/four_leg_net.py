@@ -29,11 +29,11 @@ from pathlib import Path
 from tuner.errors import InputError
 from tuner.simulation.cache import cache_dir, cache_key, write_atomically
 from tuner.simulation.network import VEHICLE_TYPE, sumo_binary
-from tuner.simulation.sumo_net import read_signal
+from tuner.simulation.sumo_net import NetLights, read_signal
 from tuner.site.four_leg import FourLeg
 from tuner.site.intersection import Timing
 from tuner.site.movements import exit_leg, movement, parts
-from tuner.site.network_site import NetworkSite
+from tuner.site.network_site import Light, NetworkSite
 from tuner.site.signal import Signal
 
 TLS_ID = "C"
@@ -235,11 +235,10 @@ def four_leg_site(site: FourLeg) -> NetworkSite:
     groups = {name: tuple(approach_edge(leg) for leg in legs) for name, legs in site.groups.items()}
     return NetworkSite(
         files.net,
-        files.tls_id,
+        (Light(files.tls_id, timing, NetLights(files.net).program_greens(files.tls_id)[1]),),
         (files.routes,),
         0.0,
         site.counts.duration_s,
-        timing,
         site.simulation.step_length_s,
         groups,
     )

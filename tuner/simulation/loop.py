@@ -25,7 +25,7 @@ import dataclasses
 import gc
 import math
 import tempfile
-from collections.abc import Callable, Iterator
+from collections.abc import Callable, Iterator, Sequence
 from pathlib import Path
 
 import libsumo as traci
@@ -37,8 +37,6 @@ from tuner.simulation.estimators import TRUE_QUEUES, QueueSource, estimate_queue
 from tuner.simulation.network import ScenarioFiles, program_additional, sumo_binary
 from tuner.simulation.recording import Entry, RawRun, Recorder, read_trips
 from tuner.simulation.sensing import ConnectedQueue, Observation, PhaseLanes, phase_lanes
-from tuner.site.intersection import Intersection
-from tuner.site.network_site import NetworkSite
 from tuner.site.signal import Signal
 
 
@@ -109,29 +107,31 @@ def _state_string(signal: Signal, controller: SignalController) -> str:
 
 def run(
     files: ScenarioFiles,
-    intersection: Intersection | NetworkSite,
-    controller: SignalController,
+    controllers: Sequence[SignalController],
     seed: int,
     end_s: float,
     from_entry: bool,
     queue_source: QueueSource = TRUE_QUEUES,
     arrival_rate_veh_s: Callable[[str, float], float] | None = None,
 ) -> RawRun:
-    """Simulate until `end_s` with `controller`, a fresh one, driving the subject signal.
+    """Simulate until `end_s` with `controllers`, fresh ones, driving the scenario's
+    signals (one each, in `files.signals` order).
 
     With `from_entry` a major vehicle is measured from its entry to the subject
     approach: one still upstream of it is left out, and what it lost before is
     not its delay (platoon arrivals, the `subject` evaluation area). The
-    controller's queues come from `queue_source`; estimator est1 is also given
+    controllers' queues come from `queue_source`; estimator est1 is also given
     the true demand rate, `arrival_rate_veh_s(street, t)`.
     """
-    args = (files, controller, seed, end_s, from_entry, queue_source, arrival_rate_veh_s)
+    if len(controllers) != len(files.signals):
+        raise ValueError(f"{len(controllers)} controllers for {len(files.signals)} signals")
+    args = (files, tuple(controllers), seed, end_s, from_entry, queue_source, arrival_rate_veh_s)
     return fresh_process.call(_run, *args) if files.fresh_process else _run(*args)
 
 
 def _run(
     files: ScenarioFiles,
-    controller: SignalController,
+    controllers: tuple[SignalController, ...],
     seed: int,
     end_s: float,
     from_entry: bool,
@@ -142,21 +142,39 @@ def _run(
         tripinfo = Path(tmp) / "tripinfo.xml"
         with running(files, seed, tripinfo):
             raw, entry = _simulate(
-                files, controller, end_s, from_entry, seed, queue_source, arrival_rate_veh_s
+                files, controllers, end_s, from_entry, seed, queue_source, arrival_rate_veh_s
             )
         return dataclasses.replace(raw, trips=read_trips(tripinfo, files, end_s, entry))
 
 
-def _start(files: ScenarioFiles) -> PhaseLanes:
-    """Set the upstream signal's program, if any; the lanes of each phase (`phase_lanes`)."""
+def _start(files: ScenarioFiles) -> list[PhaseLanes]:
+    """Set the upstream signal's program, if any; the lanes of each signal's phases
+    (`phase_lanes`)."""
     if files.upstream_tls is not None:
         traci.trafficlight.setProgram(files.upstream_tls, "tuner")
-    return phase_lanes(files)
+    return [phase_lanes(files, signal) for signal in files.signals]
+
+
+@dataclasses.dataclass
+class _Driven:
+    """A signal tuner's controller drives in a run: what it reads, what it shows, and
+    the next step it must see."""
+
+    signal: Signal
+    controller: SignalController
+    observation: Observation
+    shown: tuple[str, ...]
+    decision_step: int = 1
+
+    def show(self) -> None:
+        traci.trafficlight.setRedYellowGreenState(
+            self.signal.tls_id, _state_string(self.signal, self.controller)
+        )
 
 
 def _simulate(
     files: ScenarioFiles,
-    controller: SignalController,
+    controllers: tuple[SignalController, ...],
     end_s: float,
     from_entry: bool,
     seed: int,
@@ -165,100 +183,127 @@ def _simulate(
 ) -> tuple[RawRun, Entry | None]:
     """Times are counted from the scenario's begin."""
     step_s = traci.simulation.getDeltaT()
-    subject, tls_id = files.signal, files.signal.tls_id
-    phases = _start(files)
-    signal = controller.signal()
-    traci.trafficlight.setRedYellowGreenState(tls_id, _state_string(subject, controller))
+    lanes = _start(files)
     n_steps = int(round(end_s / step_s))
-    recorder = Recorder(files, phases, step_s, from_entry)
+    recorder = Recorder(files, lanes, step_s, from_entry)
 
     cv_queues = None
     if queue_source.estimator != "true":  # the paper's approaches, one lane each
         cv_queues = [
-            ConnectedQueue(lanes[0], seed, queue_source.penetration) for lanes in phases.lanes
+            ConnectedQueue(phase[0], seed, queue_source.penetration) for phase in lanes[0].lanes
         ]
 
     def read_queue(phase: int) -> float:
         if cv_queues is None:
-            return phases.queue_veh(phase)
+            return lanes[0].queue_veh(phase)
         observation = cv_queues[phase].observe(time_s)
         rate = arrival_rate_veh_s(files.streets[phase], time_s) if arrival_rate_veh_s else 0.0
         return estimate_queue_veh(
             queue_source.estimator, observation, queue_source.penetration, rate
         )
 
-    observation = Observation(subject, phases, read_queue)
+    driven = [
+        _Driven(
+            signal,
+            controller,
+            Observation(signal, phases, read_queue if k == 0 else phases.queue_veh),
+            controller.signal(),
+        )
+        for k, (signal, controller, phases) in enumerate(zip(files.signals, controllers, lanes))
+    ]
+    for light in driven:
+        light.show()
     begin_s = traci.simulation.getTime()
-    done, decision_step = 0, 1  # steps run; the next step the controller must see
+    done = 0  # steps run
+    time_s = 0.0
     while done < n_steps:
-        # every step while CVs are watched joining the queue, else at the controller's
+        # every step while CVs are watched joining the queue, else at a controller's
         # next possible decision or the recorder's next sample, whichever comes first
-        wake = done + 1 if cv_queues is not None else min(decision_step, recorder.next_step(done))
+        if cv_queues is not None:
+            wake = done + 1
+        else:
+            wake = min(min(light.decision_step for light in driven), recorder.next_step(done))
         done = min(wake, n_steps)
         traci.simulationStep(begin_s + done * step_s)  # runs SUMO's steps up to it
         time_s = done * step_s
-        if done >= decision_step:
-            new_signal = controller.step(time_s, observation)
-            if new_signal != signal:
+        for light in driven:
+            if done < light.decision_step:
+                continue
+            new_signal = light.controller.step(time_s, light.observation)
+            if new_signal != light.shown:
                 if cv_queues is not None:
-                    for phase, (old, new) in enumerate(zip(signal, new_signal)):
+                    for phase, (old, new) in enumerate(zip(light.shown, new_signal)):
                         if new == RED and old != RED:
                             cv_queues[phase].start_red(time_s)
-                signal = new_signal
-                traci.trafficlight.setRedYellowGreenState(
-                    tls_id, _state_string(subject, controller)
-                )
-            decision_s = controller.next_decision_s(time_s, observation)
+                light.shown = new_signal
+                light.show()
+            decision_s = light.controller.next_decision_s(time_s, light.observation)
             # the last step at or before it (a hair's tolerance: waking early is harmless)
-            decision_step = max(done + 1, math.floor(decision_s / step_s + 1e-9))
+            light.decision_step = max(done + 1, math.floor(decision_s / step_s + 1e-9))
         if cv_queues is not None:
-            for phase, state in enumerate(signal):
+            for phase, state in enumerate(driven[0].shown):
                 if state == RED:
                     cv_queues[phase].update(time_s)
         recorder.after_step(done)
-    controller.finish(end_s)
-    return recorder.result(controller.greens, step_s, end_s), recorder.entry
+    greens = {}
+    for light in driven:
+        light.controller.finish(end_s)
+        greens[light.signal.tls_id] = light.controller.greens
+    return recorder.result(greens, step_s, end_s), recorder.entry
 
 
 def run_sumo_program(
     files: ScenarioFiles,
-    program: SumoProgram | NetworkProgram,
+    programs: Sequence[SumoProgram | NetworkProgram],
     seed: int,
     end_s: float,
     from_entry: bool,
 ) -> RawRun:
-    """Simulate until `end_s` with SUMO running `program` at the subject signal
-    (`from_entry` as for `run`).
+    """Simulate until `end_s` with SUMO running `programs` at the scenario's signals
+    (one each, in `files.signals` order; `from_entry` as for `run`).
 
-    One of SUMO's programs is written to a file for this run only; the network's
-    own program runs as the network has it. Greens are recorded from the phase
-    SUMO shows: start and end at SUMO's switch times, max green = maxDur (the
-    planned green of the network's pretimed program, which never maxes out), a
-    max-out when the green lasted its maxDur (within half a step), and the queue
-    at the end of red read at the last step before the green, as `run` reads it
-    for tuner's controller.
+    SUMO's programs are written to a file for this run only; the network's own
+    programs run as the network has them. Greens are recorded from the phase SUMO
+    shows: start and end at SUMO's switch times, max green = maxDur (the planned
+    green of the network's pretimed program, which never maxes out), a max-out when
+    the green lasted its maxDur (within half a step), and the queue at the end of
+    red read at the last step before the green, as `run` reads it for tuner's
+    controller.
     """
-    args = (files, program, seed, end_s, from_entry)
+    if len(programs) != len(files.signals):
+        raise ValueError(f"{len(programs)} programs for {len(files.signals)} signals")
+    args = (files, tuple(programs), seed, end_s, from_entry)
     return fresh_process.call(_run_program, *args) if files.fresh_process else _run_program(*args)
 
 
 def _run_program(
     files: ScenarioFiles,
-    program: SumoProgram | NetworkProgram,
+    programs: tuple[SumoProgram | NetworkProgram, ...],
     seed: int,
     end_s: float,
     from_entry: bool,
 ) -> RawRun:
     with _cycle_collection_paused(), tempfile.TemporaryDirectory(prefix="tuner-") as tmp:
         tripinfo = Path(tmp) / "tripinfo.xml"
-        if isinstance(program, NetworkProgram):
-            additional, program_id, phases = None, None, _network_phases(files.signal)
-        else:
-            additional, program_id = Path(tmp) / "program.add.xml", program.program_id
-            additional.write_text(program_additional(program, files.signal))
-            phases = program.phases()
+        additional: Path | None = None
+        program_ids: list[str | None] = []
+        phases: list[list[ProgramPhase]] = []
+        sumo_run = {
+            s.tls_id: p for s, p in zip(files.signals, programs) if isinstance(p, SumoProgram)
+        }
+        for signal, program in zip(files.signals, programs):
+            if isinstance(program, SumoProgram):
+                program_ids.append(program.program_id)
+                phases.append(program.phases())
+            else:
+                program_ids.append(None)
+                phases.append(_network_phases(signal))
+        if sumo_run:
+            additional = Path(tmp) / "program.add.xml"
+            signals = tuple(s for s in files.signals if s.tls_id in sumo_run)
+            additional.write_text(program_additional(sumo_run, signals))
         with running(files, seed, tripinfo, additional):
-            raw, entry = _simulate_program(files, phases, program_id, end_s, from_entry)
+            raw, entry = _simulate_program(files, phases, program_ids, end_s, from_entry)
         return dataclasses.replace(raw, trips=read_trips(tripinfo, files, end_s, entry))
 
 
@@ -277,47 +322,86 @@ def _network_phases(signal: Signal) -> list[ProgramPhase]:
     return phases
 
 
+class _Watched:
+    """A signal SUMO runs a program at: the green intervals it shows, recorded as SUMO
+    switches its phases (`run_sumo_program`)."""
+
+    def __init__(
+        self, tls_id: str, phases: list[ProgramPhase], lanes: PhaseLanes, program_id: str | None
+    ) -> None:
+        self.tls_id, self.phases, self.lanes = tls_id, phases, lanes
+        self.judged_max_out = program_id is not None  # a pretimed green never maxes out
+        if program_id is not None:
+            traci.trafficlight.setProgram(tls_id, program_id)
+        self.greens: list[GreenRecord] = []
+        self.index = traci.trafficlight.getPhase(tls_id)
+        self.start_s, self.queue_at_red_end_veh, self.queue_now_veh = 0.0, 0.0, 0.0
+
+    def before_step(self) -> None:
+        """Read the queue of the phase whose green may start at the step (the end of
+        its red)."""
+        upcoming = self.phases[(self.index + 1) % len(self.phases)]
+        if upcoming.interval == GREEN:
+            self.queue_now_veh = self.lanes.queue_veh(upcoming.phase)
+
+    def after_step(self, time_s: float, step_s: float) -> None:
+        new_index = traci.trafficlight.getPhase(self.tls_id)
+        if new_index == self.index:
+            return
+        green = self.phases[self.index]
+        if green.interval == GREEN:
+            lasted_max = time_s - self.start_s >= green.max_s - step_s / 2
+            self.greens.append(
+                GreenRecord(
+                    green.phase,
+                    self.start_s,
+                    time_s,
+                    green.max_s,
+                    self.judged_max_out and lasted_max,
+                    self.queue_at_red_end_veh,
+                )
+            )
+        if self.phases[new_index].interval == GREEN:
+            self.start_s, self.queue_at_red_end_veh = time_s, self.queue_now_veh
+        self.index = new_index
+
+    def finish(self, end_s: float) -> list[GreenRecord]:
+        green = self.phases[self.index]
+        if green.interval == GREEN:  # still running at the end
+            self.greens.append(
+                GreenRecord(
+                    green.phase, self.start_s, end_s, green.max_s, False, self.queue_at_red_end_veh
+                )
+            )
+        return self.greens
+
+
 def _simulate_program(
     files: ScenarioFiles,
-    phases: list[ProgramPhase],
-    program_id: str | None,
+    phases: list[list[ProgramPhase]],
+    program_ids: list[str | None],
     end_s: float,
     from_entry: bool,
 ) -> tuple[RawRun, Entry | None]:
-    """SUMO runs `program_id` (None: the network's own, pretimed, program)."""
+    """SUMO runs `program_ids` (None: the network's own, pretimed, program), one a
+    signal."""
     step_s = traci.simulation.getDeltaT()
-    tls_id = files.signal.tls_id
     lanes = _start(files)
-    if program_id is not None:
-        traci.trafficlight.setProgram(tls_id, program_id)
+    watched = [
+        _Watched(signal.tls_id, signal_phases, signal_lanes, program_id)
+        for signal, signal_phases, signal_lanes, program_id in zip(
+            files.signals, phases, lanes, program_ids
+        )
+    ]
     n_steps = int(round(end_s / step_s))
     recorder = Recorder(files, lanes, step_s, from_entry)
-    greens: list[GreenRecord] = []
-    index = traci.trafficlight.getPhase(tls_id)
-    start_s, queue_at_red_end_veh, queue_now_veh = 0.0, 0.0, 0.0
     for k in range(n_steps):
         time_s = k * step_s  # SUMO switches the signal at the start of the step
-        upcoming = phases[(index + 1) % len(phases)]
-        if upcoming.interval == GREEN:
-            queue_now_veh = lanes.queue_veh(upcoming.phase)
+        for light in watched:
+            light.before_step()
         traci.simulationStep()
-        new_index = traci.trafficlight.getPhase(tls_id)
-        if new_index != index:
-            green = phases[index]
-            if green.interval == GREEN:
-                max_out = program_id is not None and time_s - start_s >= green.max_s - step_s / 2
-                greens.append(
-                    GreenRecord(
-                        green.phase, start_s, time_s, green.max_s, max_out, queue_at_red_end_veh
-                    )
-                )
-            if phases[new_index].interval == GREEN:
-                start_s, queue_at_red_end_veh = time_s, queue_now_veh
-            index = new_index
+        for light in watched:
+            light.after_step(time_s, step_s)
         recorder.after_step(k + 1)
-    green = phases[index]
-    if green.interval == GREEN:  # still running at the end
-        greens.append(
-            GreenRecord(green.phase, start_s, end_s, green.max_s, False, queue_at_red_end_veh)
-        )
+    greens = {light.tls_id: light.finish(end_s) for light in watched}
     return recorder.result(greens, step_s, end_s), recorder.entry

@@ -10,7 +10,8 @@ so the cache does not grow with the parameter sets a search tries.
 
 Edge and detector ids used by the simulation are the constants below; the subject
 signal (its links, phases and their lanes) is read from the built network
-(`subject_signal`) and travels with the files (`ScenarioFiles.signal`).
+(`subject_signal`), a SUMO-network site's lights from its net (`site_signals`), and
+they travel with the files (`ScenarioFiles.signals`).
 
 """
 
@@ -34,7 +35,7 @@ from tuner.simulation.sumo_net import read_signal
 from tuner.site import network_site
 from tuner.site.demand import Demand
 from tuner.site.intersection import Intersection
-from tuner.site.network_site import NetworkSite
+from tuner.site.network_site import Light, NetworkSite
 from tuner.site.profile import Profile
 from tuner.site.signal import Signal
 from tuner.vocabulary import STREETS
@@ -84,7 +85,8 @@ def queue_detector(lane: str) -> str:
 
 @dataclass(frozen=True)
 class ScenarioFiles:
-    """Paths of one scenario's SUMO files; the subject signal they were written for;
+    """Paths of one scenario's SUMO files; the signals tuner controls, they were written
+    for (the paper's subject; a SUMO-network site's lights, in the site's order);
     the streets measured apart (the paper's; none on a SUMO-network site), the
     fixed-time signal upstream (None: none), the time the simulation begins and
     whether each run needs a fresh process (`tuner.simulation.fresh_process`: a
@@ -92,7 +94,7 @@ class ScenarioFiles:
     SUMO-network site, each vehicle's approach and movement (`approaches.movements`)."""
 
     directory: Path
-    signal: Signal
+    signals: tuple[Signal, ...]
     streets: tuple[str, ...]
     upstream_tls: str | None
     begin_s: float
@@ -103,6 +105,11 @@ class ScenarioFiles:
     movements: Mapping[str, tuple[str, str]] = dataclasses.field(
         default_factory=dict, compare=False
     )
+
+    @property
+    def signal(self) -> Signal:
+        """The first signal: the paper's subject, or a one-light site's light."""
+        return self.signals[0]
 
     @property
     def sumocfg(self) -> Path:
@@ -170,7 +177,7 @@ def _additional(intersection: Intersection, profile: Profile, signal: Signal) ->
     published = profile.paper_optimum.get(registry.BASELINE, {})
     gmax1, gmax2 = published.get("gmax1", ub_s), published.get("gmax2", ub_s)
     u = intersection.upstream_signal
-    lines = ["<additional>", *_stop_bars(signal, intersection.geometry.stop_bar_detector_m)]
+    lines = ["<additional>", *_stop_bars((signal,), intersection.geometry.stop_bar_detector_m)]
     for street in STREETS:
         lines.append(_queue_area(QUEUE_DETECTOR[street], f"{APPROACH[street]}_0"))
         lines.append(
@@ -194,15 +201,21 @@ def _additional(intersection: Intersection, profile: Profile, signal: Signal) ->
     return "\n".join(lines) + "\n"
 
 
-def _stop_bars(signal: Signal, length_m: float) -> list[str]:
+def _stop_bars(signals: tuple[Signal, ...], length_m: float) -> list[str]:
     """A stop-bar presence loop on every incoming lane of a green phase, ending at
     the stop line."""
     return [
         f'  <inductionLoop id="{stop_bar_detector(lane)}" lane="{lane}" '
         f'pos="{-length_m / 2:.2f}" length="{length_m}" period="86400" file="NUL" '
         'friendlyPos="true"/>'
-        for lane in dict.fromkeys(lane for phase in signal.phases for lane in phase.lanes)
+        for lane in _incoming_lanes(signals)
     ]
+
+
+def _incoming_lanes(signals: tuple[Signal, ...]) -> list[str]:
+    """Every incoming lane of a green phase of the signals, once each, in order."""
+    lanes = (lane for s in signals for phase in s.phases for lane in phase.lanes)
+    return list(dict.fromkeys(lanes))
 
 
 def _queue_area(detector: str, lane: str) -> str:
@@ -232,11 +245,14 @@ def _tl_logic(program: sumo_programs.SumoProgram, signal: Signal) -> list[str]:
     return [*lines, "  </tlLogic>"]
 
 
-def program_additional(program: sumo_programs.SumoProgram, signal: Signal) -> str:
-    """An additional file with one of SUMO's programs for the subject signal, under its
-    programID; loaded after the scenario's own file, it is the program SUMO runs there."""
-    lines = ["<additional>", *_tl_logic(program, signal), "</additional>"]
-    return "\n".join(lines) + "\n"
+def program_additional(
+    programs: Mapping[str, sumo_programs.SumoProgram], signals: tuple[Signal, ...]
+) -> str:
+    """An additional file with one of SUMO's programs for each signal (`programs` by
+    its id), under its programID; loaded after the scenario's own file, it is the
+    program SUMO runs there."""
+    logic = [line for s in signals for line in _tl_logic(programs[s.tls_id], s)]
+    return "\n".join(["<additional>", *logic, "</additional>"]) + "\n"
 
 
 def _routes(intersection: Intersection, demand: Demand) -> str:
@@ -356,7 +372,7 @@ def build_scenario(
     key = cache_key(__name__, *settings, demand, net.parent.name)
     files = ScenarioFiles(
         cache_dir() / f"scenario-{key}",
-        signal,
+        (signal,),
         STREETS,
         UPSTREAM_TLS,
         0.0,
@@ -382,18 +398,24 @@ def build_scenario(
     return files
 
 
-def site_signal(site: NetworkSite) -> Signal:
-    """A SUMO-network site's signal, each green phase with the site's min green."""
-    signal = read_signal(site.net_file, site.tls_id)
+def site_signals(site: NetworkSite) -> tuple[Signal, ...]:
+    """A SUMO-network site's signals, in the site's order, each green phase with its
+    light's min green."""
+    return tuple(light_signal(site.net_file, light) for light in site.lights)
+
+
+def light_signal(net_file: Path, light: Light) -> Signal:
+    """One light's signal from the net, each green phase with the light's min green."""
+    signal = read_signal(net_file, light.tls_id)
     names = ", ".join(p.name for p in signal.phases)
-    if len(site.timing.min_green_s) != len(signal.phases):
+    min_green_s = light.timing.min_green_s
+    if len(min_green_s) != len(signal.phases):
         raise InputError(
-            f"timing.min_green_s: {len(site.timing.min_green_s)} values for the "
-            f"{len(signal.phases)} green phases of {site.tls_id!r} ({names}); give one per phase"
+            f"timing.min_green_s: {len(min_green_s)} values for the "
+            f"{len(signal.phases)} green phases of {light.tls_id!r} ({names}); give one per phase"
         )
     phases = tuple(
-        dataclasses.replace(p, min_green_s=min_s)
-        for p, min_s in zip(signal.phases, site.timing.min_green_s)
+        dataclasses.replace(p, min_green_s=min_s) for p, min_s in zip(signal.phases, min_green_s)
     )
     return dataclasses.replace(signal, phases=phases)
 
@@ -402,14 +424,14 @@ def build_site_scenario(site: NetworkSite) -> ScenarioFiles:
     """Write (once) a SUMO-network site's files: its network and route files as
     given, a stop-bar loop and a queue detector on every incoming lane of a green
     phase, and a .sumocfg for the site's period (teleporting off, as RESCO runs it)."""
-    signal = site_signal(site)
+    signals = site_signals(site)
     given = (site.net_file, *site.route_files)
     contents = [file_sha256(path) for path in given]
-    settings = (site.tls_id, site.begin_s, site.end_s, site.timing, site.step_length_s)
+    settings = (site.lights, site.begin_s, site.end_s, site.step_length_s)
     key = cache_key(__name__, contents, settings)
     files = ScenarioFiles(
         cache_dir() / f"site-{key}",
-        signal,
+        signals,
         (),
         None,
         site.begin_s,
@@ -422,10 +444,9 @@ def build_site_scenario(site: NetworkSite) -> ScenarioFiles:
         shutil.copyfile(site.net_file, tmp / files.net.name)
         for source, name in zip(site.route_files, routes):
             shutil.copyfile(source, tmp / name)
-        lanes = dict.fromkeys(lane for phase in signal.phases for lane in phase.lanes)
         detectors = [
-            *_stop_bars(signal, network_site.STOP_BAR_DETECTOR_M),
-            *(_queue_area(queue_detector(lane), lane) for lane in lanes),
+            *_stop_bars(signals, network_site.STOP_BAR_DETECTOR_M),
+            *(_queue_area(queue_detector(lane), lane) for lane in _incoming_lanes(signals)),
         ]
         (tmp / files.additional.name).write_text(
             "\n".join(["<additional>", *detectors, "</additional>"]) + "\n"

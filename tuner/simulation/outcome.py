@@ -41,6 +41,8 @@ class Evaluation:
     movements: dict[str, dict[str, measures.ApproachMeasures]] = dataclasses.field(
         default_factory=dict
     )
+    # on a site of several lights, each light's cycles by its id (`cycles` is empty)
+    light_cycles: dict[str, list[measures.Cycle]] = dataclasses.field(default_factory=dict)
 
     def to_dict(self) -> dict[str, Any]:
         out: dict[str, Any] = {
@@ -64,6 +66,11 @@ class Evaluation:
                 for a, by_turn in self.movements.items()
             }
         out["cycles"] = [dataclasses.asdict(cycle) for cycle in self.cycles]
+        if self.light_cycles:
+            out["light_cycles"] = {
+                light: [dataclasses.asdict(cycle) for cycle in cycles]
+                for light, cycles in self.light_cycles.items()
+            }
         out["time_series"] = [dataclasses.asdict(b) for b in self.time_series]
         return out
 
@@ -88,6 +95,10 @@ class Evaluation:
             movements={
                 a: {turn: approach(**m) for turn, m in by_turn.items()}
                 for a, by_turn in data.get("movements", {}).items()
+            },
+            light_cycles={
+                light: [measures.Cycle.from_dict(cycle) for cycle in cycles]
+                for light, cycles in data.get("light_cycles", {}).items()
             },
         )
 
@@ -144,6 +155,11 @@ class Evaluation:
         if complete:
             mean_s = sum(c.length_s for c in complete) / len(complete)
             lines.append(f"{len(complete)} complete cycles, mean length {mean_s:.1f} s")
+        for light, cycles in self.light_cycles.items():
+            complete = [c for c in cycles if c.complete]
+            if complete:
+                mean_s = sum(c.length_s for c in complete) / len(complete)
+                lines.append(f"{light}: {len(complete)} complete cycles, mean {mean_s:.1f} s")
         return "\n".join(lines)
 
 

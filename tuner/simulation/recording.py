@@ -34,28 +34,44 @@ class Entry:
 @dataclass(frozen=True)
 class RawRun:
     """What one simulation recorded, before any averaging: queues by street (the
-    paper's site) or by phase, and on a SUMO-network site by approach too."""
+    paper's site) or by phase (`phase_key`), and on a SUMO-network site by approach
+    too; the greens each signal showed, by its id."""
 
     trips: list[measures.Trip]
     queue_m: dict[str, np.ndarray]
     served: dict[str, int]
-    greens: list[GreenRecord]
+    greens: dict[str, list[GreenRecord]]
     queue_sample_s: float
     end_s: float
     approach_queue_m: dict[str, np.ndarray]
 
+    @property
+    def all_greens(self) -> list[GreenRecord]:
+        """Every signal's greens, signal by signal in the scenario's order."""
+        return [green for greens in self.greens.values() for green in greens]
+
+
+def phase_key(files: ScenarioFiles, tls_id: str, phase: str) -> str:
+    """A phase's name in a run's queues: its own on a site of one signal,
+    "<light id> <phase>" on a site of several."""
+    return phase if len(files.signals) == 1 else f"{tls_id} {phase}"
+
 
 class Recorder:
-    """What every run measures each step, whoever drives the signal: each
+    """What every run measures each step, whoever drives the signals: each
     phase's queue once a second (its street's approach on the paper's site, its
     longest lane's on a SUMO-network site), and, `from_entry`, the time loss and
     stops each major vehicle brings into the subject approach."""
 
     def __init__(
-        self, files: ScenarioFiles, phases: PhaseLanes, step_s: float, from_entry: bool
+        self, files: ScenarioFiles, lanes: list[PhaseLanes], step_s: float, from_entry: bool
     ) -> None:
-        self.streets, self.phases = files.streets, phases
-        self.names = files.streets or tuple(phase.name for phase in files.signal.phases)
+        self.streets, self.lanes = files.streets, lanes
+        self.names = files.streets or tuple(
+            phase_key(files, signal.tls_id, phase.name)
+            for signal in files.signals
+            for phase in signal.phases
+        )
         self.steps_per_sample = max(1, round(QUEUE_SAMPLE_S / step_s))
         self.lanes_queue_m: list[list[float]] = []  # a row of `phases.every` a sample
         self.entry = Entry({}, {}) if from_entry else None
@@ -71,7 +87,7 @@ class Recorder:
         """Record after `done` steps (the steps between since the last call recorded
         nothing: `next_step`)."""
         if done % self.steps_per_sample == 0:
-            self.lanes_queue_m.append(self.phases.lanes_queue_m())
+            self.lanes_queue_m.append([q for lanes in self.lanes for q in lanes.lanes_queue_m()])
         if self.entry is not None:
             for vid in traci.inductionloop.getLastStepVehicleIDs(ENTRY_DETECTOR):
                 if vid not in self.entry.time_loss_s:
@@ -80,7 +96,7 @@ class Recorder:
                         traci.vehicle.getParameter(vid, "device.tripinfo.waitingCount")
                     )
 
-    def result(self, greens: list[GreenRecord], step_s: float, end_s: float) -> RawRun:
+    def result(self, greens: dict[str, list[GreenRecord]], step_s: float, end_s: float) -> RawRun:
         """The run as recorded, its trips yet to be read (`read_trips`, after SUMO
         writes them on closing): queues by street, or by phase where no street is
         measured."""
@@ -89,9 +105,17 @@ class Recorder:
             for street in self.streets
         }
         samples_m = np.array(self.lanes_queue_m, dtype=float).reshape(
-            len(self.lanes_queue_m), len(self.phases.every)
+            len(self.lanes_queue_m), sum(len(lanes.every) for lanes in self.lanes)
         )
-        phases_m, approaches_m = self.phases.longest(samples_m)
+        phases_m: list[np.ndarray] = []
+        approaches_m: dict[str, np.ndarray] = {}
+        first = 0
+        for lanes in self.lanes:  # each signal's columns, in turn
+            columns = samples_m[:, first : first + len(lanes.every)]
+            first += len(lanes.every)
+            signal_phases_m, signal_approaches_m = lanes.longest(columns)
+            phases_m += signal_phases_m
+            approaches_m.update(signal_approaches_m)
         return RawRun(
             trips=[],
             queue_m=dict(zip(self.names, phases_m, strict=True)),

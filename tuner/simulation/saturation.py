@@ -77,7 +77,8 @@ def controller_context(
 
     design = dataclasses.replace(intersection, route_files=intersection.design_routes)
     links = link_movements(intersection)
-    phases = network.site_signal(intersection).phases
+    light = intersection.one_light("a plan designed on the demand per lane (Webster's)")
+    phases = network.light_signal(intersection.net_file, light).phases
     lane_demand = LaneDemand(
         tuple(lane_volumes_veh_h(design, SITE_INTERVAL_S)),
         tuple(frozenset(links[k] for k in p.protected_links) for p in phases),

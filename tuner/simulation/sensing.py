@@ -236,11 +236,11 @@ class ConnectedQueue:
         return CVObservation(last, joined_s - self._red_start_s if last else 0.0, cvs, red_s)
 
 
-def phase_lanes(files: ScenarioFiles) -> PhaseLanes:
-    """The lanes of each phase: the paper's street approaches with their queue
-    detectors, or every incoming lane of a SUMO-network site with its own
-    (`queue_detector`)."""
-    phases = files.signal.phases
+def phase_lanes(files: ScenarioFiles, signal: Signal) -> PhaseLanes:
+    """The lanes of each phase of `signal`: the paper's street approaches with their
+    queue detectors, or every incoming lane of a SUMO-network site's light with its
+    own (`queue_detector`)."""
+    phases = signal.phases
     if files.streets:
         length_m = traci.vehicletype.getLength(VEHICLE_TYPE)
         lanes = [
@@ -258,7 +258,7 @@ def phase_lanes(files: ScenarioFiles) -> PhaseLanes:
 
         sensed = {n: Lane(n, queue_detector(n), length_m) for n in names}
         lanes = [[sensed[name] for name in phase.lanes] for phase in phases]
-    links = traci.trafficlight.getControlledLinks(files.signal.tls_id)  # (in, out, via) each
+    links = traci.trafficlight.getControlledLinks(signal.tls_id)  # (in, out, via) each
     whole = []
     for phase, lanes_of_phase in zip(phases, lanes):
         held = {link[0][0] for k, link in enumerate(links) if link and k not in phase.green_links}

@@ -51,14 +51,14 @@ def scaled_site(site: NetworkSite, group_scale: Mapping[str, float], seed: int) 
     unknown = sorted(set(group_scale) - set(site.groups))
     if unknown:
         raise InputError(
-            f"groups: {site.tls_id} has no street group {unknown[0]!r}; known: "
+            f"groups: {', '.join(site.tls_ids)} has no street group {unknown[0]!r}; known: "
             f"{', '.join(site.groups) or 'none'}"
         )
     scale = {group: float(group_scale.get(group, 1.0)) for group in site.groups}
     if all(value == 1.0 for value in scale.values()):
         return site
     contents = [file_sha256(path) for path in (site.net_file, *site.route_files)]
-    key = cache_key(__name__, contents, site.tls_id, site.groups, scale, seed)
+    key = cache_key(__name__, contents, site.tls_ids, site.groups, scale, seed)
     folder = cache_dir() / f"demand-{key}"
     names = [f"scaled{k}.rou.xml" for k in range(len(site.route_files))]
 
@@ -83,15 +83,15 @@ def scaled_site(site: NetworkSite, group_scale: Mapping[str, float], seed: int) 
 
 
 def _edge_groups(net: sumolib.net.Net, site: NetworkSite) -> dict[str, str]:
-    """Incoming edge id -> its group; InputError for an edge not entering the signal."""
-    incoming = {edge.getID() for edge in incoming_edges(net, site.tls_id)}
+    """Incoming edge id -> its group; InputError for an edge entering no light of the site."""
+    incoming = {edge.getID() for edge in incoming_edges(net, *site.tls_ids)}
     edge_group: dict[str, str] = {}
     for group, edges in site.groups.items():
         for edge in edges:
             if edge not in incoming:
                 raise InputError(
                     f"groups.{group}: {edge!r} is not an incoming edge of "
-                    f"{site.tls_id}; its incoming edges: "
+                    f"{', '.join(site.tls_ids)}; its incoming edges: "
                     f"{', '.join(sorted(incoming))}"
                 )
             edge_group[edge] = group

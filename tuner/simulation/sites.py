@@ -10,6 +10,7 @@ from pathlib import Path
 
 from tuner.config import read_toml
 from tuner.simulation.four_leg_net import four_leg_site
+from tuner.simulation.sumo_net import NetLights
 from tuner.site.four_leg import load_four_leg
 from tuner.site.intersection import (
     FOUR_LEG,
@@ -29,7 +30,7 @@ def load_site(name_or_path: Path | str = INTERSECTION_FILE) -> Intersection | Ne
     table = read_toml(path, "intersection")
     kind = site_kind(table)
     if kind == NETWORK:
-        return read_network_site(table, path.parent)
+        return read_network_site(table, path.parent, NetLights)
     if kind == FOUR_LEG:
         return four_leg_site(load_four_leg(path))
     return load_intersection(path)

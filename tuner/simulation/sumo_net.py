@@ -2,10 +2,12 @@
 
 The green phases are the phases of the light's program that show a G or g and no
 y or u (yellow, red-yellow: those are changes between greens, which tuner times
-itself), in program order, each named by its index in the program ("phase 0",
-"phase 2", ...) unless the program names it. A phase's min green is its minDur where
-the program gives one, else `min_green_s`. The program itself is kept, durations and
-all, as the `fixed` reference.
+itself) to a link some incoming lane enters (a phase green only to links without a
+lane, as a crossing's with no walkers modelled, serves no vehicle: tuner leaves it
+out, and the network's own program still runs it), in program order, each named by
+its index in the program ("phase 0", "phase 2", ...) unless the program names it. A
+phase's min green is its minDur where the program gives one, else `min_green_s`. The
+program itself is kept, durations and all, as the `fixed` reference.
 
 Every letter SUMO shows is read. A link's letter where a green phase does not show it
 G or g is its red letter (`Signal.red_state`), shown wherever tuner shows it neither
@@ -20,8 +22,10 @@ letters (r in one phase, s in another), or off in one phase and green in another
 from __future__ import annotations
 
 import dataclasses
+import functools
 import xml.sax
 from pathlib import Path
+from typing import Any
 
 import sumolib
 
@@ -56,12 +60,7 @@ def read_signal(
     `program_id` (by default its only one)."""
     net_path = Path(net_path)
     where = shown(net_path)
-    if not net_path.is_file():
-        raise InputError(f"{where}: no such network file; give the path of a SUMO .net.xml")
-    try:
-        net = sumolib.net.readNet(str(net_path), withPrograms=True)
-    except (xml.sax.SAXException, KeyError, ValueError) as error:
-        raise InputError(f"{where}: not a SUMO network SUMO can read ({error})") from None
+    net = _read_net(net_path)
     ids = sorted(tls.getID() for tls in net.getTrafficLights())
     if tls_id not in ids:
         raise InputError(
@@ -108,14 +107,57 @@ def read_signal(
                 min_green_s=program[index].min_duration_s or min_green_s,
             )
         )
+    phases = [p for p in phases if p.lanes]  # a phase no vehicle lane enters is no phase
     if not phases:
         raise InputError(
             f"{where}: traffic light {tls_id!r} has no green phase (none of its program's "
-            "phases shows G or g without y or u); give a signal that serves its links"
+            "phases shows G or g without y or u to a link a lane enters); give a signal "
+            "that serves its links"
         )
     signal = Signal(tls_id, len(program[0].state), tuple(phases), tuple(program))  # lengths
     red_state = (_red_letter(where, tls_id, link, greens) for link in range(signal.link_count))
     return dataclasses.replace(signal, red_state="".join(red_state))
+
+
+def _read_net(net_path: Path) -> Any:
+    """The network at `net_path` with its programs, read once per file version (a
+    site of many lights reads each light from it)."""
+    if not net_path.is_file():
+        raise InputError(
+            f"{shown(net_path)}: no such network file; give the path of a SUMO .net.xml"
+        )
+    stat = net_path.stat()
+    return _read_net_version(str(net_path.resolve()), stat.st_mtime_ns, stat.st_size)
+
+
+@functools.lru_cache(maxsize=4)
+def _read_net_version(path: str, _mtime_ns: int, _size: int) -> Any:
+    try:
+        return sumolib.net.readNet(path, withPrograms=True)
+    except (xml.sax.SAXException, KeyError, ValueError) as error:
+        raise InputError(
+            f"{shown(Path(path))}: not a SUMO network SUMO can read ({error})"
+        ) from None
+
+
+@dataclasses.dataclass(frozen=True)
+class NetLights:
+    """A network's traffic lights as reading a site needs them
+    (`tuner.site.network_site.NetLights`)."""
+
+    net_path: Path
+
+    def ids(self) -> list[str]:
+        """Every traffic light's id, sorted."""
+        return sorted(tls.getID() for tls in _read_net(self.net_path).getTrafficLights())
+
+    def program_greens(self, tls_id: str) -> tuple[tuple[float, ...], tuple[float, ...]]:
+        """Each green phase's min green (minDur, else netconvert's default) and its
+        duration in the light's program."""
+        signal = read_signal(self.net_path, tls_id)
+        durations = {step.state: step.duration_s for step in signal.program}
+        greens = tuple(durations[signal.state(k, GREEN)] for k in range(len(signal.phases)))
+        return tuple(p.min_green_s for p in signal.phases), greens
 
 
 def _red_letter(where: str, tls_id: str, link: int, greens: list[tuple[int, str]]) -> str:

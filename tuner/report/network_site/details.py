@@ -33,29 +33,40 @@ def own_demand_runs(experiment: Experiment, controllers: list[str]) -> dict[str,
 
 
 def phase_sheet(details: Mapping[str, Sequence[Evaluation]]) -> pd.DataFrame:
-    """The timing each controller ran at the site's own demand, per green phase, over
-    the held-out seeds' complete cycles: the cycle's mean length, the share of cycles
-    that served the phase, its mean green when served, the share of those greens that
-    maxed out, and the phase's mean queue (its longest lane's, m); `details` as
-    `own_demand_runs` gives them."""
+    """The timing each controller ran at the site's own demand, per light and green
+    phase, over the held-out seeds' complete cycles: the light's mean cycle length, the
+    share of cycles that served the phase, its mean green when served, the share of
+    those greens that maxed out, and the phase's mean queue (its longest lane's, m);
+    `details` as `own_demand_runs` gives them (light "" on a site of one light)."""
     rows = []
     for controller, runs in details.items():
-        cycles = [c for run in runs for c in run.cycles if c.complete]
-        for phase in runs[0].phases:
-            served = [g for g in (c.green(phase) for c in cycles) if g.green_s > 0]
-            rows.append(
-                {
-                    "controller": controller,
-                    "label": registry.label(controller),
-                    "phase": phase,
-                    "cycles": len(cycles),
-                    "cycle_s": _mean([c.length_s for c in cycles]),
-                    "served_share": len(served) / len(cycles) if cycles else float("nan"),
-                    "green_s": _mean([g.green_s for g in served]),
-                    "max_out_share": _mean([g.max_out for g in served]),
-                    "queue_m": sum(run.phases[phase].queue_m for run in runs) / len(runs),
-                }
-            )
+        for light in runs[0].light_cycles or [""]:
+            cycles = [
+                c
+                for run in runs
+                for c in (run.light_cycles[light] if light else run.cycles)
+                if c.complete
+            ]
+            prefix = f"{light} " if light else ""
+            for key in runs[0].phases:
+                if not key.startswith(prefix):
+                    continue
+                phase = key[len(prefix) :]
+                served = [g for g in (c.green(phase) for c in cycles) if g.green_s > 0]
+                rows.append(
+                    {
+                        "controller": controller,
+                        "label": registry.label(controller),
+                        "light": light,
+                        "phase": phase,
+                        "cycles": len(cycles),
+                        "cycle_s": _mean([c.length_s for c in cycles]),
+                        "served_share": len(served) / len(cycles) if cycles else float("nan"),
+                        "green_s": _mean([g.green_s for g in served]),
+                        "max_out_share": _mean([g.max_out for g in served]),
+                        "queue_m": sum(run.phases[key].queue_m for run in runs) / len(runs),
+                    }
+                )
     return pd.DataFrame(rows)
 
 

@@ -99,11 +99,12 @@ def perturbed_table(runs: pd.DataFrame) -> pd.DataFrame:
 
 
 def _tuning_cost(experiment: Experiment, controller: str, storage: str | None) -> dict[str, Any]:
-    """trials, simulations and wall_s (first start to last end) of its study;
-    NaN for an untuned controller."""
+    """dimensions (the parameters it searched), trials, simulations and wall_s (first
+    start to last end) of its study; NaN for an untuned controller."""
     study = next((s for s in experiment.studies if s.controller == controller), None)
     if study is None:
         return {
+            "dimensions": None,
             "trials": None,
             "simulations": None,
             "wall_s": float("nan"),
@@ -115,6 +116,7 @@ def _tuning_cost(experiment: Experiment, controller: str, storage: str | None) -
     ends = [t.datetime_complete for t in trials if t.datetime_complete]
     best = best_trial(optuna_study)
     return {
+        "dimensions": len(study.space),
         "trials": len(trials),
         "simulations": simulations_used(optuna_study),
         "wall_s": (max(ends) - min(starts)).total_seconds() if ends else float("nan"),

@@ -9,32 +9,38 @@ from pathlib import Path
 import pandas as pd
 
 from tuner.controllers import registry
-from tuner.controllers.sumo_programs import actuated_with_max_greens, make_program
+from tuner.controllers.lights import light_params
+from tuner.controllers.sumo_programs import SumoProgram, actuated_with_max_greens, make_program
 from tuner.experiment.file import Experiment
 from tuner.report.network_site.held_out import site_of
-from tuner.simulation.network import program_additional, site_signal
+from tuner.simulation.network import program_additional, site_signals
 
 
 def write_programs(experiment: Experiment, df: pd.DataFrame, out: Path) -> list[str]:
     """For sumo-gui: an additional file per frozen controller that SUMO can run itself,
-    `program-<controller>.add.xml`, the light's tlLogic with a programID of its own (the
+    `program-<controller>.add.xml`, each light's tlLogic with a programID of its own (the
     last program loaded is the one SUMO runs). SUMO's own programs as they ran;
     typical actuated control as SUMO's `actuated` type with its max greens as maxDur
     and its gap as max-gap (the differences: sumo_programs' docstring). Their names."""
     site = site_of(experiment)
-    signal = site_signal(site)
+    signals = site_signals(site)
     written = []
     for r in df.to_dict("records"):
         controller, params = r["controller"], json.loads(r["params"])
+        spec = registry.get(controller)
         program_id = f"tuner-{controller}"
-        sumo_program = registry.get(controller).sumo_program
-        if sumo_program is not None:
-            program = make_program(sumo_program, params, site.timing, program_id)
-        elif controller == registry.BASELINE:
-            program = actuated_with_max_greens(params, site.timing, program_id)
-        else:
+        programs: dict[str, SumoProgram] = {}
+        for light in site.lights:
+            own = light_params(params, spec.parameters, light) if len(site.lights) > 1 else params
+            if spec.sumo_program is not None:
+                programs[light.tls_id] = make_program(
+                    spec.sumo_program, own, light.timing, program_id
+                )
+            elif controller == registry.BASELINE:
+                programs[light.tls_id] = actuated_with_max_greens(own, light.timing, program_id)
+        if not programs:
             continue
         name = f"program-{controller}.add.xml"
-        (out / name).write_text(program_additional(program, signal))
+        (out / name).write_text(program_additional(programs, signals))
         written.append(name)
     return written

@@ -14,16 +14,19 @@ REFERENCE_FILE = "reference.toml"
 @dataclass(frozen=True)
 class Reference:
     """Delays recorded elsewhere for the same network: `delays_s` by controller
-    label, `program` the label of the network's own program among them."""
+    label, `program` the label of the network's own program among them (None: the
+    reference recorded none, as RESCO on grid4x4)."""
 
     source: str
     simulator: str
-    program: str
+    program: str | None
     delays_s: dict[str, float]
 
     @property
     def ratios(self) -> dict[str, float]:
-        """Each delay over the program's."""
+        """Each delay over the program's (none without the program's)."""
+        if self.program is None:
+            return {}
         return {label: d / self.delays_s[self.program] for label, d in self.delays_s.items()}
 
 
@@ -36,5 +39,5 @@ def read_reference(net_file: Path) -> Reference | None:
     table.allow(("source", "simulator", "program", "delay_s"))
     delays = table.table("delay_s")
     delays_s = {label: delays.number(label, gt=0) for label in delays.data}
-    program = table.string("program", choices=delays_s)
+    program = table.string("program", None, choices=delays_s)
     return Reference(table.string("source"), table.string("simulator"), program, delays_s)

@@ -23,7 +23,17 @@ from tuner.report.markdown import (
 )
 from tuner.report.network_site.held_out import PROGRAM, site_of
 from tuner.report.network_site.reference import Reference
+from tuner.site.network_site import NetworkSite
 from tuner.stages import statistics
+
+
+def _lights(site: NetworkSite) -> str:
+    """The lights tuner controls, in words."""
+    if len(site.lights) == 1:
+        light = site.lights[0]
+        return f"Traffic light `{light.tls_id}` ({len(light.timing.min_green_s)} green phases)"
+    phases = sum(len(light.timing.min_green_s) for light in site.lights)
+    return f"{len(site.lights)} traffic lights ({phases} green phases)"
 
 
 def markdown(
@@ -38,8 +48,7 @@ def markdown(
     lines = [
         f"# {name}: tuned signal control on held-out seeds",
         "",
-        f"Traffic light `{site.tls_id}` of `{site.net_file.name}`, "
-        f"{len(site.timing.min_green_s)} green phases, {site.begin_s:g}-{site.end_s:g} s "
+        f"{_lights(site)} of `{site.net_file.name}`, {site.begin_s:g}-{site.end_s:g} s "
         f"at the site's own demand, SUMO {sumo}. Each tuned controller is its "
         f"study's best trial on training {seed_range(training)}; every controller runs on "
         f"held-out {seed_range(seeds)}, paired by seed. Delay is tripinfo timeLoss + "
@@ -58,7 +67,7 @@ def markdown(
         "of the program's delay",
         f"saved against {registry.label(registry.BASELINE)} (s/veh) [95 % CI]",
         "p (Holm)",
-        "tuning: trials, simulations, wall (min)",
+        "tuning: dimensions, trials, simulations, wall (min)",
         "training delay (s/veh)",
     ]
     rows = []
@@ -67,7 +76,8 @@ def markdown(
         cost = (
             "untuned"
             if r["trials"] is None or pd.isna(r["trials"])
-            else f"{int(r['trials'])}, {int(r['simulations'])}, {num(r['wall_s'] / 60, 1)}"
+            else f"{int(r['dimensions'])}, {int(r['trials'])}, {int(r['simulations'])}, "
+            f"{num(r['wall_s'] / 60, 1)}"
         )
         rows.append(
             [
@@ -95,17 +105,24 @@ def markdown(
     if reference is not None:
         program = df.loc[df["controller"] == PROGRAM, "delay_s"]
         here = f"{num(program.iloc[0])} s/veh here" if len(program) else "not run here"
+        there = (
+            f"The network's own program scores {num(reference.delays_s[reference.program])} "
+            f"s/veh there and {here} (SUMO {sumo}): the simulators differ, so compare ratios "
+            "to each one's own program, and loosely."
+            if reference.program is not None
+            else f"It records no figure for the network's own program ({here}, SUMO {sumo}), "
+            "so there are no ratios to compare: the simulators differ, so compare seconds "
+            "loosely."
+        )
         lines += [
             "## The reference",
             "",
-            f"{reference.source}, on {reference.simulator}. The network's own program "
-            f"scores {num(reference.delays_s[reference.program])} s/veh there and {here} "
-            f"(SUMO {sumo}): the simulators differ, so compare ratios to each "
-            "one's own program, and loosely.",
+            f"{reference.source}, on {reference.simulator}. {there}",
             "",
         ]
+        ratios = reference.ratios
         ref_rows = [
-            [label, num(delay), num(reference.ratios[label], 3)]
+            [label, num(delay), num(ratios[label], 3) if ratios else "-"]
             for label, delay in reference.delays_s.items()
         ]
         lines += [table(["controller", "delay (s/veh)", "of the program's delay"], ref_rows), ""]
@@ -160,12 +177,15 @@ def perturbed_markdown(
 
 
 def sheet_markdown(sheet: pd.DataFrame) -> list[str]:
-    """The phase sheet (`details.phase_sheet`), a row per controller and phase."""
+    """The phase sheet (`details.phase_sheet`), a row per controller, light and phase
+    (the light's column only on a site of several)."""
+    several = bool(len(sheet)) and bool(sheet["light"].astype(bool).any())
     rows = []
     for r in sheet.to_dict("records"):
         rows.append(
             [
                 r["label"],
+                *([r["light"]] if several else []),
                 r["phase"],
                 num(r["cycle_s"], 1),
                 _percent(r["served_share"]),
@@ -174,18 +194,17 @@ def sheet_markdown(sheet: pd.DataFrame) -> list[str]:
                 num(r["queue_m"], 1),
             ]
         )
+    headers = ["controller", *(["light"] if several else []), "phase", "cycle (s)", "served"]
     return [
         "## Per-phase timing at the site's own demand",
         "",
-        "Over the held-out seeds' complete cycles: each controller's mean cycle, how often "
-        "it served each green phase, the phase's mean green when served and the share of "
-        "those greens that reached their max green, and the phase's mean queue (its "
-        "longest lane's). `site_phases.csv` holds it.",
+        "Over the held-out seeds' complete cycles: each controller's mean cycle"
+        + (" at each light" if several else "")
+        + ", how often it served each green phase, the phase's mean green when served and "
+        "the share of those greens that reached their max green, and the phase's mean "
+        "queue (its longest lane's). `site_phases.csv` holds it.",
         "",
-        table(
-            ["controller", "phase", "cycle (s)", "served", "green (s)", "maxed out", "queue (m)"],
-            rows,
-        ),
+        table([*headers, "green (s)", "maxed out", "queue (m)"], rows),
         "",
     ]
 
