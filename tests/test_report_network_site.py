@@ -127,3 +127,39 @@ def test_tune_hold_out_and_report_on_cologne1(tmp_path, capsys):
     )
     assert "## Under +-20 % demand per street group" in text
     assert "| controller | north-south +20 %, east-west +20 % | north-south +20 %, " in text
+
+
+def test_the_programs_file_holds_every_lights_tuned_program_and_skips_the_others(tmp_path):
+    import xml.etree.ElementTree as ET
+
+    from tuner.report.network_site.programs import write_programs
+
+    experiment = load_experiment("studies/cologne8.toml")
+    df = pd.DataFrame(
+        {
+            "controller": ["typical", "fixed", "max-pressure", "sumo-actuated"],
+            "params": [
+                json.dumps(p)
+                for p in (
+                    {"gmax_scale": 1.5},
+                    {},
+                    {"interval_s": 10, "margin_veh": 0},
+                    {
+                        "gmax_scale": 1.0,
+                        "max_gap_s": 3,
+                        "detector_gap_s": 2,
+                        "passing_time_s": 2,
+                    },
+                )
+            ],
+        }
+    )
+    written = write_programs(experiment, df, tmp_path)
+    assert written == ["program-typical.add.xml", "program-sumo-actuated.add.xml"]
+    logic = ET.parse(tmp_path / written[0]).getroot().findall("tlLogic")
+    lights = experiment.intersection.lights
+    assert [t.get("id") for t in logic] == [light.tls_id for light in lights]
+    # the first light's program greens (33, 6, 33, 6) x 1.5, in whole seconds, as maxDur
+    assert lights[0].program_green_s == (33.0, 6.0, 33.0, 6.0)
+    max_durs = [float(p.get("maxDur")) for p in logic[0].findall("phase") if p.get("maxDur")]
+    assert max_durs == [50.0, 9.0, 50.0, 9.0]

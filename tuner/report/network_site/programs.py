@@ -29,17 +29,16 @@ def write_programs(experiment: Experiment, df: pd.DataFrame, out: Path) -> list[
         controller, params = r["controller"], json.loads(r["params"])
         spec = registry.get(controller)
         program_id = f"tuner-{controller}"
+        if spec.sumo_program is None and controller != registry.BASELINE:
+            continue  # no SUMO program of its own
         programs: dict[str, SumoProgram] = {}
         for light in site.lights:
             own = light_params(params, spec.parameters, light) if len(site.lights) > 1 else params
-            if spec.sumo_program is not None:
-                programs[light.tls_id] = make_program(
-                    spec.sumo_program, own, light.timing, program_id
-                )
-            elif controller == registry.BASELINE:
-                programs[light.tls_id] = actuated_with_max_greens(own, light.timing, program_id)
-        if not programs:
-            continue
+            programs[light.tls_id] = (
+                make_program(spec.sumo_program, own, light.timing, program_id)
+                if spec.sumo_program is not None
+                else actuated_with_max_greens(own, light.timing, program_id)
+            )
         name = f"program-{controller}.add.xml"
         (out / name).write_text(program_additional(programs, signals))
         written.append(name)
