@@ -6,8 +6,7 @@ import pytest
 from tuner.controllers import registry
 from tuner.controllers.lights import check_used, light_params, site_parameters
 from tuner.errors import InputError
-from tuner.site.intersection import Timing
-from tuner.site.network_site import Light
+from tuner.site.intersection import Light, Timing
 
 TIMING = Timing((5.0, 6.0), 3.0, 0.0, 3.0, 120.0)
 A = Light("A", TIMING, program_green_s=(30.0, 10.0))

@@ -105,14 +105,13 @@ def _evaluate(args: argparse.Namespace) -> None:
     from tuner.simulation.sites import load_site
     from tuner.site.demand import Demand
     from tuner.site.intersection import INTERSECTION_FILE
-    from tuner.site.network_site import NetworkSite
 
     try:
         intersection = load_site(args.intersection or INTERSECTION_FILE)
     except InputError as error:
         raise InputError(f"--intersection: {error}") from None
     demand = None
-    if isinstance(intersection, NetworkSite):
+    if intersection.own_demand:
         given = [
             f"--{name.replace('_', '-')}"
             for name in ("profile", "arrivals", "major_scale", "minor_scale", "horizon")

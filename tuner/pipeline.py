@@ -23,7 +23,6 @@ from pathlib import Path
 from tuner.experiment.file import Experiment, load_experiment
 from tuner.experiment.root import add_root_argument
 from tuner.experiment.study import Study
-from tuner.site.intersection import Intersection
 from tuner.stages import robustness, robustness_command
 
 
@@ -64,8 +63,7 @@ def run_experiment(
         print(f"[2/{stages}] robustness stage" + (f" on {cluster}" if cluster else ""), flush=True)
         robustness.run_robustness(experiment, "best", jobs=jobs, storage=storage, cluster=cluster)
     if settings:
-        intersection = experiment.intersection
-        assert isinstance(intersection, Intersection), "a network site has no [estimation]"
+        intersection = experiment.template  # only the template has [estimation]
         out_dir = experiment.estimation_dir
         if estimation.is_current(out_dir, intersection, settings.seeds, settings.horizon_s):
             print("[3/4] queue-estimator experiment: its tables are current", flush=True)

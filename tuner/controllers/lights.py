@@ -21,7 +21,7 @@ from typing import Final, Literal
 
 from tuner.controllers.base import ParameterSpec, phase_parameters
 from tuner.errors import InputError
-from tuner.site.network_site import Light
+from tuner.site.intersection import Light
 
 Share = Literal["light", "network"]
 SHARES: Final[tuple[Share, ...]] = ("light", "network")

@@ -34,9 +34,9 @@ from tuner.controllers.sumo_programs import NetworkProgram, ProgramType, SumoPro
 from tuner.errors import InputError
 from tuner.site import profile as site_profile
 from tuner.site.demand import Demand
-from tuner.site.intersection import Intersection, Timing
-from tuner.site.network_site import Light, NetworkSite
+from tuner.site.intersection import Light, Timing
 from tuner.site.profile import Profile
+from tuner.site.site import Site
 
 BASELINE = "typical"  # every other controller is compared with it
 CHALLENGER = "ql"  # the paper's QL-B, which the paper compares with the baseline
@@ -51,23 +51,19 @@ class Context:
     stop-line saturation flow (`tuner.simulation.saturation.controller_context`
     fills them in)."""
 
-    intersection: Intersection | NetworkSite
+    intersection: Site
     demand: Demand | None = None
     saturation_flow_veh_h: float | None = None
     lane_demand: fixed_time.LaneDemand | None = None
-    light: Light | None = None  # on a SUMO-network site, the light being built for
+    light: Light | None = None  # the light being built for
 
     @property
     def timing(self) -> Timing:
         """The timing of the light being built for."""
-        if isinstance(self.intersection, Intersection):
-            return self.intersection.timing
         return (self.light or self.intersection.one_light("this context")).timing
 
     def lights(self) -> tuple[Context, ...]:
         """A context per light the site controls, in the site's order."""
-        if isinstance(self.intersection, Intersection):
-            return (self,)
         return tuple(replace(self, light=light) for light in self.intersection.lights)
 
 
@@ -103,26 +99,26 @@ class Controller:
         return tuple(p.name for p in self.parameters)
 
     def parameters_for(
-        self, site: Intersection | NetworkSite, share: lights.Share = "light"
+        self, site: Site, share: lights.Share = "light"
     ) -> tuple[ParameterSpec, ...]:
         """Its parameters on `site`: the paper's two streets as declared; on a
         SUMO-network site, one per green phase where they are per phase
         (`controllers.base.phase_parameters`), per light or shared as `share` says
         (`tuner.controllers.lights`), none for the network's own program."""
-        if isinstance(site, Intersection):
+        if site.paper_template:
             return self.parameters
         if self.network_program:
             return ()
         return lights.site_parameters(self.parameters, site.lights, share)
 
-    def tuned_on(self, site: Intersection | NetworkSite) -> bool:
+    def tuned_on(self, site: Site) -> bool:
         """Whether a study tunes it on `site` (not Webster; not a network's own program)."""
-        return self.tuned and (isinstance(site, Intersection) or not self.network_program)
+        return self.tuned and (site.paper_template or not self.network_program)
 
     def build(self, params: Mapping[str, float], context: Context) -> Built:
         """A fresh controller for one run on the context's light: `params` must be
         exactly its parameters there, their values checked by its builder."""
-        if isinstance(context.intersection, Intersection):
+        if context.intersection.paper_template:
             expected = self.parameters
         else:
             expected = (
@@ -165,7 +161,7 @@ def _actuated(
 
 def _webster(params: Mapping[str, float], context: Context) -> Built:
     timing = context.timing
-    if isinstance(context.intersection, NetworkSite):
+    if context.intersection.own_demand:
         if context.lane_demand is None:
             raise InputError("webster: needs the site's demand per lane")
         return fixed_time.build_site_webster(
@@ -191,14 +187,9 @@ def _saturation_flow_veh_h(context: Context) -> float:
 def _fixed(params: Mapping[str, float], context: Context) -> Built:
     """A tuned pair of greens; on a SUMO-network site, the network's own program (its
     durations the network's: no parameters)."""
-    if isinstance(context.intersection, NetworkSite):
+    if not context.intersection.paper_template:
         return NetworkProgram()
     return fixed_time.build_fixed(params, context.timing)
-
-
-def _step_length_s(context: Context) -> float:
-    site = context.intersection
-    return site.step_length_s if isinstance(site, NetworkSite) else site.simulation.step_length_s
 
 
 def _sumo_program(name: str, label: str, program: ProgramType, rule: str) -> Controller:
@@ -248,7 +239,7 @@ _CONTROLLERS = (
         lambda params, context: max_pressure.build(
             params,
             context.timing,
-            step_length_s=_step_length_s(context),
+            step_length_s=context.intersection.step_length_s,
         ),
         reads_queues=True,
     ),

@@ -30,8 +30,8 @@ from tuner.site.intersection import (
     Intersection,
     intersection_path,
 )
-from tuner.site.network_site import NetworkSite
 from tuner.site.profile import Profile
+from tuner.site.site import Site
 
 FIELDS = (
     "name",
@@ -60,7 +60,7 @@ class Experiment:
     name: str
     path: Path
     root: Path
-    intersection: Intersection | NetworkSite
+    intersection: Site
     intersection_file: Path
     horizon_s: float | None
     studies: tuple[Study, ...]
@@ -79,13 +79,9 @@ class Experiment:
         return tuple(dict.fromkeys(s.demand for s in self.studies))
 
     @property
-    def on_network_site(self) -> bool:
-        return isinstance(self.intersection, NetworkSite)
-
-    @property
     def template(self) -> Intersection:
-        """The paper's template intersection, for what only it has (its two streets'
-        timing, its profiles); InputError on a SUMO-network site."""
+        """The paper's template intersection, for what only it has (its geometry, its
+        two streets' timing); InputError on any other site."""
         if not isinstance(self.intersection, Intersection):
             raise InputError(f"{self.path.name}: this needs the paper's template intersection")
         return self.intersection
@@ -153,7 +149,7 @@ def load_experiment(path: Path | str, root: Path | str | None = None) -> Experim
         "intersection", intersection_path, intersection_name, path.parent
     ).resolve()
     intersection = table.located("intersection", load_site, intersection_file)
-    if isinstance(intersection, NetworkSite):
+    if intersection.own_demand:
         table.check(
             "horizon_s" not in table,
             "horizon_s",
@@ -190,8 +186,8 @@ def load_experiment(path: Path | str, root: Path | str | None = None) -> Experim
     )
 
 
-def _site_estimation(table: Table, intersection: Intersection | NetworkSite) -> Estimation | None:
-    if isinstance(intersection, NetworkSite):
+def _site_estimation(table: Table, intersection: Site) -> Estimation | None:
+    if not intersection.paper_template:
         table.check(
             "estimation" not in table,
             "estimation",

@@ -19,8 +19,7 @@ from tuner.experiment.study import SITE_DEMAND, Study
 from tuner.simulation.estimators import ESTIMATORS
 from tuner.simulation.saturation import controller_context
 from tuner.site.demand import ARRIVALS, Demand
-from tuner.site.intersection import Intersection
-from tuner.site.network_site import NetworkSite
+from tuner.site.site import Site
 
 # The scenarios where QL control matters most (the paper's Figs. 7-10).
 SWEEP_SCENARIOS = ("1-1", "3-1")
@@ -81,7 +80,7 @@ def _robustness(
     rob: Table,
     training_seeds: tuple[int, ...],
     studies: Sequence[Study],
-    intersection: Intersection,
+    intersection: Site,
 ) -> Robustness:
     rob.allow(ROBUSTNESS_FIELDS)
     seeds, until = _held_out(rob, training_seeds)
@@ -118,9 +117,7 @@ def _robustness(
     )
 
 
-def _stage_controllers(
-    rob: Table, studies: Sequence[Study], intersection: Intersection | NetworkSite
-) -> tuple[str, ...]:
+def _stage_controllers(rob: Table, studies: Sequence[Study], intersection: Site) -> tuple[str, ...]:
     """The stage's controllers: `robustness.controllers`, or every studied one; a
     computed one (Webster) must make a plan for every profile."""
     studied = {s.controller for s in studies}
@@ -153,11 +150,11 @@ def read_robustness(
     table: Table,
     training_seeds: tuple[int, ...],
     studies: Sequence[Study],
-    intersection: Intersection | NetworkSite,
+    intersection: Site,
 ) -> Robustness:
     """The [robustness] table as the site runs it: the paper's stage, or on a
-    SUMO-network site its own demand, scaled per street group."""
-    if not isinstance(intersection, NetworkSite):
+    site of its own demand that demand, scaled per street group."""
+    if not intersection.own_demand:
         return _robustness(table.table("robustness"), training_seeds, studies, intersection)
     rob = table.table("robustness")
     rob.allow(

@@ -18,9 +18,8 @@ from tuner.search.engine import search_budget, search_mode
 from tuner.search.objective import Parallel, Pruner, Sampler, Stop
 from tuner.search.samplers import SAMPLERS
 from tuner.site.demand import ARRIVALS, Arrivals, Demand
-from tuner.site.intersection import Intersection
-from tuner.site.network_site import NetworkSite
 from tuner.site.profile import Profile
+from tuner.site.site import Site
 
 # The arrivals of a SUMO-network site's runs: its own route files or counts, as given.
 SITE_DEMAND: Final = "site"
@@ -85,7 +84,7 @@ class Study:
 def read_study(
     table: Table,
     training_seeds: tuple[int, ...],
-    intersection: Intersection | NetworkSite,
+    intersection: Site,
     site_name: str,
 ) -> Study:
     """A [[study]] table (its [defaults] beneath it) as a checked `Study`; on a
@@ -99,7 +98,7 @@ def read_study(
     )
     profile: Profile | None = None
     demand: Demand | None = None
-    if isinstance(intersection, NetworkSite):
+    if intersection.own_demand:
         for key in ("profile", "arrivals"):
             table.check(
                 key not in table,

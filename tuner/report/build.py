@@ -32,7 +32,7 @@ from tuner.report import (
 )
 from tuner.report import paper_values as pv
 from tuner.report.csvfile import write_csv
-from tuner.report.inputs import Inputs, gather, intersection_of, profile_of
+from tuner.report.inputs import Inputs, gather, profile_of
 from tuner.report.intersection.calibration import calibration
 from tuner.report.intersection.scenario_1_1 import scenario_1_1, scenario_1_1_section
 from tuner.report.intersection.simulator import simulator
@@ -64,7 +64,7 @@ def build_report(experiment: Experiment, storage: str | None = None) -> Path:
     InputError (exit 2) when no study is tuned yet or the robustness stage has
     not run; everything else that is missing is skipped and listed in the report.
     """
-    if experiment.on_network_site:
+    if experiment.intersection.own_demand:  # no profiles: the network site's report
         inputs = None
     else:
         inputs = gather(experiment, storage)
@@ -268,7 +268,7 @@ def _sections(
     sections += [
         simulator(inputs, paper=bool(theirs)),
         calibration(
-            intersection_of(experiment),
+            experiment.template,
             experiment.intersection_file,
             inputs.scores,
             paper=bool(theirs),

@@ -35,7 +35,7 @@ from tuner.search.storage import open_storage
 from tuner.search.trials import simulations_used
 from tuner.simulation.measures import Cycle
 from tuner.simulation.outcome import Evaluation
-from tuner.site.intersection import EVALUATION_AREAS, Intersection
+from tuner.site.intersection import EVALUATION_AREAS
 from tuner.site.profile import Profile
 from tuner.stages import results as results_db
 from tuner.stages import robustness_plan, tuning
@@ -127,13 +127,6 @@ class Inputs:
         return tuple(p for p in self.experiment.profiles if not has_paper_values(p))
 
 
-def intersection_of(experiment: Experiment) -> Intersection:
-    """The experiment's intersection: every report but a SUMO-network site's has one
-    (that report is tuner.report.network_site's and gathers no Inputs)."""
-    assert isinstance(experiment.intersection, Intersection), "on a SUMO-network site"
-    return experiment.intersection
-
-
 def profile_of(study: Study) -> Profile:
     """The profile a study is tuned on: every study has one off a SUMO-network site."""
     assert study.profile is not None, "on a SUMO-network site"
@@ -151,7 +144,7 @@ def gather(experiment: Experiment, storage: str | None = None) -> Inputs:
     source = main_source(results)
     present = tuple(label for _, label, _, _ in robustness_plan.sweep_scenarios(experiment))
     runs = _RunCache(experiment, source)
-    scores = load_scores(experiment.intersection_file, intersection_of(experiment).calibration)
+    scores = load_scores(experiment.intersection_file, experiment.template.calibration)
     return Inputs(
         experiment=experiment,
         studies=studies,

@@ -22,12 +22,11 @@ from tuner.simulation.outcome import ROUTE_FILES, Evaluation
 from tuner.simulation.recording import RawRun
 from tuner.simulation.saturation import controller_context
 from tuner.site.demand import Demand
-from tuner.site.intersection import Intersection
-from tuner.site.network_site import NetworkSite
+from tuner.site.site import Site
 
 
 def evaluate(
-    intersection: Intersection | NetworkSite,
+    intersection: Site,
     demand: Demand | None,
     controller: str,
     params: Mapping[str, float],
@@ -40,27 +39,23 @@ def evaluate(
     `queue_source` says where a queue-reading controller's queues come from: true
     counts (the paper's experiments) or CV-based estimates at rate p. SUMO's own
     programs are run by SUMO. The intersection's evaluation area says where the
-    delay and stops are measured (`measured_from_entry`). A SUMO-network site
+    delay and stops are measured (`measured_from_entry`). A site of its own demand
     (demand None: its route files) runs on true queues.
     """
     spec = registry.get(controller)
     if queue_source != TRUE_QUEUES and not spec.reads_queues:
         raise InputError(f"queue_source: {controller} reads no queues; use true queues")
-    if isinstance(intersection, NetworkSite):
-        if queue_source != TRUE_QUEUES:
-            raise InputError(
-                "queue_source: the CV estimators read the paper's one-lane "
-                "approaches; use true queues on a SUMO-network site"
-            )
+    if queue_source != TRUE_QUEUES and not intersection.paper_template:
+        raise InputError(
+            "queue_source: the CV estimators read the paper's one-lane "
+            "approaches; use true queues on a SUMO-network site"
+        )
+    end_s = demand.end_s if demand is not None else intersection.duration_s
+    if end_s is None:
+        raise InputError("demand: the paper's intersection needs a demand profile")
     built = spec.build_lights(params, controller_context(intersection, demand, controller))
     files = build_scenario(intersection, demand)
     from_entry = measured_from_entry(intersection, demand)
-    if demand is not None:
-        end_s = demand.end_s
-    elif isinstance(intersection, NetworkSite):
-        end_s = intersection.duration_s  # its route files' period
-    else:
-        raise InputError("demand: the paper's intersection needs a demand profile")
     programs = [b for b in built if isinstance(b, SumoProgram | NetworkProgram)]
     if programs:
         raw = loop.run_sumo_program(files, programs, seed, end_s, from_entry)
@@ -77,13 +72,12 @@ def evaluate(
     return _evaluation(raw, files, demand, controller, params, seed, queue_source)
 
 
-def measured_from_entry(intersection: Intersection | NetworkSite, demand: Demand | None) -> bool:
+def measured_from_entry(intersection: Site, demand: Demand | None) -> bool:
     """Whether major vehicles are measured from their entry to the subject approach:
     with platoon arrivals in the `subject` evaluation area; in the `route` area
     they are measured over their whole route, through the upstream signal."""
     platoons = demand is not None and demand.arrivals == "platoon"
-    subject = isinstance(intersection, Intersection) and intersection.evaluation.area == "subject"
-    return platoons and subject
+    return platoons and intersection.platoons_from_entry
 
 
 def _evaluation(

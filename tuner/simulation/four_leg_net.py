@@ -31,9 +31,9 @@ from tuner.simulation.cache import cache_dir, cache_key, write_atomically
 from tuner.simulation.network import VEHICLE_TYPE, sumo_binary
 from tuner.simulation.sumo_net import NetLights, read_signal
 from tuner.site.four_leg import FourLeg
-from tuner.site.intersection import Timing
+from tuner.site.intersection import Light, Timing
 from tuner.site.movements import exit_leg, movement, parts
-from tuner.site.network_site import Light, NetworkSite
+from tuner.site.network_site import NetworkSite
 from tuner.site.signal import Signal
 
 TLS_ID = "C"

@@ -34,13 +34,13 @@ from tuner.simulation.cache import cache_dir, cache_key, write_atomically
 from tuner.simulation.sumo_net import read_signal
 from tuner.site import network_site
 from tuner.site.demand import Demand
-from tuner.site.intersection import Intersection
-from tuner.site.network_site import Light, NetworkSite
+from tuner.site.intersection import SUBJECT_TLS, Intersection, Light
+from tuner.site.network_site import NetworkSite
 from tuner.site.profile import Profile
 from tuner.site.signal import Signal
+from tuner.site.site import Site
 from tuner.vocabulary import STREETS
 
-SUBJECT_TLS = "C"
 UPSTREAM_TLS = "U"
 APPROACH = {"major": "major_approach", "minor": "minor_approach"}
 EXIT = {"major": "major_exit", "minor": "minor_exit"}
@@ -352,15 +352,14 @@ def subject_signal(intersection: Intersection) -> Signal:
     return dataclasses.replace(signal, phases=phases)
 
 
-def build_scenario(
-    intersection: Intersection | NetworkSite, demand: Demand | None
-) -> ScenarioFiles:
-    """Write (once) every file SUMO needs for this intersection and demand (a
-    SUMO-network site's demand is its route files: `build_site_scenario`)."""
+def build_scenario(intersection: Site, demand: Demand | None) -> ScenarioFiles:
+    """Write (once) every file SUMO needs for this site and demand (a SUMO-network
+    site's demand is its route files: `build_site_scenario`); the one place that
+    knows how each kind of site becomes SUMO files."""
     if isinstance(intersection, NetworkSite):
         return build_site_scenario(intersection)
-    if demand is None:
-        raise TypeError("build_scenario: the paper's intersection needs a Demand")
+    if not isinstance(intersection, Intersection) or demand is None:
+        raise TypeError("build_scenario: the paper's intersection and a Demand, or a NetworkSite")
     net = build_network(intersection)
     signal = subject_signal(intersection)
     settings = (

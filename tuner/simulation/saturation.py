@@ -21,6 +21,7 @@ from tuner.simulation.cache import cache_dir, cache_key
 from tuner.site.demand import Demand
 from tuner.site.intersection import EvaluationSettings, Intersection
 from tuner.site.network_site import NetworkSite
+from tuner.site.site import Site
 
 SEEDS = tuple(range(10))  # measure_saturation_flow's pooled seeds
 # A SUMO-network site's saturation flow per lane for Webster's plan, not measured: a
@@ -63,7 +64,7 @@ def saturation_flow_veh_h(intersection: Intersection) -> float:
 
 
 def controller_context(
-    intersection: Intersection | NetworkSite, demand: Demand | None, controller: str
+    intersection: Site, demand: Demand | None, controller: str
 ) -> registry.Context:
     """What building `controller` needs, the saturation flow included when its
     plan is computed from it (Webster's): the paper's intersection's measured once;
@@ -72,6 +73,7 @@ def controller_context(
     if not registry.get(controller).reads_saturation_flow:
         return registry.Context(intersection, demand)
     if not isinstance(intersection, NetworkSite):
+        assert isinstance(intersection, Intersection), "a saturation flow of its stop line"
         return registry.Context(intersection, demand, saturation_flow_veh_h(intersection))
     from tuner.simulation.approaches import lane_volumes_veh_h, link_movements
 

@@ -16,15 +16,15 @@ from tuner.site.intersection import (
     FOUR_LEG,
     INTERSECTION_FILE,
     NETWORK,
-    Intersection,
     intersection_path,
     load_intersection,
     site_kind,
 )
-from tuner.site.network_site import NetworkSite, read_network_site
+from tuner.site.network_site import read_network_site
+from tuner.site.site import Site
 
 
-def load_site(name_or_path: Path | str = INTERSECTION_FILE) -> Intersection | NetworkSite:
+def load_site(name_or_path: Path | str = INTERSECTION_FILE) -> Site:
     """Read and validate an intersection file of any kind, by name or path."""
     path = intersection_path(name_or_path)
     table = read_toml(path, "intersection")

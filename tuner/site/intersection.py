@@ -80,6 +80,9 @@ class Geometry:
         return self.upstream_distance_m - self.upstream_two_lane_m
 
 
+# The subject signal's id in the template's built net (`tuner.simulation.network`).
+SUBJECT_TLS = "C"
+
 # Which end-of-red queue of the other phase QL-B's Eq. 2 reads (`Timing.queue_index`).
 QUEUE_INDEXES = ("latest", "paper")
 
@@ -115,6 +118,17 @@ class Timing:
             f"unknown {as_written(self.queue_index)}",
             did_you_mean(self.queue_index, QUEUE_INDEXES, "choose"),
         )
+
+
+@dataclass(frozen=True)
+class Light:
+    """One traffic light tuner controls: its id in the net, its timing (one min green
+    per green phase, in program order) and each green phase's duration in the net's
+    own program (what a network-wide parameter scales: `tuner.controllers.lights`)."""
+
+    tls_id: str
+    timing: Timing
+    program_green_s: tuple[float, ...] = ()
 
 
 @dataclass(frozen=True)
@@ -218,6 +232,30 @@ class Intersection:
                 getattr(self, f.name).validate(table.table(f.name, empty))
         timing = table.table("timing")
         timing.check(len(self.timing.min_green_s) == 2, "min_green_s", "give [major, minor]")
+
+    # As a `tuner.site.site.Site`: the subject light, demand from a profile.
+    own_demand = False
+    duration_s = None
+    paper_template = True
+
+    @property
+    def lights(self) -> tuple[Light, ...]:
+        return (Light(SUBJECT_TLS, self.timing),)
+
+    def one_light(self, feature: str) -> Light:
+        return self.lights[0]
+
+    @property
+    def step_length_s(self) -> float:
+        return self.simulation.step_length_s
+
+    @property
+    def groups(self) -> dict[str, tuple[str, ...]]:
+        return {}
+
+    @property
+    def platoons_from_entry(self) -> bool:
+        return self.evaluation.area == "subject"
 
     def record(self) -> dict[str, Any]:
         """The intersection as plain data (`dataclasses.asdict`), without the

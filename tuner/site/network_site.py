@@ -26,21 +26,10 @@ from typing import Any, Protocol
 from tuner.config import Table
 from tuner.errors import InputError
 from tuner.paths import file_sha256
-from tuner.site.intersection import Timing
+from tuner.site.intersection import Light, Timing
 
 # The paper's stop-bar loop length (scenarios/intersections/*.toml geometry).
 STOP_BAR_DETECTOR_M = 5.0
-
-
-@dataclass(frozen=True)
-class Light:
-    """One traffic light tuner controls: its id in the net, its timing (one min green
-    per green phase, in program order) and each green phase's duration in the net's
-    own program (what a network-wide parameter scales: `tuner.controllers.lights`)."""
-
-    tls_id: str
-    timing: Timing
-    program_green_s: tuple[float, ...] = ()
 
 
 @dataclass(frozen=True)
@@ -56,6 +45,11 @@ class NetworkSite:
     step_length_s: float = 1.0  # SUMO's default, as RESCO runs it
     groups: dict[str, tuple[str, ...]] = field(default_factory=dict)
     design_route_files: tuple[Path, ...] = ()  # see design_routes
+
+    # As a `tuner.site.site.Site`: its route files as demand, its lights' programs.
+    own_demand = True
+    paper_template = False
+    platoons_from_entry = False
 
     @property
     def duration_s(self) -> float:

@@ -29,9 +29,8 @@ if TYPE_CHECKING:
 
     from tuner.experiment.file import Experiment
     from tuner.simulation.outcome import Evaluation
-    from tuner.site.intersection import Intersection
-    from tuner.site.network_site import NetworkSite
     from tuner.site.profile import Profile
+    from tuner.site.site import Site
     from tuner.stages.results import Run
 
 Result = TypeVar("Result")
@@ -105,7 +104,7 @@ def workers(client: Client) -> int:
 def execute(
     client: Client,
     simulate: Callable[
-        [Intersection | NetworkSite, Profile | None, float | None, Run],
+        [Site, Profile | None, float | None, Run],
         tuple[Run, Evaluation, float, float],
     ],
     experiment: Experiment,

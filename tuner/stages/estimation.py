@@ -47,7 +47,6 @@ from tuner.simulation.network import build_scenario
 from tuner.simulation.saturation import saturation_flow_veh_h
 from tuner.site.demand import Demand
 from tuner.site.intersection import Intersection, simulated_settings
-from tuner.site.network_site import NetworkSite
 from tuner.site.profile import Profile
 
 RHOS = (0.5, 0.6, 0.7, 0.8, 0.88, 0.985)
@@ -332,8 +331,7 @@ def _command(args: argparse.Namespace) -> None:
     from tuner.experiment.file import Estimation, load_experiment
 
     experiment = load_experiment(args.experiment, args.root)
-    intersection = experiment.intersection
-    if isinstance(intersection, NetworkSite):
+    if not experiment.intersection.paper_template:
         raise InputError(
             f"{experiment.path.name}: the queue-estimator experiment runs on the "
             "paper's one-lane approaches, and "
@@ -342,7 +340,7 @@ def _command(args: argparse.Namespace) -> None:
         )
     settings = experiment.estimation or Estimation()
     run_estimation(
-        intersection,
+        experiment.template,
         experiment.estimation_dir if args.out is None else args.out,
         settings.seeds if args.seeds is None else args.seeds,
         settings.horizon_s if args.horizon is None else args.horizon,

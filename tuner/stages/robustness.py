@@ -33,9 +33,9 @@ from tuner.errors import InputError, ignore_ctrl_c_in_worker, workers_ignore_ctr
 from tuner.experiment.file import Experiment
 from tuner.simulation.outcome import Evaluation
 from tuner.simulation.saturation import saturation_flow
-from tuner.site.intersection import Intersection
 from tuner.site.network_site import NetworkSite
 from tuner.site.profile import Profile
+from tuner.site.site import Site
 from tuner.stages import cluster as dask_cluster
 from tuner.stages import results, robustness_plan
 from tuner.stages.results import Run
@@ -98,9 +98,9 @@ def run_robustness(
     conn = results.open_for_writing(path, experiment.name, config, frozen, initialised)
     start = time.perf_counter()
     try:
-        intersection = experiment.intersection  # a network site stores no saturation flow
-        if isinstance(intersection, Intersection) and not results.has_saturation_flow(conn):
-            results.save_saturation_flow(conn, saturation_flow(intersection))
+        # the paper's template stores its saturation flow; a network site has none measured
+        if experiment.intersection.paper_template and not results.has_saturation_flow(conn):
+            results.save_saturation_flow(conn, saturation_flow(experiment.template))
         done = results.done(conn)
         if adaptive:
             runs = robustness_plan.needed(experiment, params, frozen, done)
@@ -225,7 +225,7 @@ def execute(experiment: Experiment, runs: list[Run], jobs: int, on_result: OnRes
 
 
 def _simulate(
-    intersection: Intersection | NetworkSite,
+    intersection: Site,
     profile: Profile | None,
     horizon_s: float | None,
     run: Run,
@@ -243,7 +243,7 @@ def _simulate(
     if profile is not None:
         demand = Demand(profile, run.arrivals, run.major_scale, run.minor_scale, horizon_s)
     elif (run.major_scale, run.minor_scale) != (1.0, 1.0):
-        assert isinstance(intersection, NetworkSite), "only a network site runs its own demand"
+        assert isinstance(intersection, NetworkSite), "its own demand is route files to resample"
         major, minor = intersection.groups
         scale = {major: run.major_scale, minor: run.minor_scale}
         intersection = scaled_site(intersection, scale, run.seed)
@@ -263,7 +263,7 @@ def is_complete(experiment: Experiment, params: str = "best", storage: str | Non
     meta = results.read_meta(path)
     if not meta or meta.get("name") != experiment.name:
         return False
-    if not experiment.on_network_site and "saturation_flow" not in meta:
+    if experiment.intersection.paper_template and "saturation_flow" not in meta:
         return False
     recorded = json.loads(meta.get("frozen", "{}"))
     if not any(params in sources for sources in recorded.values()):

@@ -86,7 +86,7 @@ def _command(args: argparse.Namespace) -> None:
         + (f" on {summary.jobs} jobs in {summary.wall_s:.1f} s" if summary.ran else "")
         + f") -> {shown(summary.path)}"
     )
-    if experiment.on_network_site:
+    if experiment.intersection.own_demand:
         _print_league(experiment)
     else:
         _print_overview(experiment)

@@ -22,7 +22,7 @@ its paired baseline (the CV draw has a stream of its own, so the demanded
 vehicles are the same). Main-stage runs have queue source ``estimator="true"``,
 ``penetration=1.0``.
 
-On a SUMO-network site (`Experiment.on_network_site`) the demand is the site's own:
+On a site of its own demand (`Site.own_demand`: a SUMO network's) the demand is its own:
 one base scenario ("own"), and with a perturbation its two street groups scaled in
 the same 2 x 2 design ("own-1" ... "own-4", the first group as the major street), the
 route files resampled with each run's seed (`tuner.simulation.site_demand`); no
@@ -39,7 +39,6 @@ from tuner.errors import InputError
 from tuner.experiment.file import Experiment
 from tuner.experiment.study import Study
 from tuner.site.intersection import simulated_settings
-from tuner.site.network_site import NetworkSite
 from tuner.stages import replication, results
 from tuner.stages.results import Run
 from tuner.vocabulary import SITE_SCENARIO, is_base, profile_numbers, scenarios
@@ -269,7 +268,7 @@ def _scenarios(experiment: Experiment, demand: str) -> list[tuple[str, float, fl
     """A demand's scenarios (label, major_scale, minor_scale): a profile's five; a
     network site's own demand ("own"), and with a perturbation its two street groups
     scaled as the paper's streets are ("own-1" ... "own-4"; major: the first group)."""
-    if experiment.on_network_site:
+    if experiment.intersection.own_demand:
         perturbation = experiment.robustness.perturbation
         if not perturbation:
             return [(SITE_SCENARIO, 1.0, 1.0)]
@@ -303,8 +302,6 @@ def config(experiment: Experiment) -> dict:
         "intersection": simulated_settings(experiment.intersection),
         "sweep": sweep_config(experiment),
         **(
-            {"groups": experiment.intersection.groups}
-            if isinstance(experiment.intersection, NetworkSite)
-            else {}
+            {"groups": experiment.intersection.groups} if experiment.intersection.own_demand else {}
         ),
     }

@@ -4,7 +4,7 @@ paper's VISSIM set-up for the paper's profiles."""
 from __future__ import annotations
 
 from tuner.report import markdown as md
-from tuner.report.inputs import Inputs, intersection_of
+from tuner.report.inputs import Inputs
 from tuner.simulation.network import QUEUE_SPEED_M_S
 
 # The intersection's [evaluation] area, for the simulator table.
@@ -19,7 +19,7 @@ AREA_TEXT = {
 def simulator(inputs: Inputs, paper: bool) -> str:
     """How the intersection is simulated; `paper`: beside the paper's VISSIM set-up."""
     experiment = inputs.experiment
-    intersection = intersection_of(experiment)
+    intersection = experiment.template
     sim = intersection.simulation
     up = intersection.upstream_signal
     geo = intersection.geometry
