@@ -19,7 +19,7 @@ from tuner.simulation import loop, measures
 from tuner.simulation.estimators import TRUE_QUEUES, QueueSource
 from tuner.simulation.network import ScenarioFiles, build_scenario
 from tuner.simulation.outcome import ROUTE_FILES, Evaluation
-from tuner.simulation.recording import RawRun
+from tuner.simulation.recording import RawRun, light_edges, phase_key
 from tuner.simulation.saturation import controller_context
 from tuner.site.demand import Demand
 from tuner.site.intersection import Intersection
@@ -97,7 +97,7 @@ def _evaluation(
 ) -> Evaluation:
     """Every measure of a finished run (a SUMO-network site, demand None, measures
     its phases' queues, not streets; on a site of several lights, each light's
-    cycles apart)."""
+    cycles and measures apart)."""
     greens = raw.all_greens
     if demand is None:
         queues = {name: measures.queue_measures(queue_m) for name, queue_m in raw.queue_m.items()}
@@ -108,6 +108,16 @@ def _evaluation(
             for signal in files.signals
         }
         several = len(files.signals) > 1
+        lights = {
+            signal.tls_id: measures.light_measures(
+                [raw.edges[edge] for edge in light_edges(signal) if edge in raw.edges],
+                raw.greens[signal.tls_id],
+                [queues[phase_key(files, signal.tls_id, p.name)] for p in signal.phases],
+                light_cycles[signal.tls_id],
+            )
+            for signal in files.signals
+            if several
+        }
         return Evaluation(
             controller=controller,
             params=dict(params),
@@ -124,6 +134,7 @@ def _evaluation(
             approaches=measures.approach_measures(raw.trips, raw.approach_queue_m),
             movements=measures.movement_measures(raw.trips),
             light_cycles=light_cycles if several else {},
+            lights=lights,
         )
     phases = tuple(phase.name for phase in files.signal.phases)
     streets = {

@@ -3,7 +3,9 @@
 `run` drives the subject signal from tuner's controller; `run_sumo_program`
 lets SUMO run one of its own programs there (`sumo_programs`). Both sense the
 light's lanes the same way (`tuner.simulation.sensing`) and record the same
-measures and green intervals (`tuner.simulation.recording`).
+measures and green intervals (`tuner.simulation.recording`); on a site of several
+lights SUMO also writes its edge data on the lights' incoming edges, to the run's
+temporary directory (`recording.write_edge_data`).
 
 Python touches SUMO only when something can change: `run` advances SUMO in one
 call to the controller's next possible decision (`SignalController.next_decision_s`)
@@ -35,7 +37,15 @@ from tuner.controllers.sumo_programs import NetworkProgram, ProgramPhase, SumoPr
 from tuner.simulation import fresh_process
 from tuner.simulation.estimators import TRUE_QUEUES, QueueSource, estimate_queue_veh
 from tuner.simulation.network import ScenarioFiles, program_additional, sumo_binary
-from tuner.simulation.recording import Entry, RawRun, Recorder, read_trips
+from tuner.simulation.recording import (
+    EDGE_DATA_FILE,
+    Entry,
+    RawRun,
+    Recorder,
+    read_edge_data,
+    read_trips,
+    write_edge_data,
+)
 from tuner.simulation.sensing import ConnectedQueue, Observation, PhaseLanes, phase_lanes
 from tuner.site.signal import Signal
 
@@ -61,11 +71,14 @@ def _cycle_collection_paused() -> Iterator[None]:
 
 @contextlib.contextmanager
 def running(
-    files: ScenarioFiles, seed: int, tripinfo: Path | str = "NUL", program: Path | None = None
+    files: ScenarioFiles,
+    seed: int,
+    tripinfo: Path | str = "NUL",
+    additional: Sequence[Path] = (),
 ) -> Iterator[None]:
     """Run libsumo on a scenario for the block, and always close it; SUMO writes
     `tripinfo` on closing ("NUL": nowhere)."""
-    traci.start(sumo_args(files, seed, tripinfo, program))
+    traci.start(sumo_args(files, seed, tripinfo, additional))
     try:
         yield
     finally:
@@ -73,10 +86,11 @@ def running(
 
 
 def sumo_args(
-    files: ScenarioFiles, seed: int, tripinfo: Path | str, program: Path | None = None
+    files: ScenarioFiles, seed: int, tripinfo: Path | str, additional: Sequence[Path] = ()
 ) -> list[str]:
-    """Command line shared by libsumo runs and the bare-`sumo` benchmark; a
-    `program` file is loaded after the scenario's own additional file."""
+    """Command line shared by libsumo runs and the bare-`sumo` benchmark; the
+    `additional` files (a run's programs, its edge data) are loaded after the
+    scenario's own additional file."""
     args = [
         sumo_binary("sumo"),
         "--configuration-file",
@@ -92,8 +106,8 @@ def sumo_args(
         "--no-warnings",
         "true",
     ]
-    if program is not None:
-        args += ["--additional-files", f"{files.additional},{program}"]
+    if additional:
+        args += ["--additional-files", ",".join(map(str, (files.additional, *additional)))]
     return args
 
 
@@ -140,11 +154,25 @@ def _run(
 ) -> RawRun:
     with _cycle_collection_paused(), tempfile.TemporaryDirectory(prefix="tuner-") as tmp:
         tripinfo = Path(tmp) / "tripinfo.xml"
-        with running(files, seed, tripinfo):
+        edge_data = write_edge_data(files, Path(tmp))
+        with running(files, seed, tripinfo, [edge_data] if edge_data else []):
             raw, entry = _simulate(
                 files, controllers, end_s, from_entry, seed, queue_source, arrival_rate_veh_s
             )
-        return dataclasses.replace(raw, trips=read_trips(tripinfo, files, end_s, entry))
+        return _finished(raw, tripinfo, files, end_s, entry, edge_data)
+
+
+def _finished(
+    raw: RawRun,
+    tripinfo: Path,
+    files: ScenarioFiles,
+    end_s: float,
+    entry: Entry | None,
+    edge_data: Path | None,
+) -> RawRun:
+    """The run with the trips and edge data SUMO wrote on closing."""
+    edges = read_edge_data(None if edge_data is None else edge_data.parent / EDGE_DATA_FILE)
+    return dataclasses.replace(raw, trips=read_trips(tripinfo, files, end_s, entry), edges=edges)
 
 
 def _start(files: ScenarioFiles) -> list[PhaseLanes]:
@@ -302,9 +330,11 @@ def _run_program(
             additional = Path(tmp) / "program.add.xml"
             signals = tuple(s for s in files.signals if s.tls_id in sumo_run)
             additional.write_text(program_additional(sumo_run, signals))
-        with running(files, seed, tripinfo, additional):
+        edge_data = write_edge_data(files, Path(tmp))
+        extra = [path for path in (additional, edge_data) if path is not None]
+        with running(files, seed, tripinfo, extra):
             raw, entry = _simulate_program(files, phases, program_ids, end_s, from_entry)
-        return dataclasses.replace(raw, trips=read_trips(tripinfo, files, end_s, entry))
+        return _finished(raw, tripinfo, files, end_s, entry, edge_data)
 
 
 def _network_phases(signal: Signal) -> list[ProgramPhase]:

@@ -232,6 +232,60 @@ def overall_measures(
 
 
 @dataclass(frozen=True)
+class EdgeTotals:
+    """One edge's SUMO edge data over a run (`<edgeData>`): the time every vehicle lost
+    on it against driving at its desired speed (s, `timeLoss`, summed over vehicles)
+    and the number of vehicles that left it (`left`)."""
+
+    time_loss_s: float
+    left: int
+
+
+@dataclass(frozen=True)
+class LightMeasures:
+    """One controlled light's own measures on a site of several lights.
+
+    `delay_s`: the time lost on the light's incoming edges per vehicle that left them
+    (s/veh; the sum over its incoming edges of SUMO's edge-data `timeLoss` over the
+    sum of `left`; None where no vehicle left them), `vehicles` that sum of `left`;
+    a vehicle still on an incoming edge at the end adds its time lost so far and is
+    not counted. Unlike the trip delay, it leaves out the wait before insertion and
+    the time lost inside the junction. `max_outs`: its greens that maxed out;
+    `queue_m`: the mean over its green phases of each phase's mean queue (m, its
+    longest lane's); `cycles`: its complete cycles, `cycle_s` their mean length (s;
+    None without any)."""
+
+    delay_s: float | None
+    vehicles: int
+    max_outs: int
+    queue_m: float
+    cycles: int
+    cycle_s: float | None
+
+
+def light_measures(
+    edges: Iterable[EdgeTotals],
+    greens: Iterable[GreenRecord],
+    phases: Sequence[QueueMeasures],
+    light_cycles: Sequence[Cycle],
+) -> LightMeasures:
+    """A light's measures (`LightMeasures`) from the edge data of its incoming edges,
+    its greens, its green phases' queues and its cycles."""
+    edges = list(edges)
+    time_loss_s = sum(edge.time_loss_s for edge in edges)
+    left = sum(edge.left for edge in edges)
+    complete = [c.length_s for c in light_cycles if c.complete]
+    return LightMeasures(
+        delay_s=time_loss_s / left if left else None,
+        vehicles=left,
+        max_outs=sum(1 for green in greens if green.max_out),
+        queue_m=_mean([q.queue_m for q in phases]),
+        cycles=len(complete),
+        cycle_s=_mean(complete) if complete else None,
+    )
+
+
+@dataclass(frozen=True)
 class CycleGreen:
     """One phase's green in a cycle: its length, the max green in force, whether it
     maxed out, and the queue at the end of its red (vehicles); a phase not served in

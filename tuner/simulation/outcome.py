@@ -22,8 +22,9 @@ ROUTE_FILES = "route files"
 @dataclass(frozen=True)
 class Evaluation:
     """The measures of one run, overall and per street (on a SUMO-network site: the
-    queue per green phase, and delay, stops and queue per approach and movement),
-    with cycles and time series."""
+    queue per green phase, and delay, stops and queue per approach and movement; on a
+    site of several lights, each light's cycles and own measures), with cycles and
+    time series."""
 
     controller: str
     params: dict[str, float]
@@ -43,6 +44,8 @@ class Evaluation:
     )
     # on a site of several lights, each light's cycles by its id (`cycles` is empty)
     light_cycles: dict[str, list[measures.Cycle]] = dataclasses.field(default_factory=dict)
+    # on a site of several lights, each light's own measures by its id
+    lights: dict[str, measures.LightMeasures] = dataclasses.field(default_factory=dict)
 
     def to_dict(self) -> dict[str, Any]:
         out: dict[str, Any] = {
@@ -71,6 +74,8 @@ class Evaluation:
                 light: [dataclasses.asdict(cycle) for cycle in cycles]
                 for light, cycles in self.light_cycles.items()
             }
+        if self.lights:
+            out["lights"] = {light: dataclasses.asdict(m) for light, m in self.lights.items()}
         out["time_series"] = [dataclasses.asdict(b) for b in self.time_series]
         return out
 
@@ -99,6 +104,9 @@ class Evaluation:
             light_cycles={
                 light: [measures.Cycle.from_dict(cycle) for cycle in cycles]
                 for light, cycles in data.get("light_cycles", {}).items()
+            },
+            lights={
+                light: measures.LightMeasures(**m) for light, m in data.get("lights", {}).items()
             },
         )
 
@@ -155,9 +163,18 @@ class Evaluation:
         if complete:
             mean_s = sum(c.length_s for c in complete) / len(complete)
             lines.append(f"{len(complete)} complete cycles, mean length {mean_s:.1f} s")
+        if self.lights:
+            lines.append("light: delay on its incoming edges, max-outs, queue, cycles")
+        for light, own in self.lights.items():
+            delay = "-" if own.delay_s is None else f"{own.delay_s:.2f}"
+            length = "" if own.cycle_s is None else f" of {own.cycle_s:.1f} s"
+            lines.append(
+                f"  {light}: {delay} s/veh over {own.vehicles} veh, {own.max_outs} max-outs, "
+                f"{own.queue_m:.1f} m, {own.cycles} cycles{length}"
+            )
         for light, cycles in self.light_cycles.items():
             complete = [c for c in cycles if c.complete]
-            if complete:
+            if complete and light not in self.lights:
                 mean_s = sum(c.length_s for c in complete) / len(complete)
                 lines.append(f"{light}: {len(complete)} complete cycles, mean {mean_s:.1f} s")
         return "\n".join(lines)

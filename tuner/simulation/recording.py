@@ -1,12 +1,15 @@
 """What a run records, whoever drives the signal: the raw record (`RawRun`), the
-`Recorder` that fills it as SUMO steps, and each vehicle's trip read from SUMO's
-tripinfo output (`read_trips`)."""
+`Recorder` that fills it as SUMO steps, each vehicle's trip read from SUMO's
+tripinfo output (`read_trips`) and, on a site of several lights, SUMO's edge data on
+the lights' incoming edges (`write_edge_data`, `read_edge_data`)."""
 
 from __future__ import annotations
 
+import dataclasses
 import xml.etree.ElementTree as ET
 from dataclasses import dataclass
 from pathlib import Path
+from xml.sax.saxutils import quoteattr
 
 import libsumo as traci
 import numpy as np
@@ -15,11 +18,13 @@ from tuner.controllers.base import GreenRecord
 from tuner.simulation import approaches, measures
 from tuner.simulation.network import ENTRY_DETECTOR, SERVED_DETECTOR, ScenarioFiles
 from tuner.simulation.sensing import PhaseLanes
+from tuner.site.signal import Signal
 
 # The queue is measured once a second (every step at steps of 1 s or more): at
 # shorter steps, sampling every step costs run time and barely moves the mean queue;
 # the controller's own end-of-red queues are read when needed.
 QUEUE_SAMPLE_S = 1.0
+EDGE_DATA_FILE = "edgedata.xml"  # SUMO's edge data, in the run's temporary directory
 
 
 @dataclass(frozen=True)
@@ -35,7 +40,8 @@ class Entry:
 class RawRun:
     """What one simulation recorded, before any averaging: queues by street (the
     paper's site) or by phase (`phase_key`), and on a SUMO-network site by approach
-    too; the greens each signal showed, by its id."""
+    too; the greens each signal showed, by its id; on a site of several lights, SUMO's
+    edge data on the lights' incoming edges, by edge id (`read_edge_data`)."""
 
     trips: list[measures.Trip]
     queue_m: dict[str, np.ndarray]
@@ -44,6 +50,7 @@ class RawRun:
     queue_sample_s: float
     end_s: float
     approach_queue_m: dict[str, np.ndarray]
+    edges: dict[str, measures.EdgeTotals] = dataclasses.field(default_factory=dict)
 
     @property
     def all_greens(self) -> list[GreenRecord]:
@@ -166,3 +173,43 @@ def read_trips(
             )
         )
     return trips
+
+
+def light_edges(signal: Signal) -> tuple[str, ...]:
+    """A light's incoming edges: those of the lanes its green phases serve, each once,
+    in phase order (SUMO names a lane `<edge id>_<index>`)."""
+    lanes = (lane for phase in signal.phases for lane in phase.lanes)
+    return tuple(dict.fromkeys(lane.rsplit("_", 1)[0] for lane in lanes))
+
+
+def write_edge_data(files: ScenarioFiles, directory: Path) -> Path | None:
+    """On a site of several lights, an additional file in `directory` that has SUMO
+    write its edge data (time loss, vehicles left) over the whole run for the lights'
+    incoming edges only, to `directory`/EDGE_DATA_FILE as it closes; None on a site of
+    one light (its records carry no per-light measures)."""
+    if len(files.signals) < 2:
+        return None
+    edges = dict.fromkeys(edge for signal in files.signals for edge in light_edges(signal))
+    path = directory / "edgedata.add.xml"
+    path.write_text(
+        "<additional>\n"
+        f'    <edgeData id="tuner-lights" file={quoteattr(str(directory / EDGE_DATA_FILE))} '
+        f'edges={quoteattr(" ".join(edges))} writeAttributes="timeLoss left" '
+        'excludeEmpty="false"/>\n'
+        "</additional>\n"
+    )
+    return path
+
+
+def read_edge_data(path: Path | None) -> dict[str, measures.EdgeTotals]:
+    """Each edge's totals over the run from SUMO's edge data at `path` (summed over its
+    intervals); none where there is no file to read (None)."""
+    if path is None:
+        return {}
+    time_loss_s: dict[str, float] = {}
+    left: dict[str, int] = {}
+    for element in ET.parse(path).getroot().iter("edge"):
+        edge = element.attrib["id"]
+        time_loss_s[edge] = time_loss_s.get(edge, 0.0) + float(element.get("timeLoss", 0.0))
+        left[edge] = left.get(edge, 0) + int(element.get("left", 0))
+    return {edge: measures.EdgeTotals(time_loss_s[edge], left[edge]) for edge in time_loss_s}

@@ -10,7 +10,8 @@ each one's own program, and says which simulator each comes from.
 
 What the report computes: `held_out` (the robustness stage's results per controller
 and per perturbed scenario), `details` (the runs at the site's own demand, per phase
-and per approach), `reference` (the delays recorded elsewhere) and `programs` (the
-tuned programs for sumo-gui); how it writes them: `sections` (report.md's markdown)
-and `build` (every file of the report).
+and per approach), `lights` (on a site of several lights, each light's delay and the
+net's geometry for its picture), `reference` (the delays recorded elsewhere) and
+`programs` (the tuned programs for sumo-gui); how it writes them: `sections`
+(report.md's markdown) and `build` (every file of the report).
 """

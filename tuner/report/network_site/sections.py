@@ -1,6 +1,7 @@
 """The network-site report's markdown: the header, the held-out results and the
-reference, the perturbation's table, the phase sheet, the approach table and the tuned
-programs, each from what the other modules computed."""
+reference, the perturbation's table, the phase sheet, the approach table, the per-light
+table with the network picture and the tuned programs, each from what the other modules
+computed."""
 
 from __future__ import annotations
 
@@ -250,6 +251,47 @@ def approach_markdown(by_approach: pd.DataFrame) -> list[str]:
         table(["approach", "movement", "vehicles", *labels], rows, "ll" + "r" * (1 + len(labels))),
         "",
     ]
+
+
+def lights_markdown(
+    lights: pd.DataFrame, best: str | None, picture: Figure | None, vehicles_of: str
+) -> list[str]:
+    """The per-light table (`lights.light_table`), a row per light and a column per
+    controller (their order in it), with the network picture of what `best` (the best
+    tuned controller) saves at each light; vehicles per run are `vehicles_of`'s (a
+    controller's)."""
+    if lights.empty:
+        return []
+    controllers = list(dict.fromkeys(lights["controller"]))
+    by_light = {
+        light: rows.set_index("controller") for light, rows in lights.groupby("light", sort=False)
+    }
+    rows = []
+    for light, mine in by_light.items():
+        cells = []
+        for controller in controllers:
+            r = mine.loc[controller]
+            saved = "" if missing(r["saved_s"]) else f" ({num(r['saved_s'], 2, signed=True)})"
+            cells.append(num(r["delay_s"]) + ("" if controller == PROGRAM else saved))
+        rows.append([f"`{light}`", num(mine.loc[vehicles_of, "vehicles"], 1), *cells])
+    labels = [registry.label(c) for c in controllers]
+    lines = [
+        "## Per light at the site's own demand",
+        "",
+        "Each controller's delay at each light (s/veh): the time lost on the light's "
+        "incoming edges per vehicle that left them (SUMO's edge data, `timeLoss` over "
+        "`left`; it leaves out the wait before insertion and the time lost inside the "
+        "junction), the mean over the held-out seeds, and in brackets how much less than "
+        f"under {registry.label(PROGRAM)} (paired by seed). Vehicles: those that left the "
+        f"light's incoming edges per run under {registry.label(vehicles_of)}. "
+        "`site_lights.csv` holds each light's max-outs, mean queue and cycles too.",
+        "",
+        table(["light", "vehicles", *labels], rows, "l" + "r" * (1 + len(labels))),
+        "",
+    ]
+    if picture is not None and best is not None:
+        lines[-1:] = [*image(picture), ""]
+    return lines
 
 
 def _percent(share: float) -> str:
