@@ -50,10 +50,10 @@ bench-tuning: $(STAMP)  ## Optuna with pruning against the full grid, all trials
 	$(BIN)/python benchmarks/bench_tuning.py --replay 8
 	$(BIN)/python benchmarks/bench_tuning.py --stop converged --trials 60 --replay 8
 
-bench-bench-network: $(STAMP)  ## tuner's loop on ingolstadt21's programs against bare sumo; cost per light
+bench-network: $(STAMP)  ## tuner's loop on ingolstadt21's programs against bare sumo; cost per light
 	$(BIN)/python benchmarks/bench_network.py
 
-resco: $(STAMP)  ## bare sumo on RESCO's cologne1 and ingolstadt1 under their own programs
+bench-resco: $(STAMP)  ## bare sumo on RESCO's cologne1 and ingolstadt1 under their own programs
 	$(BIN)/python benchmarks/bench_resco_fixed.py
 
 resco: $(STAMP)  ## RESCO's cologne1 and ingolstadt1: tune, held-out seeds, report (about 45 min)

@@ -484,6 +484,10 @@ def test_every_make_target_named_in_the_docs_exists(fresh_copy):
     for document in DOCUMENTS:
         targets |= set(re.findall(r"`make ([\w.-]+)`", document.read_text()))
     assert "run" in targets
+    rules = re.findall(r"^([\w.-]+):", (fresh_copy / "Makefile").read_text(), re.M)
+    assert len(rules) == len(set(rules)), "a make target has two recipes"
     for target in sorted(targets):
+        assert target in rules, f"make {target}: no rule (a .PHONY name alone dry-runs clean)"
         done = _run(["make", "-n", target], fresh_copy)
         assert done.returncode == 0, f"make {target}: {done.stderr}"
+        assert "warning" not in done.stderr, f"make {target}: {done.stderr}"
