@@ -155,7 +155,7 @@ def build_parser() -> argparse.ArgumentParser:
     subparsers = parser.add_subparsers(dest="command", required=True, metavar="COMMAND")
     _add_evaluate(subparsers)
     from tuner import pipeline
-    from tuner.report import build as report
+    from tuner.report import command as report
     from tuner.stages import calibration, estimation, robustness_command, tuning
 
     for stage in (calibration, tuning, robustness_command, report, pipeline, estimation):

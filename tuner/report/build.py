@@ -1,4 +1,5 @@
-"""`tuner report`: build reports/<name>/ from the gathered inputs, and its command line.
+"""`tuner report`: build reports/<name>/ from the gathered inputs (its command line:
+`tuner.report.command`).
 
 The report is written into a temporary directory beside reports/<name>/ and
 swapped in at the end, so a build that fails leaves the previous report as it
@@ -10,7 +11,6 @@ profiles. On a SUMO-network site it is `tuner.report.network_site`'s.
 
 from __future__ import annotations
 
-import argparse
 import shutil
 from collections.abc import Callable
 from dataclasses import dataclass, field
@@ -20,7 +20,6 @@ import pandas as pd
 
 from tuner.controllers import registry
 from tuner.experiment.file import Experiment
-from tuner.experiment.root import add_root_argument
 from tuner.paths import shown
 from tuner.report import (
     claims,
@@ -327,39 +326,3 @@ def _notes(experiment: Experiment, notes: Notes, with_paper: bool) -> str:
     if with_paper:
         lines += ["", paper.errata()]
     return "\n".join(lines)
-
-
-# --------------------------------------------------------------------------- command line
-
-
-def add_parser(subparsers: argparse._SubParsersAction[argparse.ArgumentParser]) -> None:
-    parser = subparsers.add_parser(
-        "report",
-        help="write reports/<name>/: the tuned timing, tables and figures",
-        description="Rebuild the paper's Tables 4, 5, 6 and 8 and Figs. 7-10 from the tuned "
-        "studies and the robustness results, each beside the paper's published values, with "
-        "95 % confidence intervals and p-values; plus tuning figures and a summary of which "
-        "conclusions hold. For profiles of your own (no paper values): a timing sheet and "
-        "both controllers compared on held-out seeds instead. Writes report.md, one CSV per "
-        "table and PNG figures.",
-        epilog="examples:\n  tuner report studies/smoke.toml\n"
-        "  tuner report studies/paper.toml --storage sqlite:///elsewhere.db",
-        formatter_class=argparse.RawDescriptionHelpFormatter,
-    )
-    parser.add_argument("experiment", type=Path, help="experiment file, e.g. studies/quick.toml")
-    parser.add_argument(
-        "--storage",
-        metavar="URL",
-        help="the Optuna storage URL the studies were tuned in (default: "
-        "sqlite:///ROOT/studies/<name>.db)",
-    )
-    add_root_argument(parser)
-    parser.set_defaults(func=_command)
-
-
-def _command(args: argparse.Namespace) -> None:
-    from tuner.experiment.file import load_experiment
-
-    experiment = load_experiment(args.experiment, args.root)
-    path = build_report(experiment, args.storage)
-    print(f"report {experiment.name} -> {shown(path)}")

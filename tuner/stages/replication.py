@@ -18,8 +18,6 @@ import statistics
 from collections.abc import Sequence
 from typing import TYPE_CHECKING
 
-from scipy import stats
-
 if TYPE_CHECKING:
     import pandas as pd
 
@@ -30,6 +28,8 @@ UNTIL = ("all", "decided")
 
 def is_decided(differences_s: Sequence[float], baseline_mean_s: float) -> bool:
     """Whether paired differences (s/veh) settle a comparison (module docstring)."""
+    from scipy import stats  # lazily: scipy.stats takes 1-2 s to import
+
     n = len(differences_s)
     if n < 2:
         return False

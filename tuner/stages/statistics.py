@@ -32,7 +32,6 @@ from dataclasses import dataclass
 import numpy as np
 import numpy.typing as npt
 import pandas as pd
-from scipy import stats
 
 _GROUP = (
     "profile",
@@ -102,6 +101,8 @@ def improvement_pct(baseline_mean: float, challenger_mean: float) -> float:
 def mean_ci(diff: npt.ArrayLike, confidence: float = CONFIDENCE) -> tuple[float, float]:
     """t-interval of the mean of paired differences: mean +- t(n-1) * sd / sqrt(n),
     sd with ddof=1; (NaN, NaN) for n < 2."""
+    from scipy import stats  # lazily: scipy.stats takes 1-2 s to import
+
     values = np.asarray(diff, dtype=float)
     n = len(values)
     if n < 2:
@@ -123,6 +124,8 @@ def wilcoxon_p(diff: np.ndarray) -> float:
     (scipy rounds the statistic toward the centre); measures in seconds, stops
     and metres rarely tie. NaN when fewer than 2 differences or every one is zero.
     """
+    from scipy import stats
+
     diff = np.asarray(diff, dtype=float)
     if len(diff) < 2 or not np.any(diff != 0):
         return math.nan
@@ -195,6 +198,8 @@ def equivalence(diff_mean: float, diff_sd: float, n: int, margin: float) -> Equi
     """TOST of paired differences (mean, sd with ddof=1, n) against +-margin (> 0):
     p = max(P(T >= (mean + margin) / se), P(T <= (mean - margin) / se)), T with
     n - 1 degrees of freedom, se = sd / sqrt(n)."""
+    from scipy import stats
+
     if n < 2 or math.isnan(diff_sd):
         return Equivalence(margin, math.nan, math.nan, math.nan)
     se = diff_sd / math.sqrt(n)
