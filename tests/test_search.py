@@ -507,7 +507,10 @@ def test_two_processes_meet_the_exact_target_on_postgresql(write_experiment, pos
 
 @pytest.mark.sumo
 def test_a_killed_worker_on_postgresql_is_retried_by_either_process(write_experiment, postgres_url):
-    path = write_experiment(trials=6, horizon_s=600.0, defaults=ASYNC)
+    # Unpruned, each worker is mid-trial for most of its trial: under the median pruner
+    # the later trials end at their first seed, and both workers are rarely mid-trial
+    # at one look (a full suite under load missed it for 180 s).
+    path = write_experiment(trials=6, horizon_s=600.0, defaults=f'{ASYNC}\npruner = "none"')
     processes = start_tuners(path, postgres_url)
     try:
         killed, other = stopped_mid_trials(processes, path, postgres_url)
