@@ -11,7 +11,9 @@ carry `pytest.mark.xdist_group(name)`, so one worker runs them and builds it onc
 import itertools
 import logging
 import os
+import shutil
 import signal
+import tempfile
 from pathlib import Path
 
 import pg_server
@@ -23,6 +25,24 @@ from tuner.site.intersection import INTERSECTIONS_DIR, load_intersection
 from tuner.site.profile import load_profile
 
 pytest_plugins = ["report_fakes"]  # the report tests' `fake` fixture
+
+
+# Temporary files in memory where the machine has it: SQLite fsyncs every commit, about
+# 2 ms each on this disk, and a tuning test commits thousands (a toy search of 94 trials
+# took 25.7 s with its files on disk, 12.3 s in /dev/shm). Set before xdist starts its
+# workers, so theirs and the processes the tests start inherit it. Not where /dev/shm
+# is small: a full run leaves about 64 MB there, and a container's default is 64 MB.
+MEMORY_TMP = Path("/dev/shm")
+MEMORY_TMP_MIN_FREE_B = 2**30
+
+
+def pytest_configure(config):
+    if config.option.basetemp or os.environ.get("PYTEST_XDIST_WORKER"):
+        return
+    usable = MEMORY_TMP.is_dir() and os.access(MEMORY_TMP, os.W_OK)
+    if usable and shutil.disk_usage(MEMORY_TMP).free >= MEMORY_TMP_MIN_FREE_B:
+        os.environ["TMPDIR"] = str(MEMORY_TMP)
+        tempfile.tempdir = None  # computed again from TMPDIR
 
 
 # Fixtures whose tests start processes or build a whole report: seconds each.
