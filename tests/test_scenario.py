@@ -31,6 +31,14 @@ def test_paper_intersection_timings(intersection):
     assert intersection.geometry.upstream_distance_m == 650
 
 
+def test_the_template_is_its_subject_light_and_a_fixed_time_light_upstream(intersection):
+    assert [light.tls_id for light in intersection.lights] == ["C"]
+    (upstream,) = intersection.fixed_lights
+    assert upstream.tls_id == "U" and upstream.offset_s == 0
+    assert upstream.phases == ((60, "GG"), (2, "yy"), (30, "rr"))
+    assert upstream.cycle_s == 92
+
+
 def test_a_profile_file_by_path(tmp_path):
     text = "interval_s = 600\nmajor_veh_h = [900, 1000]\nminor_veh_h = [200, 250]\n"
     path = write(tmp_path, text)

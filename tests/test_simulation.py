@@ -231,6 +231,23 @@ def test_every_demanded_vehicle_is_counted_even_if_never_inserted(profile1):
     assert minor.delay_s > 100  # the wait before insertion counts as delay
 
 
+def test_the_upstream_light_runs_its_fixed_plan_from_time_0(
+    intersection, profile1, after_each_step
+):
+    """The template's upstream signal is one of its fixed lights: green for 60 s of
+    every 92 s cycle, from the cycle's start at time 0, whatever C does."""
+    (upstream,) = intersection.fixed_lights
+    shown = {}
+    after_each_step(lambda t: shown.setdefault(t, libsumo.trafficlight.getRedYellowGreenState("U")))
+    evaluate(intersection, Demand(profile1, horizon_s=300.0), "typical", TYPICAL, seed=1)
+    step_s = intersection.step_length_s
+    for time_s, state in shown.items():
+        into_cycle_s = (time_s - step_s) % upstream.cycle_s  # read after the step to t
+        expected = "GG" if into_cycle_s < 60 - 1e-9 else "yy" if into_cycle_s < 62 - 1e-9 else "rr"
+        assert state == expected, time_s
+    assert len(shown) * step_s >= 300
+
+
 @pytest.mark.parametrize("name", ["calibrated", "hcm"])  # steps of 0.5 s and 1 s
 def test_the_queue_is_sampled_once_a_second(name, profile1):
     from tuner.controllers.actuated import ActuatedController, fixed_max_green

@@ -15,11 +15,18 @@ from tuner.errors import InputError
 from tuner.simulation.evaluation import measured_from_entry
 from tuner.simulation.sites import load_site
 from tuner.site.demand import Demand
-from tuner.site.intersection import EvaluationSettings, Light, Timing, load_intersection
+from tuner.site.intersection import (
+    EvaluationSettings,
+    FixedLight,
+    Light,
+    Timing,
+    load_intersection,
+)
 from tuner.site.site import Site
 
 QUESTIONS = [
     "duration_s",
+    "fixed_lights",
     "groups",
     "lights",
     "one_light",
@@ -37,6 +44,7 @@ class Corridor:
     """A third kind of site, written as a test would: lights on their own demand."""
 
     lights: tuple[Light, ...]
+    fixed_lights: tuple[FixedLight, ...] = ()
     step_length_s: float = 1.0
     own_demand: bool = True
     duration_s: float | None = 600.0

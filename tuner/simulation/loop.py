@@ -176,10 +176,10 @@ def _finished(
 
 
 def _start(files: ScenarioFiles) -> list[PhaseLanes]:
-    """Set the upstream signal's program, if any; the lanes of each signal's phases
-    (`phase_lanes`)."""
-    if files.upstream_tls is not None:
-        traci.trafficlight.setProgram(files.upstream_tls, "tuner")
+    """Switch each fixed-time light to tuner's plan (the last program loaded is
+    active already; this says so); the lanes of each signal's phases (`phase_lanes`)."""
+    for tls_id in files.fixed_tls:
+        traci.trafficlight.setProgram(tls_id, "tuner")
     return [phase_lanes(files, signal) for signal in files.signals]
 
 

@@ -34,14 +34,13 @@ from tuner.simulation.cache import cache_dir, cache_key, write_atomically
 from tuner.simulation.sumo_net import read_signal
 from tuner.site import network_site
 from tuner.site.demand import Demand
-from tuner.site.intersection import SUBJECT_TLS, Intersection, Light
+from tuner.site.intersection import SUBJECT_TLS, UPSTREAM_TLS, FixedLight, Intersection, Light
 from tuner.site.network_site import NetworkSite
 from tuner.site.profile import Profile
 from tuner.site.signal import Signal
 from tuner.site.site import Site
 from tuner.vocabulary import STREETS
 
-UPSTREAM_TLS = "U"
 APPROACH = {"major": "major_approach", "minor": "minor_approach"}
 EXIT = {"major": "major_exit", "minor": "minor_exit"}
 QUEUE_DETECTOR = {street: f"{street}_queue" for street in STREETS}
@@ -88,15 +87,16 @@ class ScenarioFiles:
     """Paths of one scenario's SUMO files; the signals tuner controls, they were written
     for (the paper's subject; a SUMO-network site's lights, in the site's order);
     the streets measured apart (the paper's; none on a SUMO-network site), the
-    fixed-time signal upstream (None: none), the time the simulation begins and
-    whether each run needs a fresh process (`tuner.simulation.fresh_process`: a
-    SUMO-network site's, whose results depend on the process's history); on a
+    fixed-time lights tuner writes a plan for (the upstream signal), the time the
+    simulation begins and whether each run needs a fresh process
+    (`tuner.simulation.fresh_process`: a SUMO-network site's, whose results depend
+    on the process's history); on a
     SUMO-network site, each vehicle's approach and movement (`approaches.movements`)."""
 
     directory: Path
     signals: tuple[Signal, ...]
     streets: tuple[str, ...]
-    upstream_tls: str | None
+    fixed_tls: tuple[str, ...]
     begin_s: float
     fresh_process: bool = False
     # every vehicle enters an incoming lane at its start, never inserted part-way along
@@ -171,12 +171,11 @@ def _additional(intersection: Intersection, profile: Profile, signal: Signal) ->
     """Detectors (a stop-bar loop on every incoming lane of a phase; per street a
     queue detector and a loop where it leaves), and signal programs: SUMO's actuated
     one at C (for sumo-gui and the benchmark; tuner drives C itself) with the
-    profile's published max greens, and the fixed-time one upstream."""
+    profile's published max greens, and the site's fixed-time lights (upstream)."""
     t = intersection.timing
     ub_s = t.max_green_upper_bound_s
     published = profile.paper_optimum.get(registry.BASELINE, {})
     gmax1, gmax2 = published.get("gmax1", ub_s), published.get("gmax2", ub_s)
-    u = intersection.upstream_signal
     lines = ["<additional>", *_stop_bars((signal,), intersection.geometry.stop_bar_detector_m)]
     for street in STREETS:
         lines.append(_queue_area(QUEUE_DETECTOR[street], f"{APPROACH[street]}_0"))
@@ -190,15 +189,21 @@ def _additional(intersection: Intersection, profile: Profile, signal: Signal) ->
     )
     gui = sumo_programs.actuated_with_max_greens({"gmax1": gmax1, "gmax2": gmax2}, t, "tuner")
     lines += _tl_logic(gui, signal)
-    lines += [
-        f'  <tlLogic id="{UPSTREAM_TLS}" type="static" programID="tuner" offset="0">',
-        f'    <phase duration="{u.major_green_s}" state="GG"/>',
-        f'    <phase duration="{u.yellow_s}" state="yy"/>',
-        f'    <phase duration="{u.cycle_s - u.major_green_s - u.yellow_s}" state="rr"/>',
-        "  </tlLogic>",
-        "</additional>",
-    ]
+    for light in intersection.fixed_lights:
+        lines += _fixed_program(light)
+    lines.append("</additional>")
     return "\n".join(lines) + "\n"
+
+
+def _fixed_program(light: FixedLight) -> list[str]:
+    """A fixed-time light's plan as a static SUMO program, "tuner", which the run
+    switches it to (`ScenarioFiles.fixed_tls`)."""
+    return [
+        f'  <tlLogic id="{light.tls_id}" type="static" programID="tuner" '
+        f'offset="{light.offset_s:g}">',
+        *(f'    <phase duration="{d}" state="{state}"/>' for d, state in light.phases),
+        "  </tlLogic>",
+    ]
 
 
 def _stop_bars(signals: tuple[Signal, ...], length_m: float) -> list[str]:
@@ -373,7 +378,7 @@ def build_scenario(intersection: Site, demand: Demand | None) -> ScenarioFiles:
         cache_dir() / f"scenario-{key}",
         (signal,),
         STREETS,
-        UPSTREAM_TLS,
+        tuple(light.tls_id for light in intersection.fixed_lights),
         0.0,
         enters_at_lane_start=True,
     )
@@ -432,7 +437,7 @@ def build_site_scenario(site: NetworkSite) -> ScenarioFiles:
         cache_dir() / f"site-{key}",
         signals,
         (),
-        None,
+        tuple(light.tls_id for light in site.fixed_lights),
         site.begin_s,
         fresh_process=True,
         movements=approaches.movements(site),
@@ -446,6 +451,7 @@ def build_site_scenario(site: NetworkSite) -> ScenarioFiles:
         detectors = [
             *_stop_bars(signals, network_site.STOP_BAR_DETECTOR_M),
             *(_queue_area(queue_detector(lane), lane) for lane in _incoming_lanes(signals)),
+            *(line for light in site.fixed_lights for line in _fixed_program(light)),
         ]
         (tmp / files.additional.name).write_text(
             "\n".join(["<additional>", *detectors, "</additional>"]) + "\n"

@@ -80,8 +80,10 @@ class Geometry:
         return self.upstream_distance_m - self.upstream_two_lane_m
 
 
-# The subject signal's id in the template's built net (`tuner.simulation.network`).
+# The template's lights in its built net (`tuner.simulation.network`): the subject
+# signal tuner controls, and the fixed-time signal upstream that forms the platoons.
 SUBJECT_TLS = "C"
+UPSTREAM_TLS = "U"
 
 # Which end-of-red queue of the other phase QL-B's Eq. 2 reads (`Timing.queue_index`).
 QUEUE_INDEXES = ("latest", "paper")
@@ -121,6 +123,21 @@ class Timing:
 
 
 @dataclass(frozen=True)
+class FixedLight:
+    """A light on a fixed plan that tuner writes and never changes: its id in the net,
+    its phases as (duration s, SUMO state) in order, and its offset (s: the plan's
+    time at the simulation's time 0, SUMO's `offset`)."""
+
+    tls_id: str
+    phases: tuple[tuple[float, str], ...]
+    offset_s: float = 0.0
+
+    @property
+    def cycle_s(self) -> float:
+        return sum(duration_s for duration_s, _ in self.phases)
+
+
+@dataclass(frozen=True)
 class Light:
     """One traffic light tuner controls: its id in the net, its timing (one min green
     per green phase, in program order) and each green phase's duration in the net's
@@ -138,6 +155,13 @@ class UpstreamSignal:
     cycle_s: float
     major_green_s: float
     yellow_s: float
+
+    def light(self) -> FixedLight:
+        """As a fixed-time light: major green, yellow, then red to the cycle's end."""
+        red_s = self.cycle_s - self.major_green_s - self.yellow_s
+        return FixedLight(
+            UPSTREAM_TLS, ((self.major_green_s, "GG"), (self.yellow_s, "yy"), (red_s, "rr"))
+        )
 
     def validate(self, table: Table) -> None:
         check_positive(self, table, ["cycle_s", "major_green_s", "yellow_s"])
@@ -241,6 +265,10 @@ class Intersection:
     @property
     def lights(self) -> tuple[Light, ...]:
         return (Light(SUBJECT_TLS, self.timing),)
+
+    @property
+    def fixed_lights(self) -> tuple[FixedLight, ...]:
+        return (self.upstream_signal.light(),)
 
     def one_light(self, feature: str) -> Light:
         return self.lights[0]

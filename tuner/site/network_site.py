@@ -26,7 +26,7 @@ from typing import Any, Protocol
 from tuner.config import Table
 from tuner.errors import InputError
 from tuner.paths import file_sha256
-from tuner.site.intersection import Light, Timing
+from tuner.site.intersection import FixedLight, Light, Timing
 
 # The paper's stop-bar loop length (scenarios/intersections/*.toml geometry).
 STOP_BAR_DETECTOR_M = 5.0
@@ -50,6 +50,10 @@ class NetworkSite:
     own_demand = True
     paper_template = False
     platoons_from_entry = False
+
+    @property
+    def fixed_lights(self) -> tuple[FixedLight, ...]:
+        return ()  # the net's other lights keep its own programs
 
     @property
     def duration_s(self) -> float:

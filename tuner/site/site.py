@@ -12,7 +12,7 @@ from __future__ import annotations
 
 from typing import Any, Protocol
 
-from tuner.site.intersection import Light
+from tuner.site.intersection import FixedLight, Light
 
 
 class Site(Protocol):
@@ -21,6 +21,12 @@ class Site(Protocol):
     @property
     def lights(self) -> tuple[Light, ...]:
         """The lights tuner controls, in the site's order, each with its timing."""
+        ...
+
+    @property
+    def fixed_lights(self) -> tuple[FixedLight, ...]:
+        """The lights on a fixed plan tuner writes (the template's upstream signal);
+        a net's other lights keep the net's own programs."""
         ...
 
     def one_light(self, feature: str) -> Light:
