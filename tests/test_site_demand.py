@@ -132,3 +132,46 @@ def test_an_edge_in_two_groups_is_refused_on_loading(tmp_path):
         InputError, match="groups.east-west: edge '23429231#1' is also in group north-south"
     ):
         load_site(tmp_path / "mine.toml")
+
+
+def test_street_groups_by_heading_split_at_45_degrees():
+    from tuner.site.network_site import by_heading
+
+    headings_deg = {"n": 0.0, "s": 180.0, "e": 90.0, "w": 270.0, "ne": 45.0, "ene": 46.0}
+    headings_deg |= {"nnw": 350.0, "ssw": 200.0, "wsw": 240.0}
+    assert by_heading(headings_deg) == {
+        "north-south": ("n", "ne", "nnw", "s", "ssw"),
+        "east-west": ("e", "ene", "w", "wsw"),
+    }
+    assert by_heading({"e": 90.0}) == {"east-west": ("e",)}
+
+
+def _cologne_file(tmp_path, name: str, groups: str):
+    networks = str(INTERSECTIONS_DIR.parent / "networks")
+    text = (INTERSECTIONS_DIR / f"{name}.toml").read_text().replace("../networks", networks)
+    text = text.partition("[groups]")[0] + groups
+    (tmp_path / "mine.toml").write_text(text)
+    return tmp_path / "mine.toml"
+
+
+def test_groups_by_heading_are_cologne1s_own_and_hold_every_incoming_edge_of_cologne8(tmp_path):
+    from tuner.simulation.approaches import incoming_edges, read_net
+
+    by_heading = load_site(_cologne_file(tmp_path, "cologne1", '[groups]\nby = "heading"\n'))
+    assert by_heading.groups == load_site("cologne1").groups  # written by hand from a map
+    cologne8 = load_site("cologne8")
+    incoming = {e.getID() for e in incoming_edges(read_net(cologne8.net_file), *cologne8.tls_ids)}
+    assert sorted(e for edges in cologne8.groups.values() for e in edges) == sorted(incoming)
+    assert {name: len(edges) for name, edges in cologne8.groups.items()} == {
+        "north-south": 16,
+        "east-west": 11,
+    }
+
+
+def test_an_unknown_way_of_grouping_is_one_line_naming_the_field(tmp_path):
+    path = _cologne_file(tmp_path, "cologne1", '[groups]\nby = "direction"\n')
+    with pytest.raises(InputError, match=r"groups\.by.*unknown 'direction'.*heading"):
+        load_site(path)
+    path = _cologne_file(tmp_path, "cologne1", '[groups]\nby = "heading"\nmain = ["x"]\n')
+    with pytest.raises(InputError, match="main"):
+        load_site(path)

@@ -23,6 +23,7 @@ from __future__ import annotations
 
 import dataclasses
 import functools
+import math
 import xml.sax
 from pathlib import Path
 from typing import Any
@@ -150,6 +151,17 @@ class NetLights:
     def ids(self) -> list[str]:
         """Every traffic light's id, sorted."""
         return sorted(tls.getID() for tls in _read_net(self.net_path).getTrafficLights())
+
+    def headings_deg(self, tls_ids: tuple[str, ...]) -> dict[str, float]:
+        """Each incoming edge of the lights -> its compass heading where it meets the
+        light (degrees clockwise from north, of its shape's last segment)."""
+        net = _read_net(self.net_path)
+        headings = {}
+        for tls_id in tls_ids:
+            for edge in net.getTLS(tls_id).getEdges():
+                (x0, y0), (x1, y1) = edge.getShape()[-2:]
+                headings[edge.getID()] = math.degrees(math.atan2(x1 - x0, y1 - y0)) % 360
+        return dict(sorted(headings.items()))
 
     def program_greens(self, tls_id: str) -> tuple[tuple[float, ...], tuple[float, ...]]:
         """Each green phase's min green (minDur, else netconvert's default) and its

@@ -12,7 +12,8 @@ phases): `min_green_s = [...]` for a site of one light, or a table
 `[timing.min_green_s]` of light id = [...]; a light not given one takes its program's
 minDur per phase (netconvert's 5 s where the program gives none). The optional
 [groups] table names the street groups the robustness stage scales (group =
-[incoming edge ids of the lights]).
+[incoming edge ids of the lights]), or `by = "heading"` groups every incoming edge
+by its heading at the light: north-south and east-west.
 """
 
 from __future__ import annotations
@@ -102,11 +103,14 @@ class NetworkSite:
 class NetLights(Protocol):
     """What reading a site needs of its net (`tuner.simulation.sumo_net` gives it):
     its traffic lights' ids, and of one light each green phase's min green (minDur, or
-    netconvert's default) and duration in its program."""
+    netconvert's default) and duration in its program; and the compass heading of each
+    incoming edge of some lights."""
 
     def ids(self) -> list[str]: ...
 
     def program_greens(self, tls_id: str) -> tuple[tuple[float, ...], tuple[float, ...]]: ...
+
+    def headings_deg(self, tls_ids: tuple[str, ...]) -> dict[str, float]: ...
 
 
 def read_network_site(
@@ -130,7 +134,8 @@ def read_network_site(
     simulation = table.table("simulation", Table({}, table.file, "simulation"))
     simulation.allow(("step_length_s",))
     step_s = simulation.number("step_length_s", 1.0, gt=0)
-    return NetworkSite(net_file, lights, route_files, begin_s, end_s, step_s, _groups(table))
+    groups = _groups(table, tls_ids, net)
+    return NetworkSite(net_file, lights, route_files, begin_s, end_s, step_s, groups)
 
 
 def _tls_ids(network: Table, known: list[str]) -> tuple[str, ...]:
@@ -199,12 +204,18 @@ def _lights(timing_table: Table, tls_ids: tuple[str, ...], net: NetLights) -> tu
     return tuple(lights)
 
 
-def _groups(table: Table) -> dict[str, tuple[str, ...]]:
-    """[groups]: street group -> the signal's incoming edges it holds (checked against
-    the net when a scaled demand is built: `tuner.simulation.site_demand`)."""
+def _groups(table: Table, tls_ids: tuple[str, ...], net: NetLights) -> dict[str, tuple[str, ...]]:
+    """[groups]: street group -> the lights' incoming edges it holds (checked against
+    the net when a scaled demand is built: `tuner.simulation.site_demand`), or
+    `by = "heading"`: `by_heading`."""
     if "groups" not in table:
         return {}
     groups_table = table.table("groups")
+    if "by" in groups_table.data:
+        groups_table.allow(("by",))
+        by = groups_table.string("by")
+        groups_table.check(by == "heading", "by", f'unknown {by!r}; choose "heading"')
+        return by_heading(net.headings_deg(tls_ids))
     groups: dict[str, tuple[str, ...]] = {}
     seen: dict[str, str] = {}  # edge -> its group
     for name in groups_table.data:
@@ -220,6 +231,16 @@ def _groups(table: Table) -> dict[str, tuple[str, ...]]:
             seen[edge] = name
         groups[name] = edges
     return groups
+
+
+def by_heading(headings_deg: dict[str, float]) -> dict[str, tuple[str, ...]]:
+    """The incoming edges heading within 45 degrees of north or south, and of east or
+    west (exactly 45 off: north-south), each group sorted; an empty group left out."""
+    groups: dict[str, list[str]] = {"north-south": [], "east-west": []}
+    for edge, heading in sorted(headings_deg.items()):
+        off_north_south_deg = min(heading % 180, 180 - heading % 180)
+        groups["north-south" if off_north_south_deg <= 45 else "east-west"].append(edge)
+    return {name: tuple(edges) for name, edges in groups.items() if edges}
 
 
 def _existing(table: Table, key: str, folder: Path, name: str | None = None) -> Path:
