@@ -37,6 +37,15 @@ def test_tune_hold_out_and_report_on_cologne1(tmp_path, capsys):
     out = capsys.readouterr().out
     assert "20 runs (10 already done, 10 run now" in out  # resumed: the first seed kept
     assert "Fixed time" in out and "the baseline" in out
+    heads = [line for line in out.splitlines() if line.startswith(("the site's", "north-south"))]
+    assert heads == [  # a table per scenario, in the order of the design
+        "the site's own demand",
+        "north-south +20 %, east-west +20 %",
+        "north-south +20 %, east-west -20 %",
+        "north-south -20 %, east-west +20 %",
+        "north-south -20 %, east-west -20 %",
+    ]
+    assert out.count("the baseline") == 5
     assert main(["report", str(path), *root]) == 0
 
     experiment = load_experiment(path, tmp_path)

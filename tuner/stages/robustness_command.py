@@ -8,6 +8,7 @@ from __future__ import annotations
 
 import argparse
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 from tuner.controllers import registry
 from tuner.experiment.file import Experiment
@@ -16,6 +17,9 @@ from tuner.paths import shown
 from tuner.stages import results
 from tuner.stages.robustness import run_robustness
 from tuner.stages.robustness_plan import check_params_mode
+
+if TYPE_CHECKING:
+    import pandas as pd
 
 
 def add_parser(subparsers: argparse._SubParsersAction[argparse.ArgumentParser]) -> None:
@@ -94,11 +98,24 @@ def _command(args: argparse.Namespace) -> None:
 
 def _print_league(experiment: Experiment) -> None:
     """Every controller's mean delay on the held-out seeds, and how much better than
-    the baseline's (paired by seed: the delay saved, its 95 % CI, Holm-adjusted p)."""
+    the baseline's (paired by seed: the delay saved, its 95 % CI, Holm-adjusted p);
+    a table per demand scenario, each headed by its groups' scales."""
     from tuner.stages.comparison_tables import league_table
 
     table = league_table(results.load_results(experiment), ("delay_s",), baseline=registry.BASELINE)
-    table = table[table["street"] == "overall"].sort_values("mean")
+    table = table[table["street"] == "overall"]
+    groups = list(experiment.intersection.groups)
+    for _, scenario in table.groupby(["scenario", "arrivals"], sort=True):
+        first = scenario.iloc[0]
+        if len(groups) == 2 and (first.major_scale, first.minor_scale) != (1.0, 1.0):
+            scales = zip(groups, (first.major_scale, first.minor_scale), strict=True)
+            print(", ".join(f"{group} {(scale - 1) * 100:+.0f} %" for group, scale in scales))
+        elif table["scenario"].nunique() > 1:
+            print("the site's own demand")
+        _print_scenario(scenario.sort_values("mean"))
+
+
+def _print_scenario(table: pd.DataFrame) -> None:
     print(
         f"{'controller':18}{'n':>4}{'delay s/veh':>13}{'better %':>14}"
         f"{'95 % CI, s/veh saved':>28}{'p (Holm)':>10}"
