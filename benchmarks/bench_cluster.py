@@ -6,6 +6,9 @@
 2. Tuning throughput: 2 `tuner tune --jobs 1` processes on one PostgreSQL study
    (as on 2 machines) against one `tuner tune --jobs 2` on SQLite: profile 1,
    typical control, 16 trials of 4 training seeds x 30 minutes, no pruning.
+   `--site NAME` (say ingolstadt21) measures this part only, on that SUMO-network
+   site: typical control on every light, one parameter set for the network, 6
+   trials of 1 training seed (its whole period), no pruning.
 
 Each pair runs interleaved, alternating which goes first, `--repeats` times
 (3); medians are quoted, and the load average around them, since others' work
@@ -46,6 +49,18 @@ space = {{ gmax1 = [20, 120, 1], gmax2 = [5, 60, 1] }}
 [robustness]
 seeds = {{ first = 10000, count = 1 }}
 """
+SITE_TRIALS = 6
+SITE_TUNING = """name = "bench"
+intersection = "{site}"
+training_seeds = {{ count = 1 }}
+[[study]]
+controller = "typical"
+share = "network"
+trials = {trials}
+pruner = "none"
+[robustness]
+seeds = {{ first = 10000, count = 1 }}
+"""
 
 
 def _timed(commands: list[list[str]], cwd: Path) -> float:
@@ -77,8 +92,8 @@ def robustness_s(extra: list[str]) -> float:
         )
 
 
-def tuning_s(server, storage: str) -> float:
-    tmp, root = _experiment(TUNING)
+def tuning_s(server, storage: str, text: str = TUNING) -> float:
+    tmp, root = _experiment(text)
     with tmp:
         command = [*TUNER, "tune", "studies/bench.toml"]
         if storage == "sqlite":
@@ -102,7 +117,10 @@ def main(argv: list[str] | None = None) -> int:
 
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--repeats", type=int, default=3, help="runs of each setting (3)")
+    parser.add_argument("--site", help="tuning throughput only, on this SUMO-network site")
     args = parser.parse_args(argv)
+    if args.site:
+        return site_tuning(args.site, args.repeats)
     load_before = os.getloadavg()
     with (
         pg_server.running() as server,
@@ -149,6 +167,35 @@ def main(argv: list[str] | None = None) -> int:
         f"({60 * TRIALS / sqlite:.1f} trials/min), PostgreSQL {postgres:.1f} s "
         f"({60 * TRIALS / postgres:.1f} trials/min): "
         f"ratio {sqlite / postgres:.2f}"
+    )
+    return 0
+
+
+def site_tuning(site: str, repeats: int) -> int:
+    """Part 2 on a SUMO-network site (the module docstring)."""
+    text = SITE_TUNING.format(site=site, trials=SITE_TRIALS)
+    load_before = os.getloadavg()
+    with pg_server.running() as server:
+        tuning_s(server, "sqlite", text.replace(f"trials = {SITE_TRIALS}", "trials = 1"))  # warm
+        walls = interleaved(
+            repeats,
+            {
+                "SQLite, 1 process x 2 workers": lambda: tuning_s(server, "sqlite", text),
+                "PostgreSQL, 2 processes x 1 worker": lambda: tuning_s(server, "postgresql", text),
+            },
+        )
+    load = (*load_before, *os.getloadavg())
+    sqlite, postgres = (statistics.median(v) for v in walls.values())
+    print(
+        f"load average (1, 5, 15 min) before {load[0]:.1f} {load[1]:.1f} {load[2]:.1f}, "
+        f"after {load[3]:.1f} {load[4]:.1f} {load[5]:.1f}; {os.cpu_count()} cores; "
+        f"medians of {repeats}"
+    )
+    print(
+        f"tuning on {site}, {SITE_TRIALS} trials of one seed: SQLite {sqlite:.1f} s "
+        f"({60 * SITE_TRIALS / sqlite:.2f} trials/min), PostgreSQL {postgres:.1f} s "
+        f"({60 * SITE_TRIALS / postgres:.2f} trials/min): PostgreSQL's efficiency "
+        f"against one process {sqlite / postgres:.2f}"
     )
     return 0
 
