@@ -488,6 +488,21 @@ def test_stepping_only_at_next_decision_changes_nothing(name, step_s, timing):
         assert len(asked) < 0.9 * len(shown)
 
 
+def test_yellow_and_all_red_are_left_alone_until_they_end():
+    # the simulation loop need not step a controller in its yellow or all-red: from
+    # any step in one, the next decision is its end
+    controller = ActuatedController(TIMING, FixedMaxGreen((60.0, 15.0)))
+    script = detected([], [1.0])  # a minor call at 1 s: the major gaps out at 10 s
+    play(controller, 10, script)
+    assert controller.signal() == (YELLOW, RED)
+    assert controller.next_decision_s(10.0, script(10.0)) == 12.0  # 10 + 2 s of yellow
+    assert controller.step(11.0, script(11.0)) == (YELLOW, RED)
+    assert controller.next_decision_s(11.0, script(11.0)) == 12.0
+    assert controller.step(12.0, script(12.0)) == (RED, RED)
+    assert controller.next_decision_s(12.0, script(12.0)) == 13.0  # 12 + 1 s of all-red
+    assert controller.step(13.0, script(13.0)) == (RED, GREEN)
+
+
 def test_an_actuated_green_with_a_call_is_left_alone_until_min_green_gap_or_max():
     controller = ActuatedController(TIMING, FixedMaxGreen((40.0, 15.0)))
     # a minor call at 2 s, the major loop busy until 20 s, then quiet

@@ -75,6 +75,22 @@ def test_a_green_ends_at_the_upper_bound_as_a_max_out():
     assert controller.greens[0].max_green_s == 300.0
 
 
+def test_a_later_green_is_next_decided_at_its_own_min_green_and_intervals():
+    # the simulation loop runs unwatched up to next_decision_s: for a green that
+    # began late in the run, that is its own next comparison, the upper bound far off
+    controller = max_pressure.build({"interval_s": 5, "margin_veh": 1}, TIMING, step_length_s=1.0)
+    script = queues(lambda t: (0, 3 if t >= 200 else 0))
+    # the major green rests to the comparison at 200 (10 + 38 x 5), when the minor
+    # queue leads 3 to 0: yellow to 202, all-red to 203, the minor green from 203
+    shown = play(controller, 203, script)
+    assert intervals(shown, 1)[-2:] == [(RED, 0, 203), (GREEN, 203, 204)]
+    assert controller.next_decision_s(203.0, script(203.0)) == 208.0  # its min green, 5 s
+    for t in range(204, 209):
+        controller.step(float(t), script(float(t)))
+    # at 208 the major's empty queue does not lead: the next comparison is 5 s on
+    assert controller.next_decision_s(208.0, script(208.0)) == 213.0
+
+
 @pytest.mark.parametrize(
     "params, step_length_s, message",
     [

@@ -102,6 +102,15 @@ def test_each_vehicle_is_measured_by_its_own_length():
     assert length == pytest.approx(25.0)
 
 
+def test_a_queue_of_one_vehicle_shorter_than_a_metre_is_measured_to_its_rear():
+    # SUMO takes any vehicle length > 0: one 0.5 m long standing with its front 0.2 m
+    # short of the stop line (499.8 m on the 500 m lane) is a queue of 0.2 + 0.5 = 0.7 m
+    length = queue_length_m(
+        ["v"], lambda v: 499.8, lambda v: 0.0, LANE_M, lambda v: 0.5, QUEUE_SPEED, GAP_M
+    )
+    assert length == pytest.approx(0.7)
+
+
 def test_a_queue_s_mean_and_largest_over_its_samples():
     assert queue_measures(np.array([0.0, 6.0, 12.0, 2.0])) == QueueMeasures(5.0, 12.0)
     assert queue_measures(np.array([])) == QueueMeasures(0.0, 0.0)

@@ -89,6 +89,18 @@ def test_paired_differences_by_hand(table):
     assert list(one["seed"]) == [1, 2, 3, 4] and list(one["diff"]) == [1.0, 2.0, 3.0, 4.0]
 
 
+def test_an_arm_that_never_ran_pairs_nothing_and_its_table_stays_numbers(table):
+    # no sotl runs: no pairs, whichever arm it is, but the value columns are still float,
+    # so the empty table joins another without turning its differences into objects
+    ran = paired_differences(table, "delay_s", **ARMS)
+    for arms in ({"baseline": "typical", "challenger": "sotl"}, {**ARMS, "baseline": "sotl"}):
+        none = paired_differences(table, "delay_s", **arms)
+        assert none.empty and list(none.columns) == list(ran.columns)
+        assert list(none.dtypes[["baseline", "challenger", "diff"]]) == [float] * 3
+        both = pd.concat([ran, none])
+        assert both["diff"].dtype == float and both["diff"].sum() == ran["diff"].sum()
+
+
 def test_paired_comparison_by_hand(table):
     result = paired_comparison(table, "delay_s", **ARMS)
     assert list(result.columns) == [

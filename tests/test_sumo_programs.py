@@ -13,7 +13,7 @@ from tests.scripted import TIMING
 from tuner.controllers import registry
 from tuner.controllers.sumo_programs import ACTUATED as SUMO_ACTUATED
 from tuner.controllers.sumo_programs import DELAY_BASED as SUMO_DELAY_BASED
-from tuner.controllers.sumo_programs import make_program
+from tuner.controllers.sumo_programs import SumoProgram, actuated_with_max_greens, make_program
 from tuner.errors import InputError
 from tuner.simulation import loop
 from tuner.simulation.evaluation import evaluate
@@ -145,6 +145,24 @@ def test_each_change_leads_to_the_next_phase_in_turn():
         (2, "y", 0),
         (2, "r", 0),
     ]
+
+
+def test_typical_control_for_sumo_gui_is_sumo_actuated_with_its_max_greens_and_gap():
+    # what sumo-gui runs for typical control (the paper site's additional file and the
+    # network-site report's program files): the gap is the timing's, 2.5 s here, not
+    # SUMO's default max-gap of 3 s; detector-gap and passing-time are SUMO's defaults
+    timing = Timing((10.0, 5.0), 2.0, 1.0, 2.5, 300.0)
+    program = actuated_with_max_greens({"gmax1": 45.0, "gmax2": 20.0}, timing, "tuner")
+    params = {"gmax1": 45.0, "gmax2": 20.0, "max_gap_s": 2.5, "detector_gap_s": 2.0}
+    assert program == SumoProgram("tuner", "actuated", params | {"passing_time_s": 1.9}, timing)
+    assert program.max_greens_s == (45.0, 20.0)
+    # a light of four phases takes gmax1 ... gmax4; each is checked as in any program
+    four = Timing((10.0, 5.0, 8.0, 5.0), 3.0, 2.0, 3.0, 300.0)
+    gmaxes = {"gmax1": 33.0, "gmax2": 6.0, "gmax3": 33.0, "gmax4": 6.0}
+    assert actuated_with_max_greens(gmaxes, four, "t").max_greens_s == (33.0, 6.0, 33.0, 6.0)
+    message = "params.gmax3: 7 s is below the min green of 8 s; raise it"
+    with pytest.raises(InputError, match=f"^{re.escape(message)}$"):
+        actuated_with_max_greens(gmaxes | {"gmax3": 7.0}, four, "t")
 
 
 def test_the_program_file_uses_the_keys_sumo_reads():
