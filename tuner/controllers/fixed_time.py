@@ -196,18 +196,11 @@ def webster_plans_s(
     return plans
 
 
-def validate_webster(
-    params: Mapping[str, float], timing: Timing, demand: Demand, saturation_flow_veh_h: float
-) -> None:
-    """Webster takes no parameters (the registry checks none is given), a positive
-    saturation flow and Y < 1 in every interval."""
-    webster_plans_s(demand, saturation_flow_veh_h, timing)
-
-
 def build_webster(
     params: Mapping[str, float], timing: Timing, *, demand: Demand, saturation_flow_veh_h: float
 ) -> FixedTimeController:
-    """A fresh Webster controller for `demand` at the measured saturation flow, checked."""
-    validate_webster(params, timing, demand, saturation_flow_veh_h)
+    """A fresh Webster controller for `demand` at the measured saturation flow, checked
+    as its plans are computed (a positive saturation flow, Y < 1 in every interval);
+    Webster takes no parameters (the registry checks none is given)."""
     plans = webster_plans_s(demand, saturation_flow_veh_h, timing)
     return FixedTimeController(timing, plans, demand.profile.interval_s)
