@@ -161,3 +161,12 @@ def test_the_section_on_a_site_of_several_lights_writes_its_table_and_picture(co
     assert "![site_lights.png](site_lights.png)" in text
     assert f"coloured by the delay {registry.label('typical')}, the best tuned" in text
     _non_blank(tmp_path / "site_lights.png")
+
+
+def test_the_table_names_shared_parameters_and_counts_those_per_light():
+    from tuner.report.network_site.sections import params_cell
+
+    assert params_cell('{"gmax_scale": 1.25, "interval_s": 4}') == "gmax_scale 1.25, interval_s 4"
+    assert params_cell("{}") == "none"
+    per_light = '{"A.gmax1": 20, "A.gmax2": 9, "B.gmax1": 31, "cluster_1.2.gmax1": 12}'
+    assert params_cell(per_light) == "4 values, per light at 3 lights (site_results.csv)"

@@ -83,7 +83,7 @@ def markdown(
         rows.append(
             [
                 r["label"],
-                _params(r["params"]),
+                params_cell(r["params"]),
                 f"{num(r['delay_s'])} {ci(r['delay_s_ci_low'], r['delay_s_ci_high'])}",
                 num(r["stops"]),
                 num(r["queue_m"], 1),
@@ -319,6 +319,12 @@ def programs_markdown(files: list[str]) -> list[str]:
     ]
 
 
-def _params(params_json: str) -> str:
+def params_cell(params_json: str) -> str:
+    """A results row's parameters as the table shows them: each name and value, or for
+    parameters per light (`<light id>.<name>`) their count, the values being in
+    site_results.csv's `params`."""
     params = json.loads(params_json)
+    lights = {name.rpartition(".")[0] for name in params if "." in name}
+    if lights:
+        return f"{len(params)} values, per light at {len(lights)} lights (site_results.csv)"
     return ", ".join(f"{k} {v:g}" for k, v in params.items()) or "none"
