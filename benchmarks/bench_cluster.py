@@ -102,6 +102,15 @@ def tuning_s(server, storage: str, text: str = TUNING) -> float:
         return _timed([[*command, "--storage", url]] * 2, root)
 
 
+def _load_line(load: tuple[float, ...], repeats: int) -> str:
+    """The load average before and after a benchmark, and what its medians are of."""
+    return (
+        f"load average (1, 5, 15 min) before {load[0]:.1f} {load[1]:.1f} {load[2]:.1f}, "
+        f"after {load[3]:.1f} {load[4]:.1f} {load[5]:.1f}; {os.cpu_count()} cores; "
+        f"medians of {repeats}"
+    )
+
+
 def interleaved(repeats: int, measures: dict) -> dict[str, list[float]]:
     walls = {name: [] for name in measures}
     names = list(measures)
@@ -149,11 +158,7 @@ def main(argv: list[str] | None = None) -> int:
             },
         )
     load = (*load_before, *os.getloadavg())
-    print(
-        f"load average (1, 5, 15 min) before {load[0]:.1f} {load[1]:.1f} {load[2]:.1f}, "
-        f"after {load[3]:.1f} {load[4]:.1f} {load[5]:.1f}; {os.cpu_count()} cores; "
-        f"medians of {args.repeats}"
-    )
+    print(_load_line(load, args.repeats))
     (pool, dask), (sqlite, postgres) = (
         [statistics.median(v) for v in w.values()] for w in (stage, tuning)
     )
@@ -186,11 +191,7 @@ def site_tuning(site: str, repeats: int) -> int:
         )
     load = (*load_before, *os.getloadavg())
     sqlite, postgres = (statistics.median(v) for v in walls.values())
-    print(
-        f"load average (1, 5, 15 min) before {load[0]:.1f} {load[1]:.1f} {load[2]:.1f}, "
-        f"after {load[3]:.1f} {load[4]:.1f} {load[5]:.1f}; {os.cpu_count()} cores; "
-        f"medians of {repeats}"
-    )
+    print(_load_line(load, repeats))
     print(
         f"tuning on {site}, {SITE_TRIALS} trials of one seed: SQLite {sqlite:.1f} s "
         f"({60 * SITE_TRIALS / sqlite:.2f} trials/min), PostgreSQL {postgres:.1f} s "
