@@ -262,7 +262,7 @@ def _complete(path: Path, at_least: int):
 
 
 @pytest.mark.sumo
-@pytest.mark.parametrize("interrupt", ["ctrl-c", "killed worker"])
+@pytest.mark.parametrize("interrupt", ["ctrl-c", "sigterm", "killed worker"])
 def test_an_interrupted_tuner_tune_ends_with_the_trials_of_an_uninterrupted_one(
     tmp_path, write_experiment, default_ctrl_c, interrupt
 ):
@@ -280,6 +280,8 @@ def test_an_interrupted_tuner_tune_ends_with_the_trials_of_an_uninterrupted_one(
         wait_for(_complete(path, 1), what="a finished trial")
         if interrupt == "ctrl-c":
             os.killpg(proc.pid, signal.SIGINT)  # what Ctrl-C sends: the whole process group
+        elif interrupt == "sigterm":
+            os.kill(proc.pid, signal.SIGTERM)  # `kill PID`, a batch scheduler's time limit
         else:
             os.kill(worker_pids(proc.pid)[0], signal.SIGKILL)
         _, err = proc.communicate(timeout=300)
@@ -287,7 +289,7 @@ def test_an_interrupted_tuner_tune_ends_with_the_trials_of_an_uninterrupted_one(
         proc.kill()
     trials = trials_of(path)
     assert "FAIL" not in {t.state.name for t in trials} and "Traceback" not in err
-    if interrupt == "ctrl-c":
+    if interrupt != "killed worker":
         assert proc.returncode == 130 and "resume" in err.strip().splitlines()[-1], err
         claims = [t.user_attrs.get("claim") for t in trials if t.state.name == "RUNNING"]
         assert claims == [None] * len(claims), claims  # every claim released

@@ -207,16 +207,16 @@ def test_overall_measures_weigh_delay_by_vehicle_and_average_the_queues():
     )
 
 
-def test_with_no_street_measured_the_overall_queues_and_served_are_not_measured():
-    trips = [Trip("", 0.0, 6.0, 1), Trip("", 1.0, 12.0, 2)]
+def test_with_no_street_measured_no_queue_is_and_served_counts_the_arrived_vehicles():
+    trips = [Trip("", 0.0, 6.0, 1), Trip("", 1.0, 12.0, 2), Trip("", 2.0, 30.0, 0, arrived=False)]
     greens = [green(0, 0, 30, max_out=True), green(2, 33, 48), green(3, 51, 60, max_out=True)]
     assert overall_measures({}, trips, greens) == StreetMeasures(
-        delay_s=9.0,
-        stops=1.5,
+        delay_s=16.0,
+        stops=1.0,
         queue_m=None,
         max_queue_m=None,
-        vehicles=2,
-        served=None,
+        vehicles=3,
+        served=2,
         max_outs=2,
     )
 

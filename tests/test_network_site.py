@@ -166,7 +166,8 @@ def test_the_networks_own_program_scores_as_bare_sumo_runs_it(cologne1, tmp_path
     assert overall["vehicles"] == len(trips) == 2015  # every trip of the route file
     assert overall["delay_s"] == pytest.approx(float(np.mean(delays_s)), abs=1e-9)
     assert overall["max_outs"] == 0  # a pretimed program never maxes out
-    assert overall["served"] is None and "major" not in result
+    arrived = [t for t in trips if float(t.get("arrival")) >= 0]  # unfinished: -1
+    assert overall["served"] == len(arrived) == 1999 and "major" not in result
     queues = result["phases"]  # a phase's queue: its longest lane's
     assert overall["queue_m"] == pytest.approx(np.mean([q["queue_m"] for q in queues.values()]))
     assert overall["max_queue_m"] == max(q["max_queue_m"] for q in queues.values())

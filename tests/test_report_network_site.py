@@ -135,6 +135,17 @@ def test_tune_hold_out_and_report_on_cologne1(tmp_path, capsys):
         (own2["typical"] - own2["fixed"]).mean(), abs=1e-4
     )
     assert "## Under +-20 % demand per street group" in text
+    # the demand left unfinished at the end: every run counts its arrivals
+    mine = runs[(runs["scenario"] == "own-2") & (runs["controller"] == "fixed")]
+    left_pct = 100 * (1 - mine["served"] / mine["vehicles"])
+    assert (mine["served"] < mine["vehicles"]).all()  # some are still driving at the end
+    assert cell["unfinished_pct"].iloc[0] == pytest.approx(left_pct.mean(), abs=1e-3)
+    assert cell["worst_unfinished_pct"].iloc[0] == pytest.approx(left_pct.max(), abs=1e-3)
+    assert "Vehicles unfinished at the end (% of the demand" in text
+    base = own[own["controller"] == "fixed"]
+    assert table.loc["fixed", "unfinished_pct"] == pytest.approx(
+        100 * (1 - base["served"] / base["vehicles"]).mean(), abs=1e-3
+    )
     assert "| controller | north-south +20 %, east-west +20 % | north-south +20 %, " in text
 
 

@@ -9,7 +9,13 @@ from collections.abc import Mapping
 from pathlib import Path
 from typing import TYPE_CHECKING
 
-from tuner.errors import InputError, WorkerError, deliver_swallowed_interrupts, quiet_pool_tracker
+from tuner.errors import (
+    InputError,
+    WorkerError,
+    deliver_swallowed_interrupts,
+    quiet_pool_tracker,
+    sigterm_as_ctrl_c,
+)
 
 if TYPE_CHECKING:
     from tuner.controllers.registry import Controller
@@ -169,7 +175,8 @@ def main(argv: list[str] | None = None) -> int:
     parser = build_parser()
     args = parser.parse_args(argv)
     try:
-        args.func(args)
+        with sigterm_as_ctrl_c():
+            args.func(args)
     except InputError as error:
         print(f"tuner: error: {error}", file=sys.stderr)
         return 2

@@ -1,5 +1,6 @@
 """The exception types that the command line turns into a one-line message,
-how pool workers leave Ctrl-C to the parent, and how the parent never loses one."""
+how pool workers leave Ctrl-C to the parent, how the parent never loses one,
+and how SIGTERM stops a command as Ctrl-C does."""
 
 from __future__ import annotations
 
@@ -43,6 +44,26 @@ def workers_ignore_ctrl_c() -> Iterator[None]:
         yield
     finally:
         signal.signal(signal.SIGINT, previous)
+
+
+@contextlib.contextmanager
+def sigterm_as_ctrl_c() -> Iterator[None]:
+    """In the block, SIGTERM (`kill`, a batch scheduler's time limit, a container
+    stopping) stops this process as Ctrl-C does: finished work saved, one line, exit
+    130. By default it ended the process at once and its workers printed tracebacks.
+    Outside the main thread it does nothing."""
+    if threading.current_thread() is not threading.main_thread():
+        yield
+        return
+    previous = signal.signal(signal.SIGTERM, _raise_keyboard_interrupt)
+    try:
+        yield
+    finally:
+        signal.signal(signal.SIGTERM, previous)
+
+
+def _raise_keyboard_interrupt(signum: int, frame: object) -> None:
+    raise KeyboardInterrupt
 
 
 def ignore_ctrl_c_in_worker() -> None:

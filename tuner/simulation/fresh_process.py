@@ -104,7 +104,10 @@ def _serve(request_fd: int, result_fd: int) -> None:
         if status != 0:
             code = os.waitstatus_to_exitcode(status)
             error = WorkerError(f"a simulation process ended with status {code}")
-            _write_message(result_fd, pickle.dumps((False, error)))
+            try:
+                _write_message(result_fd, pickle.dumps((False, error)))
+            except BrokenPipeError:  # the caller is gone (stopped): no one to tell
+                return
 
 
 def _child(request_fd: int, result_fd: int) -> int:

@@ -27,13 +27,15 @@ TIME_SERIES_BIN_S = 300.0
 class Trip:
     """One vehicle's record in the evaluation area: its street on the paper's site,
     on a SUMO-network site its approach (the incoming edge) and its movement there
-    (`tuner.simulation.approaches`)."""
+    (`tuner.simulation.approaches`); whether it reached its destination by the run's
+    end (tripinfo's `arrival`)."""
 
     street: str
     desired_arrival_s: float
     delay_s: float
     stops: int
     movement: str = ""
+    arrived: bool = True
 
 
 def vehicle_delay_s(time_loss_s: float, depart_delay_s: float, entry_time_loss_s: float) -> float:
@@ -107,16 +109,18 @@ def queue_length_m(
 
 @dataclass(frozen=True)
 class StreetMeasures:
-    """Averages over one street's vehicles and the run's duration; overall, the
-    served count is None where no street is measured (a SUMO-network site), and so
-    are the queues where no queue is."""
+    """Averages over one street's vehicles and the run's duration. Served counts the
+    vehicles past the street's stop bar; overall on a SUMO-network site (no street
+    measured), those that reached their destination by the run's end, so vehicles
+    - served is what a gridlock leaves unfinished. The queues are None where no
+    queue is."""
 
     delay_s: float
     stops: float
     queue_m: float | None
     max_queue_m: float | None
     vehicles: int
-    served: int | None
+    served: int
     max_outs: int
 
 
@@ -215,7 +219,8 @@ def overall_measures(
     """Intersection totals: delay and stops per vehicle over all vehicles; queue
     lengths are the mean over the streets' approaches (VISSIM's node evaluation
     averages its queue counters), or where no street is measured (a SUMO-network
-    site) over the `phases`' queues; served counts only with streets measured."""
+    site) over the `phases`' queues; served sums the streets', or where none is
+    measured counts the vehicles that arrived."""
     # Any: a street's row always holds its queues and served count, which StreetMeasures
     # types as optional for the overall row
     street_rows: list[Any] = list(streets.values())
@@ -226,7 +231,7 @@ def overall_measures(
         queue_m=_mean([q.queue_m for q in queues]) if queues else None,
         max_queue_m=max(q.max_queue_m for q in queues) if queues else None,
         vehicles=len(trips),
-        served=sum(s.served for s in street_rows) if streets else None,
+        served=sum(s.served for s in street_rows) if streets else sum(t.arrived for t in trips),
         max_outs=sum(1 for green in greens if green.max_out),
     )
 

@@ -170,6 +170,7 @@ def read_trips(
                     entry.waiting_count.get(vid, 0) if entry else 0,
                 ),
                 movement=movement,
+                arrived=float(element.get("arrival", -1)) >= 0,
             )
         )
     return trips

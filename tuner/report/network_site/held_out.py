@@ -33,8 +33,9 @@ def site_table(
     """One row per controller of the stage, best mean delay first: its parameters,
     n held-out seeds, each measure's mean and 95 % CI, delay saved against the
     baseline (s/veh, its CI, Holm-adjusted Wilcoxon p over the table), the ratio
-    of its delay to the network's program's, and its study's tuning cost; `runs`
-    are the stage's results (`results.load_results`)."""
+    of its delay to the network's program's, the demand left unfinished
+    (`unfinished_table`) and its study's tuning cost; `runs` are the stage's results
+    (`results.load_results`)."""
     runs = runs[(runs["street"] == "overall") & (runs["scenario"] == SITE_SCENARIO)]
     league = comparison_tables.league_table(runs, MEASURES, baseline=registry.BASELINE)
     rows = []
@@ -64,22 +65,39 @@ def site_table(
         }
         row |= _tuning_cost(experiment, controller, storage)
         rows.append(row)
-    df = pd.DataFrame(rows)
+    df = pd.DataFrame(rows).merge(
+        unfinished_table(runs).drop(columns="scenario"), on="controller", how="left"
+    )
     program = df.loc[df["controller"] == PROGRAM, "delay_s"]
     df["ratio_to_program"] = df["delay_s"] / program.iloc[0] if len(program) else float("nan")
     return df.sort_values("delay_s", kind="stable").reset_index(drop=True)
 
 
+def unfinished_table(runs: pd.DataFrame) -> pd.DataFrame:
+    """Per scenario and controller, the share of the demand still unfinished at the
+    run's end (vehicles on the network or never inserted, % of all; a gridlock leaves
+    it growing): `unfinished_pct` its mean over seeds, `worst_unfinished_pct` the worst
+    seed's; NaN for runs saved before tuner counted arrivals on a network site."""
+    runs = runs[runs["street"] == "overall"]
+    share = 100.0 * (1.0 - runs["served"].astype(float) / runs["vehicles"].astype(float))
+    grouped = share.groupby([runs["scenario"], runs["controller"]], sort=False)
+    return pd.DataFrame(
+        {"unfinished_pct": grouped.mean(), "worst_unfinished_pct": grouped.max()}
+    ).reset_index()
+
+
 def perturbed_table(runs: pd.DataFrame) -> pd.DataFrame:
     """Under the +-perturbation of the two street groups: per scenario and
     controller, the mean delay, the delay saved against the baseline (s/veh, 95 %
-    CI, % of the baseline's) and its Holm-adjusted p over this table, from the
-    stage's `runs`. Empty without a perturbation."""
+    CI, % of the baseline's), its Holm-adjusted p over this table and the demand left
+    unfinished (`unfinished_table`), from the stage's `runs`. Empty without a
+    perturbation."""
     runs = runs[(runs["street"] == "overall") & (runs["scenario"] != SITE_SCENARIO)]
     if runs.empty:
         return pd.DataFrame()
     league = comparison_tables.league_table(runs, ("delay_s",), baseline=registry.BASELINE)
     league["label"] = [registry.label(c) for c in league["controller"]]
+    league = league.merge(unfinished_table(runs), on=["scenario", "controller"], how="left")
     return league[
         [
             "scenario",
@@ -94,6 +112,8 @@ def perturbed_table(runs: pd.DataFrame) -> pd.DataFrame:
             "diff_ci_high",
             "improvement_pct",
             "p_holm",
+            "unfinished_pct",
+            "worst_unfinished_pct",
         ]
     ]
 

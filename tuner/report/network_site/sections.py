@@ -68,6 +68,7 @@ def markdown(
         "of the program's delay",
         f"saved against {registry.label(registry.BASELINE)} (s/veh) [95 % CI]",
         "p (Holm)",
+        "unfinished (% of vehicles): mean, worst seed",
         "tuning: dimensions, trials, simulations, wall (min)",
         "training delay (s/veh)",
     ]
@@ -93,14 +94,17 @@ def markdown(
                 else f"{num(r['saved_s'], 2, signed=True)} "
                 f"{ci(r['saved_ci_low'], r['saved_ci_high'])}",
                 "" if baseline else p_value(r["p_holm"]),
+                unfinished_cell(r["unfinished_pct"], r["worst_unfinished_pct"]),
                 cost,
                 num(r["train_delay_s"]),
             ]
         )
-    lines += [table(headers, rows, "llrrrrrrrr"), *image(figure), ""]
+    lines += [table(headers, rows, "llrrrrrrrrr"), *image(figure), ""]
     lines += [
         "p: exact Wilcoxon signed-rank test of the paired differences, Holm-adjusted over "
-        "every test of the table's three measures (delay, stops, queue).",
+        "every test of the table's three measures (delay, stops, queue). Unfinished: the "
+        "vehicles still on the network or never inserted when the run ends, a share of "
+        "all it demanded; a gridlock (teleporting is off) leaves it growing.",
         "",
     ]
     if reference is not None:
@@ -162,6 +166,19 @@ def perturbed_markdown(
     n = int(perturbed["n"].max())
     p = experiment.robustness.perturbation
     percent = p * 100
+    unfinished_rows = []
+    for controller in order:
+        mine = perturbed[perturbed["controller"] == controller].set_index("scenario")
+        unfinished_rows.append(
+            [registry.label(controller)]
+            + [
+                unfinished_cell(
+                    mine.loc[scenario, "unfinished_pct"],
+                    mine.loc[scenario, "worst_unfinished_pct"],
+                )
+                for scenario in scenarios["scenario"]
+            ]
+        )
     return [
         f"## Under +-{percent:.0f} % demand per street group",
         "",
@@ -173,6 +190,11 @@ def perturbed_markdown(
         "significant (Holm-adjusted exact Wilcoxon, 5 %).",
         "",
         table(headers, rows),
+        "",
+        "Vehicles unfinished at the end (% of the demand: mean over seeds, worst seed), in "
+        "the same cells:",
+        "",
+        table(headers, unfinished_rows),
         "",
     ]
 
@@ -292,6 +314,14 @@ def lights_markdown(
     if picture is not None and best is not None:
         lines[-1:] = [*image(picture), ""]
     return lines
+
+
+def unfinished_cell(mean_pct: float, worst_pct: float) -> str:
+    """The demand left unfinished, mean and worst seed (%); a dash for runs saved
+    before arrivals were counted."""
+    if pd.isna(mean_pct):
+        return DASH
+    return f"{num(mean_pct, 1)}, {num(worst_pct, 1)}"
 
 
 def _percent(share: float) -> str:
