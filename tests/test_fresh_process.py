@@ -8,6 +8,7 @@ from pathlib import Path
 
 import pytest
 
+from tests.processes import wait_for
 from tuner.errors import WorkerError
 from tuner.simulation import fresh_process
 
@@ -46,7 +47,8 @@ def test_a_server_whose_caller_was_killed_mid_call_ends_without_a_traceback():
     caller.kill()
     err = caller.stderr.read()  # to its end: when the server, which shares it, ends
     caller.wait()
-    assert not _running(server) and err == "", err
+    wait_for(lambda: not _running(server), timeout=10, what="the server to end")
+    assert err == "", err
 
 
 def _running(pid: int) -> bool:
