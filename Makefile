@@ -3,10 +3,13 @@ PYTHON ?= python3
 VENV := .venv
 BIN := $(VENV)/bin
 STAMP := $(VENV)/.installed
+# RESCO's simulator, SUMO 1.9.2 (its programs and its TraCI client), beside the venv:
+# TUNER_SUMO_HOME=$(SUMO_192) runs tuner on it
+SUMO_192 := .sumo/1.9.2/sumo
 
 .PHONY: run test postgres-server smoke calibrate paper peers bench bench-tuning bench-cluster \
 	bench-batches bench-resco bench-network resco resco-networks main-and-5th mutation lint \
-	clean distclean
+	sumo-1.9.2 resco-1.9.2 clean distclean
 
 $(STAMP): pyproject.toml
 	test -x $(BIN)/python || $(PYTHON) -m venv $(VENV)
@@ -17,7 +20,7 @@ $(STAMP): pyproject.toml
 run: $(STAMP)  ## the main job: studies/quick.toml end to end
 	$(BIN)/tuner run studies/quick.toml
 
-test: $(STAMP) postgres-server  ## lint, format, types, unit and integration tests, the smoke experiment
+test: $(STAMP) postgres-server $(SUMO_192)  ## lint, format, types, unit and integration tests, the smoke experiment
 	$(BIN)/mypy tuner
 	$(BIN)/ruff format --check tuner tests benchmarks
 	$(BIN)/ruff check tuner tests benchmarks
@@ -29,6 +32,17 @@ postgres-server:
 	@command -v initdb >/dev/null || ls /usr/lib/postgresql/*/bin/initdb >/dev/null 2>&1 || { \
 	  [ "$$(id -u)" = 0 ] || { echo "make: PostgreSQL is missing: run 'sudo apt-get install postgresql'" >&2; exit 1; }; \
 	  apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends postgresql >/dev/null; }
+
+$(SUMO_192): $(STAMP)
+	$(BIN)/python -m pip install --quiet --no-deps --target .sumo/1.9.2 eclipse-sumo==1.9.2
+	touch $@
+
+sumo-1.9.2: $(SUMO_192)  ## RESCO's simulator, SUMO 1.9.2, into .sumo/ (TUNER_SUMO_HOME=.sumo/1.9.2/sumo)
+
+resco-1.9.2: $(SUMO_192)  ## make resco on RESCO's own SUMO 1.9.2 through TraCI, under results/sumo-1.9.2/
+	mkdir -p results/sumo-1.9.2
+	TUNER_SUMO_HOME=$(abspath $(SUMO_192)) $(BIN)/tuner run studies/cologne1.toml --root results/sumo-1.9.2
+	TUNER_SUMO_HOME=$(abspath $(SUMO_192)) $(BIN)/tuner run studies/ingolstadt1.toml --root results/sumo-1.9.2
 
 smoke: $(STAMP)
 	$(BIN)/tuner run studies/smoke.toml
@@ -42,9 +56,10 @@ paper: $(STAMP)  ## the full reproduction (hours)
 peers: $(STAMP)  ## the league: every registered controller on the paper's three profiles
 	$(BIN)/tuner run studies/peers.toml
 
-bench: $(STAMP)  ## evaluation speed against bare sumo; robustness-stage scaling
+bench: $(STAMP)  ## evaluation speed against bare sumo; robustness-stage scaling; TraCI's cost
 	$(BIN)/python benchmarks/bench_evaluation.py
 	$(BIN)/python benchmarks/bench_robustness.py
+	$(BIN)/python benchmarks/bench_simulator.py
 
 bench-tuning: $(STAMP)  ## Optuna with pruning against the full grid, all trials and until converged
 	$(BIN)/python benchmarks/bench_tuning.py --replay 8
@@ -88,5 +103,5 @@ clean:  ## generated files, never studies or results
 	rm -rf .pytest_cache .ruff_cache build *.egg-info mutants
 	find . -name __pycache__ -type d -prune -exec rm -rf {} +
 
-distclean: clean  ## also studies, results, reports and the venv
-	rm -rf $(VENV) studies/*.db studies/*.db-journal scenarios/calibration/*.db results reports/*/
+distclean: clean  ## also studies, results, reports, the venv and .sumo/
+	rm -rf $(VENV) .sumo studies/*.db studies/*.db-journal scenarios/calibration/*.db results reports/*/

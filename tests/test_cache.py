@@ -13,7 +13,7 @@ from pathlib import Path
 import pytest
 
 from tuner.simulation import cache as scenario_cache
-from tuner.simulation import network
+from tuner.simulation import network, simulator
 from tuner.simulation.network import build_scenario
 from tuner.simulation.sites import load_site
 from tuner.site import network_site
@@ -33,8 +33,12 @@ def cache(tmp_path, monkeypatch):
 def test_the_cache_key_changes_with_the_sumo_version(cache, monkeypatch, intersection, profile1):
     demand = Demand(profile1, horizon_s=600.0)
     first = build_scenario(intersection, demand).directory
-    monkeypatch.setattr(network.sumo, "__version__", "0.0.1")
-    assert build_scenario(intersection, demand).directory != first
+    monkeypatch.setattr(simulator, "version", lambda: "1.9.2")
+    older = build_scenario(intersection, demand)
+    assert older.directory != first
+    # what differs between versions: SUMO 1.9's detectors take `freq`, not `period`
+    assert 'freq="86400"' in older.additional.read_text()
+    assert 'period="86400"' in (first / older.additional.name).read_text()
 
 
 @pytest.mark.parametrize(

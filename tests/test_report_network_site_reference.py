@@ -42,3 +42,10 @@ def test_every_shipped_network_has_a_reference_naming_its_simulator(name):
     reference = read_reference(INTERSECTIONS_DIR / ".." / "networks" / name / f"{name}.net.xml")
     assert reference is not None and reference.simulator == "SUMO 1.9"
     assert (reference.program is None) == (name == "grid4x4")
+
+
+def test_seconds_compare_with_seconds_only_on_the_reference_s_own_simulator():
+    from tuner.report.network_site.sections import same_simulator
+
+    assert same_simulator("SUMO 1.9", "1.9.2") and same_simulator("SUMO 1.9.2", "1.9.2")
+    assert not same_simulator("SUMO 1.9", "1.28.0") and not same_simulator("SUMO 1.9", "1.19.0")

@@ -16,6 +16,7 @@ from tuner.errors import (
     quiet_pool_tracker,
     sigterm_as_ctrl_c,
 )
+from tuner.simulation import simulator
 
 if TYPE_CHECKING:
     from tuner.controllers.registry import Controller
@@ -175,6 +176,7 @@ def main(argv: list[str] | None = None) -> int:
     parser = build_parser()
     args = parser.parse_args(argv)
     try:
+        simulator.check()
         with sigterm_as_ctrl_c():
             args.func(args)
     except InputError as error:

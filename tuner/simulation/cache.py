@@ -30,16 +30,15 @@ from collections.abc import Callable
 from pathlib import Path, PurePath
 from types import FunctionType, ModuleType
 
-import sumo
-
 from tuner.paths import digest
+from tuner.simulation import simulator
 
 
 def cache_key(writer: str, *settings: object) -> str:
     """The key of a cache entry that module `writer` builds from `settings`: their
     digest with SUMO's version, the source of `writer` and of every tuner module it
     imports, directly or not, and the values of those modules' constants."""
-    return digest(*settings, sumo.__version__, _sources(writer), _constants(writer))
+    return digest(*settings, simulator.version(), _sources(writer), _constants(writer))
 
 
 @functools.cache

@@ -30,11 +30,9 @@ import tempfile
 from collections.abc import Callable, Iterator, Sequence
 from pathlib import Path
 
-import libsumo as traci
-
 from tuner.controllers.base import GREEN, RED, YELLOW, GreenRecord, SignalController
 from tuner.controllers.sumo_programs import NetworkProgram, ProgramPhase, SumoProgram
-from tuner.simulation import fresh_process
+from tuner.simulation import fresh_process, simulator
 from tuner.simulation.estimators import TRUE_QUEUES, QueueSource, estimate_queue_veh
 from tuner.simulation.network import ScenarioFiles, program_additional, sumo_binary
 from tuner.simulation.recording import (
@@ -47,6 +45,7 @@ from tuner.simulation.recording import (
     write_edge_data,
 )
 from tuner.simulation.sensing import ConnectedQueue, Observation, PhaseLanes, phase_lanes
+from tuner.simulation.simulator import traci
 from tuner.site.signal import Signal
 
 
@@ -78,7 +77,7 @@ def running(
 ) -> Iterator[None]:
     """Run libsumo on a scenario for the block, and always close it; SUMO writes
     `tripinfo` on closing ("NUL": nowhere)."""
-    traci.start(sumo_args(files, seed, tripinfo, additional))
+    simulator.start(sumo_args(files, seed, tripinfo, additional))
     try:
         yield
     finally:
@@ -99,10 +98,7 @@ def sumo_args(
         str(seed),
         "--tripinfo-output",
         str(tripinfo),
-        "--tripinfo-output.write-unfinished",
-        "true",
-        "--tripinfo-output.write-undeparted",
-        "true",
+        *simulator.tripinfo_options(),
         "--no-warnings",
         "true",
     ]

@@ -24,12 +24,10 @@ from collections.abc import Mapping
 from dataclasses import dataclass
 from pathlib import Path
 
-import sumo
-
 from tuner.controllers import registry, sumo_programs
 from tuner.errors import InputError
 from tuner.paths import file_sha256
-from tuner.simulation import approaches
+from tuner.simulation import approaches, simulator
 from tuner.simulation.cache import cache_dir, cache_key, write_atomically
 from tuner.simulation.sumo_net import read_signal
 from tuner.site import network_site
@@ -63,11 +61,15 @@ _SUMO_KEYS = {
 
 
 def sumo_binary(name: str) -> str:
-    """Path of a SUMO program shipped by the eclipse-sumo wheel (no SUMO_HOME needed)."""
-    return str(Path(sumo.SUMO_HOME) / "bin" / name)
+    """Path of one of the SUMO programs tuner runs (`tuner.simulation.simulator`: the
+    eclipse-sumo wheel's unless TUNER_SUMO_HOME names another install)."""
+    return simulator.binary(name)
 
 
 def sumo_version() -> str:
+    """The SUMO tuner runs, as the first line of its `--version` names it after any
+    "Version" ("Eclipse SUMO sumo 1.28.0", "1.9.2"): what reports print and
+    calibrations record."""
     out = subprocess.run([sumo_binary("sumo"), "--version"], capture_output=True, text=True)
     return out.stdout.splitlines()[0].split("Version")[-1].strip()
 
@@ -181,11 +183,11 @@ def _additional(intersection: Intersection, profile: Profile, signal: Signal) ->
         lines.append(_queue_area(QUEUE_DETECTOR[street], f"{APPROACH[street]}_0"))
         lines.append(
             f'  <inductionLoop id="{SERVED_DETECTOR[street]}" lane="{EXIT[street]}_0" pos="1" '
-            'period="86400" file="NUL" friendlyPos="true"/>'
+            f'{simulator.period_attribute()}="86400" file="NUL" friendlyPos="true"/>'
         )
     lines.append(
         f'  <inductionLoop id="{ENTRY_DETECTOR}" lane="{APPROACH["major"]}_0" pos="1" '
-        'period="86400" file="NUL" friendlyPos="true"/>'
+        f'{simulator.period_attribute()}="86400" file="NUL" friendlyPos="true"/>'
     )
     gui = sumo_programs.actuated_with_max_greens({"gmax1": gmax1, "gmax2": gmax2}, t, "tuner")
     lines += _tl_logic(gui, signal)
@@ -211,8 +213,8 @@ def _stop_bars(signals: tuple[Signal, ...], length_m: float) -> list[str]:
     the stop line."""
     return [
         f'  <inductionLoop id="{stop_bar_detector(lane)}" lane="{lane}" '
-        f'pos="{-length_m / 2:.2f}" length="{length_m}" period="86400" file="NUL" '
-        'friendlyPos="true"/>'
+        f'pos="{-length_m / 2:.2f}" length="{length_m}" '
+        f'{simulator.period_attribute()}="86400" file="NUL" friendlyPos="true"/>'
         for lane in _incoming_lanes(signals)
     ]
 
@@ -229,7 +231,8 @@ def _queue_area(detector: str, lane: str) -> str:
     return (
         f'  <laneAreaDetector id="{detector}" lane="{lane}" pos="0" '
         f'endPos="-0.1" speedThreshold="{QUEUE_SPEED_M_S:.6f}" timeThreshold="0" '
-        f'jamThreshold="{QUEUE_MAX_GAP_M:g}" period="86400" file="NUL" friendlyPos="true"/>'
+        f'jamThreshold="{QUEUE_MAX_GAP_M:g}" {simulator.period_attribute()}="86400" '
+        'file="NUL" friendlyPos="true"/>'
     )
 
 

@@ -8,7 +8,6 @@ from __future__ import annotations
 from collections.abc import Iterable, Sequence
 from typing import Any
 
-import libsumo as traci
 import numpy as np
 
 from tuner.controllers.base import GREEN, RED
@@ -16,6 +15,7 @@ from tuner.errors import InputError
 from tuner.simulation.loop import running
 from tuner.simulation.network import APPROACH, QUEUE_DETECTOR, VEHICLE_TYPE, ScenarioFiles
 from tuner.simulation.sensing import ConnectedQueue, Lane
+from tuner.simulation.simulator import traci
 from tuner.site.intersection import Intersection
 from tuner.vocabulary import STREETS
 

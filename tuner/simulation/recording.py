@@ -11,13 +11,13 @@ from dataclasses import dataclass
 from pathlib import Path
 from xml.sax.saxutils import quoteattr
 
-import libsumo as traci
 import numpy as np
 
 from tuner.controllers.base import GreenRecord
 from tuner.simulation import approaches, measures
 from tuner.simulation.network import ENTRY_DETECTOR, SERVED_DETECTOR, ScenarioFiles
 from tuner.simulation.sensing import PhaseLanes
+from tuner.simulation.simulator import traci
 from tuner.site.signal import Signal
 
 # The queue is measured once a second (every step at steps of 1 s or more): at

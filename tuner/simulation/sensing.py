@@ -11,7 +11,6 @@ from __future__ import annotations
 
 from collections.abc import Callable
 
-import libsumo as traci
 import numpy as np
 
 from tuner.simulation import measures
@@ -26,6 +25,7 @@ from tuner.simulation.network import (
     queue_detector,
     stop_bar_detector,
 )
+from tuner.simulation.simulator import traci
 from tuner.site.signal import Signal
 
 

@@ -37,6 +37,7 @@ import pandas as pd
 
 from tuner.errors import InputError, ignore_ctrl_c_in_worker, workers_ignore_ctrl_c
 from tuner.experiment.root import add_root_argument
+from tuner.simulation import simulator
 from tuner.simulation.estimators import (
     ESTIMATORS,
     akcelik_overflow_queue_veh,
@@ -150,6 +151,7 @@ def _settings(intersection: Intersection, seeds: int, horizon_s: float) -> dict:
         "seeds": seeds,
         "horizon_s": horizon_s,
         "rhos": RHOS,
+        **simulator.identity_settings(),
         "penetrations": PENETRATIONS,
         "estimates": ESTIMATES,
     }

@@ -38,6 +38,7 @@ from tuner.controllers import registry
 from tuner.errors import InputError
 from tuner.experiment.file import Experiment
 from tuner.experiment.study import Study
+from tuner.simulation import simulator
 from tuner.site.intersection import simulated_settings
 from tuner.stages import replication, results
 from tuner.stages.results import Run
@@ -300,6 +301,7 @@ def config(experiment: Experiment) -> dict:
         "horizon_s": experiment.horizon_s,
         "profiles": profiles,
         "intersection": simulated_settings(experiment.intersection),
+        **simulator.identity_settings(),
         "sweep": sweep_config(experiment),
         **(
             {"groups": experiment.intersection.groups} if experiment.intersection.own_demand else {}

@@ -33,6 +33,7 @@ from tuner.search.objective import Search, TrialObjective
 from tuner.search.samplers import make_pruner, make_sampler
 from tuner.search.storage import open_storage
 from tuner.search.trials import best_trial, same_params, state
+from tuner.simulation import simulator
 from tuner.site.intersection import simulated_settings
 
 if TYPE_CHECKING:  # imported lazily: optuna costs half a second at start-up
@@ -68,6 +69,7 @@ class ControllerSearch(Search):
             **({"ties": dict(study.ties)} if study.ties else {}),
             # the site simulated: a study resumed on another one is refused
             "intersection": simulated_settings(self.experiment.intersection),
+            **simulator.identity_settings(),
         }
         return config
 

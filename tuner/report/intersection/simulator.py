@@ -6,6 +6,7 @@ from __future__ import annotations
 from tuner.report import markdown as md
 from tuner.report.inputs import Inputs
 from tuner.simulation.network import QUEUE_SPEED_M_S
+from tuner.simulation.simulator import through_traci
 
 # The intersection's [evaluation] area, for the simulator table.
 AREA_TEXT = {
@@ -35,7 +36,7 @@ def simulator(inputs: Inputs, paper: bool) -> str:
     rows = [
         [
             "Simulator",
-            f"{inputs.sumo_version}, driven through libsumo",
+            f"{inputs.sumo_version}, driven through " + ("TraCI" if through_traci() else "libsumo"),
             "VISSIM; version not stated",
         ],
         [

@@ -110,14 +110,23 @@ def markdown(
     if reference is not None:
         program = df.loc[df["controller"] == PROGRAM, "delay_s"]
         here = f"{num(program.iloc[0])} s/veh here" if len(program) else "not run here"
+        same = same_simulator(reference.simulator, sumo)
+        differ = (
+            "the same simulator, so compare seconds with seconds"
+            if same
+            else "the simulators differ, so compare ratios to each one's own program, and loosely"
+        )
         there = (
             f"The network's own program scores {num(reference.delays_s[reference.program])} "
-            f"s/veh there and {here} (SUMO {sumo}): the simulators differ, so compare ratios "
-            "to each one's own program, and loosely."
+            f"s/veh there and {here} (SUMO {sumo}): {differ}."
             if reference.program is not None
             else f"It records no figure for the network's own program ({here}, SUMO {sumo}), "
-            "so there are no ratios to compare: the simulators differ, so compare seconds "
-            "loosely."
+            "so there are no ratios to compare: "
+            + (
+                "the same simulator."
+                if same
+                else "the simulators differ, so compare seconds loosely."
+            )
         )
         lines += [
             "## The reference",
@@ -314,6 +323,13 @@ def lights_markdown(
     if picture is not None and best is not None:
         lines[-1:] = [*image(picture), ""]
     return lines
+
+
+def same_simulator(reference_simulator: str, sumo: str) -> bool:
+    """Whether the reference's simulator ("SUMO 1.9") is the SUMO of this run ("1.9.2")
+    to the versions it names."""
+    named = reference_simulator.split()[-1].split(".")
+    return sumo.split(".")[: len(named)] == named
 
 
 def unfinished_cell(mean_pct: float, worst_pct: float) -> str:
