@@ -16,6 +16,8 @@ import time
 
 import sumo
 
+from tuner.simulation.simulator import wheel_version
+
 CASES = {
     "paper site, typical": ("calibrated", "profile1", "typical", {"gmax1": 75, "gmax2": 15}),
     "cologne1, max pressure": (
@@ -66,7 +68,7 @@ def main() -> None:
     if args.child:
         child(args.child[0], int(args.child[1]))
         return
-    print(f"SUMO {sumo.__version__}: one evaluation through TraCI against libsumo")
+    print(f"SUMO {wheel_version()}: one evaluation through TraCI against libsumo")
     for case in CASES:
         ratios, libsumo_s, traci_s = [], [], []
         for seed in SEEDS:
