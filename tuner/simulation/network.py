@@ -70,8 +70,7 @@ def sumo_version() -> str:
     """The SUMO tuner runs, as the first line of its `--version` names it after any
     "Version" ("Eclipse SUMO sumo 1.28.0", "1.9.2"): what reports print and
     calibrations record."""
-    out = subprocess.run([sumo_binary("sumo"), "--version"], capture_output=True, text=True)
-    return out.stdout.splitlines()[0].split("Version")[-1].strip()
+    return simulator.version_line().split("Version")[-1].strip()
 
 
 def stop_bar_detector(lane: str) -> str:

@@ -79,26 +79,32 @@ def binary(name: str) -> str:
 
 
 @functools.cache
-def version() -> str:
-    """The install's SUMO version, as `sumo --version` prints it ("1.28.0"); the
-    wheel's without running it."""
-    if given_home() is None:
-        return wheel_version()
+def version_line() -> str:
+    """The first line `sumo --version` prints ("Eclipse SUMO sumo 1.28.0")."""
     try:
         done = subprocess.run(
             [binary("sumo"), "--version"], capture_output=True, text=True, timeout=60
         )
-        out = done.stdout or done.stderr
     except OSError as error:
         raise InputError(
             f"{SUMO_HOME_VARIABLE}={given_home()}: cannot run its bin/sumo ({error}); "
             "name a SUMO install"
         ) from None
-    found = re.search(r"sumo (?:Version )?v?(\d\S*)", out.splitlines()[0] if out else "")
+    out = done.stdout or done.stderr
+    return out.splitlines()[0] if out else ""
+
+
+@functools.cache
+def version() -> str:
+    """The install's SUMO version ("1.28.0"); the wheel's without running it."""
+    if given_home() is None:
+        return wheel_version()
+    line = version_line()
+    found = re.search(r"sumo (?:Version )?v?(\d\S*)", line)
     if found is None:
         raise InputError(
             f"{SUMO_HOME_VARIABLE}={given_home()}: its bin/sumo is not SUMO (its --version "
-            f"printed {out[:60]!r}); name a SUMO install"
+            f"printed {line[:60]!r}); name a SUMO install"
         )
     return found.group(1)
 
@@ -184,7 +190,8 @@ def _load_traci() -> ModuleType:
         "traci", package / "__init__.py", submodule_search_locations=[str(package)]
     )
     if spec is None or spec.loader is None or not package.is_dir():
-        return _Unavailable()  # type: ignore[return-value]  # `check` says why
+        check()  # says what is missing
+    assert spec is not None and spec.loader is not None
     module = importlib.util.module_from_spec(spec)
     sys.modules["traci"] = module
     spec.loader.exec_module(module)
@@ -192,15 +199,6 @@ def _load_traci() -> ModuleType:
     # the web otherwise)
     os.environ["SUMO_HOME"] = str(given)
     return module
-
-
-class _Unavailable:
-    """Stands in for the TraCI client of an install that has none: every use fails
-    with `check`'s message."""
-
-    def __getattr__(self, name: str) -> object:
-        check()
-        raise InputError(f"{SUMO_HOME_VARIABLE}: no TraCI client")
 
 
 @functools.cache
