@@ -112,15 +112,15 @@ class StreetMeasures:
     """Averages over one street's vehicles and the run's duration. Served counts the
     vehicles past the street's stop bar; overall on a SUMO-network site (no street
     measured), those that reached their destination by the run's end, so vehicles
-    - served is what a gridlock leaves unfinished. The queues are None where no
-    queue is."""
+    - served is what a gridlock leaves unfinished (None in a network site's runs
+    saved before arrivals were counted). The queues are None where no queue is."""
 
     delay_s: float
     stops: float
     queue_m: float | None
     max_queue_m: float | None
     vehicles: int
-    served: int
+    served: int | None
     max_outs: int
 
 

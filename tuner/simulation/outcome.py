@@ -141,7 +141,7 @@ class Evaluation:
         for name, m in [("overall", self.overall), *self.streets.items()]:
             lines.append(
                 f"{name:{w}}{m.delay_s:12.2f}{m.stops:11.2f}{_shown(m.queue_m, 9, '.1f')}"
-                f"{_shown(m.max_queue_m, 9, '.1f')}{m.vehicles:9d}{m.served:8d}"
+                f"{_shown(m.max_queue_m, 9, '.1f')}{m.vehicles:9d}{_shown(m.served, 8, 'd')}"
                 f"{m.max_outs:9d}"
             )
         for name, q in self.phases.items():  # a phase's longest lane
