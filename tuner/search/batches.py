@@ -39,7 +39,6 @@ from typing import TYPE_CHECKING, Any, NamedTuple
 
 import numpy as np
 
-from tuner.errors import workers_ignore_ctrl_c
 from tuner.search.objective import Search, Settings
 from tuner.search.pool import terminate_workers
 from tuner.search.progress import Progress
@@ -356,13 +355,9 @@ def run_batches(
                     for t in mine:
                         reference = _named_trial(trials, t, REFERENCE)
                         earlier = _named_trial(trials, t, REPEATS)
-                        # A worker starts on demand, inside submit: from birth it
-                        # ignores Ctrl-C, which the whole group gets and this process
-                        # handles (one starting as Ctrl-C came printed a traceback).
-                        with workers_ignore_ctrl_c():
-                            future = pool.submit(
-                                evaluate, search, t.number, dict(t.params), reference, earlier
-                            )
+                        future = pool.submit(
+                            evaluate, search, t.number, dict(t.params), reference, earlier
+                        )
                         running[future] = t
                 if not running:
                     if elsewhere:  # the batch's last trials run in another process

@@ -32,7 +32,7 @@ from collections.abc import Sequence
 from contextlib import AbstractContextManager
 from typing import TYPE_CHECKING, Any, cast
 
-from tuner.errors import InputError, WorkerError
+from tuner.errors import InputError, WorkerError, workers_ignore_ctrl_c
 from tuner.paths import shown_url
 from tuner.search import batches
 from tuner.search.claim import fail_dead, parent_lock, workers_lock
@@ -366,10 +366,17 @@ def _run_async(
 
 
 def _start_pool(jobs: int) -> concurrent.futures.ProcessPoolExecutor:
-    """Worker processes for batch trials (spawned: libsumo is not fork-safe)."""
-    return concurrent.futures.ProcessPoolExecutor(
+    """Worker processes for batch trials (spawned: libsumo is not fork-safe), every
+    one started now, ignoring Ctrl-C from birth: the pool starts one per `submit`
+    until it has `jobs`, and starting them on demand inside the trials' submits left
+    this process ignoring Ctrl-C there, so one that came then was lost."""
+    pool = concurrent.futures.ProcessPoolExecutor(
         jobs, mp_context=SPAWN, initializer=_die_with_parent
     )
+    with workers_ignore_ctrl_c():
+        for _ in range(jobs):
+            pool.submit(int)
+    return pool
 
 
 def run_search(search: Search, url: str, jobs: int = 1, trials: int | None = None) -> Outcome:
