@@ -155,10 +155,10 @@ def perturbed_markdown(
         f"{major} {(r.major_scale - 1) * 100:+.0f} %, {minor} {(r.minor_scale - 1) * 100:+.0f} %"
         for r in scenarios.itertuples()
     ]
-    rows = []
+    rows, unfinished_rows = [], []
     for controller in order:
         mine = perturbed[perturbed["controller"] == controller]
-        cells = []
+        cells, unfinished = [], []
         for scenario in scenarios["scenario"]:
             r = mine[mine["scenario"] == scenario].iloc[0]
             mark = (
@@ -171,23 +171,12 @@ def perturbed_markdown(
                 )
             )
             cells.append(num(r["mean"]) + mark)
+            unfinished.append(unfinished_cell(r["unfinished_pct"], r["worst_unfinished_pct"]))
         rows.append([registry.label(controller), *cells])
+        unfinished_rows.append([registry.label(controller), *unfinished])
     n = int(perturbed["n"].max())
     p = experiment.robustness.perturbation
     percent = p * 100
-    unfinished_rows = []
-    for controller in order:
-        mine = perturbed[perturbed["controller"] == controller].set_index("scenario")
-        unfinished_rows.append(
-            [registry.label(controller)]
-            + [
-                unfinished_cell(
-                    mine.loc[scenario, "unfinished_pct"],
-                    mine.loc[scenario, "worst_unfinished_pct"],
-                )
-                for scenario in scenarios["scenario"]
-            ]
-        )
     return [
         f"## Under +-{percent:.0f} % demand per street group",
         "",
