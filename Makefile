@@ -7,7 +7,7 @@ STAMP := $(VENV)/.installed
 # TUNER_SUMO_HOME=$(SUMO_192) runs tuner on it
 SUMO_192 := .sumo/1.9.2/sumo
 
-.PHONY: run test postgres-server smoke calibrate paper peers bench bench-tuning bench-cluster \
+.PHONY: run test postgres-server xvfb smoke calibrate paper peers bench bench-tuning bench-cluster \
 	bench-batches bench-resco bench-network resco resco-networks main-and-5th mutation lint \
 	sumo-1.9.2 resco-1.9.2 clean distclean
 
@@ -20,7 +20,7 @@ $(STAMP): pyproject.toml
 run: $(STAMP)  ## the main job: studies/quick.toml end to end
 	$(BIN)/tuner run studies/quick.toml
 
-test: $(STAMP) postgres-server $(SUMO_192)  ## lint, format, types, unit and integration tests, the smoke experiment
+test: $(STAMP) postgres-server xvfb $(SUMO_192)  ## lint, format, types, unit and integration tests, the smoke experiment
 	$(BIN)/mypy tuner
 	$(BIN)/ruff format --check tuner tests benchmarks
 	$(BIN)/ruff check tuner tests benchmarks
@@ -32,6 +32,12 @@ postgres-server:
 	@command -v initdb >/dev/null || ls /usr/lib/postgresql/*/bin/initdb >/dev/null 2>&1 || { \
 	  [ "$$(id -u)" = 0 ] || { echo "make: PostgreSQL is missing: run 'sudo apt-get install postgresql'" >&2; exit 1; }; \
 	  apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends postgresql >/dev/null; }
+
+# tests/test_gui.py shows runs in sumo-gui on a virtual display: Debian's Xvfb.
+xvfb:
+	@command -v xvfb-run >/dev/null || { \
+	  [ "$$(id -u)" = 0 ] || { echo "make: Xvfb is missing: run 'sudo apt-get install xvfb'" >&2; exit 1; }; \
+	  apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends xvfb xauth >/dev/null; }
 
 $(SUMO_192): $(STAMP)
 	$(BIN)/python -m pip install --quiet --no-deps --target .sumo/1.9.2 eclipse-sumo==1.9.2

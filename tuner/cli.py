@@ -53,6 +53,8 @@ def _add_evaluate(subparsers: argparse._SubParsersAction[argparse.ArgumentParser
         epilog=_parameters_text(CONTROLLERS) + "\n\nexamples:\n  tuner evaluate --profile "
         "profile1 --controller ql --params beta=2.5,lb1=55,lb2=10 --seed 3 --arrivals platoon "
         "--json run.json\n  tuner evaluate --profile profile1 --controller webster --seed 1\n"
+        "  tuner evaluate --profile profile1 --controller ql --params beta=2.5,lb1=55,lb2=10 "
+        "--seed 1 --gui   (watch it in sumo-gui)\n"
         "  tuner evaluate --intersection cologne1 --controller fixed --seed 1   (its own "
         "program)\n  tuner evaluate --intersection cologne1 --controller typical --params "
         "gmax1=30,gmax2=10,gmax3=30,gmax4=10 --seed 1   (one max green per phase)\n"
@@ -101,10 +103,29 @@ def _add_evaluate(subparsers: argparse._SubParsersAction[argparse.ArgumentParser
         help="CV penetration rate p in (0, 1] for --queue-source est1/est2/est3",
     )
     parser.add_argument("--json", type=Path, help="also write every measure to this JSON file")
+    parser.add_argument(
+        "--gui",
+        action="store_true",
+        help="show the run in sumo-gui, tuner's controller driving the lights (the same "
+        "run: its measures are those without --gui)",
+    )
+    parser.add_argument(
+        "--screenshot",
+        type=Path,
+        metavar="PNG",
+        help="with --gui: save the view one second before the run's end to this picture",
+    )
     parser.set_defaults(func=_evaluate)
 
 
 def _evaluate(args: argparse.Namespace) -> None:
+    if args.screenshot is not None and not args.gui:
+        raise InputError("--screenshot: it saves sumo-gui's view; add --gui")
+    if args.gui:  # before the loop is imported, which binds the simulator's client
+        from tuner.simulation import gui
+
+        simulator.show_in_gui(args.screenshot)
+        gui.check()
     from tuner.controllers.base import parse_params
     from tuner.controllers.registry import load_profile
     from tuner.simulation.estimators import QueueSource

@@ -1,4 +1,4 @@
-"""One run of a scenario through libsumo, the signal driven by a controller.
+"""One run of a scenario through libsumo (or TraCI: `simulator`), the signal driven by a controller.
 
 `run` drives the subject signal from tuner's controller; `run_sumo_program`
 lets SUMO run one of its own programs there (`sumo_programs`). Both sense the
@@ -32,7 +32,8 @@ from pathlib import Path
 
 from tuner.controllers.base import GREEN, RED, YELLOW, GreenRecord, SignalController
 from tuner.controllers.sumo_programs import NetworkProgram, ProgramPhase, SumoProgram
-from tuner.simulation import fresh_process, simulator
+from tuner.errors import InputError
+from tuner.simulation import fresh_process, gui, simulator
 from tuner.simulation.estimators import TRUE_QUEUES, QueueSource, estimate_queue_veh
 from tuner.simulation.network import ScenarioFiles, program_additional, sumo_binary
 from tuner.simulation.recording import (
@@ -74,14 +75,32 @@ def running(
     seed: int,
     tripinfo: Path | str = "NUL",
     additional: Sequence[Path] = (),
+    end_s: float | None = None,
 ) -> Iterator[None]:
-    """Run libsumo on a scenario for the block, and always close it; SUMO writes
-    `tripinfo` on closing ("NUL": nowhere)."""
-    simulator.start(sumo_args(files, seed, tripinfo, additional))
-    try:
-        yield
-    finally:
-        traci.close()
+    """Run SUMO on a scenario for the block, and always close it; SUMO writes
+    `tripinfo` on closing ("NUL": nowhere). Shown in sumo-gui (`simulator.in_gui`),
+    the window is framed on the scenario's signals and a screenshot asked for is
+    saved just before `end_s` (counted from the scenario's begin)."""
+    if not simulator.in_gui():
+        simulator.start(sumo_args(files, seed, tripinfo, additional))
+        try:
+            yield
+        finally:
+            traci.close()
+        return
+    with tempfile.TemporaryDirectory(prefix="tuner-gui-") as tmp:
+        at_end_s = None if end_s is None else files.begin_s + end_s
+        simulator.start(
+            sumo_args(files, seed, tripinfo, additional) + gui.options(at_end_s, Path(tmp))
+        )
+        try:
+            gui.frame(files.signals)
+            yield
+        except traci.exceptions.FatalTraCIError:
+            raise InputError("--gui: sumo-gui was closed before the run's end") from None
+        finally:
+            with contextlib.suppress(traci.exceptions.FatalTraCIError):
+                traci.close()
 
 
 def sumo_args(
@@ -151,7 +170,7 @@ def _run(
     with _cycle_collection_paused(), tempfile.TemporaryDirectory(prefix="tuner-") as tmp:
         tripinfo = Path(tmp) / "tripinfo.xml"
         edge_data = write_edge_data(files, Path(tmp))
-        with running(files, seed, tripinfo, [edge_data] if edge_data else []):
+        with running(files, seed, tripinfo, [edge_data] if edge_data else [], end_s):
             raw, entry = _simulate(
                 files, controllers, end_s, from_entry, seed, queue_source, arrival_rate_veh_s
             )
@@ -328,7 +347,7 @@ def _run_program(
             additional.write_text(program_additional(sumo_run, signals))
         edge_data = write_edge_data(files, Path(tmp))
         extra = [path for path in (additional, edge_data) if path is not None]
-        with running(files, seed, tripinfo, extra):
+        with running(files, seed, tripinfo, extra, end_s):
             raw, entry = _simulate_program(files, phases, program_ids, end_s, from_entry)
         return _finished(raw, tripinfo, files, end_s, entry, edge_data)
 

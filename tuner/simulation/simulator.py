@@ -9,7 +9,8 @@ that install's `sumo` for each run and drives it through TraCI, SUMO's socket
 protocol, with the install's own `traci` client and the same calls: `traci` below
 is one module or the other. Set it before tuner starts; worker processes, and the
 builds of the scenario files (`netconvert`), inherit it, and the files are cached
-per SUMO version.
+per SUMO version. `tuner evaluate --gui` sets TUNER_SUMO_GUI (`show_in_gui`): runs
+then go through TraCI to the install's `sumo-gui` (`tuner.simulation.gui`).
 """
 
 from __future__ import annotations
@@ -31,6 +32,7 @@ import sumo
 from tuner.errors import InputError, WorkerError
 
 SUMO_HOME_VARIABLE = "TUNER_SUMO_HOME"
+GUI_VARIABLE = "TUNER_SUMO_GUI"  # "1", or the path of a screenshot to save
 # SUMO 1.9's detectors take `freq`; later versions call it `period` (`freq` an alias)
 PERIOD_ATTRIBUTE_SINCE = (1, 14)
 # SUMO 1.9.1 added tripinfo's write-undeparted, and 1.9.2 takes it as a synonym of
@@ -53,9 +55,27 @@ def home() -> Path:
     return Path(sumo.SUMO_HOME) if given is None else given
 
 
+def show_in_gui(screenshot: Path | None = None) -> None:
+    """Have this process's runs, and its workers', open in sumo-gui, saving
+    `screenshot` before each run's end when given."""
+    os.environ[GUI_VARIABLE] = "1" if screenshot is None else str(screenshot.resolve())
+
+
+def in_gui() -> bool:
+    """Whether runs open in sumo-gui (`show_in_gui`)."""
+    return bool(os.environ.get(GUI_VARIABLE))
+
+
+def gui_screenshot() -> Path | None:
+    """The screenshot a run in sumo-gui saves, None for none."""
+    text = os.environ.get(GUI_VARIABLE, "")
+    return Path(text) if text not in ("", "1") else None
+
+
 def through_traci() -> bool:
-    """Whether runs drive a `sumo` process through TraCI (TUNER_SUMO_HOME set)."""
-    return given_home() is not None
+    """Whether runs drive a SUMO process through TraCI (TUNER_SUMO_HOME set, or
+    runs shown in sumo-gui)."""
+    return given_home() is not None or in_gui()
 
 
 def check() -> None:
@@ -146,14 +166,18 @@ def tripinfo_options() -> list[str]:
 
 
 def start(args: list[str]) -> None:
-    """Start a simulation: libsumo in this process, or the install's `sumo` (args[0])
-    on a free port, connected to through TraCI (quietly: TraCI's own `start` prints
-    each retry and waits a second before the first)."""
+    """Start a simulation: libsumo in this process, or the install's `sumo` (args[0];
+    `sumo-gui` in its place when shown) on a free port, connected to through TraCI
+    (quietly: TraCI's own `start` prints each retry and waits a second before the
+    first)."""
     traci = client()
     if not through_traci():
         traci.start(args)
         return
     import socket
+
+    if in_gui():
+        args = [binary("sumo-gui"), *args[1:]]
 
     with socket.socket() as probe:
         probe.bind(("localhost", 0))
@@ -166,25 +190,25 @@ def start(args: list[str]) -> None:
             return
         except traci.exceptions.TraCIException:  # the process ended: SUMO said why
             raise WorkerError(
-                f"{binary('sumo')} ended with status {process.wait()}; see its message above"
+                f"{args[0]} ended with status {process.wait()}; see its message above"
             ) from None
         except traci.exceptions.FatalTraCIError:  # not listening yet
             if time.monotonic() > deadline:
                 process.kill()
                 raise WorkerError(
-                    f"{binary('sumo')} did not accept a TraCI connection in {CONNECT_TIMEOUT_S:g} s"
+                    f"{args[0]} did not accept a TraCI connection in {CONNECT_TIMEOUT_S:g} s"
                 ) from None
             time.sleep(0.02)
 
 
 def _load_traci() -> ModuleType:
-    """libsumo, or the TraCI client of the install TUNER_SUMO_HOME names (loaded from
+    """libsumo, or the TraCI client of the install whose programs run (loaded from
     its tools/ under the name `traci`; SUMO's own `sumolib` stays the wheel's)."""
-    given = given_home()
-    if given is None:
+    if not through_traci():
         import libsumo
 
         return libsumo
+    given = home()
     package = given / "tools" / "traci"
     spec = importlib.util.spec_from_file_location(
         "traci", package / "__init__.py", submodule_search_locations=[str(package)]
