@@ -153,3 +153,40 @@ def test_movements_exits_and_conflicts():
     assert conflict("north.r", "east.s")  # both into the west exit
     assert not conflict("north.r", "south.s") and not conflict("north.l", "east.r")
     assert not conflict("north.u", "east.s")  # a u-turn stays on its leg
+
+
+SPREADSHEET_COUNTS = "start,approach,left,through,right\n07:00,north,10,50,5\n07:00,east,20,100,0\n"
+
+
+@pytest.mark.parametrize(
+    "data",
+    [
+        b"\xef\xbb\xbf" + SPREADSHEET_COUNTS.encode(),  # Excel's "CSV UTF-8": a byte-order mark
+        SPREADSHEET_COUNTS.replace(",", "\t").encode("utf-16"),  # Excel's "Unicode Text"
+        SPREADSHEET_COUNTS.encode("utf-16"),
+        SPREADSHEET_COUNTS.replace(",", ";").encode(),  # a locale with a decimal comma
+        SPREADSHEET_COUNTS.replace("\n", "\r\n").encode(),  # Windows line ends
+    ],
+    ids=["utf-8-bom", "utf-16-tabs", "utf-16-commas", "semicolons", "crlf"],
+)
+def test_counts_as_spreadsheets_save_them(tmp_path, data):
+    path = tmp_path / "counts.csv"
+    path.write_bytes(data)
+    counts = read_counts(path, "veh/interval")
+    assert counts.veh_h["north.s"] == (200,) and counts.veh_h["east.l"] == (80,)
+
+
+def test_a_decimal_comma_between_semicolons_is_a_decimal_point(tmp_path):
+    path = write(tmp_path, "start;approach;left;through;right\n07:00;north;10,5;400;0,25\n")
+    counts = read_counts(path, "veh/h")
+    assert counts.veh_h["north.l"] == (10.5,) and counts.veh_h["north.r"] == (0.25,)
+
+
+def test_a_file_in_another_encoding_is_one_line_naming_the_line_and_the_fix(tmp_path):
+    path = tmp_path / "counts.csv"
+    path.write_bytes(("# Stra\u00dfe\n" + SPREADSHEET_COUNTS).encode("latin-1"))
+    with pytest.raises(InputError) as error:
+        read_counts(path, "veh/interval")
+    assert str(error.value) == (
+        "counts.csv:1: not UTF-8 text (byte 0xdf); save it as CSV UTF-8 (or UTF-16)"
+    )

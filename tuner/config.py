@@ -9,6 +9,7 @@ mean". Every error is one `tuner.errors.InputError` line,
 
 from __future__ import annotations
 
+import codecs
 import csv
 import dataclasses
 import difflib
@@ -67,21 +68,24 @@ def read_toml(path: Path, what: str) -> Table:
 def read_csv(path: Path, columns: tuple[str, ...], what: str) -> list[Table]:
     """The rows of a CSV file with a header line, one Table per row located at
     `<file>:<line>`. Lines starting with # and blank lines are skipped; an empty
-    cell is a missing field."""
+    cell is a missing field. It reads the files spreadsheets write (`_csv_text`): UTF-8
+    with or without a byte-order mark, UTF-16 (Excel's "Unicode Text"), and values
+    separated by commas, semicolons (with a decimal comma) or tabs, whichever the
+    header line is split by."""
     path = Path(path)
-    try:
-        with open(path, newline="") as handle:
-            numbered = [
-                (n, line)
-                for n, line in enumerate(handle, start=1)
-                if line.strip() and not line.startswith("#")
-            ]
-    except FileNotFoundError:
-        raise InputError(f"{path}: no such {what} file; check the path") from None
+    lines = _csv_text(path, what).splitlines(keepends=True)
+    numbered = [
+        (n, line)
+        for n, line in enumerate(lines, start=1)
+        if line.strip() and not line.startswith("#")
+    ]
     if len(numbered) < 2:
         raise InputError(f"{path.name}: no {what}; give a header line and at least one row")
-    header, *rows = csv.reader(line for _, line in numbered)
+    delimiter = max(CSV_DELIMITERS, key=numbered[0][1].count)
+    header, *rows = csv.reader((line for _, line in numbered), delimiter=delimiter)
     header = [name.strip() for name in header]
+    if delimiter != ",":  # a locale whose list separator is not the comma writes 12,5
+        rows = [[DECIMAL_COMMA.sub(r"\1.\2", value) for value in values] for values in rows]
     head = Table(dict.fromkeys(header, ""), f"{path.name}:{numbered[0][0]}")
     head.allow(columns, "column")
     tables = []
@@ -97,6 +101,31 @@ def read_csv(path: Path, columns: tuple[str, ...], what: str) -> list[Table]:
         )
         tables.append(row)
     return tables
+
+
+CSV_DELIMITERS = (",", ";", "\t")
+DECIMAL_COMMA = re.compile(r"^\s*(-?\d+),(\d+)\s*$")
+BYTE_ORDER_MARKS = ((codecs.BOM_UTF8, "utf-8-sig"), (codecs.BOM_UTF16_LE, "utf-16"),
+                    (codecs.BOM_UTF16_BE, "utf-16"))  # fmt: skip
+
+
+def _csv_text(path: Path, what: str) -> str:
+    """A CSV file's text: UTF-16 or UTF-8 by its byte-order mark, UTF-8 without one."""
+    try:
+        data = path.read_bytes()
+    except FileNotFoundError:
+        raise InputError(f"{path}: no such {what} file; check the path") from None
+    except OSError as error:
+        raise InputError(f"{path}: cannot read it ({error.strerror})") from None
+    encoding = next((name for bom, name in BYTE_ORDER_MARKS if data.startswith(bom)), "utf-8")
+    try:
+        return data.decode(encoding)
+    except UnicodeDecodeError as error:
+        line = data[: error.start].decode(encoding, errors="replace").count("\n") + 1
+        raise InputError(
+            f"{path.name}:{line}: not {encoding.upper().replace('-SIG', '')} text (byte "
+            f"{error.object[error.start]:#04x}); save it as CSV UTF-8 (or UTF-16)"
+        ) from None
 
 
 def as_written(value: object) -> str:
