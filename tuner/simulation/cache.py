@@ -96,12 +96,14 @@ def _constants(writer: str) -> dict[str, dict[str, object]]:
 
 def _plain(value: object, name: str) -> object:
     """A constant's value as JSON for the cache key: data as itself, a dataclass as
-    its fields, an enum member by its name and value, a path, a regular expression
+    its fields, an enum member by its name and value, bytes in hex, a path, a regular expression
     or a struct as its text, a module, function or class, or an object without attributes (a
     sentinel such as dataclasses.MISSING) by name. Any other value is refused, so no
     constant escapes the key unseen."""
     if value is None or isinstance(value, (bool, int, float, str)):
         return value
+    if isinstance(value, bytes):
+        return value.hex()
     if isinstance(value, (tuple, list)):
         return [_plain(item, name) for item in value]
     if isinstance(value, dict):
