@@ -16,6 +16,7 @@ from tuner.errors import InputError
 from tuner.paths import shown
 from tuner.simulation.estimators import QueueSource
 from tuner.simulation.measures import Cycle, CycleGreen, StreetMeasures, TimeSeriesBin
+from tuner.simulation.network import sumo_version
 from tuner.simulation.outcome import Evaluation
 from tuner.site.intersection import INTERSECTIONS_DIR
 from tuner.stages import results, robustness, robustness_plan
@@ -311,3 +312,34 @@ def test_saturation_flow_is_read_from_meta_outside_the_identity(experiment):
     meta = results.read_meta(path)
     assert json.loads(meta["saturation_flow"]) == SATURATION
     assert meta["identity"] == identity == results.identity(robustness_plan.config(experiment))
+
+
+def test_the_sumo_the_runs_ran_on_is_recorded_and_a_resume_on_another_refused(experiment):
+    assert results.simulated_on(experiment) is None  # no database yet
+    path = store(experiment)
+    assert results.simulated_on(experiment) == sumo_version()  # "Eclipse SUMO sumo 1.28.0"
+    conn = sqlite3.connect(path)
+    with conn:  # as if made on another SUMO: an older wheel
+        conn.execute("UPDATE meta SET value = 'Eclipse SUMO sumo 1.27.0' WHERE key = 'simulator'")
+    conn.close()
+    before = fingerprint(path)
+    frozen = robustness_plan.frozen_params(experiment, "paper")
+    refused = (
+        rf"^{re.escape(shown(path))}: its runs were simulated on Eclipse SUMO sumo 1\.27\.0, "
+        rf"this is {re.escape(sumo_version())}; run on that SUMO \(TUNER_SUMO_HOME\)"
+    )
+    with pytest.raises(InputError, match=refused):
+        results.check_identity(path, experiment.name, robustness_plan.config(experiment), frozen)
+    assert fingerprint(path) == before
+    assert results.simulated_on(experiment) == "Eclipse SUMO sumo 1.27.0"  # the report's
+
+
+def test_a_database_made_before_the_simulator_was_recorded_gains_it_on_resume(experiment):
+    path = store(experiment)
+    conn = sqlite3.connect(path)
+    with conn:
+        conn.execute("DELETE FROM meta WHERE key = 'simulator'")
+    conn.close()
+    assert results.simulated_on(experiment) is None
+    store(experiment)  # resumed: every run done, the record added
+    assert results.simulated_on(experiment) == sumo_version()

@@ -164,7 +164,7 @@ def gather(experiment: Experiment, storage: str | None = None) -> Inputs:
         cycles_1_1=_cycles_1_1(results, source, runs),
         paper_optimum=_paper_optimum(experiment),
         saturation_flow_veh_h=results_db.saturation_flow_veh_h(experiment),
-        sumo_version=_sumo_version(),
+        sumo_version=results_db.simulated_on(experiment) or _sumo_version(),
         notes=tuple(notes),
     )
 

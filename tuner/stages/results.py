@@ -9,7 +9,9 @@
 - ``meta``: the experiment's name, a hash of the settings that change the
   results (``identity``, of ``config``), the frozen parameters of each profile
   and params source run so far (``frozen``), and the stop-line saturation flow
-  (``saturation_flow``, outside the identity). Runs with the tuned and the
+  (``saturation_flow``, outside the identity), and the SUMO the runs were simulated
+  on (``simulator``: "Eclipse SUMO sumo 1.28.0", for the report; a resume on
+  another SUMO is refused, the wheel's upgrades too). Runs with the tuned and the
   paper's parameters live side by side; a database made under other settings,
   with other parameters for a source it holds, or by an older tuner (another
   ``schema``), is refused, never modified.
@@ -31,7 +33,9 @@ from typing import TYPE_CHECKING
 
 from tuner.errors import InputError
 from tuner.paths import shown
+from tuner.simulation import simulator
 from tuner.simulation.estimators import TRUE_QUEUES, QueueSource
+from tuner.simulation.network import sumo_version
 from tuner.simulation.outcome import Evaluation
 from tuner.vocabulary import RUN_MEASURES, STREET_ROWS
 
@@ -227,6 +231,12 @@ def check_identity(path: Path, name: str, config: dict, frozen: dict) -> bool:
             f"{name!r}; move it away or use that experiment's file"
         )
     _check_schema(path, meta)
+    simulated_on, now = meta.get("simulator"), sumo_version()
+    if simulated_on is not None and simulated_on != now:
+        raise InputError(
+            f"{where}: its runs were simulated on {simulated_on}, this is {now}; run on "
+            f"that SUMO ({simulator.SUMO_HOME_VARIABLE}) or move the file away to start afresh"
+        )
     stored = json.loads(meta.get("config", "{}"))
     changed = _changed_settings(stored, config) if meta["identity"] != identity(config) else []
     if changed:
@@ -280,6 +290,10 @@ def open_for_writing(
                     ("created", time.strftime("%Y-%m-%dT%H:%M:%S%z")),
                 ],
             )
+        # a database made before the simulator was recorded gains it on its first resume
+        conn.execute(
+            "INSERT OR IGNORE INTO meta (key, value) VALUES ('simulator', ?)", (sumo_version(),)
+        )
         recorded = json.loads(_meta_value(conn, "frozen") or "{}")
         merged = json.loads(json.dumps(recorded))
         for profile, sources in json.loads(json.dumps(frozen)).items():
@@ -387,6 +401,14 @@ def connect(experiment: Experiment) -> sqlite3.Connection:
         )
     _check_schema(path, meta)
     return _read_only(path)
+
+
+def simulated_on(experiment: Experiment) -> str | None:
+    """The SUMO the stage's runs were simulated on, as its first line names it
+    ("Eclipse SUMO sumo 1.28.0"); None before any run, or for a database made before
+    tuner recorded it."""
+    meta = read_meta(results_path(experiment))
+    return None if meta is None else meta.get("simulator")
 
 
 def saturation_flow_veh_h(experiment: Experiment) -> float | None:

@@ -54,7 +54,7 @@ def write(experiment: Experiment, storage: str | None, out: Path) -> None:
     reference = read_reference(site.net_file)
     write_csv(df, out / "site_results.csv")
     perturbed = perturbed_table(runs)
-    sumo = sumo_version().split()[-1]  # "1.28.0"
+    sumo = (results.simulated_on(experiment) or sumo_version()).split()[-1]  # "1.28.0"
     if not perturbed.empty:
         write_csv(perturbed, out / "site_perturbed.csv")
     name = experiment.intersection_file.stem
