@@ -2,6 +2,8 @@
 
 import json
 import os
+import subprocess
+import sys
 
 import pytest
 
@@ -254,3 +256,18 @@ def test_a_ctrl_c_swallowed_by_a_finalizer_still_stops_the_command(mode, printed
     )
     assert out.stdout.strip() == printed
     assert ("Exception ignored" in out.stderr) is ignored
+
+
+def test_a_reader_that_leaves_early_gets_no_traceback():
+    """`tuner evaluate ... | head -1`: the pipe closes before tuner writes."""
+    args = ["--profile", "profile1", "--controller", "typical", "--params", "gmax1=75,gmax2=15"]
+    process = subprocess.Popen(
+        [sys.executable, "-m", "tuner.cli", "evaluate", *args, "--seed", "1", "--horizon", "60"],
+        stdout=subprocess.PIPE,
+        stderr=subprocess.PIPE,
+        text=True,
+    )
+    assert process.stdout is not None and process.stderr is not None
+    process.stdout.close()
+    assert process.stderr.read() == ""
+    assert process.wait(timeout=60) == 1

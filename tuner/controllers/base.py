@@ -39,6 +39,9 @@ class ParameterSpec:
     # On the major street's spec of a per-phase pair (gmax1 beside gmax2): its meaning
     # for phase {k} of a signal with any number of green phases (`phase_parameters`).
     per_phase: str | None = None
+    # One value per light on a site of several, even where a study shares the others
+    # (`tuner.controllers.lights`): a light's offset.
+    per_light: bool = False
 
     @property
     def label(self) -> str:

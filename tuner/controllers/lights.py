@@ -3,7 +3,8 @@ shared by every light, or a mix of the two (ties by name).
 
 On a site of one light the parameters are the controller's own (gmax1, beta). On a
 site of several, each light's are named `<light id>.<name>` ("gneJ207.gmax1") with
-`share = "light"`; with `share = "network"` every light reads one set: a parameter
+`share = "light"`; with `share = "network"` every light reads one set (but for a
+parameter of each light's own, `ParameterSpec.per_light`: an offset): a parameter
 that is one number per controller (beta, theta) by its own name, and a per-phase one
 (gmax1 ... gmaxN, whose phases differ from light to light) as one multiple of each
 phase's green in the light's own program, `<stem>_scale` ("gmax_scale": each light's
@@ -43,6 +44,12 @@ def site_parameters(
             for p in phase_parameters(specs, light.timing)
         )
     stems = _per_phase_stems(specs)
+    own = [
+        replace(p, name=f"{light.tls_id}.{p.name}", meaning=f"{light.tls_id}: {p.meaning}")
+        for light in lights
+        for p in specs
+        if p.per_light
+    ]
     shared = [
         ParameterSpec(
             f"{spec.name[:-1]}{SCALE_SUFFIX}",
@@ -54,9 +61,9 @@ def site_parameters(
         if spec.per_phase
         else spec
         for spec in specs
-        if spec.per_phase or spec.name[:-1] not in stems
+        if not spec.per_light and (spec.per_phase or spec.name[:-1] not in stems)
     ]
-    return tuple(shared)
+    return (*shared, *own)
 
 
 def light_params(

@@ -21,6 +21,7 @@ from dataclasses import dataclass, replace
 from tuner.config import Table
 from tuner.controllers import (
     actuated,
+    coordinated,
     dynamic_max,
     fixed_time,
     lights,
@@ -84,6 +85,10 @@ class Controller:
     reads_queues: bool = False  # its decisions use the queue source (CV estimates apply)
     network_program: bool = False  # on a SUMO-network site: the network's own, untuned
     sumo_program: ProgramType | None = None  # one of SUMO's own programs, of this type
+    # Its search box fitted to a site's lights (a cycle that holds every light's greens).
+    fit_ranges: (
+        Callable[[tuple[ParameterSpec, ...], tuple[Light, ...]], tuple[ParameterSpec, ...]] | None
+    ) = None
     # The report's other names for it; each is its label unless given.
     short_label: str = ""  # in narrow columns ("Typ")
     long_label: str = ""  # on the timing sheet, with what it does
@@ -109,7 +114,8 @@ class Controller:
             return self.parameters
         if self.network_program:
             return ()
-        return lights.site_parameters(self.parameters, site.lights, share)
+        specs = lights.site_parameters(self.parameters, site.lights, share)
+        return specs if self.fit_ranges is None else self.fit_ranges(specs, site.lights)
 
     def tuned_on(self, site: Site) -> bool:
         """Whether a study tunes it on `site` (not Webster; not a network's own program)."""
@@ -268,6 +274,21 @@ _CONTROLLERS = (
         "fixed time, one tuned pair of greens (a SUMO-network site: its own program)",
         _fixed,
         network_program=True,
+    ),
+    Controller(
+        "coordinated",
+        "Coordinated",
+        coordinated.PARAMETERS,
+        "fixed time on one common cycle, each light's greens in its program's proportions "
+        "and its first green phase starting at its offset (NTCIP 1202's reference)",
+        lambda params, context: coordinated.build(
+            params,
+            context.timing,
+            None if context.intersection.paper_template else context.light,
+            step_length_s=context.intersection.step_length_s,
+        ),
+        fit_ranges=coordinated.fit_ranges,
+        long_label="Coordinated fixed time (common cycle, offsets)",
     ),
     _sumo_program(
         "sumo-actuated",
