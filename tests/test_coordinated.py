@@ -128,3 +128,109 @@ def test_the_search_box_starts_at_the_longest_shortest_cycle_of_the_lights():
     slow = Light("J3", Timing((40.0, 30.0), 4.0, 2.0, 3.0, 300.0), (40.0, 30.0))
     specs = coordinated.fit_ranges(coordinated.PARAMETERS, (LIGHT, slow))
     assert dict((p.name, p.search_range) for p in specs)["cycle_s"] == (82, 180)
+
+
+# --- actuated inside the pattern ------------------------------------------------------
+
+ALWAYS = Scripted(time_since_detection_s=(0.0,) * 3, queues_veh=(0.0,) * 3)  # always occupied
+NEVER = Scripted(time_since_detection_s=(1e9,) * 3, queues_veh=(0.0,) * 3)
+
+
+def actuated(offset_pct: float = 25.0, cycle_s: float = 90.0):
+    params = {"cycle_s": cycle_s, "offset_pct": offset_pct}
+    return coordinated.build(params, TIMING, LIGHT, step_length_s=1.0, actuated=True)
+
+
+def yields(controller) -> list[float]:
+    """When each green of the coordinated phase ended (its yield to another phase)."""
+    return [g.end_s for g in controller.greens if g.phase == 0]
+
+
+def assert_never_past_force_off(controller):
+    """Every non-coordinated green ends by its force-off, its split's end in its cycle."""
+    change_s = TIMING.yellow_s + TIMING.all_red_s
+    ends_s = [sum(controller.greens_s[: k + 1]) + k * change_s for k in range(3)]
+    for green in controller.greens:
+        if green.phase == 0:
+            continue
+        cycle_start_s = (
+            controller.offset_s
+            + ((green.start_s - controller.offset_s) // controller.cycle_s) * controller.cycle_s
+        )
+        assert green.end_s <= cycle_start_s + ends_s[green.phase] + 1e-9
+        assert green.duration_s >= TIMING.min_green_s[green.phase] - 1e-9
+
+
+def test_with_calls_everywhere_it_runs_the_fixed_plan():
+    fixed = coordinated.build({"cycle_s": 90, "offset_pct": 25}, TIMING, LIGHT, step_length_s=1.0)
+    busy = actuated()
+    play(fixed, 900, lambda t: ALWAYS)
+    play(busy, 900, lambda t: ALWAYS)
+    assert [(g.phase, g.start_s, g.end_s) for g in busy.greens] == [
+        (g.phase, g.start_s, g.end_s) for g in fixed.greens
+    ]
+    assert_never_past_force_off(busy)
+    # not gapping at the force-off: a max-out
+    assert all(g.max_out for g in busy.greens if g.phase != 0)
+
+
+def test_without_calls_the_coordinated_phase_rests_in_green():
+    controller = actuated()
+    play(controller, 900, lambda t: NEVER)
+    assert controller.greens == []  # the first green still running
+    controller.finish(900.0)
+    assert [(g.phase, g.start_s, g.end_s) for g in controller.greens] == [(0, 0.0, 900.0)]
+
+
+def test_an_uncalled_phase_is_skipped_and_the_next_one_takes_its_time():
+    controller = actuated()
+    only_phase_2 = Scripted(time_since_detection_s=(0.0, 1e9, 0.0), queues_veh=(0.0,) * 3)
+    play(controller, 900, lambda t: only_phase_2)
+    phases = [g.phase for g in controller.greens]
+    assert 1 not in phases and phases[:6] == [0, 2, 0, 2, 0, 2]
+    # phase 2 runs from the coordinated phase's yield point to its own force-off
+    planned = controller.greens_s
+    for green in controller.greens[1:]:
+        if green.phase == 2:
+            assert green.duration_s == planned[1] + planned[2] + 5  # phase 1's time and change
+    assert_never_past_force_off(controller)
+    starts = [g.start_s for g in controller.greens if g.phase == 0][1:]
+    assert all((s - controller.offset_s) % 90 == 0 for s in starts)
+
+
+def test_gap_outs_return_early_to_the_coordinated_phase_which_yields_on_time():
+    controller = actuated(offset_pct=25.0)
+
+    def one_car_a_cycle(t: float) -> Scripted:
+        # phases 1 and 2 each see one vehicle 10 s into every cycle, then none
+        since_s = (t - controller.offset_s - 10) % 90
+        return Scripted(time_since_detection_s=(0.0, since_s, since_s), queues_veh=(0.0,) * 3)
+
+    play(controller, 1800, one_car_a_cycle)
+    in_step = [g for g in controller.greens if g.start_s > 90]
+    for green in in_step:
+        if green.phase != 0:  # its min green, then a gap-out
+            assert green.duration_s == TIMING.min_green_s[green.phase]
+            assert green.max_out is False
+    # the coordinated phase still yields at its yield point, every cycle
+    yield_s = controller.offset_s + controller.greens_s[0]
+    assert all((y - yield_s) % 90 == 0 for y in yields(controller))
+    early = [g for g in in_step if g.phase == 0]
+    assert early and all(g.duration_s > controller.greens_s[0] for g in early)
+    assert_never_past_force_off(controller)
+
+
+def test_a_call_too_late_for_a_min_green_before_its_force_off_waits_a_cycle():
+    controller = actuated(offset_pct=0.0)  # greens 38, 12, 25: phase 1 forced off at 55 s
+
+    def late_call(t: float) -> Scripted:
+        # phase 1 sees a vehicle 50 s into every cycle: too late for its 5 s min green
+        # after 5 s of change (50 + 5 + 5 > 55), so it is served in the next cycle
+        since_s = (t - 50) % 90 if t >= 50 else 1e9
+        return Scripted(time_since_detection_s=(0.0, since_s, 1e9), queues_veh=(0.0,) * 3)
+
+    play(controller, 900, late_call)
+    served = [g for g in controller.greens if g.phase == 1]
+    assert served and all(g.start_s % 90 == 38 + 5 for g in served)  # at the yield point
+    assert_never_past_force_off(controller)
+    assert all(y % 90 == 38 for y in yields(controller))  # on its yield point, every cycle

@@ -1,4 +1,5 @@
-"""Coordinated fixed-time control (`coordinated`): every light on one common cycle,
+"""Coordinated control, fixed time (`coordinated`) or actuated inside the pattern
+(`coordinated-actuated`): every light on one common cycle,
 each light's greens split in its own program's proportions, and each light's
 coordinated phase starting its green at the light's offset in every cycle (a light
 without program greens, as the paper's site's, splits in proportion to its min greens).
@@ -24,6 +25,18 @@ coordinated phase's scheduled start, so the cycle never drifts. The run starts i
 the coordinated phase's green, which lasts until its first scheduled end at least
 its min green after the start (between its min green and its min green plus a
 cycle): from then on every cycle is in step. No green is a max-out.
+
+Actuated inside the pattern (NTCIP 1202's coordination with fixed force-offs): the
+coordinated phase is held to its yield point (its green's scheduled end) and then
+yields only to a phase with a call; with none it rests in green, the yield point
+moving on a cycle at a time. Any other phase is served only when called (a
+detection since its red began) and only if its min green ends by its force-off (its
+green's scheduled end), so an uncalled phase is skipped; past its min green it ends
+on a gap-out (`gap_s` without a detection) or at its force-off (a max-out when it was
+not gapping), and the next called phase that fits follows, else the coordinated phase
+(an early return to green, its yield point still the cycle's). No phase is ever
+forced off past its force-off, and the coordinated phase's green starts on the offset
+in every cycle in which the other phases use all their time.
 """
 
 from __future__ import annotations
@@ -32,7 +45,7 @@ import math
 from collections.abc import Mapping, Sequence
 from dataclasses import replace
 
-from tuner.controllers.base import Observation, ParameterSpec, SignalController
+from tuner.controllers.base import Observation, ParameterSpec, PerPhase, SignalController
 from tuner.errors import InputError
 from tuner.site.intersection import Light, Timing
 
@@ -133,6 +146,62 @@ class CoordinatedController(SignalController):
         return self._end_s
 
 
+class CoordinatedActuatedController(CoordinatedController):
+    """Actuated inside the pattern (`coordinated-actuated`, module docstring): the
+    coordinated phase held to its yield point, the others served when called and
+    ended by a gap-out or their fixed force-off."""
+
+    def __init__(
+        self, timing: Timing, cycle_s: float, offset_s: float, greens_s: Sequence[float]
+    ) -> None:
+        self._chosen = 0
+        super().__init__(timing, cycle_s, offset_s, greens_s)
+
+    def _green_started(self, time_s: float, observation: Observation | None) -> None:
+        super()._green_started(time_s, observation)  # the yield point or the force-off
+        if self._phase != 0:  # a green that gaps out as soon as it may
+            self._max_green_s = max(self._end_s, time_s + self.timing.min_green_s[self._phase])
+            self._max_green_s -= time_s
+
+    def _time_green(self, time_s: float, observation: Observation) -> None:
+        gaps_s = observation.time_since_detection_s
+        if self._phase == 0:
+            while time_s >= self._cycle_start_s + self.cycle_s + self._ends_s[0]:
+                self._cycle_start_s += self.cycle_s  # resting past a yield point
+                self._end_s = self._cycle_start_s + self._ends_s[0]
+            if time_s >= self._end_s - 1e-9:  # the yield point: to a called phase that fits
+                chosen = self._called_after(0, time_s, gaps_s)
+                if chosen is not None:
+                    self._chosen = chosen
+                    self._end_green(time_s, max_out=False)
+            return
+        if time_s - self._interval_start_s < self.timing.min_green_s[self._phase]:
+            return
+        forced = time_s >= self._end_s - 1e-9
+        if forced or gaps_s[self._phase] >= self.timing.gap_s:
+            after = self._called_after(self._phase, time_s, gaps_s)
+            self._chosen = 0 if after is None else after
+            self._end_green(time_s, max_out=forced and gaps_s[self._phase] < self.timing.gap_s)
+
+    def _called_after(self, phase: int, time_s: float, gaps_s: PerPhase) -> int | None:
+        """The first phase after `phase` in the cycle with a call whose min green ends
+        before its force-off if its green starts after this one's yellow and all-red;
+        None for none (back to the coordinated phase)."""
+        change_s = self.timing.yellow_s + self.timing.all_red_s
+        for k in range(phase + 1, self.n_phases):
+            called = gaps_s[k] <= time_s - self._red_since_s[k]
+            force_off_s = self._cycle_start_s + self._ends_s[k]
+            if called and time_s + change_s + self.timing.min_green_s[k] <= force_off_s + 1e-9:
+                return k
+        return None
+
+    def _next_phase(self, time_s: float, observation: Observation) -> int:
+        return self._chosen
+
+    def _green_decision_s(self, time_s: float, observation: Observation) -> float:
+        return time_s  # calls and gaps are watched every step
+
+
 def fit_ranges(
     specs: Sequence[ParameterSpec], lights: Sequence[Light]
 ) -> tuple[ParameterSpec, ...]:
@@ -149,12 +218,17 @@ def fit_ranges(
 
 
 def build(
-    params: Mapping[str, float], timing: Timing, light: Light | None, *, step_length_s: float
+    params: Mapping[str, float],
+    timing: Timing,
+    light: Light | None,
+    *,
+    step_length_s: float,
+    actuated: bool = False,
 ) -> CoordinatedController:
     """A fresh coordinated controller for a light of `timing` (on a SUMO-network site
     `light`, whose program greens give the split; the paper's site has none and splits
     in proportion to its min greens) on a simulation of `step_length_s` steps, its
-    parameters checked."""
+    parameters checked; `actuated` inside the pattern."""
     cycle_s, offset_pct = params["cycle_s"], params["offset_pct"]
     if not 0 <= offset_pct <= 100:
         raise InputError(
@@ -171,4 +245,5 @@ def build(
             f"params.cycle_s: {error}{where} (its min greens and clearances); raise it"
         ) from None
     offset_s = round(offset_pct / 100 * cycle_s / step_length_s) * step_length_s
-    return CoordinatedController(timing, cycle_s, offset_s, greens_s)
+    kind = CoordinatedActuatedController if actuated else CoordinatedController
+    return kind(timing, cycle_s, offset_s, greens_s)

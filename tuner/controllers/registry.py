@@ -290,6 +290,23 @@ _CONTROLLERS = (
         fit_ranges=coordinated.fit_ranges,
         long_label="Coordinated fixed time (common cycle, offsets)",
     ),
+    Controller(
+        "coordinated-actuated",
+        "Coordinated actuated",
+        coordinated.PARAMETERS,
+        "actuated inside a common cycle and offset: the coordinated phase held to its yield "
+        "point, the others served on a call, gapping out or forced off at their splits' ends "
+        "(NTCIP 1202, fixed force-offs)",
+        lambda params, context: coordinated.build(
+            params,
+            context.timing,
+            None if context.intersection.paper_template else context.light,
+            step_length_s=context.intersection.step_length_s,
+            actuated=True,
+        ),
+        fit_ranges=coordinated.fit_ranges,
+        long_label="Coordinated actuated (yield point, fixed force-offs)",
+    ),
     _sumo_program(
         "sumo-actuated",
         "SUMO actuated",
