@@ -72,16 +72,16 @@ def drawn_share(png: Path) -> float:
         PAPER_QL,
         [
             "--intersection",
-            "cologne1",
+            "ingolstadt1",
             "--controller",
             "typical",
             "--params",
-            "gmax1=30,gmax2=10,gmax3=30,gmax4=10",
+            "gmax1=30,gmax2=10,gmax3=30",
             "--seed",
             "1",
         ],
     ],  # fmt: skip
-    ids=["paper-site-ql", "cologne1-typical"],
+    ids=["paper-site-ql", "ingolstadt1-typical"],
 )
 def test_a_run_shown_in_sumo_gui_is_the_run_without_it_and_its_screenshot_shows_it(tmp_path, args):
     png = tmp_path / "view.png"
