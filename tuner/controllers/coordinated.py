@@ -49,6 +49,7 @@ from tuner.controllers.base import Observation, ParameterSpec, PerPhase, SignalC
 from tuner.errors import InputError
 from tuner.site.intersection import Light, Timing
 
+TOLERANCE_S = 1e-9  # for times summed from steps such as 0.1 s, not exact in binary
 PARAMETERS = (
     ParameterSpec("cycle_s", "s", True, (40, 180), "the common cycle of every light"),
     ParameterSpec(
@@ -82,19 +83,18 @@ def split_greens_s(cycle_s: float, program_s: Sequence[float], timing: Timing) -
             f"{cycle_s:g} s is below the shortest cycle {shortest_cycle_s(timing):g} s"
         )
     at_min: set[int] = set()
-    while True:
+    # each round raises the greens below their min greens and splits the rest again: at
+    # most one round a phase, and one phase is always left to split among
+    for _ in program_s:
         free = [k for k in range(len(program_s)) if k not in at_min]
         left_s = budget_s - sum(timing.min_green_s[k] for k in at_min)
         weight = sum(program_s[k] for k in free)
-        greens = {
-            k: left_s * program_s[k] / weight if weight > 0 else left_s / len(free) for k in free
-        }
+        greens = {k: left_s * program_s[k] / weight for k in free}
         low = {k for k, g in greens.items() if g < timing.min_green_s[k]}
         if not low:
-            return tuple(
-                timing.min_green_s[k] if k in at_min else greens[k] for k in range(len(program_s))
-            )
+            break
         at_min |= low
+    return tuple(timing.min_green_s[k] if k in at_min else greens[k] for k in range(len(program_s)))
 
 
 def on_step(greens_s: Sequence[float], step_s: float, timing: Timing) -> tuple[float, ...]:
@@ -115,6 +115,9 @@ class CoordinatedController(SignalController):
     """Fixed greens on a common cycle, the coordinated phase's green starting at
     `offset_s` into every cycle."""
 
+    _cycle_start_s: float  # the coordinated phase's scheduled start, this cycle
+    _end_s: float  # the running green's scheduled end
+
     def __init__(
         self, timing: Timing, cycle_s: float, offset_s: float, greens_s: Sequence[float]
     ) -> None:
@@ -125,8 +128,6 @@ class CoordinatedController(SignalController):
         self._ends_s = [
             sum(self.greens_s[: k + 1]) + k * change_s for k in range(len(self.greens_s))
         ]
-        self._cycle_start_s = 0.0  # the coordinated phase's scheduled start, this cycle
-        self._end_s = 0.0
         super().__init__(timing)
 
     def _green_started(self, time_s: float, observation: Observation | None) -> None:
@@ -139,7 +140,7 @@ class CoordinatedController(SignalController):
         self._max_green_s = self._end_s - time_s
 
     def _time_green(self, time_s: float, observation: Observation) -> None:
-        if time_s >= self._end_s - 1e-9:
+        if time_s >= self._end_s - TOLERANCE_S:
             self._end_green(time_s, max_out=False)
 
     def _green_decision_s(self, time_s: float, observation: Observation) -> float:
@@ -151,25 +152,17 @@ class CoordinatedActuatedController(CoordinatedController):
     coordinated phase held to its yield point, the others served when called and
     ended by a gap-out or their fixed force-off."""
 
-    def __init__(
-        self, timing: Timing, cycle_s: float, offset_s: float, greens_s: Sequence[float]
-    ) -> None:
-        self._chosen = 0
-        super().__init__(timing, cycle_s, offset_s, greens_s)
-
-    def _green_started(self, time_s: float, observation: Observation | None) -> None:
-        super()._green_started(time_s, observation)  # the yield point or the force-off
-        if self._phase != 0:  # a green that gaps out as soon as it may
-            self._max_green_s = max(self._end_s, time_s + self.timing.min_green_s[self._phase])
-            self._max_green_s -= time_s
+    _chosen: int  # the phase after the green that is ending
 
     def _time_green(self, time_s: float, observation: Observation) -> None:
         gaps_s = observation.time_since_detection_s
         if self._phase == 0:
-            while time_s >= self._cycle_start_s + self.cycle_s + self._ends_s[0]:
-                self._cycle_start_s += self.cycle_s  # resting past a yield point
+            # resting past a yield point: the latest one is this green's
+            passed = math.floor((time_s - self._end_s) / self.cycle_s + TOLERANCE_S)
+            if passed > 0:
+                self._cycle_start_s += passed * self.cycle_s
                 self._end_s = self._cycle_start_s + self._ends_s[0]
-            if time_s >= self._end_s - 1e-9:  # the yield point: to a called phase that fits
+            if time_s >= self._end_s - TOLERANCE_S:  # the yield point: to a called phase that fits
                 chosen = self._called_after(0, time_s, gaps_s)
                 if chosen is not None:
                     self._chosen = chosen
@@ -177,7 +170,7 @@ class CoordinatedActuatedController(CoordinatedController):
             return
         if time_s - self._interval_start_s < self.timing.min_green_s[self._phase]:
             return
-        forced = time_s >= self._end_s - 1e-9
+        forced = time_s >= self._end_s - TOLERANCE_S
         if forced or gaps_s[self._phase] >= self.timing.gap_s:
             after = self._called_after(self._phase, time_s, gaps_s)
             self._chosen = 0 if after is None else after
@@ -191,7 +184,10 @@ class CoordinatedActuatedController(CoordinatedController):
         for k in range(phase + 1, self.n_phases):
             called = gaps_s[k] <= time_s - self._red_since_s[k]
             force_off_s = self._cycle_start_s + self._ends_s[k]
-            if called and time_s + change_s + self.timing.min_green_s[k] <= force_off_s + 1e-9:
+            if (
+                called
+                and time_s + change_s + self.timing.min_green_s[k] <= force_off_s + TOLERANCE_S
+            ):
                 return k
         return None
 
@@ -235,7 +231,8 @@ def build(
             f"params.offset_pct: {offset_pct:g} is outside the cycle; give 0 to 100 "
             "(100 is 0: the next cycle's start)"
         )
-    proportions = light.program_green_s if light and light.program_green_s else timing.min_green_s
+    program_s = light.program_green_s if light else ()
+    proportions = program_s if sum(program_s) > 0 else timing.min_green_s
     where = f" of light {light.tls_id!r}" if light else ""
     try:
         greens_s = split_greens_s(cycle_s, proportions, timing)
