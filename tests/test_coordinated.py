@@ -179,8 +179,8 @@ ALWAYS = Scripted(time_since_detection_s=(0.0,) * 3, queues_veh=(0.0,) * 3)  # a
 NEVER = Scripted(time_since_detection_s=(1e9,) * 3, queues_veh=(0.0,) * 3)
 
 
-def actuated(offset_pct: float = 25.0, cycle_s: float = 90.0):
-    params = {"cycle_s": cycle_s, "offset_pct": offset_pct}
+def actuated(offset_pct: float = 25.0, cycle_s: float = 90.0, floating: int = 0):
+    params = {"cycle_s": cycle_s, "offset_pct": offset_pct, "floating": floating}
     return coordinated.build(params, TIMING, LIGHT, step_length_s=1.0, actuated=True)
 
 
@@ -368,3 +368,23 @@ def test_a_program_of_short_or_no_greens_still_gives_the_split():
     params = {"cycle_s": 90, "offset_pct": 0}
     assert coordinated.build(params, TIMING, short, step_length_s=1.0).greens_s == (39, 18, 18)
     assert coordinated.build(params, TIMING, none, step_length_s=1.0).greens_s == (25, 19, 31)
+
+
+def test_a_floating_force_off_gives_what_a_phase_leaves_to_the_coordinated_phase():
+    # phase 1 never called, phase 2 always: with fixed force-offs phase 2 takes phase 1's
+    # time (43 to 85 s); floating, its own 25 s (43 to 68 s), and the coordinated phase
+    # returns early, at 73 s, still yielding at 38 s of every cycle
+    only_phase_2 = Scripted(time_since_detection_s=(0.0, 1e9, 0.0), queues_veh=(0.0,) * 3)
+    fixed, floating = actuated(0.0, floating=0), actuated(0.0, floating=1)
+    for controller in (fixed, floating):
+        play(controller, 400, lambda t: only_phase_2)
+    spans = [
+        [(g.start_s % 90, g.end_s % 90) for g in c.greens if g.phase == 2]
+        for c in (fixed, floating)
+    ]
+    assert spans == [[(43, 85)] * 4, [(43, 68)] * 4]
+    assert [g.start_s % 90 for g in floating.greens if g.phase == 0][1:] == [73] * 4
+    assert all(y % 90 == 38 for y in yields(floating))
+    assert all(g.max_out for g in floating.greens if g.phase == 2)
+    with pytest.raises(InputError, match=r"^params.floating: 0.5; give 0 \(fixed\) or 1"):
+        actuated(0.0, floating=0.5)

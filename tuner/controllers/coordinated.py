@@ -26,17 +26,19 @@ the coordinated phase's green, which lasts until its first scheduled end at leas
 its min green after the start (between its min green and its min green plus a
 cycle): from then on every cycle is in step. No green is a max-out.
 
-Actuated inside the pattern (NTCIP 1202's coordination with fixed force-offs): the
+Actuated inside the pattern (NTCIP 1202's coordination): the
 coordinated phase is held to its yield point (its green's scheduled end) and then
 yields only to a phase with a call; with none it rests in green, the yield point
 moving on a cycle at a time. Any other phase is served only when called (a
 detection since its red began) and only if its min green ends by its force-off (its
 green's scheduled end), so an uncalled phase is skipped; past its min green it ends
 on a gap-out (`gap_s` without a detection) or at its force-off (a max-out when it was
-not gapping), and the next called phase that fits follows, else the coordinated phase
-(an early return to green, its yield point still the cycle's). No phase is ever
-forced off past its force-off, and the coordinated phase's green starts on the offset
-in every cycle in which the other phases use all their time.
+not gapping): fixed, the scheduled end, so a phase may use the time an earlier one
+left; or floating (`floating = 1`), its split's length after its start, so what the
+others leave goes to the coordinated phase. The next called phase that fits follows,
+else the coordinated phase (an early return to green, its yield point still the
+cycle's). No phase is ever forced off past its force-off, and the coordinated phase's
+green starts on the offset in every cycle in which the other phases use all their time.
 """
 
 from __future__ import annotations
@@ -60,6 +62,18 @@ PARAMETERS = (
         "from the common cycle's start to the start of the light's coordinated phase's "
         "green (phase 0)",
         per_light=True,
+    ),
+)
+# Actuated inside the pattern also chooses its force-offs.
+ACTUATED_PARAMETERS = (
+    *PARAMETERS,
+    ParameterSpec(
+        "floating",
+        "0 fixed, 1 floating",
+        True,
+        (0, 1),
+        "force-offs: fixed at each split's end in the cycle (0), or floating, a split's "
+        "length after the green's start (1)",
     ),
 )
 
@@ -150,9 +164,26 @@ class CoordinatedController(SignalController):
 class CoordinatedActuatedController(CoordinatedController):
     """Actuated inside the pattern (`coordinated-actuated`, module docstring): the
     coordinated phase held to its yield point, the others served when called and
-    ended by a gap-out or their fixed force-off."""
+    ended by a gap-out or their force-off, fixed or floating."""
 
     _chosen: int  # the phase after the green that is ending
+
+    def __init__(
+        self,
+        timing: Timing,
+        cycle_s: float,
+        offset_s: float,
+        greens_s: Sequence[float],
+        floating: bool = False,
+    ) -> None:
+        self.floating = floating
+        super().__init__(timing, cycle_s, offset_s, greens_s)
+
+    def _green_started(self, time_s: float, observation: Observation | None) -> None:
+        super()._green_started(time_s, observation)
+        if self.floating and self._phase != 0:  # its split's length, within its fixed one
+            self._end_s = min(self._end_s, time_s + self.greens_s[self._phase])
+            self._max_green_s = self._end_s - time_s
 
     def _time_green(self, time_s: float, observation: Observation) -> None:
         gaps_s = observation.time_since_detection_s
@@ -242,5 +273,9 @@ def build(
             f"params.cycle_s: {error}{where} (its min greens and clearances); raise it"
         ) from None
     offset_s = round(offset_pct / 100 * cycle_s / step_length_s) * step_length_s
-    kind = CoordinatedActuatedController if actuated else CoordinatedController
-    return kind(timing, cycle_s, offset_s, greens_s)
+    if not actuated:
+        return CoordinatedController(timing, cycle_s, offset_s, greens_s)
+    floating = params["floating"]
+    if floating not in (0, 1):
+        raise InputError(f"params.floating: {floating:g}; give 0 (fixed) or 1 (floating)")
+    return CoordinatedActuatedController(timing, cycle_s, offset_s, greens_s, floating == 1)

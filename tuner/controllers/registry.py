@@ -293,10 +293,10 @@ _CONTROLLERS = (
     Controller(
         "coordinated-actuated",
         "Coordinated actuated",
-        coordinated.PARAMETERS,
+        coordinated.ACTUATED_PARAMETERS,
         "actuated inside a common cycle and offset: the coordinated phase held to its yield "
         "point, the others served on a call, gapping out or forced off at their splits' ends "
-        "(NTCIP 1202, fixed force-offs)",
+        "(NTCIP 1202, fixed or floating force-offs)",
         lambda params, context: coordinated.build(
             params,
             context.timing,
@@ -305,7 +305,7 @@ _CONTROLLERS = (
             actuated=True,
         ),
         fit_ranges=coordinated.fit_ranges,
-        long_label="Coordinated actuated (yield point, fixed force-offs)",
+        long_label="Coordinated actuated (yield point, force-offs)",
     ),
     _sumo_program(
         "sumo-actuated",
