@@ -8,7 +8,7 @@ STAMP := $(VENV)/.installed
 SUMO_192 := .sumo/1.9.2/sumo
 
 .PHONY: run test postgres-server xvfb smoke calibrate paper peers bench bench-tuning bench-cluster \
-	bench-batches bench-resco bench-network resco resco-networks main-and-5th mutation lint \
+	bench-batches bench-resco bench-network resco resco-networks corridor main-and-5th mutation lint \
 	sumo-1.9.2 resco-1.9.2 clean distclean
 
 $(STAMP): pyproject.toml
@@ -86,6 +86,9 @@ resco-networks: $(STAMP)  ## RESCO's cologne8, ingolstadt7, ingolstadt21, grid4x
 	$(BIN)/tuner run studies/ingolstadt7.toml
 	$(BIN)/tuner run studies/grid4x4.toml
 	$(BIN)/tuner run studies/ingolstadt21.toml
+
+corridor: $(STAMP)  ## the paper's site coordinated with its upstream light under platoons: tune, held-out seeds, report
+	$(BIN)/tuner run studies/corridor.toml
 
 main-and-5th: $(STAMP)  ## the four-leg example from counts: tune, held-out seeds, report (about 11 min)
 	$(BIN)/tuner run studies/main-and-5th.toml

@@ -376,6 +376,20 @@ def test_a_peer_without_a_space_takes_the_registrys_default_ranges(write_experim
     ]
 
 
+def test_a_range_of_one_value_holds_the_parameter_there(write_experiment):
+    # the corridor's coordinated light keeps the upstream light's 92 s cycle
+    studies = (
+        '[[study]]\nprofile = "profile1"\ncontroller = "coordinated-actuated"\n'
+        "space = { cycle_s = [92, 92, 1], offset_pct = [0, 100], floating = [0, 1, 1] }\n"
+    )
+    study = load_experiment(write_experiment(studies=studies)).studies[0]
+    assert [(p.name, p.low, p.high) for p in study.space] == [
+        ("cycle_s", 92.0, 92.0),
+        ("offset_pct", 0.0, 100.0),
+        ("floating", 0.0, 1.0),
+    ]
+
+
 @pytest.mark.parametrize(
     "study, message",
     [

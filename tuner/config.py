@@ -371,9 +371,12 @@ class Table:
         start = table.integer("first", first, ge=0)
         return tuple(range(start, start + count))
 
-    def interval(self, key: str, step: bool = False) -> tuple[float, float, float | None]:
-        """`[low, high]` (or, with `step`, also `[low, high, step]`), low < high,
-        the step > 0 and dividing high - low: (low, high, step or None)."""
+    def interval(
+        self, key: str, step: bool = False, fixed: bool = False
+    ) -> tuple[float, float, float | None]:
+        """`[low, high]` (or, with `step`, also `[low, high, step]`), low < high (with
+        `fixed`, low = high too: one value), the step > 0 and dividing high - low:
+        (low, high, step or None)."""
         spec = self._value(key)
         form = "[low, high] or [low, high, step]" if step else "[low, high]"
         lengths = (2, 3) if step else (2,)
@@ -385,7 +388,7 @@ class Table:
         )
         low, high, *rest = (float(self._number(key, v, {})) for v in spec)
         self.check(
-            low < high,
+            low < high or (fixed and low == high),
             key,
             f"low {low:g} must be below high {high:g} (inverted range)",
             f"write {form}",

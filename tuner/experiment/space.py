@@ -93,7 +93,7 @@ def read_space(
         space.allow([spec.name for spec in specs], "parameter")
         for spec in specs:
             name = spec.name
-            low, high, step = space.interval(name, step=True)
+            low, high, step = space.interval(name, step=True, fixed=True)  # [v, v]: held at v
             if spec.integer:
                 space.check(
                     low.is_integer() and high.is_integer(),
