@@ -54,3 +54,17 @@ def test_adaptive_replication_states_the_seeds_of_each_row():
     assert line.endswith("1-0 random 5, 1-1 random 10.")
     fixed = SimpleNamespace(robustness=SimpleNamespace(until="all", seeds=range(30)))
     assert md.seeds_used(fixed, results) == ""
+
+
+def test_parameters_read_as_the_paper_writes_them_or_by_the_registrys_names():
+    row = {"gmax1": 75.0, "gmax2": 15.0, "beta": float("nan"), "lb1": float("nan"),
+           "lb2": float("nan"), "cycle_s": 92.0, "offset_pct": 53.56, "floating": 1.0}  # fmt: skip
+    assert md.params_text(row, "typical") == "gmax1 75 s, gmax2 15 s"
+    assert md.params_text({"beta": 2.5, "lb1": 55, "lb2": 10}, "ql") == (
+        "beta 2.50, LB1 55 s, LB2 10 s"
+    )
+    # another controller: its own parameters, none of the paper's columns (NaN there)
+    assert md.params_text(row, "coordinated-actuated") == (
+        "cycle_s 92 s, offset_pct 53.6, floating 1"
+    )
+    assert md.params_text({}, "webster") == "none"

@@ -90,10 +90,20 @@ def image(figure: Figure) -> list[str]:
 
 
 def params_text(row: Mapping[str, Any], controller: str) -> str:
-    """A controller's parameters in a table cell, e.g. "gmax1 75 s, gmax2 15 s"."""
+    """A controller's parameters in a table cell, e.g. "gmax1 75 s, gmax2 15 s"; the
+    paper's two as the paper writes them, any other by the registry's names."""
     if controller == registry.BASELINE:
         return f"gmax1 {row['gmax1']:.0f} s, gmax2 {row['gmax2']:.0f} s"
-    return f"beta {row['beta']:.2f}, LB1 {row['lb1']:.0f} s, LB2 {row['lb2']:.0f} s"
+    if controller == registry.CHALLENGER:
+        return f"beta {row['beta']:.2f}, LB1 {row['lb1']:.0f} s, LB2 {row['lb2']:.0f} s"
+    parts = []
+    for spec in registry.get(controller).parameters:
+        value = row.get(spec.name)
+        if value is None or pd.isna(value):
+            continue
+        number = f"{value:.0f}" if spec.integer else f"{value:.3g}"
+        parts.append(f"{spec.name} {number}" + (" s" if spec.unit == "s" else ""))
+    return ", ".join(parts) or "none"
 
 
 def seed_range(seeds: list[int]) -> str:

@@ -153,11 +153,13 @@ def tuning_notes(inputs: Inputs, profiles: Collection[str]) -> list[str]:
 
 
 def table4(inputs: Inputs, t4: pd.DataFrame, vs_paper: pd.DataFrame) -> str:
+    tuned_on = sorted({study.arrivals for study in inputs.experiment.studies})
+    arrivals = f"{tuned_on[0]} arrivals" if len(tuned_on) == 1 else "each study's arrivals"
     lines = [
         "## Table 4: optimum parameters per profile",
         "",
         "The paper's optimum and ours for each profile and controller. Training delay: the "
-        "study's objective (mean delay over the training seeds, random arrivals, base "
+        f"study's objective (mean delay over the training seeds, {arrivals}, base "
         "demand). Held-out delay: the robustness stage at base demand, random arrivals, "
         "on seeds never used in tuning, mean with 95 % CI. Simulations: what the study "
         "used in all.",
