@@ -20,7 +20,7 @@ from tuner.simulation.network import sumo_version
 from tuner.simulation.outcome import Evaluation
 from tuner.site.intersection import INTERSECTIONS_DIR
 from tuner.stages import results, robustness, robustness_plan
-from tuner.stages.results import Run
+from tuner.stages.planned_run import Run
 from tuner.vocabulary import RUN_MEASURES, STREET_ROWS
 
 SATURATION = {

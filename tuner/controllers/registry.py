@@ -198,6 +198,38 @@ def _fixed(params: Mapping[str, float], context: Context) -> Built:
     return fixed_time.build_fixed(params, context.timing)
 
 
+def _coordinated(
+    name: str,
+    label: str,
+    parameters: tuple[ParameterSpec, ...],
+    rule: str,
+    long_label: str,
+    *,
+    actuated: bool,
+) -> Controller:
+    """Coordinated control, fixed time or actuated inside the pattern, on a light's own
+    program greens (the paper's site has none: its min greens split the cycle)."""
+
+    def build(params: Mapping[str, float], context: Context) -> Built:
+        return coordinated.build(
+            params,
+            context.timing,
+            None if context.intersection.paper_template else context.light,
+            step_length_s=context.intersection.step_length_s,
+            actuated=actuated,
+        )
+
+    return Controller(
+        name,
+        label,
+        parameters,
+        rule,
+        build,
+        fit_ranges=coordinated.fit_ranges,
+        long_label=long_label,
+    )
+
+
 def _sumo_program(name: str, label: str, program: ProgramType, rule: str) -> Controller:
     """One of SUMO's own programs, loaded under the controller's name."""
 
@@ -275,37 +307,24 @@ _CONTROLLERS = (
         _fixed,
         network_program=True,
     ),
-    Controller(
+    _coordinated(
         "coordinated",
         "Coordinated",
         coordinated.PARAMETERS,
         "fixed time on one common cycle, each light's greens in its program's proportions "
         "and its first green phase starting at its offset (NTCIP 1202's reference)",
-        lambda params, context: coordinated.build(
-            params,
-            context.timing,
-            None if context.intersection.paper_template else context.light,
-            step_length_s=context.intersection.step_length_s,
-        ),
-        fit_ranges=coordinated.fit_ranges,
-        long_label="Coordinated fixed time (common cycle, offsets)",
+        "Coordinated fixed time (common cycle, offsets)",
+        actuated=False,
     ),
-    Controller(
+    _coordinated(
         "coordinated-actuated",
         "Coordinated actuated",
         coordinated.ACTUATED_PARAMETERS,
         "actuated inside a common cycle and offset: the coordinated phase held to its yield "
         "point, the others served on a call, gapping out or forced off at their splits' ends "
         "(NTCIP 1202, fixed or floating force-offs)",
-        lambda params, context: coordinated.build(
-            params,
-            context.timing,
-            None if context.intersection.paper_template else context.light,
-            step_length_s=context.intersection.step_length_s,
-            actuated=True,
-        ),
-        fit_ranges=coordinated.fit_ranges,
-        long_label="Coordinated actuated (yield point, force-offs)",
+        "Coordinated actuated (yield point, force-offs)",
+        actuated=True,
     ),
     _sumo_program(
         "sumo-actuated",

@@ -31,7 +31,7 @@ if TYPE_CHECKING:
     from tuner.simulation.outcome import Evaluation
     from tuner.site.profile import Profile
     from tuner.site.site import Site
-    from tuner.stages.results import Run
+    from tuner.stages.planned_run import Run
 
 Result = TypeVar("Result")
 

@@ -27,16 +27,15 @@ import hashlib
 import json
 import sqlite3
 import time
-from dataclasses import dataclass
 from pathlib import Path
 from typing import TYPE_CHECKING
 
 from tuner.errors import InputError
 from tuner.paths import shown
 from tuner.simulation import simulator
-from tuner.simulation.estimators import TRUE_QUEUES, QueueSource
 from tuner.simulation.network import sumo_version
 from tuner.simulation.outcome import Evaluation
+from tuner.stages.planned_run import Run
 from tuner.vocabulary import RUN_MEASURES, STREET_ROWS
 
 if TYPE_CHECKING:
@@ -99,55 +98,6 @@ CREATE TABLE IF NOT EXISTS run_details (
     UNIQUE ({", ".join(KEY)})
 );
 """
-
-
-@dataclass(frozen=True)
-class Run:
-    """One simulation of the robustness stage, and its row key."""
-
-    profile: str
-    scenario: str
-    major_scale: float
-    minor_scale: float
-    arrivals: str
-    controller: str
-    params_source: str
-    params: dict[str, float]
-    seed: int
-    estimator: str = "true"  # where QL's queues come from: true counts or a CV estimator
-    penetration: float = 1.0  # CV penetration rate for an estimator
-
-    @property
-    def key(self) -> tuple:
-        return (
-            self.profile,
-            self.scenario,
-            self.arrivals,
-            self.controller,
-            self.params_source,
-            self.estimator,
-            self.penetration,
-            self.seed,
-        )
-
-    @property
-    def simulation(self) -> tuple:
-        """Runs that differ only in params_source (tuned optimum = paper's) are one
-        simulation: the key without it, and the parameters."""
-        return (
-            self.profile,
-            self.scenario,
-            self.arrivals,
-            self.controller,
-            self.estimator,
-            self.penetration,
-            self.seed,
-            json.dumps(self.params, sort_keys=True),
-        )
-
-    @property
-    def is_sweep(self) -> bool:
-        return QueueSource(self.estimator, self.penetration) != TRUE_QUEUES
 
 
 def results_path(experiment: Experiment) -> Path:

@@ -38,7 +38,7 @@ from tuner.site.profile import Profile
 from tuner.site.site import Site
 from tuner.stages import cluster as dask_cluster
 from tuner.stages import results, robustness_plan
-from tuner.stages.results import Run
+from tuner.stages.planned_run import Run
 
 # a run's result as it arrives: (run, its measures, wall_s, cpu_s)
 OnResult = Callable[[Run, Evaluation, float, float], None]

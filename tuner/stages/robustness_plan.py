@@ -41,7 +41,7 @@ from tuner.experiment.study import Study
 from tuner.simulation import simulator
 from tuner.site.intersection import simulated_settings
 from tuner.stages import replication, results
-from tuner.stages.results import Run
+from tuner.stages.planned_run import Run
 from tuner.vocabulary import SITE_SCENARIO, is_base, profile_numbers, scenarios
 
 PARAMS_SOURCES = ("best", "paper")
