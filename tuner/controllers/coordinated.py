@@ -1,8 +1,8 @@
 """Coordinated control, fixed time (`coordinated`) or actuated inside the pattern
-(`coordinated-actuated`): every light on one common cycle,
-each light's greens split in its own program's proportions, and each light's
-coordinated phase starting its green at the light's offset in every cycle (a light
-without program greens, as the paper's site's, splits in proportion to its min greens).
+(`coordinated-actuated`): every light on one common cycle, each light's greens split
+in its own program's proportions (a light without program greens, as the paper's
+site's, in proportion to its min greens), and each light's coordinated phase starting
+its green at the light's offset in every cycle.
 
 The coordinated phase is a light's first green phase (phase 0). Its offset follows
 NTCIP 1202's reference: the time from the start of the site's common cycle (the
@@ -26,12 +26,12 @@ the coordinated phase's green, which lasts until its first scheduled end at leas
 its min green after the start (between its min green and its min green plus a
 cycle): from then on every cycle is in step. No green is a max-out.
 
-Actuated inside the pattern (NTCIP 1202's coordination): the
-coordinated phase is held to its yield point (its green's scheduled end) and then
-yields only to a phase with a call; with none it rests in green, the yield point
-moving on a cycle at a time. Any other phase is served only when called (a
-detection since its red began) and only if its min green ends by its force-off (its
-green's scheduled end), so an uncalled phase is skipped; past its min green it ends
+Actuated inside the pattern (NTCIP 1202's coordination): the coordinated phase is
+held to its yield point (its green's scheduled end) and then yields only to a phase
+with a call; with none it rests in green, the yield point moving on a cycle at a time.
+Any other phase is served only when called (a detection since its red began) and only
+if its min green ends by its force-off (its green's scheduled end), so an uncalled
+phase is skipped; past its min green it ends
 on a gap-out (`gap_s` without a detection) or at its force-off (a max-out when it was
 not gapping): fixed, the scheduled end, so a phase may use the time an earlier one
 left; or floating (`floating = 1`), its split's length after its start, so what the
