@@ -26,19 +26,19 @@ the coordinated phase's green, which lasts until its first scheduled end at leas
 its min green after the start (between its min green and its min green plus a
 cycle): from then on every cycle is in step. No green is a max-out.
 
-Actuated inside the pattern (NTCIP 1202's coordination): the coordinated phase is
-held to its yield point (its green's scheduled end) and then yields only to a phase
-with a call; with none it rests in green, the yield point moving on a cycle at a time.
-Any other phase is served only when called (a detection since its red began) and only
-if its min green ends by its force-off (its green's scheduled end), so an uncalled
-phase is skipped; past its min green it ends
-on a gap-out (`gap_s` without a detection) or at its force-off (a max-out when it was
-not gapping): fixed, the scheduled end, so a phase may use the time an earlier one
-left; or floating (`floating = 1`), its split's length after its start, so what the
-others leave goes to the coordinated phase. The next called phase that fits follows,
-else the coordinated phase (an early return to green, its yield point still the
-cycle's). No phase is ever forced off past its force-off, and the coordinated phase's
-green starts on the offset in every cycle in which the other phases use all their time.
+Actuated inside the pattern (NTCIP 1202's coordination): the coordinated phase is held
+to its yield point (its green's scheduled end) and then yields only to a phase with a
+call; with none it rests in green, the yield point moving on a cycle at a time. Any
+other phase is served only when called (a detection since its red began) and only if
+its min green ends by its force-off (its green's scheduled end), so an uncalled phase
+is skipped; past its min green it ends on a gap-out (`gap_s` without a detection) or
+at its force-off (a max-out when it was not gapping): fixed, the scheduled end, so a
+phase may use the time an earlier one left; or floating (`floating = 1`), its split's
+length after its start, so what the others leave goes to the coordinated phase. The
+next called phase that fits follows, else the coordinated phase (an early return to
+green, its yield point still the cycle's). No phase is ever forced off past its force-
+off, and the coordinated phase's green starts on the offset in every cycle in which
+the other phases use all their time.
 """
 
 from __future__ import annotations
