@@ -36,9 +36,9 @@ at its force-off (a max-out when it was not gapping): fixed, the scheduled end, 
 phase may use the time an earlier one left; or floating (`floating = 1`), its split's
 length after its start, so what the others leave goes to the coordinated phase. The
 next called phase that fits follows, else the coordinated phase (an early return to
-green, its yield point still the cycle's). No phase is ever forced off past its force-
-off, and the coordinated phase's green starts on the offset in every cycle in which
-the other phases use all their time.
+green, its yield point still the cycle's). No phase is ever forced off past its
+force-off, and the coordinated phase's green starts on the offset in every cycle in
+which the other phases use all their time.
 """
 
 from __future__ import annotations
