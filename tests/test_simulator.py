@@ -27,7 +27,8 @@ needs_192 = pytest.mark.skipif(
 
 
 def evaluate(tmp_path: Path, home: Path | None, *args: str) -> dict:
-    """`tuner evaluate ... --json`, through TraCI on `home`'s SUMO (None: libsumo)."""
+    """`tuner evaluate ... --json`, through TraCI on `home`'s SUMO (None: libsumo); its
+    output is tuner's summary alone (SUMO 1.9 prints its progress, kept out)."""
     env = {k: v for k, v in os.environ.items() if k != simulator.SUMO_HOME_VARIABLE}
     if home is not None:
         env[simulator.SUMO_HOME_VARIABLE] = str(home)
@@ -40,6 +41,7 @@ def evaluate(tmp_path: Path, home: Path | None, *args: str) -> dict:
         timeout=300,
     )
     assert done.returncode == 0, done.stderr
+    assert "Loading configuration" not in done.stdout, done.stdout
     return json.loads(out.read_text())
 
 

@@ -182,7 +182,8 @@ def start(args: list[str]) -> None:
     with socket.socket() as probe:
         probe.bind(("localhost", 0))
         port = probe.getsockname()[1]
-    process = subprocess.Popen([*args, "--remote-port", str(port)])
+    # its stdout is progress ("Loading configuration ... done.", SUMO 1.9); errors go to stderr
+    process = subprocess.Popen([*args, "--remote-port", str(port)], stdout=subprocess.DEVNULL)
     deadline = time.monotonic() + CONNECT_TIMEOUT_S
     while True:
         try:
