@@ -7,7 +7,7 @@ than its min green, the first green's transition; and the parameters per light."
 import pytest
 
 from tests.scripted import Scripted, play
-from tuner.controllers import coordinated, lights, registry
+from tuner.controllers import coordinated, fixed_time, lights, registry
 from tuner.controllers.base import GREEN
 from tuner.errors import InputError
 from tuner.site.intersection import Light, Timing
@@ -95,7 +95,7 @@ def test_every_cycle_lasts_the_cycle_and_starts_the_coordinated_green_on_the_off
     )
     greens = controller.greens
     planned = controller.greens_s
-    assert sum(planned) + coordinated.clearance_s(TIMING) == pytest.approx(cycle_s)
+    assert sum(planned) + fixed_time.lost_time_s(TIMING) == pytest.approx(cycle_s)
     for green in greens:
         assert green.duration_s >= TIMING.min_green_s[green.phase] - 1e-9
         assert green.max_out is False

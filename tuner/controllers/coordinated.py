@@ -48,6 +48,7 @@ from collections.abc import Mapping, Sequence
 from dataclasses import replace
 
 from tuner.controllers.base import Observation, ParameterSpec, PerPhase, SignalController
+from tuner.controllers.fixed_time import lost_time_s
 from tuner.errors import InputError
 from tuner.site.intersection import Light, Timing
 
@@ -78,20 +79,15 @@ ACTUATED_PARAMETERS = (
 )
 
 
-def clearance_s(timing: Timing) -> float:
-    """L: every green phase's yellow plus all-red, per cycle."""
-    return len(timing.min_green_s) * (timing.yellow_s + timing.all_red_s)
-
-
 def shortest_cycle_s(timing: Timing) -> float:
     """The shortest cycle that holds every min green and clearance."""
-    return sum(timing.min_green_s) + clearance_s(timing)
+    return sum(timing.min_green_s) + lost_time_s(timing)
 
 
 def split_greens_s(cycle_s: float, program_s: Sequence[float], timing: Timing) -> tuple[float, ...]:
     """Greens that fill `cycle_s` with its clearances, in proportion to `program_s`,
     none below its min green (module docstring); ValueError for a cycle too short."""
-    budget_s = cycle_s - clearance_s(timing)
+    budget_s = cycle_s - lost_time_s(timing)
     if budget_s < sum(timing.min_green_s) - 1e-9:
         raise ValueError(
             f"{cycle_s:g} s is below the shortest cycle {shortest_cycle_s(timing):g} s"
